@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK config needs it (see ../shared/notes/vtk-in-qt6.md).
+project(talus VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(TALUS_BUILD_UI "Build the Qt6 console (needs Qt6 Widgets, Charts, VTK)" ON)
+option(TALUS_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TALUS_BUILD_TESTS "Build the GoogleTest suites" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort)
+
+# Where the shipped device profiles and protocol templates live, for programs run from the build tree.
+set(TALUS_RESOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/resources")
+
+add_subdirectory(resources)
+add_subdirectory(kinematics)
+add_subdirectory(sessions)
+add_subdirectory(device)
+if(TALUS_BUILD_UI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts LinguistTools Test)
+  find_package(MPI COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 RenderingUI
+               InteractionStyle FiltersSources RenderingFreeType)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(TALUS_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(TALUS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+# talus-cli: one file per subcommand under cli/.
+add_executable(talus-cli
+  cli/main.cpp
+  cli/argument_list.cpp
+  cli/profile_option.cpp
+  cli/json_output.cpp
+  cli/command_ik.cpp
+  cli/command_fk.cpp
+  cli/command_workspace.cpp
+  cli/command_singularities.cpp
+  cli/command_rom.cpp
+  cli/command_validate.cpp
+  cli/command_expand.cpp
+  cli/command_patients.cpp
+  cli/command_runs.cpp
+  cli/command_replay.cpp
+  cli/command_run.cpp
+)
+target_link_libraries(talus-cli PRIVATE talus_kinematics talus_resources nlohmann_json::nlohmann_json)
+
+if(TALUS_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt)
+  add_subdirectory(console)
+endif()

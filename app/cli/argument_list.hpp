@@ -1,0 +1,40 @@
+#pragma once
+// The words of one talus-cli command line: "--name value" options, "--flag" switches and positionals.
+// Every lookup that fails throws UsageError, which main() turns into exit status 2 with the message.
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace talus::cli {
+
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class ArgumentList {
+public:
+    /// flags: option names that take no value (without the leading dashes).
+    ArgumentList(const std::vector<std::string>& words, const std::vector<std::string>& flags = {});
+
+    std::optional<std::string> option(const std::string& name) const;
+    std::string option_or(const std::string& name, const std::string& fallback) const;
+    bool flag(const std::string& name) const;
+    const std::vector<std::string>& positionals() const { return positionals_; }
+    /// Throws UsageError for any option not in allowed (catches typos such as --sample for --samples).
+    void allow_only(const std::vector<std::string>& allowed) const;
+
+private:
+    std::map<std::string, std::string> options_;
+    std::vector<std::string> flags_set_;
+    std::vector<std::string> positionals_;
+};
+
+/// "0.1,0.2,3" into exactly `count` finite numbers; throws UsageError naming `what` otherwise.
+std::vector<double> parse_number_list(const std::string& text, std::size_t count, const std::string& what);
+double parse_number(const std::string& text, const std::string& what);
+long parse_integer(const std::string& text, const std::string& what, long min_value, long max_value);
+
+}  // namespace talus::cli

@@ -1,0 +1,12 @@
+// TEMPORARY: replaced by the sessions/device work; must not survive into a submission.
+#include "commands.hpp"
+#include <ostream>
+
+namespace talus::cli {
+
+int run_replay(const std::vector<std::string>&, CommandContext& context) {
+    context.err << "talus-cli replay: not built yet\n";
+    return kBadInput;
+}
+
+}  // namespace talus::cli

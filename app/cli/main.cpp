@@ -1,0 +1,66 @@
+// talus-cli: the kinematics core, plans, the store and the device from a shell, JSON on stdout.
+#include <array>
+#include <exception>
+#include <iostream>
+
+#include "argument_list.hpp"
+#include "commands.hpp"
+
+namespace {
+
+using talus::cli::Command;
+
+constexpr std::array kCommands{
+    Command{"ik", "ik --pose x,y,z,psi,theta,phi [--method geometric|screw] | ik --csv FILE", talus::cli::run_ik},
+    Command{"fk", "fk --lengths l1,l2,l3", talus::cli::run_fk},
+    Command{"workspace", "workspace --kind orientation|position [--samples N] [--csv OUT]",
+            talus::cli::run_workspace},
+    Command{"singularities", "singularities [--condition-bound K]", talus::cli::run_singularities},
+    Command{"rom", "rom [--step DEG]", talus::cli::run_rom},
+    Command{"validate", "validate PLAN [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi]",
+            talus::cli::run_validate},
+    Command{"expand", "expand PLAN [--rate HZ]", talus::cli::run_expand},
+    Command{"patients", "patients add --code CODE [...] | patients list  [--db FILE]", talus::cli::run_patients},
+    Command{"runs", "runs list [--patient CODE] [--db FILE]", talus::cli::run_runs},
+    Command{"replay", "replay --run ID [--csv OUT] [--db FILE]", talus::cli::run_replay},
+    Command{"run", "run PLAN --patient ID [--device sim|serial:PATH] [--db FILE] [--time-scale K]",
+            talus::cli::run_run},
+};
+
+void print_usage(std::ostream& stream) {
+    stream << "usage: talus-cli COMMAND [options]   (every command takes --profile FILE)\n";
+    for (const Command& command : kCommands) {
+        stream << "  " << command.usage << "\n";
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::ios::sync_with_stdio(false);
+    if (argc < 2 || std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "help") {
+        print_usage(argc < 2 ? std::cerr : std::cout);
+        return argc < 2 ? talus::cli::kBadInput : talus::cli::kAnswered;
+    }
+    const std::string_view name = argv[1];
+    const std::vector<std::string> words(argv + 2, argv + argc);
+    talus::cli::CommandContext context{std::cout, std::cerr};
+    for (const Command& command : kCommands) {
+        if (command.name != name) {
+            continue;
+        }
+        try {
+            return command.run(words, context);
+        } catch (const talus::cli::UsageError& error) {
+            std::cerr << "talus-cli " << name << ": " << error.what() << "\nusage: talus-cli " << command.usage
+                      << "\n";
+        } catch (const std::exception& error) {
+            // Domain errors (a malformed profile or plan, a database that cannot be opened) name what is wrong.
+            std::cerr << "talus-cli " << name << ": " << error.what() << "\n";
+        }
+        return talus::cli::kBadInput;
+    }
+    std::cerr << "talus-cli: unknown command '" << name << "'\n";
+    print_usage(std::cerr);
+    return talus::cli::kBadInput;
+}

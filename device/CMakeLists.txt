@@ -1,0 +1,1 @@
+# device/: filled in by the device work (issue 4).

@@ -1,0 +1,45 @@
+#pragma once
+// What a device profile file says about one platform: its geometry, its limits and the clinical range it is
+// meant to cover. Value type; see device_profile_json.hpp for the file format.
+#include <optional>
+#include <string>
+
+namespace talus::kinematics {
+
+struct AngleRange {
+    double min_deg = 0.0;
+    double max_deg = 0.0;
+    bool contains(double value_deg) const { return value_deg >= min_deg && value_deg <= max_deg; }
+    double span_deg() const { return max_deg - min_deg; }
+};
+
+/// The clinical range per movement, in each axis's signed convention (see pose.hpp).
+struct RangeOfMotion {
+    AngleRange abduction;     // psi
+    AngleRange dorsiflexion;  // theta
+    AngleRange eversion;      // phi
+    const AngleRange& axis(int index) const;
+};
+
+/// The ranges the paper requires (section IV.A): theta -20..30, phi -10..20, psi -10..10 degrees.
+RangeOfMotion paper_clinical_range();
+
+struct DeviceProfile {
+    std::string name;
+    double base_radius_m = 0.0;      // Ra, eq. (2)
+    double platform_radius_m = 0.0;  // Rb, eq. (3)
+    double stroke_min_m = 0.0;       // shortest leg length (joint centre to joint centre)
+    double stroke_max_m = 0.0;
+    double pivot_height_m = 0.0;             // the passive central spherical joint, above the base centre
+    double platform_joint_offset_deg = 0.0;  // B_i at 0/120/240 deg plus this; 0 is the paper's layout
+    std::optional<double> max_actuator_speed_m_s;
+    std::optional<double> max_actuator_force_n;
+    std::optional<double> universal_joint_max_deg;  // leg against the base normal
+    std::optional<double> spherical_joint_max_deg;  // leg against the platform normal
+    std::optional<RangeOfMotion> rom;
+
+    /// The profile's own clinical range, or the paper's when the profile sets none.
+    RangeOfMotion clinical_range() const { return rom.value_or(paper_clinical_range()); }
+};
+
+}  // namespace talus::kinematics

@@ -1,0 +1,22 @@
+#pragma once
+// Jacobians of the leg lengths, decoupled as in section III.A.3 of the paper.
+#include <Eigen/Core>
+
+#include "talus/kinematics/mechanism.hpp"
+#include "talus/kinematics/pose.hpp"
+
+namespace talus::kinematics {
+
+/// dl_i/dp (row i = S_i^T).
+Eigen::Matrix3d position_jacobian(const Mechanism& mechanism, const Pose& pose);
+/// dl_i/d(psi, theta, phi), in metres per radian (row i = S_i^T * dR/dq * B_i).
+Eigen::Matrix3d orientation_jacobian(const Mechanism& mechanism, const Pose& pose);
+
+struct Conditioning {
+    double determinant = 0.0;
+    /// sigma_max / sigma_min (2-norm); +infinity when sigma_min is zero.
+    double condition_number = 0.0;
+};
+Conditioning conditioning(const Eigen::Matrix3d& jacobian);
+
+}  // namespace talus::kinematics

@@ -1,0 +1,25 @@
+#pragma once
+// The plain model every algorithm works on (as Pinocchio's Model): joint positions and limits, in SI units,
+// built once from a DeviceProfile.
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "talus/kinematics/device_profile.hpp"
+
+namespace talus::kinematics {
+
+struct Mechanism {
+    Eigen::Matrix3d base_joints_m;      // columns A_1..A_3, eq. (2)
+    Eigen::Matrix3d platform_joints_m;  // columns B_1..B_3 in the platform frame, eq. (3) (+ offset)
+    double stroke_min_m = 0.0;
+    double stroke_max_m = 0.0;
+    Eigen::Vector3d pivot_m = Eigen::Vector3d::Zero();  // where the device's platform centre stays
+    std::optional<double> universal_joint_max_rad;
+    std::optional<double> spherical_joint_max_rad;
+    std::optional<double> max_actuator_speed_m_s;
+};
+
+Mechanism make_mechanism(const DeviceProfile& profile);
+
+}  // namespace talus::kinematics

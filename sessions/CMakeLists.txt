@@ -1,0 +1,1 @@
+# sessions/: filled in by the sessions work (issue 3).

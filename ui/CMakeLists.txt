@@ -1,0 +1,1 @@
+# ui/: filled in by the console work (issue 5).
