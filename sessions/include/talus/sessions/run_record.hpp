@@ -1,0 +1,41 @@
+#pragma once
+// A run: one plan played on the device for one patient, with frozen copies of the plan and the device
+// profile as they were, so that it can be replayed and audited whatever is edited later.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace talus::sessions {
+
+enum class RunOutcome { kCompleted, kStopped, kEmergencyStop, kDeviceFault };
+/// "completed", "stopped", "emergency_stop", "device_fault".
+std::string_view outcome_name(RunOutcome outcome);
+std::optional<RunOutcome> outcome_from_name(std::string_view name);
+
+/// What begin_run needs.
+struct NewRun {
+    std::int64_t patient_id = 0;
+    std::optional<std::int64_t> plan_id;  // when the plan was saved in the store
+    std::string plan_json;                // plan_to_json(plan)
+    std::string profile_json;             // kinematics::device_profile_to_json(profile)
+    std::string device;                   // "sim", "serial:/dev/ttyUSB0", ...
+};
+
+struct RunRecord {
+    std::int64_t id = 0;
+    std::int64_t patient_id = 0;
+    std::string patient_code;
+    std::optional<std::int64_t> plan_id;
+    std::string plan_name;
+    std::string plan_json;
+    std::string profile_json;
+    std::string device;
+    std::string started_at;  // ISO 8601 UTC
+    std::optional<std::string> ended_at;
+    /// Absent while running, or when the program died before finishing the run (an interrupted run).
+    std::optional<RunOutcome> outcome;
+    std::int64_t sample_count = 0;
+};
+
+}  // namespace talus::sessions

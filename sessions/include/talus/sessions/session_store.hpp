@@ -1,0 +1,118 @@
+#pragma once
+// The clinic's database (SQLite): patients, their range-of-motion assessments, plans, runs with frozen plan
+// and profile, every streamed sample and every event. Schema versioned with PRAGMA user_version and
+// migrated forward on open; WAL journal, foreign keys on, a busy timeout so that a reader and the sample
+// writer can work on the same file at once; every statement prepared with bound parameters.
+//
+// Threads: one SessionStore is one SQLite connection and belongs to one thread at a time. Open another
+// SessionStore on the same file for another thread (the SampleWriter does that for its own thread).
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "talus/kinematics/device_profile.hpp"
+#include "talus/sessions/logged_sample.hpp"
+#include "talus/sessions/patient.hpp"
+#include "talus/sessions/rom_assessment.hpp"
+#include "talus/sessions/run_event.hpp"
+#include "talus/sessions/run_record.hpp"
+#include "talus/sessions/session_plan.hpp"
+#include "talus/sessions/store_error.hpp"
+
+struct sqlite3;
+
+namespace talus::sessions {
+
+/// The schema version this program writes; older files are migrated forward, newer ones refused.
+inline constexpr int kSchemaVersion = 2;
+
+struct StoredPlan {
+    std::int64_t id = 0;
+    std::optional<std::int64_t> patient_id;  // absent for a template
+    std::string name;
+    std::string plan_json;
+    std::string created_at;
+};
+
+struct StoredEvent {
+    std::int64_t id = 0;
+    std::int64_t run_id = 0;
+    RunEvent event;
+};
+
+/// The extremes of one run's angles, for progress plots.
+struct AchievedRange {
+    std::int64_t run_id = 0;
+    std::string started_at;
+    std::optional<RunOutcome> outcome;
+    kinematics::RangeOfMotion range;  // degrees
+    bool measured = false;            // from measured angles (true) or, when none were logged, commanded ones
+    std::int64_t sample_count = 0;
+};
+
+class SessionStore {
+  public:
+    /// Opens or creates the file (and its parent directory) and migrates it to kSchemaVersion.
+    /// Throws StoreError naming the file when it cannot be opened, is not a database or is too new.
+    explicit SessionStore(const std::filesystem::path& file);
+    ~SessionStore();
+    SessionStore(const SessionStore&) = delete;
+    SessionStore& operator=(const SessionStore&) = delete;
+    SessionStore(SessionStore&&) noexcept;
+    SessionStore& operator=(SessionStore&&) noexcept;
+
+    const std::filesystem::path& file() const { return file_; }
+    int schema_version() const;
+    /// "ok", or what PRAGMA integrity_check reports.
+    std::string integrity_check() const;
+
+    // Patients. The code is unique: adding it twice is a StoreError naming the code.
+    Patient add_patient(const NewPatient& patient);
+    void update_patient(const Patient& patient);
+    std::vector<Patient> patients() const;
+    std::optional<Patient> patient(std::int64_t id) const;
+    std::optional<Patient> patient_by_code(const std::string& code) const;
+
+    // Range-of-motion assessments; assessed_at defaults to now.
+    RomAssessment add_assessment(std::int64_t patient_id, const kinematics::RangeOfMotion& pain_free,
+                                 const std::string& notes = {},
+                                 const std::optional<std::string>& assessed_at = std::nullopt);
+    std::vector<RomAssessment> assessments(std::int64_t patient_id) const;  // oldest first
+    std::optional<RomAssessment> latest_assessment(std::int64_t patient_id) const;
+
+    // Plans (the JSON of plan_to_json), for a patient or as templates.
+    StoredPlan save_plan(const SessionPlan& plan, std::optional<std::int64_t> patient_id = std::nullopt);
+    std::vector<StoredPlan> plans(std::optional<std::int64_t> patient_id = std::nullopt) const;
+    std::optional<StoredPlan> plan(std::int64_t id) const;
+
+    // Runs.
+    RunRecord begin_run(const NewRun& run);
+    void finish_run(std::int64_t run_id, RunOutcome outcome);
+    std::vector<RunRecord> runs(std::optional<std::int64_t> patient_id = std::nullopt) const;  // newest first
+    std::optional<RunRecord> run(std::int64_t run_id) const;
+
+    // Samples and events (the SampleWriter calls these from its thread, one transaction per batch).
+    void append(std::int64_t run_id, std::span<const LoggedSample> samples,
+                std::span<const Measurement> measurements = {}, std::span<const RunEvent> events = {});
+    std::vector<LoggedSample> samples(std::int64_t run_id) const;  // by sequence
+    std::int64_t sample_count(std::int64_t run_id) const;
+    std::vector<StoredEvent> events(std::int64_t run_id) const;  // by time
+    void add_event(std::int64_t run_id, const RunEvent& event);
+
+    /// Per run of the patient, oldest first: the extremes reached on each axis.
+    std::vector<AchievedRange> achieved_ranges(std::int64_t patient_id) const;
+
+  private:
+    void migrate();
+    std::filesystem::path file_;
+    sqlite3* db_ = nullptr;
+};
+
+/// Now as ISO 8601 UTC with seconds ("2026-12-14T00:45:42Z").
+std::string utc_now_iso8601();
+
+}  // namespace talus::sessions

@@ -1,0 +1,17 @@
+#pragma once
+// Everything in sessions/, for callers that want it all.
+#include "talus/sessions/exercise.hpp"
+#include "talus/sessions/logged_sample.hpp"
+#include "talus/sessions/patient.hpp"
+#include "talus/sessions/patient_progress.hpp"
+#include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/plan_validation.hpp"
+#include "talus/sessions/replay.hpp"
+#include "talus/sessions/rom_assessment.hpp"
+#include "talus/sessions/run_event.hpp"
+#include "talus/sessions/run_record.hpp"
+#include "talus/sessions/sample_writer.hpp"
+#include "talus/sessions/session_plan.hpp"
+#include "talus/sessions/session_store.hpp"
+#include "talus/sessions/store_error.hpp"
+#include "talus/sessions/trajectory.hpp"
