@@ -1,0 +1,63 @@
+#pragma once
+// What the clinical screens share: the clinic's database, the device profile in use and the patient being
+// treated. The main window owns one and hands it to the patients, composer, run and replay screens; each
+// screen listens to its signals instead of talking to the others.
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <QObject>
+#include <QString>
+
+#include "talus/kinematics/device_profile.hpp"
+#include "talus/kinematics/mechanism.hpp"
+#include "talus/sessions/patient.hpp"
+#include "talus/sessions/session_store.hpp"
+
+namespace talus::ui {
+
+class ClinicContext : public QObject {
+    Q_OBJECT
+  public:
+    explicit ClinicContext(QObject* parent = nullptr);
+    ~ClinicContext() override;
+
+    /// Opens or creates the database file. On failure the message names the file and why, and the database
+    /// that was open stays open (nothing already recorded is lost); an empty string means success.
+    QString open_database(const QString& path);
+    /// Null until a database is open.
+    sessions::SessionStore* store() const { return store_.get(); }
+    QString database_path() const { return database_path_; }
+
+    void set_profile(const kinematics::DeviceProfile& profile);
+    const kinematics::DeviceProfile& profile() const { return profile_; }
+    const kinematics::Mechanism& mechanism() const { return mechanism_; }
+
+    /// The patient every screen works for; nullopt when none is chosen.
+    const std::optional<sessions::Patient>& patient() const { return patient_; }
+    void select_patient(std::optional<std::int64_t> patient_id);
+    /// The chosen patient's latest pain-free range, which narrows every plan's allowed range.
+    std::optional<kinematics::RangeOfMotion> patient_range() const;
+
+    /// Screens that changed the database say so, so that the others refresh what they show.
+    void notify_patients_changed();
+    void notify_assessments_changed();
+    void notify_runs_changed();
+
+  signals:
+    void database_changed();
+    void profile_changed();
+    void patient_changed();
+    void patients_changed();
+    void assessments_changed();
+    void runs_changed();
+
+  private:
+    std::unique_ptr<sessions::SessionStore> store_;
+    QString database_path_;
+    kinematics::DeviceProfile profile_;
+    kinematics::Mechanism mechanism_;
+    std::optional<sessions::Patient> patient_;
+};
+
+}  // namespace talus::ui

@@ -1,0 +1,27 @@
+#pragma once
+// Plans in a clinician's words: movements, signed angles ("15° plantarflexion"), profiles, limits and
+// one-line summaries of exercises. Translatable (context "talus::ui::ExerciseWording").
+#include <QString>
+
+#include "talus/sessions/exercise.hpp"
+#include "talus/sessions/plan_validation.hpp"
+
+namespace talus::ui {
+
+/// "Dorsiflexion / plantarflexion", "Circumduction", ...
+QString movement_label(sessions::Movement movement);
+/// The kinematics axis a single-axis movement turns about (kinematics::Axis), or -1.
+int movement_axis(sessions::Movement movement);
+/// A signed angle on an axis (kinematics::Axis) in words: "15° plantarflexion", "20° dorsiflexion",
+/// "neutral".
+QString angle_in_words(int axis, double angle_deg);
+/// "Minimum jerk (smoothest)", "Cosine", "Trapezoid (constant acceleration)".
+QString profile_label(sessions::MotionProfile profile);
+/// "Dorsiflexion / plantarflexion: 15° plantarflexion → 20° dorsiflexion, 10 × at 10°/s"
+QString exercise_summary(const sessions::Exercise& exercise);
+/// "Leg too short (stroke minimum)", "Patient's pain-free range", ...
+QString limit_label(sessions::Limit limit);
+/// "3:05" from seconds.
+QString clock_text(double seconds);
+
+}  // namespace talus::ui

@@ -1,0 +1,56 @@
+#pragma once
+// Recording a range-of-motion assessment: the pain-free range per movement, entered as the clinician
+// measures it (degrees of dorsiflexion, of plantarflexion, ...), with the patient's earlier assessments
+// below.
+#include <array>
+#include <vector>
+
+#include <QWidget>
+
+#include "talus/kinematics/device_profile.hpp"
+#include "talus/sessions/rom_assessment.hpp"
+
+class QDoubleSpinBox;
+class QLineEdit;
+class QPushButton;
+class QTableWidget;
+
+namespace talus::ui {
+
+class RomAssessmentEditor : public QWidget {
+    Q_OBJECT
+  public:
+    /// The six directions, each a magnitude in degrees.
+    enum Direction {
+        kDorsiflexion,
+        kPlantarflexion,
+        kEversion,
+        kInversion,
+        kAbduction,
+        kAdduction,
+        kDirections
+    };
+
+    explicit RomAssessmentEditor(QWidget* parent = nullptr);
+
+    /// The earlier assessments, oldest first; the newest fills the fields as a starting point.
+    void set_assessments(const std::vector<sessions::RomAssessment>& assessments);
+    /// The fields as a signed range per axis (pose.hpp's convention).
+    kinematics::RangeOfMotion range() const;
+    QString notes() const;
+
+    QDoubleSpinBox* direction_box(Direction direction) const { return boxes_[direction]; }
+    QPushButton* record_button() const { return record_; }
+    QTableWidget* history() const { return history_; }
+
+  signals:
+    void record_requested();
+
+  private:
+    std::array<QDoubleSpinBox*, kDirections> boxes_{};
+    QLineEdit* notes_;
+    QPushButton* record_;
+    QTableWidget* history_;
+};
+
+}  // namespace talus::ui

@@ -1,0 +1,19 @@
+#pragma once
+// Runs in the console's words: outcomes, events and times as the clinician reads them.
+#include <optional>
+#include <string>
+
+#include <QString>
+
+#include "talus/sessions/run_event.hpp"
+#include "talus/sessions/run_record.hpp"
+
+namespace talus::ui {
+
+/// "completed", "stopped", "emergency stop", "device fault", "interrupted" (no outcome was recorded).
+QString outcome_label(const std::optional<sessions::RunOutcome>& outcome);
+QString event_label(sessions::EventKind kind);
+/// An ISO 8601 UTC time as local "2026-12-14 01:45"; the text itself when it cannot be read.
+QString iso_to_local_text(const std::string& iso8601);
+
+}  // namespace talus::ui

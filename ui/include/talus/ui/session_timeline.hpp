@@ -1,0 +1,64 @@
+#pragma once
+// The whole session on one strip: each exercise a block, each invalid stretch a red band over it, and the
+// playback position as a line. A click on a red band selects that violation (the composer then says which
+// limit, by how much and what to change); a click elsewhere asks to move the playback there.
+#include <QString>
+#include <QVector>
+#include <QWidget>
+
+namespace talus::ui {
+
+struct TimelineExercise {
+    QString label;
+    double start_s = 0.0;
+    double end_s = 0.0;
+};
+
+struct TimelineViolation {
+    double start_s = 0.0;
+    double end_s = 0.0;
+    QString summary;  // shown as the band's tooltip
+};
+
+class SessionTimeline : public QWidget {
+    Q_OBJECT
+  public:
+    explicit SessionTimeline(QWidget* parent = nullptr);
+
+    void set_session(double duration_s, QVector<TimelineExercise> exercises,
+                     QVector<TimelineViolation> violations);
+    void set_playback_time(double time_s);
+    void set_selected_violation(int index);
+
+    double duration_s() const { return duration_s_; }
+    int violation_count() const { return violations_.size(); }
+    int selected_violation() const { return selected_violation_; }
+    /// Where on the strip a violation's band is drawn (for tests and for the tooltip).
+    QRect violation_rect(int index) const;
+
+    QSize sizeHint() const override { return {600, 64}; }
+    QSize minimumSizeHint() const override { return {200, 48}; }
+
+  signals:
+    void violation_clicked(int index);
+    void time_clicked(double time_s);
+
+  protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    bool event(QEvent* event) override;
+
+  private:
+    QRect strip_rect() const;
+    int x_of(double time_s) const;
+    double time_at(int x) const;
+    int violation_at(const QPoint& point) const;
+
+    double duration_s_ = 0.0;
+    double playback_time_s_ = 0.0;
+    int selected_violation_ = -1;
+    QVector<TimelineExercise> exercises_;
+    QVector<TimelineViolation> violations_;
+};
+
+}  // namespace talus::ui

@@ -1,0 +1,76 @@
+#include "talus/ui/clinic_context.hpp"
+
+#include <exception>
+
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/resources/embedded_resources.hpp"
+
+namespace talus::ui {
+
+ClinicContext::ClinicContext(QObject* parent) : QObject(parent) {
+    // Start on the shipped default profile so that no screen ever sees an empty mechanism.
+    set_profile(kinematics::parse_device_profile(resources::default_device_profile_json()));
+}
+
+ClinicContext::~ClinicContext() = default;
+
+QString ClinicContext::open_database(const QString& path) {
+    try {
+        auto opened = std::make_unique<sessions::SessionStore>(path.toStdString());
+        store_ = std::move(opened);
+        database_path_ = path;
+    } catch (const std::exception& error) {
+        return tr("The database %1 cannot be opened: %2").arg(path, QString::fromStdString(error.what()));
+    }
+    patient_.reset();
+    emit database_changed();
+    emit patient_changed();
+    emit patients_changed();
+    emit runs_changed();
+    return {};
+}
+
+void ClinicContext::set_profile(const kinematics::DeviceProfile& profile) {
+    profile_ = profile;
+    mechanism_ = kinematics::make_mechanism(profile);
+    emit profile_changed();
+}
+
+void ClinicContext::select_patient(std::optional<std::int64_t> patient_id) {
+    std::optional<sessions::Patient> chosen;
+    if (patient_id && store_) {
+        chosen = store_->patient(*patient_id);
+    }
+    const bool same = chosen.has_value() == patient_.has_value() && (!chosen || chosen->id == patient_->id);
+    patient_ = std::move(chosen);
+    if (!same) {
+        emit patient_changed();
+    }
+}
+
+std::optional<kinematics::RangeOfMotion> ClinicContext::patient_range() const {
+    if (!patient_ || !store_) {
+        return std::nullopt;
+    }
+    const std::optional<sessions::RomAssessment> latest = store_->latest_assessment(patient_->id);
+    if (!latest) {
+        return std::nullopt;
+    }
+    return latest->pain_free;
+}
+
+void ClinicContext::notify_patients_changed() {
+    if (patient_ && store_) {
+        patient_ = store_->patient(patient_->id);
+    }
+    emit patients_changed();
+}
+
+void ClinicContext::notify_assessments_changed() {
+    emit assessments_changed();
+}
+void ClinicContext::notify_runs_changed() {
+    emit runs_changed();
+}
+
+}  // namespace talus::ui

@@ -1,0 +1,140 @@
+#include "talus/ui/exercise_wording.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QCoreApplication>
+
+#include "talus/kinematics/pose.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+QString tr(const char* text) {
+    return QCoreApplication::translate("talus::ui::ExerciseWording", text);
+}
+
+QString degrees_text(double value_deg) {
+    return QStringLiteral("%1°").arg(value_deg, 0, 'g', 4);
+}
+
+}  // namespace
+
+QString movement_label(sessions::Movement movement) {
+    switch (movement) {
+        case sessions::Movement::kDorsiflexion:
+            return tr("Dorsiflexion / plantarflexion");
+        case sessions::Movement::kEversion:
+            return tr("Eversion / inversion");
+        case sessions::Movement::kAbduction:
+            return tr("Abduction / adduction");
+        case sessions::Movement::kCircumduction:
+            return tr("Circumduction");
+        case sessions::Movement::kKeyframes:
+            return tr("Poses placed by hand");
+    }
+    return {};
+}
+
+int movement_axis(sessions::Movement movement) {
+    switch (movement) {
+        case sessions::Movement::kDorsiflexion:
+            return kinematics::kTheta;
+        case sessions::Movement::kEversion:
+            return kinematics::kPhi;
+        case sessions::Movement::kAbduction:
+            return kinematics::kPsi;
+        default:
+            return -1;
+    }
+}
+
+QString angle_in_words(int axis, double angle_deg) {
+    if (std::abs(angle_deg) < 1e-9) {
+        return tr("neutral");
+    }
+    const bool positive = angle_deg > 0.0;
+    QString word;
+    switch (axis) {
+        case kinematics::kPsi:
+            word = positive ? tr("abduction") : tr("adduction");
+            break;
+        case kinematics::kTheta:
+            word = positive ? tr("dorsiflexion") : tr("plantarflexion");
+            break;
+        case kinematics::kPhi:
+            word = positive ? tr("eversion") : tr("inversion");
+            break;
+        default:
+            return degrees_text(angle_deg);
+    }
+    return QStringLiteral("%1 %2").arg(degrees_text(std::abs(angle_deg)), word);
+}
+
+QString profile_label(sessions::MotionProfile profile) {
+    switch (profile) {
+        case sessions::MotionProfile::kMinimumJerk:
+            return tr("Minimum jerk (smoothest)");
+        case sessions::MotionProfile::kCosine:
+            return tr("Cosine");
+        case sessions::MotionProfile::kTrapezoid:
+            return tr("Trapezoid (constant acceleration)");
+    }
+    return {};
+}
+
+QString exercise_summary(const sessions::Exercise& exercise) {
+    const QString repetitions =
+        tr("%1 × at %2/s").arg(exercise.repetitions).arg(degrees_text(exercise.speed_deg_s));
+    switch (exercise.movement) {
+        case sessions::Movement::kCircumduction:
+            return tr("%1: dorsiflexion %2 to %3, eversion %4 to %5, %6")
+                .arg(movement_label(exercise.movement), degrees_text(exercise.dorsiflexion_range.from_deg),
+                     degrees_text(exercise.dorsiflexion_range.to_deg),
+                     degrees_text(exercise.eversion_range.from_deg),
+                     degrees_text(exercise.eversion_range.to_deg), repetitions);
+        case sessions::Movement::kKeyframes:
+            return tr("%1: %2 poses, %3 ×")
+                .arg(movement_label(exercise.movement))
+                .arg(exercise.keyframes.size())
+                .arg(exercise.repetitions);
+        default: {
+            const int axis = movement_axis(exercise.movement);
+            return QStringLiteral("%1: %2 → %3, %4")
+                .arg(movement_label(exercise.movement), angle_in_words(axis, exercise.from_deg),
+                     angle_in_words(axis, exercise.to_deg), repetitions);
+        }
+    }
+}
+
+QString limit_label(sessions::Limit limit) {
+    switch (limit) {
+        case sessions::Limit::kNotFinite:
+            return tr("Pose not a number");
+        case sessions::Limit::kStrokeMin:
+            return tr("Leg too short (stroke minimum)");
+        case sessions::Limit::kStrokeMax:
+            return tr("Leg too long (stroke maximum)");
+        case sessions::Limit::kUniversalJoint:
+            return tr("Base joint bent too far");
+        case sessions::Limit::kSphericalJoint:
+            return tr("Platform joint bent too far");
+        case sessions::Limit::kActuatorSpeed:
+            return tr("Actuator too fast");
+        case sessions::Limit::kConditionNumber:
+            return tr("Too close to a singular pose");
+        case sessions::Limit::kClinicalRange:
+            return tr("Outside the device's clinical range");
+        case sessions::Limit::kPatientRange:
+            return tr("Outside the patient's pain-free range");
+    }
+    return {};
+}
+
+QString clock_text(double seconds) {
+    const long whole = std::lround(std::max(0.0, seconds));
+    return QStringLiteral("%1:%2").arg(whole / 60).arg(whole % 60, 2, 10, QLatin1Char('0'));
+}
+
+}  // namespace talus::ui

@@ -1,0 +1,253 @@
+#include "talus/ui/patients_screen.hpp"
+
+#include <exception>
+
+#include <QDateTime>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
+#include <QTableView>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/patient_form.hpp"
+#include "talus/ui/patient_table_model.hpp"
+#include "talus/ui/rom_assessment_editor.hpp"
+#include "talus/ui/run_wording.hpp"
+
+namespace talus::ui {
+
+PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+    model_ = new PatientTableModel(this);
+    filter_ = new QSortFilterProxyModel(this);
+    filter_->setSourceModel(model_);
+    filter_->setFilterKeyColumn(-1);  // code, name and sport alike
+    filter_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    filter_->setSortCaseSensitivity(Qt::CaseInsensitive);
+
+    search_ = new QLineEdit(this);
+    search_->setPlaceholderText(tr("Search by code, name or sport"));
+    search_->setClearButtonEnabled(true);
+    list_ = new QTableView(this);
+    list_->setModel(filter_);
+    list_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    list_->setSelectionMode(QAbstractItemView::SingleSelection);
+    list_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    list_->setSortingEnabled(true);
+    list_->sortByColumn(PatientTableModel::kCode, Qt::AscendingOrder);
+    list_->verticalHeader()->hide();
+    list_->horizontalHeader()->setStretchLastSection(true);
+    new_patient_ = new QPushButton(tr("New patient"), this);
+
+    auto* left = new QWidget(this);
+    auto* left_layout = new QVBoxLayout(left);
+    left_layout->addWidget(search_);
+    left_layout->addWidget(list_, 1);
+    left_layout->addWidget(new_patient_);
+
+    heading_ = new QLabel(this);
+    heading_->setStyleSheet(QStringLiteral("font-size: 15pt; font-weight: bold;"));
+    status_ = new QLabel(this);
+    status_->setWordWrap(true);
+    form_ = new PatientForm(this);
+    assessments_ = new RomAssessmentEditor(this);
+    runs_ = new QTableWidget(0, 4, this);
+    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Plan"), tr("Outcome"), tr("Samples")});
+    runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    runs_->verticalHeader()->hide();
+    runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    runs_->setToolTip(tr("Double-click a run to replay it"));
+
+    auto* details = new QWidget(this);
+    auto* details_layout = new QVBoxLayout(details);
+    auto* form_group = new QGroupBox(tr("Patient"), details);
+    (new QVBoxLayout(form_group))->addWidget(form_);
+    auto* rom_group = new QGroupBox(tr("Range-of-motion assessment"), details);
+    (new QVBoxLayout(rom_group))->addWidget(assessments_);
+    auto* runs_group = new QGroupBox(tr("Runs"), details);
+    (new QVBoxLayout(runs_group))->addWidget(runs_);
+    details_layout->addWidget(heading_);
+    details_layout->addWidget(status_);
+    auto* columns = new QHBoxLayout();
+    columns->addWidget(form_group, 1);
+    columns->addWidget(rom_group, 1);
+    details_layout->addLayout(columns);
+    details_layout->addWidget(runs_group, 1);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(details);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+
+    auto* splitter = new QSplitter(this);
+    splitter->addWidget(left);
+    splitter->addWidget(scroll);
+    splitter->setStretchFactor(1, 2);
+    (new QVBoxLayout(this))->addWidget(splitter);
+
+    connect(search_, &QLineEdit::textChanged, filter_, &QSortFilterProxyModel::setFilterFixedString);
+    connect(list_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& current) {
+                if (current.isValid()) {
+                    clinic_->select_patient(current.data(PatientTableModel::kPatientIdRole).toLongLong());
+                }
+            });
+    connect(new_patient_, &QPushButton::clicked, this, [this] {
+        list_->clearSelection();
+        clinic_->select_patient(std::nullopt);
+        form_->code_edit()->setFocus();
+    });
+    connect(form_, &PatientForm::save_requested, this, &PatientsScreen::save_patient);
+    connect(assessments_, &RomAssessmentEditor::record_requested, this, &PatientsScreen::record_assessment);
+    connect(runs_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
+        emit replay_requested(runs_->item(row, 0)->data(Qt::UserRole).toLongLong());
+    });
+    connect(clinic_, &ClinicContext::patients_changed, this, &PatientsScreen::reload_patients);
+    connect(clinic_, &ClinicContext::patient_changed, this, &PatientsScreen::show_current_patient);
+    connect(clinic_, &ClinicContext::runs_changed, this, &PatientsScreen::reload_runs);
+    connect(clinic_, &ClinicContext::assessments_changed, this, &PatientsScreen::show_current_patient);
+    reload_patients();
+    show_current_patient();
+}
+
+void PatientsScreen::select_row(int row) {
+    list_->setCurrentIndex(filter_->index(row, 0));
+}
+
+void PatientsScreen::report(const QString& message, bool problem) {
+    status_->setStyleSheet(problem ? QStringLiteral("color: #b00020;") : QStringLiteral("color: #1b5e20;"));
+    status_->setText(message);
+}
+
+void PatientsScreen::reload_patients() {
+    if (clinic_->store() == nullptr) {
+        model_->set_patients({});
+        report(tr("No database is open: choose one in Settings."), true);
+        return;
+    }
+    try {
+        model_->set_patients(clinic_->store()->patients());
+    } catch (const std::exception& error) {
+        report(tr("The patients cannot be read: %1").arg(QString::fromStdString(error.what())), true);
+        return;
+    }
+    if (clinic_->patient()) {
+        const int row = model_->row_of(clinic_->patient()->id);
+        const QModelIndex index = filter_->mapFromSource(model_->index(row, 0));
+        if (index.isValid()) {
+            const QSignalBlocker blocker(list_->selectionModel());
+            list_->setCurrentIndex(index);
+        }
+    }
+}
+
+void PatientsScreen::show_current_patient() {
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    form_->set_patient(patient);
+    assessments_->setEnabled(patient.has_value());
+    runs_->setEnabled(patient.has_value());
+    heading_->setText(patient ? tr("%1 %2").arg(QString::fromStdString(patient->code),
+                                                QString::fromStdString(patient->name))
+                              : tr("New patient"));
+    if (!patient) {
+        assessments_->set_assessments({});
+        runs_->setRowCount(0);
+        return;
+    }
+    try {
+        assessments_->set_assessments(clinic_->store()->assessments(patient->id));
+    } catch (const std::exception& error) {
+        report(tr("The assessments cannot be read: %1").arg(QString::fromStdString(error.what())), true);
+    }
+    reload_runs();
+}
+
+void PatientsScreen::reload_runs() {
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    if (!patient || clinic_->store() == nullptr) {
+        runs_->setRowCount(0);
+        return;
+    }
+    std::vector<sessions::RunRecord> runs;
+    try {
+        runs = clinic_->store()->runs(patient->id);
+    } catch (const std::exception& error) {
+        report(tr("The runs cannot be read: %1").arg(QString::fromStdString(error.what())), true);
+        return;
+    }
+    runs_->setRowCount(static_cast<int>(runs.size()));
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const sessions::RunRecord& run = runs[i];
+        const int row = static_cast<int>(i);
+        auto* started = new QTableWidgetItem(iso_to_local_text(run.started_at));
+        started->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(run.id));
+        runs_->setItem(row, 0, started);
+        runs_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(run.plan_name)));
+        runs_->setItem(row, 2, new QTableWidgetItem(outcome_label(run.outcome)));
+        runs_->setItem(row, 3, new QTableWidgetItem(QString::number(run.sample_count)));
+    }
+}
+
+void PatientsScreen::save_patient() {
+    if (clinic_->store() == nullptr) {
+        form_->show_problem(tr("No database is open: choose one in Settings."));
+        return;
+    }
+    const PatientForm::Entry entry = form_->entry();
+    if (!entry.problem.isEmpty()) {
+        form_->show_problem(entry.problem);
+        return;
+    }
+    try {
+        if (const std::optional<sessions::Patient>& existing = form_->patient()) {
+            sessions::Patient changed = *existing;
+            changed.code = entry.fields.code;
+            changed.name = entry.fields.name;
+            changed.birth_year = entry.fields.birth_year;
+            changed.sport = entry.fields.sport;
+            changed.injured_side = entry.fields.injured_side;
+            changed.notes = entry.fields.notes;
+            clinic_->store()->update_patient(changed);
+            clinic_->notify_patients_changed();
+            show_current_patient();
+            report(tr("Saved %1.").arg(QString::fromStdString(changed.code)), false);
+        } else {
+            const sessions::Patient added = clinic_->store()->add_patient(entry.fields);
+            clinic_->notify_patients_changed();
+            search_->clear();
+            clinic_->select_patient(added.id);
+            reload_patients();
+            report(tr("Added %1.").arg(QString::fromStdString(added.code)), false);
+        }
+    } catch (const std::exception& error) {
+        form_->show_problem(QString::fromStdString(error.what()));
+    }
+}
+
+void PatientsScreen::record_assessment() {
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    if (!patient || clinic_->store() == nullptr) {
+        return;
+    }
+    try {
+        clinic_->store()->add_assessment(patient->id, assessments_->range(),
+                                         assessments_->notes().toStdString());
+    } catch (const std::exception& error) {
+        report(tr("The assessment was not recorded: %1").arg(QString::fromStdString(error.what())), true);
+        return;
+    }
+    clinic_->notify_assessments_changed();
+    report(tr("Assessment recorded: plans for %1 are now checked against it.")
+               .arg(QString::fromStdString(patient->code)),
+           false);
+}
+
+}  // namespace talus::ui
