@@ -1,0 +1,18 @@
+#pragma once
+// What a connected device reports about itself: how fast it can be driven and how far its actuators go.
+#include <string>
+
+#include "talus/kinematics/pose.hpp"
+
+namespace talus::device {
+
+struct Capabilities {
+    std::string firmware;  // free text the device reports, for the run log
+    double max_rate_hz = 0.0;
+    double stroke_min_m = 0.0;
+    double stroke_max_m = 0.0;
+    double max_speed_m_s = 0.0;                                              // per actuator
+    kinematics::LegLengths home_lengths_m = kinematics::LegLengths::Zero();  // where homing leaves the legs
+};
+
+}  // namespace talus::device

@@ -1,0 +1,50 @@
+#pragma once
+// The host side of the talus line protocol (device/PROTOCOL.md) over any Link: the serial driver is a
+// ProtocolDriver over a SerialLink, the simulated device one over a LoopbackLink, so both run the same code.
+#include <memory>
+
+#include "talus/device/driver.hpp"
+#include "talus/device/line_framer.hpp"
+#include "talus/device/link.hpp"
+
+namespace talus::device {
+
+struct ProtocolDriverOptions {
+    int connect_timeout_ms = 2000;
+    /// A corrupted frame now and then is noise; this many in a row means the link cannot be trusted.
+    int max_consecutive_bad_frames = 3;
+};
+
+class ProtocolDriver : public Driver {
+  public:
+    ProtocolDriver(std::unique_ptr<Link> link, kinematics::Mechanism mechanism,
+                   ProtocolDriverOptions options = {});
+    ~ProtocolDriver() override;
+    std::string name() const override { return link_->name(); }
+
+  protected:
+    Capabilities do_connect() override;
+    void do_disconnect() override;
+    std::uint32_t do_home() override;
+    std::uint32_t do_send_setpoint(const Setpoint& setpoint) override;
+    std::uint32_t do_heartbeat() override;
+    void do_emergency_stop() override;
+    std::uint32_t do_reset_faults() override;
+    FeedbackBatch do_poll_feedback() override;
+
+  private:
+    std::uint32_t next_sequence() { return ++sequence_; }
+    void send(const std::string& line);
+    /// Decodes one line into batch; false when the batch has failed.
+    bool take_line(const std::string& line, FeedbackBatch& batch);
+    void count_bad_frame(const std::string& why, FeedbackBatch& batch);
+
+    std::unique_ptr<Link> link_;
+    ProtocolDriverOptions options_;
+    LineFramer framer_;
+    std::uint32_t sequence_ = 0;
+    int consecutive_bad_frames_ = 0;
+    std::size_t oversized_seen_ = 0;
+};
+
+}  // namespace talus::device

@@ -1,0 +1,128 @@
+#pragma once
+// Plays a validated trajectory to a driver at the plan's rate on its own thread, and logs everything.
+//
+//   connect -> (reset an old fault) -> home -> lead-in glide -> play -> completed
+//   pause: the playback slows to a hold along the plan's path (smoothstep of the rate); resume speeds back up
+//   stop: slow to a hold, then glide to neutral; emergency_stop: halt at once, from any state
+//   fault: the device halts (emergency stop) and the run ends; nothing is retried and nothing resumes
+//
+// Faults: a setpoint the safety limiter refuses; no feedback for longer than the watchdog bound; feedback
+// that answers a setpoint later than that bound; the device reporting itself halted; a measured length
+// further from its setpoint than tracking_error_max_m (a stalled actuator, a drifting sensor); a broken or
+// garbled link; the device refusing a frame.
+//
+// Every setpoint is pushed to the SampleWriter as a LoggedSample (sequence 0, 1, 2, ... in the run; t_s is
+// run time), every feedback as the Measurement of the setpoint it answers, every state change as a RunEvent.
+// The writer never blocks, so neither does the streamer.
+//
+// Threads: construct, start() and command from any one thread (a GUI thread, say); none of the commands
+// blocks except wait(). Callbacks run on the streamer's thread: a Qt GUI forwards them with
+// QMetaObject::invokeMethod(receiver, ..., Qt::QueuedConnection). The driver is used only by the streamer's
+// thread from start() to the end of the run (it connects and disconnects there).
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "talus/device/driver.hpp"
+#include "talus/device/streamer_state.hpp"
+#include "talus/sessions/run_record.hpp"
+#include "talus/sessions/sample_writer.hpp"
+#include "talus/sessions/trajectory.hpp"
+
+class QThread;
+
+namespace talus::device {
+
+struct StreamerOptions {
+    /// Session seconds per wall second: 1 for a patient, more to play a session faster in tests.
+    double time_scale = 1.0;
+    /// Wall-clock bound on silence from the device, and on how late a setpoint's feedback may come.
+    std::chrono::milliseconds watchdog_bound{100};
+    /// How long a pause takes to come to a hold, and a resume to get back up to speed (session seconds).
+    double ramp_s = 0.6;
+    /// A measured length this far from its setpoint is a fault.
+    double tracking_error_max_m = 0.003;
+    double homing_timeout_s = 60.0;
+    /// The glides the streamer makes up (lead-in, stop to neutral) stay under this fraction of the
+    /// actuator speed limit and under the plan's transition speed.
+    double glide_speed_fraction = 0.5;
+    double glide_angular_speed_deg_s = 10.0;
+    /// How often on_progress is called (wall time).
+    std::chrono::milliseconds progress_interval{100};
+    /// The highest rate the streamer plays, whatever the device accepts.
+    double max_rate_hz = 500.0;
+};
+
+struct StreamProgress {
+    StreamerState state = StreamerState::kIdle;
+    double run_time_s = 0.0;   // session time since start()
+    double plan_time_s = 0.0;  // how far into the plan the playback is
+    double plan_duration_s = 0.0;
+    double fraction() const { return plan_duration_s > 0.0 ? plan_time_s / plan_duration_s : 0.0; }
+    int exercise_index = 0;
+    int repetition = -1;
+    std::int64_t setpoints_sent = 0;
+    std::int64_t feedback_received = 0;
+    std::int64_t ticks_skipped = 0;  // deadlines the thread woke too late for
+    std::optional<kinematics::LegLengths> measured_m;
+    /// Wall-clock lateness of the tick deadlines (how late the thread woke): the pacing jitter.
+    double max_lateness_ms = 0.0;
+};
+
+struct StreamOutcome {
+    sessions::RunOutcome outcome = sessions::RunOutcome::kCompleted;
+    std::string reason;  // why it ended when it did not complete; empty when it did
+    StreamProgress progress;
+};
+
+struct StreamerCallbacks {
+    std::function<void(const StreamProgress&)> on_progress;
+    std::function<void(StreamerState state, const std::string& why)> on_state;
+    std::function<void(const StreamOutcome&)> on_finished;
+};
+
+class Streamer {
+  public:
+    /// The trajectory must be the validated one (sessions::validate_trajectory); it is copied. The driver
+    /// and the writer must outlive the streamer.
+    Streamer(Driver& driver, sessions::Trajectory trajectory, sessions::SampleWriter& writer,
+             StreamerOptions options = {}, StreamerCallbacks callbacks = {});
+    /// A streamer destroyed while running halts the device (emergency stop) and waits for its thread.
+    ~Streamer();
+    Streamer(const Streamer&) = delete;
+    Streamer& operator=(const Streamer&) = delete;
+
+    /// Starts the thread; returns at once. Once only.
+    void start();
+    void pause();
+    void resume();
+    void stop();
+    void emergency_stop();
+
+    StreamProgress progress() const;
+    bool finished() const { return finished_.load(); }
+    /// Blocks until the run has ended.
+    StreamOutcome wait();
+
+  private:
+    class Run;
+    void thread_main();
+
+    Driver& driver_;
+    sessions::Trajectory trajectory_;
+    sessions::SampleWriter& writer_;
+    StreamerOptions options_;
+    StreamerCallbacks callbacks_;
+    std::unique_ptr<Run> run_;
+    std::unique_ptr<QThread> thread_;
+    std::atomic<bool> finished_{false};
+    mutable std::mutex mutex_;
+    std::optional<StreamOutcome> outcome_;
+};
+
+}  // namespace talus::device

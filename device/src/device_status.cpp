@@ -1,0 +1,73 @@
+#include "talus/device/device_status.hpp"
+
+#include <array>
+#include <utility>
+
+namespace talus::device {
+
+std::optional<DeviceState> device_state_from_letter(char letter) {
+    switch (letter) {
+        case 'I':
+        case 'H':
+        case 'R':
+        case 'M':
+        case 'E':
+        case 'F':
+            return static_cast<DeviceState>(letter);
+        default:
+            return std::nullopt;
+    }
+}
+
+std::string state_name(DeviceState state) {
+    switch (state) {
+        case DeviceState::kIdle:
+            return "idle";
+        case DeviceState::kHoming:
+            return "homing";
+        case DeviceState::kReady:
+            return "ready";
+        case DeviceState::kMoving:
+            return "moving";
+        case DeviceState::kEmergencyStopped:
+            return "emergency_stopped";
+        case DeviceState::kFaulted:
+            return "faulted";
+    }
+    return "unknown";
+}
+
+std::string describe_fault_bits(std::uint32_t bits) {
+    static constexpr std::array<std::pair<std::uint32_t, const char*>, 7> kNames{{
+        {fault_bit::kHostTimeout, "host_timeout"},
+        {fault_bit::kStrokeLimit, "stroke_limit"},
+        {fault_bit::kSpeedLimit, "speed_limit"},
+        {fault_bit::kActuatorStall, "actuator_stall"},
+        {fault_bit::kBadFrames, "bad_frames"},
+        {fault_bit::kHardwareStop, "hardware_stop"},
+        {fault_bit::kInternal, "internal"},
+    }};
+    std::string text;
+    std::uint32_t unnamed = bits;
+    for (const auto& [bit, name] : kNames) {
+        if (bits & bit) {
+            text += text.empty() ? "" : ", ";
+            text += name;
+            unnamed &= ~bit;
+        }
+    }
+    if (unnamed != 0) {
+        text += text.empty() ? "" : ", ";
+        text += "unknown bits 0x" + [unnamed] {
+            static constexpr char kHex[] = "0123456789ABCDEF";
+            std::string hex;
+            for (std::uint32_t rest = unnamed; rest != 0; rest >>= 4) {
+                hex.insert(hex.begin(), kHex[rest & 0xF]);
+            }
+            return hex;
+        }();
+    }
+    return text.empty() ? "none" : text;
+}
+
+}  // namespace talus::device

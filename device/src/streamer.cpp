@@ -1,0 +1,594 @@
+#include "talus/device/streamer.hpp"
+
+#include <QThread>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+
+#include "talus/device/glide.hpp"
+#include "talus/device/pacer.hpp"
+#include "talus/device/rate_ramp.hpp"
+#include "talus/device/trajectory_cursor.hpp"
+#include "talus/device/watchdog.hpp"
+#include "talus/kinematics/forward_kinematics.hpp"
+
+namespace talus::device {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using sessions::EventKind;
+using sessions::RunOutcome;
+
+std::string format(const char* pattern, auto... values) {
+    char buffer[320];
+    std::snprintf(buffer, sizeof buffer, pattern, values...);
+    return buffer;
+}
+
+double milliseconds(Clock::duration duration) {
+    return std::chrono::duration<double, std::milli>(duration).count();
+}
+
+/// The run ends here; the reason travels up to the outcome.
+struct RunEnded {
+    RunOutcome outcome;
+    std::string reason;
+};
+
+enum Command : unsigned { kPause = 1, kResume = 2, kStop = 4, kEmergencyStop = 8 };
+
+}  // namespace
+
+class Streamer::Run {
+  public:
+    Run(Driver& driver, const sessions::Trajectory& trajectory, sessions::SampleWriter& writer,
+        const StreamerOptions& options, const StreamerCallbacks& callbacks)
+        : driver_(driver),
+          trajectory_(trajectory),
+          writer_(writer),
+          options_(options),
+          callbacks_(callbacks),
+          cursor_(trajectory),
+          period_s_(1.0 / trajectory.rate_hz),
+          pacer_(period_s_, options.time_scale),
+          watchdog_(options.watchdog_bound) {
+        progress_.plan_duration_s = trajectory.duration_s();
+    }
+
+    void request(Command command) {
+        commands_.fetch_or(command);
+        if (command == kEmergencyStop) {
+            pacer_.interrupt();
+        }
+    }
+
+    StreamProgress progress() const {
+        std::lock_guard lock(progress_mutex_);
+        return progress_;
+    }
+
+    StreamOutcome execute() {
+        StreamOutcome outcome;
+        try {
+            connect();
+            loop();
+        } catch (const RunEnded& ended) {
+            outcome.outcome = ended.outcome;
+            outcome.reason = ended.reason;
+        } catch (const std::exception& error) {
+            outcome = fault(error.what());
+        }
+        drain_feedback();
+        driver_.disconnect();
+        set_state(StreamerState::kFinished, outcome.reason.empty() ? "completed" : outcome.reason, false);
+        outcome.progress = progress();
+        return outcome;
+    }
+
+  private:
+    struct InFlight {
+        std::uint32_t wire_sequence;
+        std::int64_t sample_sequence;
+        Clock::time_point sent_at;
+        kinematics::LegLengths lengths_m;
+    };
+
+    // ---- start -------------------------------------------------------------------------------------------
+    void connect() {
+        set_state(StreamerState::kConnecting, "connecting to " + driver_.name());
+        if (trajectory_.samples.empty()) {
+            throw RunEnded{RunOutcome::kDeviceFault, "the trajectory has no samples"};
+        }
+        const Capabilities capabilities = driver_.connect();
+        const SafetyLimits& limits = driver_.limits();
+        note(format("connected to %s (%s): stroke %.4f..%.4f m, speed %.4f m/s, up to %.0f Hz",
+                    driver_.name().c_str(), capabilities.firmware.c_str(), limits.stroke_min_m,
+                    limits.stroke_max_m, limits.max_speed_m_s, capabilities.max_rate_hz));
+        const double max_rate_hz = std::min(capabilities.max_rate_hz, options_.max_rate_hz);
+        if (!(trajectory_.rate_hz > 0.0) || trajectory_.rate_hz > max_rate_hz) {
+            throw RunEnded{RunOutcome::kDeviceFault,
+                           format("the plan's rate %.0f Hz is above what the device accepts (%.0f Hz)",
+                                  trajectory_.rate_hz, max_rate_hz)};
+        }
+        pacer_.start();
+        watchdog_.arm(Clock::now());
+        driver_.heartbeat();
+    }
+
+    // ---- the loop ----------------------------------------------------------------------------------------
+    void loop() {
+        while (true) {
+            const Pacer::Tick tick = pacer_.wait_next();
+            if (commands_.load() & kEmergencyStop) {
+                emergency_stop();
+            }
+            if (tick.interrupted) {
+                continue;
+            }
+            run_time_s_ = static_cast<double>(tick.index) * period_s_;
+            note_pacing(tick);
+            take_feedback(tick.woke);
+            if (const std::optional<std::string> error = writer_.error(); error && !log_failure_noted_) {
+                log_failure_noted_ = true;
+                stop_reason_ = "the run log cannot be written (" + *error + ")";
+                commands_.fetch_or(kStop);
+            }
+            apply_commands();
+            step();
+            publish_progress(tick.woke);
+        }
+    }
+
+    void note_pacing(const Pacer::Tick& tick) {
+        const double lateness_ms = milliseconds(tick.woke - tick.deadline);
+        std::lock_guard lock(progress_mutex_);
+        progress_.run_time_s = run_time_s_;
+        progress_.ticks_skipped += tick.skipped;
+        progress_.max_lateness_ms = std::max(progress_.max_lateness_ms, lateness_ms);
+    }
+
+    // ---- feedback ----------------------------------------------------------------------------------------
+    void take_feedback(Clock::time_point now) {
+        const FeedbackBatch batch = driver_.poll_feedback();
+        for (const Feedback& feedback : batch.feedback) {
+            watchdog_.feed(now);
+            take_one(feedback, now);
+        }
+        for (const std::string& warning : batch.warnings) {
+            note(warning);
+        }
+        if (batch.failure) {
+            throw_fault(*batch.failure);
+        }
+        if (watchdog_.expired(now)) {
+            throw_fault(format("no feedback from the device for %.0f ms (the bound is %.0f ms)",
+                               milliseconds(watchdog_.silence(now)), milliseconds(watchdog_.bound())));
+        }
+    }
+
+    void take_one(const Feedback& feedback, Clock::time_point now) {
+        {
+            std::lock_guard lock(progress_mutex_);
+            ++progress_.feedback_received;
+            progress_.measured_m = feedback.measured_m;
+        }
+        last_feedback_ = feedback;
+        // The device answers every frame in order; older setpoints still in flight lost their answer.
+        while (!in_flight_.empty() && static_cast<std::int32_t>(in_flight_.front().wire_sequence -
+                                                                feedback.acknowledged_sequence) < 0) {
+            in_flight_.pop_front();
+        }
+        if (!in_flight_.empty() && in_flight_.front().wire_sequence == feedback.acknowledged_sequence) {
+            const InFlight answered = in_flight_.front();
+            in_flight_.pop_front();
+            log_measurement(answered.sample_sequence, feedback.measured_m);
+            check_answer(answered, feedback, now);
+        }
+        if (is_halted(feedback.state) && !halted_by_us_) {
+            throw_fault("the device halted itself (" + state_name(feedback.state) +
+                        ", faults: " + describe_fault_bits(feedback.fault_bits) + ")");
+        }
+    }
+
+    void check_answer(const InFlight& answered, const Feedback& feedback, Clock::time_point now) {
+        const auto delay = now - answered.sent_at;
+        if (delay > watchdog_.bound()) {
+            throw_fault(
+                format("late feedback: the answer to setpoint %lld came after %.0f ms (the bound is %.0f ms)",
+                       static_cast<long long>(answered.sample_sequence), milliseconds(delay),
+                       milliseconds(watchdog_.bound())));
+        }
+        const kinematics::LegLengths error_m = (feedback.measured_m - answered.lengths_m).cwiseAbs();
+        int leg = 0;
+        if (error_m.maxCoeff(&leg) > options_.tracking_error_max_m) {
+            throw_fault(
+                format("leg %d measured %.6f m, %.6f m from its setpoint %.6f m (the bound is %.6f m): "
+                       "a stalled actuator or a drifting sensor",
+                       leg + 1, feedback.measured_m[leg], error_m[leg], answered.lengths_m[leg],
+                       options_.tracking_error_max_m));
+        }
+    }
+
+    void log_measurement(std::int64_t sample_sequence, const kinematics::LegLengths& measured_m) {
+        sessions::Measurement measurement;
+        measurement.sequence = sample_sequence;
+        measurement.lengths_m = measured_m;
+        kinematics::ForwardKinematicsOptions fk;
+        fk.initial_angles_rad = measured_angles_rad_;
+        fk.tolerance_m = 1e-9;
+        const kinematics::ForwardKinematicsResult pose =
+            kinematics::forward_kinematics(driver_.mechanism(), measured_m, fk);
+        if (pose.converged) {
+            measured_angles_rad_ = pose.angles_rad;
+            measurement.angles_rad = pose.angles_rad;
+        }
+        writer_.push(measurement);
+    }
+
+    /// After the end: what is already on its way back is still logged (no fault checks any more).
+    void drain_feedback() {
+        if (!driver_.is_connected()) {
+            return;
+        }
+        const auto until =
+            Clock::now() + std::min<Clock::duration>(watchdog_.bound(), std::chrono::milliseconds(50));
+        while (!in_flight_.empty() && Clock::now() < until) {
+            const FeedbackBatch batch = driver_.poll_feedback();
+            for (const Feedback& feedback : batch.feedback) {
+                while (!in_flight_.empty() &&
+                       static_cast<std::int32_t>(in_flight_.front().wire_sequence -
+                                                 feedback.acknowledged_sequence) <= 0) {
+                    if (in_flight_.front().wire_sequence == feedback.acknowledged_sequence) {
+                        log_measurement(in_flight_.front().sample_sequence, feedback.measured_m);
+                    }
+                    in_flight_.pop_front();
+                }
+            }
+            if (batch.failure) {
+                return;
+            }
+            QThread::usleep(1000);
+        }
+    }
+
+    // ---- commands ----------------------------------------------------------------------------------------
+    void apply_commands() {
+        const unsigned commands = commands_.exchange(0);
+        if (commands & kStop) {
+            begin_stop(stop_reason_.empty() ? "stopped by the user" : stop_reason_);
+            return;
+        }
+        if ((commands & kPause) &&
+            (state_ == StreamerState::kPlaying || state_ == StreamerState::kResuming)) {
+            ramp_ = RateRamp(rate_, 0.0, run_time_s_, options_.ramp_s * rate_);
+            set_state(StreamerState::kPausing, format("pause at plan time %.2f s", plan_time_s_));
+        }
+        if ((commands & kResume) && (state_ == StreamerState::kPaused || state_ == StreamerState::kPausing)) {
+            ramp_ = RateRamp(rate_, 1.0, run_time_s_, options_.ramp_s * (1.0 - rate_));
+            set_state(StreamerState::kResuming, format("resume at plan time %.2f s", plan_time_s_));
+        }
+    }
+
+    void begin_stop(const std::string& why) {
+        switch (state_) {
+            case StreamerState::kConnecting:
+            case StreamerState::kHoming:
+                // Nothing of the plan has moved yet; halt whatever the device is doing by itself.
+                event(EventKind::kStop, why + " before motion started");
+                halt_device();
+                throw RunEnded{RunOutcome::kStopped, why};
+            case StreamerState::kLeadIn:
+                set_state(StreamerState::kStopping, why);
+                start_glide_to_neutral();
+                return;
+            case StreamerState::kPlaying:
+            case StreamerState::kPausing:
+            case StreamerState::kPaused:
+            case StreamerState::kResuming:
+                ramp_ = RateRamp(rate_, 0.0, run_time_s_, options_.ramp_s * rate_);
+                set_state(StreamerState::kStopping, why);
+                return;
+            default:
+                return;  // already stopping or finishing
+        }
+    }
+
+    void emergency_stop() {
+        halt_device();
+        event(EventKind::kEmergencyStop, "emergency stop by the user");
+        throw RunEnded{RunOutcome::kEmergencyStop, "emergency stop by the user"};
+    }
+
+    void halt_device() {
+        halted_by_us_ = true;
+        driver_.emergency_stop();
+    }
+
+    // ---- one tick ----------------------------------------------------------------------------------------
+    void step() {
+        switch (state_) {
+            case StreamerState::kConnecting:
+                return step_connecting();
+            case StreamerState::kHoming:
+                return step_homing();
+            case StreamerState::kLeadIn:
+                return step_glide(StreamerState::kLeadIn);
+            case StreamerState::kPlaying:
+            case StreamerState::kPausing:
+            case StreamerState::kPaused:
+            case StreamerState::kResuming:
+                return step_playing();
+            case StreamerState::kStopping:
+                return glide_ ? step_glide(StreamerState::kStopping) : step_playing();
+            default:
+                return;
+        }
+    }
+
+    void step_connecting() {
+        if (!last_feedback_) {
+            driver_.heartbeat();
+            return;
+        }
+        if (is_halted(last_feedback_->state) || last_feedback_->fault_bits != 0) {
+            note("the device reported " + state_name(last_feedback_->state) +
+                 " (faults: " + describe_fault_bits(last_feedback_->fault_bits) +
+                 ") when connected; cleared for this new run");
+            driver_.reset_faults();
+        }
+        home_sequence_ = driver_.home();
+        homing_started_s_ = run_time_s_;
+        set_state(StreamerState::kHoming, "homing");
+    }
+
+    void step_homing() {
+        const bool homed =
+            last_feedback_ &&
+            static_cast<std::int32_t>(last_feedback_->acknowledged_sequence - home_sequence_) > 0 &&
+            last_feedback_->state == DeviceState::kReady;
+        if (!homed) {
+            if (run_time_s_ - homing_started_s_ > options_.homing_timeout_s) {
+                throw_fault(format("homing did not finish within %.0f s", options_.homing_timeout_s));
+            }
+            driver_.heartbeat();
+            return;
+        }
+        const kinematics::ForwardKinematicsResult pose =
+            kinematics::forward_kinematics(driver_.mechanism(), last_feedback_->measured_m);
+        if (!pose.converged) {
+            throw_fault("cannot tell the platform's pose from its measured lengths after homing (" +
+                        pose.failure + ")");
+        }
+        measured_angles_rad_ = pose.angles_rad;
+        note(format("homed: legs at %.6f, %.6f, %.6f m", last_feedback_->measured_m[0],
+                    last_feedback_->measured_m[1], last_feedback_->measured_m[2]));
+        start_glide(pose.angles_rad, trajectory_.samples.front().angles_rad);
+        set_state(StreamerState::kLeadIn,
+                  format("lead-in to the plan's first pose (%.2f s)", glide_->duration_s()));
+        step_glide(StreamerState::kLeadIn);
+    }
+
+    void start_glide(const kinematics::Angles& from_rad, const kinematics::Angles& to_rad) {
+        glide_.emplace(driver_.mechanism(), from_rad, to_rad, options_.glide_angular_speed_deg_s,
+                       driver_.limits().max_speed_m_s * options_.glide_speed_fraction);
+        glide_started_s_ = run_time_s_;
+    }
+
+    void start_glide_to_neutral() { start_glide(last_commanded_.angles_rad, kinematics::Angles::Zero()); }
+
+    void step_glide(StreamerState phase) {
+        const double elapsed_s = run_time_s_ - glide_started_s_;
+        sessions::TrajectorySample sample = glide_->at(elapsed_s);
+        sample.exercise_index = phase == StreamerState::kLeadIn ? 0 : last_commanded_.exercise_index;
+        send(sample);
+        if (elapsed_s < glide_->duration_s()) {
+            return;
+        }
+        glide_.reset();
+        if (phase == StreamerState::kLeadIn) {
+            set_state(StreamerState::kPlaying, "playing the plan");
+            return;
+        }
+        event(EventKind::kStop, "at neutral");
+        throw RunEnded{RunOutcome::kStopped, stop_reason_.empty() ? "stopped by the user" : stop_reason_};
+    }
+
+    void step_playing() {
+        rate_ = state_ == StreamerState::kPlaying ? 1.0 : ramp_.at(run_time_s_);
+        if (plan_finished_) {
+            if (in_flight_.empty()) {
+                event(EventKind::kNote, "completed");
+                throw RunEnded{RunOutcome::kCompleted, {}};
+            }
+            send(last_commanded_);  // hold the last pose until its feedback is in
+            return;
+        }
+        sessions::TrajectorySample sample = cursor_.at(plan_time_s_);
+        if (state_ != StreamerState::kPlaying) {
+            sample.angular_velocity_rad_s *= rate_;
+            sample.leg_speeds_m_s *= rate_;
+        }
+        send(sample);
+        plan_finished_ = plan_time_s_ >= cursor_.duration_s() && state_ == StreamerState::kPlaying;
+        plan_time_s_ = std::min(plan_time_s_ + rate_ * period_s_, cursor_.duration_s());
+        if (state_ != StreamerState::kPlaying && ramp_.done(run_time_s_)) {
+            finish_ramp();
+        }
+    }
+
+    void finish_ramp() {
+        switch (state_) {
+            case StreamerState::kPausing:
+                set_state(StreamerState::kPaused, format("holding at plan time %.2f s", plan_time_s_));
+                return;
+            case StreamerState::kResuming:
+                set_state(StreamerState::kPlaying, "playing the plan");
+                return;
+            case StreamerState::kStopping:
+                start_glide_to_neutral();
+                note(format("held at plan time %.2f s; gliding to neutral (%.2f s)", plan_time_s_,
+                            glide_->duration_s()));
+                return;
+            default:
+                return;
+        }
+    }
+
+    void send(sessions::TrajectorySample sample) {
+        const Setpoint sent = driver_.send_setpoint(run_time_s_, sample.lengths_m);
+        last_commanded_ = sample;
+        sessions::LoggedSample logged;
+        logged.sequence = next_sample_sequence_++;
+        logged.commanded = sample;
+        logged.commanded.t_s = run_time_s_;
+        writer_.push(logged);
+        in_flight_.push_back({sent.sequence, logged.sequence, Clock::now(), sample.lengths_m});
+        std::lock_guard lock(progress_mutex_);
+        ++progress_.setpoints_sent;
+        progress_.plan_time_s = plan_time_s_;
+        progress_.exercise_index = sample.exercise_index;
+        progress_.repetition = sample.repetition;
+    }
+
+    // ---- states, events, progress ------------------------------------------------------------------------
+    void set_state(StreamerState state, const std::string& why, bool log = true) {
+        state_ = state;
+        {
+            std::lock_guard lock(progress_mutex_);
+            progress_.state = state;
+        }
+        if (log) {
+            const EventKind kind = state == StreamerState::kPausing    ? EventKind::kPause
+                                   : state == StreamerState::kResuming ? EventKind::kResume
+                                   : state == StreamerState::kStopping ? EventKind::kStop
+                                                                       : EventKind::kNote;
+            event(kind, kind == EventKind::kNote ? streamer_state_name(state) + ": " + why : why);
+        }
+        if (callbacks_.on_state) {
+            callbacks_.on_state(state, why);
+        }
+    }
+
+    void note(const std::string& message) { event(EventKind::kNote, message); }
+    void event(EventKind kind, const std::string& message) {
+        writer_.push(sessions::RunEvent{run_time_s_, kind, message});
+    }
+
+    StreamOutcome fault(const std::string& why) {
+        halt_device();
+        event(EventKind::kFault, why);
+        return {RunOutcome::kDeviceFault, why, {}};
+    }
+    [[noreturn]] void throw_fault(const std::string& why) {
+        fault(why);
+        throw RunEnded{RunOutcome::kDeviceFault, why};
+    }
+
+    void publish_progress(Clock::time_point now) {
+        if (!callbacks_.on_progress || now - last_progress_ < options_.progress_interval) {
+            return;
+        }
+        last_progress_ = now;
+        callbacks_.on_progress(progress());
+    }
+
+    Driver& driver_;
+    const sessions::Trajectory& trajectory_;
+    sessions::SampleWriter& writer_;
+    const StreamerOptions& options_;
+    const StreamerCallbacks& callbacks_;
+    TrajectoryCursor cursor_;
+    double period_s_;
+    Pacer pacer_;
+    Watchdog watchdog_;
+    std::atomic<unsigned> commands_{0};
+    mutable std::mutex progress_mutex_;
+    StreamProgress progress_;
+
+    StreamerState state_ = StreamerState::kIdle;
+    double run_time_s_ = 0.0;
+    double plan_time_s_ = 0.0;
+    double rate_ = 1.0;
+    RateRamp ramp_;
+    bool plan_finished_ = false;
+    std::optional<Glide> glide_;
+    double glide_started_s_ = 0.0;
+    std::uint32_t home_sequence_ = 0;
+    double homing_started_s_ = 0.0;
+    std::optional<Feedback> last_feedback_;
+    sessions::TrajectorySample last_commanded_;
+    kinematics::Angles measured_angles_rad_ = kinematics::Angles::Zero();
+    std::deque<InFlight> in_flight_;
+    std::int64_t next_sample_sequence_ = 0;
+    bool halted_by_us_ = false;
+    bool log_failure_noted_ = false;
+    std::string stop_reason_;
+    Clock::time_point last_progress_{};
+};
+
+Streamer::Streamer(Driver& driver, sessions::Trajectory trajectory, sessions::SampleWriter& writer,
+                   StreamerOptions options, StreamerCallbacks callbacks)
+    : driver_(driver),
+      trajectory_(std::move(trajectory)),
+      writer_(writer),
+      options_(options),
+      callbacks_(std::move(callbacks)),
+      run_(std::make_unique<Run>(driver_, trajectory_, writer_, options_, callbacks_)) {}
+
+Streamer::~Streamer() {
+    if (thread_) {
+        if (!finished_) {
+            run_->request(kEmergencyStop);
+        }
+        thread_->wait();
+    }
+}
+
+void Streamer::start() {
+    if (thread_) {
+        return;
+    }
+    // A QThread, not a std::thread: QSerialPort needs a Qt thread to live on.
+    thread_.reset(QThread::create([this] { thread_main(); }));
+    thread_->start(QThread::TimeCriticalPriority);
+}
+
+void Streamer::thread_main() {
+    StreamOutcome outcome = run_->execute();
+    {
+        std::lock_guard lock(mutex_);
+        outcome_ = outcome;
+    }
+    finished_ = true;
+    if (callbacks_.on_finished) {
+        callbacks_.on_finished(outcome);
+    }
+}
+
+void Streamer::pause() {
+    run_->request(kPause);
+}
+void Streamer::resume() {
+    run_->request(kResume);
+}
+void Streamer::stop() {
+    run_->request(kStop);
+}
+void Streamer::emergency_stop() {
+    run_->request(kEmergencyStop);
+}
+
+StreamProgress Streamer::progress() const {
+    return run_->progress();
+}
+
+StreamOutcome Streamer::wait() {
+    if (thread_) {
+        thread_->wait();
+    }
+    std::lock_guard lock(mutex_);
+    return outcome_.value_or(StreamOutcome{sessions::RunOutcome::kStopped, "the run was never started", {}});
+}
+
+}  // namespace talus::device
