@@ -30,7 +30,8 @@ class PlanError : public std::runtime_error {
 inline constexpr int kPlanFormatVersion = 1;
 
 SessionPlan parse_plan(std::string_view json_text);
-/// As parse_plan; a missing or unreadable file is a PlanError naming the file.
+/// As parse_plan (callers name the file in their messages); a missing or unreadable file is a PlanError
+/// naming the file.
 SessionPlan load_plan(const std::filesystem::path& file);
 /// The plan as the JSON parse_plan reads back to an equal plan (indented, for files and frozen copies).
 std::string plan_to_json(const SessionPlan& plan);

@@ -1,0 +1,593 @@
+#include "talus/sessions/plan_validation.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "talus/kinematics/device_pose.hpp"
+#include "talus/kinematics/jacobian.hpp"
+#include "talus/kinematics/pose_check.hpp"
+#include "talus/sessions/plan_json.hpp"
+
+namespace talus::sessions {
+namespace {
+
+using kinematics::AngleRange;
+using kinematics::RangeOfMotion;
+
+constexpr double kRangeToleranceDeg = 1e-9;
+constexpr double kSuggestionStepDeg = 0.1;
+constexpr double kSpeedMargin = 0.95;  // suggest a little below the limit, not on it
+constexpr std::array<const char*, 3> kAxisNames{"abduction", "dorsiflexion", "eversion"};
+constexpr std::array<const char*, 3> kAxisFields{"psi_deg", "theta_deg", "phi_deg"};
+
+std::string number(double value, int precision = 4) {
+    std::ostringstream text;
+    text.precision(precision);
+    text << value;
+    return text.str();
+}
+
+std::string exercise_path(int index) {
+    return "exercises[" + std::to_string(index) + "]";
+}
+
+Limit from_pose_limit(kinematics::PoseLimit limit) {
+    switch (limit) {
+        case kinematics::PoseLimit::kNotFinite:
+            return Limit::kNotFinite;
+        case kinematics::PoseLimit::kStrokeMin:
+            return Limit::kStrokeMin;
+        case kinematics::PoseLimit::kStrokeMax:
+            return Limit::kStrokeMax;
+        case kinematics::PoseLimit::kUniversalJoint:
+            return Limit::kUniversalJoint;
+        case kinematics::PoseLimit::kSphericalJoint:
+            return Limit::kSphericalJoint;
+    }
+    return Limit::kNotFinite;
+}
+
+bool is_range_limit(Limit limit) {
+    return limit == Limit::kClinicalRange || limit == Limit::kPatientRange;
+}
+
+/// One sample's breach of one limit, before consecutive samples are merged.
+struct Breach {
+    Limit limit;
+    int leg = -1;
+    int axis = -1;
+    double value = 0.0;
+    double bound = 0.0;
+    const char* unit = "";
+    double excess() const { return std::abs(value - bound); }
+};
+
+/// The limits that depend on the pose alone (what a suggested range must also pass).
+class PoseLimits {
+  public:
+    PoseLimits(const kinematics::Mechanism& mechanism, double condition_bound)
+        : mechanism_(mechanism), condition_bound_(condition_bound) {}
+
+    void collect(const kinematics::Angles& angles_rad, std::vector<Breach>& breaches) const {
+        const kinematics::Pose pose = kinematics::device_pose(mechanism_, angles_rad);
+        if (!pose.is_finite()) {
+            breaches.push_back({Limit::kNotFinite, -1, -1, 0.0, 0.0, ""});
+            return;
+        }
+        const kinematics::PoseCheck check = kinematics::check_pose(mechanism_, pose);
+        for (const kinematics::PoseViolation& violation : check.violations) {
+            const Limit limit = from_pose_limit(violation.limit);
+            const bool stroke = limit == Limit::kStrokeMin || limit == Limit::kStrokeMax;
+            breaches.push_back(
+                {limit, violation.leg, -1, violation.value, violation.bound, stroke ? "m" : "deg"});
+        }
+        const double condition =
+            kinematics::conditioning(kinematics::orientation_jacobian(mechanism_, pose)).condition_number;
+        if (!(condition <= condition_bound_)) {
+            breaches.push_back({Limit::kConditionNumber, -1, -1, std::isfinite(condition) ? condition : 1e300,
+                                condition_bound_, ""});
+        }
+    }
+
+    bool passes(const Eigen::Vector3d& angles_deg) const {
+        std::vector<Breach> breaches;
+        collect(angles_deg * (std::numbers::pi / 180.0), breaches);
+        return breaches.empty();
+    }
+
+  private:
+    const kinematics::Mechanism& mechanism_;
+    double condition_bound_;
+};
+
+void collect_range(const Eigen::Vector3d& angles_deg, const RangeOfMotion& clinical,
+                   const std::optional<RangeOfMotion>& patient, std::vector<Breach>& breaches) {
+    for (int axis = 0; axis < 3; ++axis) {
+        const double value = angles_deg[axis];
+        // The binding bound on each side is the tighter of the clinical and the patient's range.
+        const AngleRange& device = clinical.axis(axis);
+        double upper = device.max_deg;
+        double lower = device.min_deg;
+        Limit upper_limit = Limit::kClinicalRange;
+        Limit lower_limit = Limit::kClinicalRange;
+        if (patient) {
+            if (patient->axis(axis).max_deg < upper) {
+                upper = patient->axis(axis).max_deg;
+                upper_limit = Limit::kPatientRange;
+            }
+            if (patient->axis(axis).min_deg > lower) {
+                lower = patient->axis(axis).min_deg;
+                lower_limit = Limit::kPatientRange;
+            }
+        }
+        if (value > upper + kRangeToleranceDeg) {
+            breaches.push_back({upper_limit, -1, axis, value, upper, "deg"});
+        } else if (value < lower - kRangeToleranceDeg) {
+            breaches.push_back({lower_limit, -1, axis, value, lower, "deg"});
+        }
+    }
+}
+
+/// Merges consecutive samples that break the same limit in the same repetition into one violation.
+class ViolationRuns {
+  public:
+    void add(std::size_t sample_index, const TrajectorySample& sample, const Breach& breach) {
+        const auto key = std::make_tuple(static_cast<int>(breach.limit), breach.leg, breach.axis);
+        auto open = open_.find(key);
+        if (open != open_.end() && open->second.last_sample + 1 == sample_index) {
+            Violation& violation = violations_[open->second.violation];
+            if (violation.exercise_index == sample.exercise_index &&
+                violation.repetition == sample.repetition && violation.phase == sample.phase) {
+                violation.end_s = sample.t_s;
+                if (breach.excess() > std::abs(violation.value - violation.bound)) {
+                    violation.value = breach.value;
+                    violation.bound = breach.bound;
+                }
+                open->second.last_sample = sample_index;
+                return;
+            }
+        }
+        Violation violation;
+        violation.limit = breach.limit;
+        violation.exercise_index = sample.exercise_index;
+        violation.repetition = sample.repetition;
+        violation.phase = sample.phase;
+        violation.leg = breach.leg;
+        violation.axis = breach.axis;
+        violation.start_s = sample.t_s;
+        violation.end_s = sample.t_s;
+        violation.value = breach.value;
+        violation.bound = breach.bound;
+        violation.unit = breach.unit;
+        violations_.push_back(violation);
+        open_[key] = {sample_index, violations_.size() - 1};
+    }
+
+    std::vector<Violation> take() { return std::move(violations_); }
+
+  private:
+    struct Open {
+        std::size_t last_sample;
+        std::size_t violation;
+    };
+    std::map<std::tuple<int, int, int>, Open> open_;
+    std::vector<Violation> violations_;
+};
+
+Eigen::Vector3d axis_pose(int axis, double value_deg) {
+    Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+    angles[axis] = value_deg;
+    return angles;
+}
+
+int movement_axis(Movement movement) {
+    switch (movement) {
+        case Movement::kAbduction:
+            return kinematics::kPsi;
+        case Movement::kDorsiflexion:
+            return kinematics::kTheta;
+        case Movement::kEversion:
+            return kinematics::kPhi;
+        default:
+            return -1;
+    }
+}
+
+double round_inwards(double value, double bound_is_upper) {
+    const double steps = value / kSuggestionStepDeg;
+    return (bound_is_upper ? std::floor(steps + 1e-9) : std::ceil(steps - 1e-9)) * kSuggestionStepDeg;
+}
+
+/// Suggestions: the nearest setting of the exercise (or the plan) that would remove a violation.
+class SuggestionMaker {
+  public:
+    SuggestionMaker(const SessionPlan& plan, const PoseLimits& limits) : plan_(plan), limits_(limits) {}
+
+    std::optional<Suggestion> suggest(const Violation& violation) {
+        if (violation.exercise_index < 0 ||
+            violation.exercise_index >= static_cast<int>(plan_.exercises.size())) {
+            return std::nullopt;
+        }
+        if (is_range_limit(violation.limit)) {
+            return for_range(violation);
+        }
+        if (violation.limit == Limit::kActuatorSpeed) {
+            return for_speed(violation);
+        }
+        return for_pose(violation);
+    }
+
+  private:
+    std::optional<Suggestion> for_range(const Violation& violation) const {
+        const Exercise& exercise = plan_.exercises[violation.exercise_index];
+        const std::string path = exercise_path(violation.exercise_index);
+        const bool upper = violation.value > violation.bound;
+        const double suggested = round_inwards(violation.bound, upper);
+        const std::string which =
+            violation.limit == Limit::kPatientRange ? "the patient's pain-free " : "the device's clinical ";
+        const std::string reason =
+            " (" + which + kAxisNames[violation.axis] + " limit " + number(violation.bound) + " deg)";
+        auto beyond = [&](double value) { return upper ? value > violation.bound : value < violation.bound; };
+        if (movement_axis(exercise.movement) == violation.axis) {
+            const bool to_is_beyond =
+                beyond(exercise.to_deg) &&
+                (!beyond(exercise.from_deg) || std::abs(exercise.to_deg) >= std::abs(exercise.from_deg));
+            const std::string field = to_is_beyond ? "to_deg" : "from_deg";
+            const double current = to_is_beyond ? exercise.to_deg : exercise.from_deg;
+            return Suggestion{
+                path + "." + field, current, suggested,
+                "set " + field + " from " + number(current) + " to " + number(suggested) + reason};
+        }
+        if (exercise.movement == Movement::kCircumduction && violation.axis != kinematics::kPsi) {
+            const bool theta = violation.axis == kinematics::kTheta;
+            const DegreeRange& range = theta ? exercise.dorsiflexion_range : exercise.eversion_range;
+            const int end = beyond(range.to_deg) ? 1 : 0;
+            const double current = end == 1 ? range.to_deg : range.from_deg;
+            const std::string field =
+                std::string(theta ? "dorsiflexion_deg" : "eversion_deg") + "[" + std::to_string(end) + "]";
+            return Suggestion{
+                path + "." + field, current, suggested,
+                "set " + field + " from " + number(current) + " to " + number(suggested) + reason};
+        }
+        if (exercise.movement == Movement::kKeyframes) {
+            std::optional<std::size_t> worst;
+            for (std::size_t i = 0; i < exercise.keyframes.size(); ++i) {
+                const double value = keyframe_axis(exercise.keyframes[i], violation.axis);
+                if (beyond(value) &&
+                    (!worst || std::abs(value - violation.bound) >
+                                   std::abs(keyframe_axis(exercise.keyframes[*worst], violation.axis) -
+                                            violation.bound))) {
+                    worst = i;
+                }
+            }
+            if (worst) {
+                const std::string field =
+                    "keyframes[" + std::to_string(*worst) + "]." + kAxisFields[violation.axis];
+                const double current = keyframe_axis(exercise.keyframes[*worst], violation.axis);
+                return Suggestion{
+                    path + "." + field, current, suggested,
+                    "set " + field + " from " + number(current) + " to " + number(suggested) + reason};
+            }
+        }
+        return std::nullopt;  // neutral itself is outside the range: no setting of this exercise helps
+    }
+
+    std::optional<Suggestion> for_speed(const Violation& violation) const {
+        const double factor = violation.bound / violation.value * kSpeedMargin;
+        const Exercise& exercise = plan_.exercises[violation.exercise_index];
+        const std::string path = exercise_path(violation.exercise_index);
+        const std::string reason = " (leg " + std::to_string(violation.leg + 1) + " reached " +
+                                   number(violation.value) + " m/s, the actuators' limit is " +
+                                   number(violation.bound) + " m/s)";
+        auto slower = [&](double speed) { return std::max(0.5, std::floor(speed * factor * 2.0) / 2.0); };
+        if (violation.phase == SamplePhase::kGlide) {
+            const double suggested = slower(plan_.transition_speed_deg_s);
+            return Suggestion{"transition_speed_deg_s", plan_.transition_speed_deg_s, suggested,
+                              "lower transition_speed_deg_s from " + number(plan_.transition_speed_deg_s) +
+                                  " to " + number(suggested) + reason};
+        }
+        if (exercise.movement == Movement::kKeyframes) {
+            const std::size_t last = exercise.keyframes.size() - 1;
+            const double current = exercise.keyframes[last].time_s;
+            const double suggested = std::ceil(current / factor * 10.0) / 10.0;
+            return Suggestion{path + ".keyframes[" + std::to_string(last) + "].time_s", current, suggested,
+                              "stretch the keyframe times by " + number(suggested / current, 3) +
+                                  " (the last one from " + number(current) + " s to " + number(suggested) +
+                                  " s)" + reason};
+        }
+        const double suggested = slower(exercise.speed_deg_s);
+        return Suggestion{
+            path + ".speed_deg_s", exercise.speed_deg_s, suggested,
+            "lower speed_deg_s from " + number(exercise.speed_deg_s) + " to " + number(suggested) + reason};
+    }
+
+    std::optional<Suggestion> for_pose(const Violation& violation) {
+        const Exercise& exercise = plan_.exercises[violation.exercise_index];
+        const std::string path = exercise_path(violation.exercise_index);
+        const std::string reason = " (" + std::string(limit_name(violation.limit)) + ")";
+        if (const int axis = movement_axis(exercise.movement); axis >= 0) {
+            for (const bool to_end : {true, false}) {
+                const double end = to_end ? exercise.to_deg : exercise.from_deg;
+                const double reachable = reachable_along_axis(axis, end);
+                if (std::abs(reachable - end) > 1e-9) {
+                    const std::string field = to_end ? "to_deg" : "from_deg";
+                    if (reachable == 0.0 && !limits_.passes(Eigen::Vector3d::Zero())) {
+                        return std::nullopt;
+                    }
+                    return Suggestion{path + "." + field, end, reachable,
+                                      "set " + field + " from " + number(end) + " to " + number(reachable) +
+                                          ", the farthest the device reaches along " + kAxisNames[axis] +
+                                          reason};
+                }
+            }
+            return std::nullopt;
+        }
+        if (exercise.movement == Movement::kCircumduction) {
+            const double scale = largest_ellipse_scale(exercise);
+            if (scale <= 0.0) {
+                return std::nullopt;
+            }
+            const DegreeRange& theta = exercise.dorsiflexion_range;
+            const DegreeRange& phi = exercise.eversion_range;
+            const double suggested = std::round(theta.to_deg * scale * 10.0) / 10.0;
+            return Suggestion{path + ".dorsiflexion_deg[1]", theta.to_deg, suggested,
+                              "scale both ranges by " + number(scale, 2) + ": dorsiflexion_deg [" +
+                                  number(theta.from_deg * scale, 3) + ", " + number(theta.to_deg * scale, 3) +
+                                  "], eversion_deg [" + number(phi.from_deg * scale, 3) + ", " +
+                                  number(phi.to_deg * scale, 3) + "]" + reason};
+        }
+        for (std::size_t i = 0; i < exercise.keyframes.size(); ++i) {
+            const Keyframe& keyframe = exercise.keyframes[i];
+            const Eigen::Vector3d angles(keyframe.psi_deg, keyframe.theta_deg, keyframe.phi_deg);
+            if (limits_.passes(angles)) {
+                continue;
+            }
+            double scale = 1.0;
+            while (scale > 0.0 && !limits_.passes(angles * scale)) {
+                scale -= 0.05;
+            }
+            if (scale <= 1e-9) {
+                return std::nullopt;
+            }
+            int axis = 0;
+            angles.cwiseAbs().maxCoeff(&axis);
+            const std::string field = "keyframes[" + std::to_string(i) + "]." + kAxisFields[axis];
+            const double suggested = std::round(angles[axis] * scale * 10.0) / 10.0;
+            return Suggestion{path + "." + field, angles[axis], suggested,
+                              "move keyframe " + std::to_string(i) + " towards neutral by a factor " +
+                                  number(scale, 2) + " (" + field + " " + number(angles[axis]) + " to " +
+                                  number(suggested) + ")" + reason};
+        }
+        return std::nullopt;
+    }
+
+    static double keyframe_axis(const Keyframe& keyframe, int axis) {
+        return axis == 0 ? keyframe.psi_deg : axis == 1 ? keyframe.theta_deg : keyframe.phi_deg;
+    }
+
+    /// Walks from neutral towards end and returns the last value whose pose passes (end when all do).
+    double reachable_along_axis(int axis, double end) {
+        const auto key = std::make_pair(axis, end);
+        if (const auto cached = reach_cache_.find(key); cached != reach_cache_.end()) {
+            return cached->second;
+        }
+        const double direction = end >= 0.0 ? 1.0 : -1.0;
+        double last_good = 0.0;
+        const int steps = static_cast<int>(std::ceil(std::abs(end) / kSuggestionStepDeg));
+        for (int step = 0; step <= steps; ++step) {
+            const double value = step == steps ? end : direction * step * kSuggestionStepDeg;
+            if (!limits_.passes(axis_pose(axis, value))) {
+                break;
+            }
+            last_good = value;
+        }
+        reach_cache_[key] = last_good;
+        return last_good;
+    }
+
+    double largest_ellipse_scale(const Exercise& exercise) const {
+        for (double scale = 1.0; scale > 1e-9; scale -= 0.05) {
+            const DegreeRange& theta = exercise.dorsiflexion_range;
+            const DegreeRange& phi = exercise.eversion_range;
+            bool all_pass = true;
+            for (int degree = 0; degree < 360 && all_pass; degree += 5) {
+                const double angle = degree * std::numbers::pi / 180.0;
+                const double t = scale * ((theta.from_deg + theta.to_deg) / 2.0 +
+                                          (theta.to_deg - theta.from_deg) / 2.0 * std::cos(angle));
+                const double p = scale * ((phi.from_deg + phi.to_deg) / 2.0 +
+                                          (phi.to_deg - phi.from_deg) / 2.0 * std::sin(angle));
+                all_pass = limits_.passes(Eigen::Vector3d(0.0, t, p));
+            }
+            if (all_pass) {
+                return scale;
+            }
+        }
+        return 0.0;
+    }
+
+    const SessionPlan& plan_;
+    const PoseLimits& limits_;
+    std::map<std::pair<int, double>, double> reach_cache_;
+};
+
+std::string describe(const Violation& violation, const SessionPlan& plan) {
+    std::ostringstream text;
+    text << "exercise " << violation.exercise_index + 1;
+    if (violation.exercise_index < static_cast<int>(plan.exercises.size())) {
+        text << " (" << movement_name(plan.exercises[violation.exercise_index].movement) << ")";
+    }
+    if (violation.repetition >= 0) {
+        text << ", repetition " << violation.repetition + 1;
+    } else {
+        text << ", " << phase_name(violation.phase);
+    }
+    text << ", " << number(violation.start_s, 6) << "-" << number(violation.end_s, 6) << " s: ";
+    switch (violation.limit) {
+        case Limit::kNotFinite:
+            text << "the pose is not a finite number";
+            break;
+        case Limit::kStrokeMin:
+        case Limit::kStrokeMax:
+            text << "leg " << violation.leg + 1 << " length " << number(violation.value) << " m "
+                 << (violation.limit == Limit::kStrokeMax ? "above the stroke maximum "
+                                                          : "below the stroke minimum ")
+                 << number(violation.bound) << " m";
+            break;
+        case Limit::kUniversalJoint:
+        case Limit::kSphericalJoint:
+            text << "leg " << violation.leg + 1 << " "
+                 << (violation.limit == Limit::kUniversalJoint ? "universal" : "spherical") << " joint at "
+                 << number(violation.value) << " deg, beyond its limit " << number(violation.bound) << " deg";
+            break;
+        case Limit::kActuatorSpeed:
+            text << "leg " << violation.leg + 1 << " moves at " << number(violation.value)
+                 << " m/s, above the actuator limit " << number(violation.bound) << " m/s";
+            break;
+        case Limit::kConditionNumber:
+            text << "orientation Jacobian condition number "
+                 << (violation.value >= 1e300 ? std::string("infinite (a singular pose)")
+                                              : number(violation.value))
+                 << " above the bound " << number(violation.bound) << " (too close to a singular pose)";
+            break;
+        case Limit::kClinicalRange:
+        case Limit::kPatientRange:
+            text << kAxisNames[violation.axis] << " " << number(violation.value) << " deg "
+                 << (violation.value > violation.bound ? "above" : "below")
+                 << (violation.limit == Limit::kPatientRange ? " the patient's pain-free " : " the clinical ")
+                 << (violation.value > violation.bound ? "maximum " : "minimum ") << number(violation.bound)
+                 << " deg";
+            break;
+    }
+    if (violation.suggestion) {
+        text << "; suggestion: " << violation.suggestion->text;
+    }
+    return text.str();
+}
+
+}  // namespace
+
+std::string_view limit_name(Limit limit) {
+    switch (limit) {
+        case Limit::kNotFinite:
+            return "not_finite";
+        case Limit::kStrokeMin:
+            return "stroke_min";
+        case Limit::kStrokeMax:
+            return "stroke_max";
+        case Limit::kUniversalJoint:
+            return "universal_joint";
+        case Limit::kSphericalJoint:
+            return "spherical_joint";
+        case Limit::kActuatorSpeed:
+            return "actuator_speed";
+        case Limit::kConditionNumber:
+            return "condition_number";
+        case Limit::kClinicalRange:
+            return "clinical_range";
+        case Limit::kPatientRange:
+            return "patient_range";
+    }
+    return "unknown";
+}
+
+kinematics::RangeOfMotion allowed_range(const kinematics::DeviceProfile& profile,
+                                        const ValidationOptions& options) {
+    RangeOfMotion range = profile.clinical_range();
+    if (options.patient_range) {
+        auto narrow = [](AngleRange& allowed, const AngleRange& patient) {
+            allowed.min_deg = std::max(allowed.min_deg, patient.min_deg);
+            allowed.max_deg = std::min(allowed.max_deg, patient.max_deg);
+        };
+        narrow(range.abduction, options.patient_range->abduction);
+        narrow(range.dorsiflexion, options.patient_range->dorsiflexion);
+        narrow(range.eversion, options.patient_range->eversion);
+    }
+    return range;
+}
+
+ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& trajectory,
+                                     const kinematics::DeviceProfile& profile,
+                                     const kinematics::Mechanism& mechanism,
+                                     const ValidationOptions& options) {
+    const RangeOfMotion clinical = profile.clinical_range();
+    const PoseLimits pose_limits(mechanism, options.condition_bound);
+    const std::optional<double> max_speed = mechanism.max_actuator_speed_m_s;
+    ViolationRuns runs;
+    std::vector<Breach> breaches;
+    for (std::size_t index = 0; index < trajectory.samples.size(); ++index) {
+        const TrajectorySample& sample = trajectory.samples[index];
+        breaches.clear();
+        pose_limits.collect(sample.angles_rad, breaches);
+        if (max_speed) {
+            for (int leg = 0; leg < 3; ++leg) {
+                const double speed = std::abs(sample.leg_speeds_m_s[leg]);
+                if (!(speed <= *max_speed)) {
+                    breaches.push_back({Limit::kActuatorSpeed, leg, -1, speed, *max_speed, "m/s"});
+                }
+            }
+        }
+        collect_range(sample.angles_rad * (180.0 / std::numbers::pi), clinical, options.patient_range,
+                      breaches);
+        for (const Breach& breach : breaches) {
+            runs.add(index, sample, breach);
+        }
+    }
+    ValidationReport report;
+    report.violations = runs.take();
+    report.samples_checked = trajectory.samples.size();
+    report.duration_s = trajectory.duration_s();
+    SuggestionMaker suggestions(plan, pose_limits);
+    for (Violation& violation : report.violations) {
+        violation.suggestion = suggestions.suggest(violation);
+        violation.message = describe(violation, plan);
+    }
+    return report;
+}
+
+ValidationReport validate_plan(const SessionPlan& plan, const kinematics::DeviceProfile& profile,
+                               const ValidationOptions& options) {
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
+    return validate_trajectory(plan, expand_plan(plan, mechanism), profile, mechanism, options);
+}
+
+std::string validation_report_to_json(const ValidationReport& report) {
+    nlohmann::json out;
+    out["valid"] = report.valid();
+    out["samples_checked"] = report.samples_checked;
+    out["duration_s"] = report.duration_s;
+    out["violations"] = nlohmann::json::array();
+    for (const Violation& violation : report.violations) {
+        nlohmann::json item;
+        item["limit"] = std::string(limit_name(violation.limit));
+        item["exercise"] = violation.exercise_index;
+        item["repetition"] = violation.repetition;
+        item["phase"] = std::string(phase_name(violation.phase));
+        if (violation.leg >= 0) {
+            item["leg"] = violation.leg;  // 0-based, as every index in this output
+        }
+        if (violation.axis >= 0) {
+            item["axis"] = kAxisNames[violation.axis];
+        }
+        item["start_s"] = violation.start_s;
+        item["end_s"] = violation.end_s;
+        item["value"] = violation.value;
+        item["bound"] = violation.bound;
+        item["unit"] = violation.unit;
+        if (violation.suggestion) {
+            item["suggestion"] = {{"field", violation.suggestion->field},
+                                  {"current", violation.suggestion->current},
+                                  {"suggested", violation.suggestion->suggested},
+                                  {"text", violation.suggestion->text}};
+        }
+        item["message"] = violation.message;
+        out["violations"].push_back(item);
+    }
+    return out.dump(2) + "\n";
+}
+
+}  // namespace talus::sessions

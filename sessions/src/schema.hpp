@@ -1,0 +1,82 @@
+#pragma once
+// Internal: the database schema as forward migrations; migration i takes user_version i to i + 1.
+#include <array>
+#include <string_view>
+
+namespace talus::sessions::detail {
+
+inline constexpr std::array<std::string_view, 2> kMigrations{
+    // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
+    R"sql(
+CREATE TABLE patients (
+    id INTEGER PRIMARY KEY,
+    code TEXT NOT NULL UNIQUE,
+    name TEXT NOT NULL DEFAULT '',
+    birth_year INTEGER,
+    sport TEXT NOT NULL DEFAULT '',
+    injured_side TEXT CHECK (injured_side IN ('left', 'right')),
+    notes TEXT NOT NULL DEFAULT '',
+    created_at TEXT NOT NULL
+);
+CREATE TABLE rom_assessments (
+    id INTEGER PRIMARY KEY,
+    patient_id INTEGER NOT NULL REFERENCES patients(id) ON DELETE CASCADE,
+    assessed_at TEXT NOT NULL,
+    abduction_min_deg REAL NOT NULL, abduction_max_deg REAL NOT NULL,
+    dorsiflexion_min_deg REAL NOT NULL, dorsiflexion_max_deg REAL NOT NULL,
+    eversion_min_deg REAL NOT NULL, eversion_max_deg REAL NOT NULL,
+    notes TEXT NOT NULL DEFAULT ''
+);
+CREATE INDEX rom_assessments_by_patient ON rom_assessments(patient_id, assessed_at);
+CREATE TABLE plans (
+    id INTEGER PRIMARY KEY,
+    patient_id INTEGER REFERENCES patients(id) ON DELETE CASCADE,
+    name TEXT NOT NULL,
+    plan_json TEXT NOT NULL,
+    created_at TEXT NOT NULL
+);
+CREATE TABLE runs (
+    id INTEGER PRIMARY KEY,
+    patient_id INTEGER NOT NULL REFERENCES patients(id),
+    plan_id INTEGER REFERENCES plans(id),
+    plan_name TEXT NOT NULL,
+    plan_json TEXT NOT NULL,
+    profile_json TEXT NOT NULL,
+    device TEXT NOT NULL DEFAULT '',
+    started_at TEXT NOT NULL,
+    ended_at TEXT,
+    outcome TEXT CHECK (outcome IN ('completed', 'stopped', 'emergency_stop', 'device_fault'))
+);
+CREATE INDEX runs_by_patient ON runs(patient_id, started_at);
+CREATE TABLE events (
+    id INTEGER PRIMARY KEY,
+    run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+    t_s REAL NOT NULL,
+    kind TEXT NOT NULL,
+    message TEXT NOT NULL DEFAULT ''
+);
+CREATE TABLE samples (
+    run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE,
+    sequence INTEGER NOT NULL,
+    t_s REAL NOT NULL,
+    exercise INTEGER NOT NULL,
+    repetition INTEGER NOT NULL,
+    phase INTEGER NOT NULL,
+    psi_rad REAL NOT NULL, theta_rad REAL NOT NULL, phi_rad REAL NOT NULL,
+    psi_rate_rad_s REAL NOT NULL, theta_rate_rad_s REAL NOT NULL, phi_rate_rad_s REAL NOT NULL,
+    l1_m REAL NOT NULL, l2_m REAL NOT NULL, l3_m REAL NOT NULL,
+    v1_m_s REAL NOT NULL, v2_m_s REAL NOT NULL, v3_m_s REAL NOT NULL,
+    measured_l1_m REAL, measured_l2_m REAL, measured_l3_m REAL,
+    PRIMARY KEY (run_id, sequence)
+) WITHOUT ROWID;
+)sql",
+    // 2: the measured pose beside the measured lengths (streamers that run FK log it), events by time.
+    R"sql(
+ALTER TABLE samples ADD COLUMN measured_psi_rad REAL;
+ALTER TABLE samples ADD COLUMN measured_theta_rad REAL;
+ALTER TABLE samples ADD COLUMN measured_phi_rad REAL;
+CREATE INDEX events_by_run ON events(run_id, t_s);
+)sql",
+};
+
+}  // namespace talus::sessions::detail

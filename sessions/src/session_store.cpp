@@ -1,0 +1,553 @@
+#include "talus/sessions/session_store.hpp"
+
+#include <cmath>
+#include <ctime>
+#include <numbers>
+#include <system_error>
+
+#include <sqlite3.h>
+#include <nlohmann/json.hpp>
+
+#include "schema.hpp"
+#include "statement.hpp"
+#include "talus/sessions/plan_json.hpp"
+
+namespace talus::sessions {
+namespace {
+
+using detail::Statement;
+
+constexpr int kBusyTimeoutMs = 5000;
+
+constexpr const char* kPatientColumns = "id, code, name, birth_year, sport, injured_side, notes, created_at";
+
+Patient read_patient(const Statement& row) {
+    Patient patient;
+    patient.id = row.integer(0);
+    patient.code = row.text(1);
+    patient.name = row.text(2);
+    if (const auto year = row.optional_integer(3)) {
+        patient.birth_year = static_cast<int>(*year);
+    }
+    patient.sport = row.text(4);
+    if (const auto side = row.optional_text(5)) {
+        patient.injured_side = side_from_name(*side);
+    }
+    patient.notes = row.text(6);
+    patient.created_at = row.text(7);
+    return patient;
+}
+
+constexpr const char* kAssessmentColumns =
+    "id, patient_id, assessed_at, abduction_min_deg, abduction_max_deg, dorsiflexion_min_deg, "
+    "dorsiflexion_max_deg, eversion_min_deg, eversion_max_deg, notes";
+
+RomAssessment read_assessment(const Statement& row) {
+    RomAssessment assessment;
+    assessment.id = row.integer(0);
+    assessment.patient_id = row.integer(1);
+    assessment.assessed_at = row.text(2);
+    assessment.pain_free.abduction = {row.real(3), row.real(4)};
+    assessment.pain_free.dorsiflexion = {row.real(5), row.real(6)};
+    assessment.pain_free.eversion = {row.real(7), row.real(8)};
+    assessment.notes = row.text(9);
+    return assessment;
+}
+
+constexpr const char* kRunSelect =
+    "SELECT r.id, r.patient_id, p.code, r.plan_id, r.plan_name, r.plan_json, r.profile_json, r.device, "
+    "r.started_at, r.ended_at, r.outcome, (SELECT count(*) FROM samples s WHERE s.run_id = r.id) "
+    "FROM runs r JOIN patients p ON p.id = r.patient_id ";
+
+RunRecord read_run(const Statement& row) {
+    RunRecord run;
+    run.id = row.integer(0);
+    run.patient_id = row.integer(1);
+    run.patient_code = row.text(2);
+    run.plan_id = row.optional_integer(3);
+    run.plan_name = row.text(4);
+    run.plan_json = row.text(5);
+    run.profile_json = row.text(6);
+    run.device = row.text(7);
+    run.started_at = row.text(8);
+    run.ended_at = row.optional_text(9);
+    if (const auto outcome = row.optional_text(10)) {
+        run.outcome = outcome_from_name(*outcome);
+    }
+    run.sample_count = row.integer(11);
+    return run;
+}
+
+constexpr const char* kPlanColumns = "id, patient_id, name, plan_json, created_at";
+
+StoredPlan read_plan(const Statement& row) {
+    return {row.integer(0), row.optional_integer(1), row.text(2), row.text(3), row.text(4)};
+}
+
+std::string plan_name_of(const std::string& plan_json) {
+    try {
+        const auto document = nlohmann::json::parse(plan_json);
+        if (document.is_object() && document.contains("name") && document["name"].is_string()) {
+            return document["name"].get<std::string>();
+        }
+    } catch (const nlohmann::json::exception&) {
+    }
+    throw StoreError("the run's plan is not a plan file (no name): a run must freeze a copy of its plan");
+}
+
+bool is_unique_violation(sqlite3* db) {
+    return sqlite3_extended_errcode(db) == SQLITE_CONSTRAINT_UNIQUE;
+}
+
+}  // namespace
+
+std::string utc_now_iso8601() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return text;
+}
+
+SessionStore::SessionStore(const std::filesystem::path& file) : file_(file) {
+    if (file.has_parent_path()) {
+        std::error_code ignored;
+        std::filesystem::create_directories(file.parent_path(), ignored);
+    }
+    if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+        SQLITE_OK) {
+        const std::string reason = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw StoreError(file.string() + ": cannot be opened: " + reason);
+    }
+    try {
+        sqlite3_busy_timeout(db_, kBusyTimeoutMs);
+        detail::execute(db_, "PRAGMA foreign_keys = ON");
+        {
+            // journal_mode is the first statement that reads the file: a file that is not a database fails
+            // here.
+            Statement journal(db_, "PRAGMA journal_mode = WAL");
+            journal.step();
+        }
+        // WAL with synchronous NORMAL survives a killed process intact; only a power cut can lose the last
+        // commits.
+        detail::execute(db_, "PRAGMA synchronous = NORMAL");
+        migrate();
+    } catch (const StoreError& error) {
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw StoreError(file.string() + ": " + error.what());
+    }
+}
+
+SessionStore::~SessionStore() {
+    sqlite3_close(db_);
+}
+
+SessionStore::SessionStore(SessionStore&& other) noexcept : file_(std::move(other.file_)), db_(other.db_) {
+    other.db_ = nullptr;
+}
+
+SessionStore& SessionStore::operator=(SessionStore&& other) noexcept {
+    if (this != &other) {
+        sqlite3_close(db_);
+        file_ = std::move(other.file_);
+        db_ = other.db_;
+        other.db_ = nullptr;
+    }
+    return *this;
+}
+
+void SessionStore::migrate() {
+    const int version = schema_version();
+    if (version > kSchemaVersion) {
+        throw StoreError("schema version " + std::to_string(version) + " is newer than this program's " +
+                         std::to_string(kSchemaVersion) + "; use a newer talus");
+    }
+    for (int next = version; next < kSchemaVersion; ++next) {
+        detail::Transaction transaction(db_);
+        detail::execute(db_, std::string(detail::kMigrations[static_cast<std::size_t>(next)]));
+        detail::execute(db_, "PRAGMA user_version = " + std::to_string(next + 1));
+        transaction.commit();
+    }
+}
+
+int SessionStore::schema_version() const {
+    Statement statement(db_, "PRAGMA user_version");
+    return statement.step() ? static_cast<int>(statement.integer(0)) : 0;
+}
+
+std::string SessionStore::integrity_check() const {
+    Statement statement(db_, "PRAGMA integrity_check");
+    std::string result;
+    while (statement.step()) {
+        result += (result.empty() ? "" : "\n") + statement.text(0);
+    }
+    return result;
+}
+
+Patient SessionStore::add_patient(const NewPatient& patient) {
+    if (patient.code.empty()) {
+        throw StoreError("a patient needs a code");
+    }
+    Statement insert(db_,
+                     "INSERT INTO patients (code, name, birth_year, sport, injured_side, notes, created_at) "
+                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    insert.bind(1, patient.code).bind(2, patient.name).bind(3, patient.birth_year).bind(4, patient.sport);
+    if (patient.injured_side) {
+        insert.bind(5, side_name(*patient.injured_side));
+    } else {
+        insert.bind_null(5);
+    }
+    insert.bind(6, patient.notes).bind(7, utc_now_iso8601());
+    try {
+        insert.run();
+    } catch (const StoreError&) {
+        if (is_unique_violation(db_)) {
+            throw StoreError("patient code '" + patient.code + "' already exists");
+        }
+        throw;
+    }
+    return *this->patient(sqlite3_last_insert_rowid(db_));
+}
+
+void SessionStore::update_patient(const Patient& patient) {
+    Statement update(
+        db_,
+        "UPDATE patients SET code = ?2, name = ?3, birth_year = ?4, sport = ?5, injured_side = ?6, "
+        "notes = ?7 WHERE id = ?1");
+    update.bind(1, patient.id).bind(2, patient.code).bind(3, patient.name).bind(4, patient.birth_year);
+    update.bind(5, patient.sport);
+    if (patient.injured_side) {
+        update.bind(6, side_name(*patient.injured_side));
+    } else {
+        update.bind_null(6);
+    }
+    update.bind(7, patient.notes);
+    try {
+        update.run();
+    } catch (const StoreError&) {
+        if (is_unique_violation(db_)) {
+            throw StoreError("patient code '" + patient.code + "' already exists");
+        }
+        throw;
+    }
+    if (sqlite3_changes(db_) == 0) {
+        throw StoreError("no patient with id " + std::to_string(patient.id));
+    }
+}
+
+std::vector<Patient> SessionStore::patients() const {
+    Statement select(db_, std::string("SELECT ") + kPatientColumns + " FROM patients ORDER BY code");
+    std::vector<Patient> result;
+    while (select.step()) {
+        result.push_back(read_patient(select));
+    }
+    return result;
+}
+
+std::optional<Patient> SessionStore::patient(std::int64_t id) const {
+    Statement select(db_, std::string("SELECT ") + kPatientColumns + " FROM patients WHERE id = ?1");
+    select.bind(1, id);
+    return select.step() ? std::optional(read_patient(select)) : std::nullopt;
+}
+
+std::optional<Patient> SessionStore::patient_by_code(const std::string& code) const {
+    Statement select(db_, std::string("SELECT ") + kPatientColumns + " FROM patients WHERE code = ?1");
+    select.bind(1, code);
+    return select.step() ? std::optional(read_patient(select)) : std::nullopt;
+}
+
+RomAssessment SessionStore::add_assessment(std::int64_t patient_id,
+                                           const kinematics::RangeOfMotion& pain_free,
+                                           const std::string& notes,
+                                           const std::optional<std::string>& assessed_at) {
+    if (!patient(patient_id)) {
+        throw StoreError("no patient with id " + std::to_string(patient_id));
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+        const auto& range = pain_free.axis(axis);
+        if (!std::isfinite(range.min_deg) || !std::isfinite(range.max_deg) || range.min_deg > range.max_deg) {
+            throw StoreError("a pain-free range must be finite with min <= max (axis " +
+                             std::to_string(axis) + ")");
+        }
+    }
+    Statement insert(
+        db_,
+        "INSERT INTO rom_assessments (patient_id, assessed_at, abduction_min_deg, abduction_max_deg, "
+        "dorsiflexion_min_deg, dorsiflexion_max_deg, eversion_min_deg, eversion_max_deg, notes) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+    insert.bind(1, patient_id).bind(2, assessed_at.value_or(utc_now_iso8601()));
+    insert.bind(3, pain_free.abduction.min_deg).bind(4, pain_free.abduction.max_deg);
+    insert.bind(5, pain_free.dorsiflexion.min_deg).bind(6, pain_free.dorsiflexion.max_deg);
+    insert.bind(7, pain_free.eversion.min_deg).bind(8, pain_free.eversion.max_deg).bind(9, notes);
+    insert.run();
+    Statement select(db_,
+                     std::string("SELECT ") + kAssessmentColumns + " FROM rom_assessments WHERE id = ?1");
+    select.bind(1, static_cast<std::int64_t>(sqlite3_last_insert_rowid(db_)));
+    select.step();
+    return read_assessment(select);
+}
+
+std::vector<RomAssessment> SessionStore::assessments(std::int64_t patient_id) const {
+    Statement select(db_, std::string("SELECT ") + kAssessmentColumns +
+                              " FROM rom_assessments WHERE patient_id = ?1 ORDER BY assessed_at, id");
+    select.bind(1, patient_id);
+    std::vector<RomAssessment> result;
+    while (select.step()) {
+        result.push_back(read_assessment(select));
+    }
+    return result;
+}
+
+std::optional<RomAssessment> SessionStore::latest_assessment(std::int64_t patient_id) const {
+    Statement select(
+        db_, std::string("SELECT ") + kAssessmentColumns +
+                 " FROM rom_assessments WHERE patient_id = ?1 ORDER BY assessed_at DESC, id DESC LIMIT 1");
+    select.bind(1, patient_id);
+    return select.step() ? std::optional(read_assessment(select)) : std::nullopt;
+}
+
+StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::int64_t> patient_id) {
+    check_plan(plan);
+    Statement insert(db_,
+                     "INSERT INTO plans (patient_id, name, plan_json, created_at) VALUES (?1, ?2, ?3, ?4)");
+    insert.bind(1, patient_id).bind(2, plan.name).bind(3, plan_to_json(plan)).bind(4, utc_now_iso8601());
+    try {
+        insert.run();
+    } catch (const StoreError&) {
+        if (sqlite3_extended_errcode(db_) == SQLITE_CONSTRAINT_FOREIGNKEY) {
+            throw StoreError("no patient with id " + std::to_string(patient_id.value_or(0)));
+        }
+        throw;
+    }
+    return *this->plan(sqlite3_last_insert_rowid(db_));
+}
+
+std::vector<StoredPlan> SessionStore::plans(std::optional<std::int64_t> patient_id) const {
+    Statement select(db_, std::string("SELECT ") + kPlanColumns +
+                              " FROM plans WHERE (?1 IS NULL AND patient_id IS NULL) OR patient_id = ?1 "
+                              "ORDER BY created_at, id");
+    select.bind(1, patient_id);
+    std::vector<StoredPlan> result;
+    while (select.step()) {
+        result.push_back(read_plan(select));
+    }
+    return result;
+}
+
+std::optional<StoredPlan> SessionStore::plan(std::int64_t id) const {
+    Statement select(db_, std::string("SELECT ") + kPlanColumns + " FROM plans WHERE id = ?1");
+    select.bind(1, id);
+    return select.step() ? std::optional(read_plan(select)) : std::nullopt;
+}
+
+RunRecord SessionStore::begin_run(const NewRun& run) {
+    if (!patient(run.patient_id)) {
+        throw StoreError("no patient with id " + std::to_string(run.patient_id));
+    }
+    if (run.profile_json.empty()) {
+        throw StoreError("a run must freeze a copy of its device profile");
+    }
+    Statement insert(
+        db_,
+        "INSERT INTO runs (patient_id, plan_id, plan_name, plan_json, profile_json, device, started_at) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    insert.bind(1, run.patient_id)
+        .bind(2, run.plan_id)
+        .bind(3, plan_name_of(run.plan_json))
+        .bind(4, run.plan_json);
+    insert.bind(5, run.profile_json).bind(6, run.device).bind(7, utc_now_iso8601());
+    try {
+        insert.run();
+    } catch (const StoreError&) {
+        if (sqlite3_extended_errcode(db_) == SQLITE_CONSTRAINT_FOREIGNKEY) {
+            throw StoreError("no plan with id " + std::to_string(run.plan_id.value_or(0)));
+        }
+        throw;
+    }
+    return *this->run(sqlite3_last_insert_rowid(db_));
+}
+
+void SessionStore::finish_run(std::int64_t run_id, RunOutcome outcome) {
+    Statement update(db_, "UPDATE runs SET ended_at = ?2, outcome = ?3 WHERE id = ?1");
+    update.bind(1, run_id).bind(2, utc_now_iso8601()).bind(3, outcome_name(outcome));
+    update.run();
+    if (sqlite3_changes(db_) == 0) {
+        throw StoreError("no run with id " + std::to_string(run_id));
+    }
+}
+
+std::vector<RunRecord> SessionStore::runs(std::optional<std::int64_t> patient_id) const {
+    Statement select(db_, std::string(kRunSelect) +
+                              "WHERE ?1 IS NULL OR r.patient_id = ?1 ORDER BY r.started_at DESC, r.id DESC");
+    select.bind(1, patient_id);
+    std::vector<RunRecord> result;
+    while (select.step()) {
+        result.push_back(read_run(select));
+    }
+    return result;
+}
+
+std::optional<RunRecord> SessionStore::run(std::int64_t run_id) const {
+    Statement select(db_, std::string(kRunSelect) + "WHERE r.id = ?1");
+    select.bind(1, run_id);
+    return select.step() ? std::optional(read_run(select)) : std::nullopt;
+}
+
+void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> samples,
+                          std::span<const Measurement> measurements, std::span<const RunEvent> events) {
+    detail::Transaction transaction(db_);
+    if (!samples.empty()) {
+        Statement insert(
+            db_,
+            "INSERT INTO samples (run_id, sequence, t_s, exercise, repetition, phase, psi_rad, "
+            "theta_rad, phi_rad, psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, "
+            "v1_m_s, v2_m_s, v3_m_s, measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, "
+            "measured_theta_rad, measured_phi_rad) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
+            "?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)");
+        for (const LoggedSample& sample : samples) {
+            const TrajectorySample& c = sample.commanded;
+            insert.bind(1, run_id).bind(2, sample.sequence).bind(3, c.t_s).bind(4, c.exercise_index);
+            insert.bind(5, c.repetition).bind(6, static_cast<int>(c.phase));
+            for (int i = 0; i < 3; ++i) {
+                insert.bind(7 + i, c.angles_rad[i]).bind(10 + i, c.angular_velocity_rad_s[i]);
+                insert.bind(13 + i, c.lengths_m[i]).bind(16 + i, c.leg_speeds_m_s[i]);
+                if (sample.measured_lengths_m) {
+                    insert.bind(19 + i, (*sample.measured_lengths_m)[i]);
+                }
+                if (sample.measured_angles_rad) {
+                    insert.bind(22 + i, (*sample.measured_angles_rad)[i]);
+                }
+            }
+            insert.run();
+        }
+    }
+    if (!measurements.empty()) {
+        Statement update(
+            db_,
+            "UPDATE samples SET measured_l1_m = ?3, measured_l2_m = ?4, measured_l3_m = ?5, "
+            "measured_psi_rad = coalesce(?6, measured_psi_rad), "
+            "measured_theta_rad = coalesce(?7, measured_theta_rad), "
+            "measured_phi_rad = coalesce(?8, measured_phi_rad) WHERE run_id = ?1 AND sequence = ?2");
+        for (const Measurement& measurement : measurements) {
+            update.bind(1, run_id).bind(2, measurement.sequence);
+            for (int i = 0; i < 3; ++i) {
+                update.bind(3 + i, measurement.lengths_m[i]);
+                if (measurement.angles_rad) {
+                    update.bind(6 + i, (*measurement.angles_rad)[i]);
+                }
+            }
+            update.run();
+        }
+    }
+    if (!events.empty()) {
+        Statement insert(db_, "INSERT INTO events (run_id, t_s, kind, message) VALUES (?1, ?2, ?3, ?4)");
+        for (const RunEvent& event : events) {
+            insert.bind(1, run_id)
+                .bind(2, event.t_s)
+                .bind(3, event_kind_name(event.kind))
+                .bind(4, event.message);
+            insert.run();
+        }
+    }
+    transaction.commit();
+}
+
+std::vector<LoggedSample> SessionStore::samples(std::int64_t run_id) const {
+    Statement select(
+        db_,
+        "SELECT sequence, t_s, exercise, repetition, phase, psi_rad, theta_rad, phi_rad, "
+        "psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, v1_m_s, v2_m_s, v3_m_s, "
+        "measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, measured_theta_rad, "
+        "measured_phi_rad FROM samples WHERE run_id = ?1 ORDER BY sequence");
+    select.bind(1, run_id);
+    std::vector<LoggedSample> result;
+    while (select.step()) {
+        LoggedSample sample;
+        sample.sequence = select.integer(0);
+        TrajectorySample& c = sample.commanded;
+        c.t_s = select.real(1);
+        c.exercise_index = static_cast<int>(select.integer(2));
+        c.repetition = static_cast<int>(select.integer(3));
+        c.phase = static_cast<SamplePhase>(select.integer(4));
+        for (int i = 0; i < 3; ++i) {
+            c.angles_rad[i] = select.real(5 + i);
+            c.angular_velocity_rad_s[i] = select.real(8 + i);
+            c.lengths_m[i] = select.real(11 + i);
+            c.leg_speeds_m_s[i] = select.real(14 + i);
+        }
+        if (!select.is_null(17)) {
+            sample.measured_lengths_m =
+                kinematics::LegLengths(select.real(17), select.real(18), select.real(19));
+        }
+        if (!select.is_null(20)) {
+            sample.measured_angles_rad =
+                kinematics::Angles(select.real(20), select.real(21), select.real(22));
+        }
+        result.push_back(sample);
+    }
+    return result;
+}
+
+std::int64_t SessionStore::sample_count(std::int64_t run_id) const {
+    Statement select(db_, "SELECT count(*) FROM samples WHERE run_id = ?1");
+    select.bind(1, run_id);
+    select.step();
+    return select.integer(0);
+}
+
+std::vector<StoredEvent> SessionStore::events(std::int64_t run_id) const {
+    Statement select(db_,
+                     "SELECT id, run_id, t_s, kind, message FROM events WHERE run_id = ?1 ORDER BY t_s, id");
+    select.bind(1, run_id);
+    std::vector<StoredEvent> result;
+    while (select.step()) {
+        StoredEvent stored;
+        stored.id = select.integer(0);
+        stored.run_id = select.integer(1);
+        stored.event.t_s = select.real(2);
+        stored.event.kind = event_kind_from_name(select.text(3)).value_or(EventKind::kNote);
+        stored.event.message = select.text(4);
+        result.push_back(stored);
+    }
+    return result;
+}
+
+void SessionStore::add_event(std::int64_t run_id, const RunEvent& event) {
+    append(run_id, {}, {}, std::span<const RunEvent>(&event, 1));
+}
+
+std::vector<AchievedRange> SessionStore::achieved_ranges(std::int64_t patient_id) const {
+    Statement select(
+        db_,
+        "SELECT r.id, r.started_at, r.outcome, count(s.sequence), "
+        "min(s.psi_rad), max(s.psi_rad), min(s.theta_rad), max(s.theta_rad), min(s.phi_rad), "
+        "max(s.phi_rad), count(s.measured_psi_rad), min(s.measured_psi_rad), max(s.measured_psi_rad), "
+        "min(s.measured_theta_rad), max(s.measured_theta_rad), min(s.measured_phi_rad), "
+        "max(s.measured_phi_rad) FROM runs r LEFT JOIN samples s ON s.run_id = r.id "
+        "WHERE r.patient_id = ?1 GROUP BY r.id ORDER BY r.started_at, r.id");
+    select.bind(1, patient_id);
+    std::vector<AchievedRange> result;
+    const double to_deg = 180.0 / std::numbers::pi;
+    while (select.step()) {
+        AchievedRange achieved;
+        achieved.run_id = select.integer(0);
+        achieved.started_at = select.text(1);
+        if (const auto outcome = select.optional_text(2)) {
+            achieved.outcome = outcome_from_name(*outcome);
+        }
+        achieved.sample_count = select.integer(3);
+        achieved.measured = select.integer(10) > 0;
+        const int first = achieved.measured ? 11 : 4;
+        achieved.range.abduction = {select.real(first) * to_deg, select.real(first + 1) * to_deg};
+        achieved.range.dorsiflexion = {select.real(first + 2) * to_deg, select.real(first + 3) * to_deg};
+        achieved.range.eversion = {select.real(first + 4) * to_deg, select.real(first + 5) * to_deg};
+        result.push_back(achieved);
+    }
+    return result;
+}
+
+}  // namespace talus::sessions

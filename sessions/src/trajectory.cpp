@@ -1,0 +1,81 @@
+#include "talus/sessions/trajectory.hpp"
+
+#include "talus/kinematics/device_pose.hpp"
+#include "talus/kinematics/jacobian.hpp"
+#include "trajectory_segments.hpp"
+
+namespace talus::sessions {
+namespace {
+
+TrajectorySample make_sample(const kinematics::Mechanism& mechanism, const detail::Segment& segment,
+                             double t_s, double local_t_s) {
+    const detail::SegmentState state = detail::evaluate(segment, local_t_s);
+    TrajectorySample sample;
+    sample.t_s = t_s;
+    sample.angles_rad = state.angles_deg * (std::numbers::pi / 180.0);
+    sample.angular_velocity_rad_s = state.velocity_deg_s * (std::numbers::pi / 180.0);
+    Eigen::Matrix3d jacobian;
+    sample.lengths_m = kinematics::lengths_with_orientation_jacobian(
+        mechanism, kinematics::device_pose(mechanism, sample.angles_rad), jacobian);
+    sample.leg_speeds_m_s = jacobian * sample.angular_velocity_rad_s;
+    sample.exercise_index = segment.exercise_index;
+    sample.repetition = segment.repetition;
+    sample.phase = segment.phase;
+    return sample;
+}
+
+}  // namespace
+
+std::string_view phase_name(SamplePhase phase) {
+    switch (phase) {
+        case SamplePhase::kGlide:
+            return "glide";
+        case SamplePhase::kMove:
+            return "move";
+        case SamplePhase::kHold:
+            return "hold";
+        case SamplePhase::kRest:
+            return "rest";
+    }
+    return "unknown";
+}
+
+Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mechanism) {
+    const detail::SegmentPlan segments = detail::plan_segments(plan);
+    Trajectory trajectory;
+    trajectory.rate_hz = segments.rate_hz;
+    trajectory.samples.reserve(static_cast<std::size_t>(segments.total_ticks) + 1);
+    const double period_s = 1.0 / segments.rate_hz;
+    long long tick = 0;
+    for (const detail::Segment& segment : segments.segments) {
+        for (long long local = 0; local < segment.ticks; ++local, ++tick) {
+            trajectory.samples.push_back(make_sample(mechanism, segment, static_cast<double>(tick) * period_s,
+                                                     static_cast<double>(local) * period_s));
+        }
+    }
+    // The last sample closes the last piece: back at neutral, at rest.
+    const detail::Segment& last = segments.segments.back();
+    trajectory.samples.push_back(make_sample(mechanism, last, static_cast<double>(tick) * period_s,
+                                             static_cast<double>(last.ticks) * period_s));
+
+    const std::size_t exercise_count = segments.exercise_first_tick.size();
+    for (std::size_t index = 0; index < exercise_count; ++index) {
+        ExerciseSpan span;
+        span.exercise_index = static_cast<int>(index);
+        span.first_sample = static_cast<std::size_t>(segments.exercise_first_tick[index]);
+        span.end_sample = index + 1 < exercise_count
+                              ? static_cast<std::size_t>(segments.exercise_first_tick[index + 1])
+                              : trajectory.samples.size();
+        span.start_s = static_cast<double>(span.first_sample) * period_s;
+        span.end_s = static_cast<double>(span.end_sample - 1) * period_s;
+        trajectory.exercises.push_back(span);
+    }
+    return trajectory;
+}
+
+double plan_duration_s(const SessionPlan& plan) {
+    const detail::SegmentPlan segments = detail::plan_segments(plan);
+    return static_cast<double>(segments.total_ticks) / segments.rate_hz;
+}
+
+}  // namespace talus::sessions
