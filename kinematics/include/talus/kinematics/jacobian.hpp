@@ -11,6 +11,9 @@ namespace talus::kinematics {
 Eigen::Matrix3d position_jacobian(const Mechanism& mechanism, const Pose& pose);
 /// dl_i/d(psi, theta, phi), in metres per radian (row i = S_i^T * dR/dq * B_i).
 Eigen::Matrix3d orientation_jacobian(const Mechanism& mechanism, const Pose& pose);
+/// The leg lengths and the orientation Jacobian in one pass (what FK's Newton step needs).
+LegLengths lengths_with_orientation_jacobian(const Mechanism& mechanism, const Pose& pose,
+                                             Eigen::Matrix3d& jacobian);
 
 struct Conditioning {
     double determinant = 0.0;

@@ -2,6 +2,7 @@
 // Does the device reach every combination of the clinical range, and with how much stroke to spare?
 // The whole box psi x theta x phi is sampled on a grid (corners included), not only each axis alone, because
 // the worst leg length of a 3-UPS platform is found at combined movements.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>

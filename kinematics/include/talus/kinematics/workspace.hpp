@@ -6,6 +6,7 @@
 //   position:    orientation zero; x, y in [-0.5, 0.5] m, z in [0, 1] m
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,8 +32,8 @@ struct WorkspaceOptions {
     bool keep_points = false;     // fill WorkspaceResult::points
     int threads = 0;              // 0: every hardware thread
     int histogram_bins = 30;
-    /// The grid per axis; defaults to the paper's ranges for the kind (degrees or metres).
-    std::array<AxisGrid, 3> grid = default_grid(WorkspaceKind::kOrientation);
+    /// The grid per axis (degrees or metres); when unset, the paper's ranges for the kind.
+    std::optional<std::array<AxisGrid, 3>> grid;
 
     static std::array<AxisGrid, 3> default_grid(WorkspaceKind kind);
 };

@@ -1,0 +1,72 @@
+// talus-cli singularities: the paper's 64 angle sets, and the margin of the clinical range.
+#include <ostream>
+
+#include <nlohmann/json.hpp>
+
+#include "argument_list.hpp"
+#include "commands.hpp"
+#include "json_output.hpp"
+#include "profile_option.hpp"
+#include "talus/kinematics/mechanism.hpp"
+#include "talus/kinematics/singularities.hpp"
+
+namespace talus::cli {
+namespace {
+
+nlohmann::json angle_sets_json(const kinematics::AngleSetAnalysis& analysis) {
+    nlohmann::json sets = nlohmann::json::array();
+    for (const auto& set : analysis.sets) {
+        sets.push_back({{"angles_deg", vector_json(set.angles_deg)},
+                        {"orientation_group", set.orientation_group},
+                        {"position_determinant", set.position_determinant},
+                        {"orientation_determinant", set.orientation_determinant},
+                        {"position_singular", set.position_singular},
+                        {"orientation_singular", set.orientation_singular}});
+    }
+    return {{"sets", sets},
+            {"distinct_orientations", analysis.orientation_groups},
+            {"position", {{"singular_sets", analysis.position_singular_sets},
+                          {"singular_orientations", analysis.position_singular_groups}}},
+            {"orientation", {{"singular_sets", analysis.orientation_singular_sets},
+                             {"singular_orientations", analysis.orientation_singular_groups}}}};
+}
+
+nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+nlohmann::json margin_json(const kinematics::SingularityMargin& m) {
+    return {{"condition_bound", m.condition_bound},
+            {"grid_step_deg", m.grid_step_deg},
+            {"worst_condition_in_range", finite_or_null(m.worst_condition_in_range)},
+            {"worst_pose_deg", vector_json(m.worst_pose_deg)},
+            {"distance_to_ill_conditioned_deg", finite_or_null(m.distance_to_ill_conditioned_deg)},
+            {"nearest_ill_conditioned_deg", vector_json(m.nearest_ill_conditioned_deg)},
+            {"distance_to_singular_deg", finite_or_null(m.distance_to_singular_deg)},
+            {"nearest_singular_deg", vector_json(m.nearest_singular_deg)},
+            {"neutral_abduction_sensitivity_m_per_deg", m.neutral_abduction_sensitivity_m_per_deg}};
+}
+
+}  // namespace
+
+int run_singularities(const std::vector<std::string>& words, CommandContext& context) {
+    const ArgumentList arguments(words);
+    arguments.allow_only({"profile", "condition-bound", "step"});
+    const double bound = parse_number(arguments.option_or("condition-bound", "50"), "--condition-bound");
+    const double step = parse_number(arguments.option_or("step", "1"), "--step");
+    if (bound <= 1.0) {
+        throw UsageError("--condition-bound must be above 1");
+    }
+    if (step <= 0.0 || step > 30.0) {
+        throw UsageError("--step must be in (0, 30] degrees");
+    }
+    const kinematics::DeviceProfile profile = profile_from_option(arguments);
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
+    const nlohmann::json out{
+        {"profile", profile.name},
+        {"angle_sets", angle_sets_json(kinematics::singular_angle_sets(mechanism))},
+        {"clinical_range_margin",
+         margin_json(kinematics::singularity_margin(mechanism, profile.clinical_range(), bound, step))}};
+    context.out << out.dump(2) << "\n";
+    return kAnswered;
+}
+
+}  // namespace talus::cli
