@@ -59,6 +59,17 @@ std::optional<kinematics::RangeOfMotion> ClinicContext::patient_range() const {
     return latest->pain_free;
 }
 
+void ClinicContext::set_run_plan(const sessions::SessionPlan& plan,
+                                 std::optional<std::int64_t> stored_plan_id) {
+    run_plan_ = plan;
+    run_plan_id_ = stored_plan_id;
+    emit run_plan_changed();
+}
+
+void ClinicContext::request_replay(std::int64_t run_id) {
+    emit replay_requested(run_id);
+}
+
 void ClinicContext::notify_patients_changed() {
     if (patient_ && store_) {
         patient_ = store_->patient(patient_->id);

@@ -132,6 +132,41 @@ QString limit_label(sessions::Limit limit) {
     return {};
 }
 
+QString violation_excess(const sessions::Violation& violation) {
+    const double excess = std::abs(violation.value - violation.bound);
+    if (violation.unit == "m") {
+        return QStringLiteral("%1 mm").arg(excess * 1000.0, 0, 'f', 1);
+    }
+    if (violation.unit == "m/s") {
+        return QStringLiteral("%1 mm/s").arg(excess * 1000.0, 0, 'f', 1);
+    }
+    if (violation.unit == "deg") {
+        return QStringLiteral("%1°").arg(excess, 0, 'f', 1);
+    }
+    return QString::number(excess, 'g', 3);
+}
+
+QString violation_details(const sessions::Violation& violation) {
+    QString where = tr("exercise %1").arg(violation.exercise_index + 1);
+    if (violation.repetition >= 0) {
+        where += tr(", repetition %1").arg(violation.repetition + 1);
+    }
+    where += tr(", %1 to %2").arg(clock_text(violation.start_s), clock_text(violation.end_s));
+    QString text = QStringLiteral("<b>%1</b> (%2)<br>%3<br>%4")
+                       .arg(limit_label(violation.limit).toHtmlEscaped(), where.toHtmlEscaped(),
+                            tr("Beyond the limit by %1.").arg(violation_excess(violation)).toHtmlEscaped(),
+                            QString::fromStdString(violation.message).toHtmlEscaped());
+    if (violation.suggestion) {
+        text += QStringLiteral("<br><b>%1</b> %2")
+                    .arg(tr("Suggested fix:").toHtmlEscaped(),
+                         QString::fromStdString(violation.suggestion->text).toHtmlEscaped());
+    } else {
+        text += QStringLiteral("<br>%1").arg(
+            tr("No single setting fixes this one: change the exercise by hand.").toHtmlEscaped());
+    }
+    return text;
+}
+
 QString clock_text(double seconds) {
     const long whole = std::lround(std::max(0.0, seconds));
     return QStringLiteral("%1:%2").arg(whole / 60).arg(whole % 60, 2, 10, QLatin1Char('0'));

@@ -108,7 +108,7 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     connect(form_, &PatientForm::save_requested, this, &PatientsScreen::save_patient);
     connect(assessments_, &RomAssessmentEditor::record_requested, this, &PatientsScreen::record_assessment);
     connect(runs_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
-        emit replay_requested(runs_->item(row, 0)->data(Qt::UserRole).toLongLong());
+        clinic_->request_replay(runs_->item(row, 0)->data(Qt::UserRole).toLongLong());
     });
     connect(clinic_, &ClinicContext::patients_changed, this, &PatientsScreen::reload_patients);
     connect(clinic_, &ClinicContext::patient_changed, this, &PatientsScreen::show_current_patient);

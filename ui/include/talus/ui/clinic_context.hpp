@@ -12,6 +12,7 @@
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/patient.hpp"
+#include "talus/sessions/session_plan.hpp"
 #include "talus/sessions/session_store.hpp"
 
 namespace talus::ui {
@@ -39,6 +40,15 @@ class ClinicContext : public QObject {
     /// The chosen patient's latest pain-free range, which narrows every plan's allowed range.
     std::optional<kinematics::RangeOfMotion> patient_range() const;
 
+    /// The plan the composer hands to the run screen (validated there again before anything moves), with its
+    /// id in the store when it was saved there.
+    void set_run_plan(const sessions::SessionPlan& plan, std::optional<std::int64_t> stored_plan_id);
+    const std::optional<sessions::SessionPlan>& run_plan() const { return run_plan_; }
+    std::optional<std::int64_t> run_plan_id() const { return run_plan_id_; }
+
+    /// Asks the replay screen to show a run (the main window brings that screen forward).
+    void request_replay(std::int64_t run_id);
+
     /// Screens that changed the database say so, so that the others refresh what they show.
     void notify_patients_changed();
     void notify_assessments_changed();
@@ -51,6 +61,8 @@ class ClinicContext : public QObject {
     void patients_changed();
     void assessments_changed();
     void runs_changed();
+    void run_plan_changed();
+    void replay_requested(std::int64_t run_id);
 
   private:
     std::unique_ptr<sessions::SessionStore> store_;
@@ -58,6 +70,8 @@ class ClinicContext : public QObject {
     kinematics::DeviceProfile profile_;
     kinematics::Mechanism mechanism_;
     std::optional<sessions::Patient> patient_;
+    std::optional<sessions::SessionPlan> run_plan_;
+    std::optional<std::int64_t> run_plan_id_;
 };
 
 }  // namespace talus::ui

@@ -21,6 +21,10 @@ QString profile_label(sessions::MotionProfile profile);
 QString exercise_summary(const sessions::Exercise& exercise);
 /// "Leg too short (stroke minimum)", "Patient's pain-free range", ...
 QString limit_label(sessions::Limit limit);
+/// How far a violation goes past its bound, in the unit a clinician reads ("6.2 mm", "3.5°", "12 mm/s").
+QString violation_excess(const sessions::Violation& violation);
+/// Which limit, where, by how much and the suggested fix, as a short paragraph (rich text).
+QString violation_details(const sessions::Violation& violation);
 /// "3:05" from seconds.
 QString clock_text(double seconds);
 

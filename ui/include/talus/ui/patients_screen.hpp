@@ -1,8 +1,6 @@
 #pragma once
 // Patients: search and list, add and edit, record a range-of-motion assessment, and the patient's runs.
 // Choosing a patient here makes them the patient of every other screen (through the ClinicContext).
-#include <cstdint>
-
 #include <QWidget>
 
 class QLabel;
@@ -32,10 +30,6 @@ class PatientsScreen : public QWidget {
     QTableWidget* run_list() const { return runs_; }
     /// Selects a patient by row of the (filtered) list, as a click would.
     void select_row(int row);
-
-  signals:
-    /// A double click on one of the patient's runs.
-    void replay_requested(std::int64_t run_id);
 
   private:
     void reload_patients();

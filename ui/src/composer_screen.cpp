@@ -1,0 +1,711 @@
+#include "talus/ui/composer_screen.hpp"
+
+#include <exception>
+#include <fstream>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListView>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QUndoStack>
+#include <QVBoxLayout>
+
+#include "talus/sessions/plan_json.hpp"
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/exercise_editor.hpp"
+#include "talus/ui/exercise_list_model.hpp"
+#include "talus/ui/exercise_wording.hpp"
+#include "talus/ui/leg_length_chart.hpp"
+#include "talus/ui/plan_checker.hpp"
+#include "talus/ui/plan_commands.hpp"
+#include "talus/ui/plan_suggestion.hpp"
+#include "talus/ui/platform_view.hpp"
+#include "talus/ui/playback_bar.hpp"
+#include "talus/ui/pose_playback.hpp"
+#include "talus/ui/session_timeline.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+/// Where a new exercise starts: a gentle dorsiflexion that any profile and patient should allow.
+sessions::Exercise default_exercise() {
+    sessions::Exercise exercise;
+    exercise.movement = sessions::Movement::kDorsiflexion;
+    exercise.from_deg = -10.0;
+    exercise.to_deg = 10.0;
+    exercise.speed_deg_s = 10.0;
+    exercise.repetitions = 5;
+    exercise.hold_s = 1.0;
+    exercise.rest_s = 5.0;
+    return exercise;
+}
+
+sessions::SessionPlan empty_plan() {
+    sessions::SessionPlan plan;
+    plan.name = "New plan";
+    return plan;
+}
+
+QString read_text_file(const QString& path, QString* problem) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        *problem = ComposerScreen::tr("%1 cannot be read: %2").arg(path, file.errorString());
+        return {};
+    }
+    return QString::fromUtf8(file.readAll());
+}
+
+}  // namespace
+
+ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+    model_ = new ExerciseListModel(this);
+    undo_ = new QUndoStack(this);
+    checker_ = new PlanChecker(this);
+    playback_ = new PosePlayback(this);
+
+    editor_ = new ExerciseEditor(this);
+    view_ = new PlatformView(this);
+    view_->set_mechanism(clinic_->mechanism());
+    playback_bar_ = new PlaybackBar(playback_, this);
+    chart_ = new LegLengthChart(this);
+
+    auto* view_column = new QWidget(this);
+    auto* view_layout = new QVBoxLayout(view_column);
+    view_layout->setContentsMargins(0, 0, 0, 0);
+    view_layout->addWidget(view_, 1);
+    view_layout->addWidget(playback_bar_);
+
+    auto* editor_group = new QGroupBox(tr("Exercise"), this);
+    (new QVBoxLayout(editor_group))->addWidget(editor_);
+
+    auto* top = new QSplitter(Qt::Horizontal, this);
+    top->addWidget(build_exercise_list());
+    top->addWidget(editor_group);
+    top->addWidget(view_column);
+    top->setStretchFactor(0, 2);
+    top->setStretchFactor(1, 3);
+    top->setStretchFactor(2, 3);
+
+    auto* bottom = new QSplitter(Qt::Horizontal, this);
+    bottom->addWidget(build_validation_panel());
+    bottom->addWidget(chart_);
+    bottom->setStretchFactor(0, 1);
+    bottom->setStretchFactor(1, 1);
+
+    auto* body = new QSplitter(Qt::Vertical, this);
+    body->addWidget(top);
+    body->addWidget(bottom);
+    body->setStretchFactor(0, 3);
+    body->setStretchFactor(1, 2);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(build_file_bar());
+    layout->addWidget(build_plan_settings());
+    layout->addWidget(body, 1);
+
+    connect(model_, &ExerciseListModel::plan_changed, this, [this] {
+        show_plan_settings();
+        show_current_exercise();
+        update_buttons();
+        request_check();
+    });
+    connect(editor_, &ExerciseEditor::edited, this,
+            [this](const sessions::Exercise& exercise, const QString& field) {
+                const int row = current_row();
+                if (row >= 0) {
+                    undo_->push(new EditExerciseCommand(model_, row, model_->exercise(row), exercise, field));
+                }
+            });
+    connect(checker_, &PlanChecker::checking, this, [this] {
+        status_->setText(tr("Checking every pose…"));
+        update_buttons();
+    });
+    connect(checker_, &PlanChecker::checked, this, &ComposerScreen::show_check);
+    connect(timeline_, &SessionTimeline::violation_clicked, this, &ComposerScreen::select_violation);
+    connect(timeline_, &SessionTimeline::time_clicked, playback_, &PosePlayback::seek);
+    connect(playback_, &PosePlayback::position_changed, timeline_, &SessionTimeline::set_playback_time);
+    connect(playback_, &PosePlayback::pose_changed, view_, &PlatformView::set_commanded);
+    connect(undo_, &QUndoStack::cleanChanged, this, &ComposerScreen::update_title);
+    connect(clinic_, &ClinicContext::profile_changed, this, [this] {
+        view_->set_mechanism(clinic_->mechanism());
+        request_check();
+    });
+    connect(clinic_, &ClinicContext::patient_changed, this, [this] {
+        reload_stored_plans();
+        request_check();  // the patient's own range narrows what is allowed
+    });
+    connect(clinic_, &ClinicContext::assessments_changed, this, &ComposerScreen::request_check);
+    find_templates();
+    reload_stored_plans();
+    model_->set_plan(empty_plan());
+    update_title();
+}
+
+QWidget* ComposerScreen::build_file_bar() {
+    auto* bar = new QWidget(this);
+    title_ = new QLabel(bar);
+    title_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
+    templates_ = new QComboBox(bar);
+    templates_->setToolTip(tr("Protocol templates shipped with the console"));
+    auto* start = new QPushButton(tr("Start from template"), bar);
+    auto* blank = new QPushButton(tr("New empty plan"), bar);
+    auto* open = new QPushButton(tr("Open file…"), bar);
+    auto* save = new QPushButton(tr("Save file…"), bar);
+    stored_plans_ = new QComboBox(bar);
+    stored_plans_->setToolTip(tr("Plans saved for this patient"));
+    auto* open_stored = new QPushButton(tr("Open"), bar);
+    auto* save_stored = new QPushButton(tr("Save for patient"), bar);
+    auto* undo = new QPushButton(tr("Undo"), bar);
+    auto* redo = new QPushButton(tr("Redo"), bar);
+    undo->setShortcut(QKeySequence::Undo);
+    redo->setShortcut(QKeySequence::Redo);
+
+    auto* layout = new QHBoxLayout(bar);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(title_, 1);
+    layout->addWidget(templates_);
+    layout->addWidget(start);
+    layout->addWidget(blank);
+    layout->addWidget(open);
+    layout->addWidget(save);
+    layout->addSpacing(12);
+    layout->addWidget(stored_plans_);
+    layout->addWidget(open_stored);
+    layout->addWidget(save_stored);
+    layout->addSpacing(12);
+    layout->addWidget(undo);
+    layout->addWidget(redo);
+
+    auto report = [this](const QString& problem) {
+        if (!problem.isEmpty()) {
+            status_->setText(problem);
+        }
+    };
+    connect(start, &QPushButton::clicked, this,
+            [this, report] { report(start_from_template(templates_->currentIndex())); });
+    connect(blank, &QPushButton::clicked, this, [this] {
+        replace_plan(empty_plan(), tr("New empty plan"));
+        file_path_.clear();
+    });
+    connect(open, &QPushButton::clicked, this, [this, report] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open plan"), QString(), tr("Plans (*.json)"));
+        if (!path.isEmpty()) {
+            report(open_plan_file(path));
+        }
+    });
+    connect(save, &QPushButton::clicked, this, [this, report] {
+        const QString path =
+            QFileDialog::getSaveFileName(this, tr("Save plan"), file_path_, tr("Plans (*.json)"));
+        if (!path.isEmpty()) {
+            report(save_plan_file(path));
+        }
+    });
+    connect(open_stored, &QPushButton::clicked, this, [this, report] {
+        if (stored_plans_->currentIndex() >= 0) {
+            report(open_stored_plan(stored_plans_->currentData().toLongLong()));
+        }
+    });
+    connect(save_stored, &QPushButton::clicked, this, [this, report] { report(save_to_database()); });
+    connect(undo, &QPushButton::clicked, undo_, &QUndoStack::undo);
+    connect(redo, &QPushButton::clicked, undo_, &QUndoStack::redo);
+    connect(undo_, &QUndoStack::canUndoChanged, undo, &QPushButton::setEnabled);
+    connect(undo_, &QUndoStack::canRedoChanged, redo, &QPushButton::setEnabled);
+    connect(undo_, &QUndoStack::undoTextChanged, undo,
+            [undo](const QString& text) { undo->setToolTip(text); });
+    connect(undo_, &QUndoStack::redoTextChanged, redo,
+            [redo](const QString& text) { redo->setToolTip(text); });
+    undo->setEnabled(false);
+    redo->setEnabled(false);
+    return bar;
+}
+
+QWidget* ComposerScreen::build_plan_settings() {
+    auto* box = new QWidget(this);
+    name_ = new QLineEdit(box);
+    rate_ = new QDoubleSpinBox(box);
+    rate_->setRange(10.0, 500.0);
+    rate_->setDecimals(0);
+    rate_->setSuffix(QStringLiteral(" Hz"));
+    rate_->setKeyboardTracking(false);
+    transition_speed_ = new QDoubleSpinBox(box);
+    transition_speed_->setRange(0.5, 60.0);
+    transition_speed_->setSuffix(QStringLiteral("°/s"));
+    transition_speed_->setKeyboardTracking(false);
+    warm_up_ = new QCheckBox(tr("Warm-up"), box);
+    warm_up_repetitions_ = new QSpinBox(box);
+    warm_up_repetitions_->setRange(1, 50);
+    warm_up_repetitions_->setSuffix(tr(" reps"));
+    warm_up_fraction_ = new QDoubleSpinBox(box);
+    warm_up_fraction_->setRange(5.0, 100.0);
+    warm_up_fraction_->setDecimals(0);
+    warm_up_fraction_->setSuffix(tr(" % of range"));
+    warm_up_fraction_->setKeyboardTracking(false);
+
+    auto* layout = new QHBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(new QLabel(tr("Plan name"), box));
+    layout->addWidget(name_, 2);
+    layout->addWidget(new QLabel(tr("Rate"), box));
+    layout->addWidget(rate_);
+    layout->addWidget(new QLabel(tr("Glide speed between exercises"), box));
+    layout->addWidget(transition_speed_);
+    layout->addWidget(warm_up_);
+    layout->addWidget(warm_up_repetitions_);
+    layout->addWidget(warm_up_fraction_);
+    layout->addStretch(1);
+
+    connect(name_, &QLineEdit::editingFinished, this, [this] { edit_plan_settings(QStringLiteral("name")); });
+    connect(rate_, &QDoubleSpinBox::valueChanged, this,
+            [this] { edit_plan_settings(QStringLiteral("rate_hz")); });
+    connect(transition_speed_, &QDoubleSpinBox::valueChanged, this,
+            [this] { edit_plan_settings(QStringLiteral("transition_speed_deg_s")); });
+    connect(warm_up_, &QCheckBox::toggled, this, [this] { edit_plan_settings(QStringLiteral("warm_up")); });
+    connect(warm_up_repetitions_, &QSpinBox::valueChanged, this,
+            [this] { edit_plan_settings(QStringLiteral("warm_up")); });
+    connect(warm_up_fraction_, &QDoubleSpinBox::valueChanged, this,
+            [this] { edit_plan_settings(QStringLiteral("warm_up")); });
+    return box;
+}
+
+QWidget* ComposerScreen::build_exercise_list() {
+    auto* group = new QGroupBox(tr("Exercises"), this);
+    list_ = new QListView(group);
+    list_->setModel(model_);
+    list_->setSelectionMode(QAbstractItemView::SingleSelection);
+    list_->setWordWrap(true);
+    add_ = new QPushButton(tr("Add"), group);
+    duplicate_ = new QPushButton(tr("Duplicate"), group);
+    remove_ = new QPushButton(tr("Remove"), group);
+    up_ = new QPushButton(tr("Up"), group);
+    down_ = new QPushButton(tr("Down"), group);
+    auto* buttons = new QHBoxLayout();
+    for (QPushButton* button : {add_, duplicate_, remove_, up_, down_}) {
+        buttons->addWidget(button);
+    }
+    auto* layout = new QVBoxLayout(group);
+    layout->addWidget(list_, 1);
+    layout->addLayout(buttons);
+    connect(add_, &QPushButton::clicked, this, &ComposerScreen::add_exercise);
+    connect(duplicate_, &QPushButton::clicked, this, &ComposerScreen::duplicate_exercise);
+    connect(remove_, &QPushButton::clicked, this, &ComposerScreen::remove_exercise);
+    connect(up_, &QPushButton::clicked, this, [this] { move_exercise(-1); });
+    connect(down_, &QPushButton::clicked, this, [this] { move_exercise(+1); });
+    connect(list_->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this] {
+        show_current_exercise();
+        update_buttons();
+    });
+    return group;
+}
+
+QWidget* ComposerScreen::build_validation_panel() {
+    auto* group = new QGroupBox(tr("Whole session"), this);
+    status_ = new QLabel(group);
+    status_->setWordWrap(true);
+    timeline_ = new SessionTimeline(group);
+    details_ = new QLabel(group);
+    details_->setWordWrap(true);
+    details_->setTextFormat(Qt::RichText);
+    details_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    details_->setMinimumHeight(70);
+    apply_fix_ = new QPushButton(tr("Apply suggested fix"), group);
+    apply_fix_->setEnabled(false);
+    use_for_run_ = new QPushButton(tr("Use this plan for the run"), group);
+    use_for_run_->setEnabled(false);
+    auto* buttons = new QHBoxLayout();
+    buttons->addWidget(apply_fix_);
+    buttons->addStretch();
+    buttons->addWidget(use_for_run_);
+    auto* layout = new QVBoxLayout(group);
+    layout->addWidget(status_);
+    layout->addWidget(timeline_);
+    layout->addWidget(details_, 1);
+    layout->addLayout(buttons);
+    connect(apply_fix_, &QPushButton::clicked, this, &ComposerScreen::apply_selected_suggestion);
+    connect(use_for_run_, &QPushButton::clicked, this, [this] {
+        clinic_->set_run_plan(model_->plan(), std::nullopt);
+        status_->setText(tr("This plan is now the one the Run screen will play."));
+    });
+    return group;
+}
+
+const sessions::SessionPlan& ComposerScreen::plan() const {
+    return model_->plan();
+}
+
+int ComposerScreen::current_row() const {
+    const QModelIndex index = list_->currentIndex();
+    return index.isValid() ? index.row() : -1;
+}
+
+void ComposerScreen::select_row(int row) {
+    if (row >= 0 && row < model_->exercise_count()) {
+        list_->setCurrentIndex(model_->index(row));
+    } else {
+        list_->setCurrentIndex({});
+    }
+}
+
+bool ComposerScreen::plan_is_valid() const {
+    return checker_->newest_is_valid();
+}
+
+void ComposerScreen::find_templates() {
+    templates_->clear();
+    template_files_.clear();
+    QDir directory(QStringLiteral(":/protocols"));
+    for (const QString& name : directory.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
+        const QString path = directory.filePath(name);
+        QString problem;
+        const QString text = read_text_file(path, &problem);
+        try {
+            const sessions::SessionPlan plan = sessions::parse_plan(text.toStdString());
+            templates_->addItem(QString::fromStdString(plan.name));
+            templates_->setItemData(templates_->count() - 1, QString::fromStdString(plan.source),
+                                    Qt::ToolTipRole);
+            template_files_.append(path);
+        } catch (const std::exception& error) {
+            // A broken template is reported rather than hidden, but it does not stop the others.
+            templates_->addItem(tr("%1 (cannot be read)").arg(name));
+            templates_->setItemData(templates_->count() - 1, QString::fromStdString(error.what()),
+                                    Qt::ToolTipRole);
+            template_files_.append(path);
+        }
+    }
+}
+
+void ComposerScreen::reload_stored_plans() {
+    stored_plans_->clear();
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    stored_plans_->setEnabled(patient.has_value());
+    if (!patient || clinic_->store() == nullptr) {
+        return;
+    }
+    try {
+        for (const sessions::StoredPlan& stored : clinic_->store()->plans(patient->id)) {
+            stored_plans_->addItem(QStringLiteral("%1 (%2)").arg(QString::fromStdString(stored.name),
+                                                                 QString::fromStdString(stored.created_at)),
+                                   QVariant::fromValue<qlonglong>(stored.id));
+        }
+    } catch (const std::exception& error) {
+        status_->setText(
+            tr("The patient's plans cannot be read: %1").arg(QString::fromStdString(error.what())));
+    }
+}
+
+void ComposerScreen::replace_plan(const sessions::SessionPlan& plan, const QString& text) {
+    undo_->push(new ReplacePlanCommand(model_, plan, text));
+    select_row(plan.exercises.empty() ? -1 : 0);
+}
+
+QString ComposerScreen::start_from_template(int template_index) {
+    if (template_index < 0 || template_index >= template_files_.size()) {
+        return tr("Choose a template first.");
+    }
+    QString problem;
+    const QString text = read_text_file(template_files_[template_index], &problem);
+    if (!problem.isEmpty()) {
+        return problem;
+    }
+    try {
+        sessions::SessionPlan plan = sessions::parse_plan(text.toStdString());
+        if (clinic_->patient()) {
+            plan.patient_code = clinic_->patient()->code;
+        }
+        replace_plan(plan, tr("Start from template %1").arg(QString::fromStdString(plan.name)));
+        file_path_.clear();
+    } catch (const std::exception& error) {
+        return tr("The template %1 cannot be used: %2").arg(template_files_[template_index], error.what());
+    }
+    return {};
+}
+
+QString ComposerScreen::open_plan_file(const QString& path) {
+    try {
+        const sessions::SessionPlan plan = sessions::load_plan(path.toStdString());
+        replace_plan(plan, tr("Open %1").arg(QFileInfo(path).fileName()));
+        file_path_ = path;
+        undo_->setClean();
+        update_title();
+    } catch (const std::exception& error) {
+        return tr("%1 cannot be opened: %2").arg(path, QString::fromStdString(error.what()));
+    }
+    return {};
+}
+
+QString ComposerScreen::save_plan_file(const QString& path) {
+    try {
+        sessions::check_plan(model_->plan());
+    } catch (const std::exception& error) {
+        return tr("The plan cannot be saved yet: %1").arg(QString::fromStdString(error.what()));
+    }
+    // Written beside the target first, then renamed over it, so a failed write never loses the old file.
+    const QString temporary = path + QStringLiteral(".saving");
+    {
+        std::ofstream out(temporary.toStdString(), std::ios::binary | std::ios::trunc);
+        out << sessions::plan_to_json(model_->plan());
+        out.close();
+        if (!out) {
+            QFile::remove(temporary);
+            return tr("%1 cannot be written.").arg(path);
+        }
+    }
+    QFile::remove(path);
+    if (!QFile::rename(temporary, path)) {
+        return tr("%1 cannot be written (the plan is in %2).").arg(path, temporary);
+    }
+    file_path_ = path;
+    undo_->setClean();
+    update_title();
+    status_->setText(tr("Saved to %1.").arg(path));
+    return {};
+}
+
+QString ComposerScreen::save_to_database() {
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    if (!patient || clinic_->store() == nullptr) {
+        return tr("Choose a patient on the Patients screen first.");
+    }
+    sessions::SessionPlan plan = model_->plan();
+    plan.patient_code = patient->code;
+    try {
+        sessions::check_plan(plan);
+        const sessions::StoredPlan stored = clinic_->store()->save_plan(plan, patient->id);
+        reload_stored_plans();
+        stored_plans_->setCurrentIndex(stored_plans_->findData(QVariant::fromValue<qlonglong>(stored.id)));
+        status_->setText(tr("Saved for %1.").arg(QString::fromStdString(patient->code)));
+    } catch (const std::exception& error) {
+        return tr("The plan was not saved: %1").arg(QString::fromStdString(error.what()));
+    }
+    return {};
+}
+
+QString ComposerScreen::open_stored_plan(std::int64_t plan_id) {
+    if (clinic_->store() == nullptr) {
+        return tr("No database is open.");
+    }
+    try {
+        const std::optional<sessions::StoredPlan> stored = clinic_->store()->plan(plan_id);
+        if (!stored) {
+            return tr("Plan %1 is not in the database.").arg(plan_id);
+        }
+        replace_plan(sessions::parse_plan(stored->plan_json),
+                     tr("Open %1").arg(QString::fromStdString(stored->name)));
+        file_path_.clear();
+    } catch (const std::exception& error) {
+        return tr("The stored plan cannot be opened: %1").arg(QString::fromStdString(error.what()));
+    }
+    return {};
+}
+
+void ComposerScreen::show_plan_settings() {
+    loading_settings_ = true;
+    const sessions::SessionPlan& plan = model_->plan();
+    name_->setText(QString::fromStdString(plan.name));
+    rate_->setValue(plan.rate_hz);
+    transition_speed_->setValue(plan.transition_speed_deg_s);
+    warm_up_->setChecked(plan.warm_up.has_value());
+    warm_up_repetitions_->setEnabled(plan.warm_up.has_value());
+    warm_up_fraction_->setEnabled(plan.warm_up.has_value());
+    const sessions::WarmUp warm_up = plan.warm_up.value_or(sessions::WarmUp{});
+    warm_up_repetitions_->setValue(warm_up.repetitions);
+    warm_up_fraction_->setValue(warm_up.range_fraction * 100.0);
+    loading_settings_ = false;
+    update_title();
+}
+
+void ComposerScreen::edit_plan_settings(const QString& field) {
+    if (loading_settings_) {
+        return;
+    }
+    sessions::SessionPlan plan = model_->plan();
+    plan.name = name_->text().trimmed().toStdString();
+    plan.rate_hz = rate_->value();
+    plan.transition_speed_deg_s = transition_speed_->value();
+    if (warm_up_->isChecked()) {
+        plan.warm_up = sessions::WarmUp{warm_up_repetitions_->value(), warm_up_fraction_->value() / 100.0};
+    } else {
+        plan.warm_up.reset();
+    }
+    if (plan.name == model_->plan().name && field == QStringLiteral("name")) {
+        return;
+    }
+    const int row = current_row();
+    undo_->push(new ReplacePlanCommand(model_, plan, tr("Change %1").arg(field)));
+    select_row(row);
+}
+
+void ComposerScreen::add_exercise() {
+    const int row = current_row() >= 0 ? current_row() + 1 : model_->exercise_count();
+    undo_->push(new AddExerciseCommand(model_, row, default_exercise(), tr("Add exercise")));
+    select_row(row);
+}
+
+void ComposerScreen::duplicate_exercise() {
+    const int row = current_row();
+    if (row < 0) {
+        return;
+    }
+    undo_->push(new AddExerciseCommand(model_, row + 1, model_->exercise(row),
+                                       tr("Duplicate exercise %1").arg(row + 1)));
+    select_row(row + 1);
+}
+
+void ComposerScreen::remove_exercise() {
+    const int row = current_row();
+    if (row < 0) {
+        return;
+    }
+    undo_->push(new RemoveExerciseCommand(model_, row));
+    select_row(std::min(row, model_->exercise_count() - 1));
+}
+
+void ComposerScreen::move_exercise(int delta) {
+    const int row = current_row();
+    const int target = row + delta;
+    if (row < 0 || target < 0 || target >= model_->exercise_count()) {
+        return;
+    }
+    undo_->push(new MoveExerciseCommand(model_, row, target));
+    select_row(target);
+}
+
+void ComposerScreen::show_current_exercise() {
+    const int row = current_row();
+    editor_->setEnabled(row >= 0);
+    if (row >= 0) {
+        editor_->set_exercise(model_->exercise(row));
+    }
+}
+
+void ComposerScreen::request_check() {
+    sessions::ValidationOptions options;
+    options.patient_range = clinic_->patient_range();
+    checker_->check(model_->plan(), clinic_->profile(), options);
+}
+
+void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
+    selected_violation_ = -1;
+    details_->clear();
+    apply_fix_->setEnabled(false);
+    chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+    if (!check->expanded()) {
+        status_->setText(
+            QStringLiteral("<span style='color:#b00020'>%1</span>").arg(check->error.toHtmlEscaped()));
+        timeline_->set_session(0.0, {}, {});
+        chart_->clear_traces();
+        update_buttons();
+        emit plan_checked(false);
+        return;
+    }
+    QVector<TimelineExercise> exercises;
+    for (const sessions::ExerciseSpan& span : check->exercise_spans) {
+        const auto index = static_cast<std::size_t>(span.exercise_index);
+        const QString label = index < model_->plan().exercises.size()
+                                  ? movement_label(model_->plan().exercises[index].movement)
+                                  : QString();
+        exercises.append(
+            {QStringLiteral("%1. %2").arg(span.exercise_index + 1).arg(label), span.start_s, span.end_s});
+    }
+    QVector<TimelineViolation> violations;
+    for (const sessions::Violation& violation : check->report.violations) {
+        violations.append({violation.start_s, violation.end_s,
+                           QStringLiteral("%1: %2").arg(limit_label(violation.limit),
+                                                        QString::fromStdString(violation.message))});
+    }
+    timeline_->set_session(check->duration_s, exercises, violations);
+    chart_->set_commanded(check->time_s, check->lengths_m);
+    const double position = playback_->position_s();
+    try {
+        playback_->set_samples(check->poses);
+        playback_->seek(std::min(position, playback_->duration_s()));
+    } catch (const std::exception& error) {
+        status_->setText(
+            tr("The 3D view cannot play this plan: %1").arg(QString::fromStdString(error.what())));
+    }
+    const QString summary = tr("%1 long, %2 poses checked in %3 ms.")
+                                .arg(clock_text(check->duration_s))
+                                .arg(check->report.samples_checked)
+                                .arg(check->elapsed_ms, 0, 'f', 0);
+    if (check->report.valid()) {
+        status_->setText(QStringLiteral("<span style='color:#1b5e20'><b>%1</b></span> %2")
+                             .arg(tr("Every pose is valid.").toHtmlEscaped(), summary.toHtmlEscaped()));
+    } else {
+        status_->setText(QStringLiteral("<span style='color:#b00020'><b>%1</b></span> %2")
+                             .arg(tr("%n invalid stretch(es): click a red band to see why.", "",
+                                     static_cast<int>(check->report.violations.size()))
+                                      .toHtmlEscaped(),
+                                  summary.toHtmlEscaped()));
+        select_violation(0);
+    }
+    update_buttons();
+    emit plan_checked(check->report.valid());
+}
+
+void ComposerScreen::select_violation(int index) {
+    const std::shared_ptr<const PlanCheck>& check = checker_->latest();
+    if (!check || index < 0 || index >= static_cast<int>(check->report.violations.size())) {
+        return;
+    }
+    selected_violation_ = index;
+    timeline_->set_selected_violation(index);
+    const sessions::Violation& violation = check->report.violations[static_cast<std::size_t>(index)];
+    details_->setText(talus::ui::violation_details(violation));
+    apply_fix_->setEnabled(violation.suggestion.has_value() &&
+                           check->generation == checker_->newest_generation());
+    playback_->seek(violation.start_s);
+    select_row(violation.exercise_index);
+}
+
+void ComposerScreen::apply_selected_suggestion() {
+    const std::shared_ptr<const PlanCheck>& check = checker_->latest();
+    if (!check || selected_violation_ < 0 ||
+        selected_violation_ >= static_cast<int>(check->report.violations.size())) {
+        return;
+    }
+    const sessions::Violation& violation =
+        check->report.violations[static_cast<std::size_t>(selected_violation_)];
+    if (!violation.suggestion) {
+        return;
+    }
+    try {
+        const int row = current_row();
+        const sessions::SessionPlan fixed = apply_suggestion(model_->plan(), *violation.suggestion);
+        undo_->push(new ReplacePlanCommand(
+            model_, fixed, tr("Apply fix: %1").arg(QString::fromStdString(violation.suggestion->text))));
+        select_row(row);
+    } catch (const std::exception& error) {
+        details_->setText(
+            tr("The suggested fix cannot be applied: %1").arg(QString::fromStdString(error.what())));
+    }
+}
+
+void ComposerScreen::update_buttons() {
+    const int row = current_row();
+    duplicate_->setEnabled(row >= 0);
+    remove_->setEnabled(row >= 0);
+    up_->setEnabled(row > 0);
+    down_->setEnabled(row >= 0 && row + 1 < model_->exercise_count());
+    use_for_run_->setEnabled(plan_is_valid());
+}
+
+void ComposerScreen::update_title() {
+    const QString name = QString::fromStdString(model_->plan().name);
+    title_->setText(undo_->isClean() ? name : name + QStringLiteral(" *"));
+    title_->setToolTip(file_path_);
+}
+
+}  // namespace talus::ui
