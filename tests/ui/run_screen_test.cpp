@@ -1,0 +1,198 @@
+// The run screen on the simulated device: a plan runs to completion and is logged; the emergency stop
+// (button, Space, Esc) halts a run mid-way and keeps what was logged; an invalid plan never moves; a
+// stop returns to neutral; homing works on its own.
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "clinic_fixture.hpp"
+#include "talus/ui/fault_banner.hpp"
+#include "talus/ui/leg_length_chart.hpp"
+#include "talus/ui/run_screen.hpp"
+#include "talus/ui/run_session.hpp"
+#include "ui_test_support.hpp"
+
+using talus::sessions::RunOutcome;
+using talus::ui::RunEnding;
+using talus::ui::RunScreen;
+using talus::ui::test::ClinicFixture;
+
+namespace {
+
+constexpr int kRunTimeoutMs = 120'000;
+// Faster than real time, within what the simulated actuators and the watchdog allow on a loaded machine.
+constexpr double kTimeScale = 4.0;
+
+RunEnding wait_for_ending(QSignalSpy& spy) {
+    if (spy.isEmpty() && !spy.wait(kRunTimeoutMs)) {
+        return {};
+    }
+    return spy.takeFirst().at(0).value<RunEnding>();
+}
+
+bool wait_until_playing(RunScreen& screen) {
+    QElapsedTimer clock;
+    clock.start();
+    while (clock.elapsed() < kRunTimeoutMs) {
+        const auto progress = screen.session()->progress();
+        if (progress && progress->state == talus::device::StreamerState::kPlaying &&
+            progress->plan_time_s > 0.5) {
+            return true;
+        }
+        QTest::qWait(20);
+    }
+    return false;
+}
+
+}  // namespace
+
+class RunScreenTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void runs_a_plan_on_the_simulated_device_to_completion() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("RUN-0001");
+        fixture.clinic.set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
+        RunScreen screen(&fixture.clinic);
+        screen.set_time_scale(kTimeScale);
+        screen.show();
+        QCOMPARE(screen.device_choice(), QStringLiteral("sim"));
+        QVERIFY(screen.start_button()->isEnabled());
+        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY2(screen.banner()->isHidden(), qPrintable(screen.banner()->text()));
+        QVERIFY(screen.session()->running());
+        const RunEnding ending = wait_for_ending(finished);
+        QVERIFY2(ending.outcome == RunOutcome::kCompleted && ending.run_id > 0,
+                 qPrintable(ending.what_happened));
+        QVERIFY(ending.samples_kept > 0);
+        QVERIFY(screen.live_chart()->commanded_point_count() > 0);
+        QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Completed")),
+                 qPrintable(screen.state_label()->text()));
+        const auto runs = fixture.clinic.store()->runs(patient.id);
+        QCOMPARE(runs.size(), std::size_t{1});
+        QVERIFY(runs.front().outcome == RunOutcome::kCompleted);
+        QCOMPARE(runs.front().sample_count, ending.samples_kept);
+        QVERIFY(screen.start_button()->isEnabled());
+    }
+
+    void emergency_stop_by_space_halts_mid_run_and_keeps_the_log() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("RUN-0002");
+        fixture.clinic.set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
+        RunScreen screen(&fixture.clinic);
+        screen.set_time_scale(kTimeScale);
+        screen.show();
+        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(wait_until_playing(screen));
+        QTest::keyClick(&screen, Qt::Key_Space);
+        const RunEnding ending = wait_for_ending(finished);
+        QVERIFY2(ending.outcome == RunOutcome::kEmergencyStop, qPrintable(ending.what_happened));
+        QVERIFY(!screen.banner()->isHidden());
+        QVERIFY2(screen.banner()->text().contains(QStringLiteral("Emergency stop")),
+                 qPrintable(screen.banner()->text()));
+        QVERIFY2(screen.banner()->text().contains(QStringLiteral("Kept")),
+                 qPrintable(screen.banner()->text()));
+        const auto runs = fixture.clinic.store()->runs(patient.id);
+        QCOMPARE(runs.size(), std::size_t{1});
+        QVERIFY(runs.front().outcome == RunOutcome::kEmergencyStop);
+        QVERIFY(runs.front().sample_count > 0);
+        // Far from the whole plan: the stop came mid-run.
+        QVERIFY(runs.front().sample_count < static_cast<std::int64_t>(20 * 4 * 100));
+    }
+
+    void emergency_stop_answers_esc_and_the_button_too() {
+        ClinicFixture fixture;
+        fixture.add_patient("RUN-0003");
+        fixture.clinic.set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
+        RunScreen screen(&fixture.clinic);
+        screen.set_time_scale(kTimeScale);
+        screen.show();
+        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(wait_until_playing(screen));
+        QTest::keyClick(screen.start_button(), Qt::Key_Escape);
+        QCOMPARE(wait_for_ending(finished).outcome, RunOutcome::kEmergencyStop);
+
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(wait_until_playing(screen));
+        QTest::mouseClick(screen.emergency_stop_button(), Qt::LeftButton);
+        QCOMPARE(wait_for_ending(finished).outcome, RunOutcome::kEmergencyStop);
+    }
+
+    void pause_resume_and_stop_end_the_run_as_stopped() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("RUN-0004");
+        fixture.clinic.set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
+        RunScreen screen(&fixture.clinic);
+        screen.set_time_scale(kTimeScale);
+        screen.show();
+        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(wait_until_playing(screen));
+        QTRY_VERIFY(screen.pause_button()->isEnabled());
+        QTest::mouseClick(screen.pause_button(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(screen.resume_button()->isEnabled(), 10'000);
+        QTest::mouseClick(screen.resume_button(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(screen.pause_button()->isEnabled(), 10'000);
+        QTest::mouseClick(screen.stop_button(), Qt::LeftButton);
+        const RunEnding ending = wait_for_ending(finished);
+        QVERIFY2(ending.outcome == RunOutcome::kStopped, qPrintable(ending.what_happened));
+        const auto events = fixture.clinic.store()->events(ending.run_id);
+        bool paused = false;
+        bool resumed = false;
+        for (const auto& stored : events) {
+            paused = paused || stored.event.kind == talus::sessions::EventKind::kPause;
+            resumed = resumed || stored.event.kind == talus::sessions::EventKind::kResume;
+        }
+        QVERIFY(paused && resumed);
+        QVERIFY(fixture.clinic.store()->runs(patient.id).front().outcome == RunOutcome::kStopped);
+    }
+
+    void an_invalid_plan_never_moves_and_says_why() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("RUN-0005");
+        auto plan = talus::ui::test::short_plan(1);
+        plan.exercises[0].to_deg = 70.0;
+        fixture.clinic.set_run_plan(plan, std::nullopt);
+        RunScreen screen(&fixture.clinic);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(!screen.session()->running());
+        QVERIFY(!screen.banner()->isHidden());
+        QVERIFY2(screen.banner()->text().contains(QStringLiteral("not valid")),
+                 qPrintable(screen.banner()->text()));
+        QCOMPARE(fixture.clinic.store()->runs(patient.id).size(), std::size_t{0});
+    }
+
+    void a_device_that_cannot_be_opened_is_a_banner_not_a_crash() {
+        ClinicFixture fixture;
+        fixture.add_patient("RUN-0006");
+        fixture.clinic.set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
+        RunScreen screen(&fixture.clinic);
+        screen.device_box()->setEditText(QStringLiteral("serial:/dev/does-not-exist"));
+        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        if (screen.session()->running()) {
+            // The port is opened on the streamer's thread: the run ends in a device fault, logged.
+            const RunEnding ending = wait_for_ending(finished);
+            QVERIFY(ending.outcome == RunOutcome::kDeviceFault);
+        }
+        QVERIFY(!screen.banner()->isHidden());
+    }
+
+    void homes_the_simulated_device_on_its_own() {
+        ClinicFixture fixture;
+        RunScreen screen(&fixture.clinic);
+        screen.set_time_scale(kTimeScale);
+        QSignalSpy homed(screen.session(), &talus::ui::RunSession::homed);
+        QTest::mouseClick(screen.home_button(), Qt::LeftButton);
+        QVERIFY(homed.wait(30'000));
+        QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Homed")),
+                 qPrintable(screen.state_label()->text()));
+    }
+};
+
+TALUS_UI_SUITE(RunScreenTest);
+#include "run_screen_test.moc"

@@ -1,0 +1,40 @@
+#pragma once
+// A patient's range over time for one movement: the pain-free range of each assessment and the range each
+// run reached (measured when the device reported it), both ends of each, against the date.
+#include <QChartView>
+
+#include "talus/sessions/patient_progress.hpp"
+
+class QDateTimeAxis;
+class QLineSeries;
+class QScatterSeries;
+class QValueAxis;
+
+namespace talus::ui {
+
+class RangeProgressChart : public QChartView {
+    Q_OBJECT
+  public:
+    explicit RangeProgressChart(QWidget* parent = nullptr);
+
+    void set_progress(const sessions::PatientProgress& progress);
+    /// kinematics::Axis: which movement is plotted.
+    void set_axis(int axis);
+    int axis() const { return axis_; }
+    int assessment_count() const { return static_cast<int>(progress_.assessments.size()); }
+    int run_count() const { return static_cast<int>(progress_.runs.size()); }
+
+  private:
+    void redraw();
+
+    sessions::PatientProgress progress_;
+    int axis_ = 1;
+    QLineSeries* assessed_max_;
+    QLineSeries* assessed_min_;
+    QScatterSeries* reached_max_;
+    QScatterSeries* reached_min_;
+    QDateTimeAxis* time_axis_;
+    QValueAxis* angle_axis_;
+};
+
+}  // namespace talus::ui

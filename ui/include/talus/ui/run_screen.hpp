@@ -1,0 +1,88 @@
+#pragma once
+// Running a plan: choose the device (the simulated platform by default, or a serial port), home, start,
+// pause, resume, stop, and a large emergency stop that Space and Esc also trigger from anywhere in the
+// console while the device may move. Live: the commanded and measured pose in 3D, the exercise and
+// repetition, the time left and a plot of the leg lengths. A fault is a banner that says what happened and
+// what was kept. The run is logged through the sessions store.
+#include <optional>
+
+#include <QWidget>
+
+#include "talus/ui/run_session.hpp"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+
+namespace talus::ui {
+
+class ClinicContext;
+class FaultBanner;
+class LegLengthChart;
+class PlatformView;
+
+class RunScreen : public QWidget {
+    Q_OBJECT
+  public:
+    explicit RunScreen(ClinicContext* clinic, QWidget* parent = nullptr);
+
+    RunSession* session() const { return session_; }
+    FaultBanner* banner() const { return banner_; }
+    QComboBox* device_box() const { return device_; }
+    QPushButton* home_button() const { return home_; }
+    QPushButton* start_button() const { return start_; }
+    QPushButton* pause_button() const { return pause_; }
+    QPushButton* resume_button() const { return resume_; }
+    QPushButton* stop_button() const { return stop_; }
+    QPushButton* emergency_stop_button() const { return emergency_stop_; }
+    QLabel* state_label() const { return state_; }
+    QLabel* exercise_label() const { return exercise_; }
+    QLabel* time_left_label() const { return time_left_; }
+    PlatformView* view() const { return view_; }
+    LegLengthChart* live_chart() const { return chart_; }
+    /// Session seconds per wall second for the simulated device (tests play sessions faster).
+    void set_time_scale(double time_scale) { time_scale_ = time_scale; }
+    /// The device text as chosen: "sim" or "serial:PATH".
+    QString device_choice() const;
+
+  protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+  private:
+    QWidget* build_controls();
+    void start_run();
+    void show_plan();
+    void show_state(device::StreamerState state, const QString& why);
+    void show_ending(const RunEnding& ending);
+    void show_live();
+    void refresh_ports();
+    void update_buttons();
+    static QString outcome_state_text(sessions::RunOutcome outcome);
+
+    ClinicContext* clinic_;
+    RunSession* session_;
+    double time_scale_ = 1.0;
+    QTimer* live_timer_;
+    FaultBanner* banner_;
+    QComboBox* device_;
+    QLabel* patient_;
+    QLabel* plan_;
+    QPushButton* home_;
+    QPushButton* start_;
+    QPushButton* pause_;
+    QPushButton* resume_;
+    QPushButton* stop_;
+    QPushButton* emergency_stop_;
+    QLabel* state_;
+    QLabel* exercise_;
+    QLabel* repetition_;
+    QLabel* time_left_;
+    QProgressBar* progress_;
+    PlatformView* view_;
+    LegLengthChart* chart_;
+    std::optional<kinematics::Angles> last_measured_rad_;
+};
+
+}  // namespace talus::ui

@@ -1,0 +1,294 @@
+#include "talus/ui/replay_screen.hpp"
+
+#include <exception>
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "talus/kinematics/pose.hpp"
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/clinical_labels.hpp"
+#include "talus/ui/exercise_wording.hpp"
+#include "talus/ui/leg_length_chart.hpp"
+#include "talus/ui/platform_view.hpp"
+#include "talus/ui/playback_bar.hpp"
+#include "talus/ui/pose_playback.hpp"
+#include "talus/ui/range_progress_chart.hpp"
+#include "talus/ui/run_report.hpp"
+#include "talus/ui/run_wording.hpp"
+#include "talus/ui/timed_pose.hpp"
+
+namespace talus::ui {
+
+namespace {
+QString text_of(const std::exception& error) {
+    return QString::fromStdString(error.what());
+}
+}  // namespace
+
+ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+    playback_ = new PosePlayback(this);
+    view_ = new PlatformView(this);
+    view_->set_mechanism(clinic_->mechanism());
+    playback_bar_ = new PlaybackBar(playback_, this);
+    chart_ = new LegLengthChart(this);
+    progress_chart_ = new RangeProgressChart(this);
+    movement_ = new QComboBox(this);
+    for (const kinematics::Axis axis : {kinematics::kTheta, kinematics::kPhi, kinematics::kPsi}) {
+        movement_->addItem(movement_name(axis), static_cast<int>(axis));
+    }
+    title_ = new QLabel(tr("No run chosen"), this);
+    title_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
+    status_ = new QLabel(this);
+    status_->setWordWrap(true);
+
+    auto* view_column = new QWidget(this);
+    auto* view_layout = new QVBoxLayout(view_column);
+    view_layout->setContentsMargins(0, 0, 0, 0);
+    view_layout->addWidget(title_);
+    view_layout->addWidget(view_, 1);
+    view_layout->addWidget(playback_bar_);
+
+    auto* progress_column = new QWidget(this);
+    auto* progress_layout = new QVBoxLayout(progress_column);
+    progress_layout->setContentsMargins(0, 0, 0, 0);
+    progress_layout->addWidget(movement_);
+    progress_layout->addWidget(progress_chart_, 1);
+
+    auto* top = new QSplitter(Qt::Horizontal, this);
+    top->addWidget(build_run_column());
+    top->addWidget(view_column);
+    top->setStretchFactor(0, 2);
+    top->setStretchFactor(1, 3);
+    auto* bottom = new QSplitter(Qt::Horizontal, this);
+    bottom->addWidget(chart_);
+    bottom->addWidget(progress_column);
+    auto* body = new QSplitter(Qt::Vertical, this);
+    body->addWidget(top);
+    body->addWidget(bottom);
+    body->setStretchFactor(0, 3);
+    body->setStretchFactor(1, 2);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(status_);
+    layout->addWidget(body, 1);
+
+    connect(playback_, &PosePlayback::pose_changed, view_, &PlatformView::set_commanded);
+    connect(playback_, &PosePlayback::measured_changed, view_, &PlatformView::set_measured);
+    connect(movement_, &QComboBox::currentIndexChanged, this,
+            [this] { progress_chart_->set_axis(movement_->currentData().toInt()); });
+    connect(clinic_, &ClinicContext::patient_changed, this, [this] {
+        reload_runs();
+        reload_progress();
+    });
+    connect(clinic_, &ClinicContext::runs_changed, this, [this] {
+        reload_runs();
+        reload_progress();
+    });
+    connect(clinic_, &ClinicContext::assessments_changed, this, &ReplayScreen::reload_progress);
+    connect(clinic_, &ClinicContext::replay_requested, this, [this](std::int64_t run_id) {
+        const QString problem = load_run(run_id);
+        if (!problem.isEmpty()) {
+            report(problem, true);
+        }
+    });
+    connect(clinic_, &ClinicContext::profile_changed, this, [this] {
+        if (!replay_) {
+            view_->set_mechanism(clinic_->mechanism());
+        }
+    });
+    progress_chart_->set_axis(movement_->currentData().toInt());
+    reload_runs();
+    reload_progress();
+}
+
+QWidget* ReplayScreen::build_run_column() {
+    auto* group = new QGroupBox(tr("Runs"), this);
+    runs_ = new QTableWidget(0, 4, group);
+    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Patient"), tr("Plan"), tr("Outcome")});
+    runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    runs_->verticalHeader()->hide();
+    runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    runs_->setSelectionMode(QAbstractItemView::SingleSelection);
+    events_ = new QListWidget(group);
+    events_->setMaximumHeight(120);
+    export_csv_ = new QPushButton(tr("Export run to CSV…"), group);
+    export_pdf_ = new QPushButton(tr("Session report (PDF)…"), group);
+    export_csv_->setEnabled(false);
+    export_pdf_->setEnabled(false);
+    auto* buttons = new QHBoxLayout();
+    buttons->addWidget(export_csv_);
+    buttons->addWidget(export_pdf_);
+    auto* layout = new QVBoxLayout(group);
+    layout->addWidget(runs_, 1);
+    layout->addWidget(new QLabel(tr("Events"), group));
+    layout->addWidget(events_);
+    layout->addLayout(buttons);
+
+    connect(runs_, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row < 0 || runs_->item(row, 0) == nullptr) {
+            return;
+        }
+        const QString problem = load_run(runs_->item(row, 0)->data(Qt::UserRole).toLongLong());
+        if (!problem.isEmpty()) {
+            report(problem, true);
+        }
+    });
+    connect(export_csv_, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export run"), QStringLiteral("run-%1.csv").arg(replay_->run().id), tr("CSV (*.csv)"));
+        if (!path.isEmpty()) {
+            const QString problem = export_csv(path);
+            report(problem.isEmpty() ? tr("Exported to %1.").arg(path) : problem, !problem.isEmpty());
+        }
+    });
+    connect(export_pdf_, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Session report"),
+                                                          QStringLiteral("run-%1.pdf").arg(replay_->run().id),
+                                                          tr("PDF (*.pdf)"));
+        if (!path.isEmpty()) {
+            const QString problem = export_pdf(path);
+            report(problem.isEmpty() ? tr("Report written to %1.").arg(path) : problem, !problem.isEmpty());
+        }
+    });
+    return group;
+}
+
+void ReplayScreen::report(const QString& message, bool problem) {
+    status_->setStyleSheet(problem ? QStringLiteral("color: #b00020;") : QString());
+    status_->setText(message);
+}
+
+void ReplayScreen::reload_runs() {
+    if (clinic_->store() == nullptr) {
+        runs_->setRowCount(0);
+        return;
+    }
+    std::vector<sessions::RunRecord> runs;
+    try {
+        const std::optional<sessions::Patient>& patient = clinic_->patient();
+        runs = clinic_->store()->runs(patient ? std::optional<std::int64_t>(patient->id) : std::nullopt);
+    } catch (const std::exception& error) {
+        report(tr("The runs cannot be read: %1").arg(text_of(error)), true);
+        return;
+    }
+    const QSignalBlocker blocker(runs_);
+    runs_->setRowCount(static_cast<int>(runs.size()));
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        const sessions::RunRecord& run = runs[i];
+        const int row = static_cast<int>(i);
+        auto* started = new QTableWidgetItem(iso_to_local_text(run.started_at));
+        started->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(run.id));
+        runs_->setItem(row, 0, started);
+        runs_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(run.patient_code)));
+        runs_->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(run.plan_name)));
+        runs_->setItem(row, 3, new QTableWidgetItem(outcome_label(run.outcome)));
+        if (replay_ && replay_->run().id == run.id) {
+            runs_->setCurrentCell(row, 0);
+        }
+    }
+}
+
+void ReplayScreen::reload_progress() {
+    progress_.reset();
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    if (patient && clinic_->store() != nullptr) {
+        try {
+            progress_ = sessions::patient_progress(*clinic_->store(), patient->id);
+        } catch (const std::exception& error) {
+            report(tr("The patient's progress cannot be read: %1").arg(text_of(error)), true);
+        }
+    }
+    progress_chart_->set_progress(progress_.value_or(sessions::PatientProgress{}));
+}
+
+QString ReplayScreen::load_run(std::int64_t run_id) {
+    if (clinic_->store() == nullptr) {
+        return tr("No database is open.");
+    }
+    std::unique_ptr<sessions::RunReplay> loaded;
+    std::vector<TimedPose> poses;
+    try {
+        loaded = std::make_unique<sessions::RunReplay>(sessions::RunReplay::load(*clinic_->store(), run_id));
+        poses = timed_poses(*loaded);
+        playback_->set_samples(poses);
+    } catch (const std::exception& error) {
+        return tr("Run %1 cannot be replayed: %2").arg(run_id).arg(text_of(error));
+    }
+    replay_ = std::move(loaded);
+    // The run is shown on the device it ran on, whatever profile is in use today.
+    view_->set_mechanism(kinematics::make_mechanism(replay_->profile()));
+    playback_->seek(0.0);
+
+    std::vector<double> commanded_time, measured_time;
+    std::vector<kinematics::LegLengths> commanded, measured;
+    for (const sessions::ReplaySample& sample : replay_->samples()) {
+        commanded_time.push_back(sample.commanded.t_s);
+        commanded.push_back(sample.commanded.lengths_m);
+        if (sample.measured_lengths_m) {
+            measured_time.push_back(sample.commanded.t_s);
+            measured.push_back(*sample.measured_lengths_m);
+        }
+    }
+    chart_->set_stroke_limits(replay_->profile().stroke_min_m, replay_->profile().stroke_max_m);
+    chart_->set_commanded(commanded_time, commanded);
+    chart_->set_measured(measured_time, measured);
+
+    events_->clear();
+    for (const sessions::StoredEvent& stored : replay_->events()) {
+        events_->addItem(QStringLiteral("%1  %2  %3")
+                             .arg(clock_text(stored.event.t_s), event_label(stored.event.kind),
+                                  QString::fromStdString(stored.event.message)));
+    }
+    const sessions::RunRecord& run = replay_->run();
+    title_->setText(tr("Run %1: %2, %3, %4")
+                        .arg(run.id)
+                        .arg(QString::fromStdString(run.plan_name), iso_to_local_text(run.started_at),
+                             outcome_label(run.outcome)));
+    report(tr("%1 samples, %2 measured, %3 long.")
+               .arg(replay_->samples().size())
+               .arg(measured.size())
+               .arg(clock_text(replay_->duration_s())),
+           false);
+    export_csv_->setEnabled(true);
+    export_pdf_->setEnabled(true);
+    return {};
+}
+
+QString ReplayScreen::export_csv(const QString& path) const {
+    if (!replay_) {
+        return tr("Choose a run first.");
+    }
+    try {
+        sessions::export_replay_csv(*replay_, path.toStdString());
+    } catch (const std::exception& error) {
+        return tr("The run was not exported: %1").arg(text_of(error));
+    }
+    return {};
+}
+
+QString ReplayScreen::export_pdf(const QString& path) const {
+    if (!replay_) {
+        return tr("Choose a run first.");
+    }
+    std::optional<sessions::PatientProgress> progress;
+    if (clinic_->store() != nullptr) {
+        try {
+            progress = sessions::patient_progress(*clinic_->store(), replay_->run().patient_id);
+        } catch (const std::exception&) {
+            // The report is still worth having without the progress section; it says so by leaving it out.
+        }
+    }
+    return write_run_report_pdf(path, *replay_, progress);
+}
+
+}  // namespace talus::ui

@@ -1,0 +1,361 @@
+#include "talus/ui/run_screen.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSerialPortInfo>
+#include <QSplitter>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "talus/device/streamer_state.hpp"
+#include "talus/kinematics/forward_kinematics.hpp"
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/exercise_wording.hpp"
+#include "talus/ui/fault_banner.hpp"
+#include "talus/ui/leg_length_chart.hpp"
+#include "talus/ui/platform_view.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+constexpr int kLiveRefreshMs = 33;  // 30 updates a second: smooth enough, light on a shared machine
+
+QString state_text(device::StreamerState state) {
+    using device::StreamerState;
+    switch (state) {
+        case StreamerState::kIdle:
+            return RunScreen::tr("Ready");
+        case StreamerState::kConnecting:
+            return RunScreen::tr("Connecting to the device…");
+        case StreamerState::kHoming:
+            return RunScreen::tr("Homing…");
+        case StreamerState::kLeadIn:
+            return RunScreen::tr("Moving to the first pose…");
+        case StreamerState::kPlaying:
+            return RunScreen::tr("Running");
+        case StreamerState::kPausing:
+            return RunScreen::tr("Pausing…");
+        case StreamerState::kPaused:
+            return RunScreen::tr("Paused");
+        case StreamerState::kResuming:
+            return RunScreen::tr("Resuming…");
+        case StreamerState::kStopping:
+            return RunScreen::tr("Stopping: returning to neutral…");
+        case StreamerState::kFinished:
+            return RunScreen::tr("Finished");
+    }
+    return {};
+}
+
+Eigen::Vector3d degrees_of(const kinematics::Angles& radians) {
+    return radians * (180.0 / std::numbers::pi);
+}
+
+}  // namespace
+
+RunScreen::RunScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+    session_ = new RunSession(this);
+    live_timer_ = new QTimer(this);
+    live_timer_->setInterval(kLiveRefreshMs);
+    banner_ = new FaultBanner(this);
+    view_ = new PlatformView(this);
+    view_->set_mechanism(clinic_->mechanism());
+    chart_ = new LegLengthChart(this);
+    chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+
+    auto* live = new QSplitter(Qt::Horizontal, this);
+    live->addWidget(view_);
+    live->addWidget(chart_);
+    live->setStretchFactor(0, 1);
+    live->setStretchFactor(1, 1);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(banner_);
+    layout->addWidget(build_controls());
+    layout->addWidget(live, 1);
+
+    connect(session_, &RunSession::state_changed, this, &RunScreen::show_state);
+    connect(session_, &RunSession::finished, this, &RunScreen::show_ending);
+    connect(session_, &RunSession::homed, this, [this](const QString& firmware) {
+        state_->setText(tr("Homed (%1). Ready to start.").arg(firmware));
+        update_buttons();
+    });
+    connect(session_, &RunSession::home_failed, this, [this](const QString& why) {
+        banner_->show_fault(tr("Homing failed: %1.").arg(why),
+                            tr("Nothing was recorded; no run was started."));
+        state_->setText(tr("Not homed"));
+        update_buttons();
+    });
+    connect(live_timer_, &QTimer::timeout, this, &RunScreen::show_live);
+    connect(clinic_, &ClinicContext::run_plan_changed, this, &RunScreen::show_plan);
+    connect(clinic_, &ClinicContext::patient_changed, this, &RunScreen::show_plan);
+    connect(clinic_, &ClinicContext::profile_changed, this, [this] {
+        view_->set_mechanism(clinic_->mechanism());
+        chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+    });
+    // The emergency stop must answer Space and Esc whichever screen or widget has the focus.
+    qApp->installEventFilter(this);
+    refresh_ports();
+    show_plan();
+    update_buttons();
+}
+
+QWidget* RunScreen::build_controls() {
+    auto* box = new QWidget(this);
+    device_ = new QComboBox(box);
+    device_->setEditable(true);  // a pseudo-terminal (talus-devsim) is typed as serial:/dev/pts/N
+    device_->setToolTip(tr("sim: the simulated platform; serial:PATH: a controller on a serial port"));
+    auto* refresh = new QPushButton(tr("Find ports"), box);
+    patient_ = new QLabel(box);
+    plan_ = new QLabel(box);
+    plan_->setWordWrap(true);
+    home_ = new QPushButton(tr("Home"), box);
+    start_ = new QPushButton(tr("Start"), box);
+    pause_ = new QPushButton(tr("Pause"), box);
+    resume_ = new QPushButton(tr("Resume"), box);
+    stop_ = new QPushButton(tr("Stop"), box);
+    for (QPushButton* button : {home_, start_, pause_, resume_, stop_}) {
+        button->setMinimumHeight(44);
+        // Space must reach the emergency stop, never "click" whichever button has the focus.
+        button->setFocusPolicy(Qt::NoFocus);
+    }
+    emergency_stop_ = new QPushButton(tr("EMERGENCY STOP\n(Space or Esc)"), box);
+    emergency_stop_->setObjectName(QStringLiteral("emergencyStop"));
+    emergency_stop_->setFocusPolicy(Qt::NoFocus);
+    emergency_stop_->setMinimumSize(240, 96);
+    emergency_stop_->setStyleSheet(QStringLiteral(
+        "#emergencyStop { background: #c62828; color: white; font-size: 16pt; font-weight: bold;"
+        " border: 3px solid #7f0000; border-radius: 8px; }"
+        "#emergencyStop:pressed { background: #8e0000; }"));
+    state_ = new QLabel(tr("Ready"), box);
+    state_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
+    exercise_ = new QLabel(box);
+    repetition_ = new QLabel(box);
+    time_left_ = new QLabel(box);
+    time_left_->setStyleSheet(QStringLiteral("font-size: 14pt;"));
+    progress_ = new QProgressBar(box);
+    progress_->setRange(0, 1000);
+    progress_->setTextVisible(false);
+
+    auto* device_row = new QHBoxLayout();
+    device_row->addWidget(new QLabel(tr("Device"), box));
+    device_row->addWidget(device_, 1);
+    device_row->addWidget(refresh);
+    auto* buttons = new QHBoxLayout();
+    for (QPushButton* button : {home_, start_, pause_, resume_, stop_}) {
+        buttons->addWidget(button);
+    }
+    auto* left = new QVBoxLayout();
+    left->addLayout(device_row);
+    left->addWidget(patient_);
+    left->addWidget(plan_);
+    left->addLayout(buttons);
+    auto* status = new QVBoxLayout();
+    status->addWidget(state_);
+    status->addWidget(exercise_);
+    status->addWidget(repetition_);
+    status->addWidget(time_left_);
+    status->addWidget(progress_);
+    auto* layout = new QHBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addLayout(left, 3);
+    layout->addLayout(status, 2);
+    layout->addWidget(emergency_stop_);
+
+    connect(refresh, &QPushButton::clicked, this, &RunScreen::refresh_ports);
+    connect(home_, &QPushButton::clicked, this, [this] {
+        banner_->hide();
+        const QString problem = session_->home(device_choice(), clinic_->profile(), time_scale_);
+        if (!problem.isEmpty()) {
+            banner_->show_fault(problem, tr("Nothing was recorded; no run was started."));
+        } else {
+            state_->setText(tr("Homing…"));
+        }
+        update_buttons();
+    });
+    connect(start_, &QPushButton::clicked, this, &RunScreen::start_run);
+    connect(pause_, &QPushButton::clicked, session_, &RunSession::pause);
+    connect(resume_, &QPushButton::clicked, session_, &RunSession::resume);
+    connect(stop_, &QPushButton::clicked, session_, &RunSession::stop);
+    connect(emergency_stop_, &QPushButton::pressed, session_, &RunSession::emergency_stop);
+    return box;
+}
+
+QString RunScreen::device_choice() const {
+    const QString text = device_->currentText().trimmed();
+    return text.isEmpty() ? QStringLiteral("sim") : text;
+}
+
+void RunScreen::refresh_ports() {
+    const QString chosen = device_->currentText();
+    device_->clear();
+    device_->addItem(QStringLiteral("sim"));
+    device_->setItemData(0, tr("The simulated platform"), Qt::ToolTipRole);
+    for (const QSerialPortInfo& port : QSerialPortInfo::availablePorts()) {
+        device_->addItem(QStringLiteral("serial:") + port.systemLocation());
+        device_->setItemData(device_->count() - 1, port.description(), Qt::ToolTipRole);
+    }
+    const int index = device_->findText(chosen);
+    device_->setCurrentIndex(index >= 0 ? index : 0);
+}
+
+void RunScreen::show_plan() {
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    patient_->setText(
+        patient ? tr("Patient: %1 %2")
+                      .arg(QString::fromStdString(patient->code), QString::fromStdString(patient->name))
+                : tr("Patient: none chosen (choose one on the Patients screen)"));
+    const std::optional<sessions::SessionPlan>& plan = clinic_->run_plan();
+    plan_->setText(plan ? tr("Plan: %1, %2 exercises, %3")
+                              .arg(QString::fromStdString(plan->name))
+                              .arg(plan->exercises.size())
+                              .arg(clock_text(sessions::plan_duration_s(*plan)))
+                        : tr("Plan: none (compose one and press \"Use this plan for the run\")"));
+    update_buttons();
+}
+
+void RunScreen::start_run() {
+    banner_->hide();
+    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    const std::optional<sessions::SessionPlan>& plan = clinic_->run_plan();
+    if (!patient || !plan) {
+        banner_->show_notice(tr("Choose a patient and a plan first."));
+        return;
+    }
+    RunSetup setup;
+    setup.store = clinic_->store();
+    setup.database_path = clinic_->database_path();
+    setup.patient = *patient;
+    setup.plan = *plan;
+    setup.plan_id = clinic_->run_plan_id();
+    setup.profile = clinic_->profile();
+    setup.validation.patient_range = clinic_->patient_range();
+    setup.device = device_choice();
+    setup.time_scale = time_scale_;
+    const QString problem = session_->start(setup);
+    if (!problem.isEmpty()) {
+        banner_->show_fault(problem, tr("Nothing moved and nothing was recorded."));
+        update_buttons();
+        return;
+    }
+    chart_->clear_traces();
+    last_measured_rad_.reset();
+    live_timer_->start();
+    clinic_->notify_runs_changed();
+    update_buttons();
+}
+
+void RunScreen::show_state(device::StreamerState state, const QString& why) {
+    state_->setText(why.isEmpty() ? state_text(state) : tr("%1 (%2)").arg(state_text(state), why));
+    update_buttons();
+}
+
+void RunScreen::show_ending(const RunEnding& ending) {
+    live_timer_->stop();
+    show_live();
+    state_->setText(outcome_state_text(ending.outcome));
+    if (ending.outcome == sessions::RunOutcome::kDeviceFault ||
+        ending.outcome == sessions::RunOutcome::kEmergencyStop) {
+        banner_->show_fault(ending.what_happened, ending.what_was_kept);
+    } else {
+        banner_->show_notice(ending.what_happened + QLatin1Char(' ') + ending.what_was_kept);
+    }
+    if (ending.outcome == sessions::RunOutcome::kCompleted) {
+        progress_->setValue(progress_->maximum());
+        time_left_->setText(tr("Time left: 0:00"));
+    }
+    clinic_->notify_runs_changed();
+    update_buttons();
+}
+
+QString RunScreen::outcome_state_text(sessions::RunOutcome outcome) {
+    switch (outcome) {
+        case sessions::RunOutcome::kCompleted:
+            return tr("Completed");
+        case sessions::RunOutcome::kStopped:
+            return tr("Stopped");
+        case sessions::RunOutcome::kEmergencyStop:
+            return tr("EMERGENCY STOP");
+        case sessions::RunOutcome::kDeviceFault:
+            return tr("DEVICE FAULT");
+    }
+    return {};
+}
+
+void RunScreen::show_live() {
+    const std::optional<device::StreamProgress> progress = session_->progress();
+    const sessions::Trajectory& trajectory = session_->trajectory();
+    if (!progress || trajectory.samples.empty()) {
+        return;
+    }
+    const auto index =
+        static_cast<std::size_t>(std::clamp<long>(std::lround(progress->plan_time_s * trajectory.rate_hz), 0,
+                                                  static_cast<long>(trajectory.samples.size()) - 1));
+    const sessions::TrajectorySample& commanded = trajectory.samples[index];
+    view_->set_commanded(degrees_of(commanded.angles_rad));
+    std::optional<Eigen::Vector3d> measured_deg;
+    if (progress->measured_m) {
+        kinematics::ForwardKinematicsOptions options;
+        options.initial_angles_rad = last_measured_rad_.value_or(commanded.angles_rad);
+        const kinematics::ForwardKinematicsResult solved =
+            kinematics::forward_kinematics(clinic_->mechanism(), *progress->measured_m, options);
+        if (solved.converged) {
+            last_measured_rad_ = solved.angles_rad;
+            measured_deg = degrees_of(solved.angles_rad);
+        }
+    }
+    view_->set_measured(measured_deg);
+    chart_->append_live(progress->run_time_s, commanded.lengths_m, progress->measured_m);
+
+    const sessions::SessionPlan& plan = *clinic_->run_plan();
+    const int exercise = commanded.exercise_index;
+    const QString name = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
+                             ? exercise_summary(plan.exercises[static_cast<std::size_t>(exercise)])
+                             : QString();
+    exercise_->setText(tr("Exercise %1 of %2: %3").arg(exercise + 1).arg(plan.exercises.size()).arg(name));
+    const int repetitions = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
+                                ? plan.exercises[static_cast<std::size_t>(exercise)].repetitions
+                                : 0;
+    repetition_->setText(commanded.repetition >= 0
+                             ? tr("Repetition %1 of %2").arg(commanded.repetition + 1).arg(repetitions)
+                             : tr("Between repetitions"));
+    time_left_->setText(
+        tr("Time left: %1").arg(clock_text(progress->plan_duration_s - progress->plan_time_s)));
+    progress_->setValue(static_cast<int>(std::lround(progress->fraction() * progress_->maximum())));
+}
+
+void RunScreen::update_buttons() {
+    using device::StreamerState;
+    const bool running = session_->running();
+    const StreamerState state = session_->state();
+    const bool ready = clinic_->patient().has_value() && clinic_->run_plan().has_value();
+    device_->setEnabled(!session_->device_active());
+    home_->setEnabled(!session_->device_active());
+    start_->setEnabled(!session_->device_active() && ready);
+    pause_->setEnabled(running && (state == StreamerState::kPlaying || state == StreamerState::kResuming));
+    resume_->setEnabled(running && (state == StreamerState::kPaused || state == StreamerState::kPausing));
+    stop_->setEnabled(running && state != StreamerState::kStopping);
+}
+
+bool RunScreen::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::KeyPress && session_->device_active()) {
+        const auto* key = static_cast<QKeyEvent*>(event);
+        if (key->key() == Qt::Key_Space || key->key() == Qt::Key_Escape) {
+            session_->emergency_stop();
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+}  // namespace talus::ui

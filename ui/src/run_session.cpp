@@ -1,0 +1,275 @@
+#include "talus/ui/run_session.hpp"
+
+#include <exception>
+
+#include <QDateTime>
+
+#include "talus/device/device_choice.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/sessions/plan_json.hpp"
+#include "talus/ui/exercise_wording.hpp"
+#include "talus/ui/run_wording.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+constexpr int kHomingPollMs = 20;
+constexpr double kHomingTimeoutS = 60.0;
+
+QString text_of(const std::exception& error) {
+    return QString::fromStdString(error.what());
+}
+
+double wall_seconds() {
+    return QDateTime::currentMSecsSinceEpoch() / 1000.0;
+}
+
+}  // namespace
+
+RunSession::RunSession(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<talus::device::StreamerState>();
+    homing_timer_.setInterval(kHomingPollMs);
+    connect(&homing_timer_, &QTimer::timeout, this, &RunSession::poll_homing);
+}
+
+RunSession::~RunSession() {
+    if (streamer_) {
+        streamer_->emergency_stop();
+        streamer_.reset();  // waits for the streamer's thread
+    }
+    if (homing()) {
+        driver_->emergency_stop();
+    }
+    if (writer_) {
+        writer_->close();
+    }
+}
+
+QString RunSession::start(const RunSetup& setup) {
+    if (device_active()) {
+        return tr("The device is busy: wait for it or press the emergency stop.");
+    }
+    if (setup.store == nullptr) {
+        return tr("No database is open: the run could not be logged, so it does not start.");
+    }
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(setup.profile);
+    sessions::Trajectory trajectory;
+    try {
+        trajectory = sessions::expand_plan(setup.plan, mechanism);
+        const sessions::ValidationReport report =
+            sessions::validate_trajectory(setup.plan, trajectory, setup.profile, mechanism, setup.validation);
+        if (!report.valid()) {
+            return tr("The plan is not valid for this patient and device (%n invalid stretch(es), the first: "
+                      "%1). "
+                      "Fix it in the composer; nothing moved.",
+                      "", static_cast<int>(report.violations.size()))
+                .arg(QString::fromStdString(report.violations.front().message));
+        }
+    } catch (const std::exception& error) {
+        return tr("The plan cannot be played: %1").arg(text_of(error));
+    }
+    std::unique_ptr<device::Driver> driver;
+    try {
+        driver = device::make_driver(setup.device.toStdString(), mechanism, setup.time_scale);
+    } catch (const std::exception& error) {
+        return tr("The device cannot be used: %1").arg(text_of(error));
+    }
+    sessions::SessionPlan plan = setup.plan;
+    plan.patient_code = setup.patient.code;
+    sessions::RunRecord run;
+    try {
+        run = setup.store->begin_run(
+            sessions::NewRun{setup.patient.id, setup.plan_id, sessions::plan_to_json(plan),
+                             kinematics::device_profile_to_json(setup.profile), driver->name()});
+        writer_ = std::make_unique<sessions::SampleWriter>(setup.database_path.toStdString(), run.id);
+    } catch (const std::exception& error) {
+        return tr("The run could not be opened in the database, so it does not start: %1")
+            .arg(text_of(error));
+    }
+    store_ = setup.store;
+    run_id_ = run.id;
+    trajectory_ = trajectory;
+    driver_ = std::move(driver);
+
+    device::StreamerOptions options;
+    options.time_scale = setup.time_scale;
+    device::StreamerCallbacks callbacks;
+    // The streamer calls these on its own thread; the work is done here, on the GUI thread.
+    callbacks.on_state = [this](device::StreamerState state, const std::string& why) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, state, why = QString::fromStdString(why)] {
+                state_ = state;
+                emit state_changed(state, why);
+            },
+            Qt::QueuedConnection);
+    };
+    callbacks.on_finished = [this](const device::StreamOutcome& outcome) {
+        QMetaObject::invokeMethod(
+            this, [this, outcome] { on_finished(outcome); }, Qt::QueuedConnection);
+    };
+    streamer_ = std::make_unique<device::Streamer>(*driver_, std::move(trajectory), *writer_, options,
+                                                   std::move(callbacks));
+    state_ = device::StreamerState::kConnecting;
+    streamer_->start();
+    emit state_changed(state_, {});
+    return {};
+}
+
+void RunSession::on_finished(const device::StreamOutcome& outcome) {
+    if (!streamer_) {
+        return;
+    }
+    streamer_->wait();
+    streamer_.reset();
+    RunEnding ending;
+    ending.run_id = run_id_.value_or(0);
+    ending.outcome = outcome.outcome;
+    QString log_problem;
+    if (!writer_->flush()) {
+        log_problem = QString::fromStdString(writer_->error().value_or("unknown error"));
+    }
+    writer_->close();
+    writer_.reset();
+    driver_.reset();
+    try {
+        store_->finish_run(ending.run_id, outcome.outcome);
+        ending.samples_kept = store_->sample_count(ending.run_id);
+    } catch (const std::exception& error) {
+        log_problem = text_of(error);
+    }
+    const QString at = clock_text(outcome.progress.plan_time_s);
+    const QString reason = QString::fromStdString(outcome.reason);
+    switch (outcome.outcome) {
+        case sessions::RunOutcome::kCompleted:
+            ending.what_happened = tr("The session is complete.");
+            break;
+        case sessions::RunOutcome::kStopped:
+            ending.what_happened =
+                tr("Stopped at %1 of the plan; the platform went back to neutral.").arg(at);
+            break;
+        case sessions::RunOutcome::kEmergencyStop:
+            ending.what_happened =
+                tr("Emergency stop at %1 of the plan: the platform halted where it was.").arg(at);
+            break;
+        case sessions::RunOutcome::kDeviceFault:
+            ending.what_happened =
+                tr("Device fault at %1 of the plan: %2. The platform was halted.").arg(at, reason);
+            break;
+    }
+    ending.what_was_kept =
+        log_problem.isEmpty()
+            ? tr("Kept: run %1 with %2 samples and every event, saved as \"%3\"; it can be replayed.")
+                  .arg(ending.run_id)
+                  .arg(ending.samples_kept)
+                  .arg(outcome_label(outcome.outcome))
+            : tr("The log of run %1 is incomplete: %2. What was written before is kept.")
+                  .arg(ending.run_id)
+                  .arg(log_problem);
+    state_ = device::StreamerState::kFinished;
+    emit finished(ending);
+}
+
+QString RunSession::home(const QString& device, const kinematics::DeviceProfile& profile, double time_scale) {
+    if (device_active()) {
+        return tr("The device is busy.");
+    }
+    try {
+        driver_ = device::make_driver(device.toStdString(), kinematics::make_mechanism(profile), time_scale);
+        driver_->connect();
+        driver_->reset_faults();
+        driver_->home();
+    } catch (const std::exception& error) {
+        if (driver_) {
+            driver_->emergency_stop();
+            driver_->disconnect();
+        }
+        driver_.reset();
+        return tr("Homing did not start: %1").arg(text_of(error));
+    }
+    homing_started_s_ = wall_seconds();
+    homing_time_scale_ = time_scale;
+    homing_timer_.start();
+    return {};
+}
+
+void RunSession::poll_homing() {
+    try {
+        const device::FeedbackBatch batch = driver_->poll_feedback();
+        if (batch.failure) {
+            end_homing(QString::fromStdString(*batch.failure));
+            return;
+        }
+        for (const device::Feedback& feedback : batch.feedback) {
+            if (device::is_halted(feedback.state)) {
+                end_homing(
+                    tr("the device halted (%1)")
+                        .arg(QString::fromStdString(device::describe_fault_bits(feedback.fault_bits))));
+                return;
+            }
+            if (feedback.state == device::DeviceState::kReady) {
+                end_homing({});
+                return;
+            }
+        }
+        if ((wall_seconds() - homing_started_s_) * homing_time_scale_ > kHomingTimeoutS) {
+            end_homing(tr("the device did not report itself homed within %1 s").arg(kHomingTimeoutS));
+            return;
+        }
+        driver_->heartbeat();  // keeps the device's host watchdog satisfied while it homes
+    } catch (const std::exception& error) {
+        end_homing(text_of(error));
+    }
+}
+
+void RunSession::end_homing(const QString& failure) {
+    homing_timer_.stop();
+    const QString firmware = QString::fromStdString(driver_->capabilities().firmware);
+    if (!failure.isEmpty()) {
+        driver_->emergency_stop();
+    }
+    driver_->disconnect();
+    driver_.reset();
+    if (failure.isEmpty()) {
+        emit homed(firmware);
+    } else {
+        emit home_failed(failure);
+    }
+}
+
+void RunSession::pause() {
+    if (streamer_) {
+        streamer_->pause();
+    }
+}
+
+void RunSession::resume() {
+    if (streamer_) {
+        streamer_->resume();
+    }
+}
+
+void RunSession::stop() {
+    if (streamer_) {
+        streamer_->stop();
+    }
+}
+
+void RunSession::emergency_stop() {
+    if (streamer_) {
+        streamer_->emergency_stop();
+    }
+    if (homing()) {
+        end_homing(tr("emergency stop pressed during homing"));
+    }
+}
+
+std::optional<device::StreamProgress> RunSession::progress() const {
+    if (!streamer_) {
+        return std::nullopt;
+    }
+    return streamer_->progress();
+}
+
+}  // namespace talus::ui
