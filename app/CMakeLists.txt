@@ -18,6 +18,10 @@ add_executable(talus-cli
 )
 target_link_libraries(talus-cli PRIVATE talus_kinematics talus_resources nlohmann_json::nlohmann_json)
 
+# Streaming to a device (device/): talus-cli run, and the simulated platform on a pty.
+target_link_libraries(talus-cli PRIVATE talus_device)
+add_subdirectory(devsim)
+
 if(TALUS_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt)
   add_subdirectory(console)
 endif()

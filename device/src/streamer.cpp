@@ -128,6 +128,9 @@ class Streamer::Run {
             }
             run_time_s_ = static_cast<double>(tick.index) * period_s_;
             note_pacing(tick);
+            // Woken this late, the answers waited for us, not we for them: do not hold that against the
+            // device.
+            judge_lateness_ = tick.woke - tick.deadline < watchdog_.bound() / 2;
             take_feedback(tick.woke);
             if (const std::optional<std::string> error = writer_.error(); error && !log_failure_noted_) {
                 log_failure_noted_ = true;
@@ -185,7 +188,11 @@ class Streamer::Run {
             log_measurement(answered.sample_sequence, feedback.measured_m);
             check_answer(answered, feedback, now);
         }
-        if (is_halted(feedback.state) && !halted_by_us_) {
+        const bool answers_after_reset =
+            !reset_sequence_ ||
+            static_cast<std::int32_t>(feedback.acknowledged_sequence - *reset_sequence_) > 0;
+        if (is_halted(feedback.state) && !halted_by_us_ && state_ != StreamerState::kConnecting &&
+            answers_after_reset) {
             throw_fault("the device halted itself (" + state_name(feedback.state) +
                         ", faults: " + describe_fault_bits(feedback.fault_bits) + ")");
         }
@@ -193,7 +200,7 @@ class Streamer::Run {
 
     void check_answer(const InFlight& answered, const Feedback& feedback, Clock::time_point now) {
         const auto delay = now - answered.sent_at;
-        if (delay > watchdog_.bound()) {
+        if (judge_lateness_ && delay > watchdog_.bound()) {
             throw_fault(
                 format("late feedback: the answer to setpoint %lld came after %.0f ms (the bound is %.0f ms)",
                        static_cast<long long>(answered.sample_sequence), milliseconds(delay),
@@ -335,7 +342,7 @@ class Streamer::Run {
             note("the device reported " + state_name(last_feedback_->state) +
                  " (faults: " + describe_fault_bits(last_feedback_->fault_bits) +
                  ") when connected; cleared for this new run");
-            driver_.reset_faults();
+            reset_sequence_ = driver_.reset_faults();
         }
         home_sequence_ = driver_.home();
         homing_started_s_ = run_time_s_;
@@ -401,7 +408,7 @@ class Streamer::Run {
                 event(EventKind::kNote, "completed");
                 throw RunEnded{RunOutcome::kCompleted, {}};
             }
-            send(last_commanded_);  // hold the last pose until its feedback is in
+            driver_.heartbeat();  // the device holds the last pose; wait for its feedback
             return;
         }
         sessions::TrajectorySample sample = cursor_.at(plan_time_s_);
@@ -515,6 +522,7 @@ class Streamer::Run {
     std::optional<Glide> glide_;
     double glide_started_s_ = 0.0;
     std::uint32_t home_sequence_ = 0;
+    std::optional<std::uint32_t> reset_sequence_;
     double homing_started_s_ = 0.0;
     std::optional<Feedback> last_feedback_;
     sessions::TrajectorySample last_commanded_;
@@ -522,6 +530,7 @@ class Streamer::Run {
     std::deque<InFlight> in_flight_;
     std::int64_t next_sample_sequence_ = 0;
     bool halted_by_us_ = false;
+    bool judge_lateness_ = true;
     bool log_failure_noted_ = false;
     std::string stop_reason_;
     Clock::time_point last_progress_{};
