@@ -1,0 +1,164 @@
+// How fast a 30-minute plan at 100 Hz expands and validates (target: well under 100 ms), and whether the
+// sample writer sustains 1 kHz logging with room to spare.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <unistd.h>
+
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/kinematics/mechanism.hpp"
+#include "talus/resources/embedded_resources.hpp"
+#include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/plan_validation.hpp"
+#include "talus/sessions/sample_writer.hpp"
+#include "talus/sessions/session_store.hpp"
+#include "talus/sessions/trajectory.hpp"
+
+namespace {
+
+using namespace talus;
+
+kinematics::DeviceProfile profile() {
+    kinematics::DeviceProfile loaded =
+        kinematics::parse_device_profile(resources::default_device_profile_json());
+    loaded.platform_joint_offset_deg = 20.0;  // clear of the paper layout's singular neutral pose
+    return loaded;
+}
+
+/// Every movement, repeated until the plan lasts 30 minutes.
+sessions::SessionPlan thirty_minute_plan() {
+    sessions::SessionPlan plan =
+        sessions::parse_plan(R"({"format": "talus-plan", "version": 1, "name": "30 min",
+      "warm_up": {"repetitions": 2, "range_fraction": 0.5}, "exercises": [
+        {"movement": "dorsiflexion", "from_deg": -15, "to_deg": 20, "speed_deg_s": 10, "repetitions": 20,
+         "hold_s": 2, "rest_s": 10},
+        {"movement": "eversion", "from_deg": -8, "to_deg": 15, "speed_deg_s": 8, "repetitions": 20, "hold_s": 2,
+         "rest_s": 10, "profile": "cosine"},
+        {"movement": "abduction", "from_deg": -8, "to_deg": 8, "speed_deg_s": 6, "repetitions": 20, "hold_s": 1,
+         "rest_s": 10, "profile": "trapezoid", "accel_deg_s2": 20},
+        {"movement": "circumduction", "dorsiflexion_deg": [-12, 15], "eversion_deg": [-6, 12], "speed_deg_s": 10,
+         "repetitions": 10, "hold_s": 1, "rest_s": 10}]})");
+    const sessions::SessionPlan block = plan;
+    while (sessions::plan_duration_s(plan) < 1800.0) {
+        plan.exercises.insert(plan.exercises.end(), block.exercises.begin(), block.exercises.end());
+    }
+    return plan;
+}
+
+void BM_ExpandAndValidateThirtyMinutePlan(benchmark::State& state) {
+    const kinematics::DeviceProfile device = profile();
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(device);
+    const sessions::SessionPlan plan = thirty_minute_plan();
+    std::size_t samples = 0;
+    for (auto _ : state) {
+        const sessions::Trajectory trajectory = sessions::expand_plan(plan, mechanism);
+        const sessions::ValidationReport report =
+            sessions::validate_trajectory(plan, trajectory, device, mechanism);
+        samples = report.samples_checked;
+        benchmark::DoNotOptimize(report.violations.data());
+        if (!report.valid()) {
+            state.SkipWithError("the benchmark plan should be valid");
+        }
+    }
+    state.counters["samples"] = static_cast<double>(samples);
+    state.counters["plan_s"] = sessions::plan_duration_s(plan);
+}
+BENCHMARK(BM_ExpandAndValidateThirtyMinutePlan)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_ExpandThirtyMinutePlan(benchmark::State& state) {
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
+    const sessions::SessionPlan plan = thirty_minute_plan();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(sessions::expand_plan(plan, mechanism).samples.data());
+    }
+}
+BENCHMARK(BM_ExpandThirtyMinutePlan)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+
+/// One second of 1 kHz setpoints with feedback, pushed in real time; reports the worst push latency
+/// (what the streamer waits) and how long after the last push everything is committed.
+void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / ("talus-bench-" + std::to_string(::getpid()) + ".sqlite");
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
+    const sessions::Trajectory trajectory = sessions::expand_plan(thirty_minute_plan(), mechanism);
+    double worst_push_us = 0.0;
+    double drain_ms = 0.0;
+    std::int64_t sequence = 0;
+    for (auto _ : state) {
+        std::filesystem::remove(file);
+        sessions::SessionStore store(file);
+        sessions::NewPatient patient;
+        patient.code = "BENCH";
+        const auto run = store.begin_run({store.add_patient(patient).id, std::nullopt,
+                                          sessions::plan_to_json(thirty_minute_plan()),
+                                          kinematics::device_profile_to_json(profile()), "bench"});
+        sessions::SampleWriter writer(file, run.id);
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < 1000; ++i) {
+            sessions::LoggedSample sample;
+            sample.sequence = sequence++;
+            sample.commanded = trajectory.samples[static_cast<std::size_t>(i)];
+            sample.measured_lengths_m = sample.commanded.lengths_m;
+            const auto before = std::chrono::steady_clock::now();
+            writer.push(sample);
+            const auto after = std::chrono::steady_clock::now();
+            worst_push_us =
+                std::max(worst_push_us, std::chrono::duration<double, std::micro>(after - before).count());
+            std::this_thread::sleep_until(start + std::chrono::microseconds(1000 * (i + 1)));
+        }
+        const auto last_push = std::chrono::steady_clock::now();
+        writer.flush();
+        drain_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - last_push).count();
+        if (writer.error() || writer.samples_committed() != 1000) {
+            state.SkipWithError("the writer did not keep up");
+        }
+        sequence = 0;
+    }
+    std::filesystem::remove(file);
+    std::filesystem::remove(file.string() + "-wal");
+    std::filesystem::remove(file.string() + "-shm");
+    state.counters["worst_push_us"] = worst_push_us;
+    state.counters["drain_after_last_push_ms"] = drain_ms;
+}
+BENCHMARK(BM_SustainedLoggingAt1kHz)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+
+/// How many samples per second the writer's thread commits when pushed as fast as possible.
+void BM_WriterThroughput(benchmark::State& state) {
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / ("talus-bench-tp-" + std::to_string(::getpid()) + ".sqlite");
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
+    const sessions::Trajectory trajectory = sessions::expand_plan(thirty_minute_plan(), mechanism);
+    constexpr int kSamples = 20000;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::filesystem::remove(file);
+        sessions::SessionStore store(file);
+        sessions::NewPatient patient;
+        patient.code = "BENCH";
+        const auto run = store.begin_run({store.add_patient(patient).id, std::nullopt,
+                                          sessions::plan_to_json(thirty_minute_plan()),
+                                          kinematics::device_profile_to_json(profile()), "bench"});
+        sessions::SampleWriter writer(file, run.id);
+        state.ResumeTiming();
+        for (int i = 0; i < kSamples; ++i) {
+            sessions::LoggedSample sample;
+            sample.sequence = i;
+            sample.commanded = trajectory.samples[static_cast<std::size_t>(i)];
+            writer.push(sample);
+        }
+        writer.flush();
+    }
+    state.SetItemsProcessed(state.iterations() * kSamples);
+    std::filesystem::remove(file);
+    std::filesystem::remove(file.string() + "-wal");
+    std::filesystem::remove(file.string() + "-shm");
+}
+BENCHMARK(BM_WriterThroughput)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
