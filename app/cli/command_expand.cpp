@@ -1,12 +1,41 @@
-// TEMPORARY: replaced by the sessions/device work; must not survive into a submission.
-#include "commands.hpp"
+// talus-cli expand: the samples a plan expands to, as CSV (degrees and metres).
 #include <ostream>
+
+#include "argument_list.hpp"
+#include "commands.hpp"
+#include "plan_option.hpp"
+#include "profile_option.hpp"
+#include "talus/kinematics/angles.hpp"
+#include "talus/kinematics/mechanism.hpp"
+#include "talus/sessions/trajectory.hpp"
 
 namespace talus::cli {
 
-int run_expand(const std::vector<std::string>&, CommandContext& context) {
-    context.err << "talus-cli expand: not built yet\n";
-    return kBadInput;
+int run_expand(const std::vector<std::string>& words, CommandContext& context) {
+    const ArgumentList arguments(words);
+    arguments.allow_only({"profile", "rate"});
+    sessions::SessionPlan plan = plan_from_positional(arguments);
+    if (const auto rate = arguments.option("rate")) {
+        plan.rate_hz = parse_number(*rate, "--rate");
+        if (plan.rate_hz < 1.0 || plan.rate_hz > 2000.0) {
+            throw UsageError("--rate must be 1..2000 Hz");
+        }
+    }
+    const kinematics::DeviceProfile profile = profile_from_option(arguments);
+    const sessions::Trajectory trajectory = sessions::expand_plan(plan, kinematics::make_mechanism(profile));
+    context.out.precision(10);
+    context.out << "t,psi,theta,phi,l1,l2,l3\n";
+    for (const sessions::TrajectorySample& sample : trajectory.samples) {
+        context.out << sample.t_s;
+        for (int axis = 0; axis < 3; ++axis) {
+            context.out << ',' << kinematics::degrees(sample.angles_rad[axis]);
+        }
+        for (int leg = 0; leg < 3; ++leg) {
+            context.out << ',' << sample.lengths_m[leg];
+        }
+        context.out << '\n';
+    }
+    return kAnswered;
 }
 
 }  // namespace talus::cli

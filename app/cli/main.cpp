@@ -3,6 +3,8 @@
 #include <exception>
 #include <iostream>
 
+#include <QCoreApplication>
+
 #include "argument_list.hpp"
 #include "commands.hpp"
 
@@ -17,10 +19,15 @@ constexpr std::array kCommands{
             talus::cli::run_workspace},
     Command{"singularities", "singularities [--condition-bound K]", talus::cli::run_singularities},
     Command{"rom", "rom [--step DEG]", talus::cli::run_rom},
-    Command{"validate", "validate PLAN [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi]",
+    Command{"validate",
+            "validate PLAN [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi] [--condition-bound K]",
             talus::cli::run_validate},
     Command{"expand", "expand PLAN [--rate HZ]", talus::cli::run_expand},
-    Command{"patients", "patients add --code CODE [...] | patients list  [--db FILE]", talus::cli::run_patients},
+    Command{"patients",
+            "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] | patients list"
+            " | patients assess --code CODE --rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi"
+            " | patients progress --code CODE  [--db FILE]",
+            talus::cli::run_patients},
     Command{"runs", "runs list [--patient CODE] [--db FILE]", talus::cli::run_runs},
     Command{"replay", "replay --run ID [--csv OUT] [--db FILE]", talus::cli::run_replay},
     Command{"run", "run PLAN --patient ID [--device sim|serial:PATH] [--db FILE] [--time-scale K]",
@@ -38,6 +45,8 @@ void print_usage(std::ostream& stream) {
 
 int main(int argc, char** argv) {
     std::ios::sync_with_stdio(false);
+    // QStandardPaths names the user's data directory after the application (--db overrides it).
+    QCoreApplication::setApplicationName("talus");
     if (argc < 2 || std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "help") {
         print_usage(argc < 2 ? std::cerr : std::cout);
         return argc < 2 ? talus::cli::kBadInput : talus::cli::kAnswered;
