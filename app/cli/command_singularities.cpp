@@ -21,27 +21,37 @@ nlohmann::json angle_sets_json(const kinematics::AngleSetAnalysis& analysis) {
                         {"position_determinant", set.position_determinant},
                         {"orientation_determinant", set.orientation_determinant},
                         {"position_singular", set.position_singular},
-                        {"orientation_singular", set.orientation_singular}});
+                        {"orientation_singular", set.orientation_singular},
+                        {"angular_velocity_determinant", set.angular_velocity_determinant},
+                        {"mechanism_singular", set.mechanism_singular}});
     }
     return {{"sets", sets},
             {"distinct_orientations", analysis.orientation_groups},
             {"position", {{"singular_sets", analysis.position_singular_sets},
                           {"singular_orientations", analysis.position_singular_groups}}},
             {"orientation", {{"singular_sets", analysis.orientation_singular_sets},
-                             {"singular_orientations", analysis.orientation_singular_groups}}}};
+                             {"singular_orientations", analysis.orientation_singular_groups}}},
+            {"mechanism", {{"singular_sets", analysis.mechanism_singular_sets},
+                           {"singular_orientations", analysis.mechanism_singular_groups}}}};
 }
 
 nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
 
+// A pose only where one was found: an infinite distance means none on the grid.
+nlohmann::json pose_or_null(double distance_deg, const Eigen::Vector3d& pose_deg) {
+    return std::isfinite(distance_deg) ? vector_json(pose_deg) : nlohmann::json();
+}
+
 nlohmann::json margin_json(const kinematics::SingularityMargin& m) {
-    return {{"condition_bound", m.condition_bound},
+    return {{"jacobian", "angular velocity (free of Euler-angle gimbal lock)"},
+            {"condition_bound", m.condition_bound},
             {"grid_step_deg", m.grid_step_deg},
             {"worst_condition_in_range", finite_or_null(m.worst_condition_in_range)},
             {"worst_pose_deg", vector_json(m.worst_pose_deg)},
             {"distance_to_ill_conditioned_deg", finite_or_null(m.distance_to_ill_conditioned_deg)},
-            {"nearest_ill_conditioned_deg", vector_json(m.nearest_ill_conditioned_deg)},
+            {"nearest_ill_conditioned_deg", pose_or_null(m.distance_to_ill_conditioned_deg, m.nearest_ill_conditioned_deg)},
             {"distance_to_singular_deg", finite_or_null(m.distance_to_singular_deg)},
-            {"nearest_singular_deg", vector_json(m.nearest_singular_deg)},
+            {"nearest_singular_deg", pose_or_null(m.distance_to_singular_deg, m.nearest_singular_deg)},
             {"neutral_abduction_sensitivity_m_per_deg", m.neutral_abduction_sensitivity_m_per_deg}};
 }
 

@@ -1,8 +1,19 @@
 #include "talus/kinematics/device_profile.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace talus::kinematics {
+
+std::vector<double> AngleRange::samples(double step_deg) const {
+    const int steps = span_deg() > 0.0 ? std::max(1, static_cast<int>(std::ceil(span_deg() / step_deg))) : 0;
+    std::vector<double> values{min_deg};
+    for (int s = 1; s <= steps; ++s) {
+        values.push_back(min_deg + span_deg() * s / steps);
+    }
+    return values;
+}
 
 const AngleRange& RangeOfMotion::axis(int index) const {
     switch (index) {

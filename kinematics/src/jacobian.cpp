@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
@@ -32,6 +33,16 @@ LegLengths lengths_with_orientation_jacobian(const Mechanism& mechanism, const P
 Eigen::Matrix3d orientation_jacobian(const Mechanism& mechanism, const Pose& pose) {
     Eigen::Matrix3d jacobian;
     lengths_with_orientation_jacobian(mechanism, pose, jacobian);
+    return jacobian;
+}
+
+Eigen::Matrix3d angular_velocity_jacobian(const Mechanism& mechanism, const Pose& pose) {
+    const Eigen::Matrix3d legs = leg_vectors(mechanism, pose);
+    const Eigen::Matrix3d arms = rotation_matrix(pose.angles_rad) * mechanism.platform_joints_m;
+    Eigen::Matrix3d jacobian;
+    for (int i = 0; i < 3; ++i) {
+        jacobian.row(i) = arms.col(i).cross(legs.col(i).normalized()).transpose();
+    }
     return jacobian;
 }
 

@@ -9,15 +9,6 @@
 namespace talus::kinematics {
 namespace {
 
-std::vector<double> axis_samples(const AngleRange& range, double step_deg) {
-    const int steps = std::max(1, static_cast<int>(std::ceil(range.span_deg() / step_deg)));
-    std::vector<double> values;
-    for (int s = 0; s <= steps; ++s) {
-        values.push_back(range.min_deg + range.span_deg() * s / steps);
-    }
-    return values;
-}
-
 double stroke_spare_m(const Mechanism& mechanism, const LegLengths& lengths) {
     return std::min((lengths.array() - mechanism.stroke_min_m).minCoeff(),
                     (mechanism.stroke_max_m - lengths.array()).minCoeff());
@@ -34,9 +25,9 @@ RangeOfMotionReport check_range_of_motion(const Mechanism& mechanism, const Rang
     report.min_length_m = std::numeric_limits<double>::infinity();
     report.max_length_m = -std::numeric_limits<double>::infinity();
     report.axis_alone_covered = {true, true, true};
-    const std::array<std::vector<double>, 3> values{axis_samples(range.abduction, grid_step_deg),
-                                                    axis_samples(range.dorsiflexion, grid_step_deg),
-                                                    axis_samples(range.eversion, grid_step_deg)};
+    const std::array<std::vector<double>, 3> values{range.abduction.samples(grid_step_deg),
+                                                    range.dorsiflexion.samples(grid_step_deg),
+                                                    range.eversion.samples(grid_step_deg)};
     for (double psi : values[0]) {
         for (double theta : values[1]) {
             for (double phi : values[2]) {

@@ -19,11 +19,8 @@ namespace {
 
 constexpr double kSingularCondition = 1e8;
 
-// det J divided by the product of its row norms (Hadamard's bound): 0 for a singular matrix, +-1 for
-// orthogonal rows, whatever the units or the size of the mechanism.
-double normalised_determinant(const Eigen::Matrix3d& jacobian) {
-    const double bound = jacobian.rowwise().norm().prod();
-    return bound > 0.0 ? jacobian.determinant() / bound : 0.0;
+bool is_singular(const Eigen::Matrix3d& jacobian, double singular_condition) {
+    return !(conditioning(jacobian).condition_number <= singular_condition);
 }
 
 int orientation_group(std::vector<Eigen::Matrix3d>& seen, const Eigen::Matrix3d& rotation) {
@@ -58,7 +55,7 @@ double distance_to_box_deg(const Eigen::Vector3d& pose_deg, const RangeOfMotion&
 
 double condition_at(const Mechanism& mechanism, const Eigen::Vector3d& pose_deg) {
     const Angles angles = angles_from_degrees(pose_deg[0], pose_deg[1], pose_deg[2]);
-    return conditioning(orientation_jacobian(mechanism, device_pose(mechanism, angles))).condition_number;
+    return conditioning(angular_velocity_jacobian(mechanism, device_pose(mechanism, angles))).condition_number;
 }
 
 struct Nearest {
@@ -113,7 +110,7 @@ void search_nearest(const Mechanism& mechanism, const RangeOfMotion& range, doub
 
 }  // namespace
 
-AngleSetAnalysis singular_angle_sets(const Mechanism& mechanism, double determinant_tolerance) {
+AngleSetAnalysis singular_angle_sets(const Mechanism& mechanism, double singular_condition) {
     AngleSetAnalysis analysis;
     std::vector<Eigen::Matrix3d> rotations;
     constexpr std::array<double, 4> kQuarterTurns{0.0, 90.0, 180.0, 270.0};
@@ -123,15 +120,19 @@ AngleSetAnalysis singular_angle_sets(const Mechanism& mechanism, double determin
                 AngleSetSingularity set;
                 set.angles_deg = {psi, theta, phi};
                 const Pose pose = device_pose(mechanism, angles_from_degrees(psi, theta, phi));
-                set.position_determinant = position_jacobian(mechanism, pose).determinant();
-                set.orientation_determinant = orientation_jacobian(mechanism, pose).determinant();
-                set.position_singular =
-                    std::abs(normalised_determinant(position_jacobian(mechanism, pose))) < determinant_tolerance;
-                set.orientation_singular = std::abs(normalised_determinant(orientation_jacobian(mechanism, pose))) <
-                                           determinant_tolerance;
+                const Eigen::Matrix3d position = position_jacobian(mechanism, pose);
+                const Eigen::Matrix3d orientation = orientation_jacobian(mechanism, pose);
+                const Eigen::Matrix3d twist = angular_velocity_jacobian(mechanism, pose);
+                set.position_determinant = position.determinant();
+                set.orientation_determinant = orientation.determinant();
+                set.angular_velocity_determinant = twist.determinant();
+                set.position_singular = is_singular(position, singular_condition);
+                set.orientation_singular = is_singular(orientation, singular_condition);
+                set.mechanism_singular = is_singular(twist, singular_condition);
                 set.orientation_group = orientation_group(rotations, rotation_matrix(pose.angles_rad));
                 analysis.position_singular_sets += set.position_singular;
                 analysis.orientation_singular_sets += set.orientation_singular;
+                analysis.mechanism_singular_sets += set.mechanism_singular;
                 analysis.sets.push_back(set);
             }
         }
@@ -139,6 +140,7 @@ AngleSetAnalysis singular_angle_sets(const Mechanism& mechanism, double determin
     analysis.orientation_groups = static_cast<int>(rotations.size());
     analysis.position_singular_groups = count_groups(analysis.sets, &AngleSetSingularity::position_singular);
     analysis.orientation_singular_groups = count_groups(analysis.sets, &AngleSetSingularity::orientation_singular);
+    analysis.mechanism_singular_groups = count_groups(analysis.sets, &AngleSetSingularity::mechanism_singular);
     return analysis;
 }
 
@@ -148,14 +150,9 @@ SingularityMargin singularity_margin(const Mechanism& mechanism, const RangeOfMo
     margin.condition_bound = condition_bound;
     margin.grid_step_deg = grid_step_deg;
     // Inside the range: every combination on a grid that includes the corners.
-    std::array<std::vector<double>, 3> values;
-    for (int axis = 0; axis < 3; ++axis) {
-        const AngleRange& r = range.axis(axis);
-        const int steps = std::max(1, static_cast<int>(std::ceil(r.span_deg() / grid_step_deg)));
-        for (int s = 0; s <= steps; ++s) {
-            values[axis].push_back(r.min_deg + r.span_deg() * s / steps);
-        }
-    }
+    const std::array<std::vector<double>, 3> values{range.abduction.samples(grid_step_deg),
+                                                    range.dorsiflexion.samples(grid_step_deg),
+                                                    range.eversion.samples(grid_step_deg)};
     for (double psi : values[0]) {
         for (double theta : values[1]) {
             for (double phi : values[2]) {

@@ -3,6 +3,7 @@
 // meant to cover. Value type; see device_profile_json.hpp for the file format.
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace talus::kinematics {
 
@@ -11,6 +12,8 @@ struct AngleRange {
     double max_deg = 0.0;
     bool contains(double value_deg) const { return value_deg >= min_deg && value_deg <= max_deg; }
     double span_deg() const { return max_deg - min_deg; }
+    /// Values from min to max, both included, at most step_deg apart (one value for a zero-width range).
+    std::vector<double> samples(double step_deg) const;
 };
 
 /// The clinical range per movement, in each axis's signed convention (see pose.hpp).

@@ -14,7 +14,7 @@ namespace talus::kinematics {
 
 struct ForwardKinematicsOptions {
     Angles initial_angles_rad = Angles::Zero();  // a good guess (the last pose) makes it faster and safer
-    double tolerance_m = 1e-10;
+    double tolerance_m = 1e-12;
     int max_iterations = 40;
     double max_condition_number = 1e6;
 };

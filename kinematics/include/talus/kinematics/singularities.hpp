@@ -21,6 +21,9 @@ struct AngleSetSingularity {
     double orientation_determinant = 0.0;
     bool position_singular = false;
     bool orientation_singular = false;
+    /// Singular for the angular-velocity Jacobian: the mechanism itself, not the Euler angles, loses control.
+    double angular_velocity_determinant = 0.0;
+    bool mechanism_singular = false;
     int orientation_group = -1;  // sets with the same index give the same rotation matrix
 };
 
@@ -31,15 +34,20 @@ struct AngleSetAnalysis {
     int position_singular_groups = 0;
     int orientation_singular_sets = 0;
     int orientation_singular_groups = 0;
+    int mechanism_singular_sets = 0;
+    int mechanism_singular_groups = 0;
 };
 
-/// |det| below determinant_tolerance (relative to the Jacobian's scale) counts as singular.
-AngleSetAnalysis singular_angle_sets(const Mechanism& mechanism, double determinant_tolerance = 1e-9);
+/// A Jacobian whose condition number exceeds singular_condition (or is infinite) counts as singular: the
+/// determinant alone depends on the units and the size of the mechanism, its ratio to the scale does not.
+AngleSetAnalysis singular_angle_sets(const Mechanism& mechanism, double singular_condition = 1e8);
 
+/// Condition numbers here are of the angular-velocity Jacobian (jacobian.hpp), so that gimbal lock of the
+/// Euler angles at theta = +-90 degrees is not mistaken for a singular mechanism.
 struct SingularityMargin {
     double condition_bound = 0.0;
     double grid_step_deg = 0.0;
-    /// The worst orientation-Jacobian condition number inside the clinical range, and where.
+    /// The worst condition number inside the clinical range, and where.
     double worst_condition_in_range = 0.0;
     Eigen::Vector3d worst_pose_deg = Eigen::Vector3d::Zero();
     /// The nearest pose (Euclidean distance in degrees from the clinical box) whose condition number

@@ -1,0 +1,7 @@
+add_executable(talus_kinematics_bench kinematics_bench.cpp)
+target_compile_definitions(talus_kinematics_bench PRIVATE TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")
+target_link_libraries(talus_kinematics_bench PRIVATE talus_kinematics benchmark::benchmark)
+
+# The search behind paper.json; built on demand (ninja talus_fit_paper_geometry).
+add_executable(talus_fit_paper_geometry EXCLUDE_FROM_ALL fit_paper_geometry.cpp)
+target_link_libraries(talus_fit_paper_geometry PRIVATE talus_kinematics)

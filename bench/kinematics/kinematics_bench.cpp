@@ -1,0 +1,107 @@
+// IK per pose, batch IK, FK per solve and the paper's 150^3 orientational sweep, on the shipped profiles.
+// bench/kinematics/compare_with_numpy runs the sweep here and in NumPy side by side.
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "talus/kinematics/kinematics.hpp"
+
+namespace {
+
+using namespace talus::kinematics;
+
+Mechanism shipped(const char* name) {
+    return make_mechanism(load_device_profile(std::string(TALUS_RESOURCE_DIR) + "/devices/" + name + ".json"));
+}
+
+std::vector<Pose> clinical_poses(const Mechanism& mechanism, int count) {
+    std::mt19937 engine(7);
+    std::uniform_real_distribution<double> psi(-10, 10), theta(-20, 30), phi(-10, 20);
+    std::vector<Pose> poses;
+    for (int i = 0; i < count; ++i) {
+        poses.push_back(device_pose(mechanism, angles_from_degrees(psi(engine), theta(engine), phi(engine))));
+    }
+    return poses;
+}
+
+void BM_InverseKinematicsGeometric(benchmark::State& state) {
+    const Mechanism mechanism = shipped("default");
+    const std::vector<Pose> poses = clinical_poses(mechanism, 1024);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(inverse_kinematics_geometric(mechanism, poses[i++ & 1023]));
+    }
+}
+BENCHMARK(BM_InverseKinematicsGeometric);
+
+void BM_InverseKinematicsScrew(benchmark::State& state) {
+    const Mechanism mechanism = shipped("default");
+    const std::vector<Pose> poses = clinical_poses(mechanism, 1024);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(inverse_kinematics_screw(mechanism, poses[i++ & 1023]));
+    }
+}
+BENCHMARK(BM_InverseKinematicsScrew);
+
+void BM_InverseKinematicsBatch(benchmark::State& state) {
+    const Mechanism mechanism = shipped("default");
+    const std::vector<Pose> poses = clinical_poses(mechanism, static_cast<int>(state.range(0)));
+    std::vector<LegLengths> lengths(poses.size());
+    for (auto _ : state) {
+        inverse_kinematics_batch(mechanism, poses, lengths);
+        benchmark::DoNotOptimize(lengths.data());
+    }
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_InverseKinematicsBatch)->Arg(180000);  // a 30-minute plan at 100 Hz
+
+void BM_ForwardKinematicsFromNeutral(benchmark::State& state) {
+    const Mechanism mechanism = shipped("default");
+    std::vector<LegLengths> lengths;
+    for (const Pose& pose : clinical_poses(mechanism, 1024)) {
+        lengths.push_back(inverse_kinematics_geometric(mechanism, pose));
+    }
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(forward_kinematics(mechanism, lengths[i++ & 1023]));
+    }
+}
+BENCHMARK(BM_ForwardKinematicsFromNeutral);
+
+// What the streamer does: the measured lengths of each sample, from the previous sample's pose.
+void BM_ForwardKinematicsTracking(benchmark::State& state) {
+    const Mechanism mechanism = shipped("default");
+    std::vector<Angles> path;
+    std::vector<LegLengths> lengths;
+    for (int i = 0; i < 1000; ++i) {
+        const double t = i / 100.0;
+        path.push_back(angles_from_degrees(8 * std::sin(t), 25 * std::sin(1.3 * t), 15 * std::cos(0.7 * t)));
+        lengths.push_back(inverse_kinematics_geometric(mechanism, device_pose(mechanism, path.back())));
+    }
+    std::size_t i = 1;
+    ForwardKinematicsOptions options;
+    for (auto _ : state) {
+        options.initial_angles_rad = path[i - 1];
+        benchmark::DoNotOptimize(forward_kinematics(mechanism, lengths[i], options));
+        i = i == 999 ? 1 : i + 1;
+    }
+}
+BENCHMARK(BM_ForwardKinematicsTracking);
+
+void BM_OrientationSweep150(benchmark::State& state) {
+    const Mechanism mechanism = shipped("paper");
+    WorkspaceOptions options;
+    options.threads = static_cast<int>(state.range(0));
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(sweep_workspace(mechanism, options).reachable);
+    }
+    state.SetItemsProcessed(state.iterations() * 150 * 150 * 150);
+}
+BENCHMARK(BM_OrientationSweep150)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

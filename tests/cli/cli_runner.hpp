@@ -1,0 +1,20 @@
+#pragma once
+// Runs the built talus-cli as a child process and captures what a user would see: stdout, stderr and the
+// exit status. The path comes from the TALUS_CLI compile definition (tests/cli/CMakeLists.txt).
+#include <string>
+#include <vector>
+
+namespace talus::testing {
+
+struct CliResult {
+    int exit_status = -1;
+    std::string out;
+    std::string err;
+};
+
+/// words are passed as argv (no shell), so paths with spaces and odd characters arrive intact.
+CliResult run_cli(const std::vector<std::string>& words);
+/// A file under the test's temporary directory with the given content; returns its path.
+std::string write_temp_file(const std::string& name, const std::string& content);
+
+}  // namespace talus::testing
