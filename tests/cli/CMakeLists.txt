@@ -1,0 +1,16 @@
+# talus-cli driven as a user would: a child process, its stdout, stderr and exit status.
+# Each part adds its own test file to talus_cli_tests below.
+add_executable(talus_cli_tests
+  cli_runner.cpp
+  kinematics_cli_test.cpp
+)
+target_compile_definitions(talus_cli_tests PRIVATE
+  TALUS_CLI="$<TARGET_FILE:talus-cli>"
+  TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")
+target_link_libraries(talus_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+add_dependencies(talus_cli_tests talus-cli)
+gtest_discover_tests(talus_cli_tests DISCOVERY_TIMEOUT 60)
+
+# sessions/: validate, expand, patients, runs, replay (the store is filled through the library for replay).
+target_sources(talus_cli_tests PRIVATE sessions_cli_test.cpp)
+target_link_libraries(talus_cli_tests PRIVATE talus_sessions)

@@ -1,0 +1,245 @@
+// talus-cli validate, expand, patients, runs, replay: answers, "no" answers and every bad-input path.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/kinematics/mechanism.hpp"
+#include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/session_store.hpp"
+#include "talus/sessions/trajectory.hpp"
+
+namespace talus::testing {
+namespace {
+
+using nlohmann::json;
+
+const std::string kResources = TALUS_RESOURCE_DIR;
+const std::string kTemplate = kResources + "/protocols/lateral-sprain-2-mobility.json";
+const std::string kPlan = R"({"format": "talus-plan", "version": 1, "name": "cli", "exercises": [
+    {"movement": "dorsiflexion", "from_deg": -10, "to_deg": 15, "speed_deg_s": 10, "repetitions": 2}]})";
+
+void expect_bad_input(const std::vector<std::string>& words, const std::string& named_in_message) {
+    const CliResult result = run_cli(words);
+    EXPECT_EQ(result.exit_status, 2) << result.err;
+    EXPECT_NE(result.err.find(named_in_message), std::string::npos)
+        << "stderr should name '" << named_in_message << "', got: " << result.err;
+    EXPECT_TRUE(result.out.empty()) << result.out;
+}
+
+std::string fresh_db(const std::string& name) {
+    const std::string path = write_temp_file(name, "");
+    std::filesystem::remove(path);
+    return path;
+}
+
+TEST(SessionsCli, ValidateAnswersYesForAShippedTemplate) {
+    const CliResult result = run_cli({"validate", kTemplate});
+    ASSERT_EQ(result.exit_status, 0) << result.err << result.out;
+    const json out = json::parse(result.out);
+    EXPECT_TRUE(out["valid"].get<bool>());
+    EXPECT_GT(out["samples_checked"].get<int>(), 1000);
+}
+
+TEST(SessionsCli, ValidateAnswersNoWithTheViolationsForANarrowPatient) {
+    const std::string plan = write_temp_file("plan.json", kPlan);
+    const CliResult result = run_cli({"validate", plan, "--patient-rom", "-5,5,-5,8,-5,5"});
+    ASSERT_EQ(result.exit_status, 1) << result.err;
+    const json out = json::parse(result.out);
+    EXPECT_FALSE(out["valid"].get<bool>());
+    ASSERT_FALSE(out["violations"].empty());
+    const json& first = out["violations"][0];
+    EXPECT_EQ(first["limit"], "patient_range");
+    EXPECT_EQ(first["axis"], "dorsiflexion");
+    EXPECT_TRUE(first.contains("suggestion"));
+    EXPECT_TRUE(result.err.empty()) << result.err;
+}
+
+TEST(SessionsCli, ValidateBadInput) {
+    const std::string plan = write_temp_file("plan.json", kPlan);
+    expect_bad_input({"validate"}, "which plan");
+    expect_bad_input({"validate", plan, plan}, "one plan file at a time");
+    expect_bad_input({"validate", "/nonexistent/plan.json"}, "/nonexistent/plan.json");
+    expect_bad_input({"validate", write_temp_file("junk.json", "{\"format\": ")}, "not valid JSON");
+    const std::string bad_speed =
+        write_temp_file("bad.json", R"({"format": "talus-plan", "version": 1, "name": "b", "exercises": [
+        {"movement": "eversion", "from_deg": 0, "to_deg": 5, "speed_deg_s": -1}]})");
+    expect_bad_input({"validate", bad_speed}, "bad.json: exercises[0].speed_deg_s");
+    expect_bad_input({"validate", plan, "--patient-rom", "1,2,3"}, "--patient-rom: expected 6");
+    expect_bad_input({"validate", plan, "--patient-rom", "5,-5,0,1,0,1"}, "low end above its high end");
+    expect_bad_input({"validate", plan, "--patient-rom", "a,1,0,1,0,1"}, "not a number");
+    expect_bad_input({"validate", plan, "--condition-bound", "0.5"}, "--condition-bound");
+    expect_bad_input({"validate", plan, "--profile", "/nonexistent/device.json"}, "/nonexistent/device.json");
+    expect_bad_input({"validate", plan, "--patient-range", "1"}, "unknown option --patient-range");
+    expect_bad_input({"validate", plan, "--patient-rom"}, "needs a value");
+}
+
+TEST(SessionsCli, ExpandWritesCsvFromNeutralToNeutral) {
+    const std::string plan = write_temp_file("plan.json", kPlan);
+    const CliResult result = run_cli({"expand", plan, "--rate", "50"});
+    ASSERT_EQ(result.exit_status, 0) << result.err;
+    std::istringstream csv(result.out);
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line, "t,psi,theta,phi,l1,l2,l3");
+    std::getline(csv, line);
+    EXPECT_EQ(line.rfind("0,0,0,0,", 0), 0u) << line;
+    std::string second;
+    std::getline(csv, second);
+    EXPECT_EQ(second.rfind("0.02,", 0), 0u) << second;  // 50 Hz
+    std::string last = second;
+    while (std::getline(csv, line)) {
+        last = line;
+    }
+    EXPECT_NE(last.find(",0,0,0,"), std::string::npos) << last;
+}
+
+TEST(SessionsCli, ExpandBadInput) {
+    const std::string plan = write_temp_file("plan.json", kPlan);
+    expect_bad_input({"expand"}, "which plan");
+    expect_bad_input({"expand", plan, "--rate", "0"}, "--rate must be 1..2000");
+    expect_bad_input({"expand", plan, "--rate", "fast"}, "--rate: 'fast' is not a number");
+    expect_bad_input({"expand", plan, "--rates", "5"}, "unknown option --rates");
+    expect_bad_input({"expand", write_temp_file("e.json", R"({"format": "talus-plan", "version": 1})")},
+                     "name");
+}
+
+TEST(SessionsCli, PatientsAddListAssessAndProgress) {
+    const std::string db = fresh_db("patients.sqlite");
+    const CliResult added = run_cli({"patients", "add", "--code", "P-001", "--name", "Ana", "--birth-year",
+                                     "2001", "--sport", "basketball", "--side", "right", "--db", db});
+    ASSERT_EQ(added.exit_status, 0) << added.err;
+    const json patient = json::parse(added.out);
+    EXPECT_EQ(patient["code"], "P-001");
+    EXPECT_EQ(patient["birth_year"], 2001);
+    EXPECT_EQ(patient["injured_side"], "right");
+    const CliResult listed = run_cli({"patients", "list", "--db", db});
+    ASSERT_EQ(listed.exit_status, 0) << listed.err;
+    EXPECT_EQ(json::parse(listed.out).size(), 1u);
+    const CliResult assessed =
+        run_cli({"patients", "assess", "--code", "P-001", "--rom", "-5,5,-10,12,-3,10", "--db", db});
+    ASSERT_EQ(assessed.exit_status, 0) << assessed.err;
+    EXPECT_EQ(json::parse(assessed.out)["dorsiflexion_deg"][1], 12.0);
+    const CliResult progress = run_cli({"patients", "progress", "--code", "P-001", "--db", db});
+    ASSERT_EQ(progress.exit_status, 0) << progress.err;
+    EXPECT_EQ(json::parse(progress.out)["assessments"].size(), 1u);
+}
+
+TEST(SessionsCli, PatientsBadInput) {
+    const std::string db = fresh_db("patients-bad.sqlite");
+    ASSERT_EQ(run_cli({"patients", "add", "--code", "P-1", "--db", db}).exit_status, 0);
+    expect_bad_input({"patients", "--db", db}, "which action");
+    expect_bad_input({"patients", "remove", "--db", db}, "unknown action 'remove'");
+    expect_bad_input({"patients", "add", "--db", db}, "--code is required");
+    expect_bad_input({"patients", "add", "--code", "P-1", "--db", db}, "'P-1' already exists");
+    expect_bad_input({"patients", "add", "--code", "P-2", "--birth-year", "1850", "--db", db},
+                     "--birth-year");
+    expect_bad_input({"patients", "add", "--code", "P-2", "--birth-year", "old", "--db", db}, "--birth-year");
+    expect_bad_input({"patients", "add", "--code", "P-2", "--side", "both", "--db", db},
+                     "--side must be left or right");
+    expect_bad_input({"patients", "add", "--code", "P-2", "--gender", "x", "--db", db},
+                     "unknown option --gender");
+    expect_bad_input({"patients", "list", "extra", "--db", db}, "unexpected argument 'extra'");
+    expect_bad_input({"patients", "assess", "--code", "P-1", "--db", db}, "--rom");
+    expect_bad_input({"patients", "assess", "--code", "P-1", "--rom", "5,-5,0,1,0,1", "--db", db}, "low end");
+    expect_bad_input({"patients", "assess", "--code", "NOBODY", "--rom", "-5,5,0,1,0,1", "--db", db},
+                     "no patient with code 'NOBODY'");
+    expect_bad_input({"patients", "progress", "--db", db}, "--code is required");
+    // Still exactly one patient: no failed command wrote anything.
+    EXPECT_EQ(json::parse(run_cli({"patients", "list", "--db", db}).out).size(), 1u);
+}
+
+TEST(SessionsCli, DatabaseThatCannotBeUsedIsNamed) {
+    const std::string junk = write_temp_file("junk.sqlite", std::string(8192, 'j'));
+    expect_bad_input({"patients", "list", "--db", junk}, junk);
+    expect_bad_input({"runs", "list", "--db", "/proc/talus-no/such.sqlite"}, "/proc/talus-no/such.sqlite");
+    expect_bad_input({"patients", "list", "--db", ""}, "--db");
+}
+
+TEST(SessionsCli, DefaultDatabaseIsInTheUsersDataDirectory) {
+    const std::filesystem::path home =
+        std::filesystem::path(write_temp_file("xdg-marker", "")).parent_path() / "xdg";
+    std::filesystem::create_directories(home);
+    ::setenv("XDG_DATA_HOME", home.c_str(), 1);
+    const CliResult added = run_cli({"patients", "add", "--code", "DEFAULT-DB"});
+    ::unsetenv("XDG_DATA_HOME");
+    ASSERT_EQ(added.exit_status, 0) << added.err;
+    EXPECT_TRUE(std::filesystem::exists(home / "talus" / "talus.sqlite"));
+}
+
+/// A database with one patient and one finished run of 200 samples, half of them measured.
+std::int64_t database_with_run(const std::string& db) {
+    sessions::SessionStore store(db);
+    sessions::NewPatient new_patient;
+    new_patient.code = "P-9";
+    const sessions::Patient patient = store.add_patient(new_patient);
+    const kinematics::DeviceProfile profile =
+        kinematics::load_device_profile(kResources + "/devices/default.json");
+    const sessions::SessionPlan plan = sessions::parse_plan(kPlan);
+    const sessions::RunRecord run = store.begin_run({patient.id, std::nullopt, sessions::plan_to_json(plan),
+                                                     kinematics::device_profile_to_json(profile), "sim"});
+    const sessions::Trajectory trajectory = sessions::expand_plan(plan, kinematics::make_mechanism(profile));
+    std::vector<sessions::LoggedSample> samples;
+    for (std::int64_t i = 0; i < 200; ++i) {
+        sessions::LoggedSample sample;
+        sample.sequence = i;
+        sample.commanded = trajectory.samples[static_cast<std::size_t>(i)];
+        if (i % 2 == 0) {
+            sample.measured_lengths_m = sample.commanded.lengths_m;
+        }
+        samples.push_back(sample);
+    }
+    store.append(run.id, samples);
+    store.add_event(run.id, {1.0, sessions::EventKind::kNote, "fine"});
+    store.finish_run(run.id, sessions::RunOutcome::kCompleted);
+    return run.id;
+}
+
+TEST(SessionsCli, RunsListAndReplayToCsv) {
+    const std::string db = fresh_db("runs.sqlite");
+    const std::int64_t run_id = database_with_run(db);
+    const CliResult listed = run_cli({"runs", "list", "--patient", "P-9", "--db", db});
+    ASSERT_EQ(listed.exit_status, 0) << listed.err;
+    const json runs = json::parse(listed.out);
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0]["outcome"], "completed");
+    EXPECT_EQ(runs[0]["samples"], 200);
+    const std::string csv = fresh_db("run.csv");
+    const CliResult replayed = run_cli({"replay", "--run", std::to_string(run_id), "--csv", csv, "--db", db});
+    ASSERT_EQ(replayed.exit_status, 0) << replayed.err;
+    const json summary = json::parse(replayed.out);
+    EXPECT_EQ(summary["tracking"]["measured_samples"], 100);
+    EXPECT_NEAR(summary["tracking"]["max_length_error_m"].get<double>(), 0.0, 1e-12);
+    EXPECT_EQ(summary["events"].size(), 1u);
+    std::ifstream file(csv);
+    int lines = 0;
+    for (std::string line; std::getline(file, line);) {
+        ++lines;
+    }
+    EXPECT_EQ(lines, 201);
+}
+
+TEST(SessionsCli, RunsAndReplayBadInput) {
+    const std::string db = fresh_db("runs-bad.sqlite");
+    const std::int64_t run_id = database_with_run(db);
+    expect_bad_input({"runs", "--db", db}, "which action");
+    expect_bad_input({"runs", "show", "--db", db}, "unknown action 'show'");
+    expect_bad_input({"runs", "list", "--patient", "NOBODY", "--db", db}, "no patient with code 'NOBODY'");
+    expect_bad_input({"replay", "--db", db}, "--run ID is required");
+    expect_bad_input({"replay", "--run", "abc", "--db", db}, "--run: 'abc' is not a whole number");
+    expect_bad_input({"replay", "--run", "0", "--db", db}, "--run");
+    expect_bad_input({"replay", "--run", "777", "--db", db}, "no run with id 777");
+    expect_bad_input(
+        {"replay", "--run", std::to_string(run_id), "--csv", "/nonexistent-dir/x.csv", "--db", db},
+        "/nonexistent-dir/x.csv");
+    expect_bad_input({"replay", "7", "--db", db}, "unexpected argument '7'");
+}
+
+}  // namespace
+}  // namespace talus::testing
