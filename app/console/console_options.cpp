@@ -1,0 +1,93 @@
+#include "console_options.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include <QCommandLineParser>
+#include <QSettings>
+
+#include "talus/ui/profile_source.hpp"
+#include "talus/ui/translations.hpp"
+
+namespace talus::console {
+
+namespace {
+
+[[noreturn]] void refuse(const QString& message) {
+    std::fprintf(stderr, "talus: %s\n", qPrintable(message));
+    std::exit(2);
+}
+
+}  // namespace
+
+ConsoleStart prepare_console_start(QCoreApplication& app, const QString& description,
+                                   const QStringList& extra_positional) {
+    QCommandLineParser parser;
+    parser.setApplicationDescription(description);
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption language({QStringLiteral("l"), QStringLiteral("language")},
+                                      QStringLiteral("Language for this start: en or es."),
+                                      QStringLiteral("language"));
+    const QCommandLineOption profile(
+        {QStringLiteral("p"), QStringLiteral("profile")},
+        QStringLiteral("Device profile for this start: builtin:default, builtin:paper or a .json file."),
+        QStringLiteral("profile"));
+    const QCommandLineOption database({QStringLiteral("d"), QStringLiteral("database")},
+                                      QStringLiteral("SQLite database file for this start."),
+                                      QStringLiteral("file"));
+    parser.addOptions({language, profile, database});
+    for (const QString& name : extra_positional) {
+        parser.addPositionalArgument(name, name);
+    }
+    parser.process(app);  // --help and --version exit here
+    if (parser.positionalArguments().size() != extra_positional.size()) {
+        refuse(QStringLiteral("expected %1 argument(s) (%2), got %3; see --help")
+                   .arg(extra_positional.size())
+                   .arg(extra_positional.join(QStringLiteral(", ")))
+                   .arg(parser.positionalArguments().size()));
+    }
+
+    ConsoleStart start;
+    const QSettings store;
+    start.settings = ui::load_console_settings(store);
+    if (parser.isSet(language)) {
+        start.settings.language = parser.value(language);
+        if (!ui::available_languages().contains(start.settings.language)) {
+            refuse(QStringLiteral("--language %1: the console speaks %2")
+                       .arg(start.settings.language, ui::available_languages().join(QStringLiteral(", "))));
+        }
+    }
+    if (parser.isSet(database)) {
+        start.settings.database_path = parser.value(database);
+    }
+    if (parser.isSet(profile)) {
+        start.settings.device_profile = parser.value(profile);
+        try {
+            start.profile = ui::load_profile(start.settings.device_profile);
+        } catch (const std::exception& error) {
+            refuse(QStringLiteral("--profile %1: %2").arg(start.settings.device_profile, error.what()));
+        }
+    } else {
+        try {
+            start.profile = ui::load_profile(start.settings.device_profile);
+        } catch (const std::exception& error) {
+            // A saved profile that stopped loading must not keep the console shut: say so loudly and
+            // start on the built-in one until the therapist chooses again in Settings.
+            start.problem =
+                QCoreApplication::translate(
+                    "talus::console",
+                    "The saved device profile %1 cannot be used (%2). The console uses the built-in "
+                    "default device until you choose another in Settings.")
+                    .arg(start.settings.device_profile, QString::fromStdString(error.what()));
+            start.settings.device_profile = ui::kBuiltinDefaultProfile;
+            start.profile = ui::load_profile(ui::kBuiltinDefaultProfile);
+        }
+    }
+    if (!ui::install_translations(app, start.settings.language)) {
+        start.problem += QStringLiteral(" The language %1 is not available.").arg(start.settings.language);
+    }
+    return start;
+}
+
+}  // namespace talus::console

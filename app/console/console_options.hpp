@@ -1,0 +1,25 @@
+#pragma once
+// What `talus` and `talus-screenshots` read from the command line and the saved settings before the main
+// window opens: the settings to use, the profile they name, and what could not be used as saved.
+#include <QCoreApplication>
+#include <QString>
+
+#include "talus/kinematics/device_profile.hpp"
+#include "talus/ui/console_settings.hpp"
+
+namespace talus::console {
+
+struct ConsoleStart {
+    ui::ConsoleSettings settings;
+    kinematics::DeviceProfile profile;
+    /// Shown in the window's banner: e.g. a saved profile file that no longer loads.
+    QString problem;
+};
+
+/// Options --language, --profile, --database override the saved settings for this start only. Exits
+/// with status 2 and a message on stderr for an option it cannot use (an unknown language, a profile given
+/// on the command line that does not load).
+ConsoleStart prepare_console_start(QCoreApplication& app, const QString& description,
+                                   const QStringList& extra_positional = {});
+
+}  // namespace talus::console

@@ -1,0 +1,19 @@
+// talus: the therapist console (issue 5). Runs on a desktop, under Xvfb, or with QT_QPA_PLATFORM=offscreen
+// (where the 3D view shows a placeholder).
+#include <QApplication>
+
+#include "console_options.hpp"
+#include "talus/ui/main_window.hpp"
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Talus"));
+    QApplication::setApplicationName(QStringLiteral("talus"));
+    QApplication::setApplicationVersion(QStringLiteral(TALUS_VERSION));
+
+    const talus::console::ConsoleStart start =
+        talus::console::prepare_console_start(app, QStringLiteral("Talus ankle rehabilitation console"));
+    talus::ui::MainWindow window(start.settings, start.profile, start.problem);
+    window.show();
+    return QApplication::exec();
+}

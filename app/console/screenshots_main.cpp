@@ -1,0 +1,85 @@
+// talus-screenshots DIR: opens the console at 1280x800 and saves one PNG of each screen into DIR (run it
+// under Xvfb, as scripts/screenshots does, so that the 3D view renders). Waits for each screen's background
+// work (the workspace analysis) before it takes the picture.
+#include <functional>
+
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QTabWidget>
+#include <QThread>
+#include <cstdio>
+
+#include "console_options.hpp"
+#include "talus/ui/main_window.hpp"
+#include "talus/ui/view_screen.hpp"
+#include "talus/ui/workspace_screen.hpp"
+
+namespace {
+
+void settle(QApplication& app, const std::function<bool()>& done, int timeout_ms) {
+    const QDeadlineTimer deadline(timeout_ms);
+    do {
+        app.processEvents(QEventLoop::AllEvents, 50);
+        QThread::msleep(20);
+    } while (!done() && !deadline.hasExpired());
+    app.processEvents();
+}
+
+QString file_name_for(const QWidget* screen) {
+    QString name = screen->objectName();
+    name.replace(QStringLiteral("_screen"), QString());
+    return name.isEmpty() ? QStringLiteral("screen") : name;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Talus"));
+    QApplication::setApplicationName(QStringLiteral("talus-screenshots"));
+    QApplication::setApplicationVersion(QStringLiteral(TALUS_VERSION));
+    const talus::console::ConsoleStart start = talus::console::prepare_console_start(
+        app, QStringLiteral("Saves a PNG of every console screen"), {QStringLiteral("directory")});
+    const QDir out(QApplication::arguments().constLast());
+    if (!out.exists() && !QDir().mkpath(out.path())) {
+        std::fprintf(stderr, "talus-screenshots: cannot create %s\n", qPrintable(out.path()));
+        return 2;
+    }
+
+    talus::ui::MainWindow window(start.settings, start.profile, start.problem);
+    window.resize(1280, 800);
+    window.show();
+    // The 3D view in a pose that says something: dorsiflexed and everted.
+    auto* view = window.view_screen();
+    view->angle_box(talus::kinematics::kTheta)->setValue(15.0);
+    view->angle_box(talus::kinematics::kPhi)->setValue(8.0);
+
+    int saved = 0;
+    for (int i = 0; i < window.screens()->count(); ++i) {
+        window.screens()->setCurrentIndex(i);
+        QWidget* screen = window.screens()->widget(i);
+        settle(
+            app, [&] { return !window.workspace_screen()->busy(); }, 120000);
+        const QString path = out.filePath(file_name_for(screen) + QStringLiteral(".png"));
+        if (!window.grab().save(path)) {
+            std::fprintf(stderr, "talus-screenshots: cannot write %s\n", qPrintable(path));
+            return 2;
+        }
+        std::printf("%s\n", qPrintable(path));
+        ++saved;
+    }
+    // And the 3D view with a pose out of reach, to show how it says why.
+    window.screens()->setCurrentWidget(view);
+    view->angle_box(talus::kinematics::kTheta)->setValue(60.0);
+    settle(
+        app, [] { return true; }, 200);
+    const QString invalid = out.filePath(QStringLiteral("view_unreachable.png"));
+    if (!window.grab().save(invalid)) {
+        std::fprintf(stderr, "talus-screenshots: cannot write %s\n", qPrintable(invalid));
+        return 2;
+    }
+    std::printf("%s\n", qPrintable(invalid));
+    return saved > 0 ? 0 : 1;
+}

@@ -1,0 +1,1678 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en">
+<context>
+    <name>talus::console</name>
+    <message>
+        <source>The saved device profile %1 cannot be used (%2). The console uses the built-in default device until you choose another in Settings.</source>
+        <translation>The saved device profile %1 cannot be used (%2). The console uses the built-in default device until you choose another in Settings.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui</name>
+    <message>
+        <source>Abduction / adduction</source>
+        <translation>Abduction / adduction</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion / plantarflexion</source>
+        <translation>Dorsiflexion / plantarflexion</translation>
+    </message>
+    <message>
+        <source>Eversion / inversion</source>
+        <translation>Eversion / inversion</translation>
+    </message>
+    <message>
+        <source>Circumduction</source>
+        <translation>Circumduction</translation>
+    </message>
+    <message>
+        <source>Poses placed by hand</source>
+        <translation>Poses placed by hand</translation>
+    </message>
+    <message>
+        <source>neutral</source>
+        <translation>neutral</translation>
+    </message>
+    <message>
+        <source>abduction</source>
+        <translation>abduction</translation>
+    </message>
+    <message>
+        <source>adduction</source>
+        <translation>adduction</translation>
+    </message>
+    <message>
+        <source>dorsiflexion</source>
+        <translation>dorsiflexion</translation>
+    </message>
+    <message>
+        <source>plantarflexion</source>
+        <translation>plantarflexion</translation>
+    </message>
+    <message>
+        <source>eversion</source>
+        <translation>eversion</translation>
+    </message>
+    <message>
+        <source>inversion</source>
+        <translation>inversion</translation>
+    </message>
+    <message>
+        <source>Minimum jerk (smoothest)</source>
+        <translation>Minimum jerk (smoothest)</translation>
+    </message>
+    <message>
+        <source>Cosine</source>
+        <translation>Cosine</translation>
+    </message>
+    <message>
+        <source>Trapezoid (constant acceleration)</source>
+        <translation>Trapezoid (constant acceleration)</translation>
+    </message>
+    <message>
+        <source>%1 × at %2/s</source>
+        <translation>%1 × at %2/s</translation>
+    </message>
+    <message>
+        <source>%1: dorsiflexion %2 to %3, eversion %4 to %5, %6</source>
+        <translation>%1: dorsiflexion %2 to %3, eversion %4 to %5, %6</translation>
+    </message>
+    <message>
+        <source>%1: %2 poses, %3 ×</source>
+        <translation>%1: %2 poses, %3 ×</translation>
+    </message>
+    <message>
+        <source>Pose not a number</source>
+        <translation>Pose not a number</translation>
+    </message>
+    <message>
+        <source>Leg too short (stroke minimum)</source>
+        <translation>Leg too short (stroke minimum)</translation>
+    </message>
+    <message>
+        <source>Leg too long (stroke maximum)</source>
+        <translation>Leg too long (stroke maximum)</translation>
+    </message>
+    <message>
+        <source>Base joint bent too far</source>
+        <translation>Base joint bent too far</translation>
+    </message>
+    <message>
+        <source>Platform joint bent too far</source>
+        <translation>Platform joint bent too far</translation>
+    </message>
+    <message>
+        <source>Actuator too fast</source>
+        <translation>Actuator too fast</translation>
+    </message>
+    <message>
+        <source>Too close to a singular pose</source>
+        <translation>Too close to a singular pose</translation>
+    </message>
+    <message>
+        <source>Outside the device's clinical range</source>
+        <translation>Outside the device's clinical range</translation>
+    </message>
+    <message>
+        <source>Outside the patient's pain-free range</source>
+        <translation>Outside the patient's pain-free range</translation>
+    </message>
+    <message>
+        <source>exercise %1</source>
+        <translation>exercise %1</translation>
+    </message>
+    <message>
+        <source>, repetition %1</source>
+        <translation>, repetition %1</translation>
+    </message>
+    <message>
+        <source>, %1 to %2</source>
+        <translation>, %1 to %2</translation>
+    </message>
+    <message>
+        <source>Beyond the limit by %1.</source>
+        <translation>Beyond the limit by %1.</translation>
+    </message>
+    <message>
+        <source>Suggested fix:</source>
+        <translation>Suggested fix:</translation>
+    </message>
+    <message>
+        <source>No single setting fixes this one: change the exercise by hand.</source>
+        <translation>No single setting fixes this one: change the exercise by hand.</translation>
+    </message>
+    <message>
+        <source>Session report</source>
+        <translation>Session report</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Sport</source>
+        <translation>Sport</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Device</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Started</translation>
+    </message>
+    <message>
+        <source>Ended</source>
+        <translation>Ended</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>not recorded</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Outcome</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Duration</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Samples</translation>
+    </message>
+    <message>
+        <source>Exercises</source>
+        <translation>Exercises</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>Events</translation>
+    </message>
+    <message>
+        <source>None: the run went as planned.</source>
+        <translation>None: the run went as planned.</translation>
+    </message>
+    <message>
+        <source>Leg lengths, commanded (solid) and measured (dotted)</source>
+        <translation>Leg lengths, commanded (solid) and measured (dotted)</translation>
+    </message>
+    <message>
+        <source>Range of motion over time</source>
+        <translation>Range of motion over time</translation>
+    </message>
+    <message>
+        <source>The report could not be written to %1.</source>
+        <translation>The report could not be written to %1.</translation>
+    </message>
+    <message>
+        <source>The report could not be moved to %1 (it is in %2).</source>
+        <translation>The report could not be moved to %1 (it is in %2).</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrupted</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>completed</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>emergency stop</translation>
+    </message>
+    <message>
+        <source>device fault</source>
+        <translation>device fault</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>paused</translation>
+    </message>
+    <message>
+        <source>resumed</source>
+        <translation>resumed</translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <translation>fault</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>note</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ClinicContext</name>
+    <message>
+        <source>The database %1 cannot be opened: %2</source>
+        <translation>The database %1 cannot be opened: %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ClinicalLabels</name>
+    <message>
+        <source>Abduction / adduction</source>
+        <translation>Abduction / adduction</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion / plantarflexion</source>
+        <translation>Dorsiflexion / plantarflexion</translation>
+    </message>
+    <message>
+        <source>Eversion / inversion</source>
+        <translation>Eversion / inversion</translation>
+    </message>
+    <message>
+        <source>Abduction</source>
+        <translation>Abduction</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion</source>
+        <translation>Dorsiflexion</translation>
+    </message>
+    <message>
+        <source>Eversion</source>
+        <translation>Eversion</translation>
+    </message>
+    <message>
+        <source>Adduction</source>
+        <translation>Adduction</translation>
+    </message>
+    <message>
+        <source>Plantarflexion</source>
+        <translation>Plantarflexion</translation>
+    </message>
+    <message>
+        <source>Inversion</source>
+        <translation>Inversion</translation>
+    </message>
+    <message>
+        <source>0.0° (neutral)</source>
+        <translation>0.0° (neutral)</translation>
+    </message>
+    <message>
+        <source>%1° %2</source>
+        <translation>%1° %2</translation>
+    </message>
+    <message>
+        <source>%1° to %2°</source>
+        <translation>%1° to %2°</translation>
+    </message>
+    <message>
+        <source>The pose is not a number (NaN or infinite angle).</source>
+        <translation>The pose is not a number (NaN or infinite angle).</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long, %3 mm shorter than its shortest stroke (%4 mm).</source>
+        <translation>Leg %1 would be %2 mm long, %3 mm shorter than its shortest stroke (%4 mm).</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long, %3 mm beyond its longest stroke (%4 mm).</source>
+        <translation>Leg %1 would be %2 mm long, %3 mm beyond its longest stroke (%4 mm).</translation>
+    </message>
+    <message>
+        <source>The base joint of leg %1 would bend %2°, beyond its limit of %3°.</source>
+        <translation>The base joint of leg %1 would bend %2°, beyond its limit of %3°.</translation>
+    </message>
+    <message>
+        <source>The platform joint of leg %1 would bend %2°, beyond its limit of %3°.</source>
+        <translation>The platform joint of leg %1 would bend %2°, beyond its limit of %3°.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ComposerScreen</name>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 cannot be read: %2</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Exercise</translation>
+    </message>
+    <message>
+        <source>Checking every pose…</source>
+        <translation>Checking every pose…</translation>
+    </message>
+    <message>
+        <source>Protocol templates shipped with the console</source>
+        <translation>Protocol templates shipped with the console</translation>
+    </message>
+    <message>
+        <source>Start from template</source>
+        <translation>Start from template</translation>
+    </message>
+    <message>
+        <source>New empty plan</source>
+        <translation>New empty plan</translation>
+    </message>
+    <message>
+        <source>Open file…</source>
+        <translation>Open file…</translation>
+    </message>
+    <message>
+        <source>Save file…</source>
+        <translation>Save file…</translation>
+    </message>
+    <message>
+        <source>Plans saved for this patient</source>
+        <translation>Plans saved for this patient</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Open</translation>
+    </message>
+    <message>
+        <source>Save for patient</source>
+        <translation>Save for patient</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Undo</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Redo</translation>
+    </message>
+    <message>
+        <source>Open plan</source>
+        <translation>Open plan</translation>
+    </message>
+    <message>
+        <source>Plans (*.json)</source>
+        <translation>Plans (*.json)</translation>
+    </message>
+    <message>
+        <source>Save plan</source>
+        <translation>Save plan</translation>
+    </message>
+    <message>
+        <source>Warm-up</source>
+        <translation>Warm-up</translation>
+    </message>
+    <message>
+        <source> reps</source>
+        <translation> reps</translation>
+    </message>
+    <message>
+        <source> % of range</source>
+        <translation> % of range</translation>
+    </message>
+    <message>
+        <source>Plan name</source>
+        <translation>Plan name</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>Rate</translation>
+    </message>
+    <message>
+        <source>Glide speed between exercises</source>
+        <translation>Glide speed between exercises</translation>
+    </message>
+    <message>
+        <source>Exercises</source>
+        <translation>Exercises</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Add</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplicate</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Remove</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Up</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Down</translation>
+    </message>
+    <message>
+        <source>Whole session</source>
+        <translation>Whole session</translation>
+    </message>
+    <message>
+        <source>Apply suggested fix</source>
+        <translation>Apply suggested fix</translation>
+    </message>
+    <message>
+        <source>Use this plan for the run</source>
+        <translation>Use this plan for the run</translation>
+    </message>
+    <message>
+        <source>This plan is now the one the Run screen will play.</source>
+        <translation>This plan is now the one the Run screen will play.</translation>
+    </message>
+    <message>
+        <source>%1 (cannot be read)</source>
+        <translation>%1 (cannot be read)</translation>
+    </message>
+    <message>
+        <source>The patient's plans cannot be read: %1</source>
+        <translation>The patient's plans cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>Choose a template first.</source>
+        <translation>Choose a template first.</translation>
+    </message>
+    <message>
+        <source>Start from template %1</source>
+        <translation>Start from template %1</translation>
+    </message>
+    <message>
+        <source>The template %1 cannot be used: %2</source>
+        <translation>The template %1 cannot be used: %2</translation>
+    </message>
+    <message>
+        <source>Open %1</source>
+        <translation>Open %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be opened: %2</source>
+        <translation>%1 cannot be opened: %2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be saved yet: %1</source>
+        <translation>The plan cannot be saved yet: %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written.</source>
+        <translation>%1 cannot be written.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written (the plan is in %2).</source>
+        <translation>%1 cannot be written (the plan is in %2).</translation>
+    </message>
+    <message>
+        <source>Saved to %1.</source>
+        <translation>Saved to %1.</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients screen first.</source>
+        <translation>Choose a patient on the Patients screen first.</translation>
+    </message>
+    <message>
+        <source>Saved for %1.</source>
+        <translation>Saved for %1.</translation>
+    </message>
+    <message>
+        <source>The plan was not saved: %1</source>
+        <translation>The plan was not saved: %1</translation>
+    </message>
+    <message>
+        <source>No database is open.</source>
+        <translation>No database is open.</translation>
+    </message>
+    <message>
+        <source>Plan %1 is not in the database.</source>
+        <translation>Plan %1 is not in the database.</translation>
+    </message>
+    <message>
+        <source>The stored plan cannot be opened: %1</source>
+        <translation>The stored plan cannot be opened: %1</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Change %1</translation>
+    </message>
+    <message>
+        <source>Add exercise</source>
+        <translation>Add exercise</translation>
+    </message>
+    <message>
+        <source>Duplicate exercise %1</source>
+        <translation>Duplicate exercise %1</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot play this plan: %1</source>
+        <translation>The 3D view cannot play this plan: %1</translation>
+    </message>
+    <message>
+        <source>%1 long, %2 poses checked in %3 ms.</source>
+        <translation>%1 long, %2 poses checked in %3 ms.</translation>
+    </message>
+    <message>
+        <source>Every pose is valid.</source>
+        <translation>Every pose is valid.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n invalid stretch(es): click a red band to see why.</source>
+        <translation><numerusform>%n invalid stretch(es): click a red band to see why.</numerusform><numerusform>%n invalid stretch(es): click a red band to see why.</numerusform></translation>
+    </message>
+    <message>
+        <source>Apply fix: %1</source>
+        <translation>Apply fix: %1</translation>
+    </message>
+    <message>
+        <source>The suggested fix cannot be applied: %1</source>
+        <translation>The suggested fix cannot be applied: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::EditExerciseCommand</name>
+    <message>
+        <source>Change %1 of exercise %2</source>
+        <translation>Change %1 of exercise %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ExerciseEditor</name>
+    <message>
+        <source>Peak speed</source>
+        <translation>Peak speed</translation>
+    </message>
+    <message>
+        <source>What the patient should feel, cues, ...</source>
+        <translation>What the patient should feel, cues, ...</translation>
+    </message>
+    <message>
+        <source>Movement</source>
+        <translation>Movement</translation>
+    </message>
+    <message>
+        <source>Repetitions</source>
+        <translation>Repetitions</translation>
+    </message>
+    <message>
+        <source>Hold at each end</source>
+        <translation>Hold at each end</translation>
+    </message>
+    <message>
+        <source>Rest afterwards</source>
+        <translation>Rest afterwards</translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>Motion</translation>
+    </message>
+    <message>
+        <source>Acceleration</source>
+        <translation>Acceleration</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>From</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>To</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>to</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion (+) / plantarflexion (−)</source>
+        <translation>Dorsiflexion (+) / plantarflexion (−)</translation>
+    </message>
+    <message>
+        <source>Eversion (+) / inversion (−)</source>
+        <translation>Eversion (+) / inversion (−)</translation>
+    </message>
+    <message>
+        <source>Abduction (°)</source>
+        <translation>Abduction (°)</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion (°)</source>
+        <translation>Dorsiflexion (°)</translation>
+    </message>
+    <message>
+        <source>Eversion (°)</source>
+        <translation>Eversion (°)</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Time (s)</translation>
+    </message>
+    <message>
+        <source>Add pose</source>
+        <translation>Add pose</translation>
+    </message>
+    <message>
+        <source>Remove pose</source>
+        <translation>Remove pose</translation>
+    </message>
+    <message>
+        <source>Not a number</source>
+        <translation>Not a number</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::FaultBanner</name>
+    <message>
+        <source>Dismiss</source>
+        <translation>Dismiss</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::LegLengthChart</name>
+    <message>
+        <source>leg %1</source>
+        <translation>leg %1</translation>
+    </message>
+    <message>
+        <source>measured (dotted)</source>
+        <translation>measured (dotted)</translation>
+    </message>
+    <message>
+        <source>stroke limits</source>
+        <translation>stroke limits</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>time (s)</translation>
+    </message>
+    <message>
+        <source>leg length (mm)</source>
+        <translation>leg length (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::MainWindow</name>
+    <message>
+        <source>Talus – ankle rehabilitation console</source>
+        <translation>Talus – ankle rehabilitation console</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Patients</translation>
+    </message>
+    <message>
+        <source>Composer</source>
+        <translation>Composer</translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation>3D view</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <source>Replay and progress</source>
+        <translation>Replay and progress</translation>
+    </message>
+    <message>
+        <source>Workspace</source>
+        <translation>Workspace</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Settings</translation>
+    </message>
+    <message>
+        <source>The database folder %1 cannot be created.</source>
+        <translation>The database folder %1 cannot be created.</translation>
+    </message>
+    <message>
+        <source>The plan “%1” cannot be played back: %2</source>
+        <translation>The plan “%1” cannot be played back: %2</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Not applied: %1</translation>
+    </message>
+    <message>
+        <source>Device profile: %1 · Database: %2</source>
+        <translation>Device profile: %1 · Database: %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::MoveExerciseCommand</name>
+    <message>
+        <source>Move exercise %1 to %2</source>
+        <translation>Move exercise %1 to %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PatientForm</name>
+    <message>
+        <source>e.g. LIM-0042 (no real names here)</source>
+        <translation>e.g. LIM-0042 (no real names here)</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unknown</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>not recorded</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>left</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>right</translation>
+    </message>
+    <message>
+        <source>Save patient</source>
+        <translation>Save patient</translation>
+    </message>
+    <message>
+        <source>Code</source>
+        <translation>Code</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Year of birth</source>
+        <translation>Year of birth</translation>
+    </message>
+    <message>
+        <source>Sport</source>
+        <translation>Sport</translation>
+    </message>
+    <message>
+        <source>Injured side</source>
+        <translation>Injured side</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <source>Save changes</source>
+        <translation>Save changes</translation>
+    </message>
+    <message>
+        <source>Add patient</source>
+        <translation>Add patient</translation>
+    </message>
+    <message>
+        <source>The code is required: a pseudonymous code that identifies the patient.</source>
+        <translation>The code is required: a pseudonymous code that identifies the patient.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PatientTableModel</name>
+    <message>
+        <source>Code</source>
+        <translation>Code</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation>Born</translation>
+    </message>
+    <message>
+        <source>Sport</source>
+        <translation>Sport</translation>
+    </message>
+    <message>
+        <source>Injured side</source>
+        <translation>Injured side</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>left</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>right</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PatientsScreen</name>
+    <message>
+        <source>Search by code, name or sport</source>
+        <translation>Search by code, name or sport</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>New patient</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Started</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Outcome</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Samples</translation>
+    </message>
+    <message>
+        <source>Double-click a run to replay it</source>
+        <translation>Double-click a run to replay it</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Range-of-motion assessment</source>
+        <translation>Range-of-motion assessment</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Runs</translation>
+    </message>
+    <message>
+        <source>No database is open: choose one in Settings.</source>
+        <translation>No database is open: choose one in Settings.</translation>
+    </message>
+    <message>
+        <source>The patients cannot be read: %1</source>
+        <translation>The patients cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>The assessments cannot be read: %1</source>
+        <translation>The assessments cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>The runs cannot be read: %1</source>
+        <translation>The runs cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1.</source>
+        <translation>Saved %1.</translation>
+    </message>
+    <message>
+        <source>Added %1.</source>
+        <translation>Added %1.</translation>
+    </message>
+    <message>
+        <source>The assessment was not recorded: %1</source>
+        <translation>The assessment was not recorded: %1</translation>
+    </message>
+    <message>
+        <source>Assessment recorded: plans for %1 are now checked against it.</source>
+        <translation>Assessment recorded: plans for %1 are now checked against it.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PlanChecker</name>
+    <message>
+        <source>The plan has no exercises yet.</source>
+        <translation>The plan has no exercises yet.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PlatformView</name>
+    <message>
+        <source>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;No X display answers here (DISPLAY is unset or its server is not running), and the 3D renderer needs one.&lt;br&gt;Every pose is still checked below; run the console on a desktop or under Xvfb to see the platform.</source>
+        <translation>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;No X display answers here (DISPLAY is unset or its server is not running), and the 3D renderer needs one.&lt;br&gt;Every pose is still checked below; run the console on a desktop or under Xvfb to see the platform.</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>Camera:</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Front</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Side</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Top</translation>
+    </message>
+    <message>
+        <source>Free orbit</source>
+        <translation>Free orbit</translation>
+    </message>
+    <message>
+        <source>Show reachable envelope</source>
+        <translation>Show reachable envelope</translation>
+    </message>
+    <message>
+        <source>Where the toes can go over every orientation the device can reach</source>
+        <translation>Where the toes can go over every orientation the device can reach</translation>
+    </message>
+    <message>
+        <source>leg %1 at %2 % of its stroke</source>
+        <translation>leg %1 at %2 % of its stroke</translation>
+    </message>
+    <message>
+        <source>Reachable: %1.</source>
+        <translation>Reachable: %1.</translation>
+    </message>
+    <message>
+        <source>Not reachable. %1</source>
+        <translation>Not reachable. %1</translation>
+    </message>
+    <message>
+        <source>No pose</source>
+        <translation>No pose</translation>
+    </message>
+    <message>
+        <source>Measured: %1</source>
+        <translation>Measured: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PlaybackBar</name>
+    <message>
+        <source>Play</source>
+        <translation>Play</translation>
+    </message>
+    <message>
+        <source>Drag to move through the session</source>
+        <translation>Drag to move through the session</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Playback speed</source>
+        <translation>Playback speed</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RangeProgressChart</name>
+    <message>
+        <source>date</source>
+        <translation>date</translation>
+    </message>
+    <message>
+        <source>degrees</source>
+        <translation>degrees</translation>
+    </message>
+    <message>
+        <source>%1 over time</source>
+        <translation>%1 over time</translation>
+    </message>
+    <message>
+        <source>pain-free %1</source>
+        <translation>pain-free %1</translation>
+    </message>
+    <message>
+        <source>reached %1</source>
+        <translation>reached %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RemoveExerciseCommand</name>
+    <message>
+        <source>Remove exercise %1</source>
+        <translation>Remove exercise %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ReplayScreen</name>
+    <message>
+        <source>No run chosen</source>
+        <translation>No run chosen</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Runs</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Started</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Outcome</translation>
+    </message>
+    <message>
+        <source>Export run to CSV…</source>
+        <translation>Export run to CSV…</translation>
+    </message>
+    <message>
+        <source>Session report (PDF)…</source>
+        <translation>Session report (PDF)…</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>Events</translation>
+    </message>
+    <message>
+        <source>Export run</source>
+        <translation>Export run</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Exported to %1.</source>
+        <translation>Exported to %1.</translation>
+    </message>
+    <message>
+        <source>Session report</source>
+        <translation>Session report</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report written to %1.</source>
+        <translation>Report written to %1.</translation>
+    </message>
+    <message>
+        <source>The runs cannot be read: %1</source>
+        <translation>The runs cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>The patient's progress cannot be read: %1</source>
+        <translation>The patient's progress cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>No database is open.</source>
+        <translation>No database is open.</translation>
+    </message>
+    <message>
+        <source>Run %1 cannot be replayed: %2</source>
+        <translation>Run %1 cannot be replayed: %2</translation>
+    </message>
+    <message>
+        <source>Run %1: %2, %3, %4</source>
+        <translation>Run %1: %2, %3, %4</translation>
+    </message>
+    <message>
+        <source>%1 samples, %2 measured, %3 long.</source>
+        <translation>%1 samples, %2 measured, %3 long.</translation>
+    </message>
+    <message>
+        <source>Choose a run first.</source>
+        <translation>Choose a run first.</translation>
+    </message>
+    <message>
+        <source>The run was not exported: %1</source>
+        <translation>The run was not exported: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RomAssessmentEditor</name>
+    <message>
+        <source>Dorsiflexion</source>
+        <translation>Dorsiflexion</translation>
+    </message>
+    <message>
+        <source>Plantarflexion</source>
+        <translation>Plantarflexion</translation>
+    </message>
+    <message>
+        <source>Eversion</source>
+        <translation>Eversion</translation>
+    </message>
+    <message>
+        <source>Inversion</source>
+        <translation>Inversion</translation>
+    </message>
+    <message>
+        <source>Abduction</source>
+        <translation>Abduction</translation>
+    </message>
+    <message>
+        <source>Adduction</source>
+        <translation>Adduction</translation>
+    </message>
+    <message>
+        <source>How it was measured, pain reported, ...</source>
+        <translation>How it was measured, pain reported, ...</translation>
+    </message>
+    <message>
+        <source>Record assessment</source>
+        <translation>Record assessment</translation>
+    </message>
+    <message>
+        <source>Assessed</source>
+        <translation>Assessed</translation>
+    </message>
+    <message>
+        <source>Dorsi / plantar</source>
+        <translation>Dorsi / plantar</translation>
+    </message>
+    <message>
+        <source>Ever / inver</source>
+        <translation>Ever / inver</translation>
+    </message>
+    <message>
+        <source>Abd / add</source>
+        <translation>Abd / add</translation>
+    </message>
+    <message>
+        <source>Pain-free range, in degrees from neutral:</source>
+        <translation>Pain-free range, in degrees from neutral:</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunScreen</name>
+    <message>
+        <source>Ready</source>
+        <translation>Ready</translation>
+    </message>
+    <message>
+        <source>Connecting to the device…</source>
+        <translation>Connecting to the device…</translation>
+    </message>
+    <message>
+        <source>Homing…</source>
+        <translation>Homing…</translation>
+    </message>
+    <message>
+        <source>Moving to the first pose…</source>
+        <translation>Moving to the first pose…</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>Running</translation>
+    </message>
+    <message>
+        <source>Pausing…</source>
+        <translation>Pausing…</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>Paused</translation>
+    </message>
+    <message>
+        <source>Resuming…</source>
+        <translation>Resuming…</translation>
+    </message>
+    <message>
+        <source>Stopping: returning to neutral…</source>
+        <translation>Stopping: returning to neutral…</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Finished</translation>
+    </message>
+    <message>
+        <source>Homed (%1). Ready to start.</source>
+        <translation>Homed (%1). Ready to start.</translation>
+    </message>
+    <message>
+        <source>Homing failed: %1.</source>
+        <translation>Homing failed: %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded; no run was started.</source>
+        <translation>Nothing was recorded; no run was started.</translation>
+    </message>
+    <message>
+        <source>Not homed</source>
+        <translation>Not homed</translation>
+    </message>
+    <message>
+        <source>sim: the simulated platform; serial:PATH: a controller on a serial port</source>
+        <translation>sim: the simulated platform; serial:PATH: a controller on a serial port</translation>
+    </message>
+    <message>
+        <source>Find ports</source>
+        <translation>Find ports</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Home</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Resume</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stop</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP
+(Space or Esc)</source>
+        <translation>EMERGENCY STOP
+(Space or Esc)</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Device</translation>
+    </message>
+    <message>
+        <source>The simulated platform</source>
+        <translation>The simulated platform</translation>
+    </message>
+    <message>
+        <source>Patient: %1 %2</source>
+        <translation>Patient: %1 %2</translation>
+    </message>
+    <message>
+        <source>Patient: none chosen (choose one on the Patients screen)</source>
+        <translation>Patient: none chosen (choose one on the Patients screen)</translation>
+    </message>
+    <message>
+        <source>Plan: %1, %2 exercises, %3</source>
+        <translation>Plan: %1, %2 exercises, %3</translation>
+    </message>
+    <message>
+        <source>Plan: none (compose one and press "Use this plan for the run")</source>
+        <translation>Plan: none (compose one and press "Use this plan for the run")</translation>
+    </message>
+    <message>
+        <source>Choose a patient and a plan first.</source>
+        <translation>Choose a patient and a plan first.</translation>
+    </message>
+    <message>
+        <source>Nothing moved and nothing was recorded.</source>
+        <translation>Nothing moved and nothing was recorded.</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Time left: 0:00</source>
+        <translation>Time left: 0:00</translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation>Completed</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Stopped</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>EMERGENCY STOP</translation>
+    </message>
+    <message>
+        <source>DEVICE FAULT</source>
+        <translation>DEVICE FAULT</translation>
+    </message>
+    <message>
+        <source>Exercise %1 of %2: %3</source>
+        <translation>Exercise %1 of %2: %3</translation>
+    </message>
+    <message>
+        <source>Repetition %1 of %2</source>
+        <translation>Repetition %1 of %2</translation>
+    </message>
+    <message>
+        <source>Between repetitions</source>
+        <translation>Between repetitions</translation>
+    </message>
+    <message>
+        <source>Time left: %1</source>
+        <translation>Time left: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunSession</name>
+    <message>
+        <source>The device is busy: wait for it or press the emergency stop.</source>
+        <translation>The device is busy: wait for it or press the emergency stop.</translation>
+    </message>
+    <message>
+        <source>No database is open: the run could not be logged, so it does not start.</source>
+        <translation>No database is open: the run could not be logged, so it does not start.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
+        <translation><numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform><numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform></translation>
+    </message>
+    <message>
+        <source>The plan cannot be played: %1</source>
+        <translation>The plan cannot be played: %1</translation>
+    </message>
+    <message>
+        <source>The device cannot be used: %1</source>
+        <translation>The device cannot be used: %1</translation>
+    </message>
+    <message>
+        <source>The run could not be opened in the database, so it does not start: %1</source>
+        <translation>The run could not be opened in the database, so it does not start: %1</translation>
+    </message>
+    <message>
+        <source>The session is complete.</source>
+        <translation>The session is complete.</translation>
+    </message>
+    <message>
+        <source>Stopped at %1 of the plan; the platform went back to neutral.</source>
+        <translation>Stopped at %1 of the plan; the platform went back to neutral.</translation>
+    </message>
+    <message>
+        <source>Emergency stop at %1 of the plan: the platform halted where it was.</source>
+        <translation>Emergency stop at %1 of the plan: the platform halted where it was.</translation>
+    </message>
+    <message>
+        <source>Device fault at %1 of the plan: %2. The platform was halted.</source>
+        <translation>Device fault at %1 of the plan: %2. The platform was halted.</translation>
+    </message>
+    <message>
+        <source>Kept: run %1 with %2 samples and every event, saved as "%3"; it can be replayed.</source>
+        <translation>Kept: run %1 with %2 samples and every event, saved as "%3"; it can be replayed.</translation>
+    </message>
+    <message>
+        <source>The log of run %1 is incomplete: %2. What was written before is kept.</source>
+        <translation>The log of run %1 is incomplete: %2. What was written before is kept.</translation>
+    </message>
+    <message>
+        <source>The device is busy.</source>
+        <translation>The device is busy.</translation>
+    </message>
+    <message>
+        <source>Homing did not start: %1</source>
+        <translation>Homing did not start: %1</translation>
+    </message>
+    <message>
+        <source>the device halted (%1)</source>
+        <translation>the device halted (%1)</translation>
+    </message>
+    <message>
+        <source>the device did not report itself homed within %1 s</source>
+        <translation>the device did not report itself homed within %1 s</translation>
+    </message>
+    <message>
+        <source>emergency stop pressed during homing</source>
+        <translation>emergency stop pressed during homing</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::SessionTimeline</name>
+    <message>
+        <source>Session timeline</source>
+        <translation>Session timeline</translation>
+    </message>
+    <message>
+        <source>No exercises yet</source>
+        <translation>No exercises yet</translation>
+    </message>
+    <message>
+        <source>every pose valid</source>
+        <translation>every pose valid</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n invalid stretch(es)</source>
+        <translation><numerusform>%n invalid stretch(es)</numerusform><numerusform>%n invalid stretch(es)</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::SettingsScreen</name>
+    <message>
+        <source>Apply</source>
+        <translation>Apply</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Choose…</translation>
+    </message>
+    <message>
+        <source>Where the database is</source>
+        <translation>Where the database is</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db)</source>
+        <translation>SQLite databases (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>Database</translation>
+    </message>
+    <message>
+        <source>Built-in: default device</source>
+        <translation>Built-in: default device</translation>
+    </message>
+    <message>
+        <source>Built-in: the paper's geometry</source>
+        <translation>Built-in: the paper's geometry</translation>
+    </message>
+    <message>
+        <source>From a file</source>
+        <translation>From a file</translation>
+    </message>
+    <message>
+        <source>Device profile file (.json)</source>
+        <translation>Device profile file (.json)</translation>
+    </message>
+    <message>
+        <source>Device profile</source>
+        <translation>Device profile</translation>
+    </message>
+    <message>
+        <source>Device profiles (*.json)</source>
+        <translation>Device profiles (*.json)</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Language</translation>
+    </message>
+    <message>
+        <source>Choose where the database is.</source>
+        <translation>Choose where the database is.</translation>
+    </message>
+    <message>
+        <source>The database path %1 is a folder, not a file.</source>
+        <translation>The database path %1 is a folder, not a file.</translation>
+    </message>
+    <message>
+        <source>The database folder %1 is a file.</source>
+        <translation>The database folder %1 is a file.</translation>
+    </message>
+    <message>
+        <source>The database folder %1 cannot be written to.</source>
+        <translation>The database folder %1 cannot be written to.</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Not applied: %1</translation>
+    </message>
+    <message>
+        <source>Not applied: the device profile cannot be used: %1</source>
+        <translation>Not applied: the device profile cannot be used: %1</translation>
+    </message>
+    <message>
+        <source>Applied. Device profile “%1”.</source>
+        <translation>Applied. Device profile “%1”.</translation>
+    </message>
+    <message>
+        <source>The language changes when the console is started again.</source>
+        <translation>The language changes when the console is started again.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ViewScreen</name>
+    <message>
+        <source>No plan loaded: set the pose by hand, or open a plan to play it back.</source>
+        <translation>No plan loaded: set the pose by hand, or open a plan to play it back.</translation>
+    </message>
+    <message>
+        <source>Open plan…</source>
+        <translation>Open plan…</translation>
+    </message>
+    <message>
+        <source>Open a session plan</source>
+        <translation>Open a session plan</translation>
+    </message>
+    <message>
+        <source>Session plans (*.json);;All files (*)</source>
+        <translation>Session plans (*.json);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>Positive: %1. Negative: %2.</source>
+        <translation>Positive: %1. Negative: %2.</translation>
+    </message>
+    <message>
+        <source>Neutral</source>
+        <translation>Neutral</translation>
+    </message>
+    <message>
+        <source>Positive values: dorsiflexion, eversion, abduction.</source>
+        <translation>Positive values: dorsiflexion, eversion, abduction.</translation>
+    </message>
+    <message>
+        <source>%1 · %2 long</source>
+        <translation>%1 · %2 long</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>Could not open %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ViolinChart</name>
+    <message>
+        <source>Reachable orientations per movement</source>
+        <translation>Reachable orientations per movement</translation>
+    </message>
+    <message>
+        <source>Angle (degrees)</source>
+        <translation>Angle (degrees)</translation>
+    </message>
+    <message>
+        <source>Reachable workspace</source>
+        <translation>Reachable workspace</translation>
+    </message>
+    <message>
+        <source>Clinical range</source>
+        <translation>Clinical range</translation>
+    </message>
+    <message>
+        <source>Quartiles</source>
+        <translation>Quartiles</translation>
+    </message>
+    <message>
+        <source>Median</source>
+        <translation>Median</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::WorkspaceScreen</name>
+    <message>
+        <source>none found within ±90°</source>
+        <translation>none found within ±90°</translation>
+    </message>
+    <message>
+        <source>inside the clinical range</source>
+        <translation>inside the clinical range</translation>
+    </message>
+    <message>
+        <source>%1° beyond the clinical range</source>
+        <translation>%1° beyond the clinical range</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The device reaches the whole clinical range&lt;/b&gt; (%1 combined poses checked at %2° steps); the tightest leg keeps %3 mm of stroke, at %4.</source>
+        <translation>&lt;b&gt;The device reaches the whole clinical range&lt;/b&gt; (%1 combined poses checked at %2° steps); the tightest leg keeps %3 mm of stroke, at %4.</translation>
+    </message>
+    <message>
+        <source>&lt;b style='color:#b3261e'&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</source>
+        <translation>&lt;b style='color:#b3261e'&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</translation>
+    </message>
+    <message>
+        <source>For example %1: %2</source>
+        <translation>For example %1: %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Singularity margin.&lt;/b&gt; Worst conditioning inside the clinical range: %1 (at %2). Nearest ill-conditioned pose (condition above %3): %4. Nearest singular pose: %5.</source>
+        <translation>&lt;b&gt;Singularity margin.&lt;/b&gt; Worst conditioning inside the clinical range: %1 (at %2). Nearest ill-conditioned pose (condition above %3): %4. Nearest singular pose: %5.</translation>
+    </message>
+    <message>
+        <source>From neutral, 1° of abduction changes a leg by %1 mm%2.</source>
+        <translation>From neutral, 1° of abduction changes a leg by %1 mm%2.</translation>
+    </message>
+    <message>
+        <source>: the device can hardly drive or sense abduction there</source>
+        <translation>: the device can hardly drive or sense abduction there</translation>
+    </message>
+    <message>
+        <source>%1: reachable %2, clinical %3%4</source>
+        <translation>%1: reachable %2, clinical %3%4</translation>
+    </message>
+    <message>
+        <source> (not all reachable)</source>
+        <translation> (not all reachable)</translation>
+    </message>
+    <message>
+        <source>Resolution:</source>
+        <translation>Resolution:</translation>
+    </message>
+    <message>
+        <source>Quick (61 per axis)</source>
+        <translation>Quick (61 per axis)</translation>
+    </message>
+    <message>
+        <source>As the paper (150 per axis)</source>
+        <translation>As the paper (150 per axis)</translation>
+    </message>
+    <message>
+        <source>Workspace of the device profile “%1”</source>
+        <translation>Workspace of the device profile “%1”</translation>
+    </message>
+    <message>
+        <source>Computing the workspace of “%1”…</source>
+        <translation>Computing the workspace of “%1”…</translation>
+    </message>
+    <message>
+        <source>&lt;b style='color:#b3261e'&gt;The workspace could not be computed:&lt;/b&gt; %1</source>
+        <translation>&lt;b style='color:#b3261e'&gt;The workspace could not be computed:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</source>
+        <translation>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</translation>
+    </message>
+</context>
+</TS>

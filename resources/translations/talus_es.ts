@@ -1,0 +1,1678 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="es">
+<context>
+    <name>talus::console</name>
+    <message>
+        <source>The saved device profile %1 cannot be used (%2). The console uses the built-in default device until you choose another in Settings.</source>
+        <translation>El perfil de dispositivo guardado %1 no se puede usar (%2). La consola usa el dispositivo predeterminado integrado hasta que elija otro en Configuración.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui</name>
+    <message>
+        <source>Abduction / adduction</source>
+        <translation>Abducción / aducción</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion / plantarflexion</source>
+        <translation>Dorsiflexión / flexión plantar</translation>
+    </message>
+    <message>
+        <source>Eversion / inversion</source>
+        <translation>Eversión / inversión</translation>
+    </message>
+    <message>
+        <source>Circumduction</source>
+        <translation>Circunducción</translation>
+    </message>
+    <message>
+        <source>Poses placed by hand</source>
+        <translation>Posturas colocadas a mano</translation>
+    </message>
+    <message>
+        <source>neutral</source>
+        <translation>neutra</translation>
+    </message>
+    <message>
+        <source>abduction</source>
+        <translation>abducción</translation>
+    </message>
+    <message>
+        <source>adduction</source>
+        <translation>aducción</translation>
+    </message>
+    <message>
+        <source>dorsiflexion</source>
+        <translation>dorsiflexión</translation>
+    </message>
+    <message>
+        <source>plantarflexion</source>
+        <translation>flexión plantar</translation>
+    </message>
+    <message>
+        <source>eversion</source>
+        <translation>eversión</translation>
+    </message>
+    <message>
+        <source>inversion</source>
+        <translation>inversión</translation>
+    </message>
+    <message>
+        <source>Minimum jerk (smoothest)</source>
+        <translation>Sacudida mínima (la más suave)</translation>
+    </message>
+    <message>
+        <source>Cosine</source>
+        <translation>Coseno</translation>
+    </message>
+    <message>
+        <source>Trapezoid (constant acceleration)</source>
+        <translation>Trapecio (aceleración constante)</translation>
+    </message>
+    <message>
+        <source>%1 × at %2/s</source>
+        <translation>%1 × a %2/s</translation>
+    </message>
+    <message>
+        <source>%1: dorsiflexion %2 to %3, eversion %4 to %5, %6</source>
+        <translation>%1: dorsiflexión %2 a %3, eversión %4 a %5, %6</translation>
+    </message>
+    <message>
+        <source>%1: %2 poses, %3 ×</source>
+        <translation>%1: %2 posturas, %3 ×</translation>
+    </message>
+    <message>
+        <source>Pose not a number</source>
+        <translation>Postura no numérica</translation>
+    </message>
+    <message>
+        <source>Leg too short (stroke minimum)</source>
+        <translation>Pata demasiado corta (carrera mínima)</translation>
+    </message>
+    <message>
+        <source>Leg too long (stroke maximum)</source>
+        <translation>Pata demasiado larga (carrera máxima)</translation>
+    </message>
+    <message>
+        <source>Base joint bent too far</source>
+        <translation>Articulación de la base demasiado doblada</translation>
+    </message>
+    <message>
+        <source>Platform joint bent too far</source>
+        <translation>Articulación de la plataforma demasiado doblada</translation>
+    </message>
+    <message>
+        <source>Actuator too fast</source>
+        <translation>Actuador demasiado rápido</translation>
+    </message>
+    <message>
+        <source>Too close to a singular pose</source>
+        <translation>Demasiado cerca de una postura singular</translation>
+    </message>
+    <message>
+        <source>Outside the device's clinical range</source>
+        <translation>Fuera del rango clínico del dispositivo</translation>
+    </message>
+    <message>
+        <source>Outside the patient's pain-free range</source>
+        <translation>Fuera del rango sin dolor del paciente</translation>
+    </message>
+    <message>
+        <source>exercise %1</source>
+        <translation>ejercicio %1</translation>
+    </message>
+    <message>
+        <source>, repetition %1</source>
+        <translation>, repetición %1</translation>
+    </message>
+    <message>
+        <source>, %1 to %2</source>
+        <translation>, %1 a %2</translation>
+    </message>
+    <message>
+        <source>Beyond the limit by %1.</source>
+        <translation>Supera el límite en %1.</translation>
+    </message>
+    <message>
+        <source>Suggested fix:</source>
+        <translation>Corrección sugerida:</translation>
+    </message>
+    <message>
+        <source>No single setting fixes this one: change the exercise by hand.</source>
+        <translation>Ningún ajuste por sí solo lo corrige: modifique el ejercicio a mano.</translation>
+    </message>
+    <message>
+        <source>Session report</source>
+        <translation>Informe de la sesión</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Sport</source>
+        <translation>Deporte</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Ejecución</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Ended</source>
+        <translation>Fin</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>no registrado</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Duración</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Muestras</translation>
+    </message>
+    <message>
+        <source>Exercises</source>
+        <translation>Ejercicios</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>Eventos</translation>
+    </message>
+    <message>
+        <source>None: the run went as planned.</source>
+        <translation>Ninguno: la ejecución fue según lo planeado.</translation>
+    </message>
+    <message>
+        <source>Leg lengths, commanded (solid) and measured (dotted)</source>
+        <translation>Longitudes de las patas, ordenadas (continua) y medidas (punteada)</translation>
+    </message>
+    <message>
+        <source>Range of motion over time</source>
+        <translation>Rango de movimiento a lo largo del tiempo</translation>
+    </message>
+    <message>
+        <source>The report could not be written to %1.</source>
+        <translation>No se pudo escribir el informe en %1.</translation>
+    </message>
+    <message>
+        <source>The report could not be moved to %1 (it is in %2).</source>
+        <translation>No se pudo mover el informe a %1 (está en %2).</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrumpida</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>completada</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>detenida</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>parada de emergencia</translation>
+    </message>
+    <message>
+        <source>device fault</source>
+        <translation>falla del dispositivo</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>en pausa</translation>
+    </message>
+    <message>
+        <source>resumed</source>
+        <translation>reanudada</translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <translation>falla</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>nota</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ClinicContext</name>
+    <message>
+        <source>The database %1 cannot be opened: %2</source>
+        <translation>No se puede abrir la base de datos %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ClinicalLabels</name>
+    <message>
+        <source>Abduction / adduction</source>
+        <translation>Abducción / aducción</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion / plantarflexion</source>
+        <translation>Dorsiflexión / flexión plantar</translation>
+    </message>
+    <message>
+        <source>Eversion / inversion</source>
+        <translation>Eversión / inversión</translation>
+    </message>
+    <message>
+        <source>Abduction</source>
+        <translation>Abducción</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion</source>
+        <translation>Dorsiflexión</translation>
+    </message>
+    <message>
+        <source>Eversion</source>
+        <translation>Eversión</translation>
+    </message>
+    <message>
+        <source>Adduction</source>
+        <translation>Aducción</translation>
+    </message>
+    <message>
+        <source>Plantarflexion</source>
+        <translation>Flexión plantar</translation>
+    </message>
+    <message>
+        <source>Inversion</source>
+        <translation>Inversión</translation>
+    </message>
+    <message>
+        <source>0.0° (neutral)</source>
+        <translation>0,0° (neutra)</translation>
+    </message>
+    <message>
+        <source>%1° %2</source>
+        <translation>%1° de %2</translation>
+    </message>
+    <message>
+        <source>%1° to %2°</source>
+        <translation>%1° a %2°</translation>
+    </message>
+    <message>
+        <source>The pose is not a number (NaN or infinite angle).</source>
+        <translation>La postura no es un número (ángulo NaN o infinito).</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long, %3 mm shorter than its shortest stroke (%4 mm).</source>
+        <translation>La pata %1 mediría %2 mm, %3 mm menos que su carrera mínima (%4 mm).</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long, %3 mm beyond its longest stroke (%4 mm).</source>
+        <translation>La pata %1 mediría %2 mm, %3 mm más que su carrera máxima (%4 mm).</translation>
+    </message>
+    <message>
+        <source>The base joint of leg %1 would bend %2°, beyond its limit of %3°.</source>
+        <translation>La articulación de la base de la pata %1 se doblaría %2°, más que su límite de %3°.</translation>
+    </message>
+    <message>
+        <source>The platform joint of leg %1 would bend %2°, beyond its limit of %3°.</source>
+        <translation>La articulación de la plataforma de la pata %1 se doblaría %2°, más que su límite de %3°.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ComposerScreen</name>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>No se puede leer %1: %2</translation>
+    </message>
+    <message>
+        <source>Exercise</source>
+        <translation>Ejercicio</translation>
+    </message>
+    <message>
+        <source>Checking every pose…</source>
+        <translation>Comprobando cada postura…</translation>
+    </message>
+    <message>
+        <source>Protocol templates shipped with the console</source>
+        <translation>Plantillas de protocolo incluidas con la consola</translation>
+    </message>
+    <message>
+        <source>Start from template</source>
+        <translation>Empezar desde plantilla</translation>
+    </message>
+    <message>
+        <source>New empty plan</source>
+        <translation>Nuevo plan vacío</translation>
+    </message>
+    <message>
+        <source>Open file…</source>
+        <translation>Abrir archivo…</translation>
+    </message>
+    <message>
+        <source>Save file…</source>
+        <translation>Guardar archivo…</translation>
+    </message>
+    <message>
+        <source>Plans saved for this patient</source>
+        <translation>Planes guardados para este paciente</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Abrir</translation>
+    </message>
+    <message>
+        <source>Save for patient</source>
+        <translation>Guardar para el paciente</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Deshacer</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Rehacer</translation>
+    </message>
+    <message>
+        <source>Open plan</source>
+        <translation>Abrir plan</translation>
+    </message>
+    <message>
+        <source>Plans (*.json)</source>
+        <translation>Planes (*.json)</translation>
+    </message>
+    <message>
+        <source>Save plan</source>
+        <translation>Guardar plan</translation>
+    </message>
+    <message>
+        <source>Warm-up</source>
+        <translation>Calentamiento</translation>
+    </message>
+    <message>
+        <source> reps</source>
+        <translation> rep.</translation>
+    </message>
+    <message>
+        <source> % of range</source>
+        <translation> % del rango</translation>
+    </message>
+    <message>
+        <source>Plan name</source>
+        <translation>Nombre del plan</translation>
+    </message>
+    <message>
+        <source>Rate</source>
+        <translation>Frecuencia</translation>
+    </message>
+    <message>
+        <source>Glide speed between exercises</source>
+        <translation>Velocidad de transición entre ejercicios</translation>
+    </message>
+    <message>
+        <source>Exercises</source>
+        <translation>Ejercicios</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>Añadir</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplicar</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Quitar</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Subir</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Bajar</translation>
+    </message>
+    <message>
+        <source>Whole session</source>
+        <translation>Sesión completa</translation>
+    </message>
+    <message>
+        <source>Apply suggested fix</source>
+        <translation>Aplicar la corrección sugerida</translation>
+    </message>
+    <message>
+        <source>Use this plan for the run</source>
+        <translation>Usar este plan para la ejecución</translation>
+    </message>
+    <message>
+        <source>This plan is now the one the Run screen will play.</source>
+        <translation>Este plan es ahora el que reproducirá la pantalla Ejecución.</translation>
+    </message>
+    <message>
+        <source>%1 (cannot be read)</source>
+        <translation>%1 (no se puede leer)</translation>
+    </message>
+    <message>
+        <source>The patient's plans cannot be read: %1</source>
+        <translation>No se pueden leer los planes del paciente: %1</translation>
+    </message>
+    <message>
+        <source>Choose a template first.</source>
+        <translation>Elija primero una plantilla.</translation>
+    </message>
+    <message>
+        <source>Start from template %1</source>
+        <translation>Empezar desde la plantilla %1</translation>
+    </message>
+    <message>
+        <source>The template %1 cannot be used: %2</source>
+        <translation>No se puede usar la plantilla %1: %2</translation>
+    </message>
+    <message>
+        <source>Open %1</source>
+        <translation>Abrir %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be opened: %2</source>
+        <translation>No se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be saved yet: %1</source>
+        <translation>El plan aún no se puede guardar: %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written.</source>
+        <translation>No se puede escribir %1.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written (the plan is in %2).</source>
+        <translation>No se puede escribir %1 (el plan está en %2).</translation>
+    </message>
+    <message>
+        <source>Saved to %1.</source>
+        <translation>Guardado en %1.</translation>
+    </message>
+    <message>
+        <source>Choose a patient on the Patients screen first.</source>
+        <translation>Elija primero un paciente en la pantalla Pacientes.</translation>
+    </message>
+    <message>
+        <source>Saved for %1.</source>
+        <translation>Guardado para %1.</translation>
+    </message>
+    <message>
+        <source>The plan was not saved: %1</source>
+        <translation>El plan no se guardó: %1</translation>
+    </message>
+    <message>
+        <source>No database is open.</source>
+        <translation>No hay ninguna base de datos abierta.</translation>
+    </message>
+    <message>
+        <source>Plan %1 is not in the database.</source>
+        <translation>El plan %1 no está en la base de datos.</translation>
+    </message>
+    <message>
+        <source>The stored plan cannot be opened: %1</source>
+        <translation>No se puede abrir el plan guardado: %1</translation>
+    </message>
+    <message>
+        <source>Change %1</source>
+        <translation>Cambiar %1</translation>
+    </message>
+    <message>
+        <source>Add exercise</source>
+        <translation>Añadir ejercicio</translation>
+    </message>
+    <message>
+        <source>Duplicate exercise %1</source>
+        <translation>Duplicar el ejercicio %1</translation>
+    </message>
+    <message>
+        <source>The 3D view cannot play this plan: %1</source>
+        <translation>La vista 3D no puede reproducir este plan: %1</translation>
+    </message>
+    <message>
+        <source>%1 long, %2 poses checked in %3 ms.</source>
+        <translation>Dura %1; %2 posturas comprobadas en %3 ms.</translation>
+    </message>
+    <message>
+        <source>Every pose is valid.</source>
+        <translation>Todas las posturas son válidas.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n invalid stretch(es): click a red band to see why.</source>
+        <translation><numerusform>%n tramo no válido: haga clic en una banda roja para ver el motivo.</numerusform><numerusform>%n tramos no válidos: haga clic en una banda roja para ver el motivo.</numerusform></translation>
+    </message>
+    <message>
+        <source>Apply fix: %1</source>
+        <translation>Aplicar corrección: %1</translation>
+    </message>
+    <message>
+        <source>The suggested fix cannot be applied: %1</source>
+        <translation>No se puede aplicar la corrección sugerida: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::EditExerciseCommand</name>
+    <message>
+        <source>Change %1 of exercise %2</source>
+        <translation>Cambiar %1 del ejercicio %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ExerciseEditor</name>
+    <message>
+        <source>Peak speed</source>
+        <translation>Velocidad máxima</translation>
+    </message>
+    <message>
+        <source>What the patient should feel, cues, ...</source>
+        <translation>Lo que debe sentir el paciente, indicaciones, ...</translation>
+    </message>
+    <message>
+        <source>Movement</source>
+        <translation>Movimiento</translation>
+    </message>
+    <message>
+        <source>Repetitions</source>
+        <translation>Repeticiones</translation>
+    </message>
+    <message>
+        <source>Hold at each end</source>
+        <translation>Pausa en cada extremo</translation>
+    </message>
+    <message>
+        <source>Rest afterwards</source>
+        <translation>Descanso después</translation>
+    </message>
+    <message>
+        <source>Motion</source>
+        <translation>Perfil de movimiento</translation>
+    </message>
+    <message>
+        <source>Acceleration</source>
+        <translation>Aceleración</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>Desde</translation>
+    </message>
+    <message>
+        <source>To</source>
+        <translation>Hasta</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>a</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion (+) / plantarflexion (−)</source>
+        <translation>Dorsiflexión (+) / flexión plantar (−)</translation>
+    </message>
+    <message>
+        <source>Eversion (+) / inversion (−)</source>
+        <translation>Eversión (+) / inversión (−)</translation>
+    </message>
+    <message>
+        <source>Abduction (°)</source>
+        <translation>Abducción (°)</translation>
+    </message>
+    <message>
+        <source>Dorsiflexion (°)</source>
+        <translation>Dorsiflexión (°)</translation>
+    </message>
+    <message>
+        <source>Eversion (°)</source>
+        <translation>Eversión (°)</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tiempo (s)</translation>
+    </message>
+    <message>
+        <source>Add pose</source>
+        <translation>Añadir postura</translation>
+    </message>
+    <message>
+        <source>Remove pose</source>
+        <translation>Quitar postura</translation>
+    </message>
+    <message>
+        <source>Not a number</source>
+        <translation>No es un número</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::FaultBanner</name>
+    <message>
+        <source>Dismiss</source>
+        <translation>Descartar</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::LegLengthChart</name>
+    <message>
+        <source>leg %1</source>
+        <translation>pata %1</translation>
+    </message>
+    <message>
+        <source>measured (dotted)</source>
+        <translation>medida (punteada)</translation>
+    </message>
+    <message>
+        <source>stroke limits</source>
+        <translation>límites de carrera</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>tiempo (s)</translation>
+    </message>
+    <message>
+        <source>leg length (mm)</source>
+        <translation>longitud de pata (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::MainWindow</name>
+    <message>
+        <source>Talus – ankle rehabilitation console</source>
+        <translation>Talus – consola de rehabilitación de tobillo</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Pacientes</translation>
+    </message>
+    <message>
+        <source>Composer</source>
+        <translation>Compositor</translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation>Vista 3D</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Ejecución</translation>
+    </message>
+    <message>
+        <source>Replay and progress</source>
+        <translation>Repetición y progreso</translation>
+    </message>
+    <message>
+        <source>Workspace</source>
+        <translation>Espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Configuración</translation>
+    </message>
+    <message>
+        <source>The database folder %1 cannot be created.</source>
+        <translation>No se puede crear la carpeta de la base de datos %1.</translation>
+    </message>
+    <message>
+        <source>The plan “%1” cannot be played back: %2</source>
+        <translation>No se puede reproducir el plan «%1»: %2</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>No aplicado: %1</translation>
+    </message>
+    <message>
+        <source>Device profile: %1 · Database: %2</source>
+        <translation>Perfil de dispositivo: %1 · Base de datos: %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::MoveExerciseCommand</name>
+    <message>
+        <source>Move exercise %1 to %2</source>
+        <translation>Mover el ejercicio %1 a %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PatientForm</name>
+    <message>
+        <source>e.g. LIM-0042 (no real names here)</source>
+        <translation>p. ej. LIM-0042 (sin nombres reales)</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconocido</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>no registrado</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>izquierdo</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>derecho</translation>
+    </message>
+    <message>
+        <source>Save patient</source>
+        <translation>Guardar paciente</translation>
+    </message>
+    <message>
+        <source>Code</source>
+        <translation>Código</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>Year of birth</source>
+        <translation>Año de nacimiento</translation>
+    </message>
+    <message>
+        <source>Sport</source>
+        <translation>Deporte</translation>
+    </message>
+    <message>
+        <source>Injured side</source>
+        <translation>Lado lesionado</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notas</translation>
+    </message>
+    <message>
+        <source>Save changes</source>
+        <translation>Guardar cambios</translation>
+    </message>
+    <message>
+        <source>Add patient</source>
+        <translation>Añadir paciente</translation>
+    </message>
+    <message>
+        <source>The code is required: a pseudonymous code that identifies the patient.</source>
+        <translation>El código es obligatorio: un código seudónimo que identifica al paciente.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PatientTableModel</name>
+    <message>
+        <source>Code</source>
+        <translation>Código</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nombre</translation>
+    </message>
+    <message>
+        <source>Born</source>
+        <translation>Nacimiento</translation>
+    </message>
+    <message>
+        <source>Sport</source>
+        <translation>Deporte</translation>
+    </message>
+    <message>
+        <source>Injured side</source>
+        <translation>Lado lesionado</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>izquierdo</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>derecho</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PatientsScreen</name>
+    <message>
+        <source>Search by code, name or sport</source>
+        <translation>Buscar por código, nombre o deporte</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>Nuevo paciente</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Muestras</translation>
+    </message>
+    <message>
+        <source>Double-click a run to replay it</source>
+        <translation>Haga doble clic en una ejecución para repetirla</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Range-of-motion assessment</source>
+        <translation>Evaluación del rango de movimiento</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Ejecuciones</translation>
+    </message>
+    <message>
+        <source>No database is open: choose one in Settings.</source>
+        <translation>No hay ninguna base de datos abierta: elija una en Configuración.</translation>
+    </message>
+    <message>
+        <source>The patients cannot be read: %1</source>
+        <translation>No se pueden leer los pacientes: %1</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>The assessments cannot be read: %1</source>
+        <translation>No se pueden leer las evaluaciones: %1</translation>
+    </message>
+    <message>
+        <source>The runs cannot be read: %1</source>
+        <translation>No se pueden leer las ejecuciones: %1</translation>
+    </message>
+    <message>
+        <source>Saved %1.</source>
+        <translation>Guardado %1.</translation>
+    </message>
+    <message>
+        <source>Added %1.</source>
+        <translation>Añadido %1.</translation>
+    </message>
+    <message>
+        <source>The assessment was not recorded: %1</source>
+        <translation>La evaluación no se registró: %1</translation>
+    </message>
+    <message>
+        <source>Assessment recorded: plans for %1 are now checked against it.</source>
+        <translation>Evaluación registrada: los planes de %1 se comprueban ahora con ella.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PlanChecker</name>
+    <message>
+        <source>The plan has no exercises yet.</source>
+        <translation>El plan aún no tiene ejercicios.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PlatformView</name>
+    <message>
+        <source>&lt;b&gt;3D view unavailable&lt;/b&gt;&lt;br&gt;No X display answers here (DISPLAY is unset or its server is not running), and the 3D renderer needs one.&lt;br&gt;Every pose is still checked below; run the console on a desktop or under Xvfb to see the platform.</source>
+        <translation>&lt;b&gt;Vista 3D no disponible&lt;/b&gt;&lt;br&gt;Aquí no responde ninguna pantalla X (DISPLAY no está definida o su servidor no está en marcha) y el renderizador 3D la necesita.&lt;br&gt;Cada postura se sigue comprobando abajo; ejecute la consola en un escritorio o con Xvfb para ver la plataforma.</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>Cámara:</translation>
+    </message>
+    <message>
+        <source>Front</source>
+        <translation>Frente</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Lado</translation>
+    </message>
+    <message>
+        <source>Top</source>
+        <translation>Arriba</translation>
+    </message>
+    <message>
+        <source>Free orbit</source>
+        <translation>Órbita libre</translation>
+    </message>
+    <message>
+        <source>Show reachable envelope</source>
+        <translation>Mostrar la envolvente alcanzable</translation>
+    </message>
+    <message>
+        <source>Where the toes can go over every orientation the device can reach</source>
+        <translation>Hasta dónde llegan los dedos del pie en cada orientación que alcanza el dispositivo</translation>
+    </message>
+    <message>
+        <source>leg %1 at %2 % of its stroke</source>
+        <translation>pata %1 al %2 % de su carrera</translation>
+    </message>
+    <message>
+        <source>Reachable: %1.</source>
+        <translation>Alcanzable: %1.</translation>
+    </message>
+    <message>
+        <source>Not reachable. %1</source>
+        <translation>No alcanzable. %1</translation>
+    </message>
+    <message>
+        <source>No pose</source>
+        <translation>Sin postura</translation>
+    </message>
+    <message>
+        <source>Measured: %1</source>
+        <translation>Medida: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::PlaybackBar</name>
+    <message>
+        <source>Play</source>
+        <translation>Reproducir</translation>
+    </message>
+    <message>
+        <source>Drag to move through the session</source>
+        <translation>Arrastre para recorrer la sesión</translation>
+    </message>
+    <message>
+        <source>%1×</source>
+        <translation>%1×</translation>
+    </message>
+    <message>
+        <source>Playback speed</source>
+        <translation>Velocidad de reproducción</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RangeProgressChart</name>
+    <message>
+        <source>date</source>
+        <translation>fecha</translation>
+    </message>
+    <message>
+        <source>degrees</source>
+        <translation>grados</translation>
+    </message>
+    <message>
+        <source>%1 over time</source>
+        <translation>%1 a lo largo del tiempo</translation>
+    </message>
+    <message>
+        <source>pain-free %1</source>
+        <translation>%1 sin dolor</translation>
+    </message>
+    <message>
+        <source>reached %1</source>
+        <translation>%1 alcanzada</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RemoveExerciseCommand</name>
+    <message>
+        <source>Remove exercise %1</source>
+        <translation>Quitar el ejercicio %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ReplayScreen</name>
+    <message>
+        <source>No run chosen</source>
+        <translation>Ninguna ejecución elegida</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Ejecuciones</translation>
+    </message>
+    <message>
+        <source>Started</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Export run to CSV…</source>
+        <translation>Exportar la ejecución a CSV…</translation>
+    </message>
+    <message>
+        <source>Session report (PDF)…</source>
+        <translation>Informe de la sesión (PDF)…</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>Eventos</translation>
+    </message>
+    <message>
+        <source>Export run</source>
+        <translation>Exportar ejecución</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Exported to %1.</source>
+        <translation>Exportado a %1.</translation>
+    </message>
+    <message>
+        <source>Session report</source>
+        <translation>Informe de la sesión</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report written to %1.</source>
+        <translation>Informe escrito en %1.</translation>
+    </message>
+    <message>
+        <source>The runs cannot be read: %1</source>
+        <translation>No se pueden leer las ejecuciones: %1</translation>
+    </message>
+    <message>
+        <source>The patient's progress cannot be read: %1</source>
+        <translation>No se puede leer el progreso del paciente: %1</translation>
+    </message>
+    <message>
+        <source>No database is open.</source>
+        <translation>No hay ninguna base de datos abierta.</translation>
+    </message>
+    <message>
+        <source>Run %1 cannot be replayed: %2</source>
+        <translation>La ejecución %1 no se puede repetir: %2</translation>
+    </message>
+    <message>
+        <source>Run %1: %2, %3, %4</source>
+        <translation>Ejecución %1: %2, %3, %4</translation>
+    </message>
+    <message>
+        <source>%1 samples, %2 measured, %3 long.</source>
+        <translation>%1 muestras, %2 medidas, dura %3.</translation>
+    </message>
+    <message>
+        <source>Choose a run first.</source>
+        <translation>Elija primero una ejecución.</translation>
+    </message>
+    <message>
+        <source>The run was not exported: %1</source>
+        <translation>La ejecución no se exportó: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RomAssessmentEditor</name>
+    <message>
+        <source>Dorsiflexion</source>
+        <translation>Dorsiflexión</translation>
+    </message>
+    <message>
+        <source>Plantarflexion</source>
+        <translation>Flexión plantar</translation>
+    </message>
+    <message>
+        <source>Eversion</source>
+        <translation>Eversión</translation>
+    </message>
+    <message>
+        <source>Inversion</source>
+        <translation>Inversión</translation>
+    </message>
+    <message>
+        <source>Abduction</source>
+        <translation>Abducción</translation>
+    </message>
+    <message>
+        <source>Adduction</source>
+        <translation>Aducción</translation>
+    </message>
+    <message>
+        <source>How it was measured, pain reported, ...</source>
+        <translation>Cómo se midió, dolor referido, ...</translation>
+    </message>
+    <message>
+        <source>Record assessment</source>
+        <translation>Registrar evaluación</translation>
+    </message>
+    <message>
+        <source>Assessed</source>
+        <translation>Evaluado</translation>
+    </message>
+    <message>
+        <source>Dorsi / plantar</source>
+        <translation>Dorsi / plantar</translation>
+    </message>
+    <message>
+        <source>Ever / inver</source>
+        <translation>Ever / inver</translation>
+    </message>
+    <message>
+        <source>Abd / add</source>
+        <translation>Abd / adu</translation>
+    </message>
+    <message>
+        <source>Pain-free range, in degrees from neutral:</source>
+        <translation>Rango sin dolor, en grados desde la posición neutra:</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunScreen</name>
+    <message>
+        <source>Ready</source>
+        <translation>Listo</translation>
+    </message>
+    <message>
+        <source>Connecting to the device…</source>
+        <translation>Conectando con el dispositivo…</translation>
+    </message>
+    <message>
+        <source>Homing…</source>
+        <translation>Buscando el origen…</translation>
+    </message>
+    <message>
+        <source>Moving to the first pose…</source>
+        <translation>Yendo a la primera postura…</translation>
+    </message>
+    <message>
+        <source>Running</source>
+        <translation>En ejecución</translation>
+    </message>
+    <message>
+        <source>Pausing…</source>
+        <translation>Pausando…</translation>
+    </message>
+    <message>
+        <source>Paused</source>
+        <translation>En pausa</translation>
+    </message>
+    <message>
+        <source>Resuming…</source>
+        <translation>Reanudando…</translation>
+    </message>
+    <message>
+        <source>Stopping: returning to neutral…</source>
+        <translation>Deteniendo: volviendo a la posición neutra…</translation>
+    </message>
+    <message>
+        <source>Finished</source>
+        <translation>Terminado</translation>
+    </message>
+    <message>
+        <source>Homed (%1). Ready to start.</source>
+        <translation>En el origen (%1). Listo para empezar.</translation>
+    </message>
+    <message>
+        <source>Homing failed: %1.</source>
+        <translation>La búsqueda del origen falló: %1.</translation>
+    </message>
+    <message>
+        <source>Nothing was recorded; no run was started.</source>
+        <translation>No se registró nada; no se inició ninguna ejecución.</translation>
+    </message>
+    <message>
+        <source>Not homed</source>
+        <translation>Sin origen</translation>
+    </message>
+    <message>
+        <source>sim: the simulated platform; serial:PATH: a controller on a serial port</source>
+        <translation>sim: la plataforma simulada; serial:RUTA: un controlador en un puerto serie</translation>
+    </message>
+    <message>
+        <source>Find ports</source>
+        <translation>Buscar puertos</translation>
+    </message>
+    <message>
+        <source>Home</source>
+        <translation>Origen</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Iniciar</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Detener</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP
+(Space or Esc)</source>
+        <translation>PARADA DE EMERGENCIA
+(Espacio o Esc)</translation>
+    </message>
+    <message>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <source>The simulated platform</source>
+        <translation>La plataforma simulada</translation>
+    </message>
+    <message>
+        <source>Patient: %1 %2</source>
+        <translation>Paciente: %1 %2</translation>
+    </message>
+    <message>
+        <source>Patient: none chosen (choose one on the Patients screen)</source>
+        <translation>Paciente: ninguno elegido (elija uno en la pantalla Pacientes)</translation>
+    </message>
+    <message>
+        <source>Plan: %1, %2 exercises, %3</source>
+        <translation>Plan: %1, %2 ejercicios, %3</translation>
+    </message>
+    <message>
+        <source>Plan: none (compose one and press "Use this plan for the run")</source>
+        <translation>Plan: ninguno (componga uno y pulse «Usar este plan para la ejecución»)</translation>
+    </message>
+    <message>
+        <source>Choose a patient and a plan first.</source>
+        <translation>Elija primero un paciente y un plan.</translation>
+    </message>
+    <message>
+        <source>Nothing moved and nothing was recorded.</source>
+        <translation>Nada se movió y nada se registró.</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>Time left: 0:00</source>
+        <translation>Tiempo restante: 0:00</translation>
+    </message>
+    <message>
+        <source>Completed</source>
+        <translation>Completada</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Detenida</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>PARADA DE EMERGENCIA</translation>
+    </message>
+    <message>
+        <source>DEVICE FAULT</source>
+        <translation>FALLA DEL DISPOSITIVO</translation>
+    </message>
+    <message>
+        <source>Exercise %1 of %2: %3</source>
+        <translation>Ejercicio %1 de %2: %3</translation>
+    </message>
+    <message>
+        <source>Repetition %1 of %2</source>
+        <translation>Repetición %1 de %2</translation>
+    </message>
+    <message>
+        <source>Between repetitions</source>
+        <translation>Entre repeticiones</translation>
+    </message>
+    <message>
+        <source>Time left: %1</source>
+        <translation>Tiempo restante: %1</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunSession</name>
+    <message>
+        <source>The device is busy: wait for it or press the emergency stop.</source>
+        <translation>El dispositivo está ocupado: espere o pulse la parada de emergencia.</translation>
+    </message>
+    <message>
+        <source>No database is open: the run could not be logged, so it does not start.</source>
+        <translation>No hay ninguna base de datos abierta: la ejecución no se podría registrar, así que no empieza.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
+        <translation><numerusform>El plan no es válido para este paciente y dispositivo (%n tramo no válido: %1). Corríjalo en el compositor; nada se movió.</numerusform><numerusform>El plan no es válido para este paciente y dispositivo (%n tramos no válidos, el primero: %1). Corríjalo en el compositor; nada se movió.</numerusform></translation>
+    </message>
+    <message>
+        <source>The plan cannot be played: %1</source>
+        <translation>El plan no se puede reproducir: %1</translation>
+    </message>
+    <message>
+        <source>The device cannot be used: %1</source>
+        <translation>El dispositivo no se puede usar: %1</translation>
+    </message>
+    <message>
+        <source>The run could not be opened in the database, so it does not start: %1</source>
+        <translation>La ejecución no se pudo abrir en la base de datos, así que no empieza: %1</translation>
+    </message>
+    <message>
+        <source>The session is complete.</source>
+        <translation>La sesión está completa.</translation>
+    </message>
+    <message>
+        <source>Stopped at %1 of the plan; the platform went back to neutral.</source>
+        <translation>Detenida en %1 del plan; la plataforma volvió a la posición neutra.</translation>
+    </message>
+    <message>
+        <source>Emergency stop at %1 of the plan: the platform halted where it was.</source>
+        <translation>Parada de emergencia en %1 del plan: la plataforma se detuvo donde estaba.</translation>
+    </message>
+    <message>
+        <source>Device fault at %1 of the plan: %2. The platform was halted.</source>
+        <translation>Falla del dispositivo en %1 del plan: %2. La plataforma se detuvo.</translation>
+    </message>
+    <message>
+        <source>Kept: run %1 with %2 samples and every event, saved as "%3"; it can be replayed.</source>
+        <translation>Conservado: ejecución %1 con %2 muestras y todos los eventos, guardada como «%3»; se puede repetir.</translation>
+    </message>
+    <message>
+        <source>The log of run %1 is incomplete: %2. What was written before is kept.</source>
+        <translation>El registro de la ejecución %1 está incompleto: %2. Se conserva lo escrito antes.</translation>
+    </message>
+    <message>
+        <source>The device is busy.</source>
+        <translation>El dispositivo está ocupado.</translation>
+    </message>
+    <message>
+        <source>Homing did not start: %1</source>
+        <translation>La búsqueda del origen no empezó: %1</translation>
+    </message>
+    <message>
+        <source>the device halted (%1)</source>
+        <translation>el dispositivo se detuvo (%1)</translation>
+    </message>
+    <message>
+        <source>the device did not report itself homed within %1 s</source>
+        <translation>el dispositivo no informó estar en el origen en %1 s</translation>
+    </message>
+    <message>
+        <source>emergency stop pressed during homing</source>
+        <translation>se pulsó la parada de emergencia durante la búsqueda del origen</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::SessionTimeline</name>
+    <message>
+        <source>Session timeline</source>
+        <translation>Línea de tiempo de la sesión</translation>
+    </message>
+    <message>
+        <source>No exercises yet</source>
+        <translation>Aún no hay ejercicios</translation>
+    </message>
+    <message>
+        <source>every pose valid</source>
+        <translation>todas las posturas válidas</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n invalid stretch(es)</source>
+        <translation><numerusform>%n tramo no válido</numerusform><numerusform>%n tramos no válidos</numerusform></translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::SettingsScreen</name>
+    <message>
+        <source>Apply</source>
+        <translation>Aplicar</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Elegir…</translation>
+    </message>
+    <message>
+        <source>Where the database is</source>
+        <translation>Dónde está la base de datos</translation>
+    </message>
+    <message>
+        <source>SQLite databases (*.sqlite *.db)</source>
+        <translation>Bases de datos SQLite (*.sqlite *.db)</translation>
+    </message>
+    <message>
+        <source>Database</source>
+        <translation>Base de datos</translation>
+    </message>
+    <message>
+        <source>Built-in: default device</source>
+        <translation>Integrado: dispositivo predeterminado</translation>
+    </message>
+    <message>
+        <source>Built-in: the paper's geometry</source>
+        <translation>Integrado: la geometría del artículo</translation>
+    </message>
+    <message>
+        <source>From a file</source>
+        <translation>Desde un archivo</translation>
+    </message>
+    <message>
+        <source>Device profile file (.json)</source>
+        <translation>Archivo de perfil de dispositivo (.json)</translation>
+    </message>
+    <message>
+        <source>Device profile</source>
+        <translation>Perfil de dispositivo</translation>
+    </message>
+    <message>
+        <source>Device profiles (*.json)</source>
+        <translation>Perfiles de dispositivo (*.json)</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Idioma</translation>
+    </message>
+    <message>
+        <source>Choose where the database is.</source>
+        <translation>Elija dónde está la base de datos.</translation>
+    </message>
+    <message>
+        <source>The database path %1 is a folder, not a file.</source>
+        <translation>La ruta de la base de datos %1 es una carpeta, no un archivo.</translation>
+    </message>
+    <message>
+        <source>The database folder %1 is a file.</source>
+        <translation>La carpeta de la base de datos %1 es un archivo.</translation>
+    </message>
+    <message>
+        <source>The database folder %1 cannot be written to.</source>
+        <translation>No se puede escribir en la carpeta de la base de datos %1.</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>No aplicado: %1</translation>
+    </message>
+    <message>
+        <source>Not applied: the device profile cannot be used: %1</source>
+        <translation>No aplicado: el perfil de dispositivo no se puede usar: %1</translation>
+    </message>
+    <message>
+        <source>Applied. Device profile “%1”.</source>
+        <translation>Aplicado. Perfil de dispositivo «%1».</translation>
+    </message>
+    <message>
+        <source>The language changes when the console is started again.</source>
+        <translation>El idioma cambia cuando se vuelve a iniciar la consola.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ViewScreen</name>
+    <message>
+        <source>No plan loaded: set the pose by hand, or open a plan to play it back.</source>
+        <translation>Ningún plan cargado: ajuste la postura a mano o abra un plan para reproducirlo.</translation>
+    </message>
+    <message>
+        <source>Open plan…</source>
+        <translation>Abrir plan…</translation>
+    </message>
+    <message>
+        <source>Open a session plan</source>
+        <translation>Abrir un plan de sesión</translation>
+    </message>
+    <message>
+        <source>Session plans (*.json);;All files (*)</source>
+        <translation>Planes de sesión (*.json);;Todos los archivos (*)</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Postura</translation>
+    </message>
+    <message>
+        <source>Positive: %1. Negative: %2.</source>
+        <translation>Positivo: %1. Negativo: %2.</translation>
+    </message>
+    <message>
+        <source>Neutral</source>
+        <translation>Neutra</translation>
+    </message>
+    <message>
+        <source>Positive values: dorsiflexion, eversion, abduction.</source>
+        <translation>Valores positivos: dorsiflexión, eversión, abducción.</translation>
+    </message>
+    <message>
+        <source>%1 · %2 long</source>
+        <translation>%1 · dura %2</translation>
+    </message>
+    <message>
+        <source>Could not open %1: %2</source>
+        <translation>No se pudo abrir %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::ViolinChart</name>
+    <message>
+        <source>Reachable orientations per movement</source>
+        <translation>Orientaciones alcanzables por movimiento</translation>
+    </message>
+    <message>
+        <source>Angle (degrees)</source>
+        <translation>Ángulo (grados)</translation>
+    </message>
+    <message>
+        <source>Reachable workspace</source>
+        <translation>Espacio de trabajo alcanzable</translation>
+    </message>
+    <message>
+        <source>Clinical range</source>
+        <translation>Rango clínico</translation>
+    </message>
+    <message>
+        <source>Quartiles</source>
+        <translation>Cuartiles</translation>
+    </message>
+    <message>
+        <source>Median</source>
+        <translation>Mediana</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::WorkspaceScreen</name>
+    <message>
+        <source>none found within ±90°</source>
+        <translation>ninguna dentro de ±90°</translation>
+    </message>
+    <message>
+        <source>inside the clinical range</source>
+        <translation>dentro del rango clínico</translation>
+    </message>
+    <message>
+        <source>%1° beyond the clinical range</source>
+        <translation>a %1° del rango clínico</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The device reaches the whole clinical range&lt;/b&gt; (%1 combined poses checked at %2° steps); the tightest leg keeps %3 mm of stroke, at %4.</source>
+        <translation>&lt;b&gt;El dispositivo alcanza todo el rango clínico&lt;/b&gt; (%1 posturas combinadas comprobadas en pasos de %2°); a la pata más justa le quedan %3 mm de carrera, en %4.</translation>
+    </message>
+    <message>
+        <source>&lt;b style='color:#b3261e'&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</source>
+        <translation>&lt;b style='color:#b3261e'&gt;El dispositivo no alcanza todo el rango clínico&lt;/b&gt;: %1 de %2 posturas combinadas quedan fuera de su alcance.</translation>
+    </message>
+    <message>
+        <source>For example %1: %2</source>
+        <translation>Por ejemplo %1: %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Singularity margin.&lt;/b&gt; Worst conditioning inside the clinical range: %1 (at %2). Nearest ill-conditioned pose (condition above %3): %4. Nearest singular pose: %5.</source>
+        <translation>&lt;b&gt;Margen de singularidad.&lt;/b&gt; Peor condicionamiento dentro del rango clínico: %1 (en %2). Postura mal condicionada más cercana (condición mayor que %3): %4. Postura singular más cercana: %5.</translation>
+    </message>
+    <message>
+        <source>From neutral, 1° of abduction changes a leg by %1 mm%2.</source>
+        <translation>Desde la posición neutra, 1° de abducción cambia una pata en %1 mm%2.</translation>
+    </message>
+    <message>
+        <source>: the device can hardly drive or sense abduction there</source>
+        <translation>: allí el dispositivo apenas puede producir o detectar la abducción</translation>
+    </message>
+    <message>
+        <source>%1: reachable %2, clinical %3%4</source>
+        <translation>%1: alcanzable %2, clínico %3%4</translation>
+    </message>
+    <message>
+        <source> (not all reachable)</source>
+        <translation> (no todo alcanzable)</translation>
+    </message>
+    <message>
+        <source>Resolution:</source>
+        <translation>Resolución:</translation>
+    </message>
+    <message>
+        <source>Quick (61 per axis)</source>
+        <translation>Rápida (61 por eje)</translation>
+    </message>
+    <message>
+        <source>As the paper (150 per axis)</source>
+        <translation>Como el artículo (150 por eje)</translation>
+    </message>
+    <message>
+        <source>Workspace of the device profile “%1”</source>
+        <translation>Espacio de trabajo del perfil de dispositivo «%1»</translation>
+    </message>
+    <message>
+        <source>Computing the workspace of “%1”…</source>
+        <translation>Calculando el espacio de trabajo de «%1»…</translation>
+    </message>
+    <message>
+        <source>&lt;b style='color:#b3261e'&gt;The workspace could not be computed:&lt;/b&gt; %1</source>
+        <translation>&lt;b style='color:#b3261e'&gt;No se pudo calcular el espacio de trabajo:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</source>
+        <translation>%1 de %2 orientaciones de una rejilla de %3 por eje en ±90° son alcanzables (%4 %).</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,104 @@
+// The main window: its screens, clinical words throughout, settings that change the profile everywhere,
+// and a banner for a start that could not use the saved settings.
+#include <QAbstractButton>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QRegularExpression>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "talus/ui/main_window.hpp"
+#include "talus/ui/platform_view.hpp"
+#include "talus/ui/profile_source.hpp"
+#include "talus/ui/settings_screen.hpp"
+#include "talus/ui/view_screen.hpp"
+#include "ui_test_support.hpp"
+
+using talus::ui::MainWindow;
+
+namespace {
+talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
+    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
+            QStringLiteral("en")};
+}
+}  // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void has_its_screens_as_tabs() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        QStringList tabs;
+        for (int i = 0; i < window.screens()->count(); ++i) {
+            tabs << window.screens()->tabText(i);
+        }
+        for (const char* screen : {"Patients", "Composer", "3D view", "Run", "Replay and progress"}) {
+            QVERIFY2(tabs.contains(QString::fromUtf8(screen)), screen);
+        }
+        QVERIFY(tabs.contains(QStringLiteral("Workspace")));
+        QVERIFY(tabs.contains(QStringLiteral("Settings")));
+        QVERIFY(window.banner()->isHidden());
+    }
+
+    void speaks_in_clinical_words_not_symbols() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        const QRegularExpression symbols(QStringLiteral("\\b(psi|theta|phi)\\b"),
+                                         QRegularExpression::CaseInsensitiveOption);
+        for (const auto* label : window.findChildren<QLabel*>()) {
+            QVERIFY2(!symbols.match(label->text()).hasMatch(), qPrintable(label->text()));
+        }
+        for (const auto* button : window.findChildren<QAbstractButton*>()) {
+            QVERIFY2(!symbols.match(button->text()).hasMatch(), qPrintable(button->text()));
+        }
+        QVERIFY(window.findChild<QLabel*>(QStringLiteral("platform_view_status"))
+                    ->text()
+                    .contains(QStringLiteral("dorsiflexion")));
+    }
+
+    void applied_settings_change_the_profile_of_every_screen() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        auto* settings = window.settings_screen();
+        settings->profile_box()->setCurrentIndex(
+            settings->profile_box()->findData(talus::ui::kBuiltinPaperProfile));
+        QVERIFY(settings->apply());
+        const auto paper = talus::ui::load_profile(talus::ui::kBuiltinPaperProfile);
+        QCOMPARE(window.profile().name, paper.name);
+        QCOMPARE(window.settings().device_profile, talus::ui::kBuiltinPaperProfile);
+        const auto& frame = window.view_screen()->view()->commanded_frame();
+        QCOMPARE(frame.pivot_m.z(), paper.pivot_height_m);
+    }
+
+    void a_start_that_could_not_use_the_settings_says_so_and_opens_settings() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile(),
+                          QStringLiteral("The saved device profile /gone.json cannot be used (missing)."));
+        window.show();
+        QVERIFY(window.banner()->isVisible());
+        QVERIFY(window.banner()->text().contains(QStringLiteral("/gone.json")));
+        QCOMPARE(window.screens()->currentWidget(), static_cast<QWidget*>(window.settings_screen()));
+    }
+
+    void hand_controls_move_the_platform_and_flag_a_pose_out_of_reach() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        auto* view = window.view_screen();
+        view->angle_box(talus::kinematics::kTheta)->setValue(12.0);
+        QCOMPARE(view->view()->commanded_frame().angles_deg.y(), 12.0);
+        QVERIFY(view->view()->commanded_frame().check.valid());
+        view->angle_box(talus::kinematics::kTheta)->setValue(70.0);
+        QVERIFY(!view->view()->commanded_frame().check.valid());
+        QVERIFY(view->view()->verdict().startsWith(QStringLiteral("Not reachable")));
+    }
+};
+
+TALUS_UI_SUITE(MainWindowTest);
+#include "main_window_test.moc"

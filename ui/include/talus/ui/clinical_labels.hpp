@@ -1,0 +1,22 @@
+#pragma once
+// The words a therapist reads for each movement: the screens never say psi, theta or phi.
+#include <QString>
+
+#include "talus/kinematics/pose.hpp"
+#include "talus/kinematics/pose_check.hpp"
+
+namespace talus::ui {
+
+/// "Dorsiflexion / plantarflexion" and so on, for an axis of the pose convention.
+QString movement_name(kinematics::Axis axis);
+/// The name of the positive direction alone ("Dorsiflexion") and of the negative one ("Plantarflexion").
+QString positive_movement(kinematics::Axis axis);
+QString negative_movement(kinematics::Axis axis);
+/// "12.0° dorsiflexion", "5.0° plantarflexion", "0.0° neutral" (signed angle in degrees).
+QString describe_angle(kinematics::Axis axis, double angle_deg);
+/// "-20° to 30°"
+QString describe_range(double min_deg, double max_deg);
+/// The kinematics core's reason for an unreachable pose, in the console's language.
+QString describe_violation(const kinematics::PoseViolation& violation);
+
+}  // namespace talus::ui

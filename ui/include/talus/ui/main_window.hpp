@@ -1,0 +1,69 @@
+#pragma once
+// The console's main window: one tab per screen, the current device profile shared by all of them, and the
+// settings that choose it.
+#include <QMainWindow>
+
+#include "talus/kinematics/device_profile.hpp"
+#include "talus/ui/console_settings.hpp"
+
+class QLabel;
+class QTabWidget;
+
+namespace talus::ui {
+
+class ClinicContext;
+class ComposerScreen;
+class PatientsScreen;
+class ReplayScreen;
+class RunScreen;
+class SettingsScreen;
+class ViewScreen;
+class WorkspaceScreen;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    /// `startup_problem` is shown in a banner when the saved settings could not be used as they are.
+    MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
+               const QString& startup_problem = {}, QWidget* parent = nullptr);
+
+    QTabWidget* screens() const { return screens_; }
+    ClinicContext* clinic() const { return clinic_; }
+    PatientsScreen* patients_screen() const { return patients_screen_; }
+    ComposerScreen* composer_screen() const { return composer_screen_; }
+    RunScreen* run_screen() const { return run_screen_; }
+    ReplayScreen* replay_screen() const { return replay_screen_; }
+    ViewScreen* view_screen() const { return view_screen_; }
+    WorkspaceScreen* workspace_screen() const { return workspace_screen_; }
+    SettingsScreen* settings_screen() const { return settings_screen_; }
+    const kinematics::DeviceProfile& profile() const { return profile_; }
+    const ConsoleSettings& settings() const { return settings_; }
+    QLabel* banner() const { return banner_; }
+
+    /// Shows a problem (red) or a notice across the top of every screen; an empty text hides it.
+    void show_banner(const QString& text, bool problem);
+
+  private:
+    void use_profile(const kinematics::DeviceProfile& profile);
+    /// Opens the database (creating its folder); the problem, or an empty string.
+    QString open_database(const QString& path);
+    void show_run_plan_in_3d();
+    void apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile);
+    void show_profile_in_status_bar();
+
+    ConsoleSettings settings_;
+    kinematics::DeviceProfile profile_;
+    QTabWidget* screens_;
+    ClinicContext* clinic_;
+    QLabel* banner_;
+    QLabel* profile_status_;
+    PatientsScreen* patients_screen_;
+    ComposerScreen* composer_screen_;
+    RunScreen* run_screen_;
+    ReplayScreen* replay_screen_;
+    ViewScreen* view_screen_;
+    WorkspaceScreen* workspace_screen_;
+    SettingsScreen* settings_screen_;
+};
+
+}  // namespace talus::ui

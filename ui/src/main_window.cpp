@@ -1,0 +1,155 @@
+#include "talus/ui/main_window.hpp"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QLabel>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "talus/sessions/trajectory.hpp"
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/composer_screen.hpp"
+#include "talus/ui/patients_screen.hpp"
+#include "talus/ui/replay_screen.hpp"
+#include "talus/ui/run_screen.hpp"
+#include "talus/ui/settings_screen.hpp"
+#include "talus/ui/view_screen.hpp"
+#include "talus/ui/workspace_screen.hpp"
+
+namespace talus::ui {
+
+MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
+                       const QString& startup_problem, QWidget* parent)
+    : QMainWindow(parent),
+      settings_(settings),
+      profile_(profile),
+      screens_(new QTabWidget(this)),
+      clinic_(new ClinicContext(this)),
+      banner_(new QLabel(this)),
+      profile_status_(new QLabel(this)),
+      patients_screen_(nullptr),
+      composer_screen_(nullptr),
+      run_screen_(nullptr),
+      replay_screen_(nullptr),
+      view_screen_(new ViewScreen(this)),
+      workspace_screen_(new WorkspaceScreen(this)),
+      settings_screen_(new SettingsScreen(settings, this)) {
+    setWindowTitle(tr("Talus – ankle rehabilitation console"));
+    setWindowIcon(QIcon(QStringLiteral(":/icons/talus.svg")));
+
+    auto* central = new QWidget(this);
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(6, 6, 6, 6);
+    banner_->setObjectName(QStringLiteral("banner"));
+    banner_->setWordWrap(true);
+    banner_->setTextFormat(Qt::PlainText);
+    banner_->hide();
+    layout->addWidget(banner_);
+    screens_->setObjectName(QStringLiteral("screens"));
+    screens_->setDocumentMode(true);
+    layout->addWidget(screens_, 1);
+    setCentralWidget(central);
+
+    // The clinical screens read the database and the profile as they are built: both come first.
+    clinic_->set_profile(profile);
+    const QString database_problem = open_database(settings.database_path);
+    patients_screen_ = new PatientsScreen(clinic_, this);
+    composer_screen_ = new ComposerScreen(clinic_, this);
+    run_screen_ = new RunScreen(clinic_, this);
+    replay_screen_ = new ReplayScreen(clinic_, this);
+
+    patients_screen_->setObjectName(QStringLiteral("patients_screen"));
+    composer_screen_->setObjectName(QStringLiteral("composer_screen"));
+    run_screen_->setObjectName(QStringLiteral("run_screen"));
+    replay_screen_->setObjectName(QStringLiteral("replay_screen"));
+    view_screen_->setObjectName(QStringLiteral("view_screen"));
+    workspace_screen_->setObjectName(QStringLiteral("workspace_screen"));
+    settings_screen_->setObjectName(QStringLiteral("settings_screen"));
+    screens_->addTab(patients_screen_, tr("Patients"));
+    screens_->addTab(composer_screen_, tr("Composer"));
+    screens_->addTab(view_screen_, tr("3D view"));
+    screens_->addTab(run_screen_, tr("Run"));
+    screens_->addTab(replay_screen_, tr("Replay and progress"));
+    screens_->addTab(workspace_screen_, tr("Workspace"));
+    screens_->addTab(settings_screen_, tr("Settings"));
+
+    statusBar()->addPermanentWidget(profile_status_);
+    connect(settings_screen_, &SettingsScreen::applied, this, &MainWindow::apply_settings);
+    connect(clinic_, &ClinicContext::replay_requested, this,
+            [this] { screens_->setCurrentWidget(replay_screen_); });
+    connect(clinic_, &ClinicContext::run_plan_changed, this, &MainWindow::show_run_plan_in_3d);
+
+    use_profile(profile);
+    const QString problems = (startup_problem + QLatin1Char(' ') + database_problem).trimmed();
+    if (!problems.isEmpty()) {
+        show_banner(problems, true);
+        screens_->setCurrentWidget(settings_screen_);
+    }
+    resize(1280, 800);
+}
+
+void MainWindow::show_banner(const QString& text, bool problem) {
+    banner_->setVisible(!text.isEmpty());
+    banner_->setText(text);
+    banner_->setStyleSheet(problem
+                               ? QStringLiteral("QLabel { background: #fbe4e2; color: #8c1d18; padding: 8px; "
+                                                "border: 1px solid #e0a39e; font-weight: bold; }")
+                               : QStringLiteral("QLabel { background: #e6f0fa; color: #1d3f6b; padding: 8px; "
+                                                "border: 1px solid #a7c3e3; }"));
+}
+
+void MainWindow::use_profile(const kinematics::DeviceProfile& profile) {
+    profile_ = profile;
+    clinic_->set_profile(profile);
+    view_screen_->set_mechanism(clinic_->mechanism());
+    workspace_screen_->set_profile(profile);
+    show_run_plan_in_3d();
+    show_profile_in_status_bar();
+}
+
+QString MainWindow::open_database(const QString& path) {
+    const QString folder = QFileInfo(path).absolutePath();
+    if (!QDir().mkpath(folder)) {
+        return tr("The database folder %1 cannot be created.").arg(folder);
+    }
+    return clinic_->open_database(path);
+}
+
+void MainWindow::show_run_plan_in_3d() {
+    const auto& plan = clinic_->run_plan();
+    if (!plan) {
+        return;
+    }
+    try {
+        view_screen_->set_trajectory(timed_poses(sessions::expand_plan(*plan, clinic_->mechanism())),
+                                     QString::fromStdString(plan->name));
+    } catch (const std::exception& error) {
+        view_screen_->title()->setText(
+            tr("The plan “%1” cannot be played back: %2")
+                .arg(QString::fromStdString(plan->name), QString::fromStdString(error.what())));
+    }
+}
+
+void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile) {
+    if (settings.database_path != clinic_->database_path()) {
+        if (const QString problem = open_database(settings.database_path); !problem.isEmpty()) {
+            // The database that was open stays open, and the settings stay as they were.
+            settings_screen_->show_message(tr("Not applied: %1").arg(problem), true);
+            return;
+        }
+    }
+    settings_ = settings;
+    QSettings store;
+    save_console_settings(store, settings);
+    use_profile(profile);
+    show_banner({}, false);
+}
+
+void MainWindow::show_profile_in_status_bar() {
+    profile_status_->setText(tr("Device profile: %1 · Database: %2")
+                                 .arg(QString::fromStdString(profile_.name), settings_.database_path));
+}
+
+}  // namespace talus::ui

@@ -1,0 +1,120 @@
+#include "talus/ui/violin_chart.hpp"
+
+#include <algorithm>
+
+#include <QAreaSeries>
+#include <QCategoryAxis>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QValueAxis>
+
+#include "talus/ui/clinical_labels.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+constexpr double kHalfWidth = 0.4;  // of a violin at its widest, in category units
+
+void hide_from_legend(QChart* chart, QAbstractSeries* series) {
+    for (QLegendMarker* marker : chart->legend()->markers(series)) {
+        marker->setVisible(false);
+    }
+}
+
+QLineSeries* outline(const QList<QPointF>& points, const QPen& pen, QObject* parent) {
+    auto* series = new QLineSeries(parent);
+    series->append(points);
+    series->setPen(pen);
+    return series;
+}
+
+}  // namespace
+
+ViolinChart::ViolinChart(QWidget* parent) : QChartView(parent) {
+    setRenderHint(QPainter::Antialiasing);
+    chart()->setTitle(tr("Reachable orientations per movement"));
+    chart()->legend()->setAlignment(Qt::AlignBottom);
+    setMinimumSize(480, 360);
+}
+
+void ViolinChart::show_distributions(const std::array<kinematics::AxisDistribution, 3>& axes,
+                                     const kinematics::RangeOfMotion& clinical_range) {
+    QChart* c = chart();
+    c->removeAllSeries();
+    for (QAbstractAxis* axis : c->axes()) {
+        c->removeAxis(axis);
+        delete axis;
+    }
+    auto* x_axis = new QCategoryAxis;
+    auto* y_axis = new QValueAxis;
+    x_axis->setRange(-0.5, 2.5);
+    x_axis->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+    y_axis->setTitleText(tr("Angle (degrees)"));
+    c->addAxis(x_axis, Qt::AlignBottom);
+    c->addAxis(y_axis, Qt::AlignLeft);
+
+    double lowest = 0.0;
+    double highest = 0.0;
+    for (int axis = 0; axis < 3; ++axis) {
+        const auto& d = axes[static_cast<std::size_t>(axis)];
+        const auto& range = clinical_range.axis(axis);
+        const double centre = axis;
+        x_axis->append(movement_name(static_cast<kinematics::Axis>(axis)), centre);
+        lowest = std::min({lowest, d.min, range.min_deg});
+        highest = std::max({highest, d.max, range.max_deg});
+
+        // The violin: each bin's density as a half-width either side of the centre line.
+        auto* right = new QLineSeries(c);
+        auto* left = new QLineSeries(c);
+        const double peak = d.density.empty() ? 1.0 : *std::max_element(d.density.begin(), d.density.end());
+        const double bin = d.density.empty() ? 0.0 : (d.histogram_hi - d.histogram_lo) / d.density.size();
+        right->append(centre, d.histogram_lo);
+        left->append(centre, d.histogram_lo);
+        for (std::size_t i = 0; i < d.density.size(); ++i) {
+            const double width = peak > 0.0 ? kHalfWidth * d.density[i] / peak : 0.0;
+            const double at = d.histogram_lo + bin * (static_cast<double>(i) + 0.5);
+            right->append(centre + width, at);
+            left->append(centre - width, at);
+        }
+        right->append(centre, d.histogram_hi);
+        left->append(centre, d.histogram_hi);
+        violin_points_[static_cast<std::size_t>(axis)] = static_cast<int>(right->count() + left->count());
+        auto* violin = new QAreaSeries(right, left);
+        violin->setName(tr("Reachable workspace"));
+        violin->setColor(QColor(90, 140, 210, 150));
+        violin->setBorderColor(QColor(40, 80, 150));
+        c->addSeries(violin);
+
+        // The clinical range as a box, and the median with the quartiles as a bar.
+        const double box = kHalfWidth + 0.05;
+        auto* clinical = outline({{centre - box, range.min_deg},
+                                  {centre + box, range.min_deg},
+                                  {centre + box, range.max_deg},
+                                  {centre - box, range.max_deg},
+                                  {centre - box, range.min_deg}},
+                                 QPen(QColor(200, 60, 30), 2, Qt::DashLine), c);
+        clinical->setName(tr("Clinical range"));
+        c->addSeries(clinical);
+        auto* quartiles = outline({{centre, d.quantiles[1]}, {centre, d.quantiles[3]}},
+                                  QPen(QColor(30, 30, 30), 6, Qt::SolidLine, Qt::FlatCap), c);
+        quartiles->setName(tr("Quartiles"));
+        c->addSeries(quartiles);
+        auto* median = outline({{centre - 0.08, d.quantiles[2]}, {centre + 0.08, d.quantiles[2]}},
+                               QPen(Qt::white, 3), c);
+        median->setName(tr("Median"));
+        c->addSeries(median);
+        for (QAbstractSeries* series :
+             std::initializer_list<QAbstractSeries*>{violin, clinical, quartiles, median}) {
+            series->attachAxis(x_axis);
+            series->attachAxis(y_axis);
+            if (axis > 0) {
+                hide_from_legend(c, series);
+            }
+        }
+    }
+    y_axis->setRange(lowest - 5.0, highest + 5.0);
+    y_axis->applyNiceNumbers();
+}
+
+}  // namespace talus::ui
