@@ -39,6 +39,7 @@ Pacer::Tick Pacer::wait_next() {
     }
     tick.woke = Clock::now();
     const auto late = tick.woke - tick.deadline;
+    tick.lateness = late;
     if (late > wall_period_) {
         tick.skipped = late / wall_period_;
         tick.index += tick.skipped;

@@ -58,10 +58,11 @@ void SerialLink::throw_if_failed(const char* doing) {
         port_->clearError();  // waitFor*(0) with nothing to do is not a failure
         return;
     }
+    // A pty whose device end closed reports ENOTTY or EIO, a pulled USB adapter a resource error: to the
+    // run they are the same thing, the device is gone.
     const std::string why = port_->errorString().toStdString();
-    const bool gone = error == QSerialPort::ResourceError || error == QSerialPort::DeviceNotFoundError;
-    throw DeviceError((gone ? "the device disconnected (" : "serial port error ") + std::string(doing) + " " +
-                      port_path_ + ": " + why + (gone ? ")" : ""));
+    throw DeviceError("the device disconnected or its port failed (" + std::string(doing) + " " + port_path_ +
+                      ": " + why + ")");
 }
 
 void SerialLink::write(std::string_view bytes) {

@@ -1,8 +1,12 @@
 #include "talus/device/streamer.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <QThread>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 
 #include "talus/device/glide.hpp"
@@ -70,6 +74,7 @@ class Streamer::Run {
 
     StreamOutcome execute() {
         StreamOutcome outcome;
+        ask_for_realtime_scheduling();
         try {
             connect();
             loop();
@@ -95,6 +100,19 @@ class Streamer::Run {
     };
 
     // ---- start -------------------------------------------------------------------------------------------
+    void ask_for_realtime_scheduling() {
+        if (options_.realtime_priority <= 0) {
+            return;
+        }
+        sched_param parameters{};
+        parameters.sched_priority = options_.realtime_priority;
+        const int error = pthread_setschedparam(pthread_self(), SCHED_FIFO, &parameters);
+        note(error == 0 ? format("pacing thread: SCHED_FIFO priority %d", options_.realtime_priority)
+                        : format("pacing thread: default scheduler, real-time priority not permitted (%s); "
+                                 "setpoints may be late when the machine is busy",
+                                 std::strerror(error)));
+    }
+
     void connect() {
         set_state(StreamerState::kConnecting, "connecting to " + driver_.name());
         if (trajectory_.samples.empty()) {
@@ -130,7 +148,7 @@ class Streamer::Run {
             note_pacing(tick);
             // Woken this late, the answers waited for us, not we for them: do not hold that against the
             // device.
-            judge_lateness_ = tick.woke - tick.deadline < watchdog_.bound() / 2;
+            judge_lateness_ = tick.lateness < watchdog_.bound() / 2;
             take_feedback(tick.woke);
             if (const std::optional<std::string> error = writer_.error(); error && !log_failure_noted_) {
                 log_failure_noted_ = true;
@@ -144,7 +162,7 @@ class Streamer::Run {
     }
 
     void note_pacing(const Pacer::Tick& tick) {
-        const double lateness_ms = milliseconds(tick.woke - tick.deadline);
+        const double lateness_ms = milliseconds(tick.lateness);
         std::lock_guard lock(progress_mutex_);
         progress_.run_time_s = run_time_s_;
         progress_.ticks_skipped += tick.skipped;

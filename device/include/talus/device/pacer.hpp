@@ -17,8 +17,9 @@ class Pacer {
         std::int64_t index = 0;
         Clock::time_point deadline;
         Clock::time_point woke;
-        std::int64_t skipped = 0;  // ticks missed just before this one
-        bool interrupted = false;  // woken early by interrupt(); the tick is not due yet
+        std::int64_t skipped = 0;    // ticks missed just before this one
+        Clock::duration lateness{};  // how long after its own deadline the thread woke (before any skip)
+        bool interrupted = false;    // woken early by interrupt(); the tick is not due yet
     };
 
     /// period_s of session time; with time_scale K the wall period is period_s / K.

@@ -56,6 +56,10 @@ struct StreamerOptions {
     std::chrono::milliseconds progress_interval{100};
     /// The highest rate the streamer plays, whatever the device accepts.
     double max_rate_hz = 500.0;
+    /// SCHED_FIFO priority asked for the streamer's thread, so that compilers and GUIs on the same cores
+    /// cannot delay a setpoint; when the system does not permit it (no CAP_SYS_NICE or rtprio limit) the
+    /// run goes on with the default scheduler and says so in its events. 0: do not ask.
+    int realtime_priority = 40;
 };
 
 struct StreamProgress {

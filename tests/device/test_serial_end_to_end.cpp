@@ -1,0 +1,131 @@
+// The serial driver end to end: QSerialPort on the pseudo-terminal that talus-devsim plays the device on.
+#include <gtest/gtest.h>
+
+#include <csignal>
+
+#include "talus/device/protocol_driver.hpp"
+#include "talus/device/serial_link.hpp"
+#include "talus/device/streamer.hpp"
+#include "test_support.hpp"
+
+namespace talus::device {
+namespace {
+
+constexpr double kTimeScale = 2.0;
+
+struct SerialRun {
+    StreamOutcome outcome;
+    std::vector<sessions::LoggedSample> samples;
+    std::vector<sessions::StoredEvent> events;
+    std::string integrity;
+};
+
+SerialRun run_through_devsim(const std::string& name, const std::vector<std::string>& devsim_faults,
+                             int repetitions, std::chrono::milliseconds watchdog) {
+    testing::ScratchRun scratch("serial-" + name);
+    std::vector<std::string> arguments{"--time-scale", std::to_string(kTimeScale), "--status-interval",
+                                       "100"};
+    for (const std::string& fault : devsim_faults) {
+        arguments.push_back("--fault");
+        arguments.push_back(fault);
+    }
+    std::string pty;
+    const auto devsim = testing::start_devsim(arguments, scratch.directory() / "devsim.log", pty);
+    const kinematics::Mechanism mechanism = testing::default_mechanism();
+    ProtocolDriver driver(std::make_unique<SerialLink>(pty), mechanism);
+    StreamerOptions options;
+    options.time_scale = kTimeScale;
+    options.watchdog_bound = watchdog;
+    Streamer streamer(driver, sessions::expand_plan(testing::short_plan(repetitions), mechanism),
+                      scratch.writer(), options);
+    streamer.start();
+    SerialRun run;
+    run.outcome = streamer.wait();
+    sessions::SessionStore& store = scratch.finish();
+    run.samples = store.samples(scratch.run_id());
+    run.events = store.events(scratch.run_id());
+    run.integrity = store.integrity_check();
+    return run;
+}
+
+void expect_nothing_lost(const SerialRun& run) {
+    EXPECT_EQ(run.integrity, "ok");
+    EXPECT_EQ(static_cast<std::int64_t>(run.samples.size()), run.outcome.progress.setpoints_sent);
+    std::size_t measured = 0;
+    for (const auto& sample : run.samples) {
+        measured += sample.measured_lengths_m.has_value();
+    }
+    EXPECT_GT(measured, run.samples.size() / 2);
+}
+
+TEST(SerialEndToEnd, AWholePlanCompletesThroughAPty) {
+    const SerialRun run = run_through_devsim("complete", {}, 1, std::chrono::milliseconds(400));
+    ASSERT_EQ(run.outcome.outcome, sessions::RunOutcome::kCompleted) << run.outcome.reason;
+    expect_nothing_lost(run);
+    std::size_t measured = 0;
+    for (const auto& sample : run.samples) {
+        measured += sample.measured_lengths_m.has_value();
+    }
+    EXPECT_GE(measured + 3, run.samples.size());
+    const sessions::Trajectory plan =
+        sessions::expand_plan(testing::short_plan(1), testing::default_mechanism());
+    EXPECT_GE(run.samples.size(), plan.samples.size());
+}
+
+struct SerialFault {
+    const char* name;
+    const char* devsim_fault;
+    const char* reason;
+};
+
+class SerialFaultTest : public ::testing::TestWithParam<SerialFault> {};
+
+TEST_P(SerialFaultTest, EndsInAFaultWithNothingLost) {
+    const SerialFault& fault = GetParam();
+    const SerialRun run =
+        run_through_devsim(fault.name, {fault.devsim_fault}, 2, std::chrono::milliseconds(100));
+    EXPECT_EQ(run.outcome.outcome, sessions::RunOutcome::kDeviceFault);
+    EXPECT_NE(run.outcome.reason.find(fault.reason), std::string::npos) << run.outcome.reason;
+    EXPECT_GT(run.outcome.progress.setpoints_sent, 50);
+    expect_nothing_lost(run);
+    bool fault_logged = false;
+    for (const auto& stored : run.events) {
+        fault_logged |= stored.event.kind == sessions::EventKind::kFault;
+    }
+    EXPECT_TRUE(fault_logged);
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, SerialFaultTest,
+                         ::testing::Values(SerialFault{"disconnect", "disconnect@1", "disconnected"},
+                                           SerialFault{"garbled_checksum", "garble@1", "corrupted frames"},
+                                           SerialFault{"late_feedback", "delay:0.5@1", "feedback"},
+                                           SerialFault{"stalled_actuator", "stall:2@1", "stalled actuator"}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SerialEndToEnd, APortThatIsNotThereIsAClearError) {
+    ProtocolDriver driver(std::make_unique<SerialLink>("/dev/talus-no-such-port"),
+                          testing::default_mechanism());
+    try {
+        driver.connect();
+        FAIL() << "connected to nothing";
+    } catch (const DeviceError& error) {
+        EXPECT_NE(std::string(error.what()).find("/dev/talus-no-such-port"), std::string::npos)
+            << error.what();
+    }
+}
+
+TEST(SerialEndToEnd, ADeviceThatWentAwayIsAClearErrorOnReconnect) {
+    testing::ScratchRun scratch("serial-gone");
+    std::string pty;
+    const auto devsim = testing::start_devsim({}, scratch.directory() / "devsim.log", pty);
+    ProtocolDriver driver(std::make_unique<SerialLink>(pty), testing::default_mechanism(), {300, 3});
+    const Capabilities capabilities = driver.connect();
+    EXPECT_GT(capabilities.max_speed_m_s, 0.0);
+    driver.disconnect();
+    devsim->signal(SIGTERM);
+    EXPECT_EQ(devsim->wait(), 0);
+    EXPECT_THROW(driver.connect(), DeviceError);
+}
+
+}  // namespace
+}  // namespace talus::device
