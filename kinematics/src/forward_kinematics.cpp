@@ -1,6 +1,7 @@
 #include "talus/kinematics/forward_kinematics.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include <Eigen/Cholesky>
@@ -28,15 +29,23 @@ Evaluation evaluate(const Mechanism& mechanism, const Angles& angles, const LegL
 // A Newton step, damped (Levenberg-Marquardt) only where the Jacobian is too close to singular to invert:
 // the paper's layout is singular at neutral, and a plain step there is undefined.
 Angles newton_step(const Evaluation& e) {
-    const Eigen::PartialPivLU<Eigen::Matrix3d> lu(e.jacobian);
     const double det = e.jacobian.determinant();
     const double scale = e.jacobian.cwiseAbs().maxCoeff();
     if (std::abs(det) > 1e-9 * scale * scale * scale) {
-        return -lu.solve(e.error_m);
+        return -(e.jacobian.inverse() * e.error_m);  // closed-form 3x3 inverse
     }
     const double damping = 1e-6 * scale * scale + 1e-12;
     const Eigen::Matrix3d normal = e.jacobian.transpose() * e.jacobian + damping * Eigen::Matrix3d::Identity();
     return -normal.ldlt().solve(e.jacobian.transpose() * e.error_m);
+}
+
+double one_norm_condition(const Eigen::Matrix3d& jacobian) {
+    const double det = jacobian.determinant();
+    if (det == 0.0 || !std::isfinite(det)) {
+        return std::numeric_limits<double>::infinity();
+    }
+    const auto one_norm = [](const Eigen::Matrix3d& m) { return m.cwiseAbs().colwise().sum().maxCoeff(); };
+    return one_norm(jacobian) * one_norm(jacobian.inverse());
 }
 
 ForwardKinematicsResult failure(ForwardKinematicsResult result, const std::string& why) {
@@ -84,7 +93,9 @@ ForwardKinematicsResult forward_kinematics(const Mechanism& mechanism, const Leg
     }
     result.angles_rad = angles;
     result.residual_m = current.residual_m;
-    const double condition = conditioning(current.jacobian).condition_number;
+    // The 1-norm condition number from the closed-form inverse: within a factor of 3 of the 2-norm one for a
+    // 3x3 matrix, and a fraction of the cost of an SVD at the end of every solve.
+    const double condition = one_norm_condition(current.jacobian);
     if (!(condition <= options.max_condition_number)) {
         std::ostringstream why;
         why << "these lengths belong to a singular pose (orientation Jacobian condition number " << condition

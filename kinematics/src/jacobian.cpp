@@ -19,9 +19,11 @@ Eigen::Matrix3d position_jacobian(const Mechanism& mechanism, const Pose& pose) 
 
 LegLengths lengths_with_orientation_jacobian(const Mechanism& mechanism, const Pose& pose,
                                              Eigen::Matrix3d& jacobian) {
-    const Eigen::Matrix3d legs = leg_vectors(mechanism, pose);
+    std::array<Eigen::Matrix3d, 3> partials;
+    const Eigen::Matrix3d rotation = rotation_with_partials(pose.angles_rad, partials);
+    const Eigen::Matrix3d legs =
+        (rotation * mechanism.platform_joints_m - mechanism.base_joints_m).colwise() + pose.position_m;
     const LegLengths lengths = legs.colwise().norm().transpose();
-    const std::array<Eigen::Matrix3d, 3> partials = rotation_partials(pose.angles_rad);
     for (int axis = 0; axis < 3; ++axis) {
         // d(L_i)/dq = dR/dq * B_i, and dl_i/dq = S_i . d(L_i)/dq.
         const Eigen::Matrix3d moved = partials[axis] * mechanism.platform_joints_m;

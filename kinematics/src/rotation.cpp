@@ -36,4 +36,11 @@ std::array<Eigen::Matrix3d, 3> rotation_partials(const Angles& angles_rad) {
     return {r.dz * r.y * r.x, r.z * r.dy * r.x, r.z * r.y * r.dx};
 }
 
+Eigen::Matrix3d rotation_with_partials(const Angles& angles_rad, std::array<Eigen::Matrix3d, 3>& partials) {
+    const AxisRotations r = axis_rotations(angles_rad);
+    const Eigen::Matrix3d zy = r.z * r.y;
+    partials = {r.dz * r.y * r.x, r.z * r.dy * r.x, zy * r.dx};
+    return zy * r.x;
+}
+
 }  // namespace talus::kinematics

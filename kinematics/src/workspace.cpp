@@ -54,8 +54,13 @@ struct GridValues {
     }
 };
 
-// Orientation sweep over the psi indices [first, last): Rz*Ry is built once per (psi, theta) and only
-// the phi rotation, from precomputed sines and cosines, per pose.
+// Orientation sweep over the psi indices [first, last). Because every B_i lies in the platform plane
+// (b_z = 0), R b = b_x R e_x + b_y R e_y, and with R = Rz Ry Rx(phi) only R e_y = c W1 + s W2 depends on phi
+// (c, s its cosine and sine; W1, W2 the orthonormal second and third columns of Rz Ry). So for each
+// (psi, theta) and leg, with P = pivot - A + b_x Rz Ry e_x:
+//     |L|^2 = |P|^2 + b_y^2 + 2 b_y c (P . W1) + 2 b_y s (P . W2)      (c^2 + s^2 = 1, W1 . W2 = 0)
+// is linear in (c, s): three multiply-adds per leg and pose, exact, with no square root. Joint angles,
+// when the profile limits them, are then checked only for poses inside the stroke.
 void sweep_orientation_slice(const Mechanism& m, const GridValues& grid, int first, int last, bool keep,
                              SweepTally& tally) {
     const detail::StrokeLimits limits(m);
@@ -67,6 +72,7 @@ void sweep_orientation_slice(const Mechanism& m, const GridValues& grid, int fir
             sines[axis].push_back(std::sin(radians(value)));
         }
     }
+    std::vector<unsigned char> inside(n);
     for (int i = first; i < last; ++i) {
         Eigen::Matrix3d rz;
         rz << cosines[0][i], -sines[0][i], 0, sines[0][i], cosines[0][i], 0, 0, 0, 1;
@@ -74,14 +80,37 @@ void sweep_orientation_slice(const Mechanism& m, const GridValues& grid, int fir
             Eigen::Matrix3d ry;
             ry << cosines[1][j], 0, sines[1][j], 0, 1, 0, -sines[1][j], 0, cosines[1][j];
             const Eigen::Matrix3d rzy = rz * ry;
+            std::array<double, 3> constant, along_cos, along_sin;
+            for (int leg = 0; leg < 3; ++leg) {
+                const double bx = m.platform_joints_m(0, leg), by = m.platform_joints_m(1, leg);
+                const Eigen::Vector3d p = m.pivot_m - m.base_joints_m.col(leg) + bx * rzy.col(0);
+                constant[leg] = p.squaredNorm() + by * by;
+                along_cos[leg] = 2.0 * by * p.dot(rzy.col(1));
+                along_sin[leg] = 2.0 * by * p.dot(rzy.col(2));
+            }
             for (int k = 0; k < n; ++k) {
-                Eigen::Matrix3d rotation;
-                rotation.col(0) = rzy.col(0);
-                rotation.col(1) = cosines[2][k] * rzy.col(1) + sines[2][k] * rzy.col(2);
-                rotation.col(2) = -sines[2][k] * rzy.col(1) + cosines[2][k] * rzy.col(2);
-                if (detail::reachable(m, limits, rotation, m.pivot_m)) {
-                    tally.add(i, j, k, {grid.values[0][i], grid.values[1][j], grid.values[2][k]}, keep);
+                bool ok = true;
+                for (int leg = 0; leg < 3; ++leg) {
+                    const double squared =
+                        constant[leg] + along_cos[leg] * cosines[2][k] + along_sin[leg] * sines[2][k];
+                    ok &= squared >= limits.min_squared_m2 && squared <= limits.max_squared_m2;
                 }
+                inside[k] = ok;
+            }
+            for (int k = 0; k < n; ++k) {
+                if (!inside[k]) {
+                    continue;
+                }
+                if (limits.has_joint_limits) {
+                    Eigen::Matrix3d rotation;
+                    rotation.col(0) = rzy.col(0);
+                    rotation.col(1) = cosines[2][k] * rzy.col(1) + sines[2][k] * rzy.col(2);
+                    rotation.col(2) = -sines[2][k] * rzy.col(1) + cosines[2][k] * rzy.col(2);
+                    if (!detail::reachable(m, limits, rotation, m.pivot_m)) {
+                        continue;
+                    }
+                }
+                tally.add(i, j, k, {grid.values[0][i], grid.values[1][j], grid.values[2][k]}, keep);
             }
         }
     }

@@ -61,16 +61,30 @@ TEST(Workspace, ThreadsDoNotChangeTheAnswer) {
     }
 }
 
-TEST(Workspace, EveryKeptPointIsReachableAndGridNeighboursOutsideAreNot) {
-    const Mechanism mechanism = make_mechanism(testing::shipped_profile("default"));
-    WorkspaceOptions options;
-    options.samples = 25;
-    options.keep_points = true;
-    const WorkspaceResult result = sweep_workspace(mechanism, options);
-    for (const Eigen::Vector3d& p : result.points) {
-        ASSERT_TRUE(check_pose(mechanism, {mechanism.pivot_m, angles_from_degrees(p[0], p[1], p[2])}).valid());
+// The sweep's closed-form stroke test against check_pose at every grid point, with and without joint limits.
+TEST(Workspace, SweepAgreesWithCheckPoseAtEveryGridPoint) {
+    for (const char* name : {"default", "paper"}) {
+        const Mechanism mechanism = make_mechanism(testing::shipped_profile(name));
+        WorkspaceOptions options;
+        options.samples = 31;
+        options.keep_points = true;
+        const WorkspaceResult result = sweep_workspace(mechanism, options);
+        for (const Eigen::Vector3d& p : result.points) {
+            ASSERT_TRUE(check_pose(mechanism, {mechanism.pivot_m, angles_from_degrees(p[0], p[1], p[2])}).valid());
+        }
+        std::int64_t brute_force = 0;
+        const AxisGrid axis{-90.0, 90.0};
+        for (int i = 0; i < 31; ++i) {
+            for (int j = 0; j < 31; ++j) {
+                for (int k = 0; k < 31; ++k) {
+                    const Angles q = angles_from_degrees(axis.at(i, 31), axis.at(j, 31), axis.at(k, 31));
+                    brute_force += check_pose(mechanism, {mechanism.pivot_m, q}).valid();
+                }
+            }
+        }
+        EXPECT_EQ(result.reachable, brute_force) << name;
+        EXPECT_LT(result.reachable, result.evaluated);
     }
-    EXPECT_LT(result.reachable, result.evaluated);
 }
 
 TEST(Workspace, RefusesADegenerateGrid) {
