@@ -4,6 +4,7 @@ add_executable(talus_device_tests
   main.cpp
   test_support.cpp
   test_frame_codec.cpp
+  test_pacing_pieces.cpp
   test_safety_limiter.cpp
   test_simulated_device.cpp
   test_streamer.cpp
