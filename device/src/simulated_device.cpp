@@ -22,6 +22,8 @@ constexpr double kHomedTolerance_m = 10e-6;
 /// The firmware's own speed check is a little looser than the host's, so the host's limiter trips first.
 constexpr double kFirmwareSpeedAllowance = 1.1;
 constexpr double kFirstStepWindow_s = 0.05;
+/// Corrupted host frames in a row that make the firmware stop trusting the link while it moves.
+constexpr int kMaxConsecutiveBadFrames = 5;
 
 bool sequence_after(std::uint32_t sequence, std::uint32_t previous) {
     return static_cast<std::int32_t>(sequence - previous) > 0;  // modulo 2^32
@@ -121,12 +123,18 @@ void SimulatedDevice::handle_line(std::string_view line, double now_s) {
     const protocol::DecodeResult decoded = protocol::decode(line);
     if (!decoded.frame) {
         ++bad_frames_received_;
+        if (++consecutive_bad_frames_ >= kMaxConsecutiveBadFrames &&
+            (state_ == DeviceState::kMoving || state_ == DeviceState::kHoming)) {
+            halt_with_fault(fault_bit::kBadFrames, std::to_string(consecutive_bad_frames_) +
+                                                       " corrupted frames in a row from the host");
+        }
         const char* code = decoded.error == protocol::DecodeError::kChecksum      ? "CRC"
                            : decoded.error == protocol::DecodeError::kUnknownType ? "TYPE"
                                                                                   : "FORMAT";
         reply_error(last_sequence_, code, decoded.message, now_s);
         return;
     }
+    consecutive_bad_frames_ = 0;
     handle_frame(*decoded.frame, now_s);
 }
 

@@ -135,6 +135,19 @@ TEST_F(SimulatedDeviceTest, CorruptedHostFramesAreRefusedNotObeyed) {
     ASSERT_EQ(lines.size(), 1u);
     EXPECT_EQ(std::get<ErrorFrame>(*decode(lines[0]).frame).code, "CRC");
     EXPECT_EQ(device.setpoints_received(), 0u);
+    EXPECT_EQ(device.state(), DeviceState::kReady);  // one is noise
+}
+
+TEST_F(SimulatedDeviceTest, ALinkThatKeepsCorruptingFramesHaltsTheMovingDevice) {
+    home();
+    feedback(setpoint(device.actuators().positions_m()));
+    for (int i = 0; i < 5; ++i) {
+        std::string line = encode(HeartbeatFrame{++sequence});
+        line[2] = static_cast<char>(line[2] ^ 0x01);
+        device.receive(line, now_s += 0.01);
+    }
+    EXPECT_EQ(device.state(), DeviceState::kFaulted);
+    EXPECT_TRUE(device.fault_bits() & fault_bit::kBadFrames);
 }
 
 TEST_F(SimulatedDeviceTest, InjectedFaultsDoWhatTheySay) {
