@@ -66,7 +66,11 @@ void BM_ExpandAndValidateThirtyMinutePlan(benchmark::State& state) {
     state.counters["samples"] = static_cast<double>(samples);
     state.counters["plan_s"] = sessions::plan_duration_s(plan);
 }
-BENCHMARK(BM_ExpandAndValidateThirtyMinutePlan)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_ExpandAndValidateThirtyMinutePlan)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_ExpandThirtyMinutePlan(benchmark::State& state) {
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
@@ -75,7 +79,11 @@ void BM_ExpandThirtyMinutePlan(benchmark::State& state) {
         benchmark::DoNotOptimize(sessions::expand_plan(plan, mechanism).samples.data());
     }
 }
-BENCHMARK(BM_ExpandThirtyMinutePlan)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_ExpandThirtyMinutePlan)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 /// One second of 1 kHz setpoints with feedback, pushed in real time; reports the worst push latency
 /// (what the streamer waits) and how long after the last push everything is committed.

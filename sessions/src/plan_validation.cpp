@@ -6,8 +6,10 @@
 #include <map>
 #include <sstream>
 
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
+#include "parallel_ranges.hpp"
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/jacobian.hpp"
 #include "talus/kinematics/pose_check.hpp"
@@ -79,15 +81,21 @@ class PoseLimits {
             breaches.push_back({Limit::kNotFinite, -1, -1, 0.0, 0.0, ""});
             return;
         }
-        const kinematics::PoseCheck check = kinematics::check_pose(mechanism_, pose);
-        for (const kinematics::PoseViolation& violation : check.violations) {
-            const Limit limit = from_pose_limit(violation.limit);
-            const bool stroke = limit == Limit::kStrokeMin || limit == Limit::kStrokeMax;
-            breaches.push_back(
-                {limit, violation.leg, -1, violation.value, violation.bound, stroke ? "m" : "deg"});
+        // The same verdict as check_pose, several times cheaper; the report is built only for a failing pose.
+        if (!kinematics::is_pose_reachable(mechanism_, pose)) {
+            const kinematics::PoseCheck check = kinematics::check_pose(mechanism_, pose);
+            for (const kinematics::PoseViolation& violation : check.violations) {
+                const Limit limit = from_pose_limit(violation.limit);
+                const bool stroke = limit == Limit::kStrokeMin || limit == Limit::kStrokeMax;
+                breaches.push_back(
+                    {limit, violation.leg, -1, violation.value, violation.bound, stroke ? "m" : "deg"});
+            }
         }
-        const double condition =
-            kinematics::conditioning(kinematics::orientation_jacobian(mechanism_, pose)).condition_number;
+        const Eigen::Matrix3d jacobian = kinematics::orientation_jacobian(mechanism_, pose);
+        if (clearly_within_condition_bound(jacobian)) {
+            return;
+        }
+        const double condition = kinematics::conditioning(jacobian).condition_number;
         if (!(condition <= condition_bound_)) {
             breaches.push_back({Limit::kConditionNumber, -1, -1, std::isfinite(condition) ? condition : 1e300,
                                 condition_bound_, ""});
@@ -101,6 +109,18 @@ class PoseLimits {
     }
 
   private:
+    /// The closed-form eigenvalues of J^T J are far cheaper than the SVD behind kinematics::conditioning and
+    /// accurate for well-conditioned matrices; only poses that come within a factor of two of the bound
+    /// (or are ill-conditioned enough for that estimate to lose precision) get the exact SVD.
+    bool clearly_within_condition_bound(const Eigen::Matrix3d& jacobian) const {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+        solver.computeDirect(jacobian.transpose() * jacobian, Eigen::EigenvaluesOnly);
+        const Eigen::Vector3d& squared = solver.eigenvalues();  // ascending
+        const double screening_bound = 0.5 * condition_bound_;
+        return squared[0] > 0.0 && std::isfinite(squared[2]) &&
+               squared[2] < screening_bound * screening_bound * squared[0];
+    }
+
     const kinematics::Mechanism& mechanism_;
     double condition_bound_;
 };
@@ -517,24 +537,35 @@ ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& 
     const RangeOfMotion clinical = profile.clinical_range();
     const PoseLimits pose_limits(mechanism, options.condition_bound);
     const std::optional<double> max_speed = mechanism.max_actuator_speed_m_s;
-    ViolationRuns runs;
-    std::vector<Breach> breaches;
-    for (std::size_t index = 0; index < trajectory.samples.size(); ++index) {
-        const TrajectorySample& sample = trajectory.samples[index];
-        breaches.clear();
-        pose_limits.collect(sample.angles_rad, breaches);
-        if (max_speed) {
-            for (int leg = 0; leg < 3; ++leg) {
-                const double speed = std::abs(sample.leg_speeds_m_s[leg]);
-                if (!(speed <= *max_speed)) {
-                    breaches.push_back({Limit::kActuatorSpeed, leg, -1, speed, *max_speed, "m/s"});
+    // Every sample is checked on its own (in parallel); merging into runs of samples is done in order after.
+    std::vector<std::vector<Breach>> breaches(trajectory.samples.size());
+    detail::for_each_range(trajectory.samples.size(), [&](std::size_t begin, std::size_t end) {
+        std::vector<Breach> pose_breaches;
+        for (std::size_t index = begin; index < end; ++index) {
+            const TrajectorySample& sample = trajectory.samples[index];
+            // Holds and rests repeat one pose for many samples: its pose limits are checked once.
+            if (index == begin || sample.angles_rad != trajectory.samples[index - 1].angles_rad) {
+                pose_breaches.clear();
+                pose_limits.collect(sample.angles_rad, pose_breaches);
+            }
+            std::vector<Breach>& found = breaches[index];
+            found = pose_breaches;
+            if (max_speed) {
+                for (int leg = 0; leg < 3; ++leg) {
+                    const double speed = std::abs(sample.leg_speeds_m_s[leg]);
+                    if (!(speed <= *max_speed)) {
+                        found.push_back({Limit::kActuatorSpeed, leg, -1, speed, *max_speed, "m/s"});
+                    }
                 }
             }
+            collect_range(sample.angles_rad * (180.0 / std::numbers::pi), clinical, options.patient_range,
+                          found);
         }
-        collect_range(sample.angles_rad * (180.0 / std::numbers::pi), clinical, options.patient_range,
-                      breaches);
-        for (const Breach& breach : breaches) {
-            runs.add(index, sample, breach);
+    });
+    ViolationRuns runs;
+    for (std::size_t index = 0; index < trajectory.samples.size(); ++index) {
+        for (const Breach& breach : breaches[index]) {
+            runs.add(index, trajectory.samples[index], breach);
         }
     }
     ValidationReport report;

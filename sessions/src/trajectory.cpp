@@ -1,5 +1,8 @@
 #include "talus/sessions/trajectory.hpp"
 
+#include <algorithm>
+
+#include "parallel_ranges.hpp"
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/jacobian.hpp"
 #include "trajectory_segments.hpp"
@@ -44,19 +47,32 @@ Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mec
     const detail::SegmentPlan segments = detail::plan_segments(plan);
     Trajectory trajectory;
     trajectory.rate_hz = segments.rate_hz;
-    trajectory.samples.reserve(static_cast<std::size_t>(segments.total_ticks) + 1);
     const double period_s = 1.0 / segments.rate_hz;
+    // Where each segment starts, so that any range of ticks finds its segment by binary search.
+    std::vector<long long> first_tick;
+    first_tick.reserve(segments.segments.size());
     long long tick = 0;
     for (const detail::Segment& segment : segments.segments) {
-        for (long long local = 0; local < segment.ticks; ++local, ++tick) {
-            trajectory.samples.push_back(make_sample(mechanism, segment, static_cast<double>(tick) * period_s,
-                                                     static_cast<double>(local) * period_s));
-        }
+        first_tick.push_back(tick);
+        tick += segment.ticks;
     }
-    // The last sample closes the last piece: back at neutral, at rest.
-    const detail::Segment& last = segments.segments.back();
-    trajectory.samples.push_back(make_sample(mechanism, last, static_cast<double>(tick) * period_s,
-                                             static_cast<double>(last.ticks) * period_s));
+    const std::size_t total = static_cast<std::size_t>(segments.total_ticks) + 1;
+    trajectory.samples.resize(total);
+    detail::for_each_range(total, [&](std::size_t begin, std::size_t end) {
+        std::size_t index = static_cast<std::size_t>(
+            std::upper_bound(first_tick.begin(), first_tick.end(), static_cast<long long>(begin)) -
+            first_tick.begin() - 1);
+        for (std::size_t k = begin; k < end; ++k) {
+            const long long at = static_cast<long long>(k);
+            while (index + 1 < first_tick.size() && first_tick[index + 1] <= at) {
+                ++index;
+            }
+            // The last sample (k == total_ticks) closes the last piece: back at neutral, at rest.
+            const detail::Segment& segment = segments.segments[index];
+            trajectory.samples[k] = make_sample(mechanism, segment, static_cast<double>(at) * period_s,
+                                                static_cast<double>(at - first_tick[index]) * period_s);
+        }
+    });
 
     const std::size_t exercise_count = segments.exercise_first_tick.size();
     for (std::size_t index = 0; index < exercise_count; ++index) {
