@@ -101,8 +101,8 @@ std::vector<double> parse_number_list(const std::string& text, std::size_t count
     }
     if (values.size() != count) {
         std::ostringstream message;
-        message << what << ": expected " << count << " comma-separated numbers, got " << values.size() << " in '"
-                << text << "'";
+        message << what << ": expected " << count << " comma-separated numbers, got " << values.size()
+                << " in '" << text << "'";
         throw UsageError(message.str());
     }
     return values;

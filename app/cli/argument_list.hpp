@@ -10,12 +10,12 @@
 namespace talus::cli {
 
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 class ArgumentList {
-public:
+  public:
     /// flags: option names that take no value (without the leading dashes).
     ArgumentList(const std::vector<std::string>& words, const std::vector<std::string>& flags = {});
 
@@ -26,7 +26,7 @@ public:
     /// Throws UsageError for any option not in allowed (catches typos such as --sample for --samples).
     void allow_only(const std::vector<std::string>& allowed) const;
 
-private:
+  private:
     std::map<std::string, std::string> options_;
     std::vector<std::string> flags_set_;
     std::vector<std::string> positionals_;

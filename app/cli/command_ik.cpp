@@ -26,11 +26,14 @@ kinematics::LegLengths lengths_by(const std::string& method, const kinematics::M
                              : kinematics::inverse_kinematics_geometric(mechanism, pose);
 }
 
-Pose pose_from(const std::vector<double>& v) { return Pose::from_degrees(v[0], v[1], v[2], v[3], v[4], v[5]); }
+Pose pose_from(const std::vector<double>& v) {
+    return Pose::from_degrees(v[0], v[1], v[2], v[3], v[4], v[5]);
+}
 
 int answer_one_pose(const ArgumentList& arguments, const kinematics::Mechanism& mechanism,
                     const std::string& method, CommandContext& context) {
-    const Pose pose = pose_from(parse_number_list(*arguments.option("pose"), 6, "--pose x,y,z,psi,theta,phi"));
+    const Pose pose =
+        pose_from(parse_number_list(*arguments.option("pose"), 6, "--pose x,y,z,psi,theta,phi"));
     const kinematics::PoseCheck check = kinematics::check_pose(mechanism, pose);
     const kinematics::LegLengths lengths = lengths_by(method, mechanism, pose);
     nlohmann::json violations = nlohmann::json::array();
@@ -72,7 +75,8 @@ int answer_csv(const std::string& file, const kinematics::Mechanism& mechanism, 
         if (line.empty() || line[0] == '#' || (line_number == 1 && line.rfind("x,", 0) == 0)) {
             continue;  // blank lines, comments and a header row
         }
-        const Pose pose = pose_from(parse_number_list(line, 6, file + " line " + std::to_string(line_number)));
+        const Pose pose =
+            pose_from(parse_number_list(line, 6, file + " line " + std::to_string(line_number)));
         const kinematics::LegLengths lengths = lengths_by(method, mechanism, pose);
         out << lengths[0] << "," << lengths[1] << "," << lengths[2] << ","
             << (kinematics::check_pose(mechanism, pose).valid() ? "true" : "false") << "\n";

@@ -20,33 +20,35 @@ int run_rom(const std::vector<std::string>& words, CommandContext& context) {
         throw UsageError("--step must be in (0, 30] degrees");
     }
     const kinematics::DeviceProfile profile = profile_from_option(arguments);
-    const kinematics::RangeOfMotionReport report =
-        kinematics::check_range_of_motion(kinematics::make_mechanism(profile), profile.clinical_range(), step);
-    const auto range_json = [](const kinematics::AngleRange& r) { return nlohmann::json{r.min_deg, r.max_deg}; };
-    nlohmann::json out{
-        {"profile", profile.name},
-        {"covered", report.covered()},
-        {"range_source", profile.rom ? "profile" : "paper"},
-        {"range_deg",
-         {{"abduction", range_json(report.range.abduction)},
-          {"dorsiflexion", range_json(report.range.dorsiflexion)},
-          {"eversion", range_json(report.range.eversion)}}},
-        {"grid_step_deg", report.grid_step_deg},
-        {"poses_checked", report.poses_checked},
-        {"poses_unreachable", report.poses_unreachable},
-        {"movement_alone_covered",
-         {{"abduction", report.axis_alone_covered[0]},
-          {"dorsiflexion", report.axis_alone_covered[1]},
-          {"eversion", report.axis_alone_covered[2]}}},
-        {"min_stroke_spare_m", report.min_stroke_spare_m},
-        {"tightest_pose_deg", vector_json(report.tightest_pose_deg)},
-        {"length_range_m", {report.min_length_m, report.max_length_m}}};
+    const kinematics::RangeOfMotionReport report = kinematics::check_range_of_motion(
+        kinematics::make_mechanism(profile), profile.clinical_range(), step);
+    const auto range_json = [](const kinematics::AngleRange& r) {
+        return nlohmann::json{r.min_deg, r.max_deg};
+    };
+    nlohmann::json out{{"profile", profile.name},
+                       {"covered", report.covered()},
+                       {"range_source", profile.rom ? "profile" : "paper"},
+                       {"range_deg",
+                        {{"abduction", range_json(report.range.abduction)},
+                         {"dorsiflexion", range_json(report.range.dorsiflexion)},
+                         {"eversion", range_json(report.range.eversion)}}},
+                       {"grid_step_deg", report.grid_step_deg},
+                       {"poses_checked", report.poses_checked},
+                       {"poses_unreachable", report.poses_unreachable},
+                       {"movement_alone_covered",
+                        {{"abduction", report.axis_alone_covered[0]},
+                         {"dorsiflexion", report.axis_alone_covered[1]},
+                         {"eversion", report.axis_alone_covered[2]}}},
+                       {"min_stroke_spare_m", report.min_stroke_spare_m},
+                       {"tightest_pose_deg", vector_json(report.tightest_pose_deg)},
+                       {"length_range_m", {report.min_length_m, report.max_length_m}}};
     if (report.first_unreachable_deg) {
         nlohmann::json why = nlohmann::json::array();
         for (const auto& violation : report.first_unreachable_violations) {
             why.push_back(to_json(violation));
         }
-        out["first_unreachable"] = {{"pose_deg", vector_json(*report.first_unreachable_deg)}, {"violations", why}};
+        out["first_unreachable"] = {{"pose_deg", vector_json(*report.first_unreachable_deg)},
+                                    {"violations", why}};
     }
     context.out << out.dump(2) << "\n";
     return report.covered() ? kAnswered : kAnswerIsNo;

@@ -27,15 +27,20 @@ nlohmann::json angle_sets_json(const kinematics::AngleSetAnalysis& analysis) {
     }
     return {{"sets", sets},
             {"distinct_orientations", analysis.orientation_groups},
-            {"position", {{"singular_sets", analysis.position_singular_sets},
-                          {"singular_orientations", analysis.position_singular_groups}}},
-            {"orientation", {{"singular_sets", analysis.orientation_singular_sets},
-                             {"singular_orientations", analysis.orientation_singular_groups}}},
-            {"mechanism", {{"singular_sets", analysis.mechanism_singular_sets},
-                           {"singular_orientations", analysis.mechanism_singular_groups}}}};
+            {"position",
+             {{"singular_sets", analysis.position_singular_sets},
+              {"singular_orientations", analysis.position_singular_groups}}},
+            {"orientation",
+             {{"singular_sets", analysis.orientation_singular_sets},
+              {"singular_orientations", analysis.orientation_singular_groups}}},
+            {"mechanism",
+             {{"singular_sets", analysis.mechanism_singular_sets},
+              {"singular_orientations", analysis.mechanism_singular_groups}}}};
 }
 
-nlohmann::json finite_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+nlohmann::json finite_or_null(double value) {
+    return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json();
+}
 
 // A pose only where one was found: an infinite distance means none on the grid.
 nlohmann::json pose_or_null(double distance_deg, const Eigen::Vector3d& pose_deg) {
@@ -49,7 +54,8 @@ nlohmann::json margin_json(const kinematics::SingularityMargin& m) {
             {"worst_condition_in_range", finite_or_null(m.worst_condition_in_range)},
             {"worst_pose_deg", vector_json(m.worst_pose_deg)},
             {"distance_to_ill_conditioned_deg", finite_or_null(m.distance_to_ill_conditioned_deg)},
-            {"nearest_ill_conditioned_deg", pose_or_null(m.distance_to_ill_conditioned_deg, m.nearest_ill_conditioned_deg)},
+            {"nearest_ill_conditioned_deg",
+             pose_or_null(m.distance_to_ill_conditioned_deg, m.nearest_ill_conditioned_deg)},
             {"distance_to_singular_deg", finite_or_null(m.distance_to_singular_deg)},
             {"nearest_singular_deg", pose_or_null(m.distance_to_singular_deg, m.nearest_singular_deg)},
             {"neutral_abduction_sensitivity_m_per_deg", m.neutral_abduction_sensitivity_m_per_deg}};

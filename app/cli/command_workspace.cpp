@@ -20,7 +20,7 @@ void write_points_csv(const std::string& file, const kinematics::WorkspaceResult
         throw UsageError("--csv: cannot write '" + file + "'");
     }
     stream << (result.kind == kinematics::WorkspaceKind::kOrientation ? "psi_deg,theta_deg,phi_deg\n"
-                                                                       : "x_m,y_m,z_m\n");
+                                                                      : "x_m,y_m,z_m\n");
     stream.precision(10);
     for (const Eigen::Vector3d& point : result.points) {
         stream << point[0] << "," << point[1] << "," << point[2] << "\n";
@@ -40,9 +40,12 @@ int run_workspace(const std::vector<std::string>& words, CommandContext& context
         throw UsageError("--kind must be orientation or position, not '" + kind + "'");
     }
     kinematics::WorkspaceOptions options;
-    options.kind = kind == "position" ? kinematics::WorkspaceKind::kPosition : kinematics::WorkspaceKind::kOrientation;
-    options.samples = static_cast<int>(parse_integer(arguments.option_or("samples", "150"), "--samples", 2, 1000));
-    options.threads = static_cast<int>(parse_integer(arguments.option_or("threads", "0"), "--threads", 0, 256));
+    options.kind =
+        kind == "position" ? kinematics::WorkspaceKind::kPosition : kinematics::WorkspaceKind::kOrientation;
+    options.samples =
+        static_cast<int>(parse_integer(arguments.option_or("samples", "150"), "--samples", 2, 1000));
+    options.threads =
+        static_cast<int>(parse_integer(arguments.option_or("threads", "0"), "--threads", 0, 256));
     const auto csv = arguments.option("csv");
     options.keep_points = csv.has_value();
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile_from_option(arguments));

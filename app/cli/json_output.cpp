@@ -25,6 +25,8 @@ nlohmann::json to_json(const kinematics::AxisDistribution& d) {
             {"histogram", {{"lo", d.histogram_lo}, {"hi", d.histogram_hi}, {"density", d.density}}}};
 }
 
-nlohmann::json vector_json(const Eigen::Vector3d& vector) { return {vector[0], vector[1], vector[2]}; }
+nlohmann::json vector_json(const Eigen::Vector3d& vector) {
+    return {vector[0], vector[1], vector[2]};
+}
 
 }  // namespace talus::cli

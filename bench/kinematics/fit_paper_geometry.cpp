@@ -1,6 +1,6 @@
 // Not a benchmark: the search that found resources/devices/paper.json (README, "The paper's geometry").
-// For every (Ra, Rb, h) on a grid, the paper's orientational sweep (150 samples per axis) is run and scored by
-// the squared difference, in grid steps, between its four extremes and the paper's. Prints the best 12.
+// For every (Ra, Rb, h) on a grid, the paper's orientational sweep (150 samples per axis) is run and scored
+// by the squared difference, in grid steps, between its four extremes and the paper's. Prints the best 12.
 //   talus_fit_paper_geometry RA_LO RA_HI RA_STEP RB_LO RB_HI RB_STEP H_LO H_HI H_STEP
 #include <algorithm>
 #include <cmath>
@@ -43,12 +43,22 @@ int main(int argc, char** argv) {
     for (double ra : range(argv[1], argv[2], argv[3])) {
         for (double rb : range(argv[4], argv[5], argv[6])) {
             for (double h : range(argv[7], argv[8], argv[9])) {
-                DeviceProfile profile{"fit", ra, rb, 0.165, 0.265, h};
+                DeviceProfile profile;
+                profile.name = "fit";
+                profile.base_radius_m = ra;
+                profile.platform_radius_m = rb;
+                profile.stroke_min_m = 0.165;
+                profile.stroke_max_m = 0.265;
+                profile.pivot_height_m = h;
                 const WorkspaceResult sweep = sweep_workspace(make_mechanism(profile), {});
                 if (sweep.reachable == 0) {
                     continue;
                 }
-                Candidate c{0.0, ra, rb, h, {sweep.axes[0].max, sweep.axes[1].max, sweep.axes[1].min, sweep.axes[2].max}};
+                Candidate c{0.0,
+                            ra,
+                            rb,
+                            h,
+                            {sweep.axes[0].max, sweep.axes[1].max, sweep.axes[1].min, sweep.axes[2].max}};
                 for (int i = 0; i < 4; ++i) {
                     c.score += std::pow((c.extremes[i] - kPaperExtremes[i]) / kGridStepDeg, 2);
                 }
@@ -56,12 +66,13 @@ int main(int argc, char** argv) {
             }
         }
     }
-    std::sort(candidates.begin(), candidates.end(), [](const auto& a, const auto& b) { return a.score < b.score; });
+    std::sort(candidates.begin(), candidates.end(),
+              [](const auto& a, const auto& b) { return a.score < b.score; });
     for (std::size_t i = 0; i < std::min<std::size_t>(12, candidates.size()); ++i) {
         const Candidate& c = candidates[i];
-        std::printf("score %.3f  Ra %.4f  Rb %.4f  h %.4f  psi max %.4f  theta %.4f..%.4f  phi max %.4f\n", c.score,
-                    c.base_radius_m, c.platform_radius_m, c.pivot_height_m, c.extremes[0], c.extremes[2],
-                    c.extremes[1], c.extremes[3]);
+        std::printf("score %.3f  Ra %.4f  Rb %.4f  h %.4f  psi max %.4f  theta %.4f..%.4f  phi max %.4f\n",
+                    c.score, c.base_radius_m, c.platform_radius_m, c.pivot_height_m, c.extremes[0],
+                    c.extremes[2], c.extremes[1], c.extremes[3]);
     }
     return 0;
 }

@@ -13,7 +13,8 @@ namespace {
 using namespace talus::kinematics;
 
 Mechanism shipped(const char* name) {
-    return make_mechanism(load_device_profile(std::string(TALUS_RESOURCE_DIR) + "/devices/" + name + ".json"));
+    return make_mechanism(
+        load_device_profile(std::string(TALUS_RESOURCE_DIR) + "/devices/" + name + ".json"));
 }
 
 std::vector<Pose> clinical_poses(const Mechanism& mechanism, int count) {

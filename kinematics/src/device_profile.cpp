@@ -17,9 +17,12 @@ std::vector<double> AngleRange::samples(double step_deg) const {
 
 const AngleRange& RangeOfMotion::axis(int index) const {
     switch (index) {
-        case 0: return abduction;
-        case 1: return dorsiflexion;
-        case 2: return eversion;
+        case 0:
+            return abduction;
+        case 1:
+            return dorsiflexion;
+        case 2:
+            return eversion;
     }
     throw std::out_of_range("RangeOfMotion::axis: index must be 0 (psi), 1 (theta) or 2 (phi)");
 }

@@ -75,9 +75,9 @@ RangeOfMotion parse_rom(const json& rom) {
     }
     for (const auto& [key, value] : rom.items()) {
         if (std::find(kRomFields.begin(), kRomFields.end(), key) == kRomFields.end()) {
-            throw ProfileError("rom." + key,
-                               "unknown field 'rom." + key + "' (known: abduction_deg, dorsiflexion_deg, "
-                               "eversion_deg)");
+            throw ProfileError("rom." + key, "unknown field 'rom." + key +
+                                                 "' (known: abduction_deg, dorsiflexion_deg, "
+                                                 "eversion_deg)");
         }
     }
     return {parse_range(rom, "abduction_deg"), parse_range(rom, "dorsiflexion_deg"),
@@ -148,9 +148,11 @@ void validate_device_profile(const DeviceProfile& profile) {
                 << profile.stroke_max_m << ")";
         throw ProfileError("stroke_min_m", message.str());
     }
-    if (!std::isfinite(profile.platform_joint_offset_deg) || std::abs(profile.platform_joint_offset_deg) >= 60.0) {
+    if (!std::isfinite(profile.platform_joint_offset_deg) ||
+        std::abs(profile.platform_joint_offset_deg) >= 60.0) {
         // Beyond +-60 degrees the platform joints pass the neighbouring base joints: another layout.
-        throw ProfileError("platform_joint_offset_deg", "field 'platform_joint_offset_deg' must be within (-60, 60)");
+        throw ProfileError("platform_joint_offset_deg",
+                           "field 'platform_joint_offset_deg' must be within (-60, 60)");
     }
     if (profile.max_actuator_speed_m_s) {
         require_positive(*profile.max_actuator_speed_m_s, "max_actuator_speed_m_s");

@@ -21,7 +21,8 @@ struct Evaluation {
 
 Evaluation evaluate(const Mechanism& mechanism, const Angles& angles, const LegLengths& target) {
     Evaluation e;
-    e.error_m = lengths_with_orientation_jacobian(mechanism, device_pose(mechanism, angles), e.jacobian) - target;
+    e.error_m =
+        lengths_with_orientation_jacobian(mechanism, device_pose(mechanism, angles), e.jacobian) - target;
     e.residual_m = e.error_m.cwiseAbs().maxCoeff();
     return e;
 }
@@ -35,7 +36,8 @@ Angles newton_step(const Evaluation& e) {
         return -(e.jacobian.inverse() * e.error_m);  // closed-form 3x3 inverse
     }
     const double damping = 1e-6 * scale * scale + 1e-12;
-    const Eigen::Matrix3d normal = e.jacobian.transpose() * e.jacobian + damping * Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d normal =
+        e.jacobian.transpose() * e.jacobian + damping * Eigen::Matrix3d::Identity();
     return -normal.ldlt().solve(e.jacobian.transpose() * e.error_m);
 }
 
@@ -85,8 +87,9 @@ ForwardKinematicsResult forward_kinematics(const Mechanism& mechanism, const Leg
         if (fraction <= 1e-4) {
             result.angles_rad = angles;
             result.residual_m = current.residual_m;
-            return failure(result, "no orientation about the pivot gives these lengths (the residual stopped "
-                                   "falling: the lengths are out of reach)");
+            return failure(result,
+                           "no orientation about the pivot gives these lengths (the residual stopped "
+                           "falling: the lengths are out of reach)");
         }
         angles += fraction * step;
         current = trial;

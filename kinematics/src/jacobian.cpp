@@ -53,8 +53,7 @@ Conditioning conditioning(const Eigen::Matrix3d& jacobian) {
     const Eigen::Vector3d sigma = svd.singularValues();
     Conditioning result;
     result.determinant = jacobian.determinant();
-    result.condition_number =
-        sigma[2] > 0.0 ? sigma[0] / sigma[2] : std::numeric_limits<double>::infinity();
+    result.condition_number = sigma[2] > 0.0 ? sigma[0] / sigma[2] : std::numeric_limits<double>::infinity();
     return result;
 }
 

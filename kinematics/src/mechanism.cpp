@@ -24,7 +24,8 @@ Mechanism make_mechanism(const DeviceProfile& profile) {
     validate_device_profile(profile);
     Mechanism mechanism;
     mechanism.base_joints_m = joints_on_circle(profile.base_radius_m, 0.0);
-    mechanism.platform_joints_m = joints_on_circle(profile.platform_radius_m, profile.platform_joint_offset_deg);
+    mechanism.platform_joints_m =
+        joints_on_circle(profile.platform_radius_m, profile.platform_joint_offset_deg);
     mechanism.stroke_min_m = profile.stroke_min_m;
     mechanism.stroke_max_m = profile.stroke_max_m;
     mechanism.pivot_m = Eigen::Vector3d(0.0, 0.0, profile.pivot_height_m);

@@ -3,11 +3,11 @@
 #include <iomanip>
 #include <sstream>
 
+#include "reachability.hpp"
 #include "talus/kinematics/angles.hpp"
 #include "talus/kinematics/inverse_kinematics_geometric.hpp"
 #include "talus/kinematics/joint_angles.hpp"
 #include "talus/kinematics/rotation.hpp"
-#include "reachability.hpp"
 
 namespace talus::kinematics {
 namespace {
@@ -59,11 +59,16 @@ bool is_pose_reachable(const Mechanism& mechanism, const Pose& pose) {
 
 std::string limit_name(PoseLimit limit) {
     switch (limit) {
-        case PoseLimit::kNotFinite: return "not_finite";
-        case PoseLimit::kStrokeMin: return "stroke_min";
-        case PoseLimit::kStrokeMax: return "stroke_max";
-        case PoseLimit::kUniversalJoint: return "universal_joint";
-        case PoseLimit::kSphericalJoint: return "spherical_joint";
+        case PoseLimit::kNotFinite:
+            return "not_finite";
+        case PoseLimit::kStrokeMin:
+            return "stroke_min";
+        case PoseLimit::kStrokeMax:
+            return "stroke_max";
+        case PoseLimit::kUniversalJoint:
+            return "universal_joint";
+        case PoseLimit::kSphericalJoint:
+            return "spherical_joint";
     }
     return "unknown";
 }

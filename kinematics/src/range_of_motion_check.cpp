@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "talus/kinematics/device_pose.hpp"
+#include "talus/kinematics/range_grid.hpp"
 
 namespace talus::kinematics {
 namespace {
@@ -25,46 +26,39 @@ RangeOfMotionReport check_range_of_motion(const Mechanism& mechanism, const Rang
     report.min_length_m = std::numeric_limits<double>::infinity();
     report.max_length_m = -std::numeric_limits<double>::infinity();
     report.axis_alone_covered = {true, true, true};
-    const std::array<std::vector<double>, 3> values{range.abduction.samples(grid_step_deg),
-                                                    range.dorsiflexion.samples(grid_step_deg),
-                                                    range.eversion.samples(grid_step_deg)};
-    for (double psi : values[0]) {
-        for (double theta : values[1]) {
-            for (double phi : values[2]) {
-                const Eigen::Vector3d pose_deg(psi, theta, phi);
-                const PoseCheck check =
-                    check_pose(mechanism, device_pose(mechanism, angles_from_degrees(psi, theta, phi)));
-                ++report.poses_checked;
-                report.min_length_m = std::min(report.min_length_m, check.lengths_m.minCoeff());
-                report.max_length_m = std::max(report.max_length_m, check.lengths_m.maxCoeff());
-                const double spare = stroke_spare_m(mechanism, check.lengths_m);
-                if (spare < report.min_stroke_spare_m) {
-                    report.min_stroke_spare_m = spare;
-                    report.tightest_pose_deg = pose_deg;
-                }
-                if (check.valid()) {
-                    continue;
-                }
-                ++report.poses_unreachable;
-                if (!report.first_unreachable_deg) {
-                    report.first_unreachable_deg = pose_deg;
-                    report.first_unreachable_violations = check.violations;
-                }
-                // A pose with two of three movements at zero is a movement alone.
-                for (int axis = 0; axis < 3; ++axis) {
-                    if (pose_deg[(axis + 1) % 3] == 0.0 && pose_deg[(axis + 2) % 3] == 0.0) {
-                        report.axis_alone_covered[axis] = false;
-                    }
-                }
+    for_each_pose_in(range, grid_step_deg, [&](const Eigen::Vector3d& pose_deg) {
+        const PoseCheck check = check_pose(
+            mechanism, device_pose(mechanism, angles_from_degrees(pose_deg[0], pose_deg[1], pose_deg[2])));
+        ++report.poses_checked;
+        report.min_length_m = std::min(report.min_length_m, check.lengths_m.minCoeff());
+        report.max_length_m = std::max(report.max_length_m, check.lengths_m.maxCoeff());
+        const double spare = stroke_spare_m(mechanism, check.lengths_m);
+        if (spare < report.min_stroke_spare_m) {
+            report.min_stroke_spare_m = spare;
+            report.tightest_pose_deg = pose_deg;
+        }
+        if (check.valid()) {
+            return;
+        }
+        ++report.poses_unreachable;
+        if (!report.first_unreachable_deg) {
+            report.first_unreachable_deg = pose_deg;
+            report.first_unreachable_violations = check.violations;
+        }
+        // A pose with two of three movements at zero is a movement alone.
+        for (int axis = 0; axis < 3; ++axis) {
+            if (pose_deg[(axis + 1) % 3] == 0.0 && pose_deg[(axis + 2) % 3] == 0.0) {
+                report.axis_alone_covered[axis] = false;
             }
         }
-    }
+    });
     // Movements alone are checked on their own too, in case the grid does not pass through zero.
     for (int axis = 0; axis < 3; ++axis) {
-        for (double value : values[axis]) {
+        for (double value : range.axis(axis).samples(grid_step_deg)) {
             Eigen::Vector3d pose_deg = Eigen::Vector3d::Zero();
             pose_deg[axis] = value;
-            const Pose pose = device_pose(mechanism, angles_from_degrees(pose_deg[0], pose_deg[1], pose_deg[2]));
+            const Pose pose =
+                device_pose(mechanism, angles_from_degrees(pose_deg[0], pose_deg[1], pose_deg[2]));
             if (!check_pose(mechanism, pose).valid()) {
                 report.axis_alone_covered[axis] = false;
             }

@@ -6,8 +6,8 @@ namespace talus::kinematics {
 namespace {
 
 struct AxisRotations {
-    Eigen::Matrix3d z, y, x;        // Rz(psi), Ry(theta), Rx(phi)
-    Eigen::Matrix3d dz, dy, dx;     // their derivatives with respect to their own angle
+    Eigen::Matrix3d z, y, x;     // Rz(psi), Ry(theta), Rx(phi)
+    Eigen::Matrix3d dz, dy, dx;  // their derivatives with respect to their own angle
 };
 
 AxisRotations axis_rotations(const Angles& q) {

@@ -12,6 +12,7 @@
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/inverse_kinematics_geometric.hpp"
 #include "talus/kinematics/jacobian.hpp"
+#include "talus/kinematics/range_grid.hpp"
 #include "talus/kinematics/rotation.hpp"
 
 namespace talus::kinematics {
@@ -55,7 +56,8 @@ double distance_to_box_deg(const Eigen::Vector3d& pose_deg, const RangeOfMotion&
 
 double condition_at(const Mechanism& mechanism, const Eigen::Vector3d& pose_deg) {
     const Angles angles = angles_from_degrees(pose_deg[0], pose_deg[1], pose_deg[2]);
-    return conditioning(angular_velocity_jacobian(mechanism, device_pose(mechanism, angles))).condition_number;
+    return conditioning(angular_velocity_jacobian(mechanism, device_pose(mechanism, angles)))
+        .condition_number;
 }
 
 struct Nearest {
@@ -83,7 +85,8 @@ void search_nearest(const Mechanism& mechanism, const RangeOfMotion& range, doub
             for (int i = t; i < n; i += threads) {
                 for (int j = 0; j < n; ++j) {
                     for (int k = 0; k < n; ++k) {
-                        const Eigen::Vector3d pose(-90.0 + i * step_deg, -90.0 + j * step_deg, -90.0 + k * step_deg);
+                        const Eigen::Vector3d pose(-90.0 + i * step_deg, -90.0 + j * step_deg,
+                                                   -90.0 + k * step_deg);
                         const double distance = distance_to_box_deg(pose, range);
                         if (distance >= local_ill.distance_deg) {
                             continue;  // a nearer ill-conditioned pose is already known
@@ -139,8 +142,10 @@ AngleSetAnalysis singular_angle_sets(const Mechanism& mechanism, double singular
     }
     analysis.orientation_groups = static_cast<int>(rotations.size());
     analysis.position_singular_groups = count_groups(analysis.sets, &AngleSetSingularity::position_singular);
-    analysis.orientation_singular_groups = count_groups(analysis.sets, &AngleSetSingularity::orientation_singular);
-    analysis.mechanism_singular_groups = count_groups(analysis.sets, &AngleSetSingularity::mechanism_singular);
+    analysis.orientation_singular_groups =
+        count_groups(analysis.sets, &AngleSetSingularity::orientation_singular);
+    analysis.mechanism_singular_groups =
+        count_groups(analysis.sets, &AngleSetSingularity::mechanism_singular);
     return analysis;
 }
 
@@ -150,20 +155,13 @@ SingularityMargin singularity_margin(const Mechanism& mechanism, const RangeOfMo
     margin.condition_bound = condition_bound;
     margin.grid_step_deg = grid_step_deg;
     // Inside the range: every combination on a grid that includes the corners.
-    const std::array<std::vector<double>, 3> values{range.abduction.samples(grid_step_deg),
-                                                    range.dorsiflexion.samples(grid_step_deg),
-                                                    range.eversion.samples(grid_step_deg)};
-    for (double psi : values[0]) {
-        for (double theta : values[1]) {
-            for (double phi : values[2]) {
-                const double condition = condition_at(mechanism, {psi, theta, phi});
-                if (!(condition <= margin.worst_condition_in_range)) {
-                    margin.worst_condition_in_range = condition;
-                    margin.worst_pose_deg = {psi, theta, phi};
-                }
-            }
+    for_each_pose_in(range, grid_step_deg, [&](const Eigen::Vector3d& pose_deg) {
+        const double condition = condition_at(mechanism, pose_deg);
+        if (!(condition <= margin.worst_condition_in_range)) {
+            margin.worst_condition_in_range = condition;
+            margin.worst_pose_deg = pose_deg;
         }
-    }
+    });
     // Outside: the nearest poor pose on a grid twice as coarse over the whole sweep range.
     Nearest ill, singular;
     search_nearest(mechanism, range, condition_bound, 2.0 * grid_step_deg, ill, singular);

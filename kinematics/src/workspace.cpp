@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "talus/kinematics/angles.hpp"
 #include "axis_distribution_weighted.hpp"
 #include "reachability.hpp"
+#include "talus/kinematics/angles.hpp"
 
 namespace talus::kinematics {
 namespace {
@@ -185,8 +185,8 @@ WorkspaceResult sweep_workspace(const Mechanism& mechanism, WorkspaceOptions opt
     result.evaluated = static_cast<std::int64_t>(n) * n * n;
     result.reachable = total.reachable;
     for (int axis = 0; axis < 3; ++axis) {
-        result.axes[axis] =
-            detail::distribution_of_sorted_counts(grid.values[axis], total.counts[axis], options.histogram_bins);
+        result.axes[axis] = detail::distribution_of_sorted_counts(grid.values[axis], total.counts[axis],
+                                                                  options.histogram_bins);
     }
     result.points = std::move(total.points);
     return result;

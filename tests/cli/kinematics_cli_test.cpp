@@ -31,7 +31,8 @@ TEST(KinematicsCli, IkAnswersAValidPoseWithLengths) {
 
 TEST(KinematicsCli, IkMethodsAgree) {
     const json geometric = json::parse(run_cli({"ik", "--pose", "0.01,-0.02,0.21,3,-12,7"}).out);
-    const json screw = json::parse(run_cli({"ik", "--pose", "0.01,-0.02,0.21,3,-12,7", "--method", "screw"}).out);
+    const json screw =
+        json::parse(run_cli({"ik", "--pose", "0.01,-0.02,0.21,3,-12,7", "--method", "screw"}).out);
     for (int i = 0; i < 3; ++i) {
         EXPECT_NEAR(geometric["lengths_m"][i].get<double>(), screw["lengths_m"][i].get<double>(), 1e-12);
     }
@@ -55,11 +56,13 @@ TEST(KinematicsCli, IkBadInput) {
     expect_bad_input({"ik", "--pose"}, "needs a value");
     expect_bad_input({"ik", "--pose", "0,0,0.2,0,0,0", "--posee", "1"}, "unknown option --posee");
     expect_bad_input({"ik", "--csv", "/nonexistent/poses.csv"}, "cannot read");
-    expect_bad_input({"ik", "--pose", "0,0,0.2,0,0,0", "--profile", "/nonexistent.json"}, "cannot read device profile");
+    expect_bad_input({"ik", "--pose", "0,0,0.2,0,0,0", "--profile", "/nonexistent.json"},
+                     "cannot read device profile");
 }
 
 TEST(KinematicsCli, IkCsvAnswersEveryRowValidOrNot) {
-    const std::string file = write_temp_file("poses.csv", "x,y,z,psi,theta,phi\n0,0,0.2,0,0,0\n0,0,0.9,0,0,0\n");
+    const std::string file =
+        write_temp_file("poses.csv", "x,y,z,psi,theta,phi\n0,0,0.2,0,0,0\n0,0,0.9,0,0,0\n");
     const CliResult result = run_cli({"ik", "--csv", file});
     ASSERT_EQ(result.exit_status, 0) << result.err;
     EXPECT_NE(result.out.find("l1,l2,l3,valid\n"), std::string::npos);
@@ -76,7 +79,8 @@ TEST(KinematicsCli, FkRoundTripsIk) {
     // The default device's pivot is 0.265 m above the base (resources/devices/default.json).
     const json ik = json::parse(run_cli({"ik", "--pose", "0,0,0.265,4,15,-6"}).out);
     const std::vector<double> l = ik["lengths_m"].get<std::vector<double>>();
-    const std::string lengths = std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]);
+    const std::string lengths =
+        std::to_string(l[0]) + "," + std::to_string(l[1]) + "," + std::to_string(l[2]);
     const CliResult fk = run_cli({"fk", "--lengths", lengths});
     ASSERT_EQ(fk.exit_status, 0) << fk.err;
     const json out = json::parse(fk.out);
@@ -154,19 +158,24 @@ TEST(KinematicsCli, RomCoveredByDefaultNotByThePaper) {
 
 TEST(KinematicsCli, MalformedProfilesAreNamed) {
     expect_bad_input({"rom", "--profile", write_temp_file("broken.json", "{\"name\": ")}, "not valid JSON");
-    expect_bad_input({"rom", "--profile", write_temp_file("missing.json", R"({"name": "x"})")}, "base_radius_m");
-    const std::string base = R"("name": "x", "base_radius_m": 0.1, "platform_radius_m": 0.1, "pivot_height_m": 0.2)";
-    expect_bad_input({"rom", "--profile",
-                      write_temp_file("stroke.json", "{" + base + R"(, "stroke_min_m": 0.3, "stroke_max_m": 0.2})")},
-                     "stroke_min_m");
-    expect_bad_input({"rom", "--profile",
-                      write_temp_file("unknown.json",
-                                      "{" + base + R"(, "stroke_min_m": 0.1, "stroke_max_m": 0.2, "colour": 1})")},
-                     "unknown field 'colour'");
-    expect_bad_input({"rom", "--profile",
-                      write_temp_file("negative.json", R"({"name": "x", "base_radius_m": -0.1, "platform_radius_m": 0.1,
-                        "pivot_height_m": 0.2, "stroke_min_m": 0.1, "stroke_max_m": 0.2})")},
+    expect_bad_input({"rom", "--profile", write_temp_file("missing.json", R"({"name": "x"})")},
                      "base_radius_m");
+    const std::string base =
+        R"("name": "x", "base_radius_m": 0.1, "platform_radius_m": 0.1, "pivot_height_m": 0.2)";
+    expect_bad_input(
+        {"rom", "--profile",
+         write_temp_file("stroke.json", "{" + base + R"(, "stroke_min_m": 0.3, "stroke_max_m": 0.2})")},
+        "stroke_min_m");
+    expect_bad_input(
+        {"rom", "--profile",
+         write_temp_file("unknown.json",
+                         "{" + base + R"(, "stroke_min_m": 0.1, "stroke_max_m": 0.2, "colour": 1})")},
+        "unknown field 'colour'");
+    expect_bad_input(
+        {"rom", "--profile",
+         write_temp_file("negative.json", R"({"name": "x", "base_radius_m": -0.1, "platform_radius_m": 0.1,
+                        "pivot_height_m": 0.2, "stroke_min_m": 0.1, "stroke_max_m": 0.2})")},
+        "base_radius_m");
 }
 
 TEST(KinematicsCli, UnknownCommand) {

@@ -54,20 +54,25 @@ TEST(DeviceProfileJson, EveryMalformedFieldIsNamed) {
     EXPECT_EQ(field_refused(R"({"name": "t"})"), "base_radius_m");
     EXPECT_EQ(field_refused(R"({"name": "t", "base_radius_m": "wide"})"), "base_radius_m");
     EXPECT_EQ(field_refused(R"({"name": "t", "base_radius_m": 0.1, "platform_radius_m": 0.1,
-        "stroke_min_m": 0.2, "stroke_max_m": 0.3})"), "pivot_height_m");
+        "stroke_min_m": 0.2, "stroke_max_m": 0.3})"),
+              "pivot_height_m");
     EXPECT_EQ(field_refused(R"({"name": "t", "base_radius_m": 0, "platform_radius_m": 0.12,
-        "stroke_min_m": 0.2, "stroke_max_m": 0.3, "pivot_height_m": 0.25})"), "base_radius_m");
+        "stroke_min_m": 0.2, "stroke_max_m": 0.3, "pivot_height_m": 0.25})"),
+              "base_radius_m");
     EXPECT_EQ(field_refused(R"({"name": "t", "base_radius_m": 0.1, "platform_radius_m": -1,
-        "stroke_min_m": 0.2, "stroke_max_m": 0.3, "pivot_height_m": 0.25})"), "platform_radius_m");
+        "stroke_min_m": 0.2, "stroke_max_m": 0.3, "pivot_height_m": 0.25})"),
+              "platform_radius_m");
     EXPECT_EQ(field_refused(R"({"name": "t", "base_radius_m": 0.1, "platform_radius_m": 0.12,
-        "stroke_min_m": 0.3, "stroke_max_m": 0.3, "pivot_height_m": 0.25})"), "stroke_min_m");
+        "stroke_min_m": 0.3, "stroke_max_m": 0.3, "pivot_height_m": 0.25})"),
+              "stroke_min_m");
     EXPECT_EQ(field_refused(kValid + R"(, "wheels": 4})"), "wheels");
     EXPECT_EQ(field_refused(kValid + R"(, "platform_joint_offset_deg": 75})"), "platform_joint_offset_deg");
     EXPECT_EQ(field_refused(kValid + R"(, "universal_joint_max_deg": 0})"), "universal_joint_max_deg");
     EXPECT_EQ(field_refused(kValid + R"(, "max_actuator_speed_m_s": -0.1})"), "max_actuator_speed_m_s");
     EXPECT_EQ(field_refused(kValid + R"(, "rom": {"dorsiflexion_deg": [30, -20]}})"), "rom.abduction_deg");
     EXPECT_EQ(field_refused(kValid + R"(, "rom": {"abduction_deg": [-10, 10], "dorsiflexion_deg": [30, -20],
-        "eversion_deg": [-10, 20]}})"), "rom.dorsiflexion_deg");
+        "eversion_deg": [-10, 20]}})"),
+              "rom.dorsiflexion_deg");
     EXPECT_EQ(field_refused(kValid + R"(, "rom": {"twist_deg": [0, 1]}})"), "rom.twist_deg");
 }
 

@@ -17,7 +17,8 @@ TEST(ForwardKinematics, RoundTripsTheDefaultDeviceAcrossItsClinicalRangeFromNeut
     const Mechanism mechanism = make_mechanism(testing::shipped_profile("default"));
     testing::RandomMechanisms random(21);
     for (int i = 0; i < 2000; ++i) {
-        const Angles truth = angles_from_degrees(random.uniform(-10, 10), random.uniform(-20, 30), random.uniform(-10, 20));
+        const Angles truth =
+            angles_from_degrees(random.uniform(-10, 10), random.uniform(-20, 30), random.uniform(-10, 20));
         const LegLengths lengths = inverse_kinematics_geometric(mechanism, device_pose(mechanism, truth));
         const ForwardKinematicsResult result = forward_kinematics(mechanism, lengths);
         ASSERT_TRUE(result.converged) << result.failure;
@@ -35,7 +36,8 @@ TEST(ForwardKinematics, RoundTripsRandomProfilesFromANearbyGuess) {
     for (int p = 0; p < 40; ++p) {
         const Mechanism mechanism = make_mechanism(random.profile());
         for (int i = 0; i < 50; ++i) {
-            const Angles truth = angles_from_degrees(random.uniform(-40, 40), random.uniform(-40, 40), random.uniform(-40, 40));
+            const Angles truth = angles_from_degrees(random.uniform(-40, 40), random.uniform(-40, 40),
+                                                     random.uniform(-40, 40));
             const Pose pose = device_pose(mechanism, truth);
             if (conditioning(orientation_jacobian(mechanism, pose)).condition_number > 200) {
                 continue;  // near a singular pose another branch is close by; refusal is tested below
@@ -46,10 +48,11 @@ TEST(ForwardKinematics, RoundTripsRandomProfilesFromANearbyGuess) {
             const LegLengths lengths = inverse_kinematics_geometric(mechanism, pose);
             const ForwardKinematicsResult result = forward_kinematics(mechanism, lengths, options);
             ASSERT_TRUE(result.converged) << result.failure;
-            ASSERT_LT((inverse_kinematics_geometric(mechanism, device_pose(mechanism, result.angles_rad)) - lengths)
-                          .cwiseAbs()
-                          .maxCoeff(),
-                      1e-12);
+            ASSERT_LT(
+                (inverse_kinematics_geometric(mechanism, device_pose(mechanism, result.angles_rad)) - lengths)
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-12);
             ++checked;
             recovered += (result.angles_rad - truth).cwiseAbs().maxCoeff() < 1e-9;
         }
@@ -81,8 +84,10 @@ TEST(ForwardKinematics, SingularLengthsOfThePaperLayoutAreRefused) {
     const ForwardKinematicsResult result = forward_kinematics(paper, neutral);
     EXPECT_FALSE(result.converged);
     EXPECT_NE(result.failure.find("singular"), std::string::npos) << result.failure;
-    const LegLengths plus = inverse_kinematics_geometric(paper, device_pose(paper, angles_from_degrees(5, 0, 0)));
-    const LegLengths minus = inverse_kinematics_geometric(paper, device_pose(paper, angles_from_degrees(-5, 0, 0)));
+    const LegLengths plus =
+        inverse_kinematics_geometric(paper, device_pose(paper, angles_from_degrees(5, 0, 0)));
+    const LegLengths minus =
+        inverse_kinematics_geometric(paper, device_pose(paper, angles_from_degrees(-5, 0, 0)));
     EXPECT_LT((plus - minus).cwiseAbs().maxCoeff(), 1e-15);
 }
 

@@ -66,7 +66,8 @@ TEST(InverseKinematics, LegVectorsMatchThePapersExpandedEquations) {
         profile.platform_joint_offset_deg = 0.0;
         const Mechanism mechanism = make_mechanism(profile);
         const Pose pose = random.pose(mechanism, 90.0);
-        const Eigen::Matrix3d expected = paper_leg_vectors(profile.base_radius_m, profile.platform_radius_m, pose);
+        const Eigen::Matrix3d expected =
+            paper_leg_vectors(profile.base_radius_m, profile.platform_radius_m, pose);
         ASSERT_LT((leg_vectors(mechanism, pose) - expected).cwiseAbs().maxCoeff(), 1e-14);
     }
 }
@@ -90,7 +91,8 @@ TEST(InverseKinematics, BatchEqualsOneByOne) {
     std::vector<LegLengths> lengths(poses.size());
     inverse_kinematics_batch(mechanism, poses, lengths, IkMethod::kScrew);
     for (std::size_t i = 0; i < poses.size(); ++i) {
-        EXPECT_LT((lengths[i] - inverse_kinematics_geometric(mechanism, poses[i])).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_LT((lengths[i] - inverse_kinematics_geometric(mechanism, poses[i])).cwiseAbs().maxCoeff(),
+                  1e-12);
     }
     std::vector<LegLengths> too_few(3);
     EXPECT_THROW(inverse_kinematics_batch(mechanism, poses, too_few), std::invalid_argument);

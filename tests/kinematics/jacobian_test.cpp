@@ -18,7 +18,8 @@ Eigen::Matrix3d numeric_position_jacobian(const Mechanism& m, const Pose& pose) 
         Pose plus = pose, minus = pose;
         plus.position_m[k] += kStep;
         minus.position_m[k] -= kStep;
-        jacobian.col(k) = (inverse_kinematics_geometric(m, plus) - inverse_kinematics_geometric(m, minus)) / (2 * kStep);
+        jacobian.col(k) =
+            (inverse_kinematics_geometric(m, plus) - inverse_kinematics_geometric(m, minus)) / (2 * kStep);
     }
     return jacobian;
 }
@@ -29,7 +30,8 @@ Eigen::Matrix3d numeric_orientation_jacobian(const Mechanism& m, const Pose& pos
         Pose plus = pose, minus = pose;
         plus.angles_rad[k] += kStep;
         minus.angles_rad[k] -= kStep;
-        jacobian.col(k) = (inverse_kinematics_geometric(m, plus) - inverse_kinematics_geometric(m, minus)) / (2 * kStep);
+        jacobian.col(k) =
+            (inverse_kinematics_geometric(m, plus) - inverse_kinematics_geometric(m, minus)) / (2 * kStep);
     }
     return jacobian;
 }

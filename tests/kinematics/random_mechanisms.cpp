@@ -24,10 +24,10 @@ kinematics::DeviceProfile RandomMechanisms::profile() {
 
 kinematics::Pose RandomMechanisms::pose(const kinematics::Mechanism& mechanism, double limit_deg) {
     kinematics::Pose pose;
-    pose.position_m = mechanism.pivot_m + Eigen::Vector3d(uniform(-0.05, 0.05), uniform(-0.05, 0.05),
-                                                          uniform(-0.05, 0.05));
-    pose.angles_rad = kinematics::angles_from_degrees(uniform(-limit_deg, limit_deg), uniform(-limit_deg, limit_deg),
-                                                      uniform(-limit_deg, limit_deg));
+    pose.position_m =
+        mechanism.pivot_m + Eigen::Vector3d(uniform(-0.05, 0.05), uniform(-0.05, 0.05), uniform(-0.05, 0.05));
+    pose.angles_rad = kinematics::angles_from_degrees(
+        uniform(-limit_deg, limit_deg), uniform(-limit_deg, limit_deg), uniform(-limit_deg, limit_deg));
     return pose;
 }
 

@@ -11,7 +11,7 @@ namespace talus::testing {
 kinematics::DeviceProfile shipped_profile(const char* name);  // "default" or "paper"
 
 class RandomMechanisms {
-public:
+  public:
     explicit RandomMechanisms(unsigned seed) : engine_(seed) {}
     /// Radii 0.05..0.25 m, pivot 0.15..0.35 m, stroke around the neutral length, offset -50..50 deg.
     kinematics::DeviceProfile profile();
@@ -19,7 +19,7 @@ public:
     kinematics::Pose pose(const kinematics::Mechanism& mechanism, double limit_deg);
     double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
 
-private:
+  private:
     std::mt19937_64 engine_;
 };
 

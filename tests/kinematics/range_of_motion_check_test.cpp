@@ -9,7 +9,8 @@ namespace {
 
 TEST(RangeOfMotionCheck, DefaultDeviceCoversThePapersRangeWithStrokeToSpare) {
     const DeviceProfile profile = testing::shipped_profile("default");
-    const RangeOfMotionReport report = check_range_of_motion(make_mechanism(profile), paper_clinical_range(), 1.0);
+    const RangeOfMotionReport report =
+        check_range_of_motion(make_mechanism(profile), paper_clinical_range(), 1.0);
     EXPECT_TRUE(report.covered());
     EXPECT_EQ(report.poses_checked, 21 * 51 * 31);
     EXPECT_GE(report.min_stroke_spare_m, 0.01);

@@ -43,14 +43,17 @@ TEST(Singularities, PaperLayoutIsSingularAlongPureDorsiflexion) {
     const Mechanism ours = make_mechanism(testing::shipped_profile("default"));
     for (double theta : {-20.0, -5.0, 10.0, 30.0}) {
         const Angles angles = angles_from_degrees(0.0, theta, 0.0);
-        EXPECT_GT(conditioning(angular_velocity_jacobian(paper, {paper.pivot_m, angles})).condition_number, 1e12);
-        EXPECT_LT(conditioning(angular_velocity_jacobian(ours, {ours.pivot_m, angles})).condition_number, 15.0);
+        EXPECT_GT(conditioning(angular_velocity_jacobian(paper, {paper.pivot_m, angles})).condition_number,
+                  1e12);
+        EXPECT_LT(conditioning(angular_velocity_jacobian(ours, {ours.pivot_m, angles})).condition_number,
+                  15.0);
     }
 }
 
 TEST(Singularities, GimbalLockIsToldFromTheMechanism) {
     // At theta = 90 degrees the Euler-angle Jacobian is singular whatever the mechanism does.
-    const AngleSetAnalysis analysis = singular_angle_sets(make_mechanism(testing::shipped_profile("default")));
+    const AngleSetAnalysis analysis =
+        singular_angle_sets(make_mechanism(testing::shipped_profile("default")));
     int euler_only = 0;
     for (const auto& set : analysis.sets) {
         if (set.angles_deg[1] == 90.0 || set.angles_deg[1] == 270.0) {
@@ -64,15 +67,18 @@ TEST(Singularities, GimbalLockIsToldFromTheMechanism) {
 
 TEST(Singularities, PaperMarginIsZeroOursIsNot) {
     const DeviceProfile paper = testing::shipped_profile("paper");
-    const SingularityMargin theirs = singularity_margin(make_mechanism(paper), paper.clinical_range(), 50.0, 2.0);
+    const SingularityMargin theirs =
+        singularity_margin(make_mechanism(paper), paper.clinical_range(), 50.0, 2.0);
     EXPECT_EQ(theirs.distance_to_singular_deg, 0.0);  // neutral itself
     EXPECT_LT(theirs.neutral_abduction_sensitivity_m_per_deg, 1e-4);
     const DeviceProfile ours = testing::shipped_profile("default");
-    const SingularityMargin margin = singularity_margin(make_mechanism(ours), ours.clinical_range(), 50.0, 2.0);
+    const SingularityMargin margin =
+        singularity_margin(make_mechanism(ours), ours.clinical_range(), 50.0, 2.0);
     EXPECT_LT(margin.worst_condition_in_range, 15.0);
     EXPECT_GT(margin.distance_to_ill_conditioned_deg, 5.0);
     EXPECT_GT(margin.distance_to_singular_deg, margin.distance_to_ill_conditioned_deg - 1e-9);
-    EXPECT_GT(margin.neutral_abduction_sensitivity_m_per_deg, 10 * theirs.neutral_abduction_sensitivity_m_per_deg);
+    EXPECT_GT(margin.neutral_abduction_sensitivity_m_per_deg,
+              10 * theirs.neutral_abduction_sensitivity_m_per_deg);
     EXPECT_GT(margin.neutral_abduction_sensitivity_m_per_deg, 2e-4);  // 0.2 mm per degree, first order
 }
 

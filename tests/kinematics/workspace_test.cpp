@@ -28,11 +28,12 @@ TEST(Workspace, PaperGeometryReproducesThePapersOrientationalExtremes) {
 }
 
 TEST(Workspace, PositionalSweepCannotReachBeyondTheStroke) {
-    // The paper reports z up to 0.2717 m and x, y to +-0.2718 m, but at zero orientation the platform centre is
-    // the mean of the three leg vectors, so |p| <= stroke_max = 0.265 m: those figures are out of reach.
+    // The paper reports z up to 0.2717 m and x, y to +-0.2718 m, but at zero orientation the platform centre
+    // is the mean of the three leg vectors, so |p| <= stroke_max = 0.265 m: those figures are out of reach.
     WorkspaceOptions options;
     options.kind = WorkspaceKind::kPosition;
-    const WorkspaceResult result = sweep_workspace(make_mechanism(testing::shipped_profile("paper")), options);
+    const WorkspaceResult result =
+        sweep_workspace(make_mechanism(testing::shipped_profile("paper")), options);
     ASSERT_GT(result.reachable, 0);
     EXPECT_LE(result.axes[2].max, 0.265);
     EXPECT_LE(result.axes[0].max, 0.265);
@@ -70,7 +71,8 @@ TEST(Workspace, SweepAgreesWithCheckPoseAtEveryGridPoint) {
         options.keep_points = true;
         const WorkspaceResult result = sweep_workspace(mechanism, options);
         for (const Eigen::Vector3d& p : result.points) {
-            ASSERT_TRUE(check_pose(mechanism, {mechanism.pivot_m, angles_from_degrees(p[0], p[1], p[2])}).valid());
+            ASSERT_TRUE(
+                check_pose(mechanism, {mechanism.pivot_m, angles_from_degrees(p[0], p[1], p[2])}).valid());
         }
         std::int64_t brute_force = 0;
         const AxisGrid axis{-90.0, 90.0};

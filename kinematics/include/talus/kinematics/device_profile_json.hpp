@@ -14,12 +14,12 @@ namespace talus::kinematics {
 
 /// A profile that cannot be used; what() names the file (when there is one), the field and what is wrong.
 class ProfileError : public std::runtime_error {
-public:
+  public:
     ProfileError(std::string field, const std::string& message)
         : std::runtime_error(message), field_(std::move(field)) {}
     const std::string& field() const { return field_; }
 
-private:
+  private:
     std::string field_;
 };
 

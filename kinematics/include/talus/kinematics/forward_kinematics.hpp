@@ -2,9 +2,10 @@
 // Forward kinematics of the device model: three leg lengths to the orientation about the pivot.
 //
 // Newton's method on the analytic orientation Jacobian, with a backtracking line search on the squared
-// length residual. Converged when max_i |l_i(q) - l_i| <= tolerance_m; then the Jacobian at the answer must be
-// better conditioned than max_condition_number (1-norm condition number), because near a singular pose two orientations give the same
-// lengths and the answer cannot be trusted. Anything else is a failure with a reason, never a pose.
+// length residual. Converged when max_i |l_i(q) - l_i| <= tolerance_m; then the Jacobian at the answer must
+// be better conditioned than max_condition_number (1-norm condition number), because near a singular pose two
+// orientations give the same lengths and the answer cannot be trusted. Anything else is a failure with a
+// reason, never a pose.
 #include <string>
 
 #include "talus/kinematics/mechanism.hpp"

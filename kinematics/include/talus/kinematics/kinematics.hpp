@@ -15,6 +15,7 @@
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/kinematics/pose.hpp"
 #include "talus/kinematics/pose_check.hpp"
+#include "talus/kinematics/range_grid.hpp"
 #include "talus/kinematics/range_of_motion_check.hpp"
 #include "talus/kinematics/rotation.hpp"
 #include "talus/kinematics/singularities.hpp"

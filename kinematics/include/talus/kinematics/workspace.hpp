@@ -28,9 +28,9 @@ struct AxisGrid {
 
 struct WorkspaceOptions {
     WorkspaceKind kind = WorkspaceKind::kOrientation;
-    int samples = 150;            // per axis, >= 2
-    bool keep_points = false;     // fill WorkspaceResult::points
-    int threads = 0;              // 0: every hardware thread
+    int samples = 150;         // per axis, >= 2
+    bool keep_points = false;  // fill WorkspaceResult::points
+    int threads = 0;           // 0: every hardware thread
     int histogram_bins = 30;
     /// The grid per axis (degrees or metres); when unset, the paper's ranges for the kind.
     std::optional<std::array<AxisGrid, 3>> grid;
