@@ -2,6 +2,8 @@
 
 #include "talus/sessions/session_store.hpp"
 
+#include <string_view>
+
 namespace talus::sessions {
 namespace {
 
@@ -84,15 +86,64 @@ std::int64_t SampleWriter::samples_committed() const {
     return samples_committed_;
 }
 
+namespace {
+
+bool is_constraint_failure(const std::exception& error) {
+    return std::string_view(error.what()).find("constraint failed") != std::string_view::npos;
+}
+
+}  // namespace
+
 bool SampleWriter::commit(Queue& batch) {
     try {
         store_->append(run_id_, batch.samples, batch.measurements, batch.events);
         return true;
     } catch (const std::exception& error) {
-        std::lock_guard lock(mutex_);
-        error_ = error.what();
-        return false;
+        {
+            std::lock_guard lock(mutex_);
+            error_ = error.what();
+        }
+        if (!is_constraint_failure(error)) {
+            return false;  // disk full, file gone, locked: the whole batch waits for the next try
+        }
     }
+    // A row the database refuses for good (a sequence logged twice) must not hold back the rows around it:
+    // commit one by one, drop only what is refused, and say so.
+    Queue kept;
+    std::string refused;
+    auto one_by_one = [&](auto& items, auto&& append_one, auto& kept_items) {
+        for (auto& item : items) {
+            try {
+                append_one(item);
+            } catch (const std::exception& error) {
+                if (is_constraint_failure(error)) {
+                    refused = error.what();
+                } else {
+                    kept_items.push_back(std::move(item));
+                }
+            }
+        }
+    };
+    std::int64_t committed = 0;
+    one_by_one(
+        batch.samples,
+        [&](const LoggedSample& sample) {
+            store_->append(run_id_, std::span(&sample, 1));
+            ++committed;
+        },
+        kept.samples);
+    one_by_one(
+        batch.measurements, [&](const Measurement& m) { store_->append(run_id_, {}, std::span(&m, 1)); },
+        kept.measurements);
+    one_by_one(
+        batch.events, [&](const RunEvent& event) { store_->append(run_id_, {}, {}, std::span(&event, 1)); },
+        kept.events);
+    std::lock_guard lock(mutex_);
+    samples_committed_ += committed;
+    error_ = "refused by the database and dropped: " + refused;
+    // What was committed one by one is no longer part of the batch; what failed for another reason stays.
+    batch = std::move(kept);
+    return false;
 }
 
 void SampleWriter::run() {

@@ -64,6 +64,12 @@ TEST(SampleWriter, AFailedCommitIsReportedNotHidden) {
     EXPECT_FALSE(writer.flush());
     ASSERT_TRUE(writer.error());
     EXPECT_NE(writer.error()->find("UNIQUE"), std::string::npos) << *writer.error();
+    // Only the refused row is dropped: the first copy is in, and later samples still get through.
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 1);
+    writer.push(samples[1]);
+    EXPECT_TRUE(writer.flush());
+    EXPECT_FALSE(writer.error());
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 2);
 }
 
 TEST(SampleWriter, RefusesARunThatDoesNotExist) {

@@ -6,7 +6,9 @@
 // the file (SQLite's WAL journal).
 //
 // When a commit fails (disk full, file removed) nothing is dropped: the batch stays queued, is retried at
-// the next interval, and error() says what went wrong so the streamer can stop the run.
+// the next interval, and error() says what went wrong so the streamer can stop the run. A row the database
+// refuses for good (a sequence pushed twice) is dropped alone, the rest of its batch committed, and
+// error() says so.
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
