@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <QDir>
+
 #include "ui_test_support.hpp"
 
 namespace talus::ui::test {
@@ -25,6 +27,14 @@ sessions::Patient ClinicFixture::add_patient(const std::string& code) {
     clinic.notify_patients_changed();
     clinic.select_patient(patient.id);
     return patient;
+}
+
+void save_screenshot(QWidget& widget, const QString& name) {
+    const QByteArray folder = qgetenv("TALUS_SCREENSHOT_DIR");
+    if (folder.isEmpty()) {
+        return;
+    }
+    widget.grab().save(QDir(QString::fromLocal8Bit(folder)).filePath(name + QStringLiteral(".png")));
 }
 
 sessions::SessionPlan short_plan(int repetitions) {

@@ -2,6 +2,7 @@
 // A clinic for the clinical-screen suites: a fresh database in a temporary folder, the shipped profile,
 // and a patient to work for.
 #include <QTemporaryDir>
+#include <QWidget>
 
 #include "talus/sessions/session_plan.hpp"
 #include "talus/ui/clinic_context.hpp"
@@ -16,6 +17,10 @@ struct ClinicFixture {
     /// Adds a patient to the store and makes them the clinic's patient.
     sessions::Patient add_patient(const std::string& code);
 };
+
+/// When TALUS_SCREENSHOT_DIR is set, saves a picture of the widget there as NAME.png (to look at the
+/// screens as a user would, under Xvfb); does nothing otherwise.
+void save_screenshot(QWidget& widget, const QString& name);
 
 /// A short valid plan: `repetitions` gentle dorsiflexions of +-5 degrees at 10 deg/s.
 sessions::SessionPlan short_plan(int repetitions);

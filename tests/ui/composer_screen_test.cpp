@@ -83,6 +83,7 @@ class ComposerScreenTest : public QObject {
         const QString details = composer.violation_details()->text();
         QVERIFY2(details.contains(QStringLiteral("Beyond the limit by")), qPrintable(details));
         QVERIFY2(details.contains(QStringLiteral("Suggested fix")), qPrintable(details));
+        talus::ui::test::save_screenshot(composer, QStringLiteral("composer-violation"));
 
         // Undo takes the edit back, and the plan is valid again.
         composer.undo_stack()->undo();
@@ -103,6 +104,7 @@ class ComposerScreenTest : public QObject {
         }
         QVERIFY2(composer.plan_is_valid(), qPrintable(composer.validation_status()->text()));
         QVERIFY(composer.plan().exercises[0].to_deg < 70.0);
+        talus::ui::test::save_screenshot(composer, QStringLiteral("composer-valid"));
     }
 
     void reorders_duplicates_and_removes_with_undo_and_redo() {
@@ -206,7 +208,8 @@ class ComposerScreenTest : public QObject {
     void a_30_minute_plan_is_checked_without_freezing_the_window() {
         ClinicFixture fixture;
         ComposerScreen composer(&fixture.clinic);
-        talus::sessions::SessionPlan plan = talus::ui::test::short_plan(450);  // 450 x 4 s = 30 minutes
+        talus::sessions::SessionPlan plan =
+            talus::ui::test::short_plan(500);  // 500 x 3.75 s: over 30 minutes
         composer.model()->set_plan(plan);
         composer.select_row(0);
         settle(composer);

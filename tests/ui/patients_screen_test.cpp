@@ -4,6 +4,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
@@ -126,6 +127,9 @@ class PatientsScreenTest : public QObject {
         QCOMPARE(range->eversion.min_deg, -4.0);
         QCOMPARE(range->abduction.min_deg, -7.0);
         QCOMPARE(editor->history()->rowCount(), 1);
+        screen.resize(1280, 800);
+        screen.show();
+        talus::ui::test::save_screenshot(screen, QStringLiteral("patients"));
     }
 };
 

@@ -1,7 +1,9 @@
 // The replay screen on a run logged by the run screen: the runs listed, the run replayed with scrubbing,
 // commanded against measured, the patient's ranges over time, and exports to CSV and PDF.
 #include <QFile>
+#include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QtTest>
@@ -59,6 +61,8 @@ class ReplayScreenTest : public QObject {
             highest_theta = std::max(highest_theta, replay.view()->commanded_frame().angles_deg.y());
         }
         QVERIFY2(highest_theta > start_theta + 3.0, qPrintable(QString::number(highest_theta)));
+        replay.playback()->seek(replay.playback()->duration_s() / 3.0);
+        talus::ui::test::save_screenshot(replay, QStringLiteral("replay"));
 
         const QString csv = fixture.path(QStringLiteral("run.csv"));
         QCOMPARE(replay.export_csv(csv), QString());

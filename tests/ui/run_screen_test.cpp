@@ -1,6 +1,7 @@
 // The run screen on the simulated device: a plan runs to completion and is logged; the emergency stop
 // (button, Space, Esc) halts a run mid-way and keeps what was logged; an invalid plan never moves; a
 // stop returns to neutral; homing works on its own.
+#include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -83,10 +84,13 @@ class RunScreenTest : public QObject {
         fixture.clinic.set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
         RunScreen screen(&fixture.clinic);
         screen.set_time_scale(kTimeScale);
+        screen.resize(1280, 800);
         screen.show();
         QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         QVERIFY(wait_until_playing(screen));
+        QTest::qWait(1500);
+        talus::ui::test::save_screenshot(screen, QStringLiteral("run-live"));
         QTest::keyClick(&screen, Qt::Key_Space);
         const RunEnding ending = wait_for_ending(finished);
         QVERIFY2(ending.outcome == RunOutcome::kEmergencyStop, qPrintable(ending.what_happened));
@@ -95,6 +99,7 @@ class RunScreenTest : public QObject {
                  qPrintable(screen.banner()->text()));
         QVERIFY2(screen.banner()->text().contains(QStringLiteral("Kept")),
                  qPrintable(screen.banner()->text()));
+        talus::ui::test::save_screenshot(screen, QStringLiteral("run-emergency-stop"));
         const auto runs = fixture.clinic.store()->runs(patient.id);
         QCOMPARE(runs.size(), std::size_t{1});
         QVERIFY(runs.front().outcome == RunOutcome::kEmergencyStop);

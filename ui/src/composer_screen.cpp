@@ -1,5 +1,6 @@
 #include "talus/ui/composer_screen.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <fstream>
 
@@ -121,6 +122,14 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
         show_current_exercise();
         update_buttons();
         request_check();
+    });
+    // A whole-plan change (undo of a template, a fix, a settings edit) resets the list: keep the selection.
+    connect(model_, &QAbstractItemModel::modelAboutToBeReset, this,
+            [this] { row_before_reset_ = current_row(); });
+    connect(model_, &QAbstractItemModel::modelReset, this, [this] {
+        if (model_->exercise_count() > 0) {
+            select_row(std::clamp(row_before_reset_, 0, model_->exercise_count() - 1));
+        }
     });
     connect(editor_, &ExerciseEditor::edited, this,
             [this](const sessions::Exercise& exercise, const QString& field) {

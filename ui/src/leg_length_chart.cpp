@@ -97,6 +97,7 @@ LegLengthChart::LegLengthChart(QWidget* parent) : QChartView(parent) {
     setChart(chart);
     setRenderHint(QPainter::Antialiasing, false);
     setMinimumHeight(180);
+    setMinimumWidth(420);  // beside a 3D view a splitter would squeeze the plot to a sliver
     update_time_axis(0.0, 1.0);
 }
 

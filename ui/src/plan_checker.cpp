@@ -4,6 +4,7 @@
 #include <exception>
 
 #include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace talus::ui {
@@ -50,10 +51,17 @@ void PlanChecker::finish() {
 }
 
 void PlanChecker::wait_until_idle() {
-    while (watcher_.isRunning() || queued_) {
+    // Bounded, so that a test or a caller can never hang here.
+    constexpr int kLimitMs = 60'000;
+    QElapsedTimer clock;
+    clock.start();
+    const auto delivered = [this] {
+        return generation_ == 0 || (latest_ && latest_->generation == generation_);
+    };
+    while ((watcher_.isRunning() || queued_ || !delivered()) && clock.elapsed() < kLimitMs) {
         watcher_.waitForFinished();
-        // The finished signal is queued to this thread: let it run so the next request starts.
-        QCoreApplication::processEvents();
+        // The finished signal is queued to this thread: let it run so the result lands and the next starts.
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     }
 }
 

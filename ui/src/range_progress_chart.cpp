@@ -54,6 +54,7 @@ RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
     }
     time_axis_ = new QDateTimeAxis(chart);
     time_axis_->setFormat(QStringLiteral("yyyy-MM-dd"));
+    time_axis_->setTickCount(3);  // more ticks than days would print the same date twice
     time_axis_->setTitleText(tr("date"));
     angle_axis_ = new QValueAxis(chart);
     angle_axis_->setTitleText(tr("degrees"));

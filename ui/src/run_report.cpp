@@ -141,7 +141,6 @@ QString write_run_report_pdf(const QString& path, const sessions::RunReplay& rep
         writer.setResolution(150);
         writer.setTitle(QStringLiteral("Talus session report, run %1").arg(replay.run().id));
         writer.setCreator(QStringLiteral("Talus"));
-        document.setPageSize(QSizeF(writer.width(), writer.height()));
         document.print(&writer);
     }
     QFile written(temporary);

@@ -317,7 +317,7 @@ void RunScreen::show_live() {
     view_->set_measured(measured_deg);
     chart_->append_live(progress->run_time_s, commanded.lengths_m, progress->measured_m);
 
-    const sessions::SessionPlan& plan = *clinic_->run_plan();
+    const sessions::SessionPlan& plan = session_->plan();
     const int exercise = commanded.exercise_index;
     const QString name = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
                              ? exercise_summary(plan.exercises[static_cast<std::size_t>(exercise)])

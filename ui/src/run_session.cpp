@@ -90,6 +90,7 @@ QString RunSession::start(const RunSetup& setup) {
     store_ = setup.store;
     run_id_ = run.id;
     trajectory_ = trajectory;
+    plan_ = plan;
     driver_ = std::move(driver);
 
     device::StreamerOptions options;

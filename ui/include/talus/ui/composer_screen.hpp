@@ -108,6 +108,7 @@ class ComposerScreen : public QWidget {
     QString file_path_;
     QStringList template_files_;
     int selected_violation_ = -1;
+    int row_before_reset_ = -1;
 
     QLabel* title_;
     QComboBox* templates_;

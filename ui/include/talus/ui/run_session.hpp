@@ -72,6 +72,8 @@ class RunSession : public QObject {
     std::optional<device::StreamProgress> progress() const;
     /// The trajectory being played (valid while running and after, until the next start).
     const sessions::Trajectory& trajectory() const { return trajectory_; }
+    /// The plan being played, as it was when the run started.
+    const sessions::SessionPlan& plan() const { return plan_; }
     std::optional<std::int64_t> run_id() const { return run_id_; }
     device::StreamerState state() const { return state_; }
 
@@ -91,6 +93,7 @@ class RunSession : public QObject {
     std::unique_ptr<device::Streamer> streamer_;
     sessions::SessionStore* store_ = nullptr;
     sessions::Trajectory trajectory_;
+    sessions::SessionPlan plan_;
     std::optional<std::int64_t> run_id_;
     device::StreamerState state_ = device::StreamerState::kIdle;
     QTimer homing_timer_;

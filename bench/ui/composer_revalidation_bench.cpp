@@ -1,0 +1,113 @@
+// What an edit of a 30-minute plan costs in the composer, split by thread:
+//   BM_CheckThirtyMinutePlan: expansion and validation of every sample, on a worker thread (PlanChecker);
+//   BM_ShowCheckOnUiThread: what the UI thread then does with the result (timeline, the leg-length plot
+//     thinned to 2000 points per leg, the 3D playback's samples), the only part that can freeze the window;
+//   BM_EditReturnsToTheEventLoop: one edit through the composer's widgets (undo command, list, editor,
+//     queueing the check) until control is back in the event loop.
+// Run headless: QT_QPA_PLATFORM=offscreen build-screens/bench/ui/talus_composer_bench
+#include <QApplication>
+#include <QDoubleSpinBox>
+
+#include <benchmark/benchmark.h>
+
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/resources/embedded_resources.hpp"
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/composer_screen.hpp"
+#include "talus/ui/exercise_editor.hpp"
+#include "talus/ui/exercise_list_model.hpp"
+#include "talus/ui/leg_length_chart.hpp"
+#include "talus/ui/plan_checker.hpp"
+#include "talus/ui/pose_playback.hpp"
+#include "talus/ui/session_timeline.hpp"
+
+namespace {
+
+// 450 repetitions of a 4-second dorsiflexion, with a hold and three other exercises: 30 minutes at 100 Hz.
+talus::sessions::SessionPlan thirty_minute_plan() {
+    talus::sessions::SessionPlan plan;
+    plan.name = "Thirty minutes";
+    const std::array movements{talus::sessions::Movement::kDorsiflexion, talus::sessions::Movement::kEversion,
+                               talus::sessions::Movement::kAbduction,
+                               talus::sessions::Movement::kDorsiflexion};
+    for (const auto movement : movements) {
+        talus::sessions::Exercise exercise;
+        exercise.movement = movement;
+        exercise.from_deg = -5.0;
+        exercise.to_deg = 5.0;
+        exercise.speed_deg_s = 10.0;
+        exercise.hold_s = 0.5;
+        exercise.repetitions = 90;
+        plan.exercises.push_back(exercise);
+    }
+    return plan;
+}
+
+talus::kinematics::DeviceProfile profile() {
+    return talus::kinematics::parse_device_profile(talus::resources::default_device_profile_json());
+}
+
+void BM_CheckThirtyMinutePlan(benchmark::State& state) {
+    const auto plan = thirty_minute_plan();
+    const auto device = profile();
+    double duration_s = 0.0;
+    for (auto _ : state) {
+        const talus::ui::PlanCheck check = talus::ui::PlanChecker::check_now(plan, device, {});
+        duration_s = check.duration_s;
+        benchmark::DoNotOptimize(check.report.violations.size());
+    }
+    state.counters["plan_minutes"] = duration_s / 60.0;
+}
+BENCHMARK(BM_CheckThirtyMinutePlan)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_ShowCheckOnUiThread(benchmark::State& state) {
+    const talus::ui::PlanCheck check = talus::ui::PlanChecker::check_now(thirty_minute_plan(), profile(), {});
+    talus::ui::LegLengthChart chart;
+    chart.resize(640, 300);
+    talus::ui::SessionTimeline timeline;
+    talus::ui::PosePlayback playback;
+    QVector<talus::ui::TimelineExercise> exercises;
+    for (const auto& span : check.exercise_spans) {
+        exercises.append({QStringLiteral("exercise"), span.start_s, span.end_s});
+    }
+    for (auto _ : state) {
+        timeline.set_session(check.duration_s, exercises, {});
+        chart.set_commanded(check.time_s, check.lengths_m);
+        playback.set_samples(check.poses);
+        QApplication::processEvents();
+    }
+    state.counters["samples"] = static_cast<double>(check.time_s.size());
+}
+BENCHMARK(BM_ShowCheckOnUiThread)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+void BM_EditReturnsToTheEventLoop(benchmark::State& state) {
+    talus::ui::ClinicContext clinic;
+    clinic.set_profile(profile());
+    talus::ui::ComposerScreen composer(&clinic);
+    composer.model()->set_plan(thirty_minute_plan());
+    composer.select_row(0);
+    composer.checker()->wait_until_idle();
+    double to_deg = 5.0;
+    for (auto _ : state) {
+        to_deg = to_deg == 5.0 ? 6.0 : 5.0;
+        composer.editor()->to_box()->setValue(to_deg);
+        state.PauseTiming();
+        composer.checker()->wait_until_idle();
+        QApplication::processEvents();
+        state.ResumeTiming();
+    }
+}
+BENCHMARK(BM_EditReturnsToTheEventLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}
