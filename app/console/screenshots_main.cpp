@@ -1,6 +1,7 @@
 // talus-screenshots DIR: opens the console at 1280x800 and saves one PNG of each screen into DIR (run it
 // under Xvfb, as scripts/screenshots does, so that the 3D view renders). Waits for each screen's background
 // work (the workspace analysis) before it takes the picture.
+#include <cstdio>
 #include <functional>
 
 #include <QApplication>
@@ -9,7 +10,6 @@
 #include <QDoubleSpinBox>
 #include <QTabWidget>
 #include <QThread>
-#include <cstdio>
 
 #include "console_options.hpp"
 #include "talus/ui/main_window.hpp"
@@ -18,13 +18,17 @@
 
 namespace {
 
-void settle(QApplication& app, const std::function<bool()>& done, int timeout_ms) {
+void wait_until(const std::function<bool()>& done, int timeout_ms) {
     const QDeadlineTimer deadline(timeout_ms);
     do {
-        app.processEvents(QEventLoop::AllEvents, 50);
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
         QThread::msleep(20);
     } while (!done() && !deadline.hasExpired());
-    app.processEvents();
+}
+
+/// Layouts and charts settle on posted events: let them run for a while before a picture.
+void let_layouts_settle() {
+    wait_until([] { return false; }, 500);
 }
 
 QString file_name_for(const QWidget* screen) {
@@ -60,8 +64,12 @@ int main(int argc, char** argv) {
     for (int i = 0; i < window.screens()->count(); ++i) {
         window.screens()->setCurrentIndex(i);
         QWidget* screen = window.screens()->widget(i);
-        settle(
-            app, [&] { return !window.workspace_screen()->busy(); }, 120000);
+        wait_until([&] { return !window.workspace_screen()->busy(); }, 120000);
+        let_layouts_settle();
+        if (screen->minimumSizeHint().width() > 1280) {
+            std::fprintf(stderr, "talus-screenshots: the %s screen needs %d px, wider than 1280\n",
+                         qPrintable(file_name_for(screen)), screen->minimumSizeHint().width());
+        }
         const QString path = out.filePath(file_name_for(screen) + QStringLiteral(".png"));
         if (!window.grab().save(path)) {
             std::fprintf(stderr, "talus-screenshots: cannot write %s\n", qPrintable(path));
@@ -73,8 +81,7 @@ int main(int argc, char** argv) {
     // And the 3D view with a pose out of reach, to show how it says why.
     window.screens()->setCurrentWidget(view);
     view->angle_box(talus::kinematics::kTheta)->setValue(60.0);
-    settle(
-        app, [] { return true; }, 200);
+    let_layouts_settle();
     const QString invalid = out.filePath(QStringLiteral("view_unreachable.png"));
     if (!window.grab().save(invalid)) {
         std::fprintf(stderr, "talus-screenshots: cannot write %s\n", qPrintable(invalid));

@@ -973,16 +973,16 @@
         <translation>Reachable: %1.</translation>
     </message>
     <message>
-        <source>Not reachable. %1</source>
-        <translation>Not reachable. %1</translation>
-    </message>
-    <message>
         <source>No pose</source>
         <translation>No pose</translation>
     </message>
     <message>
         <source>Measured: %1</source>
         <translation>Measured: %1</translation>
+    </message>
+    <message>
+        <source>Not reachable.</source>
+        <translation>Not reachable.</translation>
     </message>
 </context>
 <context>

@@ -973,16 +973,16 @@
         <translation>Alcanzable: %1.</translation>
     </message>
     <message>
-        <source>Not reachable. %1</source>
-        <translation>No alcanzable. %1</translation>
-    </message>
-    <message>
         <source>No pose</source>
         <translation>Sin postura</translation>
     </message>
     <message>
         <source>Measured: %1</source>
         <translation>Medida: %1</translation>
+    </message>
+    <message>
+        <source>Not reachable.</source>
+        <translation>No alcanzable.</translation>
     </message>
 </context>
 <context>

@@ -56,9 +56,11 @@ class MainWindowTest : public QObject {
         for (const auto* button : window.findChildren<QAbstractButton*>()) {
             QVERIFY2(!symbols.match(button->text()).hasMatch(), qPrintable(button->text()));
         }
-        QVERIFY(window.findChild<QLabel*>(QStringLiteral("platform_view_status"))
+        window.view_screen()->angle_box(talus::kinematics::kTheta)->setValue(-10.0);
+        QVERIFY(window.view_screen()
+                    ->findChild<QLabel*>(QStringLiteral("platform_view_status"))
                     ->text()
-                    .contains(QStringLiteral("dorsiflexion")));
+                    .contains(QStringLiteral("10.0° plantarflexion")));
     }
 
     void applied_settings_change_the_profile_of_every_screen() {

@@ -37,9 +37,10 @@ constexpr Rgb kFootColour{0.93, 0.78, 0.66};
 constexpr Rgb kGhostColour{0.20, 0.85, 0.85};
 constexpr Rgb kEnvelopeColour{0.55, 0.70, 1.00};
 
-// Sizes of the parts that the profile does not give, in metres: a stylised adult foot and joints.
-constexpr double kFootHeelX = -0.06;
-constexpr double kFootToeX = 0.18;
+// Sizes of the parts that the profile does not give, in metres: a stylised adult foot and joints. The toes
+// point along -x: then a positive rotation about y (dorsiflexion in pose.hpp) lifts them, as it must.
+constexpr double kFootHeelX = 0.06;
+constexpr double kFootToeX = -0.18;
 constexpr double kFootHalfWidth = 0.045;
 constexpr double kFootSoleHalfThickness = 0.015;
 constexpr double kPlatformThickness = 0.01;
@@ -217,11 +218,11 @@ void PlatformScene::show_pose(const PlatformFrame& frame, const std::string& ver
     const Affine on_platform = Eigen::Translation3d(frame.pivot_m) * Eigen::Quaterniond(frame.rotation);
     place(p.platform, disc(on_platform, p.platform_radius_m, kPlatformThickness, 0.0));
     const double sole_z = kPlatformThickness / 2 + kFootSoleHalfThickness;
-    const double half_length = (kFootToeX - kFootHeelX) / 2;
-    place(p.sole, on_platform * ball({kFootHeelX + half_length, 0, sole_z},
+    const double half_length = (kFootHeelX - kFootToeX) / 2;
+    place(p.sole, on_platform * ball({kFootToeX + half_length, 0, sole_z},
                                      {half_length, kFootHalfWidth, kFootSoleHalfThickness}));
     place(p.ankle, on_platform * ball({0, 0, sole_z + 0.04}, {0.045, 0.04, 0.045}));
-    place(p.shin, on_platform * segment({0, 0, sole_z + 0.05}, {0, 0, sole_z + 0.24}, 0.035));
+    place(p.shin, on_platform * segment({0, 0, sole_z + 0.05}, {0, 0, sole_z + 0.15}, 0.035));
     for (std::size_t i = 0; i < 3; ++i) {
         const LegFrame& leg = frame.legs[i];
         LegActors& actors = p.legs[i];
@@ -246,9 +247,9 @@ void PlatformScene::show_ghost(const std::optional<PlatformFrame>& frame) {
     }
     const Affine on_platform = Eigen::Translation3d(frame->pivot_m) * Eigen::Quaterniond(frame->rotation);
     place(p.ghost_platform, disc(on_platform, p.platform_radius_m * 1.02, kPlatformThickness * 1.2, 0.0));
-    const double half_length = (kFootToeX - kFootHeelX) / 2;
+    const double half_length = (kFootHeelX - kFootToeX) / 2;
     place(p.ghost_sole,
-          on_platform * ball({kFootHeelX + half_length, 0, kPlatformThickness / 2 + kFootSoleHalfThickness},
+          on_platform * ball({kFootToeX + half_length, 0, kPlatformThickness / 2 + kFootSoleHalfThickness},
                              {half_length * 1.02, kFootHalfWidth * 1.05, kFootSoleHalfThickness * 1.1}));
 }
 
@@ -274,15 +275,15 @@ void PlatformScene::set_envelope_visible(bool visible) {
 void PlatformScene::apply_camera(CameraPreset preset) {
     auto& p = *parts_;
     const double height = std::max(p.mechanism.pivot_m.z(), 0.1);
-    const Eigen::Vector3d focus(0.04, 0.0, 0.55 * height);
-    const double distance = 4.2 * height;
+    const Eigen::Vector3d focus(-0.03, 0.0, 0.7 * height);
+    const double distance = 4.6 * height;
     Eigen::Vector3d from = focus;
     Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
     switch (preset) {
         case CameraPreset::kFront:  // facing the patient's toes
-            from += Eigen::Vector3d(distance, 0, 0);
+            from += Eigen::Vector3d(-distance, 0, 0);
             break;
-        case CameraPreset::kSide:  // from the patient's right
+        case CameraPreset::kSide:
             from += Eigen::Vector3d(0, -distance, 0);
             break;
         case CameraPreset::kTop:
@@ -290,7 +291,7 @@ void PlatformScene::apply_camera(CameraPreset preset) {
             up = Eigen::Vector3d::UnitX();
             break;
         case CameraPreset::kFreeOrbit:
-            from += Eigen::Vector3d(0.62, -0.62, 0.48).normalized() * distance;
+            from += Eigen::Vector3d(-0.55, -0.70, 0.45).normalized() * distance;
             break;
     }
     vtkCamera* camera = p.renderer->GetActiveCamera();

@@ -167,15 +167,19 @@ QString PlatformView::legs_summary(const PlatformFrame& frame) const {
     return legs.join(QStringLiteral(", "));
 }
 
-QString PlatformView::verdict() const {
+QStringList PlatformView::verdict_lines() const {
     if (commanded_.check.valid()) {
-        return tr("Reachable: %1.").arg(legs_summary(commanded_));
+        return {tr("Reachable: %1.").arg(legs_summary(commanded_))};
     }
-    QStringList reasons;
+    QStringList lines{tr("Not reachable.")};
     for (const auto& violation : commanded_.check.violations) {
-        reasons << describe_violation(violation);
+        lines << describe_violation(violation);
     }
-    return tr("Not reachable. %1").arg(reasons.join(QLatin1Char(' ')));
+    return lines;
+}
+
+QString PlatformView::verdict() const {
+    return verdict_lines().join(QLatin1Char(' '));
 }
 
 void PlatformView::refresh() {
@@ -189,7 +193,8 @@ void PlatformView::refresh() {
                                                     : QStringLiteral("QLabel { color: #b3261e; }"));
     if (scene_) {
         // The solid platform is where the device is; the ghost where it was asked to be.
-        scene_->show_pose(measured_ ? *measured_ : commanded_, verdict().toStdString());
+        scene_->show_pose(measured_ ? *measured_ : commanded_,
+                          verdict_lines().join(QLatin1Char('\n')).toStdString());
         scene_->show_ghost(measured_ ? std::optional<PlatformFrame>(commanded_) : std::nullopt);
         vtk_widget_->request_render();
     }

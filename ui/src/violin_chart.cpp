@@ -16,6 +16,18 @@ namespace {
 
 constexpr double kHalfWidth = 0.4;  // of a violin at its widest, in category units
 
+/// A violin is a density estimate: the histogram smoothed by a [1 2 1] kernel, so that one bin holding one
+/// grid value fewer than its neighbours does not show as a notch.
+std::vector<double> smoothed(const std::vector<double>& density) {
+    std::vector<double> out(density.size());
+    for (std::size_t i = 0; i < density.size(); ++i) {
+        const double before = i > 0 ? density[i - 1] : density[i];
+        const double after = i + 1 < density.size() ? density[i + 1] : density[i];
+        out[i] = 0.25 * before + 0.5 * density[i] + 0.25 * after;
+    }
+    return out;
+}
+
 void hide_from_legend(QChart* chart, QAbstractSeries* series) {
     for (QLegendMarker* marker : chart->legend()->markers(series)) {
         marker->setVisible(false);
@@ -56,10 +68,13 @@ void ViolinChart::show_distributions(const std::array<kinematics::AxisDistributi
 
     double lowest = 0.0;
     double highest = 0.0;
-    for (int axis = 0; axis < 3; ++axis) {
+    // Left to right as the clinic lists them: dorsiflexion, eversion, abduction.
+    const std::array<int, 3> order{kinematics::kTheta, kinematics::kPhi, kinematics::kPsi};
+    for (std::size_t slot = 0; slot < order.size(); ++slot) {
+        const int axis = order[slot];
         const auto& d = axes[static_cast<std::size_t>(axis)];
         const auto& range = clinical_range.axis(axis);
-        const double centre = axis;
+        const auto centre = static_cast<double>(slot);
         x_axis->append(movement_name(static_cast<kinematics::Axis>(axis)), centre);
         lowest = std::min({lowest, d.min, range.min_deg});
         highest = std::max({highest, d.max, range.max_deg});
@@ -67,12 +82,13 @@ void ViolinChart::show_distributions(const std::array<kinematics::AxisDistributi
         // The violin: each bin's density as a half-width either side of the centre line.
         auto* right = new QLineSeries(c);
         auto* left = new QLineSeries(c);
-        const double peak = d.density.empty() ? 1.0 : *std::max_element(d.density.begin(), d.density.end());
-        const double bin = d.density.empty() ? 0.0 : (d.histogram_hi - d.histogram_lo) / d.density.size();
+        const std::vector<double> density = smoothed(d.density);
+        const double peak = density.empty() ? 1.0 : *std::max_element(density.begin(), density.end());
+        const double bin = density.empty() ? 0.0 : (d.histogram_hi - d.histogram_lo) / density.size();
         right->append(centre, d.histogram_lo);
         left->append(centre, d.histogram_lo);
-        for (std::size_t i = 0; i < d.density.size(); ++i) {
-            const double width = peak > 0.0 ? kHalfWidth * d.density[i] / peak : 0.0;
+        for (std::size_t i = 0; i < density.size(); ++i) {
+            const double width = peak > 0.0 ? kHalfWidth * density[i] / peak : 0.0;
             const double at = d.histogram_lo + bin * (static_cast<double>(i) + 0.5);
             right->append(centre + width, at);
             left->append(centre - width, at);
@@ -108,7 +124,7 @@ void ViolinChart::show_distributions(const std::array<kinematics::AxisDistributi
              std::initializer_list<QAbstractSeries*>{violin, clinical, quartiles, median}) {
             series->attachAxis(x_axis);
             series->attachAxis(y_axis);
-            if (axis > 0) {
+            if (slot > 0) {
                 hide_from_legend(c, series);
             }
         }

@@ -1,5 +1,7 @@
 #include "talus/ui/workspace_analysis.hpp"
 
+#include <algorithm>
+
 #include "talus/kinematics/mechanism.hpp"
 
 namespace talus::ui {
@@ -12,6 +14,9 @@ WorkspaceAnalysis analyse_workspace(const kinematics::DeviceProfile& profile, in
     kinematics::WorkspaceOptions options;
     options.kind = kinematics::WorkspaceKind::kOrientation;
     options.samples = samples_per_axis;
+    // At least two grid values per histogram bin: with more bins than that, some bins fall between grid
+    // values and the violin shows notches that are the grid, not the device.
+    options.histogram_bins = std::clamp((samples_per_axis - 1) / 4, 8, 30);
     // One core stays with the window: the sweep must not make the console stutter.
     options.threads = 1;
     analysis.workspace = kinematics::sweep_workspace(mechanism, options);

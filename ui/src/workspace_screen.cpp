@@ -83,7 +83,7 @@ QString margin_text(const WorkspaceAnalysis& a) {
 
 QString axes_text(const WorkspaceAnalysis& a) {
     QStringList rows;
-    for (int axis = 0; axis < 3; ++axis) {
+    for (int axis : {kinematics::kTheta, kinematics::kPhi, kinematics::kPsi}) {
         const auto& d = a.workspace.axes[static_cast<std::size_t>(axis)];
         const auto& range = a.clinical_range.axis(axis);
         const bool inside = d.min <= range.min_deg && d.max >= range.max_deg;
@@ -112,11 +112,17 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
     resolution_->addItem(tr("As the paper (150 per axis)"), 150);
     top->addWidget(resolution_);
     layout->addLayout(top);
-    layout->addWidget(chart_, 1);
+    // The findings beside the chart, not under it: a wrapped label below a stretching chart inside a tab
+    // gets one line's height.
+    auto* body = new QHBoxLayout;
+    body->addWidget(chart_, 1);
     summary_->setObjectName(QStringLiteral("workspace_summary"));
     summary_->setWordWrap(true);
     summary_->setTextFormat(Qt::RichText);
-    layout->addWidget(summary_);
+    summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    summary_->setFixedWidth(400);
+    body->addWidget(summary_);
+    layout->addLayout(body, 1);
 
     connect(resolution_, &QComboBox::currentIndexChanged, this, [this] {
         stale_ = true;
@@ -144,6 +150,7 @@ void WorkspaceScreen::start_analysis() {
         return;  // a running analysis that went stale starts the next one when it finishes
     }
     stale_ = false;
+    computing_ = true;
     summary_->setText(tr("Computing the workspace of “%1”…").arg(QString::fromStdString(profile_->name)));
     watcher_.setFuture(QtConcurrent::run([profile = *profile_, samples = resolution_->currentData().toInt()] {
         try {
@@ -159,6 +166,7 @@ void WorkspaceScreen::show_analysis() {
         start_analysis();
         return;
     }
+    computing_ = false;
     Outcome outcome = watcher_.result();
     if (!outcome.analysis) {
         summary_->setText(tr("<b style='color:#b3261e'>The workspace could not be computed:</b> %1")
@@ -176,8 +184,8 @@ void WorkspaceScreen::show_analysis() {
                           .arg(a.workspace.evaluated)
                           .arg(a.workspace.samples)
                           .arg(reachable_percent, 0, 'f', 1) +
-                      QStringLiteral("<br>") + axes_text(a) + QStringLiteral("<br><br>") + coverage_text(a) +
-                      QStringLiteral("<br><br>") + margin_text(a));
+                      QStringLiteral("<br><br>") + axes_text(a) + QStringLiteral("<br><br>") +
+                      coverage_text(a) + QStringLiteral("<br><br>") + margin_text(a));
     emit analysis_shown();
 }
 

@@ -57,6 +57,8 @@ class PlatformView : public QWidget {
     void refresh();
     void start_envelope_sweep();
     QString legs_summary(const PlatformFrame& frame) const;
+    /// The verdict, one reason a line (the 3D picture stacks them; the status line joins them).
+    QStringList verdict_lines() const;
 
     kinematics::Mechanism mechanism_;
     bool has_mechanism_ = false;

@@ -23,7 +23,8 @@ class WorkspaceScreen : public QWidget {
     explicit WorkspaceScreen(QWidget* parent = nullptr);
 
     void set_profile(const kinematics::DeviceProfile& profile);
-    bool busy() const { return watcher_.isRunning(); }
+    /// From the start of an analysis until its result (or its failure) is on screen.
+    bool busy() const { return computing_; }
     /// An analysis, or why there is none: what the worker thread hands back.
     struct Outcome {
         std::optional<WorkspaceAnalysis> analysis;
@@ -49,6 +50,7 @@ class WorkspaceScreen : public QWidget {
     std::optional<WorkspaceAnalysis> analysis_;
     QFutureWatcher<Outcome> watcher_;
     bool stale_ = true;
+    bool computing_ = false;
     QLabel* heading_;
     QComboBox* resolution_;
     ViolinChart* chart_;
