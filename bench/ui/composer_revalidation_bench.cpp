@@ -1,21 +1,15 @@
 // What an edit of a 30-minute plan costs in the composer, split by thread:
 //   BM_CheckThirtyMinutePlan: expansion and validation of every sample, on a worker thread (PlanChecker);
 //   BM_ShowCheckOnUiThread: what the UI thread then does with the result (timeline, the leg-length plot
-//     thinned to 2000 points per leg, the 3D playback's samples), the only part that can freeze the window;
-//   BM_EditReturnsToTheEventLoop: one edit through the composer's widgets (undo command, list, editor,
-//     queueing the check) until control is back in the event loop.
+//     thinned to 2000 points per leg, the 3D playback's samples), the only part that can freeze the window.
+// (That an edit itself returns to the event loop at once is checked by the composer's UI suite.)
 // Run headless: QT_QPA_PLATFORM=offscreen build-screens/bench/ui/talus_composer_bench
 #include <QApplication>
-#include <QDoubleSpinBox>
 
 #include <benchmark/benchmark.h>
 
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
-#include "talus/ui/clinic_context.hpp"
-#include "talus/ui/composer_screen.hpp"
-#include "talus/ui/exercise_editor.hpp"
-#include "talus/ui/exercise_list_model.hpp"
 #include "talus/ui/leg_length_chart.hpp"
 #include "talus/ui/plan_checker.hpp"
 #include "talus/ui/pose_playback.hpp"
@@ -79,25 +73,6 @@ void BM_ShowCheckOnUiThread(benchmark::State& state) {
     state.counters["samples"] = static_cast<double>(check.time_s.size());
 }
 BENCHMARK(BM_ShowCheckOnUiThread)->Unit(benchmark::kMillisecond)->MinTime(2.0);
-
-void BM_EditReturnsToTheEventLoop(benchmark::State& state) {
-    talus::ui::ClinicContext clinic;
-    clinic.set_profile(profile());
-    talus::ui::ComposerScreen composer(&clinic);
-    composer.model()->set_plan(thirty_minute_plan());
-    composer.select_row(0);
-    composer.checker()->wait_until_idle();
-    double to_deg = 5.0;
-    for (auto _ : state) {
-        to_deg = to_deg == 5.0 ? 6.0 : 5.0;
-        composer.editor()->to_box()->setValue(to_deg);
-        state.PauseTiming();
-        composer.checker()->wait_until_idle();
-        QApplication::processEvents();
-        state.ResumeTiming();
-    }
-}
-BENCHMARK(BM_EditReturnsToTheEventLoop)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 
