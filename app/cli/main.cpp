@@ -13,21 +13,24 @@ namespace {
 using talus::cli::Command;
 
 constexpr std::array kCommands{
-    Command{"ik", "ik --pose x,y,z,psi,theta,phi [--method geometric|screw] | ik --csv FILE", talus::cli::run_ik},
+    Command{"ik", "ik --pose x,y,z,psi,theta,phi [--method geometric|screw] | ik --csv FILE",
+            talus::cli::run_ik},
     Command{"fk", "fk --lengths l1,l2,l3", talus::cli::run_fk},
     Command{"workspace", "workspace --kind orientation|position [--samples N] [--csv OUT]",
             talus::cli::run_workspace},
     Command{"singularities", "singularities [--condition-bound K]", talus::cli::run_singularities},
     Command{"rom", "rom [--step DEG]", talus::cli::run_rom},
-    Command{"validate",
-            "validate PLAN [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi] [--condition-bound K]",
-            talus::cli::run_validate},
+    Command{
+        "validate",
+        "validate PLAN [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi] [--condition-bound K]",
+        talus::cli::run_validate},
     Command{"expand", "expand PLAN [--rate HZ]", talus::cli::run_expand},
-    Command{"patients",
-            "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] | patients list"
-            " | patients assess --code CODE --rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi"
-            " | patients progress --code CODE  [--db FILE]",
-            talus::cli::run_patients},
+    Command{
+        "patients",
+        "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] | patients list"
+        " | patients assess --code CODE --rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi"
+        " | patients progress --code CODE  [--db FILE]",
+        talus::cli::run_patients},
     Command{"runs", "runs list [--patient CODE] [--db FILE]", talus::cli::run_runs},
     Command{"replay", "replay --run ID [--csv OUT] [--db FILE]", talus::cli::run_replay},
     Command{"run", "run PLAN --patient ID [--device sim|serial:PATH] [--db FILE] [--time-scale K]",
@@ -61,10 +64,11 @@ int main(int argc, char** argv) {
         try {
             return command.run(words, context);
         } catch (const talus::cli::UsageError& error) {
-            std::cerr << "talus-cli " << name << ": " << error.what() << "\nusage: talus-cli " << command.usage
-                      << "\n";
+            std::cerr << "talus-cli " << name << ": " << error.what() << "\nusage: talus-cli "
+                      << command.usage << "\n";
         } catch (const std::exception& error) {
-            // Domain errors (a malformed profile or plan, a database that cannot be opened) name what is wrong.
+            // Domain errors (a malformed profile or plan, a database that cannot be opened) name what is
+            // wrong.
             std::cerr << "talus-cli " << name << ": " << error.what() << "\n";
         }
         return talus::cli::kBadInput;
