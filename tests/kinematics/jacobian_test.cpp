@@ -12,24 +12,13 @@ namespace {
 
 constexpr double kStep = 1e-6;
 
-Eigen::Matrix3d numeric_position_jacobian(const Mechanism& m, const Pose& pose) {
+// Central differences of IK with respect to one 3-vector of the pose (its position or its angles).
+Eigen::Matrix3d numeric_jacobian(const Mechanism& m, const Pose& pose, Eigen::Vector3d Pose::*coordinates) {
     Eigen::Matrix3d jacobian;
     for (int k = 0; k < 3; ++k) {
         Pose plus = pose, minus = pose;
-        plus.position_m[k] += kStep;
-        minus.position_m[k] -= kStep;
-        jacobian.col(k) =
-            (inverse_kinematics_geometric(m, plus) - inverse_kinematics_geometric(m, minus)) / (2 * kStep);
-    }
-    return jacobian;
-}
-
-Eigen::Matrix3d numeric_orientation_jacobian(const Mechanism& m, const Pose& pose) {
-    Eigen::Matrix3d jacobian;
-    for (int k = 0; k < 3; ++k) {
-        Pose plus = pose, minus = pose;
-        plus.angles_rad[k] += kStep;
-        minus.angles_rad[k] -= kStep;
+        (plus.*coordinates)[k] += kStep;
+        (minus.*coordinates)[k] -= kStep;
         jacobian.col(k) =
             (inverse_kinematics_geometric(m, plus) - inverse_kinematics_geometric(m, minus)) / (2 * kStep);
     }
@@ -42,14 +31,16 @@ TEST(Jacobian, AnalyticMatchesFiniteDifferences) {
         const Mechanism mechanism = make_mechanism(random.profile());
         for (int i = 0; i < 50; ++i) {
             const Pose pose = random.pose(mechanism, 70.0);
-            ASSERT_LT((position_jacobian(mechanism, pose) - numeric_position_jacobian(mechanism, pose))
-                          .cwiseAbs()
-                          .maxCoeff(),
-                      1e-8);
-            ASSERT_LT((orientation_jacobian(mechanism, pose) - numeric_orientation_jacobian(mechanism, pose))
-                          .cwiseAbs()
-                          .maxCoeff(),
-                      1e-8);
+            ASSERT_LT(
+                (position_jacobian(mechanism, pose) - numeric_jacobian(mechanism, pose, &Pose::position_m))
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-8);
+            ASSERT_LT(
+                (orientation_jacobian(mechanism, pose) - numeric_jacobian(mechanism, pose, &Pose::angles_rad))
+                    .cwiseAbs()
+                    .maxCoeff(),
+                1e-8);
         }
     }
 }
