@@ -4,6 +4,7 @@
 #include <QtTest>
 
 #include "talus/ui/clinical_labels.hpp"
+#include "talus/ui/run_wording.hpp"
 #include "talus/ui/translations.hpp"
 #include "ui_test_support.hpp"
 
@@ -19,6 +20,17 @@ class TranslationsTest : public QObject {
         QCOMPARE(dorsiflexion, QStringLiteral("Dorsiflexión / flexión plantar"));
         QCOMPARE(talus::ui::movement_name(talus::kinematics::kTheta),
                  QStringLiteral("Dorsiflexion / plantarflexion"));
+    }
+
+    void run_outcomes_are_spanish_too() {
+        QTranslator spanish;
+        QVERIFY(spanish.load(QStringLiteral(":/i18n/talus_es.qm")));
+        QCoreApplication::installTranslator(&spanish);
+        const QString completed = talus::ui::outcome_label(talus::sessions::RunOutcome::kCompleted);
+        QCoreApplication::removeTranslator(&spanish);
+        QCOMPARE(completed, QStringLiteral("completada"));
+        QCOMPARE(talus::ui::outcome_label(talus::sessions::RunOutcome::kCompleted),
+                 QStringLiteral("completed"));
     }
 
     void every_spanish_message_is_translated() {
