@@ -85,6 +85,24 @@ BENCHMARK(BM_ExpandThirtyMinutePlan)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
+/// A new database file with one patient and one open run of the thirty-minute plan; returns the run's id.
+std::int64_t fresh_run(const std::filesystem::path& file) {
+    std::filesystem::remove(file);
+    sessions::SessionStore store(file);
+    sessions::NewPatient patient;
+    patient.code = "BENCH";
+    return store
+        .begin_run({store.add_patient(patient).id, std::nullopt, sessions::plan_to_json(thirty_minute_plan()),
+                    kinematics::device_profile_to_json(profile()), "bench"})
+        .id;
+}
+
+void remove_database(const std::filesystem::path& file) {
+    std::filesystem::remove(file);
+    std::filesystem::remove(file.string() + "-wal");
+    std::filesystem::remove(file.string() + "-shm");
+}
+
 /// One second of 1 kHz setpoints with feedback, pushed in real time; reports the worst push latency
 /// (what the streamer waits) and how long after the last push everything is committed.
 void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
@@ -96,14 +114,7 @@ void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
     double drain_ms = 0.0;
     std::int64_t sequence = 0;
     for (auto _ : state) {
-        std::filesystem::remove(file);
-        sessions::SessionStore store(file);
-        sessions::NewPatient patient;
-        patient.code = "BENCH";
-        const auto run = store.begin_run({store.add_patient(patient).id, std::nullopt,
-                                          sessions::plan_to_json(thirty_minute_plan()),
-                                          kinematics::device_profile_to_json(profile()), "bench"});
-        sessions::SampleWriter writer(file, run.id);
+        sessions::SampleWriter writer(file, fresh_run(file));
         const auto start = std::chrono::steady_clock::now();
         for (int i = 0; i < 1000; ++i) {
             sessions::LoggedSample sample;
@@ -126,9 +137,7 @@ void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
         }
         sequence = 0;
     }
-    std::filesystem::remove(file);
-    std::filesystem::remove(file.string() + "-wal");
-    std::filesystem::remove(file.string() + "-shm");
+    remove_database(file);
     state.counters["worst_push_us"] = worst_push_us;
     state.counters["drain_after_last_push_ms"] = drain_ms;
 }
@@ -143,14 +152,7 @@ void BM_WriterThroughput(benchmark::State& state) {
     constexpr int kSamples = 20000;
     for (auto _ : state) {
         state.PauseTiming();
-        std::filesystem::remove(file);
-        sessions::SessionStore store(file);
-        sessions::NewPatient patient;
-        patient.code = "BENCH";
-        const auto run = store.begin_run({store.add_patient(patient).id, std::nullopt,
-                                          sessions::plan_to_json(thirty_minute_plan()),
-                                          kinematics::device_profile_to_json(profile()), "bench"});
-        sessions::SampleWriter writer(file, run.id);
+        sessions::SampleWriter writer(file, fresh_run(file));
         state.ResumeTiming();
         for (int i = 0; i < kSamples; ++i) {
             sessions::LoggedSample sample;
@@ -161,9 +163,7 @@ void BM_WriterThroughput(benchmark::State& state) {
         writer.flush();
     }
     state.SetItemsProcessed(state.iterations() * kSamples);
-    std::filesystem::remove(file);
-    std::filesystem::remove(file.string() + "-wal");
-    std::filesystem::remove(file.string() + "-shm");
+    remove_database(file);
 }
 BENCHMARK(BM_WriterThroughput)->Unit(benchmark::kMillisecond)->UseRealTime();
 
