@@ -45,14 +45,8 @@ RangeOfMotionReport check_range_of_motion(const Mechanism& mechanism, const Rang
             report.first_unreachable_deg = pose_deg;
             report.first_unreachable_violations = check.violations;
         }
-        // A pose with two of three movements at zero is a movement alone.
-        for (int axis = 0; axis < 3; ++axis) {
-            if (pose_deg[(axis + 1) % 3] == 0.0 && pose_deg[(axis + 2) % 3] == 0.0) {
-                report.axis_alone_covered[axis] = false;
-            }
-        }
     });
-    // Movements alone are checked on their own too, in case the grid does not pass through zero.
+    // Each movement alone (the others at zero, whether or not the grid passes through zero).
     for (int axis = 0; axis < 3; ++axis) {
         for (double value : range.axis(axis).samples(grid_step_deg)) {
             Eigen::Vector3d pose_deg = Eigen::Vector3d::Zero();
