@@ -12,6 +12,7 @@ add_library(talus_sessions STATIC
   src/statement.cpp
   src/session_store.cpp
   src/sample_writer.cpp
+  src/run_recorder.cpp
   src/replay.cpp
   src/patient_progress.cpp
 )

@@ -23,7 +23,7 @@
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_json.hpp"
 #include "talus/sessions/plan_validation.hpp"
-#include "talus/sessions/sample_writer.hpp"
+#include "talus/sessions/run_recorder.hpp"
 #include "talus/sessions/session_store.hpp"
 
 namespace talus::cli {
@@ -108,11 +108,11 @@ class ProgressPrinter {
     std::string last_line_;
 };
 
-nlohmann::json outcome_json(std::int64_t run_id, const device::StreamOutcome& outcome,
-                            const sessions::SampleWriter& writer, const std::string& device_name) {
+nlohmann::json outcome_json(const sessions::RecordedRun& recorded, const device::StreamOutcome& outcome,
+                            const std::string& device_name) {
     const device::StreamProgress& progress = outcome.progress;
     return {
-        {"run_id", run_id},
+        {"run_id", recorded.run_id},
         {"outcome", std::string(sessions::outcome_name(outcome.outcome))},
         {"reason", outcome.reason},
         {"device", device_name},
@@ -121,7 +121,7 @@ nlohmann::json outcome_json(std::int64_t run_id, const device::StreamOutcome& ou
         {"plan_duration_s", progress.plan_duration_s},
         {"setpoints_sent", progress.setpoints_sent},
         {"feedback_received", progress.feedback_received},
-        {"samples_logged", writer.samples_committed()},
+        {"samples_logged", recorded.samples_kept},
         {"ticks_skipped", progress.ticks_skipped},
         {"max_tick_lateness_ms", progress.max_lateness_ms},
     };
@@ -180,13 +180,13 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
     new_run.plan_json = sessions::plan_to_json(plan);
     new_run.profile_json = kinematics::device_profile_to_json(profile);
     new_run.device = device_choice;
-    const sessions::RunRecord run = store.begin_run(new_run);
-    sessions::SampleWriter writer(database, run.id);
+    sessions::RunRecorder recorder(store, new_run);
+    const sessions::RunRecord& run = recorder.run();
 
     device::StreamerOptions options;
     options.time_scale = time_scale;
     options.glide_angular_speed_deg_s = plan.transition_speed_deg_s;
-    device::Streamer streamer(*driver, trajectory, writer, options);
+    device::Streamer streamer(*driver, trajectory, recorder.writer(), options);
     ProgressPrinter printer(context.err);
     const InterruptGuard interrupts;
     context.err << "run " << run.id << ": " << plan.name << " for " << patient.code << " on "
@@ -214,12 +214,12 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
     }
     const device::StreamOutcome outcome = streamer.wait();
     printer.print(outcome.progress, true);
-    writer.close();
-    if (const auto error = writer.error()) {
-        context.err << "talus-cli run: the run log could not be written completely: " << *error << "\n";
+    const sessions::RecordedRun recorded = recorder.finish(outcome.outcome);
+    if (recorded.log_problem) {
+        context.err << "talus-cli run: the run log could not be written completely: " << *recorded.log_problem
+                    << "\n";
     }
-    store.finish_run(run.id, outcome.outcome);
-    context.out << outcome_json(run.id, outcome, writer, driver->name()).dump(2) << "\n";
+    context.out << outcome_json(recorded, outcome, driver->name()).dump(2) << "\n";
     if (outcome.outcome != sessions::RunOutcome::kCompleted) {
         context.err << "talus-cli run: " << sessions::outcome_name(outcome.outcome) << ": " << outcome.reason
                     << "\n";

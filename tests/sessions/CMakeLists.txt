@@ -8,6 +8,7 @@ add_executable(talus_sessions_tests
   protocol_templates_test.cpp
   session_store_test.cpp
   sample_writer_test.cpp
+  run_recorder_test.cpp
   replay_test.cpp
 )
 target_include_directories(talus_sessions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sessions/src)

@@ -10,6 +10,7 @@
 #include "talus/sessions/rom_assessment.hpp"
 #include "talus/sessions/run_event.hpp"
 #include "talus/sessions/run_record.hpp"
+#include "talus/sessions/run_recorder.hpp"
 #include "talus/sessions/sample_writer.hpp"
 #include "talus/sessions/session_plan.hpp"
 #include "talus/sessions/session_store.hpp"
