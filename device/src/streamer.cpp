@@ -248,6 +248,10 @@ class Streamer::Run {
             measured_angles_rad_ = pose.angles_rad;
             measurement.angles_rad = pose.angles_rad;
         }
+        {
+            std::lock_guard lock(progress_mutex_);
+            progress_.measured_angles_rad = measurement.angles_rad;
+        }
         writer_.push(measurement);
     }
 
@@ -361,6 +365,10 @@ class Streamer::Run {
                  " (faults: " + describe_fault_bits(last_feedback_->fault_bits) +
                  ") when connected; cleared for this new run");
             reset_sequence_ = driver_.reset_faults();
+        } else if (last_feedback_->state == DeviceState::kReady && !options_.home_even_when_ready) {
+            note("the device is already homed (ready, no fault): no new homing move");
+            begin_lead_in();
+            return;
         }
         home_sequence_ = driver_.home();
         homing_started_s_ = run_time_s_;
@@ -379,15 +387,20 @@ class Streamer::Run {
             driver_.heartbeat();
             return;
         }
+        note(format("homed: legs at %.6f, %.6f, %.6f m", last_feedback_->measured_m[0],
+                    last_feedback_->measured_m[1], last_feedback_->measured_m[2]));
+        begin_lead_in();
+    }
+
+    /// From wherever the homed platform stands to the plan's first pose.
+    void begin_lead_in() {
         const kinematics::ForwardKinematicsResult pose =
             kinematics::forward_kinematics(driver_.mechanism(), last_feedback_->measured_m);
         if (!pose.converged) {
-            throw_fault("cannot tell the platform's pose from its measured lengths after homing (" +
+            throw_fault("cannot tell the platform's pose from its measured lengths before the lead-in (" +
                         pose.failure + ")");
         }
         measured_angles_rad_ = pose.angles_rad;
-        note(format("homed: legs at %.6f, %.6f, %.6f m", last_feedback_->measured_m[0],
-                    last_feedback_->measured_m[1], last_feedback_->measured_m[2]));
         start_glide(pose.angles_rad, trajectory_.samples.front().angles_rad);
         set_state(StreamerState::kLeadIn,
                   format("lead-in to the plan's first pose (%.2f s)", glide_->duration_s()));
@@ -471,6 +484,7 @@ class Streamer::Run {
         in_flight_.push_back({sent.sequence, logged.sequence, Clock::now(), sample.lengths_m});
         std::lock_guard lock(progress_mutex_);
         ++progress_.setpoints_sent;
+        progress_.commanded = sample;
         progress_.plan_time_s = plan_time_s_;
         progress_.exercise_index = sample.exercise_index;
         progress_.repetition = sample.repetition;

@@ -8,6 +8,8 @@
 #include "talus/device/loopback_link.hpp"
 #include "talus/device/protocol_driver.hpp"
 #include "talus/device/streamer.hpp"
+#include "talus/kinematics/device_pose.hpp"
+#include "talus/kinematics/inverse_kinematics_geometric.hpp"
 #include "talus/sessions/plan_validation.hpp"
 #include "test_support.hpp"
 
@@ -264,6 +266,105 @@ TEST_F(StreamerTest, AFaultedDeviceIsNotResumedWithoutANewRun) {
     ASSERT_TRUE(refused.failure);
     EXPECT_NE(refused.failure->find("STATE"), std::string::npos) << *refused.failure;
     driver->disconnect();
+}
+
+TEST_F(StreamerTest, ProgressCarriesWhatWasLastCommandedAndThePoseMeasured) {
+    testing::ScratchRun scratch("progress");
+    const sessions::Trajectory plan = trajectory();
+    Streamer streamer(*driver, plan, scratch.writer(), options);
+    streamer.start();
+    const StreamOutcome outcome = streamer.wait();
+    ASSERT_EQ(outcome.outcome, sessions::RunOutcome::kCompleted) << outcome.reason;
+    ASSERT_TRUE(outcome.progress.commanded);
+    EXPECT_LT((outcome.progress.commanded->lengths_m - plan.samples.back().lengths_m).cwiseAbs().maxCoeff(),
+              1e-9);
+    ASSERT_TRUE(outcome.progress.measured_angles_rad);
+    ASSERT_TRUE(outcome.progress.measured_m);
+    // The measured pose is forward kinematics of the measured lengths, so it reproduces them.
+    const kinematics::LegLengths from_pose = kinematics::inverse_kinematics_geometric(
+        mechanism, kinematics::device_pose(mechanism, *outcome.progress.measured_angles_rad));
+    EXPECT_LT((from_pose - *outcome.progress.measured_m).cwiseAbs().maxCoeff(), 1e-8);
+    EXPECT_LT((*outcome.progress.measured_angles_rad - plan.samples.back().angles_rad).norm(), 0.02);
+}
+
+TEST_F(StreamerTest, TheGlideBackToNeutralIsWhatProgressReportsAsCommanded) {
+    testing::ScratchRun scratch("progress-stop");
+    const sessions::Trajectory plan = trajectory(3);
+    Streamer streamer(*driver, plan, scratch.writer(), options);
+    streamer.start();
+    while (streamer.progress().fraction() < 0.3) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    streamer.stop();
+    const StreamOutcome outcome = streamer.wait();
+    ASSERT_EQ(outcome.outcome, sessions::RunOutcome::kStopped) << outcome.reason;
+    // The plan was left a third of the way in; the last setpoint is the end of the glide, at neutral.
+    ASSERT_TRUE(outcome.progress.commanded);
+    EXPECT_LT(outcome.progress.commanded->angles_rad.norm(), 1e-9);
+    EXPECT_LT(outcome.progress.fraction(), 0.9);
+}
+
+/// What the run screen's Home button does: connect, home, wait for ready, disconnect.
+void home_and_disconnect(Driver& driver) {
+    driver.connect();
+    driver.home();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    bool ready = false;
+    while (!ready && std::chrono::steady_clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        for (const Feedback& feedback : driver.poll_feedback().feedback) {
+            ready = ready || feedback.state == DeviceState::kReady;
+        }
+        driver.heartbeat();
+    }
+    driver.disconnect();
+    ASSERT_TRUE(ready) << "the simulated device did not home";
+}
+
+TEST_F(StreamerTest, ADeviceHomedBeforeTheRunIsNotHomedAgain) {
+    home_and_disconnect(*driver);
+    // Ready outlasts the host's silence (0.5 s of wall time would time out a moving device).
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    testing::ScratchRun scratch("homed");
+    Streamer streamer(*driver, trajectory(), scratch.writer(), options);
+    streamer.start();
+    const StreamOutcome outcome = streamer.wait();
+    ASSERT_EQ(outcome.outcome, sessions::RunOutcome::kCompleted) << outcome.reason;
+    const Logged logged = read_back(scratch);
+    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "already homed"));
+    EXPECT_FALSE(logged.has_event(sessions::EventKind::kNote, "homing: "));
+    expect_nothing_lost(logged, outcome);
+}
+
+TEST_F(StreamerTest, HomeEvenWhenReadyHomesAReadyDevice) {
+    home_and_disconnect(*driver);
+    testing::ScratchRun scratch("rehome");
+    options.home_even_when_ready = true;
+    Streamer streamer(*driver, trajectory(), scratch.writer(), options);
+    streamer.start();
+    ASSERT_EQ(streamer.wait().outcome, sessions::RunOutcome::kCompleted);
+    const Logged logged = read_back(scratch);
+    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "homing: "));
+    EXPECT_FALSE(logged.has_event(sessions::EventKind::kNote, "already homed"));
+}
+
+TEST_F(StreamerTest, ADeviceLeftMovingAfterARunIsResetAndHomedForTheNext) {
+    {
+        testing::ScratchRun first("left-moving");
+        Streamer streamer(*driver, trajectory(), first.writer(), options);
+        streamer.start();
+        ASSERT_EQ(streamer.wait().outcome, sessions::RunOutcome::kCompleted);
+    }
+    // Silent after its last setpoint, the device latches a host timeout (after 0.5 s of wall time): the
+    // next run clears it and homes.
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    testing::ScratchRun second("after-moving");
+    Streamer streamer(*driver, trajectory(), second.writer(), options);
+    streamer.start();
+    ASSERT_EQ(streamer.wait().outcome, sessions::RunOutcome::kCompleted);
+    const Logged logged = read_back(second);
+    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "host_timeout"));
+    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "homing: "));
 }
 
 TEST_F(StreamerTest, ARateAboveTheDevicesIsRefusedBeforeAnythingMoves) {

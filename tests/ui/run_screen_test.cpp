@@ -197,6 +197,29 @@ class RunScreenTest : public QObject {
         QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Homed")),
                  qPrintable(screen.state_label()->text()));
     }
+
+    void a_run_started_after_homing_does_not_home_again() {
+        ClinicFixture fixture;
+        fixture.add_patient("RUN-0009");
+        fixture.clinic.set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
+        RunScreen screen(&fixture.clinic);
+        screen.set_time_scale(kTimeScale);
+        QSignalSpy homed(screen.session(), &talus::ui::RunSession::homed);
+        QTest::mouseClick(screen.home_button(), Qt::LeftButton);
+        QVERIFY(homed.wait(30'000));
+        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        const RunEnding ending = wait_for_ending(finished);
+        QVERIFY2(ending.outcome == RunOutcome::kCompleted, qPrintable(ending.what_happened));
+        bool homed_again = false;
+        bool kept_home = false;
+        for (const auto& stored : fixture.clinic.store()->events(ending.run_id)) {
+            homed_again = homed_again || stored.event.message.rfind("homing: ", 0) == 0;
+            kept_home = kept_home || stored.event.message.find("already homed") != std::string::npos;
+        }
+        QVERIFY(kept_home);
+        QVERIFY(!homed_again);
+    }
 };
 
 TALUS_UI_SUITE(RunScreenTest);

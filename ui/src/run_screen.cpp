@@ -17,7 +17,6 @@
 #include <QVBoxLayout>
 
 #include "talus/device/streamer_state.hpp"
-#include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/ui/clinic_context.hpp"
 #include "talus/ui/exercise_wording.hpp"
 #include "talus/ui/fault_banner.hpp"
@@ -234,7 +233,6 @@ void RunScreen::start_run() {
     }
     RunSetup setup;
     setup.store = clinic_->store();
-    setup.database_path = clinic_->database_path();
     setup.patient = *patient;
     setup.plan = *plan;
     setup.plan_id = clinic_->run_plan_id();
@@ -249,7 +247,6 @@ void RunScreen::start_run() {
         return;
     }
     chart_->clear_traces();
-    last_measured_rad_.reset();
     live_timer_->start();
     clinic_->notify_runs_changed();
     update_buttons();
@@ -294,25 +291,16 @@ QString RunScreen::outcome_state_text(sessions::RunOutcome outcome) {
 
 void RunScreen::show_live() {
     const std::optional<device::StreamProgress> progress = session_->progress();
-    const sessions::Trajectory& trajectory = session_->trajectory();
-    if (!progress || trajectory.samples.empty()) {
-        return;
+    if (!progress || !progress->commanded) {
+        return;  // nothing sent yet (connecting, homing)
     }
-    const auto index =
-        static_cast<std::size_t>(std::clamp<long>(std::lround(progress->plan_time_s * trajectory.rate_hz), 0,
-                                                  static_cast<long>(trajectory.samples.size()) - 1));
-    const sessions::TrajectorySample& commanded = trajectory.samples[index];
+    // The streamer's own record of what it sent and what it measured: during the lead-in and the glide
+    // back to neutral the commanded pose is not on the plan.
+    const sessions::TrajectorySample& commanded = *progress->commanded;
     view_->set_commanded(degrees_of(commanded.angles_rad));
     std::optional<Eigen::Vector3d> measured_deg;
-    if (progress->measured_m) {
-        kinematics::ForwardKinematicsOptions options;
-        options.initial_angles_rad = last_measured_rad_.value_or(commanded.angles_rad);
-        const kinematics::ForwardKinematicsResult solved =
-            kinematics::forward_kinematics(clinic_->mechanism(), *progress->measured_m, options);
-        if (solved.converged) {
-            last_measured_rad_ = solved.angles_rad;
-            measured_deg = degrees_of(solved.angles_rad);
-        }
+    if (progress->measured_angles_rad) {
+        measured_deg = degrees_of(*progress->measured_angles_rad);
     }
     view_->set_measured(measured_deg);
     chart_->append_live(progress->run_time_s, commanded.lengths_m, progress->measured_m);

@@ -36,13 +36,12 @@ RunSession::RunSession(QObject* parent) : QObject(parent) {
 RunSession::~RunSession() {
     if (streamer_) {
         streamer_->emergency_stop();
-        streamer_.reset();  // waits for the streamer's thread
+        const device::StreamOutcome outcome = streamer_->wait();
+        streamer_.reset();
+        recorder_->finish(outcome.outcome);  // its queued on_finished will never run now
     }
     if (homing()) {
         driver_->emergency_stop();
-    }
-    if (writer_) {
-        writer_->close();
     }
 }
 
@@ -71,24 +70,22 @@ QString RunSession::start(const RunSetup& setup) {
     }
     std::unique_ptr<device::Driver> driver;
     try {
-        driver = device::make_driver(setup.device.toStdString(), mechanism, setup.time_scale);
+        driver = driver_for(setup.device, setup.profile, setup.time_scale);
     } catch (const std::exception& error) {
         return tr("The device cannot be used: %1").arg(text_of(error));
     }
     sessions::SessionPlan plan = setup.plan;
     plan.patient_code = setup.patient.code;
-    sessions::RunRecord run;
     try {
-        run = setup.store->begin_run(
+        recorder_ = std::make_unique<sessions::RunRecorder>(
+            *setup.store,
             sessions::NewRun{setup.patient.id, setup.plan_id, sessions::plan_to_json(plan),
                              kinematics::device_profile_to_json(setup.profile), driver->name()});
-        writer_ = std::make_unique<sessions::SampleWriter>(setup.database_path.toStdString(), run.id);
     } catch (const std::exception& error) {
         return tr("The run could not be opened in the database, so it does not start: %1")
             .arg(text_of(error));
     }
-    store_ = setup.store;
-    run_id_ = run.id;
+    run_id_ = recorder_->run().id;
     trajectory_ = trajectory;
     plan_ = plan;
     driver_ = std::move(driver);
@@ -110,8 +107,8 @@ QString RunSession::start(const RunSetup& setup) {
         QMetaObject::invokeMethod(
             this, [this, outcome] { on_finished(outcome); }, Qt::QueuedConnection);
     };
-    streamer_ = std::make_unique<device::Streamer>(*driver_, std::move(trajectory), *writer_, options,
-                                                   std::move(callbacks));
+    streamer_ = std::make_unique<device::Streamer>(*driver_, std::move(trajectory), recorder_->writer(),
+                                                   options, std::move(callbacks));
     state_ = device::StreamerState::kConnecting;
     streamer_->start();
     emit state_changed(state_, {});
@@ -124,22 +121,17 @@ void RunSession::on_finished(const device::StreamOutcome& outcome) {
     }
     streamer_->wait();
     streamer_.reset();
-    RunEnding ending;
-    ending.run_id = run_id_.value_or(0);
-    ending.outcome = outcome.outcome;
-    QString log_problem;
-    if (!writer_->flush()) {
-        log_problem = QString::fromStdString(writer_->error().value_or("unknown error"));
-    }
-    writer_->close();
-    writer_.reset();
+    const sessions::RecordedRun recorded = recorder_->finish(outcome.outcome);
+    recorder_.reset();
+    // Not kept: a device left silent after its last setpoint latches a host timeout, so the next run resets
+    // and homes it anyway, whatever driver it gets.
     driver_.reset();
-    try {
-        store_->finish_run(ending.run_id, outcome.outcome);
-        ending.samples_kept = store_->sample_count(ending.run_id);
-    } catch (const std::exception& error) {
-        log_problem = text_of(error);
-    }
+    driver_made_for_.clear();
+    RunEnding ending;
+    ending.run_id = recorded.run_id;
+    ending.outcome = outcome.outcome;
+    ending.samples_kept = recorded.samples_kept;
+    const QString log_problem = QString::fromStdString(recorded.log_problem.value_or(std::string()));
     const QString at = clock_text(outcome.progress.plan_time_s);
     const QString reason = QString::fromStdString(outcome.reason);
     switch (outcome.outcome) {
@@ -177,7 +169,7 @@ QString RunSession::home(const QString& device, const kinematics::DeviceProfile&
         return tr("The device is busy.");
     }
     try {
-        driver_ = device::make_driver(device.toStdString(), kinematics::make_mechanism(profile), time_scale);
+        driver_ = driver_for(device, profile, time_scale);
         driver_->connect();
         driver_->reset_faults();
         driver_->home();
@@ -187,6 +179,7 @@ QString RunSession::home(const QString& device, const kinematics::DeviceProfile&
             driver_->disconnect();
         }
         driver_.reset();
+        driver_made_for_.clear();
         return tr("Homing did not start: %1").arg(text_of(error));
     }
     homing_started_s_ = wall_seconds();
@@ -231,12 +224,31 @@ void RunSession::end_homing(const QString& failure) {
         driver_->emergency_stop();
     }
     driver_->disconnect();
-    driver_.reset();
     if (failure.isEmpty()) {
+        // Kept: the device stays homed while disconnected, and the next run's streamer finds it ready.
         emit homed(firmware);
     } else {
+        driver_.reset();
+        driver_made_for_.clear();
         emit home_failed(failure);
     }
+}
+
+std::unique_ptr<device::Driver> RunSession::driver_for(const QString& device,
+                                                       const kinematics::DeviceProfile& profile,
+                                                       double time_scale) {
+    const QString made_for =
+        QStringLiteral("%1\n%2\n%3")
+            .arg(device, QString::fromStdString(kinematics::device_profile_to_json(profile)))
+            .arg(time_scale);
+    std::unique_ptr<device::Driver> kept = std::move(driver_);
+    if (kept && made_for == driver_made_for_) {
+        return kept;
+    }
+    std::unique_ptr<device::Driver> made =
+        device::make_driver(device.toStdString(), kinematics::make_mechanism(profile), time_scale);
+    driver_made_for_ = made_for;
+    return made;
 }
 
 void RunSession::pause() {

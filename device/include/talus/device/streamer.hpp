@@ -1,7 +1,8 @@
 #pragma once
 // Plays a validated trajectory to a driver at the plan's rate on its own thread, and logs everything.
 //
-//   connect -> (reset an old fault) -> home -> lead-in glide -> play -> completed
+//   connect -> (reset an old fault) -> home, unless the device is already homed -> lead-in glide -> play
+//   -> completed
 //   pause: the playback slows to a hold along the plan's path (smoothstep of the rate); resume speeds back up
 //   stop: slow to a hold, then glide to neutral; emergency_stop: halt at once, from any state
 //   fault: the device halts (emergency stop) and the run ends; nothing is retried and nothing resumes
@@ -48,6 +49,11 @@ struct StreamerOptions {
     /// A measured length this far from its setpoint is a fault.
     double tracking_error_max_m = 0.003;
     double homing_timeout_s = 60.0;
+    /// A device that answers the first heartbeat ready (homed, holding, no latched fault) keeps the home it
+    /// has: the homing move is only made when the device is idle, halted or faulted, or when this is set.
+    /// Ready survives a disconnect (the host timeout only halts a device that is homing or moving), so a
+    /// clinician who homed the platform before the patient's foot went on does not see it home again.
+    bool home_even_when_ready = false;
     /// The glides the streamer makes up (lead-in, stop to neutral) stay under this fraction of the
     /// actuator speed limit and under the plan's transition speed.
     double glide_speed_fraction = 0.5;
@@ -73,7 +79,11 @@ struct StreamProgress {
     std::int64_t setpoints_sent = 0;
     std::int64_t feedback_received = 0;
     std::int64_t ticks_skipped = 0;  // deadlines the thread woke too late for
+    /// The last setpoint sent: a plan sample, or a point of a glide the streamer made up (lead-in, stop).
+    std::optional<sessions::TrajectorySample> commanded;
     std::optional<kinematics::LegLengths> measured_m;
+    /// The platform's pose solved from measured_m (forward kinematics); empty when it did not converge.
+    std::optional<kinematics::Angles> measured_angles_rad;
     /// Wall-clock lateness of the tick deadlines (how late the thread woke): the pacing jitter.
     double max_lateness_ms = 0.0;
 };

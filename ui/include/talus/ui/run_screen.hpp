@@ -82,7 +82,6 @@ class RunScreen : public QWidget {
     QProgressBar* progress_;
     PlatformView* view_;
     LegLengthChart* chart_;
-    std::optional<kinematics::Angles> last_measured_rad_;
 };
 
 }  // namespace talus::ui

@@ -1,8 +1,9 @@
 #pragma once
 // One run of a plan on a device, as the run screen drives it: the plan validated again, the run opened in
 // the store, the streamer playing it with every sample logged, and the run closed with its outcome, whatever
-// ends it. Also the device's homing move on its own. Everything the streamer reports arrives here on the
-// GUI thread as signals.
+// ends it. Also the device's homing move on its own: the homed device is kept (disconnected, still homed)
+// for the next run on the same device and profile, whose streamer then sees it ready and does not home it
+// again. Everything the streamer reports arrives here on the GUI thread as signals.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -16,7 +17,7 @@
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/sessions/patient.hpp"
 #include "talus/sessions/plan_validation.hpp"
-#include "talus/sessions/sample_writer.hpp"
+#include "talus/sessions/run_recorder.hpp"
 #include "talus/sessions/session_plan.hpp"
 #include "talus/sessions/session_store.hpp"
 #include "talus/sessions/trajectory.hpp"
@@ -27,7 +28,6 @@ namespace talus::ui {
 
 struct RunSetup {
     sessions::SessionStore* store = nullptr;
-    QString database_path;
     sessions::Patient patient;
     sessions::SessionPlan plan;
     std::optional<std::int64_t> plan_id;
@@ -88,10 +88,15 @@ class RunSession : public QObject {
     void poll_homing();
     void end_homing(const QString& failure);
 
+    /// The driver for `device` and `profile`: the homed one when it was made for them, a new one otherwise.
+    std::unique_ptr<device::Driver> driver_for(const QString& device,
+                                               const kinematics::DeviceProfile& profile, double time_scale);
+
     std::unique_ptr<device::Driver> driver_;
-    std::unique_ptr<sessions::SampleWriter> writer_;
+    /// What the kept driver was made for (device, profile as JSON, time scale); empty when none is kept.
+    QString driver_made_for_;
+    std::unique_ptr<sessions::RunRecorder> recorder_;
     std::unique_ptr<device::Streamer> streamer_;
-    sessions::SessionStore* store_ = nullptr;
     sessions::Trajectory trajectory_;
     sessions::SessionPlan plan_;
     std::optional<std::int64_t> run_id_;
