@@ -58,6 +58,8 @@ ConsoleStart prepare_console_start(QCoreApplication& app, const QString& descrip
                        .arg(start.settings.language, ui::available_languages().join(QStringLiteral(", "))));
         }
     }
+    // Before anything below words a problem in the clinician's language.
+    const bool language_installed = ui::install_translations(app, start.settings.language);
     if (parser.isSet(database)) {
         start.settings.database_path = parser.value(database);
     }
@@ -69,22 +71,13 @@ ConsoleStart prepare_console_start(QCoreApplication& app, const QString& descrip
             refuse(QStringLiteral("--profile %1: %2").arg(start.settings.device_profile, error.what()));
         }
     } else {
-        try {
-            start.profile = ui::load_profile(start.settings.device_profile);
-        } catch (const std::exception& error) {
-            // A saved profile that stopped loading must not keep the console shut: say so loudly and
-            // start on the built-in one until the therapist chooses again in Settings.
-            start.problem =
-                QCoreApplication::translate(
-                    "talus::console",
-                    "The saved device profile %1 cannot be used (%2). The console uses the built-in "
-                    "default device until you choose another in Settings.")
-                    .arg(start.settings.device_profile, QString::fromStdString(error.what()));
-            start.settings.device_profile = ui::kBuiltinDefaultProfile;
-            start.profile = ui::load_profile(ui::kBuiltinDefaultProfile);
-        }
+        const ui::SavedProfile saved = ui::load_saved_profile(start.settings.device_profile);
+        start.settings.device_profile = saved.source;
+        start.profile = saved.profile;
+        start.problem = saved.problem;
+        start.run_block = saved.run_block;
     }
-    if (!ui::install_translations(app, start.settings.language)) {
+    if (!language_installed) {
         start.problem += QStringLiteral(" The language %1 is not available.").arg(start.settings.language);
     }
     return start;

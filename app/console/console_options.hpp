@@ -14,6 +14,9 @@ struct ConsoleStart {
     kinematics::DeviceProfile profile;
     /// Shown in the window's banner: e.g. a saved profile file that no longer loads.
     QString problem;
+    /// Why the device must not move until the clinician chooses a profile (the saved one failed and the
+    /// built-in default stands in for planning only); empty otherwise.
+    QString run_block;
 };
 
 /// Options --language, --profile, --database override the saved settings for this start only. Exits

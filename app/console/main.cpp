@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
 
     const talus::console::ConsoleStart start =
         talus::console::prepare_console_start(app, QStringLiteral("Talus ankle rehabilitation console"));
-    talus::ui::MainWindow window(start.settings, start.profile, start.problem);
+    talus::ui::MainWindow window(start.settings, start.profile, start.problem, start.run_block);
     window.show();
     return QApplication::exec();
 }

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
         return 2;
     }
 
-    talus::ui::MainWindow window(start.settings, start.profile, start.problem);
+    talus::ui::MainWindow window(start.settings, start.profile, start.problem, start.run_block);
     window.resize(1280, 800);
     window.show();
     // The 3D view in a pose that says something: dorsiflexed and everted.

@@ -4,14 +4,19 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "clinic_fixture.hpp"
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/fault_banner.hpp"
 #include "talus/ui/main_window.hpp"
 #include "talus/ui/platform_view.hpp"
 #include "talus/ui/profile_source.hpp"
+#include "talus/ui/run_screen.hpp"
 #include "talus/ui/settings_screen.hpp"
 #include "talus/ui/view_screen.hpp"
 #include "ui_test_support.hpp"
@@ -86,6 +91,45 @@ class MainWindowTest : public QObject {
         QVERIFY(window.banner()->isVisible());
         QVERIFY(window.banner()->text().contains(QStringLiteral("/gone.json")));
         QCOMPARE(window.screens()->currentWidget(), static_cast<QWidget*>(window.settings_screen()));
+    }
+
+    void a_saved_profile_that_no_longer_loads_keeps_the_device_still_until_one_is_chosen() {
+        QTemporaryDir dir;
+        const QString gone = dir.filePath(QStringLiteral("moved-away.json"));
+        const talus::ui::SavedProfile saved = talus::ui::load_saved_profile(gone);
+        QCOMPARE(saved.source, talus::ui::kBuiltinDefaultProfile);
+        QVERIFY2(saved.problem.contains(gone), qPrintable(saved.problem));
+        QVERIFY(!saved.run_block.isEmpty());
+        MainWindow window(settings_in(dir), saved.profile, saved.problem, saved.run_block);
+        window.show();
+        // A patient and a plan, so that only the block holds the device back.
+        talus::sessions::NewPatient new_patient;
+        new_patient.code = "BLOCK-01";
+        const auto patient = window.clinic()->store()->add_patient(new_patient);
+        window.clinic()->select_patient(patient.id);
+        window.clinic()->set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
+        talus::ui::RunScreen* run = window.run_screen();
+        QVERIFY(!run->home_button()->isEnabled());
+        QVERIFY(!run->start_button()->isEnabled());
+        QVERIFY(!run->banner()->isHidden());
+        QVERIFY2(run->banner()->text().contains(QStringLiteral("Settings")),
+                 qPrintable(run->banner()->text()));
+        // Planning goes on meanwhile, on the stand-in profile.
+        QCOMPARE(window.clinic()->profile().name, talus::ui::test::default_profile().name);
+
+        QVERIFY(window.settings_screen()->apply());
+        QVERIFY(window.clinic()->run_block().isEmpty());
+        QVERIFY(run->home_button()->isEnabled());
+        QVERIFY(run->start_button()->isEnabled());
+        QVERIFY(run->banner()->isHidden());
+    }
+
+    void a_saved_profile_that_loads_blocks_nothing() {
+        const talus::ui::SavedProfile saved = talus::ui::load_saved_profile(talus::ui::kBuiltinPaperProfile);
+        QCOMPARE(saved.source, talus::ui::kBuiltinPaperProfile);
+        QVERIFY(saved.problem.isEmpty());
+        QVERIFY(saved.run_block.isEmpty());
+        QCOMPARE(saved.profile.name, talus::ui::load_profile(talus::ui::kBuiltinPaperProfile).name);
     }
 
     void hand_controls_move_the_platform_and_flag_a_pose_out_of_reach() {

@@ -36,6 +36,13 @@ void ClinicContext::set_profile(const kinematics::DeviceProfile& profile) {
     emit profile_changed();
 }
 
+void ClinicContext::set_run_block(const QString& why) {
+    if (why != run_block_) {
+        run_block_ = why;
+        emit run_block_changed();
+    }
+}
+
 void ClinicContext::select_patient(std::optional<std::int64_t> patient_id) {
     std::optional<sessions::Patient> chosen;
     if (patient_id && store_) {

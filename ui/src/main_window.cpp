@@ -21,7 +21,7 @@
 namespace talus::ui {
 
 MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
-                       const QString& startup_problem, QWidget* parent)
+                       const QString& startup_problem, const QString& run_block, QWidget* parent)
     : QMainWindow(parent),
       settings_(settings),
       profile_(profile),
@@ -54,6 +54,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
 
     // The clinical screens read the database and the profile as they are built: both come first.
     clinic_->set_profile(profile);
+    clinic_->set_run_block(run_block);
     const QString database_problem = open_database(settings.database_path);
     patients_screen_ = new PatientsScreen(clinic_, this);
     composer_screen_ = new ComposerScreen(clinic_, this);
@@ -144,6 +145,7 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     QSettings store;
     save_console_settings(store, settings);
     use_profile(profile);
+    clinic_->set_run_block({});  // the profile is now one the clinician chose
     show_banner({}, false);
 }
 

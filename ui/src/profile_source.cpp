@@ -1,5 +1,8 @@
 #include "talus/ui/profile_source.hpp"
 
+#include <QCoreApplication>
+#include <exception>
+
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
 
@@ -22,6 +25,27 @@ kinematics::DeviceProfile load_profile(const QString& source) {
     kinematics::DeviceProfile profile = kinematics::load_device_profile(source.toStdString());
     kinematics::validate_device_profile(profile);
     return profile;
+}
+
+SavedProfile load_saved_profile(const QString& saved_source) {
+    try {
+        return {saved_source, load_profile(saved_source), {}, {}};
+    } catch (const std::exception& error) {
+        SavedProfile stand_in;
+        stand_in.source = kBuiltinDefaultProfile;
+        stand_in.profile = load_profile(kBuiltinDefaultProfile);
+        stand_in.problem =
+            QCoreApplication::translate("talus::console",
+                                        "The saved device profile %1 cannot be used (%2). Plans are checked "
+                                        "against the built-in default device; Home and Start stay off until "
+                                        "you choose a device profile in Settings.")
+                .arg(saved_source, QString::fromStdString(error.what()));
+        stand_in.run_block = QCoreApplication::translate(
+            "talus::console",
+            "The saved device profile could not be loaded: choose a device profile in Settings before the "
+            "device moves.");
+        return stand_in;
+    }
 }
 
 }  // namespace talus::ui

@@ -98,6 +98,7 @@ RunScreen::RunScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), 
     connect(live_timer_, &QTimer::timeout, this, &RunScreen::show_live);
     connect(clinic_, &ClinicContext::run_plan_changed, this, &RunScreen::show_plan);
     connect(clinic_, &ClinicContext::patient_changed, this, &RunScreen::show_plan);
+    connect(clinic_, &ClinicContext::run_block_changed, this, &RunScreen::show_run_block);
     connect(clinic_, &ClinicContext::profile_changed, this, [this] {
         view_->set_mechanism(clinic_->mechanism());
         chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
@@ -106,7 +107,7 @@ RunScreen::RunScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), 
     qApp->installEventFilter(this);
     refresh_ports();
     show_plan();
-    update_buttons();
+    show_run_block();
 }
 
 QWidget* RunScreen::build_controls() {
@@ -173,6 +174,9 @@ QWidget* RunScreen::build_controls() {
 
     connect(refresh, &QPushButton::clicked, this, &RunScreen::refresh_ports);
     connect(home_, &QPushButton::clicked, this, [this] {
+        if (!clinic_->run_block().isEmpty()) {
+            return;
+        }
         banner_->hide();
         const QString problem = session_->home(device_choice(), clinic_->profile(), time_scale_);
         if (!problem.isEmpty()) {
@@ -223,7 +227,21 @@ void RunScreen::show_plan() {
     update_buttons();
 }
 
+void RunScreen::show_run_block() {
+    const QString& why = clinic_->run_block();
+    if (!why.isEmpty()) {
+        banner_->show_fault(why, tr("Home and Start are off; plans can still be composed."));
+    } else if (showing_run_block_) {
+        banner_->hide();
+    }
+    showing_run_block_ = !why.isEmpty();
+    update_buttons();
+}
+
 void RunScreen::start_run() {
+    if (!clinic_->run_block().isEmpty()) {
+        return;  // the button is off; a stray signal must not move the device either
+    }
     banner_->hide();
     const std::optional<sessions::Patient>& patient = clinic_->patient();
     const std::optional<sessions::SessionPlan>& plan = clinic_->run_plan();
@@ -327,9 +345,10 @@ void RunScreen::update_buttons() {
     const bool running = session_->running();
     const StreamerState state = session_->state();
     const bool ready = clinic_->patient().has_value() && clinic_->run_plan().has_value();
+    const bool may_move = !session_->device_active() && clinic_->run_block().isEmpty();
     device_->setEnabled(!session_->device_active());
-    home_->setEnabled(!session_->device_active());
-    start_->setEnabled(!session_->device_active() && ready);
+    home_->setEnabled(may_move);
+    start_->setEnabled(may_move && ready);
     pause_->setEnabled(running && (state == StreamerState::kPlaying || state == StreamerState::kResuming));
     resume_->setEnabled(running && (state == StreamerState::kPaused || state == StreamerState::kPausing));
     stop_->setEnabled(running && state != StreamerState::kStopping);

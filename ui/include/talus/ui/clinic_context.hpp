@@ -33,6 +33,12 @@ class ClinicContext : public QObject {
     void set_profile(const kinematics::DeviceProfile& profile);
     const kinematics::DeviceProfile& profile() const { return profile_; }
     const kinematics::Mechanism& mechanism() const { return mechanism_; }
+    /// Why nothing may home the device or start a run; empty when nothing stands in the way. Set when the
+    /// console fell back to the built-in profile because the saved one no longer loads: planning with a
+    /// geometry nobody chose is harmless, moving a real platform with it is not. Choosing a profile in
+    /// Settings clears it.
+    void set_run_block(const QString& why);
+    const QString& run_block() const { return run_block_; }
 
     /// The patient every screen works for; nullopt when none is chosen.
     const std::optional<sessions::Patient>& patient() const { return patient_; }
@@ -57,6 +63,7 @@ class ClinicContext : public QObject {
   signals:
     void database_changed();
     void profile_changed();
+    void run_block_changed();
     void patient_changed();
     void patients_changed();
     void assessments_changed();
@@ -69,6 +76,7 @@ class ClinicContext : public QObject {
     QString database_path_;
     kinematics::DeviceProfile profile_;
     kinematics::Mechanism mechanism_;
+    QString run_block_;
     std::optional<sessions::Patient> patient_;
     std::optional<sessions::SessionPlan> run_plan_;
     std::optional<std::int64_t> run_plan_id_;

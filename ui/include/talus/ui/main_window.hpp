@@ -23,9 +23,10 @@ class WorkspaceScreen;
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    /// `startup_problem` is shown in a banner when the saved settings could not be used as they are.
+    /// `startup_problem` is shown in a banner when the saved settings could not be used as they are;
+    /// a `run_block` keeps Home and Start off until a profile is applied in Settings (ClinicContext).
     MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
-               const QString& startup_problem = {}, QWidget* parent = nullptr);
+               const QString& startup_problem = {}, const QString& run_block = {}, QWidget* parent = nullptr);
 
     QTabWidget* screens() const { return screens_; }
     ClinicContext* clinic() const { return clinic_; }

@@ -54,6 +54,8 @@ class RunScreen : public QWidget {
     QWidget* build_controls();
     void start_run();
     void show_plan();
+    /// The clinic's run block in the banner, Home and Start off while it stands.
+    void show_run_block();
     void show_state(device::StreamerState state, const QString& why);
     void show_ending(const RunEnding& ending);
     void show_live();
@@ -82,6 +84,7 @@ class RunScreen : public QWidget {
     QProgressBar* progress_;
     PlatformView* view_;
     LegLengthChart* chart_;
+    bool showing_run_block_ = false;
 };
 
 }  // namespace talus::ui
