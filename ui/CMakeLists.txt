@@ -74,6 +74,7 @@ target_sources(talus_ui PRIVATE
   src/exercise_wording.cpp
   src/fault_banner.cpp
   src/leg_length_chart.cpp
+  src/round_ticks.cpp
   src/patient_form.cpp
   src/patient_table_model.cpp
   src/patients_screen.cpp

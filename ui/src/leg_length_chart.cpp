@@ -1,5 +1,7 @@
 #include "talus/ui/leg_length_chart.hpp"
 
+#include "round_ticks.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -79,10 +81,8 @@ LegLengthChart::LegLengthChart(QWidget* parent) : QChartView(parent) {
 
     time_axis_ = new QValueAxis(chart);
     time_axis_->setTitleText(tr("time (s)"));
-    time_axis_->setLabelFormat(QStringLiteral("%.0f"));
     length_axis_ = new QValueAxis(chart);
     length_axis_->setTitleText(tr("leg length (mm)"));
-    length_axis_->setLabelFormat(QStringLiteral("%.0f"));
     chart->addAxis(time_axis_, Qt::AlignBottom);
     chart->addAxis(length_axis_, Qt::AlignLeft);
     for (QAbstractSeries* series : chart->series()) {
@@ -106,6 +106,7 @@ void LegLengthChart::set_stroke_limits(double stroke_min_m, double stroke_max_m)
     stroke_max_mm_ = millimetres(stroke_max_m);
     const double margin = std::max(1.0, 0.08 * (stroke_max_mm_ - stroke_min_mm_));
     length_axis_->setRange(stroke_min_mm_ - margin, stroke_max_mm_ + margin);
+    use_round_ticks(*length_axis_);
     draw_limit_lines();
 }
 
@@ -171,7 +172,9 @@ void LegLengthChart::update_time_axis(double first_s, double last_s) {
     if (!(last_s > first_s)) {
         last_s = first_s + 1.0;
     }
+    // Anchored at zero, the ticks of a scrolling live plot stay on whole seconds.
     time_axis_->setRange(first_s, last_s);
+    use_round_ticks(*time_axis_);
     draw_limit_lines();
 }
 

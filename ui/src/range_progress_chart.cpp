@@ -1,5 +1,7 @@
 #include "talus/ui/range_progress_chart.hpp"
 
+#include "round_ticks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -58,7 +60,6 @@ RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
     time_axis_->setTitleText(tr("date"));
     angle_axis_ = new QValueAxis(chart);
     angle_axis_->setTitleText(tr("degrees"));
-    angle_axis_->setLabelFormat(QStringLiteral("%.0f"));
     chart->addAxis(time_axis_, Qt::AlignBottom);
     chart->addAxis(angle_axis_, Qt::AlignLeft);
     for (QAbstractSeries* series : chart->series()) {
@@ -125,6 +126,7 @@ void RangeProgressChart::redraw() {
     time_axis_->setRange(QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(earliest - 86'400'000.0)),
                          QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(latest + 86'400'000.0)));
     angle_axis_->setRange(std::floor(lowest / 5.0) * 5.0 - 5.0, std::ceil(highest / 5.0) * 5.0 + 5.0);
+    use_round_ticks(*angle_axis_);
 }
 
 }  // namespace talus::ui

@@ -100,11 +100,9 @@ ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(par
             report(problem, true);
         }
     });
-    connect(clinic_, &ClinicContext::profile_changed, this, [this] {
-        if (!replay_) {
-            view_->set_mechanism(clinic_->mechanism());
-        }
-    });
+    connect(clinic_, &ClinicContext::profile_changed, this,
+            &ReplayScreen::show_profile_until_a_run_is_chosen);
+    show_profile_until_a_run_is_chosen();
     progress_chart_->set_axis(movement_->currentData().toInt());
     reload_runs();
     reload_progress();
@@ -161,6 +159,13 @@ QWidget* ReplayScreen::build_run_column() {
         }
     });
     return group;
+}
+
+void ReplayScreen::show_profile_until_a_run_is_chosen() {
+    if (!replay_) {  // a chosen run shows the profile frozen with it
+        view_->set_mechanism(clinic_->mechanism());
+        chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+    }
 }
 
 void ReplayScreen::report(const QString& message, bool problem) {

@@ -51,6 +51,8 @@ class ReplayScreen : public QWidget {
     QWidget* build_run_column();
     void reload_runs();
     void reload_progress();
+    /// With no run chosen, the stroke limits and the platform are those of the profile in use.
+    void show_profile_until_a_run_is_chosen();
     void report(const QString& message, bool problem);
 
     ClinicContext* clinic_;
