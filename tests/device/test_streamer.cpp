@@ -321,50 +321,50 @@ void home_and_disconnect(Driver& driver) {
     ASSERT_TRUE(ready) << "the simulated device did not home";
 }
 
+/// One whole run of `plan` in a scratch database of its own, and what it left there.
+struct Played {
+    StreamOutcome outcome;
+    Logged logged;
+};
+Played play(Driver& driver, const sessions::Trajectory& plan, const StreamerOptions& options,
+            const std::string& name) {
+    testing::ScratchRun scratch(name);
+    Streamer streamer(driver, plan, scratch.writer(), options);
+    streamer.start();
+    const StreamOutcome outcome = streamer.wait();
+    return {outcome, read_back(scratch)};
+}
+
 TEST_F(StreamerTest, ADeviceHomedBeforeTheRunIsNotHomedAgain) {
     home_and_disconnect(*driver);
     // Ready outlasts the host's silence (0.5 s of wall time would time out a moving device).
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
-    testing::ScratchRun scratch("homed");
-    Streamer streamer(*driver, trajectory(), scratch.writer(), options);
-    streamer.start();
-    const StreamOutcome outcome = streamer.wait();
-    ASSERT_EQ(outcome.outcome, sessions::RunOutcome::kCompleted) << outcome.reason;
-    const Logged logged = read_back(scratch);
-    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "already homed"));
-    EXPECT_FALSE(logged.has_event(sessions::EventKind::kNote, "homing: "));
-    expect_nothing_lost(logged, outcome);
+    const Played played = play(*driver, trajectory(), options, "homed");
+    ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
+    EXPECT_TRUE(played.logged.has_event(sessions::EventKind::kNote, "already homed"));
+    EXPECT_FALSE(played.logged.has_event(sessions::EventKind::kNote, "homing: "));
+    expect_nothing_lost(played.logged, played.outcome);
 }
 
 TEST_F(StreamerTest, HomeEvenWhenReadyHomesAReadyDevice) {
     home_and_disconnect(*driver);
-    testing::ScratchRun scratch("rehome");
     options.home_even_when_ready = true;
-    Streamer streamer(*driver, trajectory(), scratch.writer(), options);
-    streamer.start();
-    ASSERT_EQ(streamer.wait().outcome, sessions::RunOutcome::kCompleted);
-    const Logged logged = read_back(scratch);
-    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "homing: "));
-    EXPECT_FALSE(logged.has_event(sessions::EventKind::kNote, "already homed"));
+    const Played played = play(*driver, trajectory(), options, "rehome");
+    ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
+    EXPECT_TRUE(played.logged.has_event(sessions::EventKind::kNote, "homing: "));
+    EXPECT_FALSE(played.logged.has_event(sessions::EventKind::kNote, "already homed"));
 }
 
 TEST_F(StreamerTest, ADeviceLeftMovingAfterARunIsResetAndHomedForTheNext) {
-    {
-        testing::ScratchRun first("left-moving");
-        Streamer streamer(*driver, trajectory(), first.writer(), options);
-        streamer.start();
-        ASSERT_EQ(streamer.wait().outcome, sessions::RunOutcome::kCompleted);
-    }
+    ASSERT_EQ(play(*driver, trajectory(), options, "left-moving").outcome.outcome,
+              sessions::RunOutcome::kCompleted);
     // Silent after its last setpoint, the device latches a host timeout (after 0.5 s of wall time): the
     // next run clears it and homes.
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
-    testing::ScratchRun second("after-moving");
-    Streamer streamer(*driver, trajectory(), second.writer(), options);
-    streamer.start();
-    ASSERT_EQ(streamer.wait().outcome, sessions::RunOutcome::kCompleted);
-    const Logged logged = read_back(second);
-    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "host_timeout"));
-    EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "homing: "));
+    const Played played = play(*driver, trajectory(), options, "after-moving");
+    ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
+    EXPECT_TRUE(played.logged.has_event(sessions::EventKind::kNote, "host_timeout"));
+    EXPECT_TRUE(played.logged.has_event(sessions::EventKind::kNote, "homing: "));
 }
 
 TEST_F(StreamerTest, ARateAboveTheDevicesIsRefusedBeforeAnythingMoves) {
