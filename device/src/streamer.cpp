@@ -203,7 +203,7 @@ class Streamer::Run {
         if (!in_flight_.empty() && in_flight_.front().wire_sequence == feedback.acknowledged_sequence) {
             const InFlight answered = in_flight_.front();
             in_flight_.pop_front();
-            log_measurement(answered.sample_sequence, feedback.measured_m);
+            log_measurement(answered.sample_sequence, feedback);
             check_answer(answered, feedback, now);
         }
         const bool answers_after_reset =
@@ -235,10 +235,13 @@ class Streamer::Run {
         }
     }
 
-    void log_measurement(std::int64_t sample_sequence, const kinematics::LegLengths& measured_m) {
+    void log_measurement(std::int64_t sample_sequence, const Feedback& feedback) {
+        const kinematics::LegLengths& measured_m = feedback.measured_m;
         sessions::Measurement measurement;
         measurement.sequence = sample_sequence;
         measurement.lengths_m = measured_m;
+        measurement.device =
+            sessions::DeviceReport{feedback.device_time_s, state_name(feedback.state), feedback.fault_bits};
         kinematics::ForwardKinematicsOptions fk;
         fk.initial_angles_rad = measured_angles_rad_;
         fk.tolerance_m = 1e-9;
@@ -269,7 +272,7 @@ class Streamer::Run {
                        static_cast<std::int32_t>(in_flight_.front().wire_sequence -
                                                  feedback.acknowledged_sequence) <= 0) {
                     if (in_flight_.front().wire_sequence == feedback.acknowledged_sequence) {
-                        log_measurement(in_flight_.front().sample_sequence, feedback.measured_m);
+                        log_measurement(in_flight_.front().sample_sequence, feedback);
                     }
                     in_flight_.pop_front();
                 }

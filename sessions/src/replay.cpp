@@ -42,6 +42,7 @@ RunReplay RunReplay::load(const SessionStore& store, std::int64_t run_id) {
         sample.commanded = logged.commanded;
         sample.measured_lengths_m = logged.measured_lengths_m;
         sample.measured_angles_rad = logged.measured_angles_rad;
+        sample.device = logged.device;
         if (sample.measured_lengths_m && !sample.measured_angles_rad) {
             // Warm-started from the commanded pose: the measured one is close to it when the device follows.
             fk.initial_angles_rad = logged.commanded.angles_rad;
@@ -77,7 +78,8 @@ std::string replay_to_csv(const RunReplay& replay) {
     out.precision(10);
     out << "sequence,t_s,exercise,repetition,phase,psi_deg,theta_deg,phi_deg,l1_m,l2_m,l3_m,v1_m_s,v2_m_s,v3_"
            "m_s,"
-           "measured_l1_m,measured_l2_m,measured_l3_m,measured_psi_deg,measured_theta_deg,measured_phi_deg\n";
+           "measured_l1_m,measured_l2_m,measured_l3_m,measured_psi_deg,measured_theta_deg,measured_phi_deg,"
+           "device_time_s,device_state,device_fault_bits\n";
     for (const ReplaySample& sample : replay.samples()) {
         const TrajectorySample& c = sample.commanded;
         out << sample.sequence << ',' << c.t_s << ',' << c.exercise_index << ',' << c.repetition << ','
@@ -93,6 +95,12 @@ std::string replay_to_csv(const RunReplay& replay) {
         }
         write_optional_vector(out, sample.measured_lengths_m, 1.0);
         write_optional_vector(out, sample.measured_angles_rad, kToDegrees);
+        if (sample.device) {
+            out << ',' << sample.device->device_time_s << ',' << sample.device->state << ','
+                << sample.device->fault_bits;
+        } else {
+            out << ",,,";
+        }
         out << '\n';
     }
     return out.str();

@@ -5,7 +5,7 @@
 
 namespace talus::sessions::detail {
 
-inline constexpr std::array<std::string_view, 2> kMigrations{
+inline constexpr std::array<std::string_view, 3> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     R"sql(
 CREATE TABLE patients (
@@ -76,6 +76,12 @@ ALTER TABLE samples ADD COLUMN measured_psi_rad REAL;
 ALTER TABLE samples ADD COLUMN measured_theta_rad REAL;
 ALTER TABLE samples ADD COLUMN measured_phi_rad REAL;
 CREATE INDEX events_by_run ON events(run_id, t_s);
+)sql",
+    // 3: what the device said of itself in each answer (its clock, state and latched fault bits).
+    R"sql(
+ALTER TABLE samples ADD COLUMN device_time_s REAL;
+ALTER TABLE samples ADD COLUMN device_state TEXT;
+ALTER TABLE samples ADD COLUMN device_fault_bits INTEGER;
 )sql",
 };
 

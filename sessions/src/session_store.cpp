@@ -17,6 +17,15 @@ namespace {
 
 using detail::Statement;
 
+/// Binds the three device columns from `first` on; left unbound (NULL) when the device said nothing.
+void bind_device_report(Statement& statement, int first, const std::optional<DeviceReport>& report) {
+    if (report) {
+        statement.bind(first, report->device_time_s)
+            .bind(first + 1, report->state)
+            .bind(first + 2, static_cast<std::int64_t>(report->fault_bits));
+    }
+}
+
 constexpr int kBusyTimeoutMs = 5000;
 
 constexpr const char* kPatientColumns = "id, code, name, birth_year, sport, injured_side, notes, created_at";
@@ -406,8 +415,9 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
             "INSERT INTO samples (run_id, sequence, t_s, exercise, repetition, phase, psi_rad, "
             "theta_rad, phi_rad, psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, "
             "v1_m_s, v2_m_s, v3_m_s, measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, "
-            "measured_theta_rad, measured_phi_rad) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, "
-            "?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)");
+            "measured_theta_rad, measured_phi_rad, device_time_s, device_state, device_fault_bits) VALUES "
+            "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, "
+            "?21, ?22, ?23, ?24, ?25, ?26, ?27)");
         for (const LoggedSample& sample : samples) {
             const TrajectorySample& c = sample.commanded;
             insert.bind(1, run_id).bind(2, sample.sequence).bind(3, c.t_s).bind(4, c.exercise_index);
@@ -422,6 +432,7 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
                     insert.bind(22 + i, (*sample.measured_angles_rad)[i]);
                 }
             }
+            bind_device_report(insert, 25, sample.device);
             insert.run();
         }
     }
@@ -431,7 +442,9 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
             "UPDATE samples SET measured_l1_m = ?3, measured_l2_m = ?4, measured_l3_m = ?5, "
             "measured_psi_rad = coalesce(?6, measured_psi_rad), "
             "measured_theta_rad = coalesce(?7, measured_theta_rad), "
-            "measured_phi_rad = coalesce(?8, measured_phi_rad) WHERE run_id = ?1 AND sequence = ?2");
+            "measured_phi_rad = coalesce(?8, measured_phi_rad), "
+            "device_time_s = coalesce(?9, device_time_s), device_state = coalesce(?10, device_state), "
+            "device_fault_bits = coalesce(?11, device_fault_bits) WHERE run_id = ?1 AND sequence = ?2");
         for (const Measurement& measurement : measurements) {
             update.bind(1, run_id).bind(2, measurement.sequence);
             for (int i = 0; i < 3; ++i) {
@@ -440,6 +453,7 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
                     update.bind(6 + i, (*measurement.angles_rad)[i]);
                 }
             }
+            bind_device_report(update, 9, measurement.device);
             update.run();
         }
     }
@@ -462,7 +476,8 @@ std::vector<LoggedSample> SessionStore::samples(std::int64_t run_id) const {
         "SELECT sequence, t_s, exercise, repetition, phase, psi_rad, theta_rad, phi_rad, "
         "psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, v1_m_s, v2_m_s, v3_m_s, "
         "measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, measured_theta_rad, "
-        "measured_phi_rad FROM samples WHERE run_id = ?1 ORDER BY sequence");
+        "measured_phi_rad, device_time_s, device_state, device_fault_bits FROM samples WHERE run_id = ?1 "
+        "ORDER BY sequence");
     select.bind(1, run_id);
     std::vector<LoggedSample> result;
     while (select.step()) {
@@ -486,6 +501,10 @@ std::vector<LoggedSample> SessionStore::samples(std::int64_t run_id) const {
         if (!select.is_null(20)) {
             sample.measured_angles_rad =
                 kinematics::Angles(select.real(20), select.real(21), select.real(22));
+        }
+        if (!select.is_null(23)) {
+            sample.device = DeviceReport{select.real(23), select.text(24),
+                                         static_cast<std::uint32_t>(select.integer(25))};
         }
         result.push_back(sample);
     }

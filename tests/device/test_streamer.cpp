@@ -109,12 +109,19 @@ TEST_F(StreamerTest, PlaysAWholePlanAndLogsWhatItSentAndMeasured) {
         ASSERT_EQ(sent.exercise_index, plan.samples[i].exercise_index);
         ASSERT_EQ(sent.repetition, plan.samples[i].repetition);
     }
-    // And the platform followed them.
+    // And the platform followed them, saying of itself that it was moving, with no fault, on a clock
+    // that only goes forward.
+    double last_device_time_s = -1.0;
     for (std::size_t i = first; i < first + plan.samples.size(); ++i) {
         const auto& sample = logged.samples[i];
         if (sample.measured_lengths_m) {
             ASSERT_LT((*sample.measured_lengths_m - sample.commanded.lengths_m).cwiseAbs().maxCoeff(),
                       options.tracking_error_max_m);
+            ASSERT_TRUE(sample.device) << "sample " << i;
+            EXPECT_EQ(sample.device->state, "moving");
+            EXPECT_EQ(sample.device->fault_bits, 0u);
+            EXPECT_GT(sample.device->device_time_s, last_device_time_s);
+            last_device_time_s = sample.device->device_time_s;
         }
     }
     EXPECT_TRUE(logged.has_event(sessions::EventKind::kNote, "completed"));

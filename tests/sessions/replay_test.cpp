@@ -67,10 +67,10 @@ TEST(Replay, ExportsCsvWithEmptyCellsForMissingMeasurements) {
     EXPECT_EQ(header.rfind("sequence,t_s,exercise,repetition,phase,psi_deg", 0), 0u);
     std::string first;
     std::getline(csv, first);
-    EXPECT_EQ(first.substr(first.size() - 6), ",,,,,,");  // sample 0 was not measured
+    EXPECT_EQ(first.substr(first.size() - 9), ",,,,,,,,,");  // sample 0 was not measured
     std::string second;
     std::getline(csv, second);
-    EXPECT_NE(second.back(), ',');
+    EXPECT_EQ(second.substr(second.size() - 9), ",moving,0") << second;
     const auto file = testing::temp_path("run.csv");
     export_replay_csv(replay, file);
     EXPECT_GT(std::filesystem::file_size(file), header.size());

@@ -45,7 +45,7 @@ TEST(SampleWriter, FlushWaitsForTheCommitAndLateFeedbackFillsItsSample) {
     for (const LoggedSample& sample : samples) {
         writer.push(sample);
     }
-    writer.push(Measurement{2, Eigen::Vector3d(0.2, 0.2, 0.2), std::nullopt});
+    writer.push(Measurement{2, Eigen::Vector3d(0.2, 0.2, 0.2), std::nullopt, std::nullopt});
     EXPECT_TRUE(writer.flush());
     EXPECT_EQ(writer.samples_committed(), 10);
     EXPECT_EQ(*fixture.store.samples(fixture.run.id)[2].measured_lengths_m, Eigen::Vector3d(0.2, 0.2, 0.2));

@@ -46,7 +46,7 @@ TEST(SessionStore, MigratesAVersionOneFileForwardKeepingItsRows) {
     EXPECT_EQ(store.schema_version(), kSchemaVersion);
     const auto patient = store.patient_by_code("OLD-1");
     ASSERT_TRUE(patient);
-    // Version 2's columns are there: measured angles can be logged.
+    // Version 2's and 3's columns are there: measured angles and device reports can be logged.
     NewRun run{patient->id, std::nullopt,
                plan_to_json(testing::single_exercise_plan(Movement::kEversion, 0, 5, 5)), "{\"name\": \"p\"}",
                "sim"};
@@ -54,6 +54,28 @@ TEST(SessionStore, MigratesAVersionOneFileForwardKeepingItsRows) {
     std::vector<LoggedSample> samples = testing::logged_samples(4, true);
     store.append(record.id, samples);
     EXPECT_TRUE(store.samples(record.id)[1].measured_angles_rad);
+    EXPECT_EQ(store.samples(record.id)[1].device, samples[1].device);
+}
+
+TEST(SessionStore, ADeviceReportArrivesWithItsMeasurementAndIsKeptAsSaid) {
+    auto fixture = testing::store_with_run(temp_path("device-report.sqlite"));
+    std::vector<LoggedSample> samples = testing::logged_samples(3);
+    for (LoggedSample& sample : samples) {
+        sample.measured_lengths_m.reset();
+        sample.device.reset();
+    }
+    fixture.store.append(fixture.run.id, samples);
+    const DeviceReport faulted{12.345678, "faulted", 0x0a};
+    const Measurement late{1, Eigen::Vector3d(0.25, 0.26, 0.27), std::nullopt, faulted};
+    fixture.store.append(fixture.run.id, {}, std::span(&late, 1));
+    const std::vector<LoggedSample> stored = fixture.store.samples(fixture.run.id);
+    EXPECT_FALSE(stored[0].device);
+    ASSERT_TRUE(stored[1].device);
+    EXPECT_EQ(*stored[1].device, faulted);
+    // A measurement without a report leaves the one already logged alone.
+    const Measurement silent{1, Eigen::Vector3d(0.25, 0.26, 0.27), std::nullopt, std::nullopt};
+    fixture.store.append(fixture.run.id, {}, std::span(&silent, 1));
+    EXPECT_EQ(*fixture.store.samples(fixture.run.id)[1].device, faulted);
 }
 
 TEST(SessionStore, RefusesAFileFromANewerProgram) {
@@ -182,7 +204,7 @@ TEST(SessionStore, SamplesRoundTripExactly) {
         EXPECT_EQ(read[i].measured_lengths_m.has_value(), written[i].measured_lengths_m.has_value());
     }
     // Feedback that arrives later fills in its sample.
-    const Measurement late{0, Eigen::Vector3d(0.2, 0.21, 0.22), std::nullopt};
+    const Measurement late{0, Eigen::Vector3d(0.2, 0.21, 0.22), std::nullopt, std::nullopt};
     fixture.store.append(fixture.run.id, {}, std::span(&late, 1));
     EXPECT_EQ(*fixture.store.samples(fixture.run.id)[0].measured_lengths_m, late.lengths_m);
     // A sequence logged twice is refused, not silently overwritten.

@@ -37,6 +37,7 @@ std::vector<sessions::LoggedSample> logged_samples(std::size_t count, bool with_
             if (with_measured_angles) {
                 sample.measured_angles_rad = sample.commanded.angles_rad + Eigen::Vector3d::Constant(1e-3);
             }
+            sample.device = sessions::DeviceReport{sample.commanded.t_s + 0.002, "moving", 0};
         }
         samples.push_back(sample);
     }

@@ -14,8 +14,8 @@ struct StoreWithRun {
 };
 
 StoreWithRun store_with_run(const std::filesystem::path& file);
-/// count samples of a short dorsiflexion trajectory, every other one with measured lengths (and angles
-/// when with_measured_angles).
+/// count samples of a short dorsiflexion trajectory, every other one with measured lengths and a device
+/// report (and angles when with_measured_angles).
 std::vector<sessions::LoggedSample> logged_samples(std::size_t count, bool with_measured_angles = false);
 
 }  // namespace talus::testing

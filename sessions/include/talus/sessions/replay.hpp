@@ -24,6 +24,7 @@ struct ReplaySample {
     /// As logged, or by forward kinematics on the frozen profile from the measured lengths; absent when
     /// nothing was measured or FK found no trustworthy answer.
     std::optional<kinematics::Angles> measured_angles_rad;
+    std::optional<DeviceReport> device;  // what the answering feedback said of the device
 };
 
 class RunReplay {
