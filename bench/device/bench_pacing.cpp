@@ -1,6 +1,7 @@
 // Pacing jitter of the streamer: the interval between consecutive setpoints as they are written to the link,
 // against the plan's period, at 100, 200 and 500 Hz, with the machine idle and with a busy thread on the
-// other core. The whole streamer runs (feedback, limiter, logging to SQLite), on the in-process simulated
+// other core, sleeping to each deadline (spin_margin_us 0) and with the default 200 us spin before it, side
+// by side. The whole streamer runs (feedback, limiter, logging to SQLite), on the in-process simulated
 // device in real time, so the figures are what a patient's platform would see from this process.
 //
 // Counters (microseconds of |interval - period|): jitter_median_us, jitter_p99_us, jitter_max_us, and
@@ -97,6 +98,7 @@ double percentile(std::vector<double> values, double fraction) {
 void BM_SetpointPacing(benchmark::State& state) {
     const double rate_hz = static_cast<double>(state.range(0));
     const bool loaded = state.range(1) != 0;
+    const auto spin_margin_us = state.range(2);
     const auto profile =
         talus::kinematics::parse_device_profile(talus::resources::default_device_profile_json());
     const auto mechanism = talus::kinematics::make_mechanism(profile);
@@ -131,7 +133,9 @@ void BM_SetpointPacing(benchmark::State& state) {
         if (loaded) {
             busy.emplace();
         }
-        talus::device::Streamer streamer(driver, trajectory, writer);
+        talus::device::StreamerOptions options;
+        options.spin_margin = std::chrono::microseconds(spin_margin_us);
+        talus::device::Streamer streamer(driver, trajectory, writer, options);
         streamer.start();
         const auto outcome = streamer.wait();
         busy.reset();
@@ -164,8 +168,8 @@ void BM_SetpointPacing(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SetpointPacing)
-    ->ArgNames({"rate_hz", "other_core_loaded"})
-    ->ArgsProduct({{100, 200, 500}, {0, 1}})
+    ->ArgNames({"rate_hz", "other_core_loaded", "spin_margin_us"})
+    ->ArgsProduct({{100, 200, 500}, {0, 1}, {0, 200}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -1,13 +1,16 @@
 #include "talus/device/pacer.hpp"
 
+#include <algorithm>
+#include <thread>
+
 namespace talus::device {
 
-Pacer::Pacer(double period_s, double time_scale)
+Pacer::Pacer(double period_s, double time_scale, Clock::duration spin_margin)
     : period_s_(period_s),
       time_scale_(time_scale),
       wall_period_(
-          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s / time_scale))) {
-}
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period_s / time_scale))),
+      spin_margin_(std::clamp(spin_margin, Clock::duration::zero(), wall_period_ / 4)) {}
 
 void Pacer::start(Clock::time_point at) {
     start_ = at;
@@ -27,7 +30,12 @@ Pacer::Tick Pacer::wait_next() {
     {
         std::unique_lock lock(mutex_);
         // steady_clock: libstdc++ waits with pthread_cond_clockwait on CLOCK_MONOTONIC.
-        wake_.wait_until(lock, tick.deadline, [this] { return interrupt_requested_; });
+        wake_.wait_until(lock, tick.deadline - spin_margin_, [this] { return interrupt_requested_; });
+        while (!interrupt_requested_ && Clock::now() < tick.deadline) {
+            lock.unlock();  // interrupt() must get the lock while this thread polls
+            std::this_thread::yield();
+            lock.lock();
+        }
         if (interrupt_requested_) {
             interrupt_requested_ = false;
             tick.woke = Clock::now();

@@ -55,7 +55,7 @@ class Streamer::Run {
           callbacks_(callbacks),
           cursor_(trajectory),
           period_s_(1.0 / trajectory.rate_hz),
-          pacer_(period_s_, options.time_scale),
+          pacer_(period_s_, options.time_scale, options.spin_margin),
           watchdog_(options.watchdog_bound) {
         progress_.plan_duration_s = trajectory.duration_s();
     }

@@ -1,6 +1,8 @@
 // The pieces the streamer paces and reads the plan with, checked without timing anything.
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "talus/device/glide.hpp"
 #include "talus/device/pacer.hpp"
 #include "talus/device/rate_ramp.hpp"
@@ -41,6 +43,33 @@ TEST(Pacer, InterruptWakesTheWaitEarly) {
     pacer.interrupt();
     const Pacer::Tick tick = pacer.wait_next();
     EXPECT_TRUE(tick.interrupted);
+}
+
+TEST(Pacer, WithASpinMarginNoTickComesBeforeItsDeadline) {
+    Pacer pacer(0.002, 1.0, std::chrono::microseconds(300));
+    pacer.start(Pacer::Clock::now());
+    for (int i = 0; i < 50; ++i) {
+        const Pacer::Tick tick = pacer.wait_next();
+        ASSERT_GE(tick.woke, tick.deadline) << "tick " << tick.index;
+        ASSERT_FALSE(tick.interrupted);
+    }
+}
+
+TEST(Pacer, InterruptWakesATickThatIsSpinning) {
+    // A margin larger than a quarter period is cut to it: 2.5 s of the 10 s period. Started 7.6 s ago,
+    // tick 1 is due in 2.4 s: its wait begins in the spinning part.
+    Pacer pacer(10.0, 1.0, std::chrono::seconds(9));
+    pacer.start(Pacer::Clock::now() - std::chrono::milliseconds(7600));
+    pacer.wait_next();
+    std::thread interrupter([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        pacer.interrupt();
+    });
+    const auto before = Pacer::Clock::now();
+    const Pacer::Tick tick = pacer.wait_next();
+    interrupter.join();
+    EXPECT_TRUE(tick.interrupted);
+    EXPECT_LT(Pacer::Clock::now() - before, std::chrono::seconds(2));
 }
 
 TEST(RateRamp, IsSmoothAndEndsWhereItSays) {

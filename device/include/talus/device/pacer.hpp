@@ -2,6 +2,11 @@
 // Fixed-rate ticks on absolute deadlines of the monotonic clock: tick n is due at start + n * period, so
 // lateness never accumulates (no drift over a 30-minute session). A thread that wakes more than a period
 // late skips the ticks it missed rather than bunching them: a burst of setpoints would be a jolt.
+//
+// A sleeping thread wakes late by the kernel's timer slack and the time an idle core takes to come out of
+// its sleep state; both are tens to hundreds of microseconds, a large part of a 2 ms period. With a spin
+// margin the thread sleeps until that much before the deadline and then polls the clock, so it is on the
+// core when the deadline comes (at the cost of that margin of CPU per tick).
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -22,8 +27,10 @@ class Pacer {
         bool interrupted = false;    // woken early by interrupt(); the tick is not due yet
     };
 
-    /// period_s of session time; with time_scale K the wall period is period_s / K.
-    Pacer(double period_s, double time_scale = 1.0);
+    /// period_s of session time; with time_scale K the wall period is period_s / K. spin_margin: how long
+    /// before each deadline the thread stops sleeping and polls the clock (zero: sleep to the deadline);
+    /// never more than a quarter of the wall period.
+    Pacer(double period_s, double time_scale = 1.0, Clock::duration spin_margin = Clock::duration::zero());
 
     void start(Clock::time_point at = Clock::now());
     /// Blocks until the next tick is due, or until interrupt() is called.
@@ -38,6 +45,7 @@ class Pacer {
     double period_s_;
     double time_scale_;
     Clock::duration wall_period_;
+    Clock::duration spin_margin_;
     Clock::time_point start_;
     std::int64_t next_index_ = 0;
     std::mutex mutex_;

@@ -60,6 +60,10 @@ struct StreamerOptions {
     double glide_angular_speed_deg_s = 10.0;
     /// How often on_progress is called (wall time).
     std::chrono::milliseconds progress_interval{100};
+    /// How long before each tick's deadline the pacing thread stops sleeping and polls the clock (see
+    /// Pacer): it trades that much CPU per tick for wake-ups that are not late by the kernel's timer slack
+    /// and an idle core's wake-up time. Zero sleeps to the deadline.
+    std::chrono::microseconds spin_margin{200};
     /// The highest rate the streamer plays, whatever the device accepts.
     double max_rate_hz = 500.0;
     /// SCHED_FIFO priority asked for the streamer's thread, so that compilers and GUIs on the same cores
