@@ -11,8 +11,10 @@ namespace talus::ui {
 
 namespace {
 
+// lupdate files free-function tr() calls under the enclosing namespace, so that is the context the .ts
+// files hold these messages in; looking them up anywhere else leaves them in English.
 QString tr(const char* text) {
-    return QCoreApplication::translate("talus::ui::ExerciseWording", text);
+    return QCoreApplication::translate("talus::ui", text);
 }
 
 QString degrees_text(double value_deg) {

@@ -6,12 +6,6 @@
 
 namespace talus::ui {
 
-namespace {
-QString tr(const char* text) {
-    return QCoreApplication::translate("talus::ui::PlanCommands", text);
-}
-}  // namespace
-
 AddExerciseCommand::AddExerciseCommand(ExerciseListModel* model, int row, sessions::Exercise exercise,
                                        const QString& text)
     : QUndoCommand(text), model_(model), row_(row), exercise_(std::move(exercise)) {}
@@ -24,7 +18,9 @@ void AddExerciseCommand::undo() {
 }
 
 RemoveExerciseCommand::RemoveExerciseCommand(ExerciseListModel* model, int row)
-    : QUndoCommand(tr("Remove exercise %1").arg(row + 1)),
+    // Each command's words are filed (by lupdate) under the command's own name: looked up there.
+    : QUndoCommand(
+          QCoreApplication::translate("talus::ui::RemoveExerciseCommand", "Remove exercise %1").arg(row + 1)),
       model_(model),
       row_(row),
       removed_(model->exercise(row)) {}
@@ -37,7 +33,9 @@ void RemoveExerciseCommand::undo() {
 }
 
 MoveExerciseCommand::MoveExerciseCommand(ExerciseListModel* model, int from, int to)
-    : QUndoCommand(tr("Move exercise %1 to %2").arg(from + 1).arg(to + 1)),
+    : QUndoCommand(QCoreApplication::translate("talus::ui::MoveExerciseCommand", "Move exercise %1 to %2")
+                       .arg(from + 1)
+                       .arg(to + 1)),
       model_(model),
       from_(from),
       to_(to) {}
@@ -51,7 +49,9 @@ void MoveExerciseCommand::undo() {
 
 EditExerciseCommand::EditExerciseCommand(ExerciseListModel* model, int row, sessions::Exercise before,
                                          sessions::Exercise after, QString field)
-    : QUndoCommand(tr("Change %1 of exercise %2").arg(field).arg(row + 1)),
+    : QUndoCommand(QCoreApplication::translate("talus::ui::EditExerciseCommand", "Change %1 of exercise %2")
+                       .arg(field)
+                       .arg(row + 1)),
       model_(model),
       row_(row),
       before_(std::move(before)),

@@ -22,8 +22,10 @@ namespace {
 
 const QSize kChartImageSize(1000, 420);
 
+// lupdate files free-function tr() calls under the enclosing namespace, so that is the context the .ts
+// files hold these messages in; looking them up anywhere else leaves them in English.
 QString tr(const char* text) {
-    return QCoreApplication::translate("talus::ui::RunReport", text);
+    return QCoreApplication::translate("talus::ui", text);
 }
 
 QImage length_chart_image(const sessions::RunReplay& replay) {

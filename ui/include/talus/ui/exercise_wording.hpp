@@ -1,6 +1,6 @@
 #pragma once
 // Plans in a clinician's words: movements, signed angles ("15° plantarflexion"), profiles, limits and
-// one-line summaries of exercises. Translatable (context "talus::ui::ExerciseWording").
+// one-line summaries of exercises. Translatable (context "talus::ui", where lupdate files them).
 #include <QString>
 
 #include "talus/sessions/exercise.hpp"
