@@ -24,6 +24,7 @@ add_library(talus_ui STATIC
   include/talus/ui/violin_chart.hpp
   include/talus/ui/workspace_analysis.hpp
   include/talus/ui/workspace_screen.hpp
+  include/talus/ui/wording.hpp
   src/clinical_labels.cpp
   src/console_settings.cpp
   src/display_probe.cpp

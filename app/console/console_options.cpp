@@ -84,7 +84,9 @@ ConsoleStart prepare_console_start(QCoreApplication& app, const QString& descrip
             start.profile = ui::load_profile(ui::kBuiltinDefaultProfile);
         }
     }
-    if (!ui::install_translations(app, start.settings.language)) {
+    // The main window installs the language (and replaces it when Settings change it); a saved language
+    // that is no longer shipped is said here, and the window starts in English.
+    if (!ui::available_languages().contains(start.settings.language)) {
         start.problem += QStringLiteral(" The language %1 is not available.").arg(start.settings.language);
     }
     return start;

@@ -1,6 +1,7 @@
 #include "talus/ui/main_window.hpp"
 
 #include <QDir>
+#include <QEvent>
 #include <QFileInfo>
 #include <QLabel>
 #include <QSettings>
@@ -24,6 +25,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
                        const QString& startup_problem, QWidget* parent)
     : QMainWindow(parent),
       settings_(settings),
+      translations_(settings.language),
       profile_(profile),
       screens_(new QTabWidget(this)),
       clinic_(new ClinicContext(this)),
@@ -36,7 +38,6 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
       view_screen_(new ViewScreen(this)),
       workspace_screen_(new WorkspaceScreen(this)),
       settings_screen_(new SettingsScreen(settings, this)) {
-    setWindowTitle(tr("Talus – ankle rehabilitation console"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/talus.svg")));
 
     auto* central = new QWidget(this);
@@ -67,13 +68,13 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     view_screen_->setObjectName(QStringLiteral("view_screen"));
     workspace_screen_->setObjectName(QStringLiteral("workspace_screen"));
     settings_screen_->setObjectName(QStringLiteral("settings_screen"));
-    screens_->addTab(patients_screen_, tr("Patients"));
-    screens_->addTab(composer_screen_, tr("Composer"));
-    screens_->addTab(view_screen_, tr("3D view"));
-    screens_->addTab(run_screen_, tr("Run"));
-    screens_->addTab(replay_screen_, tr("Replay and progress"));
-    screens_->addTab(workspace_screen_, tr("Workspace"));
-    screens_->addTab(settings_screen_, tr("Settings"));
+    // Titled in retranslate(), in the order added here.
+    for (QWidget* screen : {static_cast<QWidget*>(patients_screen_), static_cast<QWidget*>(composer_screen_),
+                            static_cast<QWidget*>(view_screen_), static_cast<QWidget*>(run_screen_),
+                            static_cast<QWidget*>(replay_screen_), static_cast<QWidget*>(workspace_screen_),
+                            static_cast<QWidget*>(settings_screen_)}) {
+        screens_->addTab(screen, QString());
+    }
 
     statusBar()->addPermanentWidget(profile_status_);
     connect(settings_screen_, &SettingsScreen::applied, this, &MainWindow::apply_settings);
@@ -82,6 +83,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     connect(clinic_, &ClinicContext::run_plan_changed, this, &MainWindow::show_run_plan_in_3d);
 
     use_profile(profile);
+    retranslate();
     const QString problems = (startup_problem + QLatin1Char(' ') + database_problem).trimmed();
     if (!problems.isEmpty()) {
         show_banner(problems, true);
@@ -90,7 +92,36 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     resize(1280, 800);
 }
 
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslate() {
+    setWindowTitle(tr("Talus – ankle rehabilitation console"));
+    screens_->setTabText(screens_->indexOf(patients_screen_), tr("Patients"));
+    screens_->setTabText(screens_->indexOf(composer_screen_), tr("Composer"));
+    screens_->setTabText(screens_->indexOf(view_screen_), tr("3D view"));
+    screens_->setTabText(screens_->indexOf(run_screen_), tr("Run"));
+    screens_->setTabText(screens_->indexOf(replay_screen_), tr("Replay and progress"));
+    screens_->setTabText(screens_->indexOf(workspace_screen_), tr("Workspace"));
+    screens_->setTabText(screens_->indexOf(settings_screen_), tr("Settings"));
+    show_profile_in_status_bar();
+    if (banner_wording_) {
+        banner_->setText(banner_wording_());
+    }
+}
+
 void MainWindow::show_banner(const QString& text, bool problem) {
+    // What the start could not use arrives already worded (it was said before the window existed).
+    show_banner(text.isEmpty() ? Wording() : fixed_wording(text), problem);
+}
+
+void MainWindow::show_banner(Wording wording, bool problem) {
+    banner_wording_ = std::move(wording);
+    const QString text = banner_wording_ ? banner_wording_() : QString();
     banner_->setVisible(!text.isEmpty());
     banner_->setText(text);
     banner_->setStyleSheet(problem
@@ -126,9 +157,10 @@ void MainWindow::show_run_plan_in_3d() {
         view_screen_->set_trajectory(timed_poses(sessions::expand_plan(*plan, clinic_->mechanism())),
                                      QString::fromStdString(plan->name));
     } catch (const std::exception& error) {
-        view_screen_->title()->setText(
-            tr("The plan “%1” cannot be played back: %2")
-                .arg(QString::fromStdString(plan->name), QString::fromStdString(error.what())));
+        view_screen_->show_title_problem(
+            [name = QString::fromStdString(plan->name), why = QString::fromStdString(error.what())] {
+                return tr("The plan “%1” cannot be played back: %2").arg(name, why);
+            });
     }
 }
 
@@ -141,10 +173,13 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
         }
     }
     settings_ = settings;
+    // Replacing the translators makes Qt send LanguageChange to every widget, which words itself again;
+    // nothing is rebuilt, so the plan, the selection and a running session stay as they are.
+    translations_.use(settings.language);
     QSettings store;
     save_console_settings(store, settings);
     use_profile(profile);
-    show_banner({}, false);
+    show_banner(QString(), false);
 }
 
 void MainWindow::show_profile_in_status_bar() {

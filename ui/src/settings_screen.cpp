@@ -1,7 +1,10 @@
 #include "talus/ui/settings_screen.hpp"
 
+#include <array>
+
 #include <QComboBox>
 #include <QDir>
+#include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -28,15 +31,18 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
       profile_(new QComboBox(this)),
       profile_file_(new QLineEdit(this)),
       language_(new QComboBox(this)),
-      apply_(new QPushButton(tr("Apply"), this)),
-      message_(new QLabel(this)) {
+      apply_(new QPushButton(this)),
+      browse_database_(new QPushButton(this)),
+      browse_profile_(new QPushButton(this)),
+      form_(new QFormLayout),
+      message_(new QLabel(this)),
+      message_words_(message_) {
     auto* layout = new QVBoxLayout(this);
-    auto* form = new QFormLayout;
+    auto* form = form_;
 
     auto* database_row = new QHBoxLayout;
     database_->setObjectName(QStringLiteral("database_path"));
-    auto* browse_database = new QPushButton(tr("Choose…"), this);
-    connect(browse_database, &QPushButton::clicked, this, [this] {
+    connect(browse_database_, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Where the database is"), database_->text(), tr("SQLite databases (*.sqlite *.db)"),
             nullptr, QFileDialog::DontConfirmOverwrite);
@@ -45,18 +51,17 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
         }
     });
     database_row->addWidget(database_, 1);
-    database_row->addWidget(browse_database);
-    form->addRow(tr("Database"), database_row);
+    database_row->addWidget(browse_database_);
+    form->addRow(new QLabel(this), database_row);
 
     profile_->setObjectName(QStringLiteral("device_profile"));
-    profile_->addItem(tr("Built-in: default device"), kBuiltinDefaultProfile);
-    profile_->addItem(tr("Built-in: the paper's geometry"), kBuiltinPaperProfile);
-    profile_->addItem(tr("From a file"), kFileChoice);
+    // Worded in retranslate(), in this order.
+    profile_->addItem(QString(), kBuiltinDefaultProfile);
+    profile_->addItem(QString(), kBuiltinPaperProfile);
+    profile_->addItem(QString(), kFileChoice);
     auto* profile_row = new QHBoxLayout;
     profile_file_->setObjectName(QStringLiteral("device_profile_file"));
-    profile_file_->setPlaceholderText(tr("Device profile file (.json)"));
-    auto* browse_profile = new QPushButton(tr("Choose…"), this);
-    connect(browse_profile, &QPushButton::clicked, this, [this] {
+    connect(browse_profile_, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Device profile"), profile_file_->text(),
                                                           tr("Device profiles (*.json)"));
         if (!path.isEmpty()) {
@@ -66,8 +71,8 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
     });
     profile_row->addWidget(profile_);
     profile_row->addWidget(profile_file_, 1);
-    profile_row->addWidget(browse_profile);
-    form->addRow(tr("Device profile"), profile_row);
+    profile_row->addWidget(browse_profile_);
+    form->addRow(new QLabel(this), profile_row);
     if (is_builtin_profile(current.device_profile)) {
         profile_->setCurrentIndex(profile_->findData(current.device_profile));
     } else {
@@ -83,7 +88,7 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
         language_->addItem(language_name(language), language);
     }
     language_->setCurrentIndex(std::max(0, language_->findData(current.language)));
-    form->addRow(tr("Language"), language_);
+    form->addRow(new QLabel(this), language_);
     layout->addLayout(form);
 
     auto* buttons = new QHBoxLayout;
@@ -97,6 +102,32 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
     message_->setTextFormat(Qt::PlainText);
     layout->addWidget(message_);
     layout->addStretch(1);
+    retranslate();
+}
+
+void SettingsScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void SettingsScreen::retranslate() {
+    // The form's rows, top to bottom: database, device profile, language.
+    const std::array<QString, 3> row_labels{tr("Database"), tr("Device profile"), tr("Language")};
+    for (int row = 0; row < form_->rowCount() && row < static_cast<int>(row_labels.size()); ++row) {
+        if (auto* label = qobject_cast<QLabel*>(form_->itemAt(row, QFormLayout::LabelRole)->widget())) {
+            label->setText(row_labels[static_cast<std::size_t>(row)]);
+        }
+    }
+    browse_database_->setText(tr("Choose…"));
+    browse_profile_->setText(tr("Choose…"));
+    profile_->setItemText(profile_->findData(kBuiltinDefaultProfile), tr("Built-in: default device"));
+    profile_->setItemText(profile_->findData(kBuiltinPaperProfile), tr("Built-in: the paper's geometry"));
+    profile_->setItemText(profile_->findData(kFileChoice), tr("From a file"));
+    profile_file_->setPlaceholderText(tr("Device profile file (.json)"));
+    apply_->setText(tr("Apply"));
+    message_words_.reword();
 }
 
 QString SettingsScreen::chosen_profile_source() const {
@@ -127,31 +158,49 @@ QString SettingsScreen::check_database_path(const QString& path) const {
 }
 
 void SettingsScreen::show_message(const QString& message, bool problem) {
+    show_message(fixed_wording(message), problem);
+}
+
+void SettingsScreen::show_message(Wording message, bool problem) {
     message_->setStyleSheet(problem ? QStringLiteral("QLabel { color: #b3261e; }") : QString());
-    message_->setText(message);
+    message_words_.show(std::move(message));
 }
 
 bool SettingsScreen::apply() {
     const ConsoleSettings settings = edited();
     if (const QString problem = check_database_path(settings.database_path); !problem.isEmpty()) {
-        show_message(tr("Not applied: %1").arg(problem), true);
+        // The check is made again for the words, so that they follow the language.
+        show_message(
+            [this, path = settings.database_path, problem] {
+                const QString again = check_database_path(path);
+                return tr("Not applied: %1").arg(again.isEmpty() ? problem : again);
+            },
+            true);
         return false;
     }
     kinematics::DeviceProfile profile;
     try {
         profile = load_profile(settings.device_profile);
     } catch (const std::exception& error) {
-        show_message(tr("Not applied: the device profile cannot be used: %1")
-                         .arg(QString::fromStdString(error.what())),
-                     true);
+        show_message(
+            [why = QString::fromStdString(error.what())] {
+                return tr("Not applied: the device profile cannot be used: %1").arg(why);
+            },
+            true);
         return false;
     }
-    QString notice = tr("Applied. Device profile “%1”.").arg(QString::fromStdString(profile.name));
-    if (settings.language != current_.language) {
-        notice += QLatin1Char(' ') + tr("The language changes when the console is started again.");
-    }
+    const bool language_changed = settings.language != current_.language;
     current_ = settings;
-    show_message(notice, false);
+    // Worded after the switch too: the notice is read in the language just chosen.
+    show_message(
+        [name = QString::fromStdString(profile.name), language_changed] {
+            QString notice = tr("Applied. Device profile “%1”.").arg(name);
+            if (language_changed) {
+                notice += QLatin1Char(' ') + tr("The language was changed.");
+            }
+            return notice;
+        },
+        false);
     emit applied(settings, profile);
     return true;
 }

@@ -5,6 +5,8 @@
 
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/ui/console_settings.hpp"
+#include "talus/ui/translations.hpp"
+#include "talus/ui/wording.hpp"
 
 class QLabel;
 class QTabWidget;
@@ -39,11 +41,19 @@ class MainWindow : public QMainWindow {
     const kinematics::DeviceProfile& profile() const { return profile_; }
     const ConsoleSettings& settings() const { return settings_; }
     QLabel* banner() const { return banner_; }
+    /// The language the console speaks now ("en", "es"); Settings change it in the open window.
+    QString language() const { return translations_.language(); }
 
     /// Shows a problem (red) or a notice across the top of every screen; an empty text hides it.
     void show_banner(const QString& text, bool problem);
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the window itself (title, tab titles, status bar, banner) in the current language.
+    void retranslate();
+    void show_banner(Wording wording, bool problem);
     void use_profile(const kinematics::DeviceProfile& profile);
     /// Opens the database (creating its folder); the problem, or an empty string.
     QString open_database(const QString& path);
@@ -52,10 +62,13 @@ class MainWindow : public QMainWindow {
     void show_profile_in_status_bar();
 
     ConsoleSettings settings_;
+    // Before every widget, so that each is worded in the saved language from its constructor on.
+    InstalledTranslations translations_;
     kinematics::DeviceProfile profile_;
     QTabWidget* screens_;
     ClinicContext* clinic_;
     QLabel* banner_;
+    Wording banner_wording_;
     QLabel* profile_status_;
     PatientsScreen* patients_screen_;
     ComposerScreen* composer_screen_;

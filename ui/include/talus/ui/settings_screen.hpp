@@ -5,8 +5,10 @@
 
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/ui/console_settings.hpp"
+#include "talus/ui/wording.hpp"
 
 class QComboBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -24,6 +26,8 @@ class SettingsScreen : public QWidget {
     bool apply();
     /// A message in the screen's status line (red for a problem).
     void show_message(const QString& message, bool problem);
+    /// The same, worded again when the language changes.
+    void show_message(Wording message, bool problem);
 
     QLineEdit* database_edit() const { return database_; }
     QComboBox* profile_box() const { return profile_; }
@@ -35,7 +39,12 @@ class SettingsScreen : public QWidget {
   signals:
     void applied(const talus::ui::ConsoleSettings& settings, const talus::kinematics::DeviceProfile& profile);
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the screen in the current language.
+    void retranslate();
     QString chosen_profile_source() const;
     QString check_database_path(const QString& path) const;
 
@@ -45,7 +54,11 @@ class SettingsScreen : public QWidget {
     QLineEdit* profile_file_;
     QComboBox* language_;
     QPushButton* apply_;
+    QPushButton* browse_database_;
+    QPushButton* browse_profile_;
+    QFormLayout* form_;
     QLabel* message_;
+    WordedLabel message_words_;
 };
 
 }  // namespace talus::ui

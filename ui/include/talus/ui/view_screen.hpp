@@ -8,9 +8,13 @@
 
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/ui/timed_pose.hpp"
+#include "talus/ui/wording.hpp"
 
 class QDoubleSpinBox;
+class QFormLayout;
+class QGroupBox;
 class QLabel;
+class QPushButton;
 
 namespace talus::ui {
 
@@ -30,6 +34,8 @@ class ViewScreen : public QWidget {
 
     /// Loads a plan file and plays its trajectory; false (with the reason on screen) when it cannot.
     bool open_plan_file(const QString& path);
+    /// Shows, in red above the view, why something cannot be played back.
+    void show_title_problem(Wording wording);
 
     PlatformView* view() const { return view_; }
     QLabel* title() const { return title_; }
@@ -38,7 +44,12 @@ class ViewScreen : public QWidget {
     /// The hand controls, in psi, theta, phi order.
     QDoubleSpinBox* angle_box(int axis) const { return angle_boxes_[static_cast<std::size_t>(axis)]; }
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the screen in the current language.
+    void retranslate();
     QWidget* build_pose_controls();
     void show_pose(const Eigen::Vector3d& angles_deg);
     void set_pose_by_hand();
@@ -47,6 +58,12 @@ class ViewScreen : public QWidget {
     PosePlayback* playback_;
     PlaybackBar* bar_;
     QLabel* title_;
+    WordedLabel title_words_;
+    QPushButton* open_;
+    QGroupBox* pose_group_;
+    QFormLayout* pose_form_;
+    QPushButton* neutral_;
+    QLabel* hint_;
     std::array<QDoubleSpinBox*, 3> angle_boxes_{};
     kinematics::Mechanism mechanism_;
     bool showing_playback_ = false;

@@ -1,0 +1,43 @@
+#pragma once
+// Texts that depend on state (a status line, a verdict, a banner) are kept as the function that words them,
+// not as the words: when the language changes, the widget calls it again and the same state is said in
+// the new language. A text that came from elsewhere already worded (a library's error message, a name) is
+// kept as it is.
+#include <functional>
+#include <utility>
+
+#include <QLabel>
+#include <QString>
+
+namespace talus::ui {
+
+using Wording = std::function<QString()>;
+
+/// A text that reads the same in every language.
+inline Wording fixed_wording(QString text) {
+    return [text = std::move(text)] { return text; };
+}
+
+/// A label that shows a Wording and words it again on reword().
+class WordedLabel {
+  public:
+    explicit WordedLabel(QLabel* label = nullptr) : label_(label) {}
+
+    void show(Wording wording) {
+        wording_ = std::move(wording);
+        reword();
+    }
+    void clear() { show({}); }
+    void reword() const {
+        if (label_ != nullptr) {
+            label_->setText(wording_ ? wording_() : QString());
+        }
+    }
+    QLabel* label() const { return label_; }
+
+  private:
+    QLabel* label_;
+    Wording wording_;
+};
+
+}  // namespace talus::ui
