@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -89,7 +90,8 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     view_layout->addWidget(view_, 1);
     view_layout->addWidget(playback_bar_);
 
-    auto* editor_group = new QGroupBox(tr("Exercise"), this);
+    editor_group_ = new QGroupBox(this);
+    auto* editor_group = editor_group_;
     (new QVBoxLayout(editor_group))->addWidget(editor_);
 
     auto* top = new QSplitter(Qt::Horizontal, this);
@@ -139,7 +141,7 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
                 }
             });
     connect(checker_, &PlanChecker::checking, this, [this] {
-        status_->setText(tr("Checking every pose…"));
+        status_words_.show([] { return tr("Checking every pose…"); });
         update_buttons();
     });
     connect(checker_, &PlanChecker::checked, this, &ComposerScreen::show_check);
@@ -161,6 +163,54 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     reload_stored_plans();
     model_->set_plan(empty_plan());
     update_title();
+    retranslate();
+}
+
+void ComposerScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void ComposerScreen::retranslate() {
+    templates_->setToolTip(tr("Protocol templates shipped with the console"));
+    start_from_template_->setText(tr("Start from template"));
+    new_empty_plan_->setText(tr("New empty plan"));
+    open_file_->setText(tr("Open file…"));
+    save_file_->setText(tr("Save file…"));
+    stored_plans_->setToolTip(tr("Plans saved for this patient"));
+    open_stored_->setText(tr("Open"));
+    save_stored_->setText(tr("Save for patient"));
+    undo_button_->setText(tr("Undo"));
+    redo_button_->setText(tr("Redo"));
+    plan_name_label_->setText(tr("Plan name"));
+    rate_label_->setText(tr("Rate"));
+    glide_label_->setText(tr("Glide speed between exercises"));
+    warm_up_->setText(tr("Warm-up"));
+    exercises_group_->setTitle(tr("Exercises"));
+    add_->setText(tr("Add"));
+    duplicate_->setText(tr("Duplicate"));
+    remove_->setText(tr("Remove"));
+    up_->setText(tr("Up"));
+    down_->setText(tr("Down"));
+    editor_group_->setTitle(tr("Exercise"));
+    validation_group_->setTitle(tr("Whole session"));
+    apply_fix_->setText(tr("Apply suggested fix"));
+    use_for_run_->setText(tr("Use this plan for the run"));
+    // A template that cannot be read says so in the new language; the choice in the box stays.
+    const int chosen_template = templates_->currentIndex();
+    find_templates();
+    templates_->setCurrentIndex(chosen_template);
+    model_->retranslate();
+    const std::shared_ptr<const PlanCheck>& check = checker_->latest();
+    if (check && check->expanded()) {
+        show_check_on_timeline(*check);
+    } else if (check) {
+        request_check();  // why it cannot be expanded is worded by the check itself
+    }
+    status_words_.reword();
+    details_words_.reword();
 }
 
 QWidget* ComposerScreen::build_file_bar() {
@@ -168,17 +218,23 @@ QWidget* ComposerScreen::build_file_bar() {
     title_ = new QLabel(bar);
     title_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
     templates_ = new QComboBox(bar);
-    templates_->setToolTip(tr("Protocol templates shipped with the console"));
-    auto* start = new QPushButton(tr("Start from template"), bar);
-    auto* blank = new QPushButton(tr("New empty plan"), bar);
-    auto* open = new QPushButton(tr("Open file…"), bar);
-    auto* save = new QPushButton(tr("Save file…"), bar);
+    start_from_template_ = new QPushButton(bar);
+    new_empty_plan_ = new QPushButton(bar);
+    open_file_ = new QPushButton(bar);
+    save_file_ = new QPushButton(bar);
     stored_plans_ = new QComboBox(bar);
-    stored_plans_->setToolTip(tr("Plans saved for this patient"));
-    auto* open_stored = new QPushButton(tr("Open"), bar);
-    auto* save_stored = new QPushButton(tr("Save for patient"), bar);
-    auto* undo = new QPushButton(tr("Undo"), bar);
-    auto* redo = new QPushButton(tr("Redo"), bar);
+    open_stored_ = new QPushButton(bar);
+    save_stored_ = new QPushButton(bar);
+    undo_button_ = new QPushButton(bar);
+    redo_button_ = new QPushButton(bar);
+    auto* start = start_from_template_;
+    auto* blank = new_empty_plan_;
+    auto* open = open_file_;
+    auto* save = save_file_;
+    auto* open_stored = open_stored_;
+    auto* save_stored = save_stored_;
+    auto* undo = undo_button_;
+    auto* redo = redo_button_;
     undo->setShortcut(QKeySequence::Undo);
     redo->setShortcut(QKeySequence::Redo);
 
@@ -200,7 +256,7 @@ QWidget* ComposerScreen::build_file_bar() {
 
     auto report = [this](const QString& problem) {
         if (!problem.isEmpty()) {
-            status_->setText(problem);
+            status_words_.show(fixed_wording(problem));  // worded by the step that failed
         }
     };
     connect(start, &QPushButton::clicked, this,
@@ -254,7 +310,7 @@ QWidget* ComposerScreen::build_plan_settings() {
     transition_speed_->setRange(0.5, 60.0);
     transition_speed_->setSuffix(QStringLiteral("°/s"));
     transition_speed_->setKeyboardTracking(false);
-    warm_up_ = new QCheckBox(tr("Warm-up"), box);
+    warm_up_ = new QCheckBox(box);
     warm_up_repetitions_ = new QSpinBox(box);
     warm_up_repetitions_->setRange(1, 50);
     warm_up_repetitions_->setSuffix(tr(" reps"));
@@ -266,11 +322,14 @@ QWidget* ComposerScreen::build_plan_settings() {
 
     auto* layout = new QHBoxLayout(box);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(new QLabel(tr("Plan name"), box));
+    plan_name_label_ = new QLabel(box);
+    rate_label_ = new QLabel(box);
+    glide_label_ = new QLabel(box);
+    layout->addWidget(plan_name_label_);
     layout->addWidget(name_, 2);
-    layout->addWidget(new QLabel(tr("Rate"), box));
+    layout->addWidget(rate_label_);
     layout->addWidget(rate_);
-    layout->addWidget(new QLabel(tr("Glide speed between exercises"), box));
+    layout->addWidget(glide_label_);
     layout->addWidget(transition_speed_);
     layout->addWidget(warm_up_);
     layout->addWidget(warm_up_repetitions_);
@@ -291,16 +350,17 @@ QWidget* ComposerScreen::build_plan_settings() {
 }
 
 QWidget* ComposerScreen::build_exercise_list() {
-    auto* group = new QGroupBox(tr("Exercises"), this);
+    exercises_group_ = new QGroupBox(this);
+    auto* group = exercises_group_;
     list_ = new QListView(group);
     list_->setModel(model_);
     list_->setSelectionMode(QAbstractItemView::SingleSelection);
     list_->setWordWrap(true);
-    add_ = new QPushButton(tr("Add"), group);
-    duplicate_ = new QPushButton(tr("Duplicate"), group);
-    remove_ = new QPushButton(tr("Remove"), group);
-    up_ = new QPushButton(tr("Up"), group);
-    down_ = new QPushButton(tr("Down"), group);
+    add_ = new QPushButton(group);
+    duplicate_ = new QPushButton(group);
+    remove_ = new QPushButton(group);
+    up_ = new QPushButton(group);
+    down_ = new QPushButton(group);
     auto* buttons = new QHBoxLayout();
     for (QPushButton* button : {add_, duplicate_, remove_, up_, down_}) {
         buttons->addWidget(button);
@@ -321,18 +381,21 @@ QWidget* ComposerScreen::build_exercise_list() {
 }
 
 QWidget* ComposerScreen::build_validation_panel() {
-    auto* group = new QGroupBox(tr("Whole session"), this);
+    validation_group_ = new QGroupBox(this);
+    auto* group = validation_group_;
     status_ = new QLabel(group);
+    status_words_ = WordedLabel(status_);
     status_->setWordWrap(true);
     timeline_ = new SessionTimeline(group);
     details_ = new QLabel(group);
+    details_words_ = WordedLabel(details_);
     details_->setWordWrap(true);
     details_->setTextFormat(Qt::RichText);
     details_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     details_->setMinimumHeight(70);
-    apply_fix_ = new QPushButton(tr("Apply suggested fix"), group);
+    apply_fix_ = new QPushButton(group);
     apply_fix_->setEnabled(false);
-    use_for_run_ = new QPushButton(tr("Use this plan for the run"), group);
+    use_for_run_ = new QPushButton(group);
     use_for_run_->setEnabled(false);
     auto* buttons = new QHBoxLayout();
     buttons->addWidget(apply_fix_);
@@ -346,7 +409,7 @@ QWidget* ComposerScreen::build_validation_panel() {
     connect(apply_fix_, &QPushButton::clicked, this, &ComposerScreen::apply_selected_suggestion);
     connect(use_for_run_, &QPushButton::clicked, this, [this] {
         clinic_->set_run_plan(model_->plan(), std::nullopt);
-        status_->setText(tr("This plan is now the one the Run screen will play."));
+        status_words_.show([] { return tr("This plan is now the one the Run screen will play."); });
     });
     return group;
 }
@@ -410,8 +473,9 @@ void ComposerScreen::reload_stored_plans() {
                                    QVariant::fromValue<qlonglong>(stored.id));
         }
     } catch (const std::exception& error) {
-        status_->setText(
-            tr("The patient's plans cannot be read: %1").arg(QString::fromStdString(error.what())));
+        status_words_.show([why = QString::fromStdString(error.what())] {
+            return tr("The patient's plans cannot be read: %1").arg(why);
+        });
     }
 }
 
@@ -479,7 +543,7 @@ QString ComposerScreen::save_plan_file(const QString& path) {
     file_path_ = path;
     undo_->setClean();
     update_title();
-    status_->setText(tr("Saved to %1.").arg(path));
+    status_words_.show([path] { return tr("Saved to %1.").arg(path); });
     return {};
 }
 
@@ -495,7 +559,8 @@ QString ComposerScreen::save_to_database() {
         const sessions::StoredPlan stored = clinic_->store()->save_plan(plan, patient->id);
         reload_stored_plans();
         stored_plans_->setCurrentIndex(stored_plans_->findData(QVariant::fromValue<qlonglong>(stored.id)));
-        status_->setText(tr("Saved for %1.").arg(QString::fromStdString(patient->code)));
+        status_words_.show(
+            [code = QString::fromStdString(patient->code)] { return tr("Saved for %1.").arg(code); });
     } catch (const std::exception& error) {
         return tr("The plan was not saved: %1").arg(QString::fromStdString(error.what()));
     }
@@ -608,20 +673,54 @@ void ComposerScreen::request_check() {
 
 void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
     selected_violation_ = -1;
-    details_->clear();
+    details_words_.clear();
     apply_fix_->setEnabled(false);
     chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
     if (!check->expanded()) {
-        status_->setText(
-            QStringLiteral("<span style='color:#b00020'>%1</span>").arg(check->error.toHtmlEscaped()));
+        status_words_.show(fixed_wording(
+            QStringLiteral("<span style='color:#b00020'>%1</span>").arg(check->error.toHtmlEscaped())));
         timeline_->set_session(0.0, {}, {});
         chart_->clear_traces();
         update_buttons();
         emit plan_checked(false);
         return;
     }
+    show_check_on_timeline(*check);
+    chart_->set_commanded(check->time_s, check->lengths_m);
+    const double position = playback_->position_s();
+    try {
+        playback_->set_samples(check->poses);
+        playback_->seek(std::min(position, playback_->duration_s()));
+    } catch (const std::exception& error) {
+        status_words_.show([why = QString::fromStdString(error.what())] {
+            return tr("The 3D view cannot play this plan: %1").arg(why);
+        });
+    }
+    status_words_.show([check] {
+        const QString summary = tr("%1 long, %2 poses checked in %3 ms.")
+                                    .arg(clock_text(check->duration_s))
+                                    .arg(check->report.samples_checked)
+                                    .arg(check->elapsed_ms, 0, 'f', 0);
+        if (check->report.valid()) {
+            return QStringLiteral("<span style='color:#1b5e20'><b>%1</b></span> %2")
+                .arg(tr("Every pose is valid.").toHtmlEscaped(), summary.toHtmlEscaped());
+        }
+        return QStringLiteral("<span style='color:#b00020'><b>%1</b></span> %2")
+            .arg(tr("%n invalid stretch(es): click a red band to see why.", "",
+                    static_cast<int>(check->report.violations.size()))
+                     .toHtmlEscaped(),
+                 summary.toHtmlEscaped());
+    });
+    if (!check->report.valid()) {
+        select_violation(0);
+    }
+    update_buttons();
+    emit plan_checked(check->report.valid());
+}
+
+void ComposerScreen::show_check_on_timeline(const PlanCheck& check) {
     QVector<TimelineExercise> exercises;
-    for (const sessions::ExerciseSpan& span : check->exercise_spans) {
+    for (const sessions::ExerciseSpan& span : check.exercise_spans) {
         const auto index = static_cast<std::size_t>(span.exercise_index);
         const QString label = index < model_->plan().exercises.size()
                                   ? movement_label(model_->plan().exercises[index].movement)
@@ -630,38 +729,13 @@ void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
             {QStringLiteral("%1. %2").arg(span.exercise_index + 1).arg(label), span.start_s, span.end_s});
     }
     QVector<TimelineViolation> violations;
-    for (const sessions::Violation& violation : check->report.violations) {
+    for (const sessions::Violation& violation : check.report.violations) {
         violations.append({violation.start_s, violation.end_s,
                            QStringLiteral("%1: %2").arg(limit_label(violation.limit),
                                                         QString::fromStdString(violation.message))});
     }
-    timeline_->set_session(check->duration_s, exercises, violations);
-    chart_->set_commanded(check->time_s, check->lengths_m);
-    const double position = playback_->position_s();
-    try {
-        playback_->set_samples(check->poses);
-        playback_->seek(std::min(position, playback_->duration_s()));
-    } catch (const std::exception& error) {
-        status_->setText(
-            tr("The 3D view cannot play this plan: %1").arg(QString::fromStdString(error.what())));
-    }
-    const QString summary = tr("%1 long, %2 poses checked in %3 ms.")
-                                .arg(clock_text(check->duration_s))
-                                .arg(check->report.samples_checked)
-                                .arg(check->elapsed_ms, 0, 'f', 0);
-    if (check->report.valid()) {
-        status_->setText(QStringLiteral("<span style='color:#1b5e20'><b>%1</b></span> %2")
-                             .arg(tr("Every pose is valid.").toHtmlEscaped(), summary.toHtmlEscaped()));
-    } else {
-        status_->setText(QStringLiteral("<span style='color:#b00020'><b>%1</b></span> %2")
-                             .arg(tr("%n invalid stretch(es): click a red band to see why.", "",
-                                     static_cast<int>(check->report.violations.size()))
-                                      .toHtmlEscaped(),
-                                  summary.toHtmlEscaped()));
-        select_violation(0);
-    }
-    update_buttons();
-    emit plan_checked(check->report.valid());
+    // The same duration and bands: the selected band and the playback cursor stay where they are.
+    timeline_->set_session(check.duration_s, exercises, violations);
 }
 
 void ComposerScreen::select_violation(int index) {
@@ -672,7 +746,9 @@ void ComposerScreen::select_violation(int index) {
     selected_violation_ = index;
     timeline_->set_selected_violation(index);
     const sessions::Violation& violation = check->report.violations[static_cast<std::size_t>(index)];
-    details_->setText(talus::ui::violation_details(violation));
+    details_words_.show([check, index] {
+        return talus::ui::violation_details(check->report.violations[static_cast<std::size_t>(index)]);
+    });
     apply_fix_->setEnabled(violation.suggestion.has_value() &&
                            check->generation == checker_->newest_generation());
     playback_->seek(violation.start_s);
@@ -697,8 +773,9 @@ void ComposerScreen::apply_selected_suggestion() {
             model_, fixed, tr("Apply fix: %1").arg(QString::fromStdString(violation.suggestion->text))));
         select_row(row);
     } catch (const std::exception& error) {
-        details_->setText(
-            tr("The suggested fix cannot be applied: %1").arg(QString::fromStdString(error.what())));
+        details_words_.show([why = QString::fromStdString(error.what())] {
+            return tr("The suggested fix cannot be applied: %1").arg(why);
+        });
     }
 }
 

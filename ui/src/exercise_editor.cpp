@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -53,8 +54,8 @@ int profile_index(sessions::MotionProfile profile) {
 
 ExerciseEditor::ExerciseEditor(QWidget* parent) : QWidget(parent) {
     movement_ = new QComboBox(this);
-    for (sessions::Movement movement : kMovements) {
-        movement_->addItem(movement_label(movement));
+    for (std::size_t i = 0; i < kMovements.size(); ++i) {
+        movement_->addItem(QString());  // worded in retranslate(), in kMovements' order
     }
     pages_ = new QStackedWidget(this);
     pages_->addWidget(build_single_axis_page());
@@ -62,30 +63,28 @@ ExerciseEditor::ExerciseEditor(QWidget* parent) : QWidget(parent) {
     pages_->addWidget(build_keyframes_page());
 
     speed_ = degree_box(this, 0.5, 120.0, QStringLiteral("°/s"));
-    speed_label_ = new QLabel(tr("Peak speed"), this);
+    speed_label_ = new QLabel(this);
     repetitions_ = new QSpinBox(this);
     repetitions_->setRange(1, 500);
     repetitions_->setKeyboardTracking(false);
     hold_ = degree_box(this, 0.0, 120.0, QStringLiteral(" s"));
     rest_ = degree_box(this, 0.0, 600.0, QStringLiteral(" s"));
     profile_ = new QComboBox(this);
-    for (sessions::MotionProfile profile : kProfiles) {
-        profile_->addItem(profile_label(profile));
+    for (std::size_t i = 0; i < kProfiles.size(); ++i) {
+        profile_->addItem(QString());  // worded in retranslate(), in kProfiles' order
     }
     acceleration_ = degree_box(this, 1.0, 1000.0, QStringLiteral("°/s²"));
     notes_ = new QLineEdit(this);
-    notes_->setPlaceholderText(tr("What the patient should feel, cues, ..."));
 
-    auto* form = new QFormLayout();
-    form->addRow(tr("Movement"), movement_);
+    form_ = new QFormLayout();
+    auto* form = form_;
+    form->addRow(new QLabel(this), movement_);
     form->addRow(pages_);
     form->addRow(speed_label_, speed_);
-    form->addRow(tr("Repetitions"), repetitions_);
-    form->addRow(tr("Hold at each end"), hold_);
-    form->addRow(tr("Rest afterwards"), rest_);
-    form->addRow(tr("Motion"), profile_);
-    form->addRow(tr("Acceleration"), acceleration_);
-    form->addRow(tr("Notes"), notes_);
+    for (QWidget* field :
+         std::initializer_list<QWidget*>{repetitions_, hold_, rest_, profile_, acceleration_, notes_}) {
+        form->addRow(new QLabel(this), field);  // worded in retranslate()
+    }
     (new QVBoxLayout(this))->addLayout(form);
 
     connect(movement_, &QComboBox::currentIndexChanged, this, &ExerciseEditor::change_movement);
@@ -146,6 +145,68 @@ ExerciseEditor::ExerciseEditor(QWidget* parent) : QWidget(parent) {
         }
     });
     set_exercise({});
+    retranslate();
+}
+
+void ExerciseEditor::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void ExerciseEditor::retranslate() {
+    // setItemText keeps each box's current index and sends no signal: the exercise is not edited.
+    for (std::size_t i = 0; i < kMovements.size(); ++i) {
+        movement_->setItemText(static_cast<int>(i), movement_label(kMovements[i]));
+    }
+    for (std::size_t i = 0; i < kProfiles.size(); ++i) {
+        profile_->setItemText(static_cast<int>(i), profile_label(kProfiles[i]));
+    }
+    const auto name_row = [](QFormLayout* form, QWidget* field, const QString& text) {
+        if (auto* label = qobject_cast<QLabel*>(form->labelForField(field))) {
+            label->setText(text);
+        }
+    };
+    name_row(form_, movement_, tr("Movement"));
+    speed_label_->setText(tr("Peak speed"));
+    name_row(form_, repetitions_, tr("Repetitions"));
+    name_row(form_, hold_, tr("Hold at each end"));
+    name_row(form_, rest_, tr("Rest afterwards"));
+    name_row(form_, profile_, tr("Motion"));
+    name_row(form_, acceleration_, tr("Acceleration"));
+    name_row(form_, notes_, tr("Notes"));
+    notes_->setPlaceholderText(tr("What the patient should feel, cues, ..."));
+    // The rows of the pages hold layouts, not widgets: their labels are found by row.
+    const auto name_row_at = [](QFormLayout* form, int row, const QString& text) {
+        if (QLayoutItem* item = form->itemAt(row, QFormLayout::LabelRole)) {
+            if (auto* label = qobject_cast<QLabel*>(item->widget())) {
+                label->setText(text);
+            }
+        }
+    };
+    name_row_at(single_axis_form_, 0, tr("From"));
+    name_row_at(single_axis_form_, 1, tr("To"));
+    name_row_at(circumduction_form_, 0, tr("Dorsiflexion (+) / plantarflexion (−)"));
+    name_row_at(circumduction_form_, 1, tr("Eversion (+) / inversion (−)"));
+    for (QLabel* to : range_to_labels_) {
+        to->setText(tr("to"));
+    }
+    keyframes_->setHorizontalHeaderLabels(
+        {tr("Abduction (°)"), tr("Dorsiflexion (°)"), tr("Eversion (°)"), tr("Time (s)")});
+    add_keyframe_->setText(tr("Add pose"));
+    remove_keyframe_->setText(tr("Remove pose"));
+    // A cell marked as not a number says so in the new language.
+    for (int row = 0; row < keyframes_->rowCount(); ++row) {
+        for (int column = 0; column < keyframes_->columnCount(); ++column) {
+            QTableWidgetItem* item = keyframes_->item(row, column);
+            if (item != nullptr && !item->toolTip().isEmpty()) {
+                const QSignalBlocker quiet(keyframes_);
+                item->setToolTip(tr("Not a number"));
+            }
+        }
+    }
+    show_range_words();
 }
 
 QWidget* ExerciseEditor::build_single_axis_page() {
@@ -155,6 +216,7 @@ QWidget* ExerciseEditor::build_single_axis_page() {
     from_words_ = new QLabel(page);
     to_words_ = new QLabel(page);
     auto* form = new QFormLayout(page);
+    single_axis_form_ = form;
     form->setContentsMargins(0, 0, 0, 0);
     auto row = [](QDoubleSpinBox* box, QLabel* words) {
         auto* line = new QHBoxLayout();
@@ -162,8 +224,8 @@ QWidget* ExerciseEditor::build_single_axis_page() {
         line->addWidget(words, 1);
         return line;
     };
-    form->addRow(tr("From"), row(from_, from_words_));
-    form->addRow(tr("To"), row(to_, to_words_));
+    form->addRow(new QLabel(page), row(from_, from_words_));  // worded in retranslate()
+    form->addRow(new QLabel(page), row(to_, to_words_));
     return page;
 }
 
@@ -174,28 +236,29 @@ QWidget* ExerciseEditor::build_circumduction_page() {
     eversion_from_ = degree_box(page, -90.0, 90.0);
     eversion_to_ = degree_box(page, -90.0, 90.0);
     auto* form = new QFormLayout(page);
+    circumduction_form_ = form;
     form->setContentsMargins(0, 0, 0, 0);
-    auto pair = [page](QDoubleSpinBox* from, QDoubleSpinBox* to) {
+    auto pair = [](QDoubleSpinBox* from, QLabel* to_label, QDoubleSpinBox* to) {
         auto* line = new QHBoxLayout();
         line->addWidget(from);
-        line->addWidget(new QLabel(tr("to"), page));
+        line->addWidget(to_label);
         line->addWidget(to);
         return line;
     };
-    form->addRow(tr("Dorsiflexion (+) / plantarflexion (−)"), pair(dorsiflexion_from_, dorsiflexion_to_));
-    form->addRow(tr("Eversion (+) / inversion (−)"), pair(eversion_from_, eversion_to_));
+    range_to_labels_ = {new QLabel(page), new QLabel(page)};
+    // Worded in retranslate(): dorsiflexion / plantarflexion, then eversion / inversion.
+    form->addRow(new QLabel(page), pair(dorsiflexion_from_, range_to_labels_[0], dorsiflexion_to_));
+    form->addRow(new QLabel(page), pair(eversion_from_, range_to_labels_[1], eversion_to_));
     return page;
 }
 
 QWidget* ExerciseEditor::build_keyframes_page() {
     auto* page = new QWidget(this);
     keyframes_ = new QTableWidget(0, 4, page);
-    keyframes_->setHorizontalHeaderLabels(
-        {tr("Abduction (°)"), tr("Dorsiflexion (°)"), tr("Eversion (°)"), tr("Time (s)")});
     keyframes_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     keyframes_->setMaximumHeight(140);
-    add_keyframe_ = new QPushButton(tr("Add pose"), page);
-    remove_keyframe_ = new QPushButton(tr("Remove pose"), page);
+    add_keyframe_ = new QPushButton(page);
+    remove_keyframe_ = new QPushButton(page);
     auto* buttons = new QHBoxLayout();
     buttons->addWidget(add_keyframe_);
     buttons->addWidget(remove_keyframe_);

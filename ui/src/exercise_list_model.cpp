@@ -15,6 +15,12 @@ void ExerciseListModel::set_plan(sessions::SessionPlan plan) {
     emit plan_changed();
 }
 
+void ExerciseListModel::retranslate() {
+    if (exercise_count() > 0) {
+        emit dataChanged(index(0), index(exercise_count() - 1), {Qt::DisplayRole, Qt::ToolTipRole});
+    }
+}
+
 void ExerciseListModel::insert_exercise(int row, sessions::Exercise exercise) {
     row = std::clamp(row, 0, exercise_count());
     beginInsertRows({}, row, row);

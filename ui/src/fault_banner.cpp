@@ -1,5 +1,6 @@
 #include "talus/ui/fault_banner.hpp"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -12,13 +13,26 @@ FaultBanner::FaultBanner(QWidget* parent) : QFrame(parent) {
     message_ = new QLabel(this);
     message_->setWordWrap(true);
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    dismiss_ = new QPushButton(tr("Dismiss"), this);
+    dismiss_ = new QPushButton(this);
     dismiss_->setFocusPolicy(Qt::NoFocus);
     auto* layout = new QHBoxLayout(this);
     layout->addWidget(message_, 1);
     layout->addWidget(dismiss_, 0, Qt::AlignTop);
     connect(dismiss_, &QPushButton::clicked, this, &QWidget::hide);
     hide();
+    retranslate();
+}
+
+void FaultBanner::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QFrame::changeEvent(event);
+}
+
+void FaultBanner::retranslate() {
+    dismiss_->setText(tr("Dismiss"));
+    show_message();
 }
 
 void FaultBanner::set_colours(const QColor& background, const QColor& border) {
@@ -27,17 +41,41 @@ void FaultBanner::set_colours(const QColor& background, const QColor& border) {
                       .arg(background.name(), border.name()));
 }
 
-void FaultBanner::show_fault(const QString& what_happened, const QString& what_was_kept) {
+void FaultBanner::show_fault(Wording what_happened, Wording what_was_kept) {
     set_colours(QColor(0xfd, 0xe0, 0xdc), QColor(0xc6, 0x28, 0x28));
-    message_->setText(
-        QStringLiteral("<b>%1</b><br>%2").arg(what_happened.toHtmlEscaped(), what_was_kept.toHtmlEscaped()));
+    fault_ = true;
+    what_happened_ = std::move(what_happened);
+    what_was_kept_ = std::move(what_was_kept);
+    show_message();
     show();
 }
 
-void FaultBanner::show_notice(const QString& message) {
+void FaultBanner::show_notice(Wording message) {
     set_colours(QColor(0xff, 0xf4, 0xce), QColor(0xc9, 0x9a, 0x06));
-    message_->setText(message.toHtmlEscaped());
+    fault_ = false;
+    what_happened_ = std::move(message);
+    what_was_kept_ = {};
+    show_message();
     show();
+}
+
+void FaultBanner::show_fault(const QString& what_happened, const QString& what_was_kept) {
+    show_fault(fixed_wording(what_happened), fixed_wording(what_was_kept));
+}
+
+void FaultBanner::show_notice(const QString& message) {
+    show_notice(fixed_wording(message));
+}
+
+void FaultBanner::show_message() {
+    const QString happened = what_happened_ ? what_happened_() : QString();
+    if (fault_) {
+        const QString kept = what_was_kept_ ? what_was_kept_() : QString();
+        message_->setText(
+            QStringLiteral("<b>%1</b><br>%2").arg(happened.toHtmlEscaped(), kept.toHtmlEscaped()));
+    } else {
+        message_->setText(happened.toHtmlEscaped());
+    }
 }
 
 QString FaultBanner::text() const {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QChart>
+#include <QEvent>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QPen>
@@ -50,9 +51,8 @@ QList<QPointF> thinned(std::span<const double> time_s, std::span<const kinematic
     return points;
 }
 
-QLineSeries* make_series(QChart* chart, const QString& name, const QPen& pen) {
+QLineSeries* make_series(QChart* chart, const QPen& pen) {
     auto* series = new QLineSeries(chart);
-    series->setName(name);
     series->setPen(pen);
     series->setUseOpenGL(false);
     chart->addSeries(series);
@@ -67,21 +67,19 @@ LegLengthChart::LegLengthChart(QWidget* parent) : QChartView(parent) {
     chart->legend()->setAlignment(Qt::AlignBottom);
     chart->setAnimationOptions(QChart::NoAnimation);
     for (int leg = 0; leg < 3; ++leg) {
-        commanded_[leg] = make_series(chart, tr("leg %1").arg(leg + 1), QPen(kLegColours[leg], 2));
+        commanded_[leg] = make_series(chart, QPen(kLegColours[leg], 2));
     }
     for (int leg = 0; leg < 3; ++leg) {
         QPen pen(kLegColours[leg].darker(160), 1.5, Qt::DotLine);
-        measured_[leg] = make_series(chart, tr("measured (dotted)"), pen);
+        measured_[leg] = make_series(chart, pen);
     }
     const QPen limit_pen(QColor(0xc6, 0x28, 0x28), 1.5, Qt::DashLine);
-    stroke_min_line_ = make_series(chart, tr("stroke limits"), limit_pen);
-    stroke_max_line_ = make_series(chart, QString(), limit_pen);
+    stroke_min_line_ = make_series(chart, limit_pen);
+    stroke_max_line_ = make_series(chart, limit_pen);
 
     time_axis_ = new QValueAxis(chart);
-    time_axis_->setTitleText(tr("time (s)"));
     time_axis_->setLabelFormat(QStringLiteral("%.0f"));
     length_axis_ = new QValueAxis(chart);
-    length_axis_->setTitleText(tr("leg length (mm)"));
     length_axis_->setLabelFormat(QStringLiteral("%.0f"));
     chart->addAxis(time_axis_, Qt::AlignBottom);
     chart->addAxis(length_axis_, Qt::AlignLeft);
@@ -99,6 +97,24 @@ LegLengthChart::LegLengthChart(QWidget* parent) : QChartView(parent) {
     setMinimumHeight(180);
     setMinimumWidth(420);  // beside a 3D view a splitter would squeeze the plot to a sliver
     update_time_axis(0.0, 1.0);
+    retranslate();
+}
+
+void LegLengthChart::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QChartView::changeEvent(event);
+}
+
+void LegLengthChart::retranslate() {
+    for (int leg = 0; leg < 3; ++leg) {
+        commanded_[leg]->setName(tr("leg %1").arg(leg + 1));
+        measured_[leg]->setName(tr("measured (dotted)"));
+    }
+    stroke_min_line_->setName(tr("stroke limits"));  // the second limit line has no legend entry of its own
+    time_axis_->setTitleText(tr("time (s)"));
+    length_axis_->setTitleText(tr("leg length (mm)"));
 }
 
 void LegLengthChart::set_stroke_limits(double stroke_min_m, double stroke_max_m) {

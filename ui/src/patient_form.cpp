@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QDate>
+#include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -18,38 +19,61 @@ constexpr int kUnknownBirthYear = 1899;  // the spin box's minimum, shown as "un
 
 PatientForm::PatientForm(QWidget* parent) : QWidget(parent) {
     code_ = new QLineEdit(this);
-    code_->setPlaceholderText(tr("e.g. LIM-0042 (no real names here)"));
     // A pseudonymous code: letters, digits and dashes, so it can be typed on any keyboard and in a file name.
     code_->setValidator(
         new QRegularExpressionValidator(QRegularExpression(QStringLiteral("[A-Za-z0-9_-]{0,32}")), code_));
     name_ = new QLineEdit(this);
     birth_year_ = new QSpinBox(this);
     birth_year_->setRange(kUnknownBirthYear, QDate::currentDate().year());
-    birth_year_->setSpecialValueText(tr("unknown"));
     sport_ = new QLineEdit(this);
     side_ = new QComboBox(this);
-    side_->addItem(tr("not recorded"));
-    side_->addItem(tr("left"), QStringLiteral("left"));
-    side_->addItem(tr("right"), QStringLiteral("right"));
+    // Worded in retranslate(), in this order: not recorded, left, right.
+    side_->addItem(QString());
+    side_->addItem(QString(), QStringLiteral("left"));
+    side_->addItem(QString(), QStringLiteral("right"));
     notes_ = new QPlainTextEdit(this);
     notes_->setMaximumHeight(70);
-    save_ = new QPushButton(tr("Save patient"), this);
+    save_ = new QPushButton(this);
     problem_ = new QLabel(this);
     problem_->setStyleSheet(QStringLiteral("color: #b00020;"));
     problem_->setWordWrap(true);
     problem_->hide();
 
-    auto* layout = new QFormLayout(this);
-    layout->addRow(tr("Code"), code_);
-    layout->addRow(tr("Name"), name_);
-    layout->addRow(tr("Year of birth"), birth_year_);
-    layout->addRow(tr("Sport"), sport_);
-    layout->addRow(tr("Injured side"), side_);
-    layout->addRow(tr("Notes"), notes_);
-    layout->addRow(problem_);
-    layout->addRow(save_);
+    layout_ = new QFormLayout(this);
+    for (QWidget* field : std::initializer_list<QWidget*>{code_, name_, birth_year_, sport_, side_, notes_}) {
+        layout_->addRow(new QLabel(this), field);  // worded in retranslate()
+    }
+    layout_->addRow(problem_);
+    layout_->addRow(save_);
     connect(save_, &QPushButton::clicked, this, &PatientForm::save_requested);
     set_patient(std::nullopt);
+    retranslate();
+}
+
+void PatientForm::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void PatientForm::retranslate() {
+    const std::pair<QWidget*, QString> rows[] = {
+        {code_, tr("Code")},   {name_, tr("Name")},         {birth_year_, tr("Year of birth")},
+        {sport_, tr("Sport")}, {side_, tr("Injured side")}, {notes_, tr("Notes")},
+    };
+    for (const auto& [field, text] : rows) {
+        if (auto* label = qobject_cast<QLabel*>(layout_->labelForField(field))) {
+            label->setText(text);
+        }
+    }
+    code_->setPlaceholderText(tr("e.g. LIM-0042 (no real names here)"));
+    birth_year_->setSpecialValueText(tr("unknown"));
+    side_->setItemText(0, tr("not recorded"));
+    side_->setItemText(side_->findData(QStringLiteral("left")), tr("left"));
+    side_->setItemText(side_->findData(QStringLiteral("right")), tr("right"));
+    save_->setText(patient_ ? tr("Save changes") : tr("Add patient"));
+    show_problem_words();
 }
 
 void PatientForm::set_patient(const std::optional<sessions::Patient>& patient) {
@@ -65,7 +89,7 @@ void PatientForm::set_patient(const std::optional<sessions::Patient>& patient) {
     side_->setCurrentIndex(side_index);
     notes_->setPlainText(patient ? QString::fromStdString(patient->notes) : QString());
     save_->setText(patient ? tr("Save changes") : tr("Add patient"));
-    show_problem({});
+    show_problem(Wording());
 }
 
 PatientForm::Entry PatientForm::entry() const {
@@ -88,8 +112,18 @@ PatientForm::Entry PatientForm::entry() const {
 }
 
 void PatientForm::show_problem(const QString& problem) {
-    problem_->setText(problem);
-    problem_->setVisible(!problem.isEmpty());
+    show_problem(problem.isEmpty() ? Wording() : fixed_wording(problem));
+}
+
+void PatientForm::show_problem(Wording problem) {
+    problem_words_ = std::move(problem);
+    show_problem_words();
+}
+
+void PatientForm::show_problem_words() {
+    const QString text = problem_words_ ? problem_words_() : QString();
+    problem_->setText(text);
+    problem_->setVisible(!text.isEmpty());
 }
 
 }  // namespace talus::ui

@@ -10,6 +10,14 @@ void PatientTableModel::set_patients(std::vector<sessions::Patient> patients) {
     endResetModel();
 }
 
+void PatientTableModel::retranslate() {
+    emit headerDataChanged(Qt::Horizontal, 0, kColumnCount - 1);
+    if (rowCount() > 0) {
+        emit dataChanged(index(0, kInjuredSide), index(rowCount() - 1, kInjuredSide),
+                         {Qt::DisplayRole, Qt::ToolTipRole});
+    }
+}
+
 int PatientTableModel::row_of(std::int64_t patient_id) const {
     for (std::size_t row = 0; row < patients_.size(); ++row) {
         if (patients_[row].id == patient_id) {

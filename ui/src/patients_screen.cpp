@@ -3,6 +3,7 @@
 #include <exception>
 
 #include <QDateTime>
+#include <QEvent>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -34,7 +35,6 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     filter_->setSortCaseSensitivity(Qt::CaseInsensitive);
 
     search_ = new QLineEdit(this);
-    search_->setPlaceholderText(tr("Search by code, name or sport"));
     search_->setClearButtonEnabled(true);
     list_ = new QTableView(this);
     list_->setModel(filter_);
@@ -45,7 +45,7 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     list_->sortByColumn(PatientTableModel::kCode, Qt::AscendingOrder);
     list_->verticalHeader()->hide();
     list_->horizontalHeader()->setStretchLastSection(true);
-    new_patient_ = new QPushButton(tr("New patient"), this);
+    new_patient_ = new QPushButton(this);
 
     auto* left = new QWidget(this);
     auto* left_layout = new QVBoxLayout(left);
@@ -55,33 +55,33 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
 
     heading_ = new QLabel(this);
     heading_->setStyleSheet(QStringLiteral("font-size: 15pt; font-weight: bold;"));
+    heading_words_ = WordedLabel(heading_);
     status_ = new QLabel(this);
+    status_words_ = WordedLabel(status_);
     status_->setWordWrap(true);
     form_ = new PatientForm(this);
     assessments_ = new RomAssessmentEditor(this);
     runs_ = new QTableWidget(0, 4, this);
-    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Plan"), tr("Outcome"), tr("Samples")});
     runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     runs_->verticalHeader()->hide();
     runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    runs_->setToolTip(tr("Double-click a run to replay it"));
 
     auto* details = new QWidget(this);
     auto* details_layout = new QVBoxLayout(details);
-    auto* form_group = new QGroupBox(tr("Patient"), details);
-    (new QVBoxLayout(form_group))->addWidget(form_);
-    auto* rom_group = new QGroupBox(tr("Range-of-motion assessment"), details);
-    (new QVBoxLayout(rom_group))->addWidget(assessments_);
-    auto* runs_group = new QGroupBox(tr("Runs"), details);
-    (new QVBoxLayout(runs_group))->addWidget(runs_);
+    form_group_ = new QGroupBox(details);
+    (new QVBoxLayout(form_group_))->addWidget(form_);
+    rom_group_ = new QGroupBox(details);
+    (new QVBoxLayout(rom_group_))->addWidget(assessments_);
+    runs_group_ = new QGroupBox(details);
+    (new QVBoxLayout(runs_group_))->addWidget(runs_);
     details_layout->addWidget(heading_);
     details_layout->addWidget(status_);
     auto* columns = new QHBoxLayout();
-    columns->addWidget(form_group, 1);
-    columns->addWidget(rom_group, 1);
+    columns->addWidget(form_group_, 1);
+    columns->addWidget(rom_group_, 1);
     details_layout->addLayout(columns);
-    details_layout->addWidget(runs_group, 1);
+    details_layout->addWidget(runs_group_, 1);
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(details);
     scroll->setWidgetResizable(true);
@@ -116,27 +116,59 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     connect(clinic_, &ClinicContext::assessments_changed, this, &PatientsScreen::show_current_patient);
     reload_patients();
     show_current_patient();
+    retranslate();
+}
+
+void PatientsScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void PatientsScreen::retranslate() {
+    search_->setPlaceholderText(tr("Search by code, name or sport"));
+    new_patient_->setText(tr("New patient"));
+    model_->retranslate();
+    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Plan"), tr("Outcome"), tr("Samples")});
+    runs_->setToolTip(tr("Double-click a run to replay it"));
+    // The outcome column: each row keeps its outcome, so that it can be named again.
+    for (int row = 0; row < runs_->rowCount(); ++row) {
+        if (QTableWidgetItem* outcome = runs_->item(row, 2)) {
+            const QVariant stored = outcome->data(Qt::UserRole);
+            outcome->setText(outcome_label(
+                stored.isValid() ? std::optional(static_cast<sessions::RunOutcome>(stored.toInt()))
+                                 : std::nullopt));
+        }
+    }
+    form_group_->setTitle(tr("Patient"));
+    rom_group_->setTitle(tr("Range-of-motion assessment"));
+    runs_group_->setTitle(tr("Runs"));
+    heading_words_.reword();
+    status_words_.reword();
 }
 
 void PatientsScreen::select_row(int row) {
     list_->setCurrentIndex(filter_->index(row, 0));
 }
 
-void PatientsScreen::report(const QString& message, bool problem) {
+void PatientsScreen::report(Wording message, bool problem) {
     status_->setStyleSheet(problem ? QStringLiteral("color: #b00020;") : QStringLiteral("color: #1b5e20;"));
-    status_->setText(message);
+    status_words_.show(std::move(message));
 }
 
 void PatientsScreen::reload_patients() {
     if (clinic_->store() == nullptr) {
         model_->set_patients({});
-        report(tr("No database is open: choose one in Settings."), true);
+        report([] { return tr("No database is open: choose one in Settings."); }, true);
         return;
     }
     try {
         model_->set_patients(clinic_->store()->patients());
     } catch (const std::exception& error) {
-        report(tr("The patients cannot be read: %1").arg(QString::fromStdString(error.what())), true);
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The patients cannot be read: %1").arg(why); },
+               true);
         return;
     }
     if (clinic_->patient()) {
@@ -154,9 +186,14 @@ void PatientsScreen::show_current_patient() {
     form_->set_patient(patient);
     assessments_->setEnabled(patient.has_value());
     runs_->setEnabled(patient.has_value());
-    heading_->setText(patient ? tr("%1 %2").arg(QString::fromStdString(patient->code),
-                                                QString::fromStdString(patient->name))
-                              : tr("New patient"));
+    if (patient) {
+        heading_words_.show(
+            [code = QString::fromStdString(patient->code), name = QString::fromStdString(patient->name)] {
+                return tr("%1 %2").arg(code, name);
+            });
+    } else {
+        heading_words_.show([] { return tr("New patient"); });
+    }
     if (!patient) {
         assessments_->set_assessments({});
         runs_->setRowCount(0);
@@ -165,7 +202,9 @@ void PatientsScreen::show_current_patient() {
     try {
         assessments_->set_assessments(clinic_->store()->assessments(patient->id));
     } catch (const std::exception& error) {
-        report(tr("The assessments cannot be read: %1").arg(QString::fromStdString(error.what())), true);
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The assessments cannot be read: %1").arg(why); },
+               true);
     }
     reload_runs();
 }
@@ -180,7 +219,9 @@ void PatientsScreen::reload_runs() {
     try {
         runs = clinic_->store()->runs(patient->id);
     } catch (const std::exception& error) {
-        report(tr("The runs cannot be read: %1").arg(QString::fromStdString(error.what())), true);
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The runs cannot be read: %1").arg(why); },
+               true);
         return;
     }
     runs_->setRowCount(static_cast<int>(runs.size()));
@@ -191,19 +232,24 @@ void PatientsScreen::reload_runs() {
         started->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(run.id));
         runs_->setItem(row, 0, started);
         runs_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(run.plan_name)));
-        runs_->setItem(row, 2, new QTableWidgetItem(outcome_label(run.outcome)));
+        auto* outcome = new QTableWidgetItem(outcome_label(run.outcome));
+        if (run.outcome) {
+            outcome->setData(Qt::UserRole, static_cast<int>(*run.outcome));  // named again by retranslate()
+        }
+        runs_->setItem(row, 2, outcome);
         runs_->setItem(row, 3, new QTableWidgetItem(QString::number(run.sample_count)));
     }
 }
 
 void PatientsScreen::save_patient() {
     if (clinic_->store() == nullptr) {
-        form_->show_problem(tr("No database is open: choose one in Settings."));
+        form_->show_problem([] { return tr("No database is open: choose one in Settings."); });
         return;
     }
     const PatientForm::Entry entry = form_->entry();
     if (!entry.problem.isEmpty()) {
-        form_->show_problem(entry.problem);
+        // Checked again when worded again, so that it follows the language.
+        form_->show_problem([this] { return form_->entry().problem; });
         return;
     }
     try {
@@ -218,14 +264,15 @@ void PatientsScreen::save_patient() {
             clinic_->store()->update_patient(changed);
             clinic_->notify_patients_changed();
             show_current_patient();
-            report(tr("Saved %1.").arg(QString::fromStdString(changed.code)), false);
+            report([code = QString::fromStdString(changed.code)] { return tr("Saved %1.").arg(code); },
+                   false);
         } else {
             const sessions::Patient added = clinic_->store()->add_patient(entry.fields);
             clinic_->notify_patients_changed();
             search_->clear();
             clinic_->select_patient(added.id);
             reload_patients();
-            report(tr("Added %1.").arg(QString::fromStdString(added.code)), false);
+            report([code = QString::fromStdString(added.code)] { return tr("Added %1.").arg(code); }, false);
         }
     } catch (const std::exception& error) {
         form_->show_problem(QString::fromStdString(error.what()));
@@ -241,13 +288,17 @@ void PatientsScreen::record_assessment() {
         clinic_->store()->add_assessment(patient->id, assessments_->range(),
                                          assessments_->notes().toStdString());
     } catch (const std::exception& error) {
-        report(tr("The assessment was not recorded: %1").arg(QString::fromStdString(error.what())), true);
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The assessment was not recorded: %1").arg(why); },
+               true);
         return;
     }
     clinic_->notify_assessments_changed();
-    report(tr("Assessment recorded: plans for %1 are now checked against it.")
-               .arg(QString::fromStdString(patient->code)),
-           false);
+    report(
+        [code = QString::fromStdString(patient->code)] {
+            return tr("Assessment recorded: plans for %1 are now checked against it.").arg(code);
+        },
+        false);
 }
 
 }  // namespace talus::ui

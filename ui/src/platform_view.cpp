@@ -1,5 +1,6 @@
 #include "talus/ui/platform_view.hpp"
 
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -56,11 +57,8 @@ PlatformView::PlatformView(QWidget* parent) : QWidget(parent) {
         scene_ = std::make_unique<PlatformScene>(vtk_widget_->renderer());
         layout->addWidget(vtk_widget_, 1);
     } else {
-        auto* placeholder = new QLabel(
-            tr("<b>3D view unavailable</b><br>No X display answers here (DISPLAY is unset or its server is "
-               "not running), and the 3D renderer needs one.<br>Every pose is still checked below; run the "
-               "console on a desktop or under Xvfb to see the platform."),
-            this);
+        auto* placeholder = new QLabel(this);
+        placeholder_ = placeholder;
         placeholder->setObjectName(QStringLiteral("platform_view_placeholder"));
         placeholder->setAlignment(Qt::AlignCenter);
         placeholder->setWordWrap(true);
@@ -90,6 +88,33 @@ PlatformView::PlatformView(QWidget* parent) : QWidget(parent) {
         envelope_button_->setEnabled(true);
         emit envelope_computed();
     });
+    retranslate();
+}
+
+void PlatformView::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void PlatformView::retranslate() {
+    if (placeholder_ != nullptr) {
+        placeholder_->setText(
+            tr("<b>3D view unavailable</b><br>No X display answers here (DISPLAY is unset or its server is "
+               "not running), and the 3D renderer needs one.<br>Every pose is still checked below; run the "
+               "console on a desktop or under Xvfb to see the platform."));
+    }
+    camera_label_->setText(tr("Camera:"));
+    const std::array<QString, 4> camera_names{tr("Front"), tr("Side"), tr("Top"), tr("Free orbit")};
+    for (std::size_t i = 0; i < camera_buttons_.size(); ++i) {
+        camera_buttons_[i]->setText(camera_names[i]);
+    }
+    envelope_button_->setText(tr("Show reachable envelope"));
+    envelope_button_->setToolTip(tr("Where the toes can go over every orientation the device can reach"));
+    if (has_mechanism_) {
+        show_poses();
+    }
 }
 
 PlatformView::~PlatformView() {
@@ -100,24 +125,22 @@ QWidget* PlatformView::build_controls() {
     auto* controls = new QWidget(this);
     auto* row = new QHBoxLayout(controls);
     row->setContentsMargins(0, 0, 0, 0);
-    row->addWidget(new QLabel(tr("Camera:"), controls));
-    const std::array<std::pair<QString, CameraPreset>, 4> presets{{
-        {tr("Front"), CameraPreset::kFront},
-        {tr("Side"), CameraPreset::kSide},
-        {tr("Top"), CameraPreset::kTop},
-        {tr("Free orbit"), CameraPreset::kFreeOrbit},
-    }};
-    for (const auto& [label, preset] : presets) {
-        auto* button = new QPushButton(label, controls);
+    camera_label_ = new QLabel(controls);
+    row->addWidget(camera_label_);
+    // In the order retranslate() names them.
+    constexpr std::array presets{CameraPreset::kFront, CameraPreset::kSide, CameraPreset::kTop,
+                                 CameraPreset::kFreeOrbit};
+    for (std::size_t i = 0; i < presets.size(); ++i) {
+        auto* button = new QPushButton(controls);
         button->setEnabled(renders_3d());
-        connect(button, &QPushButton::clicked, this, [this, preset = preset] { set_camera(preset); });
+        connect(button, &QPushButton::clicked, this, [this, preset = presets[i]] { set_camera(preset); });
         row->addWidget(button);
+        camera_buttons_[i] = button;
     }
     row->addStretch(1);
-    envelope_button_ = new QPushButton(tr("Show reachable envelope"), controls);
+    envelope_button_ = new QPushButton(controls);
     envelope_button_->setCheckable(true);
     envelope_button_->setEnabled(renders_3d());
-    envelope_button_->setToolTip(tr("Where the toes can go over every orientation the device can reach"));
     connect(envelope_button_, &QPushButton::toggled, this, &PlatformView::set_envelope_visible);
     row->addWidget(envelope_button_);
     return controls;
@@ -183,6 +206,11 @@ QString PlatformView::verdict() const {
 }
 
 void PlatformView::refresh() {
+    show_poses();
+    emit pose_checked(commanded_.check.valid(), verdict());
+}
+
+void PlatformView::show_poses() {
     const QString words = commanded_.finite ? pose_in_words(commanded_.angles_deg) : tr("No pose");
     QString text = words + QLatin1Char('\n') + verdict();
     if (measured_) {
@@ -198,7 +226,6 @@ void PlatformView::refresh() {
         scene_->show_ghost(measured_ ? std::optional<PlatformFrame>(commanded_) : std::nullopt);
         vtk_widget_->request_render();
     }
-    emit pose_checked(commanded_.check.valid(), verdict());
 }
 
 void PlatformView::set_camera(CameraPreset preset) {

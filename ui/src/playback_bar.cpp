@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -34,15 +35,11 @@ PlaybackBar::PlaybackBar(PosePlayback* playback, QWidget* parent)
     auto* row = new QHBoxLayout(this);
     row->setContentsMargins(0, 0, 0, 0);
     play_->setObjectName(QStringLiteral("play_button"));
-    play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
-    play_->setText(tr("Play"));
     scrubber_->setObjectName(QStringLiteral("scrubber"));
-    scrubber_->setToolTip(tr("Drag to move through the session"));
     for (double speed : kSpeeds) {
-        speed_->addItem(tr("%1×").arg(speed), speed);
+        speed_->addItem(QString(), speed);  // worded in retranslate()
     }
     speed_->setCurrentIndex(2);
-    speed_->setToolTip(tr("Playback speed"));
     row->addWidget(play_);
     row->addWidget(scrubber_, 1);
     row->addWidget(time_);
@@ -50,10 +47,7 @@ PlaybackBar::PlaybackBar(PosePlayback* playback, QWidget* parent)
 
     connect(play_, &QPushButton::clicked, this,
             [this] { playback_->playing() ? playback_->pause() : playback_->play(); });
-    connect(playback_, &PosePlayback::playing_changed, this, [this](bool playing) {
-        play_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
-        play_->setText(playing ? tr("Pause") : tr("Play"));
-    });
+    connect(playback_, &PosePlayback::playing_changed, this, &PlaybackBar::show_play_state);
     // The playback's own progress moves the slider with its signals blocked, so this is the user alone.
     connect(scrubber_, &QSlider::valueChanged, this,
             [this](int value) { playback_->seek(static_cast<double>(value) / kSliderStepsPerSecond); });
@@ -62,6 +56,30 @@ PlaybackBar::PlaybackBar(PosePlayback* playback, QWidget* parent)
     connect(playback_, &PosePlayback::position_changed, this, &PlaybackBar::show_position);
     connect(playback_, &PosePlayback::samples_changed, this, &PlaybackBar::show_duration);
     show_duration(playback_->duration_s());
+    retranslate();
+}
+
+void PlaybackBar::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void PlaybackBar::retranslate() {
+    show_play_state();
+    scrubber_->setToolTip(tr("Drag to move through the session"));
+    for (int i = 0; i < speed_->count(); ++i) {
+        speed_->setItemText(i, tr("%1×").arg(speed_->itemData(i).toDouble()));
+    }
+    speed_->setToolTip(tr("Playback speed"));
+    show_position(playback_->position_s());
+}
+
+void PlaybackBar::show_play_state() {
+    const bool playing = playback_->playing();
+    play_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    play_->setText(playing ? tr("Pause") : tr("Play"));
 }
 
 void PlaybackBar::show_duration(double duration_s) {

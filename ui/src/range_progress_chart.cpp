@@ -7,6 +7,7 @@
 #include <QChart>
 #include <QDateTime>
 #include <QDateTimeAxis>
+#include <QEvent>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
@@ -55,9 +56,7 @@ RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
     time_axis_ = new QDateTimeAxis(chart);
     time_axis_->setFormat(QStringLiteral("yyyy-MM-dd"));
     time_axis_->setTickCount(3);  // more ticks than days would print the same date twice
-    time_axis_->setTitleText(tr("date"));
     angle_axis_ = new QValueAxis(chart);
-    angle_axis_->setTitleText(tr("degrees"));
     angle_axis_->setLabelFormat(QStringLiteral("%.0f"));
     chart->addAxis(time_axis_, Qt::AlignBottom);
     chart->addAxis(angle_axis_, Qt::AlignLeft);
@@ -67,6 +66,19 @@ RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
     }
     setChart(chart);
     setMinimumHeight(200);
+    retranslate();
+}
+
+void RangeProgressChart::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QChartView::changeEvent(event);
+}
+
+void RangeProgressChart::retranslate() {
+    time_axis_->setTitleText(tr("date"));
+    angle_axis_->setTitleText(tr("degrees"));
     redraw();
 }
 

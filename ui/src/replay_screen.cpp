@@ -3,6 +3,7 @@
 #include <exception>
 
 #include <QComboBox>
+#include <QEvent>
 #include <QFileDialog>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -44,11 +45,14 @@ ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(par
     progress_chart_ = new RangeProgressChart(this);
     movement_ = new QComboBox(this);
     for (const kinematics::Axis axis : {kinematics::kTheta, kinematics::kPhi, kinematics::kPsi}) {
-        movement_->addItem(movement_name(axis), static_cast<int>(axis));
+        movement_->addItem(QString(), static_cast<int>(axis));  // named in retranslate()
     }
-    title_ = new QLabel(tr("No run chosen"), this);
+    title_ = new QLabel(this);
+    title_words_ = WordedLabel(title_);
+    title_words_.show([] { return tr("No run chosen"); });
     title_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
     status_ = new QLabel(this);
+    status_words_ = WordedLabel(status_);
     status_->setWordWrap(true);
 
     auto* view_column = new QWidget(this);
@@ -97,7 +101,7 @@ ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(par
     connect(clinic_, &ClinicContext::replay_requested, this, [this](std::int64_t run_id) {
         const QString problem = load_run(run_id);
         if (!problem.isEmpty()) {
-            report(problem, true);
+            report(fixed_wording(problem), true);
         }
     });
     connect(clinic_, &ClinicContext::profile_changed, this, [this] {
@@ -108,12 +112,44 @@ ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(par
     progress_chart_->set_axis(movement_->currentData().toInt());
     reload_runs();
     reload_progress();
+    retranslate();
+}
+
+void ReplayScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void ReplayScreen::retranslate() {
+    for (int i = 0; i < movement_->count(); ++i) {
+        movement_->setItemText(i,
+                               movement_name(static_cast<kinematics::Axis>(movement_->itemData(i).toInt())));
+    }
+    runs_group_->setTitle(tr("Runs"));
+    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Patient"), tr("Plan"), tr("Outcome")});
+    // The outcome column: each row keeps its outcome, so that it can be named again.
+    for (int row = 0; row < runs_->rowCount(); ++row) {
+        if (QTableWidgetItem* outcome = runs_->item(row, 3)) {
+            const QVariant stored = outcome->data(Qt::UserRole);
+            outcome->setText(outcome_label(
+                stored.isValid() ? std::optional(static_cast<sessions::RunOutcome>(stored.toInt()))
+                                 : std::nullopt));
+        }
+    }
+    events_label_->setText(tr("Events"));
+    export_csv_->setText(tr("Export run to CSV…"));
+    export_pdf_->setText(tr("Session report (PDF)…"));
+    show_events();
+    title_words_.reword();
+    status_words_.reword();
 }
 
 QWidget* ReplayScreen::build_run_column() {
-    auto* group = new QGroupBox(tr("Runs"), this);
+    runs_group_ = new QGroupBox(this);
+    auto* group = runs_group_;
     runs_ = new QTableWidget(0, 4, group);
-    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Patient"), tr("Plan"), tr("Outcome")});
     runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     runs_->verticalHeader()->hide();
     runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -121,8 +157,8 @@ QWidget* ReplayScreen::build_run_column() {
     runs_->setSelectionMode(QAbstractItemView::SingleSelection);
     events_ = new QListWidget(group);
     events_->setMaximumHeight(120);
-    export_csv_ = new QPushButton(tr("Export run to CSV…"), group);
-    export_pdf_ = new QPushButton(tr("Session report (PDF)…"), group);
+    export_csv_ = new QPushButton(group);
+    export_pdf_ = new QPushButton(group);
     export_csv_->setEnabled(false);
     export_pdf_->setEnabled(false);
     auto* buttons = new QHBoxLayout();
@@ -130,7 +166,8 @@ QWidget* ReplayScreen::build_run_column() {
     buttons->addWidget(export_pdf_);
     auto* layout = new QVBoxLayout(group);
     layout->addWidget(runs_, 1);
-    layout->addWidget(new QLabel(tr("Events"), group));
+    events_label_ = new QLabel(group);
+    layout->addWidget(events_label_);
     layout->addWidget(events_);
     layout->addLayout(buttons);
 
@@ -140,7 +177,7 @@ QWidget* ReplayScreen::build_run_column() {
         }
         const QString problem = load_run(runs_->item(row, 0)->data(Qt::UserRole).toLongLong());
         if (!problem.isEmpty()) {
-            report(problem, true);
+            report(fixed_wording(problem), true);
         }
     });
     connect(export_csv_, &QPushButton::clicked, this, [this] {
@@ -148,7 +185,9 @@ QWidget* ReplayScreen::build_run_column() {
             this, tr("Export run"), QStringLiteral("run-%1.csv").arg(replay_->run().id), tr("CSV (*.csv)"));
         if (!path.isEmpty()) {
             const QString problem = export_csv(path);
-            report(problem.isEmpty() ? tr("Exported to %1.").arg(path) : problem, !problem.isEmpty());
+            report(problem.isEmpty() ? Wording([path] { return tr("Exported to %1.").arg(path); })
+                                     : fixed_wording(problem),
+                   !problem.isEmpty());
         }
     });
     connect(export_pdf_, &QPushButton::clicked, this, [this] {
@@ -157,15 +196,17 @@ QWidget* ReplayScreen::build_run_column() {
                                                           tr("PDF (*.pdf)"));
         if (!path.isEmpty()) {
             const QString problem = export_pdf(path);
-            report(problem.isEmpty() ? tr("Report written to %1.").arg(path) : problem, !problem.isEmpty());
+            report(problem.isEmpty() ? Wording([path] { return tr("Report written to %1.").arg(path); })
+                                     : fixed_wording(problem),
+                   !problem.isEmpty());
         }
     });
     return group;
 }
 
-void ReplayScreen::report(const QString& message, bool problem) {
+void ReplayScreen::report(Wording message, bool problem) {
     status_->setStyleSheet(problem ? QStringLiteral("color: #b00020;") : QString());
-    status_->setText(message);
+    status_words_.show(std::move(message));
 }
 
 void ReplayScreen::reload_runs() {
@@ -178,7 +219,7 @@ void ReplayScreen::reload_runs() {
         const std::optional<sessions::Patient>& patient = clinic_->patient();
         runs = clinic_->store()->runs(patient ? std::optional<std::int64_t>(patient->id) : std::nullopt);
     } catch (const std::exception& error) {
-        report(tr("The runs cannot be read: %1").arg(text_of(error)), true);
+        report([why = text_of(error)] { return tr("The runs cannot be read: %1").arg(why); }, true);
         return;
     }
     const QSignalBlocker blocker(runs_);
@@ -191,7 +232,11 @@ void ReplayScreen::reload_runs() {
         runs_->setItem(row, 0, started);
         runs_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(run.patient_code)));
         runs_->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(run.plan_name)));
-        runs_->setItem(row, 3, new QTableWidgetItem(outcome_label(run.outcome)));
+        auto* outcome = new QTableWidgetItem(outcome_label(run.outcome));
+        if (run.outcome) {
+            outcome->setData(Qt::UserRole, static_cast<int>(*run.outcome));  // named again by retranslate()
+        }
+        runs_->setItem(row, 3, outcome);
         if (replay_ && replay_->run().id == run.id) {
             runs_->setCurrentCell(row, 0);
         }
@@ -205,7 +250,9 @@ void ReplayScreen::reload_progress() {
         try {
             progress_ = sessions::patient_progress(*clinic_->store(), patient->id);
         } catch (const std::exception& error) {
-            report(tr("The patient's progress cannot be read: %1").arg(text_of(error)), true);
+            report(
+                [why = text_of(error)] { return tr("The patient's progress cannot be read: %1").arg(why); },
+                true);
         }
     }
     progress_chart_->set_progress(progress_.value_or(sessions::PatientProgress{}));
@@ -243,25 +290,38 @@ QString ReplayScreen::load_run(std::int64_t run_id) {
     chart_->set_commanded(commanded_time, commanded);
     chart_->set_measured(measured_time, measured);
 
+    events_->clear();  // a new run: no event of the old one stays chosen
+    show_events();
+    const sessions::RunRecord run = replay_->run();
+    title_words_.show([run] {
+        return tr("Run %1: %2, %3, %4")
+            .arg(run.id)
+            .arg(QString::fromStdString(run.plan_name), iso_to_local_text(run.started_at),
+                 outcome_label(run.outcome));
+    });
+    report(
+        [samples = replay_->samples().size(), measured = measured.size(),
+         duration = clock_text(replay_->duration_s())] {
+            return tr("%1 samples, %2 measured, %3 long.").arg(samples).arg(measured).arg(duration);
+        },
+        false);
+    export_csv_->setEnabled(true);
+    export_pdf_->setEnabled(true);
+    return {};
+}
+
+void ReplayScreen::show_events() {
+    const int current = events_->currentRow();
     events_->clear();
+    if (!replay_) {
+        return;
+    }
     for (const sessions::StoredEvent& stored : replay_->events()) {
         events_->addItem(QStringLiteral("%1  %2  %3")
                              .arg(clock_text(stored.event.t_s), event_label(stored.event.kind),
                                   QString::fromStdString(stored.event.message)));
     }
-    const sessions::RunRecord& run = replay_->run();
-    title_->setText(tr("Run %1: %2, %3, %4")
-                        .arg(run.id)
-                        .arg(QString::fromStdString(run.plan_name), iso_to_local_text(run.started_at),
-                             outcome_label(run.outcome)));
-    report(tr("%1 samples, %2 measured, %3 long.")
-               .arg(replay_->samples().size())
-               .arg(measured.size())
-               .arg(clock_text(replay_->duration_s())),
-           false);
-    export_csv_->setEnabled(true);
-    export_pdf_->setEnabled(true);
-    return {};
+    events_->setCurrentRow(current);
 }
 
 QString ReplayScreen::export_csv(const QString& path) const {

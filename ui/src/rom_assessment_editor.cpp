@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <QDoubleSpinBox>
+#include <QEvent>
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -26,28 +27,23 @@ QString range_text(const kinematics::AngleRange& range) {
 }  // namespace
 
 RomAssessmentEditor::RomAssessmentEditor(QWidget* parent) : QWidget(parent) {
-    const std::array<QString, kDirections> labels{tr("Dorsiflexion"), tr("Plantarflexion"), tr("Eversion"),
-                                                  tr("Inversion"),    tr("Abduction"),      tr("Adduction")};
     auto* grid = new QGridLayout();
     for (int direction = 0; direction < kDirections; ++direction) {
         auto* box = new QDoubleSpinBox(this);
         box->setRange(0.0, 90.0);
         box->setDecimals(0);
         box->setSuffix(QStringLiteral("°"));
-        box->setAccessibleName(labels[direction]);
         boxes_[direction] = box;
+        box_labels_[direction] = new QLabel(this);
         // Each movement's two directions side by side: up/down, out/in, away/towards.
         const int row = direction / 2;
         const int column = (direction % 2) * 2;
-        grid->addWidget(new QLabel(labels[direction], this), row, column);
+        grid->addWidget(box_labels_[direction], row, column);
         grid->addWidget(box, row, column + 1);
     }
     notes_ = new QLineEdit(this);
-    notes_->setPlaceholderText(tr("How it was measured, pain reported, ..."));
-    record_ = new QPushButton(tr("Record assessment"), this);
+    record_ = new QPushButton(this);
     history_ = new QTableWidget(0, 4, this);
-    history_->setHorizontalHeaderLabels(
-        {tr("Assessed"), tr("Dorsi / plantar"), tr("Ever / inver"), tr("Abd / add")});
     history_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     history_->verticalHeader()->hide();
     history_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -55,12 +51,35 @@ RomAssessmentEditor::RomAssessmentEditor(QWidget* parent) : QWidget(parent) {
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(new QLabel(tr("Pain-free range, in degrees from neutral:"), this));
+    intro_ = new QLabel(this);
+    layout->addWidget(intro_);
     layout->addLayout(grid);
     layout->addWidget(notes_);
     layout->addWidget(record_);
     layout->addWidget(history_);
     connect(record_, &QPushButton::clicked, this, &RomAssessmentEditor::record_requested);
+    retranslate();
+}
+
+void RomAssessmentEditor::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void RomAssessmentEditor::retranslate() {
+    const std::array<QString, kDirections> labels{tr("Dorsiflexion"), tr("Plantarflexion"), tr("Eversion"),
+                                                  tr("Inversion"),    tr("Abduction"),      tr("Adduction")};
+    for (int direction = 0; direction < kDirections; ++direction) {
+        box_labels_[direction]->setText(labels[direction]);
+        boxes_[direction]->setAccessibleName(labels[direction]);
+    }
+    intro_->setText(tr("Pain-free range, in degrees from neutral:"));
+    notes_->setPlaceholderText(tr("How it was measured, pain reported, ..."));
+    record_->setText(tr("Record assessment"));
+    history_->setHorizontalHeaderLabels(
+        {tr("Assessed"), tr("Dorsi / plantar"), tr("Ever / inver"), tr("Abd / add")});
 }
 
 void RomAssessmentEditor::set_assessments(const std::vector<sessions::RomAssessment>& assessments) {

@@ -23,6 +23,7 @@
 #include "talus/ui/fault_banner.hpp"
 #include "talus/ui/leg_length_chart.hpp"
 #include "talus/ui/platform_view.hpp"
+#include "talus/ui/run_wording.hpp"
 
 namespace talus::ui {
 
@@ -87,13 +88,13 @@ RunScreen::RunScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), 
     connect(session_, &RunSession::state_changed, this, &RunScreen::show_state);
     connect(session_, &RunSession::finished, this, &RunScreen::show_ending);
     connect(session_, &RunSession::homed, this, [this](const QString& firmware) {
-        state_->setText(tr("Homed (%1). Ready to start.").arg(firmware));
+        state_words_.show([firmware] { return tr("Homed (%1). Ready to start.").arg(firmware); });
         update_buttons();
     });
     connect(session_, &RunSession::home_failed, this, [this](const QString& why) {
-        banner_->show_fault(tr("Homing failed: %1.").arg(why),
-                            tr("Nothing was recorded; no run was started."));
-        state_->setText(tr("Not homed"));
+        banner_->show_fault([why] { return tr("Homing failed: %1.").arg(why); },
+                            [] { return tr("Nothing was recorded; no run was started."); });
+        state_words_.show([] { return tr("Not homed"); });
         update_buttons();
     });
     connect(live_timer_, &QTimer::timeout, this, &RunScreen::show_live);
@@ -108,28 +109,55 @@ RunScreen::RunScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), 
     refresh_ports();
     show_plan();
     update_buttons();
+    retranslate();
+}
+
+void RunScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void RunScreen::retranslate() {
+    device_->setToolTip(tr("sim: the simulated platform; serial:PATH: a controller on a serial port"));
+    device_->setItemData(0, tr("The simulated platform"), Qt::ToolTipRole);
+    device_label_->setText(tr("Device"));
+    find_ports_->setText(tr("Find ports"));
+    home_->setText(tr("Home"));
+    start_->setText(tr("Start"));
+    pause_->setText(tr("Pause"));
+    resume_->setText(tr("Resume"));
+    stop_->setText(tr("Stop"));
+    emergency_stop_->setText(tr("EMERGENCY STOP\n(Space or Esc)"));
+    // Words only: the session, the live timer and the plot go on as they were.
+    show_plan();
+    state_words_.reword();
+    exercise_words_.reword();
+    repetition_words_.reword();
+    time_left_words_.reword();
 }
 
 QWidget* RunScreen::build_controls() {
     auto* box = new QWidget(this);
     device_ = new QComboBox(box);
     device_->setEditable(true);  // a pseudo-terminal (talus-devsim) is typed as serial:/dev/pts/N
-    device_->setToolTip(tr("sim: the simulated platform; serial:PATH: a controller on a serial port"));
-    auto* refresh = new QPushButton(tr("Find ports"), box);
+    device_label_ = new QLabel(box);
+    find_ports_ = new QPushButton(box);
     patient_ = new QLabel(box);
     plan_ = new QLabel(box);
     plan_->setWordWrap(true);
-    home_ = new QPushButton(tr("Home"), box);
-    start_ = new QPushButton(tr("Start"), box);
-    pause_ = new QPushButton(tr("Pause"), box);
-    resume_ = new QPushButton(tr("Resume"), box);
-    stop_ = new QPushButton(tr("Stop"), box);
+    home_ = new QPushButton(box);
+    start_ = new QPushButton(box);
+    pause_ = new QPushButton(box);
+    resume_ = new QPushButton(box);
+    stop_ = new QPushButton(box);
     for (QPushButton* button : {home_, start_, pause_, resume_, stop_}) {
         button->setMinimumHeight(44);
         // Space must reach the emergency stop, never "click" whichever button has the focus.
         button->setFocusPolicy(Qt::NoFocus);
     }
-    emergency_stop_ = new QPushButton(tr("EMERGENCY STOP\n(Space or Esc)"), box);
+    emergency_stop_ = new QPushButton(box);
     emergency_stop_->setObjectName(QStringLiteral("emergencyStop"));
     emergency_stop_->setFocusPolicy(Qt::NoFocus);
     emergency_stop_->setMinimumSize(240, 96);
@@ -137,20 +165,25 @@ QWidget* RunScreen::build_controls() {
         "#emergencyStop { background: #c62828; color: white; font-size: 16pt; font-weight: bold;"
         " border: 3px solid #7f0000; border-radius: 8px; }"
         "#emergencyStop:pressed { background: #8e0000; }"));
-    state_ = new QLabel(tr("Ready"), box);
+    state_ = new QLabel(box);
+    state_words_ = WordedLabel(state_);
+    state_words_.show([] { return tr("Ready"); });
     state_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
     exercise_ = new QLabel(box);
     repetition_ = new QLabel(box);
     time_left_ = new QLabel(box);
+    exercise_words_ = WordedLabel(exercise_);
+    repetition_words_ = WordedLabel(repetition_);
+    time_left_words_ = WordedLabel(time_left_);
     time_left_->setStyleSheet(QStringLiteral("font-size: 14pt;"));
     progress_ = new QProgressBar(box);
     progress_->setRange(0, 1000);
     progress_->setTextVisible(false);
 
     auto* device_row = new QHBoxLayout();
-    device_row->addWidget(new QLabel(tr("Device"), box));
+    device_row->addWidget(device_label_);
     device_row->addWidget(device_, 1);
-    device_row->addWidget(refresh);
+    device_row->addWidget(find_ports_);
     auto* buttons = new QHBoxLayout();
     for (QPushButton* button : {home_, start_, pause_, resume_, stop_}) {
         buttons->addWidget(button);
@@ -172,14 +205,16 @@ QWidget* RunScreen::build_controls() {
     layout->addLayout(status, 2);
     layout->addWidget(emergency_stop_);
 
-    connect(refresh, &QPushButton::clicked, this, &RunScreen::refresh_ports);
+    connect(find_ports_, &QPushButton::clicked, this, &RunScreen::refresh_ports);
     connect(home_, &QPushButton::clicked, this, [this] {
         banner_->hide();
         const QString problem = session_->home(device_choice(), clinic_->profile(), time_scale_);
         if (!problem.isEmpty()) {
-            banner_->show_fault(problem, tr("Nothing was recorded; no run was started."));
+            // The session words its refusal once; the screen's own sentence follows the language.
+            banner_->show_fault(fixed_wording(problem),
+                                [] { return tr("Nothing was recorded; no run was started."); });
         } else {
-            state_->setText(tr("Homing…"));
+            state_words_.show([] { return tr("Homing…"); });
         }
         update_buttons();
     });
@@ -229,7 +264,7 @@ void RunScreen::start_run() {
     const std::optional<sessions::Patient>& patient = clinic_->patient();
     const std::optional<sessions::SessionPlan>& plan = clinic_->run_plan();
     if (!patient || !plan) {
-        banner_->show_notice(tr("Choose a patient and a plan first."));
+        banner_->show_notice([] { return tr("Choose a patient and a plan first."); });
         return;
     }
     RunSetup setup;
@@ -244,7 +279,8 @@ void RunScreen::start_run() {
     setup.time_scale = time_scale_;
     const QString problem = session_->start(setup);
     if (!problem.isEmpty()) {
-        banner_->show_fault(problem, tr("Nothing moved and nothing was recorded."));
+        banner_->show_fault(fixed_wording(problem),
+                            [] { return tr("Nothing moved and nothing was recorded."); });
         update_buttons();
         return;
     }
@@ -256,23 +292,29 @@ void RunScreen::start_run() {
 }
 
 void RunScreen::show_state(device::StreamerState state, const QString& why) {
-    state_->setText(why.isEmpty() ? state_text(state) : tr("%1 (%2)").arg(state_text(state), why));
+    state_words_.show([state, why] {
+        return why.isEmpty() ? state_text(state) : tr("%1 (%2)").arg(state_text(state), why);
+    });
     update_buttons();
 }
 
 void RunScreen::show_ending(const RunEnding& ending) {
     live_timer_->stop();
     show_live();
-    state_->setText(outcome_state_text(ending.outcome));
-    if (ending.outcome == sessions::RunOutcome::kDeviceFault ||
-        ending.outcome == sessions::RunOutcome::kEmergencyStop) {
-        banner_->show_fault(ending.what_happened, ending.what_was_kept);
+    const sessions::RunOutcome outcome = ending.outcome;
+    state_words_.show([outcome] { return outcome_state_text(outcome); });
+    // Worded from the ending's facts, so that a change of language says the same ending again.
+    if (outcome == sessions::RunOutcome::kDeviceFault || outcome == sessions::RunOutcome::kEmergencyStop) {
+        banner_->show_fault([ending] { return ending_what_happened(ending); },
+                            [ending] { return ending_what_was_kept(ending); });
     } else {
-        banner_->show_notice(ending.what_happened + QLatin1Char(' ') + ending.what_was_kept);
+        banner_->show_notice([ending] {
+            return ending_what_happened(ending) + QLatin1Char(' ') + ending_what_was_kept(ending);
+        });
     }
-    if (ending.outcome == sessions::RunOutcome::kCompleted) {
+    if (outcome == sessions::RunOutcome::kCompleted) {
         progress_->setValue(progress_->maximum());
-        time_left_->setText(tr("Time left: 0:00"));
+        time_left_words_.show([] { return tr("Time left: 0:00"); });
     }
     clinic_->notify_runs_changed();
     update_buttons();
@@ -319,19 +361,26 @@ void RunScreen::show_live() {
 
     const sessions::SessionPlan& plan = session_->plan();
     const int exercise = commanded.exercise_index;
-    const QString name = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
-                             ? exercise_summary(plan.exercises[static_cast<std::size_t>(exercise)])
-                             : QString();
-    exercise_->setText(tr("Exercise %1 of %2: %3").arg(exercise + 1).arg(plan.exercises.size()).arg(name));
+    exercise_words_.show([this, exercise] { return exercise_text(exercise); });
     const int repetitions = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
                                 ? plan.exercises[static_cast<std::size_t>(exercise)].repetitions
                                 : 0;
-    repetition_->setText(commanded.repetition >= 0
-                             ? tr("Repetition %1 of %2").arg(commanded.repetition + 1).arg(repetitions)
-                             : tr("Between repetitions"));
-    time_left_->setText(
-        tr("Time left: %1").arg(clock_text(progress->plan_duration_s - progress->plan_time_s)));
+    const int repetition = commanded.repetition;
+    repetition_words_.show([repetition, repetitions] {
+        return repetition >= 0 ? tr("Repetition %1 of %2").arg(repetition + 1).arg(repetitions)
+                               : tr("Between repetitions");
+    });
+    const QString left = clock_text(progress->plan_duration_s - progress->plan_time_s);
+    time_left_words_.show([left] { return tr("Time left: %1").arg(left); });
     progress_->setValue(static_cast<int>(std::lround(progress->fraction() * progress_->maximum())));
+}
+
+QString RunScreen::exercise_text(int exercise) const {
+    const sessions::SessionPlan& plan = session_->plan();
+    const QString name = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
+                             ? exercise_summary(plan.exercises[static_cast<std::size_t>(exercise)])
+                             : QString();
+    return tr("Exercise %1 of %2: %3").arg(exercise + 1).arg(plan.exercises.size()).arg(name);
 }
 
 void RunScreen::update_buttons() {

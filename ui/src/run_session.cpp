@@ -140,34 +140,12 @@ void RunSession::on_finished(const device::StreamOutcome& outcome) {
     } catch (const std::exception& error) {
         log_problem = text_of(error);
     }
-    const QString at = clock_text(outcome.progress.plan_time_s);
-    const QString reason = QString::fromStdString(outcome.reason);
-    switch (outcome.outcome) {
-        case sessions::RunOutcome::kCompleted:
-            ending.what_happened = tr("The session is complete.");
-            break;
-        case sessions::RunOutcome::kStopped:
-            ending.what_happened =
-                tr("Stopped at %1 of the plan; the platform went back to neutral.").arg(at);
-            break;
-        case sessions::RunOutcome::kEmergencyStop:
-            ending.what_happened =
-                tr("Emergency stop at %1 of the plan: the platform halted where it was.").arg(at);
-            break;
-        case sessions::RunOutcome::kDeviceFault:
-            ending.what_happened =
-                tr("Device fault at %1 of the plan: %2. The platform was halted.").arg(at, reason);
-            break;
-    }
-    ending.what_was_kept =
-        log_problem.isEmpty()
-            ? tr("Kept: run %1 with %2 samples and every event, saved as \"%3\"; it can be replayed.")
-                  .arg(ending.run_id)
-                  .arg(ending.samples_kept)
-                  .arg(outcome_label(outcome.outcome))
-            : tr("The log of run %1 is incomplete: %2. What was written before is kept.")
-                  .arg(ending.run_id)
-                  .arg(log_problem);
+    ending.plan_time_s = outcome.progress.plan_time_s;
+    ending.fault_reason = QString::fromStdString(outcome.reason);
+    ending.log_problem = log_problem;
+    // Worded in run_wording.cpp, so that the run screen can say the same ending again in another language.
+    ending.what_happened = ending_what_happened(ending);
+    ending.what_was_kept = ending_what_was_kept(ending);
     state_ = device::StreamerState::kFinished;
     emit finished(ending);
 }

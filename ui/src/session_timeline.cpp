@@ -24,7 +24,12 @@ SessionTimeline::SessionTimeline(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setMinimumHeight(minimumSizeHint().height());
+    retranslate();
+}
+
+void SessionTimeline::retranslate() {
     setAccessibleName(tr("Session timeline"));
+    update();  // the strip's labels are painted
 }
 
 void SessionTimeline::set_session(double duration_s, QVector<TimelineExercise> exercises,
@@ -131,6 +136,13 @@ void SessionTimeline::paintEvent(QPaintEvent*) {
     painter.drawText(labels, Qt::AlignHCenter,
                      violations_.isEmpty() ? tr("every pose valid")
                                            : tr("%n invalid stretch(es)", "", violations_.size()));
+}
+
+void SessionTimeline::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
 }
 
 void SessionTimeline::mousePressEvent(QMouseEvent* event) {

@@ -4,6 +4,7 @@
 
 #include <QAreaSeries>
 #include <QCategoryAxis>
+#include <QEvent>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QValueAxis>
@@ -45,13 +46,35 @@ QLineSeries* outline(const QList<QPointF>& points, const QPen& pen, QObject* par
 
 ViolinChart::ViolinChart(QWidget* parent) : QChartView(parent) {
     setRenderHint(QPainter::Antialiasing);
-    chart()->setTitle(tr("Reachable orientations per movement"));
     chart()->legend()->setAlignment(Qt::AlignBottom);
     setMinimumSize(480, 360);
+    retranslate();
+}
+
+void ViolinChart::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QChartView::changeEvent(event);
+}
+
+void ViolinChart::retranslate() {
+    chart()->setTitle(tr("Reachable orientations per movement"));
+    // The series, the axis title and the movements under the violins are named as they are drawn.
+    if (shown_) {
+        draw();
+    }
 }
 
 void ViolinChart::show_distributions(const std::array<kinematics::AxisDistribution, 3>& axes,
                                      const kinematics::RangeOfMotion& clinical_range) {
+    shown_ = Shown{axes, clinical_range};
+    draw();
+}
+
+void ViolinChart::draw() {
+    const std::array<kinematics::AxisDistribution, 3>& axes = shown_->axes;
+    const kinematics::RangeOfMotion& clinical_range = shown_->clinical_range;
     QChart* c = chart();
     c->removeAllSeries();
     for (QAbstractAxis* axis : c->axes()) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <QComboBox>
+#include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -100,16 +101,19 @@ QString axes_text(const WorkspaceAnalysis& a) {
 WorkspaceScreen::WorkspaceScreen(QWidget* parent)
     : QWidget(parent),
       heading_(new QLabel(this)),
+      heading_words_(heading_),
+      resolution_label_(new QLabel(this)),
       resolution_(new QComboBox(this)),
       chart_(new ViolinChart(this)),
-      summary_(new QLabel(this)) {
+      summary_(new QLabel(this)),
+      summary_words_(summary_) {
     auto* layout = new QVBoxLayout(this);
     auto* top = new QHBoxLayout;
     heading_->setObjectName(QStringLiteral("workspace_heading"));
     top->addWidget(heading_, 1);
-    top->addWidget(new QLabel(tr("Resolution:"), this));
-    resolution_->addItem(tr("Quick (61 per axis)"), 61);
-    resolution_->addItem(tr("As the paper (150 per axis)"), 150);
+    top->addWidget(resolution_label_);
+    resolution_->addItem(QString(), 61);  // worded in retranslate()
+    resolution_->addItem(QString(), 150);
     top->addWidget(resolution_);
     layout->addLayout(top);
     // The findings beside the chart, not under it: a wrapped label below a stretching chart inside a tab
@@ -129,12 +133,30 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
         start_analysis();
     });
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &WorkspaceScreen::show_analysis);
+    retranslate();
+}
+
+void WorkspaceScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void WorkspaceScreen::retranslate() {
+    heading_words_.reword();
+    resolution_label_->setText(tr("Resolution:"));
+    resolution_->setItemText(resolution_->findData(61), tr("Quick (61 per axis)"));
+    resolution_->setItemText(resolution_->findData(150), tr("As the paper (150 per axis)"));
+    summary_words_.reword();
 }
 
 void WorkspaceScreen::set_profile(const kinematics::DeviceProfile& profile) {
     profile_ = profile;
     stale_ = true;
-    heading_->setText(tr("Workspace of the device profile “%1”").arg(QString::fromStdString(profile.name)));
+    heading_words_.show([name = QString::fromStdString(profile.name)] {
+        return tr("Workspace of the device profile “%1”").arg(name);
+    });
     if (isVisible()) {
         start_analysis();
     }
@@ -151,7 +173,9 @@ void WorkspaceScreen::start_analysis() {
     }
     stale_ = false;
     computing_ = true;
-    summary_->setText(tr("Computing the workspace of “%1”…").arg(QString::fromStdString(profile_->name)));
+    summary_words_.show([name = QString::fromStdString(profile_->name)] {
+        return tr("Computing the workspace of “%1”…").arg(name);
+    });
     watcher_.setFuture(QtConcurrent::run([profile = *profile_, samples = resolution_->currentData().toInt()] {
         try {
             return Outcome{analyse_workspace(profile, samples), {}};
@@ -169,24 +193,34 @@ void WorkspaceScreen::show_analysis() {
     computing_ = false;
     Outcome outcome = watcher_.result();
     if (!outcome.analysis) {
-        summary_->setText(tr("<b style='color:#b3261e'>The workspace could not be computed:</b> %1")
-                              .arg(outcome.error.toHtmlEscaped()));
+        summary_words_.show([error = outcome.error] {
+            return tr("<b style='color:#b3261e'>The workspace could not be computed:</b> %1")
+                .arg(error.toHtmlEscaped());
+        });
         return;
     }
     analysis_ = std::move(outcome.analysis);
     const WorkspaceAnalysis& a = *analysis_;
     chart_->show_distributions(a.workspace.axes, a.clinical_range);
+    summary_words_.show([this] { return findings_text(); });
+    emit analysis_shown();
+}
+
+QString WorkspaceScreen::findings_text() const {
+    if (!analysis_) {
+        return {};
+    }
+    const WorkspaceAnalysis& a = *analysis_;
     const double reachable_percent =
         a.workspace.evaluated > 0 ? 100.0 * static_cast<double>(a.workspace.reachable) / a.workspace.evaluated
                                   : 0.0;
-    summary_->setText(tr("%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).")
-                          .arg(a.workspace.reachable)
-                          .arg(a.workspace.evaluated)
-                          .arg(a.workspace.samples)
-                          .arg(reachable_percent, 0, 'f', 1) +
-                      QStringLiteral("<br><br>") + axes_text(a) + QStringLiteral("<br><br>") +
-                      coverage_text(a) + QStringLiteral("<br><br>") + margin_text(a));
-    emit analysis_shown();
+    return tr("%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).")
+               .arg(a.workspace.reachable)
+               .arg(a.workspace.evaluated)
+               .arg(a.workspace.samples)
+               .arg(reachable_percent, 0, 'f', 1) +
+           QStringLiteral("<br><br>") + axes_text(a) + QStringLiteral("<br><br>") + coverage_text(a) +
+           QStringLiteral("<br><br>") + margin_text(a);
 }
 
 }  // namespace talus::ui

@@ -10,10 +10,12 @@
 #include <QWidget>
 
 #include "talus/sessions/session_plan.hpp"
+#include "talus/ui/wording.hpp"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QListView;
@@ -78,7 +80,15 @@ class ComposerScreen : public QWidget {
   signals:
     void plan_checked(bool valid);
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the screen in the current language. The plan, its undo history, the selection,
+    /// the file name and what is being typed stay as they are; the check's findings are worded again.
+    void retranslate();
+    /// The exercises and invalid stretches of a check, named for the timeline in the current language.
+    void show_check_on_timeline(const PlanCheck& check);
     QWidget* build_file_bar();
     QWidget* build_plan_settings();
     QWidget* build_exercise_list();
@@ -111,6 +121,20 @@ class ComposerScreen : public QWidget {
     int row_before_reset_ = -1;
 
     QLabel* title_;
+    QPushButton* start_from_template_;
+    QPushButton* new_empty_plan_;
+    QPushButton* open_file_;
+    QPushButton* save_file_;
+    QPushButton* open_stored_;
+    QPushButton* save_stored_;
+    QPushButton* undo_button_;
+    QPushButton* redo_button_;
+    QLabel* plan_name_label_;
+    QLabel* rate_label_;
+    QLabel* glide_label_;
+    QGroupBox* exercises_group_;
+    QGroupBox* editor_group_;
+    QGroupBox* validation_group_;
     QComboBox* templates_;
     QComboBox* stored_plans_;
     QLineEdit* name_;
@@ -127,8 +151,10 @@ class ComposerScreen : public QWidget {
     QPushButton* down_;
     ExerciseEditor* editor_;
     QLabel* status_;
+    WordedLabel status_words_;
     SessionTimeline* timeline_;
     QLabel* details_;
+    WordedLabel details_words_;
     QPushButton* apply_fix_;
     QPushButton* use_for_run_;
     LegLengthChart* chart_;

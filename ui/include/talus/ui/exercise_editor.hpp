@@ -3,12 +3,15 @@
 // words, "15° plantarflexion"), speed, repetitions, holds, rest, motion profile; for circumduction both
 // ranges, for poses placed by hand a table of them. Every edit is reported at once with the field it
 // changed, so the composer can make it one undoable step and revalidate.
+#include <array>
+
 #include <QWidget>
 
 #include "talus/sessions/exercise.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -42,7 +45,12 @@ class ExerciseEditor : public QWidget {
     /// `field` is the plan file's name for what changed ("to_deg", "repetitions", "keyframes", ...).
     void edited(const sessions::Exercise& exercise, const QString& field);
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the editor in the current language; the exercise and the choices stay.
+    void retranslate();
     QWidget* build_single_axis_page();
     QWidget* build_circumduction_page();
     QWidget* build_keyframes_page();
@@ -55,6 +63,10 @@ class ExerciseEditor : public QWidget {
 
     sessions::Exercise exercise_;
     bool loading_ = false;
+    QFormLayout* form_;
+    QFormLayout* single_axis_form_;
+    QFormLayout* circumduction_form_;
+    std::array<QLabel*, 2> range_to_labels_{};  // "to" between the ends of each circumduction range
     QComboBox* movement_;
     QStackedWidget* pages_;
     QDoubleSpinBox* from_;

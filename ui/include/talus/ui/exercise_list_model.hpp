@@ -19,6 +19,8 @@ class ExerciseListModel : public QAbstractListModel {
     int exercise_count() const { return static_cast<int>(plan_.exercises.size()); }
 
     void set_plan(sessions::SessionPlan plan);
+    /// The language changed: every row's summary is worded again (dataChanged), the plan is untouched.
+    void retranslate();
     void insert_exercise(int row, sessions::Exercise exercise);
     void remove_exercise(int row);
     /// Moves the exercise at `from` so that it ends up at index `to` (both in the list as it is before).

@@ -31,7 +31,12 @@ class LegLengthChart : public QChartView {
     int commanded_point_count() const { return static_cast<int>(commanded_[0]->count()); }
     int measured_point_count() const { return static_cast<int>(measured_[0]->count()); }
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// The series' names and the axis titles in the current language.
+    void retranslate();
     void set_trace(std::array<QLineSeries*, 3>& series, std::span<const double> time_s,
                    std::span<const kinematics::LegLengths> lengths_m);
     void update_time_axis(double first_s, double last_s);

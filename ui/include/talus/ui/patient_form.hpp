@@ -6,8 +6,10 @@
 #include <QWidget>
 
 #include "talus/sessions/patient.hpp"
+#include "talus/ui/wording.hpp"
 
 class QComboBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QPlainTextEdit;
@@ -31,6 +33,8 @@ class PatientForm : public QWidget {
     };
     Entry entry() const;
     void show_problem(const QString& problem);
+    /// The same, worded again when the language changes (and hidden if it then says nothing).
+    void show_problem(Wording problem);
 
     QLineEdit* code_edit() const { return code_; }
     QLineEdit* name_edit() const { return name_; }
@@ -44,8 +48,17 @@ class PatientForm : public QWidget {
   signals:
     void save_requested();
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the form in the current language; what was typed stays.
+    void retranslate();
+    void show_problem_words();
+
     std::optional<sessions::Patient> patient_;
+    Wording problem_words_;
+    QFormLayout* layout_;
     QLineEdit* code_;
     QLineEdit* name_;
     QSpinBox* birth_year_;

@@ -18,6 +18,8 @@ class PatientTableModel : public QAbstractTableModel {
     explicit PatientTableModel(QObject* parent = nullptr);
 
     void set_patients(std::vector<sessions::Patient> patients);
+    /// The language changed: the headers and the injured side are worded again, the rows stay as they are.
+    void retranslate();
     const sessions::Patient& patient(int row) const { return patients_.at(static_cast<std::size_t>(row)); }
     /// The row of a patient id, or -1.
     int row_of(std::int64_t patient_id) const;

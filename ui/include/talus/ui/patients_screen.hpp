@@ -3,6 +3,9 @@
 // Choosing a patient here makes them the patient of every other screen (through the ClinicContext).
 #include <QWidget>
 
+#include "talus/ui/wording.hpp"
+
+class QGroupBox;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -31,13 +34,18 @@ class PatientsScreen : public QWidget {
     /// Selects a patient by row of the (filtered) list, as a click would.
     void select_row(int row);
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the screen in the current language; the patient, the search and the form stay.
+    void retranslate();
     void reload_patients();
     void show_current_patient();
     void reload_runs();
     void save_patient();
     void record_assessment();
-    void report(const QString& message, bool problem);
+    void report(Wording message, bool problem);
 
     ClinicContext* clinic_;
     PatientTableModel* model_;
@@ -46,7 +54,12 @@ class PatientsScreen : public QWidget {
     QTableView* list_;
     QPushButton* new_patient_;
     QLabel* heading_;
+    WordedLabel heading_words_;
     QLabel* status_;
+    WordedLabel status_words_;
+    QGroupBox* form_group_;
+    QGroupBox* rom_group_;
+    QGroupBox* runs_group_;
     PatientForm* form_;
     RomAssessmentEditor* assessments_;
     QTableWidget* runs_;

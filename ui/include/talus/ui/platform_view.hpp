@@ -52,9 +52,17 @@ class PlatformView : public QWidget {
     void pose_checked(bool reachable, const QString& verdict);
     void envelope_computed();
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the view (controls, placeholder, verdict, the 3D picture's words) again.
+    void retranslate();
     QWidget* build_controls();
+    /// Shows the poses and their verdict, then reports the check (pose_checked).
     void refresh();
+    /// Shows the poses and their verdict in the current language, and reports nothing.
+    void show_poses();
     void start_envelope_sweep();
     QString legs_summary(const PlatformFrame& frame) const;
     /// The verdict, one reason a line (the 3D picture stacks them; the status line joins them).
@@ -67,6 +75,9 @@ class PlatformView : public QWidget {
     OffscreenVtkWidget* vtk_widget_ = nullptr;
     std::unique_ptr<PlatformScene> scene_;
     QLabel* status_ = nullptr;
+    QLabel* placeholder_ = nullptr;  // instead of the scene when there is no display
+    QLabel* camera_label_ = nullptr;
+    std::array<QPushButton*, 4> camera_buttons_{};  // front, side, top, free orbit
     QPushButton* envelope_button_ = nullptr;
     QFutureWatcher<std::vector<Eigen::Vector3d>> envelope_watcher_;
     bool envelope_ready_ = false;

@@ -20,7 +20,13 @@ class PlaybackBar : public QWidget {
     QSlider* scrubber() const { return scrubber_; }
     QComboBox* speed_box() const { return speed_; }
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the bar in the current language.
+    void retranslate();
+    void show_play_state();
     void show_position(double time_s);
     void show_duration(double duration_s);
 

@@ -24,7 +24,12 @@ class RangeProgressChart : public QChartView {
     int assessment_count() const { return static_cast<int>(progress_.assessments.size()); }
     int run_count() const { return static_cast<int>(progress_.runs.size()); }
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// The axis titles, and the title and series' names (they name the movement) in the current language.
+    void retranslate();
     void redraw();
 
     sessions::PatientProgress progress_;

@@ -10,8 +10,10 @@
 
 #include "talus/sessions/patient_progress.hpp"
 #include "talus/sessions/replay.hpp"
+#include "talus/ui/wording.hpp"
 
 class QComboBox;
+class QGroupBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
@@ -47,17 +49,28 @@ class ReplayScreen : public QWidget {
     RangeProgressChart* progress_chart() const { return progress_chart_; }
     QLabel* status_label() const { return status_; }
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the screen in the current language; the run on screen and its playback stay.
+    void retranslate();
+    /// The run's events, one line each, in the current language.
+    void show_events();
     QWidget* build_run_column();
     void reload_runs();
     void reload_progress();
-    void report(const QString& message, bool problem);
+    void report(Wording message, bool problem);
 
     ClinicContext* clinic_;
     std::unique_ptr<sessions::RunReplay> replay_;
     std::optional<sessions::PatientProgress> progress_;
     QLabel* title_;
+    WordedLabel title_words_;
     QLabel* status_;
+    WordedLabel status_words_;
+    QGroupBox* runs_group_;
+    QLabel* events_label_;
     QTableWidget* runs_;
     QListWidget* events_;
     QPushButton* export_csv_;

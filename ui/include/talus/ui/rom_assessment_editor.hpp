@@ -11,6 +11,7 @@
 #include "talus/sessions/rom_assessment.hpp"
 
 class QDoubleSpinBox;
+class QLabel;
 class QLineEdit;
 class QPushButton;
 class QTableWidget;
@@ -46,8 +47,16 @@ class RomAssessmentEditor : public QWidget {
   signals:
     void record_requested();
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the editor in the current language; the values typed stay.
+    void retranslate();
+
     std::array<QDoubleSpinBox*, kDirections> boxes_{};
+    std::array<QLabel*, kDirections> box_labels_{};
+    QLabel* intro_;
     QLineEdit* notes_;
     QPushButton* record_;
     QTableWidget* history_;

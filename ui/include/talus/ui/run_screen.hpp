@@ -9,6 +9,7 @@
 #include <QWidget>
 
 #include "talus/ui/run_session.hpp"
+#include "talus/ui/wording.hpp"
 
 class QComboBox;
 class QLabel;
@@ -49,8 +50,11 @@ class RunScreen : public QWidget {
 
   protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
   private:
+    /// Sets every text of the screen in the current language; a run in progress is not touched.
+    void retranslate();
     QWidget* build_controls();
     void start_run();
     void show_plan();
@@ -60,6 +64,8 @@ class RunScreen : public QWidget {
     void refresh_ports();
     void update_buttons();
     static QString outcome_state_text(sessions::RunOutcome outcome);
+    /// "Exercise 2 of 5: ..." for the plan being run.
+    QString exercise_text(int exercise) const;
 
     ClinicContext* clinic_;
     RunSession* session_;
@@ -67,6 +73,8 @@ class RunScreen : public QWidget {
     QTimer* live_timer_;
     FaultBanner* banner_;
     QComboBox* device_;
+    QLabel* device_label_;
+    QPushButton* find_ports_;
     QLabel* patient_;
     QLabel* plan_;
     QPushButton* home_;
@@ -79,6 +87,10 @@ class RunScreen : public QWidget {
     QLabel* exercise_;
     QLabel* repetition_;
     QLabel* time_left_;
+    WordedLabel state_words_;
+    WordedLabel exercise_words_;
+    WordedLabel repetition_words_;
+    WordedLabel time_left_words_;
     QProgressBar* progress_;
     PlatformView* view_;
     LegLengthChart* chart_;

@@ -38,13 +38,20 @@ struct RunSetup {
     double time_scale = 1.0;
 };
 
-/// How a run ended, in the words the run screen shows.
+/// How a run ended, in the words the run screen shows, and the facts those words are made from (so that
+/// they can be said again in another language: see ending_what_happened() in run_wording.hpp).
 struct RunEnding {
     std::int64_t run_id = 0;
     sessions::RunOutcome outcome = sessions::RunOutcome::kCompleted;
     QString what_happened;
     QString what_was_kept;
     std::int64_t samples_kept = 0;
+    /// Where in the plan it ended.
+    double plan_time_s = 0.0;
+    /// The device's own words for a fault (empty otherwise).
+    QString fault_reason;
+    /// Why the log is incomplete (empty when everything was written).
+    QString log_problem;
 };
 
 class RunSession : public QObject {

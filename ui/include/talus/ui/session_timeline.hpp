@@ -33,6 +33,10 @@ class SessionTimeline : public QWidget {
     double duration_s() const { return duration_s_; }
     int violation_count() const { return violations_.size(); }
     int selected_violation() const { return selected_violation_; }
+    /// What the band of a violation says when pointed at (its tooltip).
+    QString violation_summary(int index) const {
+        return index >= 0 && index < violations_.size() ? violations_[index].summary : QString();
+    }
     /// Where on the strip a violation's band is drawn (for tests and for the tooltip).
     QRect violation_rect(int index) const;
 
@@ -47,8 +51,11 @@ class SessionTimeline : public QWidget {
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     bool event(QEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
   private:
+    /// The strip's own words in the current language (the exercises' and violations' come from the composer).
+    void retranslate();
     QRect strip_rect() const;
     int x_of(double time_s) const;
     double time_at(int x) const;

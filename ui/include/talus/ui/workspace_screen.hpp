@@ -8,6 +8,7 @@
 #include <QWidget>
 
 #include "talus/kinematics/device_profile.hpp"
+#include "talus/ui/wording.hpp"
 #include "talus/ui/workspace_analysis.hpp"
 
 class QComboBox;
@@ -41,8 +42,13 @@ class WorkspaceScreen : public QWidget {
 
   protected:
     void showEvent(QShowEvent* event) override;
+    void changeEvent(QEvent* event) override;
 
   private:
+    /// Sets every text of the screen in the current language, the findings included.
+    void retranslate();
+    /// The findings of the analysis on screen, in the current language.
+    QString findings_text() const;
     void start_analysis();
     void show_analysis();
 
@@ -52,9 +58,12 @@ class WorkspaceScreen : public QWidget {
     bool stale_ = true;
     bool computing_ = false;
     QLabel* heading_;
+    WordedLabel heading_words_;
+    QLabel* resolution_label_;
     QComboBox* resolution_;
     ViolinChart* chart_;
     QLabel* summary_;
+    WordedLabel summary_words_;
 };
 
 }  // namespace talus::ui
