@@ -111,12 +111,12 @@
         <translation>Too close to a singular pose</translation>
     </message>
     <message>
-        <source>Outside the device's clinical range</source>
-        <translation>Outside the device's clinical range</translation>
+        <source>Outside the device&apos;s clinical range</source>
+        <translation>Outside the device&apos;s clinical range</translation>
     </message>
     <message>
-        <source>Outside the patient's pain-free range</source>
-        <translation>Outside the patient's pain-free range</translation>
+        <source>Outside the patient&apos;s pain-free range</source>
+        <translation>Outside the patient&apos;s pain-free range</translation>
     </message>
     <message>
         <source>exercise %1</source>
@@ -468,8 +468,8 @@
         <translation>%1 (cannot be read)</translation>
     </message>
     <message>
-        <source>The patient's plans cannot be read: %1</source>
-        <translation>The patient's plans cannot be read: %1</translation>
+        <source>The patient&apos;s plans cannot be read: %1</source>
+        <translation>The patient&apos;s plans cannot be read: %1</translation>
     </message>
     <message>
         <source>Choose a template first.</source>
@@ -557,7 +557,10 @@
     </message>
     <message numerus="yes">
         <source>%n invalid stretch(es): click a red band to see why.</source>
-        <translation><numerusform>%n invalid stretch(es): click a red band to see why.</numerusform><numerusform>%n invalid stretch(es): click a red band to see why.</numerusform></translation>
+        <translation>
+            <numerusform>%n invalid stretch(es): click a red band to see why.</numerusform>
+            <numerusform>%n invalid stretch(es): click a red band to see why.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Apply fix: %1</source>
@@ -771,10 +774,6 @@
     <message>
         <source>right</source>
         <translation>right</translation>
-    </message>
-    <message>
-        <source>Save patient</source>
-        <translation>Save patient</translation>
     </message>
     <message>
         <source>Code</source>
@@ -1109,8 +1108,8 @@
         <translation>The runs cannot be read: %1</translation>
     </message>
     <message>
-        <source>The patient's progress cannot be read: %1</source>
-        <translation>The patient's progress cannot be read: %1</translation>
+        <source>The patient&apos;s progress cannot be read: %1</source>
+        <translation>The patient&apos;s progress cannot be read: %1</translation>
     </message>
     <message>
         <source>No database is open.</source>
@@ -1305,8 +1304,8 @@
         <translation>Plan: %1, %2 exercises, %3</translation>
     </message>
     <message>
-        <source>Plan: none (compose one and press "Use this plan for the run")</source>
-        <translation>Plan: none (compose one and press "Use this plan for the run")</translation>
+        <source>Plan: none (compose one and press &quot;Use this plan for the run&quot;)</source>
+        <translation>Plan: none (compose one and press &quot;Use this plan for the run&quot;)</translation>
     </message>
     <message>
         <source>Choose a patient and a plan first.</source>
@@ -1369,7 +1368,10 @@
     </message>
     <message numerus="yes">
         <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
-        <translation><numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform><numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform></translation>
+        <translation>
+            <numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform>
+            <numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The plan cannot be played: %1</source>
@@ -1400,8 +1402,8 @@
         <translation>Device fault at %1 of the plan: %2. The platform was halted.</translation>
     </message>
     <message>
-        <source>Kept: run %1 with %2 samples and every event, saved as "%3"; it can be replayed.</source>
-        <translation>Kept: run %1 with %2 samples and every event, saved as "%3"; it can be replayed.</translation>
+        <source>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</source>
+        <translation>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</translation>
     </message>
     <message>
         <source>The log of run %1 is incomplete: %2. What was written before is kept.</source>
@@ -1444,7 +1446,10 @@
     </message>
     <message numerus="yes">
         <source>%n invalid stretch(es)</source>
-        <translation><numerusform>%n invalid stretch(es)</numerusform><numerusform>%n invalid stretch(es)</numerusform></translation>
+        <translation>
+            <numerusform>%n invalid stretch(es)</numerusform>
+            <numerusform>%n invalid stretch(es)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1474,8 +1479,8 @@
         <translation>Built-in: default device</translation>
     </message>
     <message>
-        <source>Built-in: the paper's geometry</source>
-        <translation>Built-in: the paper's geometry</translation>
+        <source>Built-in: the paper&apos;s geometry</source>
+        <translation>Built-in: the paper&apos;s geometry</translation>
     </message>
     <message>
         <source>From a file</source>
@@ -1526,8 +1531,8 @@
         <translation>Applied. Device profile “%1”.</translation>
     </message>
     <message>
-        <source>The language changes when the console is started again.</source>
-        <translation>The language changes when the console is started again.</translation>
+        <source>The language was changed.</source>
+        <translation>The language was changed.</translation>
     </message>
 </context>
 <context>
@@ -1619,8 +1624,8 @@
         <translation>&lt;b&gt;The device reaches the whole clinical range&lt;/b&gt; (%1 combined poses checked at %2° steps); the tightest leg keeps %3 mm of stroke, at %4.</translation>
     </message>
     <message>
-        <source>&lt;b style='color:#b3261e'&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</source>
-        <translation>&lt;b style='color:#b3261e'&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</translation>
+        <source>&lt;b style=&apos;color:#b3261e&apos;&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</source>
+        <translation>&lt;b style=&apos;color:#b3261e&apos;&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</translation>
     </message>
     <message>
         <source>For example %1: %2</source>
@@ -1667,8 +1672,8 @@
         <translation>Computing the workspace of “%1”…</translation>
     </message>
     <message>
-        <source>&lt;b style='color:#b3261e'&gt;The workspace could not be computed:&lt;/b&gt; %1</source>
-        <translation>&lt;b style='color:#b3261e'&gt;The workspace could not be computed:&lt;/b&gt; %1</translation>
+        <source>&lt;b style=&apos;color:#b3261e&apos;&gt;The workspace could not be computed:&lt;/b&gt; %1</source>
+        <translation>&lt;b style=&apos;color:#b3261e&apos;&gt;The workspace could not be computed:&lt;/b&gt; %1</translation>
     </message>
     <message>
         <source>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</source>

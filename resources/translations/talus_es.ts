@@ -111,11 +111,11 @@
         <translation>Demasiado cerca de una postura singular</translation>
     </message>
     <message>
-        <source>Outside the device's clinical range</source>
+        <source>Outside the device&apos;s clinical range</source>
         <translation>Fuera del rango clínico del dispositivo</translation>
     </message>
     <message>
-        <source>Outside the patient's pain-free range</source>
+        <source>Outside the patient&apos;s pain-free range</source>
         <translation>Fuera del rango sin dolor del paciente</translation>
     </message>
     <message>
@@ -468,7 +468,7 @@
         <translation>%1 (no se puede leer)</translation>
     </message>
     <message>
-        <source>The patient's plans cannot be read: %1</source>
+        <source>The patient&apos;s plans cannot be read: %1</source>
         <translation>No se pueden leer los planes del paciente: %1</translation>
     </message>
     <message>
@@ -557,7 +557,10 @@
     </message>
     <message numerus="yes">
         <source>%n invalid stretch(es): click a red band to see why.</source>
-        <translation><numerusform>%n tramo no válido: haga clic en una banda roja para ver el motivo.</numerusform><numerusform>%n tramos no válidos: haga clic en una banda roja para ver el motivo.</numerusform></translation>
+        <translation>
+            <numerusform>%n tramo no válido: haga clic en una banda roja para ver el motivo.</numerusform>
+            <numerusform>%n tramos no válidos: haga clic en una banda roja para ver el motivo.</numerusform>
+        </translation>
     </message>
     <message>
         <source>Apply fix: %1</source>
@@ -771,10 +774,6 @@
     <message>
         <source>right</source>
         <translation>derecho</translation>
-    </message>
-    <message>
-        <source>Save patient</source>
-        <translation>Guardar paciente</translation>
     </message>
     <message>
         <source>Code</source>
@@ -1109,7 +1108,7 @@
         <translation>No se pueden leer las ejecuciones: %1</translation>
     </message>
     <message>
-        <source>The patient's progress cannot be read: %1</source>
+        <source>The patient&apos;s progress cannot be read: %1</source>
         <translation>No se puede leer el progreso del paciente: %1</translation>
     </message>
     <message>
@@ -1305,7 +1304,7 @@
         <translation>Plan: %1, %2 ejercicios, %3</translation>
     </message>
     <message>
-        <source>Plan: none (compose one and press "Use this plan for the run")</source>
+        <source>Plan: none (compose one and press &quot;Use this plan for the run&quot;)</source>
         <translation>Plan: ninguno (componga uno y pulse «Usar este plan para la ejecución»)</translation>
     </message>
     <message>
@@ -1369,7 +1368,10 @@
     </message>
     <message numerus="yes">
         <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
-        <translation><numerusform>El plan no es válido para este paciente y dispositivo (%n tramo no válido: %1). Corríjalo en el compositor; nada se movió.</numerusform><numerusform>El plan no es válido para este paciente y dispositivo (%n tramos no válidos, el primero: %1). Corríjalo en el compositor; nada se movió.</numerusform></translation>
+        <translation>
+            <numerusform>El plan no es válido para este paciente y dispositivo (%n tramo no válido: %1). Corríjalo en el compositor; nada se movió.</numerusform>
+            <numerusform>El plan no es válido para este paciente y dispositivo (%n tramos no válidos, el primero: %1). Corríjalo en el compositor; nada se movió.</numerusform>
+        </translation>
     </message>
     <message>
         <source>The plan cannot be played: %1</source>
@@ -1400,7 +1402,7 @@
         <translation>Falla del dispositivo en %1 del plan: %2. La plataforma se detuvo.</translation>
     </message>
     <message>
-        <source>Kept: run %1 with %2 samples and every event, saved as "%3"; it can be replayed.</source>
+        <source>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</source>
         <translation>Conservado: ejecución %1 con %2 muestras y todos los eventos, guardada como «%3»; se puede repetir.</translation>
     </message>
     <message>
@@ -1444,7 +1446,10 @@
     </message>
     <message numerus="yes">
         <source>%n invalid stretch(es)</source>
-        <translation><numerusform>%n tramo no válido</numerusform><numerusform>%n tramos no válidos</numerusform></translation>
+        <translation>
+            <numerusform>%n tramo no válido</numerusform>
+            <numerusform>%n tramos no válidos</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1474,7 +1479,7 @@
         <translation>Integrado: dispositivo predeterminado</translation>
     </message>
     <message>
-        <source>Built-in: the paper's geometry</source>
+        <source>Built-in: the paper&apos;s geometry</source>
         <translation>Integrado: la geometría del artículo</translation>
     </message>
     <message>
@@ -1526,8 +1531,8 @@
         <translation>Aplicado. Perfil de dispositivo «%1».</translation>
     </message>
     <message>
-        <source>The language changes when the console is started again.</source>
-        <translation>El idioma cambia cuando se vuelve a iniciar la consola.</translation>
+        <source>The language was changed.</source>
+        <translation>Se ha cambiado el idioma.</translation>
     </message>
 </context>
 <context>
@@ -1619,8 +1624,8 @@
         <translation>&lt;b&gt;El dispositivo alcanza todo el rango clínico&lt;/b&gt; (%1 posturas combinadas comprobadas en pasos de %2°); a la pata más justa le quedan %3 mm de carrera, en %4.</translation>
     </message>
     <message>
-        <source>&lt;b style='color:#b3261e'&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</source>
-        <translation>&lt;b style='color:#b3261e'&gt;El dispositivo no alcanza todo el rango clínico&lt;/b&gt;: %1 de %2 posturas combinadas quedan fuera de su alcance.</translation>
+        <source>&lt;b style=&apos;color:#b3261e&apos;&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</source>
+        <translation>&lt;b style=&apos;color:#b3261e&apos;&gt;El dispositivo no alcanza todo el rango clínico&lt;/b&gt;: %1 de %2 posturas combinadas quedan fuera de su alcance.</translation>
     </message>
     <message>
         <source>For example %1: %2</source>
@@ -1667,8 +1672,8 @@
         <translation>Calculando el espacio de trabajo de «%1»…</translation>
     </message>
     <message>
-        <source>&lt;b style='color:#b3261e'&gt;The workspace could not be computed:&lt;/b&gt; %1</source>
-        <translation>&lt;b style='color:#b3261e'&gt;No se pudo calcular el espacio de trabajo:&lt;/b&gt; %1</translation>
+        <source>&lt;b style=&apos;color:#b3261e&apos;&gt;The workspace could not be computed:&lt;/b&gt; %1</source>
+        <translation>&lt;b style=&apos;color:#b3261e&apos;&gt;No se pudo calcular el espacio de trabajo:&lt;/b&gt; %1</translation>
     </message>
     <message>
         <source>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</source>
