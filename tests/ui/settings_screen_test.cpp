@@ -76,7 +76,9 @@ class SettingsScreenTest : public QObject {
         const auto settings = applied.at(0).at(0).value<ConsoleSettings>();
         QCOMPARE(settings.device_profile, talus::ui::kBuiltinPaperProfile);
         QCOMPARE(settings.language, QStringLiteral("es"));
-        QVERIFY(screen.message()->text().contains(QStringLiteral("started again")));
+        QVERIFY2(screen.message()->text().contains(QStringLiteral("The language was changed.")),
+                 qPrintable(screen.message()->text()));
+        QVERIFY(!screen.message()->text().contains(QStringLiteral("started again")));
     }
 };
 
