@@ -9,6 +9,7 @@ add_library(talus_ui STATIC
   include/talus/ui/console_settings.hpp
   include/talus/ui/clinical_labels.hpp
   include/talus/ui/display_probe.hpp
+  include/talus/ui/flow_layout.hpp
   include/talus/ui/main_window.hpp
   include/talus/ui/offscreen_vtk_widget.hpp
   include/talus/ui/platform_frame.hpp
@@ -28,6 +29,7 @@ add_library(talus_ui STATIC
   src/clinical_labels.cpp
   src/console_settings.cpp
   src/display_probe.cpp
+  src/flow_layout.cpp
   src/main_window.cpp
   src/offscreen_vtk_widget.cpp
   src/platform_frame.cpp

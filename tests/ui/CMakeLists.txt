@@ -21,6 +21,7 @@ target_sources(talus_ui_tests PRIVATE
   run_screen_test.cpp
   replay_screen_test.cpp
   live_language_test.cpp
+  window_size_test.cpp
 )
 target_compile_definitions(talus_ui_tests PRIVATE
   TALUS_SPANISH_TS="${PROJECT_SOURCE_DIR}/resources/translations/talus_es.ts")

@@ -19,6 +19,8 @@
 #include <QLineEdit>
 #include <QListView>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QUndoStack>
@@ -29,6 +31,7 @@
 #include "talus/ui/exercise_editor.hpp"
 #include "talus/ui/exercise_list_model.hpp"
 #include "talus/ui/exercise_wording.hpp"
+#include "talus/ui/flow_layout.hpp"
 #include "talus/ui/leg_length_chart.hpp"
 #include "talus/ui/plan_checker.hpp"
 #include "talus/ui/plan_commands.hpp"
@@ -61,6 +64,24 @@ sessions::SessionPlan empty_plan() {
     return plan;
 }
 
+/// Scrolls its widget up and down only: as wide as the widget needs, as short as the screen needs.
+class VerticalScrollArea : public QScrollArea {
+  public:
+    explicit VerticalScrollArea(QWidget* parent) : QScrollArea(parent) {
+        setWidgetResizable(true);
+        setFrameShape(QFrame::NoFrame);
+        setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    }
+    QSize minimumSizeHint() const override {
+        const int width = widget() != nullptr ? widget()->minimumSizeHint().width() : 0;
+        return {width + verticalScrollBar()->sizeHint().width(), 120};
+    }
+    QSize sizeHint() const override {
+        const QSize wanted = widget() != nullptr ? widget()->sizeHint() : QSize();
+        return {wanted.width() + verticalScrollBar()->sizeHint().width(), wanted.height()};
+    }
+};
+
 QString read_text_file(const QString& path, QString* problem) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -92,7 +113,12 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
 
     editor_group_ = new QGroupBox(this);
     auto* editor_group = editor_group_;
-    (new QVBoxLayout(editor_group))->addWidget(editor_);
+    // The form scrolls rather than make the screen taller than the clinic's 800 px.
+    auto* editor_scroll = new VerticalScrollArea(editor_group);
+    editor_scroll->setWidget(editor_);
+    auto* editor_layout = new QVBoxLayout(editor_group);
+    editor_layout->setContentsMargins(4, 4, 4, 4);
+    editor_layout->addWidget(editor_scroll);
 
     auto* top = new QSplitter(Qt::Horizontal, this);
     top->addWidget(build_exercise_list());
@@ -238,21 +264,29 @@ QWidget* ComposerScreen::build_file_bar() {
     undo->setShortcut(QKeySequence::Undo);
     redo->setShortcut(QKeySequence::Redo);
 
+    // The buttons wrap onto a second line rather than widen the window past 1280 px (in Spanish they do).
+    auto* buttons = new QWidget(bar);
+    auto* flow = new FlowLayout(buttons);
+    for (QWidget* widget : std::initializer_list<QWidget*>{templates_, start, blank, open, save}) {
+        flow->addWidget(widget);
+    }
+    flow->add_gap(12);
+    for (QWidget* widget : std::initializer_list<QWidget*>{stored_plans_, open_stored, save_stored}) {
+        flow->addWidget(widget);
+    }
+    flow->add_gap(12);
+    flow->addWidget(undo);
+    flow->addWidget(redo);
+    // Template names are long: the box shows their start, the list they open shows them whole.
+    templates_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    templates_->setMinimumContentsLength(22);
+    stored_plans_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    stored_plans_->setMinimumContentsLength(16);
+    title_->setMinimumWidth(120);  // a long plan name is cut here; it is whole in the "Plan name" field
     auto* layout = new QHBoxLayout(bar);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(title_, 1);
-    layout->addWidget(templates_);
-    layout->addWidget(start);
-    layout->addWidget(blank);
-    layout->addWidget(open);
-    layout->addWidget(save);
-    layout->addSpacing(12);
-    layout->addWidget(stored_plans_);
-    layout->addWidget(open_stored);
-    layout->addWidget(save_stored);
-    layout->addSpacing(12);
-    layout->addWidget(undo);
-    layout->addWidget(redo);
+    layout->addWidget(buttons, 3);
 
     auto report = [this](const QString& problem) {
         if (!problem.isEmpty()) {

@@ -11,6 +11,7 @@
 #include "talus/kinematics/workspace.hpp"
 #include "talus/ui/clinical_labels.hpp"
 #include "talus/ui/display_probe.hpp"
+#include "talus/ui/flow_layout.hpp"
 #include "talus/ui/offscreen_vtk_widget.hpp"
 #include "talus/ui/platform_scene.hpp"
 
@@ -123,8 +124,8 @@ PlatformView::~PlatformView() {
 
 QWidget* PlatformView::build_controls() {
     auto* controls = new QWidget(this);
-    auto* row = new QHBoxLayout(controls);
-    row->setContentsMargins(0, 0, 0, 0);
+    // Wraps onto a second line in a narrow column (the composer's, in Spanish) instead of widening it.
+    auto* row = new FlowLayout(controls);
     camera_label_ = new QLabel(controls);
     row->addWidget(camera_label_);
     // In the order retranslate() names them.
@@ -137,7 +138,7 @@ QWidget* PlatformView::build_controls() {
         row->addWidget(button);
         camera_buttons_[i] = button;
     }
-    row->addStretch(1);
+    row->add_gap(12);
     envelope_button_ = new QPushButton(controls);
     envelope_button_->setCheckable(true);
     envelope_button_->setEnabled(renders_3d());
