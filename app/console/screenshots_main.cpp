@@ -12,7 +12,9 @@
 #include <QThread>
 
 #include "console_options.hpp"
+#include "talus/ui/composer_screen.hpp"
 #include "talus/ui/main_window.hpp"
+#include "talus/ui/plan_checker.hpp"
 #include "talus/ui/view_screen.hpp"
 #include "talus/ui/workspace_screen.hpp"
 
@@ -59,12 +61,19 @@ int main(int argc, char** argv) {
     auto* view = window.view_screen();
     view->angle_box(talus::kinematics::kTheta)->setValue(15.0);
     view->angle_box(talus::kinematics::kPhi)->setValue(8.0);
+    // The composer with a plan in it, as a therapist sees it: the first shipped template.
+    auto* composer = window.composer_screen();
+    if (const QString problem = composer->start_from_template(0); !problem.isEmpty()) {
+        std::fprintf(stderr, "talus-screenshots: %s\n", qPrintable(problem));
+    }
+    composer->select_row(0);
 
     int saved = 0;
     for (int i = 0; i < window.screens()->count(); ++i) {
         window.screens()->setCurrentIndex(i);
         QWidget* screen = window.screens()->widget(i);
-        wait_until([&] { return !window.workspace_screen()->busy(); }, 120000);
+        wait_until([&] { return !window.workspace_screen()->busy() && !composer->checker()->busy(); },
+                   120000);
         let_layouts_settle();
         if (screen->minimumSizeHint().width() > 1280) {
             std::fprintf(stderr, "talus-screenshots: the %s screen needs %d px, wider than 1280\n",

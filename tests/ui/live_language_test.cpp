@@ -3,16 +3,20 @@
 // the composer's plan, its undo history, the selection, the patient, the tab, what was typed, and a run
 // in progress, which keeps running and keeps its screen live.
 #include <QAbstractAxis>
+#include <QAbstractButton>
 #include <QChart>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QGroupBox>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
 #include <QPushButton>
+#include <QSet>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTabWidget>
 #include <QTableView>
 #include <QTableWidget>
@@ -86,6 +90,92 @@ QString spanish(const QString& context, const QString& source) {
         return found;                                                                    \
     }()
 
+/// Every English source whose Spanish differs, from talus_es.ts (and the Spanish texts, which may
+/// coincide with an English source elsewhere).
+struct Messages {
+    QSet<QString> english;
+    QSet<QString> spanish;
+};
+
+Messages shipped_messages() {
+    Messages messages;
+    QFile file(QStringLiteral(TALUS_SPANISH_TS));
+    if (!file.open(QIODevice::ReadOnly)) {
+        return messages;
+    }
+    QXmlStreamReader xml(&file);
+    QString source;
+    while (!xml.atEnd()) {
+        xml.readNext();
+        if (xml.isStartElement() && xml.name() == QLatin1String("source")) {
+            source = xml.readElementText();
+        } else if (xml.isStartElement() && xml.name() == QLatin1String("translation")) {
+            const QString translation = xml.readElementText(QXmlStreamReader::IncludeChildElements);
+            if (!translation.isEmpty() && translation != source && !source.contains(QLatin1Char('%'))) {
+                messages.english.insert(source);
+                messages.spanish.insert(translation);
+            }
+        }
+    }
+    return messages;
+}
+
+/// The texts on screen still in English after a switch to Spanish: any shown text that is exactly an
+/// English message of the .ts (labels, buttons, group boxes, tabs, suffixes, placeholders, combo items).
+QStringList english_left(const QWidget& window) {
+    const Messages messages = shipped_messages();
+    QStringList left;
+    const auto check = [&](const QObject* where, const QString& text) {
+        const QString plain = QString(text).remove(QLatin1Char('&')).trimmed();
+        if (messages.english.contains(text) && !messages.spanish.contains(text)) {
+            left << QStringLiteral("%1: %2").arg(QString::fromLatin1(where->metaObject()->className()), text);
+        } else if (plain != text && messages.english.contains(plain) && !messages.spanish.contains(plain)) {
+            left << QStringLiteral("%1: %2").arg(QString::fromLatin1(where->metaObject()->className()),
+                                                 plain);
+        }
+    };
+    for (const QLabel* label : window.findChildren<QLabel*>()) {
+        check(label, label->text());
+    }
+    for (const QAbstractButton* button : window.findChildren<QAbstractButton*>()) {
+        check(button, button->text());
+    }
+    for (const QGroupBox* group : window.findChildren<QGroupBox*>()) {
+        check(group, group->title());
+    }
+    for (const QSpinBox* box : window.findChildren<QSpinBox*>()) {
+        check(box, box->suffix());
+        check(box, box->specialValueText());
+    }
+    for (const QDoubleSpinBox* box : window.findChildren<QDoubleSpinBox*>()) {
+        check(box, box->suffix());
+    }
+    for (const QLineEdit* edit : window.findChildren<QLineEdit*>()) {
+        check(edit, edit->placeholderText());
+    }
+    for (const QComboBox* box : window.findChildren<QComboBox*>()) {
+        for (int i = 0; i < box->count(); ++i) {
+            check(box, box->itemText(i));
+        }
+    }
+    for (const QTabWidget* tabs : window.findChildren<QTabWidget*>()) {
+        for (int i = 0; i < tabs->count(); ++i) {
+            check(tabs, tabs->tabText(i));
+        }
+    }
+    for (const QTableWidget* table : window.findChildren<QTableWidget*>()) {
+        for (int column = 0; column < table->columnCount(); ++column) {
+            if (const QTableWidgetItem* header = table->horizontalHeaderItem(column)) {
+                check(table, header->text());
+            }
+        }
+    }
+    for (const QWidget* widget : window.findChildren<QWidget*>()) {
+        check(widget, widget->toolTip());
+    }
+    return left;
+}
+
 talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
     return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
             QStringLiteral("en")};
@@ -139,11 +229,11 @@ class LiveLanguageTest : public QObject {
         QCOMPARE(composer->start_from_template(0), QString());
         QTest::mouseClick(composer->add_button(), Qt::LeftButton);
         composer->editor()->to_box()->setValue(70.0);
-        composer->select_row(1);
         composer->checker()->wait_until_idle();
         QCoreApplication::processEvents();
         QVERIFY(composer->timeline()->violation_count() > 0);
         composer->timeline()->set_selected_violation(0);
+        composer->select_row(0);  // not the row of the violation: a re-check would move the selection there
         window.patients_screen()->search_edit()->setText(QStringLiteral("LIVE"));
 
         const std::string plan_before = talus::sessions::plan_to_json(composer->plan());
@@ -159,6 +249,9 @@ class LiveLanguageTest : public QObject {
         const int tab = window.screens()->currentIndex();
 
         switch_language(window, QStringLiteral("es"));
+        // Whatever the switch set going (a check of the plan) has had its say before anything is compared.
+        composer->checker()->wait_until_idle();
+        QCoreApplication::processEvents();
 
         QCOMPARE(window.language(), QStringLiteral("es"));
         // (a) Every screen speaks Spanish: tab titles, buttons, table headers, charts and their axes.
@@ -198,6 +291,16 @@ class LiveLanguageTest : public QObject {
             composer->model()->data(composer->model()->index(0), Qt::DisplayRole).toString();
         const QString spanish_movement = spanish(QStringLiteral("talus::ui"), english_movement);
         QVERIFY2(!spanish_movement.isEmpty() && first_row.contains(spanish_movement), qPrintable(first_row));
+
+        window.resize(1280, 800);
+        window.screens()->setCurrentWidget(composer);
+        QCoreApplication::processEvents();
+        talus::ui::test::save_screenshot(window, QStringLiteral("composer-es-after-live-switch"));
+        window.screens()->setCurrentIndex(tab);
+
+        // Nothing shown is left in English (a text missing from a retranslate() would be).
+        const QStringList left = english_left(window);
+        QVERIFY2(left.isEmpty(), qPrintable(left.join(QStringLiteral("; "))));
 
         // (b) Nothing of the work moved.
         QCOMPARE(talus::sessions::plan_to_json(composer->plan()), plan_before);

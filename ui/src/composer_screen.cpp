@@ -67,19 +67,23 @@ sessions::SessionPlan empty_plan() {
 /// Scrolls its widget up and down only: as wide as the widget needs, as short as the screen needs.
 class VerticalScrollArea : public QScrollArea {
   public:
-    explicit VerticalScrollArea(QWidget* parent) : QScrollArea(parent) {
+    VerticalScrollArea(QWidget* parent, int minimum_height)
+        : QScrollArea(parent), minimum_height_(minimum_height) {
         setWidgetResizable(true);
         setFrameShape(QFrame::NoFrame);
         setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     }
     QSize minimumSizeHint() const override {
         const int width = widget() != nullptr ? widget()->minimumSizeHint().width() : 0;
-        return {width + verticalScrollBar()->sizeHint().width(), 120};
+        return {width + verticalScrollBar()->sizeHint().width(), minimum_height_};
     }
     QSize sizeHint() const override {
         const QSize wanted = widget() != nullptr ? widget()->sizeHint() : QSize();
         return {wanted.width() + verticalScrollBar()->sizeHint().width(), wanted.height()};
     }
+
+  private:
+    int minimum_height_;
 };
 
 QString read_text_file(const QString& path, QString* problem) {
@@ -114,25 +118,22 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     editor_group_ = new QGroupBox(this);
     auto* editor_group = editor_group_;
     // The form scrolls rather than make the screen taller than the clinic's 800 px.
-    auto* editor_scroll = new VerticalScrollArea(editor_group);
+    auto* editor_scroll = new VerticalScrollArea(editor_group, 120);
     editor_scroll->setWidget(editor_);
     auto* editor_layout = new QVBoxLayout(editor_group);
     editor_layout->setContentsMargins(4, 4, 4, 4);
     editor_layout->addWidget(editor_scroll);
 
     auto* top = new QSplitter(Qt::Horizontal, this);
+    top_splitter_ = top;
     top->addWidget(build_exercise_list());
     top->addWidget(editor_group);
     top->addWidget(view_column);
-    top->setStretchFactor(0, 2);
-    top->setStretchFactor(1, 3);
-    top->setStretchFactor(2, 3);
 
     auto* bottom = new QSplitter(Qt::Horizontal, this);
+    bottom_splitter_ = bottom;
     bottom->addWidget(build_validation_panel());
     bottom->addWidget(chart_);
-    bottom->setStretchFactor(0, 1);
-    bottom->setStretchFactor(1, 1);
 
     auto* body = new QSplitter(Qt::Vertical, this);
     body->addWidget(top);
@@ -199,6 +200,20 @@ void ComposerScreen::changeEvent(QEvent* event) {
     QWidget::changeEvent(event);
 }
 
+void ComposerScreen::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    if (!splitters_shared_out_) {
+        // Once the screen is shown at its real size (the tab sized it while hidden; its layout catches up
+        // now): the list as wide as its buttons, the form as its fields, the 3D view the rest; the findings
+        // and the plot alike. Without stretch factors the splitters keep these proportions as the window
+        // is resized; sizes given any earlier would only count as minimums.
+        splitters_shared_out_ = true;
+        layout()->activate();
+        top_splitter_->setSizes({310, 420, 550});
+        bottom_splitter_->setSizes({1, 1});
+    }
+}
+
 void ComposerScreen::retranslate() {
     templates_->setToolTip(tr("Protocol templates shipped with the console"));
     start_from_template_->setText(tr("Start from template"));
@@ -214,6 +229,8 @@ void ComposerScreen::retranslate() {
     rate_label_->setText(tr("Rate"));
     glide_label_->setText(tr("Glide speed between exercises"));
     warm_up_->setText(tr("Warm-up"));
+    warm_up_repetitions_->setSuffix(tr(" reps"));
+    warm_up_fraction_->setSuffix(tr(" % of range"));
     exercises_group_->setTitle(tr("Exercises"));
     add_->setText(tr("Add"));
     duplicate_->setText(tr("Duplicate"));
@@ -265,24 +282,28 @@ QWidget* ComposerScreen::build_file_bar() {
     redo->setShortcut(QKeySequence::Redo);
 
     // The buttons wrap onto a second line rather than widen the window past 1280 px (in Spanish they do).
+    // Each group wraps as a whole: templates and files, the patient's plans, undo and redo.
     auto* buttons = new QWidget(bar);
-    auto* flow = new FlowLayout(buttons);
-    for (QWidget* widget : std::initializer_list<QWidget*>{templates_, start, blank, open, save}) {
-        flow->addWidget(widget);
+    auto* flow = new FlowLayout(buttons, 12);
+    for (const std::initializer_list<QWidget*> group :
+         {std::initializer_list<QWidget*>{templates_, start, blank, open, save},
+          std::initializer_list<QWidget*>{stored_plans_, open_stored, save_stored},
+          std::initializer_list<QWidget*>{undo, redo}}) {
+        auto* box = new QWidget(buttons);
+        auto* row = new QHBoxLayout(box);
+        row->setContentsMargins(0, 0, 0, 0);
+        for (QWidget* widget : group) {
+            widget->setParent(box);
+            row->addWidget(widget);
+        }
+        flow->addWidget(box);
     }
-    flow->add_gap(12);
-    for (QWidget* widget : std::initializer_list<QWidget*>{stored_plans_, open_stored, save_stored}) {
-        flow->addWidget(widget);
-    }
-    flow->add_gap(12);
-    flow->addWidget(undo);
-    flow->addWidget(redo);
     // Template names are long: the box shows their start, the list they open shows them whole.
     templates_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     templates_->setMinimumContentsLength(22);
     stored_plans_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     stored_plans_->setMinimumContentsLength(16);
-    title_->setMinimumWidth(120);  // a long plan name is cut here; it is whole in the "Plan name" field
+    title_->setWordWrap(true);  // a long plan name takes two lines beside the wrapped buttons
     auto* layout = new QHBoxLayout(bar);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(title_, 1);
@@ -347,11 +368,9 @@ QWidget* ComposerScreen::build_plan_settings() {
     warm_up_ = new QCheckBox(box);
     warm_up_repetitions_ = new QSpinBox(box);
     warm_up_repetitions_->setRange(1, 50);
-    warm_up_repetitions_->setSuffix(tr(" reps"));
     warm_up_fraction_ = new QDoubleSpinBox(box);
     warm_up_fraction_->setRange(5.0, 100.0);
     warm_up_fraction_->setDecimals(0);
-    warm_up_fraction_->setSuffix(tr(" % of range"));
     warm_up_fraction_->setKeyboardTracking(false);
 
     auto* layout = new QHBoxLayout(box);
@@ -395,13 +414,15 @@ QWidget* ComposerScreen::build_exercise_list() {
     remove_ = new QPushButton(group);
     up_ = new QPushButton(group);
     down_ = new QPushButton(group);
-    auto* buttons = new QHBoxLayout();
+    // On two lines rather than widen the list past what its summaries need.
+    auto* buttons = new QWidget(group);
+    auto* flow = new FlowLayout(buttons);
     for (QPushButton* button : {add_, duplicate_, remove_, up_, down_}) {
-        buttons->addWidget(button);
+        flow->addWidget(button);
     }
     auto* layout = new QVBoxLayout(group);
     layout->addWidget(list_, 1);
-    layout->addLayout(buttons);
+    layout->addWidget(buttons);
     connect(add_, &QPushButton::clicked, this, &ComposerScreen::add_exercise);
     connect(duplicate_, &QPushButton::clicked, this, &ComposerScreen::duplicate_exercise);
     connect(remove_, &QPushButton::clicked, this, &ComposerScreen::remove_exercise);
@@ -426,7 +447,6 @@ QWidget* ComposerScreen::build_validation_panel() {
     details_->setWordWrap(true);
     details_->setTextFormat(Qt::RichText);
     details_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
-    details_->setMinimumHeight(70);
     apply_fix_ = new QPushButton(group);
     apply_fix_->setEnabled(false);
     use_for_run_ = new QPushButton(group);
@@ -438,7 +458,10 @@ QWidget* ComposerScreen::build_validation_panel() {
     auto* layout = new QVBoxLayout(group);
     layout->addWidget(status_);
     layout->addWidget(timeline_);
-    layout->addWidget(details_, 1);
+    // A long finding scrolls in its place instead of running under the buttons.
+    auto* details_scroll = new VerticalScrollArea(group, 70);
+    details_scroll->setWidget(details_);
+    layout->addWidget(details_scroll, 1);
     layout->addLayout(buttons);
     connect(apply_fix_, &QPushButton::clicked, this, &ComposerScreen::apply_selected_suggestion);
     connect(use_for_run_, &QPushButton::clicked, this, [this] {

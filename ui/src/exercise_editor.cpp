@@ -85,7 +85,9 @@ ExerciseEditor::ExerciseEditor(QWidget* parent) : QWidget(parent) {
          std::initializer_list<QWidget*>{repetitions_, hold_, rest_, profile_, acceleration_, notes_}) {
         form->addRow(new QLabel(this), field);  // worded in retranslate()
     }
-    (new QVBoxLayout(this))->addLayout(form);
+    auto* column = new QVBoxLayout(this);
+    column->addLayout(form);
+    column->addStretch(1);  // room to spare goes under the form, not between its rows
 
     connect(movement_, &QComboBox::currentIndexChanged, this, &ExerciseEditor::change_movement);
     auto on_value = [this](QDoubleSpinBox* box, const QString& field, double sessions::Exercise::*member) {
@@ -322,6 +324,14 @@ void ExerciseEditor::show_fields() {
     pages_->setCurrentIndex(exercise_.movement == sessions::Movement::kCircumduction ? kCircumductionPage
                             : keyframes                                              ? kKeyframesPage
                                                                                      : kSingleAxisPage);
+    // The form is as tall as the page shown, not as the tallest page (the table of poses): no gap under
+    // a two-line range.
+    for (int page = 0; page < pages_->count(); ++page) {
+        const bool shown = page == pages_->currentIndex();
+        pages_->widget(page)->setSizePolicy(QSizePolicy::Preferred,
+                                            shown ? QSizePolicy::Preferred : QSizePolicy::Ignored);
+    }
+    pages_->updateGeometry();
     // Keyframes are timed by hand: the speed field does not apply to them.
     speed_->setEnabled(!keyframes);
     speed_label_->setEnabled(!keyframes);

@@ -1,6 +1,7 @@
 #include "talus/ui/flow_layout.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include <QSpacerItem>
 #include <QWidget>
@@ -67,6 +68,18 @@ int FlowLayout::arrange(const QRect& rect, bool place) const {
     int x = area.x();
     int y = area.y();
     int line_height = 0;
+    // The items of the line being filled, placed once its height is known: centred on the line, so that
+    // a label sits level with the buttons beside it.
+    QList<std::pair<QLayoutItem*, int>> line;
+    const auto place_line = [&] {
+        if (place) {
+            for (const auto& [item, left] : line) {
+                const QSize size = item->sizeHint();
+                item->setGeometry(QRect(QPoint(left, y + (line_height - size.height()) / 2), size));
+            }
+        }
+        line.clear();
+    };
     for (QLayoutItem* item : items_) {
         if (item->isEmpty()) {
             continue;
@@ -79,6 +92,7 @@ int FlowLayout::arrange(const QRect& rect, bool place) const {
         }
         const int step = line_start ? 0 : spacing();
         if (!line_start && x + step + size.width() > area.right() + 1) {
+            place_line();
             x = area.x();
             y += line_height + spacing();
             line_height = 0;
@@ -88,12 +102,11 @@ int FlowLayout::arrange(const QRect& rect, bool place) const {
         } else {
             x += step;
         }
-        if (place) {
-            item->setGeometry(QRect(QPoint(x, y), size));
-        }
+        line.append({item, x});
         x += size.width();
         line_height = std::max(line_height, size.height());
     }
+    place_line();
     const QMargins margins = contentsMargins();
     return y + line_height - rect.y() + margins.bottom();
 }

@@ -9,6 +9,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "talus/kinematics/device_profile_json.hpp"
 #include "talus/sessions/trajectory.hpp"
 #include "talus/ui/clinic_context.hpp"
 #include "talus/ui/composer_screen.hpp"
@@ -178,7 +179,11 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     translations_.use(settings.language);
     QSettings store;
     save_console_settings(store, settings);
-    use_profile(profile);
+    // The same profile again (Apply pressed for the language alone) would re-check the composer's plan,
+    // rewind the 3D view and redo the workspace analysis: the screens keep what they show.
+    if (kinematics::device_profile_to_json(profile) != kinematics::device_profile_to_json(profile_)) {
+        use_profile(profile);
+    }
     show_banner(QString(), false);
 }
 
