@@ -58,8 +58,6 @@ ConsoleStart prepare_console_start(QCoreApplication& app, const QString& descrip
                        .arg(start.settings.language, ui::available_languages().join(QStringLiteral(", "))));
         }
     }
-    // Before anything below words a problem in the clinician's language.
-    const bool language_installed = ui::install_translations(app, start.settings.language);
     if (parser.isSet(database)) {
         start.settings.database_path = parser.value(database);
     }
@@ -77,8 +75,14 @@ ConsoleStart prepare_console_start(QCoreApplication& app, const QString& descrip
         start.problem = saved.problem;
         start.run_block = saved.run_block;
     }
-    if (!language_installed) {
-        start.problem += QStringLiteral(" The language %1 is not available.").arg(start.settings.language);
+    // The main window installs the language (and replaces it when Settings change it); a saved language
+    // that is no longer shipped is said here, and the window starts in English.
+    if (!ui::available_languages().contains(start.settings.language)) {
+        start.problem = [saved = start.problem, language = start.settings.language] {
+            return ((saved ? saved() : QString()) +
+                    QStringLiteral(" The language %1 is not available.").arg(language))
+                .trimmed();
+        };
     }
     return start;
 }

@@ -6,17 +6,19 @@
 
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/ui/console_settings.hpp"
+#include "talus/ui/wording.hpp"
 
 namespace talus::console {
 
 struct ConsoleStart {
     ui::ConsoleSettings settings;
     kinematics::DeviceProfile profile;
-    /// Shown in the window's banner: e.g. a saved profile file that no longer loads.
-    QString problem;
+    /// Shown in the window's banner: e.g. a saved profile file that no longer loads. Worded when shown, in
+    /// the language the window installs.
+    ui::Wording problem;
     /// Why the device must not move until the clinician chooses a profile (the saved one failed and the
     /// built-in default stands in for planning only); empty otherwise.
-    QString run_block;
+    ui::Wording run_block;
 };
 
 /// Options --language, --profile, --database override the saved settings for this start only. Exits

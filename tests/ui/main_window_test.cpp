@@ -86,7 +86,8 @@ class MainWindowTest : public QObject {
     void a_start_that_could_not_use_the_settings_says_so_and_opens_settings() {
         QTemporaryDir dir;
         MainWindow window(settings_in(dir), talus::ui::test::default_profile(),
-                          QStringLiteral("The saved device profile /gone.json cannot be used (missing)."));
+                          talus::ui::fixed_wording(QStringLiteral(
+                              "The saved device profile /gone.json cannot be used (missing).")));
         window.show();
         QVERIFY(window.banner()->isVisible());
         QVERIFY(window.banner()->text().contains(QStringLiteral("/gone.json")));
@@ -98,8 +99,8 @@ class MainWindowTest : public QObject {
         const QString gone = dir.filePath(QStringLiteral("moved-away.json"));
         const talus::ui::SavedProfile saved = talus::ui::load_saved_profile(gone);
         QCOMPARE(saved.source, talus::ui::kBuiltinDefaultProfile);
-        QVERIFY2(saved.problem.contains(gone), qPrintable(saved.problem));
-        QVERIFY(!saved.run_block.isEmpty());
+        QVERIFY(saved.problem && saved.run_block);
+        QVERIFY2(saved.problem().contains(gone), qPrintable(saved.problem()));
         MainWindow window(settings_in(dir), saved.profile, saved.problem, saved.run_block);
         window.show();
         // A patient and a plan, so that only the block holds the device back.
@@ -118,17 +119,31 @@ class MainWindowTest : public QObject {
         QCOMPARE(window.clinic()->profile().name, talus::ui::test::default_profile().name);
 
         QVERIFY(window.settings_screen()->apply());
-        QVERIFY(window.clinic()->run_block().isEmpty());
+        QVERIFY(!window.clinic()->run_blocked());
         QVERIFY(run->home_button()->isEnabled());
         QVERIFY(run->start_button()->isEnabled());
         QVERIFY(run->banner()->isHidden());
     }
 
+    void the_start_up_problem_is_said_in_the_saved_language() {
+        QTemporaryDir dir;
+        const talus::ui::SavedProfile saved =
+            talus::ui::load_saved_profile(dir.filePath(QStringLiteral("x.json")));
+        talus::ui::ConsoleSettings spanish = settings_in(dir);
+        spanish.language = QStringLiteral("es");
+        MainWindow window(spanish, saved.profile, saved.problem, saved.run_block);
+        window.show();
+        QVERIFY2(window.banner()->text().contains(QStringLiteral("Configuración")),
+                 qPrintable(window.banner()->text()));
+        QVERIFY2(window.run_screen()->banner()->text().contains(QStringLiteral("Configuración")),
+                 qPrintable(window.run_screen()->banner()->text()));
+    }
+
     void a_saved_profile_that_loads_blocks_nothing() {
         const talus::ui::SavedProfile saved = talus::ui::load_saved_profile(talus::ui::kBuiltinPaperProfile);
         QCOMPARE(saved.source, talus::ui::kBuiltinPaperProfile);
-        QVERIFY(saved.problem.isEmpty());
-        QVERIFY(saved.run_block.isEmpty());
+        QVERIFY(!saved.problem);
+        QVERIFY(!saved.run_block);
         QCOMPARE(saved.profile.name, talus::ui::load_profile(talus::ui::kBuiltinPaperProfile).name);
     }
 

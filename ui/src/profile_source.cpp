@@ -34,16 +34,20 @@ SavedProfile load_saved_profile(const QString& saved_source) {
         SavedProfile stand_in;
         stand_in.source = kBuiltinDefaultProfile;
         stand_in.profile = load_profile(kBuiltinDefaultProfile);
-        stand_in.problem =
-            QCoreApplication::translate("talus::console",
-                                        "The saved device profile %1 cannot be used (%2). Plans are checked "
-                                        "against the built-in default device; Home and Start stay off until "
-                                        "you choose a device profile in Settings.")
-                .arg(saved_source, QString::fromStdString(error.what()));
-        stand_in.run_block = QCoreApplication::translate(
-            "talus::console",
-            "The saved device profile could not be loaded: choose a device profile in Settings before the "
-            "device moves.");
+        // Worded when shown, in the language of the moment (the window installs it after this runs).
+        stand_in.problem = [saved_source, why = QString::fromStdString(error.what())] {
+            return QCoreApplication::translate("talus::console",
+                                               "The saved device profile %1 cannot be used (%2). Plans are "
+                                               "checked against the built-in default device; Home and Start "
+                                               "stay off until you choose a device profile in Settings.")
+                .arg(saved_source, why);
+        };
+        stand_in.run_block = [] {
+            return QCoreApplication::translate(
+                "talus::console",
+                "The saved device profile could not be loaded: choose a device "
+                "profile in Settings before the device moves.");
+        };
         return stand_in;
     }
 }

@@ -14,6 +14,7 @@
 #include "talus/sessions/patient.hpp"
 #include "talus/sessions/session_plan.hpp"
 #include "talus/sessions/session_store.hpp"
+#include "talus/ui/wording.hpp"
 
 namespace talus::ui {
 
@@ -37,8 +38,10 @@ class ClinicContext : public QObject {
     /// console fell back to the built-in profile because the saved one no longer loads: planning with a
     /// geometry nobody chose is harmless, moving a real platform with it is not. Choosing a profile in
     /// Settings clears it.
-    void set_run_block(const QString& why);
-    const QString& run_block() const { return run_block_; }
+    void set_run_block(Wording why);
+    bool run_blocked() const { return static_cast<bool>(run_block_); }
+    /// Why, worded in the language of the moment; empty when nothing blocks.
+    QString run_block() const { return run_block_ ? run_block_() : QString(); }
 
     /// The patient every screen works for; nullopt when none is chosen.
     const std::optional<sessions::Patient>& patient() const { return patient_; }
@@ -76,7 +79,7 @@ class ClinicContext : public QObject {
     QString database_path_;
     kinematics::DeviceProfile profile_;
     kinematics::Mechanism mechanism_;
-    QString run_block_;
+    Wording run_block_;
     std::optional<sessions::Patient> patient_;
     std::optional<sessions::SessionPlan> run_plan_;
     std::optional<std::int64_t> run_plan_id_;

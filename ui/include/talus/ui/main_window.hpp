@@ -5,6 +5,8 @@
 
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/ui/console_settings.hpp"
+#include "talus/ui/translations.hpp"
+#include "talus/ui/wording.hpp"
 
 class QLabel;
 class QTabWidget;
@@ -24,9 +26,10 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
     /// `startup_problem` is shown in a banner when the saved settings could not be used as they are;
-    /// a `run_block` keeps Home and Start off until a profile is applied in Settings (ClinicContext).
+    /// a `run_block` keeps Home and Start off until a profile is applied in Settings (ClinicContext). Both
+    /// are worded once the window has installed the settings' language, and again when it changes.
     MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
-               const QString& startup_problem = {}, const QString& run_block = {}, QWidget* parent = nullptr);
+               Wording startup_problem = {}, Wording run_block = {}, QWidget* parent = nullptr);
 
     QTabWidget* screens() const { return screens_; }
     ClinicContext* clinic() const { return clinic_; }
@@ -40,11 +43,19 @@ class MainWindow : public QMainWindow {
     const kinematics::DeviceProfile& profile() const { return profile_; }
     const ConsoleSettings& settings() const { return settings_; }
     QLabel* banner() const { return banner_; }
+    /// The language the console speaks now ("en", "es"); Settings change it in the open window.
+    QString language() const { return translations_.language(); }
 
     /// Shows a problem (red) or a notice across the top of every screen; an empty text hides it.
     void show_banner(const QString& text, bool problem);
 
+  protected:
+    void changeEvent(QEvent* event) override;
+
   private:
+    /// Sets every text of the window itself (title, tab titles, status bar, banner) in the current language.
+    void retranslate();
+    void show_banner(Wording wording, bool problem);
     void use_profile(const kinematics::DeviceProfile& profile);
     /// Opens the database (creating its folder); the problem, or an empty string.
     QString open_database(const QString& path);
@@ -53,10 +64,13 @@ class MainWindow : public QMainWindow {
     void show_profile_in_status_bar();
 
     ConsoleSettings settings_;
+    // Before every widget, so that each is worded in the saved language from its constructor on.
+    InstalledTranslations translations_;
     kinematics::DeviceProfile profile_;
     QTabWidget* screens_;
     ClinicContext* clinic_;
     QLabel* banner_;
+    Wording banner_wording_;
     QLabel* profile_status_;
     PatientsScreen* patients_screen_;
     ComposerScreen* composer_screen_;

@@ -4,6 +4,7 @@
 #include <QStringList>
 
 #include "talus/kinematics/device_profile.hpp"
+#include "talus/ui/wording.hpp"
 
 namespace talus::ui {
 
@@ -21,8 +22,8 @@ struct SavedProfile {
     kinematics::DeviceProfile profile;
     /// Empty when the saved profile loaded. Otherwise what went wrong (for the window's banner) and why the
     /// device must not move until a profile is chosen (ClinicContext::set_run_block).
-    QString problem;
-    QString run_block;
+    Wording problem;
+    Wording run_block;
 };
 
 /// A saved profile that stopped loading (a file moved or edited) must neither keep the console shut nor
