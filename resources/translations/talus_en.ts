@@ -695,8 +695,8 @@
         <translation>time (s)</translation>
     </message>
     <message>
-        <source>leg length (mm)</source>
-        <translation>leg length (mm)</translation>
+        <source>length (mm)</source>
+        <translation>length (mm)</translation>
     </message>
 </context>
 <context>
@@ -986,6 +986,10 @@
     <message>
         <source>Not reachable.</source>
         <translation>Not reachable.</translation>
+    </message>
+    <message>
+        <source>Reachable: up to %1 % of the stroke in use</source>
+        <translation>Reachable: up to %1 % of the stroke in use</translation>
     </message>
 </context>
 <context>

@@ -695,8 +695,8 @@
         <translation>tiempo (s)</translation>
     </message>
     <message>
-        <source>leg length (mm)</source>
-        <translation>longitud de pata (mm)</translation>
+        <source>length (mm)</source>
+        <translation>longitud (mm)</translation>
     </message>
 </context>
 <context>
@@ -986,6 +986,10 @@
     <message>
         <source>Not reachable.</source>
         <translation>No alcanzable.</translation>
+    </message>
+    <message>
+        <source>Reachable: up to %1 % of the stroke in use</source>
+        <translation>Alcanzable: se usa hasta el %1 % de la carrera</translation>
     </message>
 </context>
 <context>

@@ -320,6 +320,7 @@ void ExerciseEditor::show_fields() {
     acceleration_->setEnabled(trapezoid);
     acceleration_->setValue(exercise_.accel_deg_s2.value_or(acceleration_->minimum()));
     notes_->setText(QString::fromStdString(exercise_.notes));
+    notes_->setCursorPosition(0);  // the start of a long note, not its end
     const bool keyframes = exercise_.movement == sessions::Movement::kKeyframes;
     pages_->setCurrentIndex(exercise_.movement == sessions::Movement::kCircumduction ? kCircumductionPage
                             : keyframes                                              ? kKeyframesPage

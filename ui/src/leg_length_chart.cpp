@@ -114,7 +114,7 @@ void LegLengthChart::retranslate() {
     }
     stroke_min_line_->setName(tr("stroke limits"));  // the second limit line has no legend entry of its own
     time_axis_->setTitleText(tr("time (s)"));
-    length_axis_->setTitleText(tr("leg length (mm)"));
+    length_axis_->setTitleText(tr("length (mm)"));
 }
 
 void LegLengthChart::set_stroke_limits(double stroke_min_m, double stroke_max_m) {

@@ -1,9 +1,12 @@
 #include "talus/ui/platform_view.hpp"
 
+#include <algorithm>
+
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
@@ -202,6 +205,59 @@ QStringList PlatformView::verdict_lines() const {
     return lines;
 }
 
+namespace {
+
+/// `line` broken at spaces into lines of at most `max_chars` (a longer word stays whole).
+QStringList wrapped(const QString& line, int max_chars) {
+    QStringList lines;
+    QString current;
+    for (const QString& word : line.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+        if (!current.isEmpty() && current.size() + 1 + word.size() > max_chars) {
+            lines << current;
+            current.clear();
+        }
+        current += (current.isEmpty() ? QString() : QStringLiteral(" ")) + word;
+    }
+    if (!current.isEmpty()) {
+        lines << current;
+    }
+    return lines;
+}
+
+// The picture's verdict is drawn in an 18 px bold font: about this many pixels a character, with margins.
+constexpr double kVerdictPixelsPerChar = 11.0;
+constexpr int kVerdictMarginPx = 24;
+
+}  // namespace
+
+QString PlatformView::picture_verdict() const {
+    QStringList lines;
+    if (commanded_.check.valid()) {
+        double most_used = 0.0;
+        for (const auto& leg : commanded_.legs) {
+            most_used = std::max(most_used, leg.stroke_fraction);
+        }
+        lines << tr("Reachable: up to %1 % of the stroke in use").arg(most_used * 100.0, 0, 'f', 0);
+    } else {
+        lines = verdict_lines();
+    }
+    const int width_px = vtk_widget_ != nullptr ? vtk_widget_->width() : width();
+    const int max_chars =
+        std::max(24, static_cast<int>((width_px - kVerdictMarginPx) / kVerdictPixelsPerChar));
+    QStringList wrapped_lines;
+    for (const QString& line : lines) {
+        wrapped_lines << wrapped(line, max_chars);
+    }
+    return wrapped_lines.join(QLatin1Char('\n'));
+}
+
+void PlatformView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    if (scene_) {
+        show_poses();  // the picture's verdict wraps to the new width
+    }
+}
+
 QString PlatformView::verdict() const {
     return verdict_lines().join(QLatin1Char(' '));
 }
@@ -222,8 +278,7 @@ void PlatformView::show_poses() {
                                                     : QStringLiteral("QLabel { color: #b3261e; }"));
     if (scene_) {
         // The solid platform is where the device is; the ghost where it was asked to be.
-        scene_->show_pose(measured_ ? *measured_ : commanded_,
-                          verdict_lines().join(QLatin1Char('\n')).toStdString());
+        scene_->show_pose(measured_ ? *measured_ : commanded_, picture_verdict().toStdString());
         scene_->show_ghost(measured_ ? std::optional<PlatformFrame>(commanded_) : std::nullopt);
         vtk_widget_->request_render();
     }

@@ -54,6 +54,7 @@ class PlatformView : public QWidget {
 
   protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
   private:
     /// Sets every text of the view (controls, placeholder, verdict, the 3D picture's words) again.
@@ -65,8 +66,11 @@ class PlatformView : public QWidget {
     void show_poses();
     void start_envelope_sweep();
     QString legs_summary(const PlatformFrame& frame) const;
-    /// The verdict, one reason a line (the 3D picture stacks them; the status line joins them).
+    /// The verdict, one reason a line (the status line joins them).
     QStringList verdict_lines() const;
+    /// The verdict as the 3D picture says it: short when the pose is reachable (the status line below has
+    /// every leg), each reason on its own lines when not, wrapped to the picture's width.
+    QString picture_verdict() const;
 
     kinematics::Mechanism mechanism_;
     bool has_mechanism_ = false;
