@@ -186,15 +186,23 @@ TEST_F(StreamerTest, EmergencyStopHaltsAtOnce) {
     while (streamer.progress().plan_time_s < 1.0 && !streamer.finished()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    const std::int64_t sent_before = streamer.progress().setpoints_sent;
     streamer.emergency_stop();
     const StreamOutcome outcome = streamer.wait();
     EXPECT_EQ(outcome.outcome, sessions::RunOutcome::kEmergencyStop);
-    EXPECT_LE(outcome.progress.setpoints_sent, sent_before + 2);  // nothing more after the halt
     EXPECT_EQ(link->device().state(), DeviceState::kEmergencyStopped);
     const Logged logged = read_back(scratch);
     expect_nothing_lost(logged, outcome);
-    EXPECT_TRUE(logged.has_event(sessions::EventKind::kEmergencyStop));
+    // Nothing is sent after the halt: no setpoint is later than the emergency stop in the run's time.
+    // (Counting setpoints around the call instead would measure how long this thread waited for a core.)
+    std::optional<double> halted_at_s;
+    for (const auto& stored : logged.events) {
+        if (stored.event.kind == sessions::EventKind::kEmergencyStop) {
+            halted_at_s = stored.event.t_s;
+        }
+    }
+    ASSERT_TRUE(halted_at_s);
+    ASSERT_FALSE(logged.samples.empty());
+    EXPECT_LE(logged.samples.back().commanded.t_s, *halted_at_s);
 }
 
 struct FaultCase {
