@@ -58,6 +58,8 @@ target_sources(talus_ui PRIVATE
   include/talus/ui/leg_length_chart.hpp
   include/talus/ui/patient_form.hpp
   include/talus/ui/patient_table_model.hpp
+  include/talus/ui/run_table_model.hpp
+  include/talus/ui/run_table.hpp
   include/talus/ui/patients_screen.hpp
   include/talus/ui/plan_checker.hpp
   include/talus/ui/plan_commands.hpp
@@ -80,6 +82,8 @@ target_sources(talus_ui PRIVATE
   src/round_ticks.cpp
   src/patient_form.cpp
   src/patient_table_model.cpp
+  src/run_table_model.cpp
+  src/run_table.cpp
   src/patients_screen.cpp
   src/plan_checker.cpp
   src/plan_commands.cpp

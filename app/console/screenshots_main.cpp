@@ -1,6 +1,7 @@
-// talus-screenshots DIR: opens the console at 1280x800 and saves one PNG of each screen into DIR (run it
-// under Xvfb, as scripts/screenshots does, so that the 3D view renders). Waits for each screen's background
-// work (the workspace analysis) before it takes the picture.
+// talus-screenshots DIR: opens the console at 1280x800 on a demo clinic (demo_clinic.hpp) and saves one PNG
+// of each screen into DIR. Run it under Xvfb with settings and a database of its own, as scripts/screenshots
+// does, so that the 3D view renders and no real clinic gets the demo patient. Waits for each screen's
+// background work (the workspace analysis) before it takes the picture.
 #include <cstdio>
 #include <functional>
 
@@ -12,9 +13,12 @@
 #include <QThread>
 
 #include "console_options.hpp"
+#include "demo_clinic.hpp"
 #include "talus/ui/composer_screen.hpp"
 #include "talus/ui/main_window.hpp"
 #include "talus/ui/plan_checker.hpp"
+#include "talus/ui/pose_playback.hpp"
+#include "talus/ui/replay_screen.hpp"
 #include "talus/ui/view_screen.hpp"
 #include "talus/ui/workspace_screen.hpp"
 
@@ -57,6 +61,14 @@ int main(int argc, char** argv) {
     talus::ui::MainWindow window(start.settings, start.profile, start.problem, start.run_block);
     window.resize(1280, 800);
     window.show();
+    // A patient with assessments and a session run on the simulated device, so that every screen has
+    // something to show; the replay halfway through that session.
+    if (const QString problem = talus::console::seed_demo_clinic(window); !problem.isEmpty()) {
+        std::fprintf(stderr, "talus-screenshots: the demo clinic is incomplete: %s\n", qPrintable(problem));
+        return 1;
+    }
+    auto* playback = window.replay_screen()->playback();
+    playback->seek(0.4 * playback->duration_s());
     // The 3D view in a pose that says something: dorsiflexed and everted.
     auto* view = window.view_screen();
     view->angle_box(talus::kinematics::kTheta)->setValue(15.0);

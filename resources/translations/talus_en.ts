@@ -858,22 +858,6 @@
         <translation>New patient</translation>
     </message>
     <message>
-        <source>Started</source>
-        <translation>Started</translation>
-    </message>
-    <message>
-        <source>Plan</source>
-        <translation>Plan</translation>
-    </message>
-    <message>
-        <source>Outcome</source>
-        <translation>Outcome</translation>
-    </message>
-    <message>
-        <source>Samples</source>
-        <translation>Samples</translation>
-    </message>
-    <message>
         <source>Double-click a run to replay it</source>
         <translation>Double-click a run to replay it</translation>
     </message>
@@ -1058,22 +1042,6 @@
     <message>
         <source>Runs</source>
         <translation>Runs</translation>
-    </message>
-    <message>
-        <source>Started</source>
-        <translation>Started</translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation>Patient</translation>
-    </message>
-    <message>
-        <source>Plan</source>
-        <translation>Plan</translation>
-    </message>
-    <message>
-        <source>Outcome</source>
-        <translation>Outcome</translation>
     </message>
     <message>
         <source>Export run to CSV…</source>
@@ -1440,6 +1408,29 @@
     <message>
         <source>emergency stop pressed during homing</source>
         <translation>emergency stop pressed during homing</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunTableModel</name>
+    <message>
+        <source>Started</source>
+        <translation>Started</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Outcome</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Samples</translation>
     </message>
 </context>
 <context>

@@ -858,22 +858,6 @@
         <translation>Nuevo paciente</translation>
     </message>
     <message>
-        <source>Started</source>
-        <translation>Inicio</translation>
-    </message>
-    <message>
-        <source>Plan</source>
-        <translation>Plan</translation>
-    </message>
-    <message>
-        <source>Outcome</source>
-        <translation>Resultado</translation>
-    </message>
-    <message>
-        <source>Samples</source>
-        <translation>Muestras</translation>
-    </message>
-    <message>
         <source>Double-click a run to replay it</source>
         <translation>Haga doble clic en una ejecución para repetirla</translation>
     </message>
@@ -1058,22 +1042,6 @@
     <message>
         <source>Runs</source>
         <translation>Ejecuciones</translation>
-    </message>
-    <message>
-        <source>Started</source>
-        <translation>Inicio</translation>
-    </message>
-    <message>
-        <source>Patient</source>
-        <translation>Paciente</translation>
-    </message>
-    <message>
-        <source>Plan</source>
-        <translation>Plan</translation>
-    </message>
-    <message>
-        <source>Outcome</source>
-        <translation>Resultado</translation>
     </message>
     <message>
         <source>Export run to CSV…</source>
@@ -1440,6 +1408,29 @@
     <message>
         <source>emergency stop pressed during homing</source>
         <translation>se pulsó la parada de emergencia durante la búsqueda del origen</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunTableModel</name>
+    <message>
+        <source>Started</source>
+        <translation>Inicio</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Resultado</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Muestras</translation>
     </message>
 </context>
 <context>

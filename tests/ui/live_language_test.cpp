@@ -39,6 +39,7 @@
 #include "talus/ui/plan_checker.hpp"
 #include "talus/ui/profile_source.hpp"
 #include "talus/ui/replay_screen.hpp"
+#include "talus/ui/run_table.hpp"
 #include "talus/ui/run_screen.hpp"
 #include "talus/ui/run_session.hpp"
 #include "talus/ui/session_timeline.hpp"
@@ -270,8 +271,8 @@ class LiveLanguageTest : public QObject {
                  SPANISH("talus::ui::PatientsScreen", "New patient"));
         QCOMPARE(window.patients_screen()->patient_list()->model()->headerData(0, Qt::Horizontal).toString(),
                  SPANISH("talus::ui::PatientTableModel", "Code"));
-        QCOMPARE(window.replay_screen()->run_list()->horizontalHeaderItem(0)->text(),
-                 SPANISH("talus::ui::ReplayScreen", "Started"));
+        QCOMPARE(window.replay_screen()->run_list()->model()->headerData(0, Qt::Horizontal).toString(),
+                 SPANISH("talus::ui::RunTableModel", "Started"));
         QCOMPARE(time_axis_title(composer->length_chart()), SPANISH("talus::ui::LegLengthChart", "time (s)"));
         QCOMPARE(time_axis_title(window.run_screen()->live_chart()),
                  SPANISH("talus::ui::LegLengthChart", "time (s)"));

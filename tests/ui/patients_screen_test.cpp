@@ -6,16 +6,19 @@
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
-#include <QTableView>
 #include <QTableWidget>
+#include <QTableView>
 #include <QtTest>
 
 #include "clinic_fixture.hpp"
+#include "talus/sessions/plan_json.hpp"
 #include "talus/ui/patient_form.hpp"
 #include "talus/ui/patients_screen.hpp"
 #include "talus/ui/rom_assessment_editor.hpp"
+#include "talus/ui/run_table.hpp"
 #include "ui_test_support.hpp"
 
 using talus::ui::PatientsScreen;
@@ -54,6 +57,44 @@ class PatientsScreenTest : public QObject {
         const auto stored = fixture.clinic.store()->patient_by_code("LIM-0001");
         QVERIFY(stored.has_value());
         QCOMPARE(stored->sport, std::string("football"));
+    }
+
+    void lists_the_patients_runs_and_a_double_click_asks_for_the_replay() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("RUNS-01");
+        talus::sessions::NewRun logged;
+        logged.patient_id = patient.id;
+        logged.plan_json = talus::sessions::plan_to_json(talus::ui::test::short_plan(1));
+        logged.profile_json = "{}";
+        logged.device = "sim";
+        const auto first = fixture.clinic.store()->begin_run(logged);
+        fixture.clinic.store()->finish_run(first.id, talus::sessions::RunOutcome::kEmergencyStop);
+        const auto second = fixture.clinic.store()->begin_run(logged);
+        fixture.clinic.store()->finish_run(second.id, talus::sessions::RunOutcome::kCompleted);
+        PatientsScreen screen(&fixture.clinic);
+        screen.resize(1280, 800);
+        screen.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&screen));
+        fixture.clinic.notify_runs_changed();
+        talus::ui::RunTable* runs = screen.run_list();
+        QCOMPARE(runs->runs()->rowCount(), 2);
+        // Newest first, in clinical words; the patient column is hidden on the patient's own screen.
+        const auto outcome = [&](int row) {
+            return runs->model()->index(row, talus::ui::RunTableModel::kOutcome).data().toString();
+        };
+        QCOMPARE(outcome(0), QStringLiteral("completed"));
+        QCOMPARE(outcome(1), QStringLiteral("emergency stop"));
+        QVERIFY(runs->isColumnHidden(talus::ui::RunTableModel::kPatient));
+        QVERIFY(!runs->isColumnHidden(talus::ui::RunTableModel::kSamples));
+
+        QSignalSpy replay(&fixture.clinic, &talus::ui::ClinicContext::replay_requested);
+        const QRect cell = runs->visualRect(runs->model()->index(1, talus::ui::RunTableModel::kPlan));
+        QVERIFY2(runs->viewport()->rect().contains(cell.center()), "the row is on screen");
+        // A double click as the window system delivers it: a click, then the double click.
+        QTest::mouseClick(runs->viewport(), Qt::LeftButton, {}, cell.center());
+        QTest::mouseDClick(runs->viewport(), Qt::LeftButton, {}, cell.center());
+        QCOMPARE(replay.count(), 1);
+        QCOMPARE(replay.takeFirst().at(0).toLongLong(), first.id);
     }
 
     void refuses_a_missing_or_duplicate_code_with_a_message() {

@@ -5,8 +5,8 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
-#include <QTableWidget>
 #include <QtTest>
+#include "talus/ui/run_table.hpp"
 
 #include "clinic_fixture.hpp"
 #include "talus/ui/leg_length_chart.hpp"
@@ -34,7 +34,7 @@ class ReplayScreenTest : public QObject {
         ReplayScreen replay(&fixture.clinic);
         replay.resize(1280, 800);
         replay.show();
-        QCOMPARE(replay.run_list()->rowCount(), 0);
+        QCOMPARE(replay.run_list()->runs()->rowCount(), 0);
         {
             talus::ui::RunScreen run(&fixture.clinic);
             run.set_time_scale(4.0);
@@ -43,8 +43,8 @@ class ReplayScreenTest : public QObject {
             QVERIFY(finished.wait(120'000));
         }
         // The new run is listed at once; choosing it loads it.
-        QCOMPARE(replay.run_list()->rowCount(), 1);
-        replay.run_list()->setCurrentCell(0, 0);
+        QCOMPARE(replay.run_list()->runs()->rowCount(), 1);
+        replay.run_list()->setCurrentIndex(replay.run_list()->runs()->index(0, 0));  // as a click does
         QVERIFY2(replay.replay() != nullptr, qPrintable(replay.status_label()->text()));
         QVERIFY(replay.playback()->duration_s() > 3.0);
         QVERIFY(replay.length_chart()->commanded_point_count() > 0);

@@ -15,8 +15,8 @@
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTableView>
-#include <QTableWidget>
 #include <QVBoxLayout>
+#include "talus/ui/run_table.hpp"
 
 #include "talus/ui/clinic_context.hpp"
 #include "talus/ui/patient_form.hpp"
@@ -61,11 +61,7 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     status_->setWordWrap(true);
     form_ = new PatientForm(this);
     assessments_ = new RomAssessmentEditor(this);
-    runs_ = new QTableWidget(0, 4, this);
-    runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    runs_->verticalHeader()->hide();
-    runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    runs_ = new RunTable({RunTableModel::kPatient}, this);  // all of them are this patient's
 
     auto* details = new QWidget(this);
     auto* details_layout = new QVBoxLayout(details);
@@ -107,9 +103,7 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     });
     connect(form_, &PatientForm::save_requested, this, &PatientsScreen::save_patient);
     connect(assessments_, &RomAssessmentEditor::record_requested, this, &PatientsScreen::record_assessment);
-    connect(runs_, &QTableWidget::cellDoubleClicked, this, [this](int row, int) {
-        clinic_->request_replay(runs_->item(row, 0)->data(Qt::UserRole).toLongLong());
-    });
+    connect(runs_, &RunTable::run_activated, clinic_, &ClinicContext::request_replay);
     connect(clinic_, &ClinicContext::patients_changed, this, &PatientsScreen::reload_patients);
     connect(clinic_, &ClinicContext::patient_changed, this, &PatientsScreen::show_current_patient);
     connect(clinic_, &ClinicContext::runs_changed, this, &PatientsScreen::reload_runs);
@@ -130,17 +124,8 @@ void PatientsScreen::retranslate() {
     search_->setPlaceholderText(tr("Search by code, name or sport"));
     new_patient_->setText(tr("New patient"));
     model_->retranslate();
-    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Plan"), tr("Outcome"), tr("Samples")});
+    runs_->runs()->retranslate();
     runs_->setToolTip(tr("Double-click a run to replay it"));
-    // The outcome column: each row keeps its outcome, so that it can be named again.
-    for (int row = 0; row < runs_->rowCount(); ++row) {
-        if (QTableWidgetItem* outcome = runs_->item(row, 2)) {
-            const QVariant stored = outcome->data(Qt::UserRole);
-            outcome->setText(outcome_label(
-                stored.isValid() ? std::optional(static_cast<sessions::RunOutcome>(stored.toInt()))
-                                 : std::nullopt));
-        }
-    }
     form_group_->setTitle(tr("Patient"));
     rom_group_->setTitle(tr("Range-of-motion assessment"));
     runs_group_->setTitle(tr("Runs"));
@@ -196,7 +181,7 @@ void PatientsScreen::show_current_patient() {
     }
     if (!patient) {
         assessments_->set_assessments({});
-        runs_->setRowCount(0);
+        runs_->set_runs({});
         return;
     }
     try {
@@ -212,7 +197,7 @@ void PatientsScreen::show_current_patient() {
 void PatientsScreen::reload_runs() {
     const std::optional<sessions::Patient>& patient = clinic_->patient();
     if (!patient || clinic_->store() == nullptr) {
-        runs_->setRowCount(0);
+        runs_->set_runs({});
         return;
     }
     std::vector<sessions::RunRecord> runs;
@@ -224,21 +209,7 @@ void PatientsScreen::reload_runs() {
                true);
         return;
     }
-    runs_->setRowCount(static_cast<int>(runs.size()));
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-        const sessions::RunRecord& run = runs[i];
-        const int row = static_cast<int>(i);
-        auto* started = new QTableWidgetItem(iso_to_local_text(run.started_at));
-        started->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(run.id));
-        runs_->setItem(row, 0, started);
-        runs_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(run.plan_name)));
-        auto* outcome = new QTableWidgetItem(outcome_label(run.outcome));
-        if (run.outcome) {
-            outcome->setData(Qt::UserRole, static_cast<int>(*run.outcome));  // named again by retranslate()
-        }
-        runs_->setItem(row, 2, outcome);
-        runs_->setItem(row, 3, new QTableWidgetItem(QString::number(run.sample_count)));
-    }
+    runs_->set_runs(std::move(runs));
 }
 
 void PatientsScreen::save_patient() {

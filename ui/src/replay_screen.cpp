@@ -12,8 +12,8 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSplitter>
-#include <QTableWidget>
 #include <QVBoxLayout>
+#include "talus/ui/run_table.hpp"
 
 #include "talus/kinematics/pose.hpp"
 #include "talus/ui/clinic_context.hpp"
@@ -126,16 +126,7 @@ void ReplayScreen::retranslate() {
                                movement_name(static_cast<kinematics::Axis>(movement_->itemData(i).toInt())));
     }
     runs_group_->setTitle(tr("Runs"));
-    runs_->setHorizontalHeaderLabels({tr("Started"), tr("Patient"), tr("Plan"), tr("Outcome")});
-    // The outcome column: each row keeps its outcome, so that it can be named again.
-    for (int row = 0; row < runs_->rowCount(); ++row) {
-        if (QTableWidgetItem* outcome = runs_->item(row, 3)) {
-            const QVariant stored = outcome->data(Qt::UserRole);
-            outcome->setText(outcome_label(
-                stored.isValid() ? std::optional(static_cast<sessions::RunOutcome>(stored.toInt()))
-                                 : std::nullopt));
-        }
-    }
+    runs_->runs()->retranslate();
     events_label_->setText(tr("Events"));
     export_csv_->setText(tr("Export run to CSV…"));
     export_pdf_->setText(tr("Session report (PDF)…"));
@@ -147,12 +138,8 @@ void ReplayScreen::retranslate() {
 QWidget* ReplayScreen::build_run_column() {
     runs_group_ = new QGroupBox(this);
     auto* group = runs_group_;
-    runs_ = new QTableWidget(0, 4, group);
-    runs_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    runs_->verticalHeader()->hide();
-    runs_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    runs_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    runs_->setSelectionMode(QAbstractItemView::SingleSelection);
+    // The samples column is the patients screen's; here the run's own summary line says it.
+    runs_ = new RunTable({RunTableModel::kSamples}, group);
     events_ = new QListWidget(group);
     events_->setMaximumHeight(120);
     export_csv_ = new QPushButton(group);
@@ -169,11 +156,8 @@ QWidget* ReplayScreen::build_run_column() {
     layout->addWidget(events_);
     layout->addLayout(buttons);
 
-    connect(runs_, &QTableWidget::currentCellChanged, this, [this](int row) {
-        if (row < 0 || runs_->item(row, 0) == nullptr) {
-            return;
-        }
-        const QString problem = load_run(runs_->item(row, 0)->data(Qt::UserRole).toLongLong());
+    connect(runs_, &RunTable::run_chosen, this, [this](std::int64_t run_id) {
+        const QString problem = load_run(run_id);
         if (!problem.isEmpty()) {
             report(fixed_wording(problem), true);
         }
@@ -216,7 +200,7 @@ void ReplayScreen::report(Wording message, bool problem) {
 
 void ReplayScreen::reload_runs() {
     if (clinic_->store() == nullptr) {
-        runs_->setRowCount(0);
+        runs_->set_runs({});
         return;
     }
     std::vector<sessions::RunRecord> runs;
@@ -227,24 +211,9 @@ void ReplayScreen::reload_runs() {
         report([why = text_of(error)] { return tr("The runs cannot be read: %1").arg(why); }, true);
         return;
     }
-    const QSignalBlocker blocker(runs_);
-    runs_->setRowCount(static_cast<int>(runs.size()));
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-        const sessions::RunRecord& run = runs[i];
-        const int row = static_cast<int>(i);
-        auto* started = new QTableWidgetItem(iso_to_local_text(run.started_at));
-        started->setData(Qt::UserRole, QVariant::fromValue<qlonglong>(run.id));
-        runs_->setItem(row, 0, started);
-        runs_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(run.patient_code)));
-        runs_->setItem(row, 2, new QTableWidgetItem(QString::fromStdString(run.plan_name)));
-        auto* outcome = new QTableWidgetItem(outcome_label(run.outcome));
-        if (run.outcome) {
-            outcome->setData(Qt::UserRole, static_cast<int>(*run.outcome));  // named again by retranslate()
-        }
-        runs_->setItem(row, 3, outcome);
-        if (replay_ && replay_->run().id == run.id) {
-            runs_->setCurrentCell(row, 0);
-        }
+    runs_->set_runs(std::move(runs));
+    if (replay_) {
+        runs_->show_run(replay_->run().id);
     }
 }
 
@@ -277,6 +246,7 @@ QString ReplayScreen::load_run(std::int64_t run_id) {
         return tr("Run %1 cannot be replayed: %2").arg(run_id).arg(text_of(error));
     }
     replay_ = std::move(loaded);
+    runs_->show_run(run_id);  // chosen elsewhere (a double-click on the patients screen): marked here too
     // The run is shown on the device it ran on, whatever profile is in use today.
     view_->set_mechanism(kinematics::make_mechanism(replay_->profile()));
     playback_->seek(0.0);

@@ -11,11 +11,11 @@ class QLineEdit;
 class QPushButton;
 class QSortFilterProxyModel;
 class QTableView;
-class QTableWidget;
 
 namespace talus::ui {
 
 class ClinicContext;
+class RunTable;
 class PatientForm;
 class PatientTableModel;
 class RomAssessmentEditor;
@@ -30,7 +30,7 @@ class PatientsScreen : public QWidget {
     QPushButton* new_patient_button() const { return new_patient_; }
     PatientForm* form() const { return form_; }
     RomAssessmentEditor* assessment_editor() const { return assessments_; }
-    QTableWidget* run_list() const { return runs_; }
+    RunTable* run_list() const { return runs_; }
     /// Selects a patient by row of the (filtered) list, as a click would.
     void select_row(int row);
 
@@ -62,7 +62,7 @@ class PatientsScreen : public QWidget {
     QGroupBox* runs_group_;
     PatientForm* form_;
     RomAssessmentEditor* assessments_;
-    QTableWidget* runs_;
+    RunTable* runs_;
 };
 
 }  // namespace talus::ui

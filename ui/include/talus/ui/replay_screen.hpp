@@ -17,11 +17,11 @@ class QGroupBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
-class QTableWidget;
 
 namespace talus::ui {
 
 class ClinicContext;
+class RunTable;
 class LegLengthChart;
 class PlatformView;
 class PlaybackBar;
@@ -40,7 +40,7 @@ class ReplayScreen : public QWidget {
 
     /// The run shown, if any.
     const sessions::RunReplay* replay() const { return replay_.get(); }
-    QTableWidget* run_list() const { return runs_; }
+    RunTable* run_list() const { return runs_; }
     QListWidget* event_list() const { return events_; }
     PlatformView* view() const { return view_; }
     PosePlayback* playback() const { return playback_; }
@@ -73,7 +73,7 @@ class ReplayScreen : public QWidget {
     WordedLabel status_words_;
     QGroupBox* runs_group_;
     QLabel* events_label_;
-    QTableWidget* runs_;
+    RunTable* runs_;
     QListWidget* events_;
     QPushButton* export_csv_;
     QPushButton* export_pdf_;

@@ -1,0 +1,118 @@
+#include "demo_clinic.hpp"
+
+#include <QApplication>
+#include <QDateTime>
+#include <QDeadlineTimer>
+#include <QPushButton>
+#include <QThread>
+#include <exception>
+#include <functional>
+
+#include "talus/sessions/session_store.hpp"
+#include "talus/ui/clinic_context.hpp"
+#include "talus/ui/main_window.hpp"
+#include "talus/ui/replay_screen.hpp"
+#include "talus/ui/run_screen.hpp"
+#include "talus/ui/run_session.hpp"
+
+namespace talus::console {
+
+namespace {
+
+constexpr double kRunTimeScale = 10.0;  // the ~45 s session plays in under 5 s
+constexpr int kRunTimeoutMs = 60'000;
+
+kinematics::RangeOfMotion pain_free(double dorsi, double plantar, double eversion, double inversion,
+                                    double abduction, double adduction) {
+    kinematics::RangeOfMotion range;
+    range.dorsiflexion = {-plantar, dorsi};
+    range.eversion = {-inversion, eversion};
+    range.abduction = {-adduction, abduction};
+    return range;
+}
+
+std::string days_ago(int days) {
+    return QDateTime::currentDateTimeUtc().addDays(-days).toString(Qt::ISODate).toStdString();
+}
+
+/// Within the latest pain-free range: dorsi/plantarflexion, then eversion/inversion.
+sessions::SessionPlan demo_plan() {
+    sessions::SessionPlan plan;
+    plan.name = "Week 3: sagittal then frontal plane";
+    sessions::Exercise sagittal;
+    sagittal.movement = sessions::Movement::kDorsiflexion;
+    sagittal.from_deg = -15.0;
+    sagittal.to_deg = 12.0;
+    sagittal.speed_deg_s = 10.0;
+    sagittal.repetitions = 3;
+    sagittal.hold_s = 1.0;
+    sagittal.rest_s = 2.0;
+    sessions::Exercise frontal;
+    frontal.movement = sessions::Movement::kEversion;
+    frontal.from_deg = -8.0;
+    frontal.to_deg = 8.0;
+    frontal.speed_deg_s = 8.0;
+    frontal.repetitions = 3;
+    frontal.hold_s = 1.0;
+    plan.exercises = {sagittal, frontal};
+    return plan;
+}
+
+void wait_while(const std::function<bool()>& busy, int timeout_ms) {
+    const QDeadlineTimer deadline(timeout_ms);
+    while (busy() && !deadline.hasExpired()) {
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(10);
+    }
+}
+
+}  // namespace
+
+QString seed_demo_clinic(ui::MainWindow& window) {
+    ui::ClinicContext* clinic = window.clinic();
+    if (clinic->store() == nullptr) {
+        return QStringLiteral("no database is open");
+    }
+    std::int64_t patient_id = 0;
+    try {
+        sessions::NewPatient athlete;
+        athlete.code = "LIM-0042";
+        athlete.name = "Demo athlete";
+        athlete.birth_year = 2001;
+        athlete.sport = "football";
+        athlete.injured_side = sessions::Side::kRight;
+        athlete.notes = "Grade II lateral sprain (ATFL), week 3.";
+        patient_id = clinic->store()->add_patient(athlete).id;
+        sessions::SessionStore& store = *clinic->store();
+        store.add_assessment(patient_id, pain_free(8, 15, 5, 4, 6, 6), "week 1: guarded, swelling",
+                             days_ago(14));
+        store.add_assessment(patient_id, pain_free(11, 20, 8, 6, 8, 8), "week 2", days_ago(7));
+        store.add_assessment(patient_id, pain_free(14, 25, 10, 9, 10, 10), "week 3: pain-free walking",
+                             days_ago(0));
+    } catch (const std::exception& error) {
+        return QString::fromStdString(error.what());
+    }
+    clinic->notify_patients_changed();
+    clinic->notify_assessments_changed();
+    clinic->select_patient(patient_id);
+
+    ui::RunScreen* run = window.run_screen();
+    run->set_time_scale(kRunTimeScale);
+    clinic->set_run_plan(demo_plan(), std::nullopt);
+    if (!run->start_button()->isEnabled()) {
+        return QStringLiteral("the run screen does not let the demo session start");
+    }
+    run->start_button()->click();
+    wait_while([run] { return run->session()->device_active(); }, kRunTimeoutMs);
+    const std::optional<std::int64_t> run_id = run->session()->run_id();
+    if (run->session()->device_active() || !run_id) {
+        return QStringLiteral("the demo session did not finish on the simulated device");
+    }
+    ui::ReplayScreen* replay = window.replay_screen();
+    if (const QString problem = replay->load_run(*run_id); !problem.isEmpty()) {
+        return problem;
+    }
+    return {};
+}
+
+}  // namespace talus::console

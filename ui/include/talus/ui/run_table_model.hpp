@@ -1,0 +1,38 @@
+#pragma once
+// Logged runs as a table (started, patient, plan, outcome, samples), newest first, as the store lists
+// them: the patients screen shows one patient's, the replay screen the clinic's or the chosen patient's.
+// Filled from the store, never edited in place; each screen hides the columns it has no use for.
+#include <cstdint>
+#include <vector>
+
+#include <QAbstractTableModel>
+
+#include "talus/sessions/run_record.hpp"
+
+namespace talus::ui {
+
+class RunTableModel : public QAbstractTableModel {
+    Q_OBJECT
+  public:
+    enum Column { kStarted, kPatient, kPlan, kOutcome, kSamples, kColumnCount };
+    static constexpr int kRunIdRole = Qt::UserRole + 1;
+
+    explicit RunTableModel(QObject* parent = nullptr);
+
+    void set_runs(std::vector<sessions::RunRecord> runs);
+    /// The language changed: the headers and the outcomes are worded again, the rows stay as they are.
+    void retranslate();
+    const sessions::RunRecord& run(int row) const { return runs_.at(static_cast<std::size_t>(row)); }
+    /// The row of a run id, or -1.
+    int row_of(std::int64_t run_id) const;
+
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role = Qt::DisplayRole) const override;
+
+  private:
+    std::vector<sessions::RunRecord> runs_;
+};
+
+}  // namespace talus::ui
