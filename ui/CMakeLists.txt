@@ -60,6 +60,7 @@ target_sources(talus_ui PRIVATE
   include/talus/ui/patient_table_model.hpp
   include/talus/ui/run_table_model.hpp
   include/talus/ui/run_table.hpp
+  include/talus/ui/split_on_first_show.hpp
   include/talus/ui/patients_screen.hpp
   include/talus/ui/plan_checker.hpp
   include/talus/ui/plan_commands.hpp
@@ -84,6 +85,7 @@ target_sources(talus_ui PRIVATE
   src/patient_table_model.cpp
   src/run_table_model.cpp
   src/run_table.cpp
+  src/split_on_first_show.cpp
   src/patients_screen.cpp
   src/plan_checker.cpp
   src/plan_commands.cpp

@@ -40,6 +40,7 @@
 #include "talus/ui/playback_bar.hpp"
 #include "talus/ui/pose_playback.hpp"
 #include "talus/ui/session_timeline.hpp"
+#include "talus/ui/split_on_first_show.hpp"
 
 namespace talus::ui {
 
@@ -124,16 +125,18 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     editor_layout->setContentsMargins(4, 4, 4, 4);
     editor_layout->addWidget(editor_scroll);
 
+    // The list as wide as its buttons, the form as its fields, the 3D view the rest; the findings and the
+    // plot alike.
     auto* top = new QSplitter(Qt::Horizontal, this);
-    top_splitter_ = top;
     top->addWidget(build_exercise_list());
     top->addWidget(editor_group);
     top->addWidget(view_column);
+    split_on_first_show(*top, {310, 420, 550});
 
     auto* bottom = new QSplitter(Qt::Horizontal, this);
-    bottom_splitter_ = bottom;
     bottom->addWidget(build_validation_panel());
     bottom->addWidget(chart_);
+    split_on_first_show(*bottom, {1, 1});
 
     auto* body = new QSplitter(Qt::Vertical, this);
     body->addWidget(top);
@@ -198,20 +201,6 @@ void ComposerScreen::changeEvent(QEvent* event) {
         retranslate();
     }
     QWidget::changeEvent(event);
-}
-
-void ComposerScreen::showEvent(QShowEvent* event) {
-    QWidget::showEvent(event);
-    if (!splitters_shared_out_) {
-        // Once the screen is shown at its real size (the tab sized it while hidden; its layout catches up
-        // now): the list as wide as its buttons, the form as its fields, the 3D view the rest; the findings
-        // and the plot alike. Without stretch factors the splitters keep these proportions as the window
-        // is resized; sizes given any earlier would only count as minimums.
-        splitters_shared_out_ = true;
-        layout()->activate();
-        top_splitter_->setSizes({310, 420, 550});
-        bottom_splitter_->setSizes({1, 1});
-    }
 }
 
 void ComposerScreen::retranslate() {

@@ -17,6 +17,7 @@
 #include <QTableView>
 #include <QVBoxLayout>
 #include "talus/ui/run_table.hpp"
+#include "talus/ui/split_on_first_show.hpp"
 
 #include "talus/ui/clinic_context.hpp"
 #include "talus/ui/patient_form.hpp"
@@ -86,7 +87,7 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     auto* splitter = new QSplitter(this);
     splitter->addWidget(left);
     splitter->addWidget(scroll);
-    splitter->setStretchFactor(1, 2);
+    split_on_first_show(*splitter, {360, 900});  // the list wide enough for code, name and year of birth
     (new QVBoxLayout(this))->addWidget(splitter);
 
     connect(search_, &QLineEdit::textChanged, filter_, &QSortFilterProxyModel::setFilterFixedString);

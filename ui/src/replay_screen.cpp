@@ -14,6 +14,7 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 #include "talus/ui/run_table.hpp"
+#include "talus/ui/split_on_first_show.hpp"
 
 #include "talus/kinematics/pose.hpp"
 #include "talus/ui/clinic_context.hpp"
@@ -51,6 +52,7 @@ ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(par
     title_words_ = WordedLabel(title_);
     title_words_.show([] { return tr("No run chosen"); });
     title_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
+    title_->setWordWrap(true);  // a long plan name must not widen the screen
     status_ = new QLabel(this);
     status_words_ = WordedLabel(status_);
     status_->setWordWrap(true);
@@ -68,14 +70,15 @@ ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(par
     progress_layout->addWidget(movement_);
     progress_layout->addWidget(progress_chart_, 1);
 
+    // The runs wide enough for their started, patient, plan and outcome; the 3D view the rest.
     auto* top = new QSplitter(Qt::Horizontal, this);
     top->addWidget(build_run_column());
     top->addWidget(view_column);
-    top->setStretchFactor(0, 2);
-    top->setStretchFactor(1, 3);
+    split_on_first_show(*top, {2, 3});
     auto* bottom = new QSplitter(Qt::Horizontal, this);
     bottom->addWidget(chart_);
     bottom->addWidget(progress_column);
+    split_on_first_show(*bottom, {1, 1});
     auto* body = new QSplitter(Qt::Vertical, this);
     body->addWidget(top);
     body->addWidget(bottom);

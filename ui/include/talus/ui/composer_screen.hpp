@@ -83,7 +83,6 @@ class ComposerScreen : public QWidget {
 
   protected:
     void changeEvent(QEvent* event) override;
-    void showEvent(QShowEvent* event) override;
 
   private:
     /// Sets every text of the screen in the current language. The plan, its undo history, the selection,
@@ -122,9 +121,6 @@ class ComposerScreen : public QWidget {
     int selected_violation_ = -1;
     int row_before_reset_ = -1;
 
-    QSplitter* top_splitter_;
-    QSplitter* bottom_splitter_;
-    bool splitters_shared_out_ = false;
     QLabel* title_;
     QPushButton* start_from_template_;
     QPushButton* new_empty_plan_;
