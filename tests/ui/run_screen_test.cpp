@@ -46,32 +46,46 @@ bool wait_until_playing(RunScreen& screen) {
     return false;
 }
 
+/// A clinic with one patient whose plan is handed to a shown, time-scaled run screen, with a spy on the
+/// end of its runs: what every run on the simulated device starts from.
+struct ReadyToRun {
+    ClinicFixture fixture;
+    talus::sessions::Patient patient;
+    RunScreen screen;
+    QSignalSpy finished;
+
+    ReadyToRun(const std::string& patient_code, const talus::sessions::SessionPlan& plan)
+        : patient(fixture.add_patient(patient_code)),
+          screen(&fixture.clinic),
+          finished(screen.session(), &talus::ui::RunSession::finished) {
+        fixture.clinic.set_run_plan(plan, std::nullopt);
+        screen.set_time_scale(kTimeScale);
+        screen.resize(1280, 800);
+        screen.show();
+    }
+};
+
 }  // namespace
 
 class RunScreenTest : public QObject {
     Q_OBJECT
   private slots:
     void runs_a_plan_on_the_simulated_device_to_completion() {
-        ClinicFixture fixture;
-        const auto patient = fixture.add_patient("RUN-0001");
-        fixture.clinic.set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
-        RunScreen screen(&fixture.clinic);
-        screen.set_time_scale(kTimeScale);
-        screen.show();
+        ReadyToRun run("RUN-0001", talus::ui::test::short_plan(1));
+        RunScreen& screen = run.screen;
         QCOMPARE(screen.device_choice(), QStringLiteral("sim"));
         QVERIFY(screen.start_button()->isEnabled());
-        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         QVERIFY2(screen.banner()->isHidden(), qPrintable(screen.banner()->text()));
         QVERIFY(screen.session()->running());
-        const RunEnding ending = wait_for_ending(finished);
+        const RunEnding ending = wait_for_ending(run.finished);
         QVERIFY2(ending.outcome == RunOutcome::kCompleted && ending.run_id > 0,
                  qPrintable(ending.what_happened));
         QVERIFY(ending.samples_kept > 0);
         QVERIFY(screen.live_chart()->commanded_point_count() > 0);
         QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Completed")),
                  qPrintable(screen.state_label()->text()));
-        const auto runs = fixture.clinic.store()->runs(patient.id);
+        const auto runs = run.fixture.clinic.store()->runs(run.patient.id);
         QCOMPARE(runs.size(), std::size_t{1});
         QVERIFY(runs.front().outcome == RunOutcome::kCompleted);
         QCOMPARE(runs.front().sample_count, ending.samples_kept);
@@ -79,20 +93,14 @@ class RunScreenTest : public QObject {
     }
 
     void emergency_stop_by_space_halts_mid_run_and_keeps_the_log() {
-        ClinicFixture fixture;
-        const auto patient = fixture.add_patient("RUN-0002");
-        fixture.clinic.set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
-        RunScreen screen(&fixture.clinic);
-        screen.set_time_scale(kTimeScale);
-        screen.resize(1280, 800);
-        screen.show();
-        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        ReadyToRun run("RUN-0002", talus::ui::test::short_plan(20));
+        RunScreen& screen = run.screen;
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         QVERIFY(wait_until_playing(screen));
         QTest::qWait(1500);
         talus::ui::test::save_screenshot(screen, QStringLiteral("run-live"));
         QTest::keyClick(&screen, Qt::Key_Space);
-        const RunEnding ending = wait_for_ending(finished);
+        const RunEnding ending = wait_for_ending(run.finished);
         QVERIFY2(ending.outcome == RunOutcome::kEmergencyStop, qPrintable(ending.what_happened));
         QVERIFY(!screen.banner()->isHidden());
         QVERIFY2(screen.banner()->text().contains(QStringLiteral("Emergency stop")),
@@ -100,7 +108,7 @@ class RunScreenTest : public QObject {
         QVERIFY2(screen.banner()->text().contains(QStringLiteral("Kept")),
                  qPrintable(screen.banner()->text()));
         talus::ui::test::save_screenshot(screen, QStringLiteral("run-emergency-stop"));
-        const auto runs = fixture.clinic.store()->runs(patient.id);
+        const auto runs = run.fixture.clinic.store()->runs(run.patient.id);
         QCOMPARE(runs.size(), std::size_t{1});
         QVERIFY(runs.front().outcome == RunOutcome::kEmergencyStop);
         QVERIFY(runs.front().sample_count > 0);
@@ -109,32 +117,22 @@ class RunScreenTest : public QObject {
     }
 
     void emergency_stop_answers_esc_and_the_button_too() {
-        ClinicFixture fixture;
-        fixture.add_patient("RUN-0003");
-        fixture.clinic.set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
-        RunScreen screen(&fixture.clinic);
-        screen.set_time_scale(kTimeScale);
-        screen.show();
-        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        ReadyToRun run("RUN-0003", talus::ui::test::short_plan(20));
+        RunScreen& screen = run.screen;
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         QVERIFY(wait_until_playing(screen));
         QTest::keyClick(screen.start_button(), Qt::Key_Escape);
-        QCOMPARE(wait_for_ending(finished).outcome, RunOutcome::kEmergencyStop);
+        QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kEmergencyStop);
 
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         QVERIFY(wait_until_playing(screen));
         QTest::mouseClick(screen.emergency_stop_button(), Qt::LeftButton);
-        QCOMPARE(wait_for_ending(finished).outcome, RunOutcome::kEmergencyStop);
+        QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kEmergencyStop);
     }
 
     void pause_resume_and_stop_end_the_run_as_stopped() {
-        ClinicFixture fixture;
-        const auto patient = fixture.add_patient("RUN-0004");
-        fixture.clinic.set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
-        RunScreen screen(&fixture.clinic);
-        screen.set_time_scale(kTimeScale);
-        screen.show();
-        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        ReadyToRun run("RUN-0004", talus::ui::test::short_plan(20));
+        RunScreen& screen = run.screen;
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         QVERIFY(wait_until_playing(screen));
         QTRY_VERIFY(screen.pause_button()->isEnabled());
@@ -143,9 +141,9 @@ class RunScreenTest : public QObject {
         QTest::mouseClick(screen.resume_button(), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(screen.pause_button()->isEnabled(), 10'000);
         QTest::mouseClick(screen.stop_button(), Qt::LeftButton);
-        const RunEnding ending = wait_for_ending(finished);
+        const RunEnding ending = wait_for_ending(run.finished);
         QVERIFY2(ending.outcome == RunOutcome::kStopped, qPrintable(ending.what_happened));
-        const auto events = fixture.clinic.store()->events(ending.run_id);
+        const auto events = run.fixture.clinic.store()->events(ending.run_id);
         bool paused = false;
         bool resumed = false;
         for (const auto& stored : events) {
@@ -153,7 +151,7 @@ class RunScreenTest : public QObject {
             resumed = resumed || stored.event.kind == talus::sessions::EventKind::kResume;
         }
         QVERIFY(paused && resumed);
-        QVERIFY(fixture.clinic.store()->runs(patient.id).front().outcome == RunOutcome::kStopped);
+        QVERIFY(run.fixture.clinic.store()->runs(run.patient.id).front().outcome == RunOutcome::kStopped);
     }
 
     void an_invalid_plan_never_moves_and_says_why() {
@@ -199,21 +197,17 @@ class RunScreenTest : public QObject {
     }
 
     void a_run_started_after_homing_does_not_home_again() {
-        ClinicFixture fixture;
-        fixture.add_patient("RUN-0009");
-        fixture.clinic.set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
-        RunScreen screen(&fixture.clinic);
-        screen.set_time_scale(kTimeScale);
+        ReadyToRun run("RUN-0009", talus::ui::test::short_plan(1));
+        RunScreen& screen = run.screen;
         QSignalSpy homed(screen.session(), &talus::ui::RunSession::homed);
         QTest::mouseClick(screen.home_button(), Qt::LeftButton);
         QVERIFY(homed.wait(30'000));
-        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        const RunEnding ending = wait_for_ending(finished);
+        const RunEnding ending = wait_for_ending(run.finished);
         QVERIFY2(ending.outcome == RunOutcome::kCompleted, qPrintable(ending.what_happened));
         bool homed_again = false;
         bool kept_home = false;
-        for (const auto& stored : fixture.clinic.store()->events(ending.run_id)) {
+        for (const auto& stored : run.fixture.clinic.store()->events(ending.run_id)) {
             homed_again = homed_again || stored.event.message.rfind("homing: ", 0) == 0;
             kept_home = kept_home || stored.event.message.find("already homed") != std::string::npos;
         }
