@@ -121,8 +121,7 @@ void LegLengthChart::set_stroke_limits(double stroke_min_m, double stroke_max_m)
     stroke_min_mm_ = millimetres(stroke_min_m);
     stroke_max_mm_ = millimetres(stroke_max_m);
     const double margin = std::max(1.0, 0.08 * (stroke_max_mm_ - stroke_min_mm_));
-    length_axis_->setRange(stroke_min_mm_ - margin, stroke_max_mm_ + margin);
-    use_round_ticks(*length_axis_);
+    set_range_with_round_ticks(*length_axis_, stroke_min_mm_ - margin, stroke_max_mm_ + margin);
     draw_limit_lines();
 }
 
@@ -189,8 +188,7 @@ void LegLengthChart::update_time_axis(double first_s, double last_s) {
         last_s = first_s + 1.0;
     }
     // Anchored at zero, the ticks of a scrolling live plot stay on whole seconds.
-    time_axis_->setRange(first_s, last_s);
-    use_round_ticks(*time_axis_);
+    set_range_with_round_ticks(*time_axis_, first_s, last_s);
     draw_limit_lines();
 }
 

@@ -137,8 +137,8 @@ void RangeProgressChart::redraw() {
     // A day either side, so that a single session still shows as a point inside the plot.
     time_axis_->setRange(QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(earliest - 86'400'000.0)),
                          QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(latest + 86'400'000.0)));
-    angle_axis_->setRange(std::floor(lowest / 5.0) * 5.0 - 5.0, std::ceil(highest / 5.0) * 5.0 + 5.0);
-    use_round_ticks(*angle_axis_);
+    set_range_with_round_ticks(*angle_axis_, std::floor(lowest / 5.0) * 5.0 - 5.0,
+                               std::ceil(highest / 5.0) * 5.0 + 5.0);
 }
 
 }  // namespace talus::ui

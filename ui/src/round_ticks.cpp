@@ -20,12 +20,15 @@ double round_step(double span, int parts) {
     return 10.0 * power;
 }
 
-void use_round_ticks(QValueAxis& axis, int parts) {
-    const double step = round_step(axis.max() - axis.min(), parts);
-    axis.setTickType(QValueAxis::TicksDynamic);
+void set_range_with_round_ticks(QValueAxis& axis, double min, double max, int parts) {
+    const double step = round_step(max - min, parts);
+    // A handful of fixed ticks while the range and the step change, then the dynamic ticks at once right.
+    axis.setTickType(QValueAxis::TicksFixed);
+    axis.setRange(min, max);
     axis.setTickAnchor(0.0);
     axis.setTickInterval(step);
     axis.setLabelFormat(step < 1.0 ? QStringLiteral("%.1f") : QStringLiteral("%.0f"));
+    axis.setTickType(QValueAxis::TicksDynamic);
 }
 
 }  // namespace talus::ui

@@ -8,8 +8,9 @@ namespace talus::ui {
 /// The 1, 2 or 5 times a power of ten that cuts `span` into about `parts` parts.
 double round_step(double span, int parts);
 
-/// Ticks every round_step(max - min, parts), anchored at zero; labels with one decimal when the step is
-/// under one. Call after the axis range changes.
-void use_round_ticks(QValueAxis& axis, int parts = 5);
+/// Sets the axis to min..max with ticks every round_step(max - min, parts), anchored at zero; labels with
+/// one decimal when the step is under one. The range is never shown with the old step: a 0.2 s step left
+/// on while a 30-minute range is set lays out 9000 ticks and their labels (5 s for one plot update).
+void set_range_with_round_ticks(QValueAxis& axis, double min, double max, int parts = 5);
 
 }  // namespace talus::ui
