@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTextDocument>
 #include <QtTest>
 
 #include "clinic_fixture.hpp"
@@ -85,6 +86,13 @@ class RunScreenTest : public QObject {
         QVERIFY(screen.live_chart()->commanded_point_count() > 0);
         QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Completed")),
                  qPrintable(screen.state_label()->text()));
+        // The notice reads as the clinician should read it: the outcome in quotes, not "&quot;".
+        const auto* banner_label = screen.banner()->findChild<QLabel*>();
+        QVERIFY(banner_label != nullptr && banner_label->textFormat() == Qt::RichText);
+        QTextDocument shown;
+        shown.setHtml(banner_label->text());
+        QVERIFY2(shown.toPlainText().contains(QStringLiteral("saved as \"completed\"")),
+                 qPrintable(shown.toPlainText()));
         const auto runs = run.fixture.clinic.store()->runs(run.patient.id);
         QCOMPARE(runs.size(), std::size_t{1});
         QVERIFY(runs.front().outcome == RunOutcome::kCompleted);

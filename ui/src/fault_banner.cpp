@@ -13,6 +13,9 @@ FaultBanner::FaultBanner(QWidget* parent) : QFrame(parent) {
     message_ = new QLabel(this);
     message_->setWordWrap(true);
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // Always rich text, always escaped: a one-line notice with a quote in it was taken for plain text and
+    // read &quot;.
+    message_->setTextFormat(Qt::RichText);
     dismiss_ = new QPushButton(this);
     dismiss_->setFocusPolicy(Qt::NoFocus);
     auto* layout = new QHBoxLayout(this);
