@@ -3,7 +3,6 @@
 // template, save and reopen as a file and in the database, and stay responsive on a 30-minute plan.
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QLabel>
 #include <QListView>
@@ -214,13 +213,16 @@ class ComposerScreenTest : public QObject {
         composer.select_row(0);
         settle(composer);
         QVERIFY(composer.timeline()->duration_s() >= 1800.0);
-        // An edit returns at once: the check runs off the UI thread.
-        QElapsedTimer clock;
-        clock.start();
+        // An edit does not wait for its check: when it returns, the check of the edited plan is still
+        // running on the worker thread and the result on screen is the one from before the edit. (How long
+        // each side takes is bench/ui/talus_composer_bench's to measure, not a test's.)
+        const std::uint64_t before = composer.checker()->newest_generation();
         composer.editor()->to_box()->setValue(6.0);
-        const qint64 edit_ms = clock.elapsed();
-        QVERIFY2(edit_ms < 100, qPrintable(QString::number(edit_ms)));
+        QVERIFY(composer.checker()->newest_generation() > before);
+        QVERIFY(composer.checker()->busy());
+        QVERIFY(composer.checker()->latest()->generation < composer.checker()->newest_generation());
         settle(composer);
+        QCOMPARE(composer.checker()->latest()->generation, composer.checker()->newest_generation());
         QVERIFY(composer.plan_is_valid());
         QVERIFY(composer.length_chart()->commanded_point_count() <= 2000);
     }
