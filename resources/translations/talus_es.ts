@@ -306,7 +306,7 @@
     </message>
     <message>
         <source>0.0° (neutral)</source>
-        <translation>0,0° (neutra)</translation>
+        <translation>0.0° (neutra)</translation>
     </message>
     <message>
         <source>%1° %2</source>
