@@ -258,6 +258,74 @@
         <source>note</source>
         <translation>note</translation>
     </message>
+    <message>
+        <source>A pose of the plan is not a number (NaN or infinite).</source>
+        <translation>A pose of the plan is not a number (NaN or infinite).</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long; its stroke starts at %3 mm.</source>
+        <translation>Leg %1 would be %2 mm long; its stroke starts at %3 mm.</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long; its stroke ends at %3 mm.</source>
+        <translation>Leg %1 would be %2 mm long; its stroke ends at %3 mm.</translation>
+    </message>
+    <message>
+        <source>The base joint of leg %1 would bend %2°; it allows %3°.</source>
+        <translation>The base joint of leg %1 would bend %2°; it allows %3°.</translation>
+    </message>
+    <message>
+        <source>The platform joint of leg %1 would bend %2°; it allows %3°.</source>
+        <translation>The platform joint of leg %1 would bend %2°; it allows %3°.</translation>
+    </message>
+    <message>
+        <source>Leg %1 would move at %2 mm/s; the actuators allow %3 mm/s.</source>
+        <translation>Leg %1 would move at %2 mm/s; the actuators allow %3 mm/s.</translation>
+    </message>
+    <message>
+        <source>The platform would come close to a singular pose (conditioning %1; the bound is %2).</source>
+        <translation>The platform would come close to a singular pose (conditioning %1; the bound is %2).</translation>
+    </message>
+    <message>
+        <source>The plan reaches %1; the device&apos;s clinical range stops at %2.</source>
+        <translation>The plan reaches %1; the device&apos;s clinical range stops at %2.</translation>
+    </message>
+    <message>
+        <source>The plan reaches %1; the patient&apos;s pain-free range stops at %2.</source>
+        <translation>The plan reaches %1; the patient&apos;s pain-free range stops at %2.</translation>
+    </message>
+    <message>
+        <source>Set the glide speed between exercises from %1°/s to %2°/s.</source>
+        <translation>Set the glide speed between exercises from %1°/s to %2°/s.</translation>
+    </message>
+    <message>
+        <source>Set %1 from %2 to %3.</source>
+        <translation>Set %1 from %2 to %3.</translation>
+    </message>
+    <message>
+        <source>“To” of exercise %1</source>
+        <translation>“To” of exercise %1</translation>
+    </message>
+    <message>
+        <source>“From” of exercise %1</source>
+        <translation>“From” of exercise %1</translation>
+    </message>
+    <message>
+        <source>the peak speed of exercise %1</source>
+        <translation>the peak speed of exercise %1</translation>
+    </message>
+    <message>
+        <source>the time of pose %1 of exercise %2</source>
+        <translation>the time of pose %1 of exercise %2</translation>
+    </message>
+    <message>
+        <source>%1 of pose %2 of exercise %3</source>
+        <translation>%1 of pose %2 of exercise %3</translation>
+    </message>
+    <message>
+        <source>%1 of exercise %2</source>
+        <translation>%1 of exercise %2</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ClinicContext</name>

@@ -258,6 +258,74 @@
         <source>note</source>
         <translation>nota</translation>
     </message>
+    <message>
+        <source>A pose of the plan is not a number (NaN or infinite).</source>
+        <translation>Una pose del plan no es un número (NaN o infinito).</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long; its stroke starts at %3 mm.</source>
+        <translation>La pata %1 mediría %2 mm; su carrera empieza en %3 mm.</translation>
+    </message>
+    <message>
+        <source>Leg %1 would be %2 mm long; its stroke ends at %3 mm.</source>
+        <translation>La pata %1 mediría %2 mm; su carrera termina en %3 mm.</translation>
+    </message>
+    <message>
+        <source>The base joint of leg %1 would bend %2°; it allows %3°.</source>
+        <translation>La articulación de la base de la pata %1 se doblaría %2°; admite %3°.</translation>
+    </message>
+    <message>
+        <source>The platform joint of leg %1 would bend %2°; it allows %3°.</source>
+        <translation>La articulación de la plataforma de la pata %1 se doblaría %2°; admite %3°.</translation>
+    </message>
+    <message>
+        <source>Leg %1 would move at %2 mm/s; the actuators allow %3 mm/s.</source>
+        <translation>La pata %1 se movería a %2 mm/s; los actuadores admiten %3 mm/s.</translation>
+    </message>
+    <message>
+        <source>The platform would come close to a singular pose (conditioning %1; the bound is %2).</source>
+        <translation>La plataforma se acercaría a una pose singular (condicionamiento %1; el límite es %2).</translation>
+    </message>
+    <message>
+        <source>The plan reaches %1; the device&apos;s clinical range stops at %2.</source>
+        <translation>El plan llega a %1; el rango clínico del dispositivo termina en %2.</translation>
+    </message>
+    <message>
+        <source>The plan reaches %1; the patient&apos;s pain-free range stops at %2.</source>
+        <translation>El plan llega a %1; el rango sin dolor del paciente termina en %2.</translation>
+    </message>
+    <message>
+        <source>Set the glide speed between exercises from %1°/s to %2°/s.</source>
+        <translation>Cambie la velocidad de transición entre ejercicios de %1°/s a %2°/s.</translation>
+    </message>
+    <message>
+        <source>Set %1 from %2 to %3.</source>
+        <translation>Cambie %1 de %2 a %3.</translation>
+    </message>
+    <message>
+        <source>“To” of exercise %1</source>
+        <translation>«Hasta» del ejercicio %1</translation>
+    </message>
+    <message>
+        <source>“From” of exercise %1</source>
+        <translation>«Desde» del ejercicio %1</translation>
+    </message>
+    <message>
+        <source>the peak speed of exercise %1</source>
+        <translation>la velocidad máxima del ejercicio %1</translation>
+    </message>
+    <message>
+        <source>the time of pose %1 of exercise %2</source>
+        <translation>el tiempo de la pose %1 del ejercicio %2</translation>
+    </message>
+    <message>
+        <source>%1 of pose %2 of exercise %3</source>
+        <translation>%1 de la pose %2 del ejercicio %3</translation>
+    </message>
+    <message>
+        <source>%1 of exercise %2</source>
+        <translation>%1 del ejercicio %2</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ClinicContext</name>

@@ -82,6 +82,9 @@ class ComposerScreenTest : public QObject {
         const QString details = composer.violation_details()->text();
         QVERIFY2(details.contains(QStringLiteral("Beyond the limit by")), qPrintable(details));
         QVERIFY2(details.contains(QStringLiteral("Suggested fix")), qPrintable(details));
+        // In the console's words, not the sessions library's: the fix names the form's own field.
+        QVERIFY2(details.contains(QStringLiteral("Set “To” of exercise 1 from 70°")), qPrintable(details));
+        QVERIFY2(!details.contains(QStringLiteral("to_deg")), qPrintable(details));
         talus::ui::test::save_screenshot(composer, QStringLiteral("composer-violation"));
 
         // Undo takes the edit back, and the plan is valid again.

@@ -776,9 +776,9 @@ void ComposerScreen::show_check_on_timeline(const PlanCheck& check) {
     }
     QVector<TimelineViolation> violations;
     for (const sessions::Violation& violation : check.report.violations) {
-        violations.append({violation.start_s, violation.end_s,
-                           QStringLiteral("%1: %2").arg(limit_label(violation.limit),
-                                                        QString::fromStdString(violation.message))});
+        violations.append(
+            {violation.start_s, violation.end_s,
+             QStringLiteral("%1: %2").arg(limit_label(violation.limit), violation_sentence(violation))});
     }
     // The same duration and bands: the selected band and the playback cursor stay where they are.
     timeline_->set_session(check.duration_s, exercises, violations);
@@ -816,7 +816,7 @@ void ComposerScreen::apply_selected_suggestion() {
         const int row = current_row();
         const sessions::SessionPlan fixed = apply_suggestion(model_->plan(), *violation.suggestion);
         undo_->push(new ReplacePlanCommand(
-            model_, fixed, tr("Apply fix: %1").arg(QString::fromStdString(violation.suggestion->text))));
+            model_, fixed, tr("Apply fix: %1").arg(suggestion_in_words(*violation.suggestion))));
         select_row(row);
     } catch (const std::exception& error) {
         details_words_.show([why = QString::fromStdString(error.what())] {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QCoreApplication>
+#include <QRegularExpression>
 
 #include "talus/kinematics/pose.hpp"
 
@@ -148,6 +149,88 @@ QString violation_excess(const sessions::Violation& violation) {
     return QString::number(excess, 'g', 3);
 }
 
+QString violation_sentence(const sessions::Violation& violation) {
+    const int leg = violation.leg + 1;
+    const auto mm = [](double metres) { return QString::number(metres * 1000.0, 'f', 1); };
+    const auto degrees = [](double value) { return QString::number(value, 'f', 1); };
+    switch (violation.limit) {
+        case sessions::Limit::kNotFinite:
+            return tr("A pose of the plan is not a number (NaN or infinite).");
+        case sessions::Limit::kStrokeMin:
+            return tr("Leg %1 would be %2 mm long; its stroke starts at %3 mm.")
+                .arg(leg)
+                .arg(mm(violation.value), mm(violation.bound));
+        case sessions::Limit::kStrokeMax:
+            return tr("Leg %1 would be %2 mm long; its stroke ends at %3 mm.")
+                .arg(leg)
+                .arg(mm(violation.value), mm(violation.bound));
+        case sessions::Limit::kUniversalJoint:
+            return tr("The base joint of leg %1 would bend %2°; it allows %3°.")
+                .arg(leg)
+                .arg(degrees(violation.value), degrees(violation.bound));
+        case sessions::Limit::kSphericalJoint:
+            return tr("The platform joint of leg %1 would bend %2°; it allows %3°.")
+                .arg(leg)
+                .arg(degrees(violation.value), degrees(violation.bound));
+        case sessions::Limit::kActuatorSpeed:
+            return tr("Leg %1 would move at %2 mm/s; the actuators allow %3 mm/s.")
+                .arg(leg)
+                .arg(mm(violation.value), mm(violation.bound));
+        case sessions::Limit::kConditionNumber:
+            return tr("The platform would come close to a singular pose (conditioning %1; the bound is %2).")
+                .arg(QString::number(violation.value, 'f', 1), QString::number(violation.bound, 'f', 0));
+        case sessions::Limit::kClinicalRange:
+            return tr("The plan reaches %1; the device's clinical range stops at %2.")
+                .arg(angle_in_words(violation.axis, violation.value),
+                     angle_in_words(violation.axis, violation.bound));
+        case sessions::Limit::kPatientRange:
+            return tr("The plan reaches %1; the patient's pain-free range stops at %2.")
+                .arg(angle_in_words(violation.axis, violation.value),
+                     angle_in_words(violation.axis, violation.bound));
+    }
+    return {};
+}
+
+QString suggestion_in_words(const sessions::Suggestion& suggestion) {
+    // The field is a path into the plan file ("exercises[1].to_deg", "exercises[0].keyframes[2].time_s",
+    // "transition_speed_deg_s"): said with the names the composer's form uses.
+    static const QRegularExpression exercise_field(
+        QStringLiteral(R"(^exercises\[(\d+)\]\.(?:keyframes\[(\d+)\]\.)?(\w+)(?:\[(\d+)\])?$)"));
+    const QString path = QString::fromStdString(suggestion.field);
+    const auto number = [](double value) { return QString::number(value, 'g', 4); };
+    if (path == QLatin1String("transition_speed_deg_s")) {
+        return tr("Set the glide speed between exercises from %1°/s to %2°/s.")
+            .arg(number(suggestion.current), number(suggestion.suggested));
+    }
+    const QRegularExpressionMatch match = exercise_field.match(path);
+    if (!match.hasMatch()) {
+        return tr("Set %1 from %2 to %3.")
+            .arg(path, number(suggestion.current), number(suggestion.suggested));
+    }
+    const int exercise = match.captured(1).toInt() + 1;
+    const QString pose = match.captured(2);
+    const QString leaf = match.captured(3);
+    QString what;
+    QString unit = QStringLiteral("°");
+    if (leaf == QLatin1String("to_deg")) {
+        what = tr("“To” of exercise %1").arg(exercise);
+    } else if (leaf == QLatin1String("from_deg")) {
+        what = tr("“From” of exercise %1").arg(exercise);
+    } else if (leaf == QLatin1String("speed_deg_s")) {
+        what = tr("the peak speed of exercise %1").arg(exercise);
+        unit = QStringLiteral("°/s");
+    } else if (leaf == QLatin1String("time_s")) {
+        what = tr("the time of pose %1 of exercise %2").arg(pose.toInt() + 1).arg(exercise);
+        unit = QStringLiteral(" s");
+    } else if (!pose.isEmpty()) {
+        what = tr("%1 of pose %2 of exercise %3").arg(leaf, QString::number(pose.toInt() + 1)).arg(exercise);
+    } else {
+        what = tr("%1 of exercise %2").arg(leaf).arg(exercise);
+    }
+    return tr("Set %1 from %2 to %3.")
+        .arg(what, number(suggestion.current) + unit, number(suggestion.suggested) + unit);
+}
+
 QString violation_details(const sessions::Violation& violation) {
     QString where = tr("exercise %1").arg(violation.exercise_index + 1);
     if (violation.repetition >= 0) {
@@ -157,11 +240,11 @@ QString violation_details(const sessions::Violation& violation) {
     QString text = QStringLiteral("<b>%1</b> (%2)<br>%3<br>%4")
                        .arg(limit_label(violation.limit).toHtmlEscaped(), where.toHtmlEscaped(),
                             tr("Beyond the limit by %1.").arg(violation_excess(violation)).toHtmlEscaped(),
-                            QString::fromStdString(violation.message).toHtmlEscaped());
+                            violation_sentence(violation).toHtmlEscaped());
     if (violation.suggestion) {
         text += QStringLiteral("<br><b>%1</b> %2")
                     .arg(tr("Suggested fix:").toHtmlEscaped(),
-                         QString::fromStdString(violation.suggestion->text).toHtmlEscaped());
+                         suggestion_in_words(*violation.suggestion).toHtmlEscaped());
     } else {
         text += QStringLiteral("<br>%1").arg(
             tr("No single setting fixes this one: change the exercise by hand.").toHtmlEscaped());

@@ -25,6 +25,10 @@ QString limit_label(sessions::Limit limit);
 QString violation_excess(const sessions::Violation& violation);
 /// Which limit, where, by how much and the suggested fix, as a short paragraph (rich text).
 QString violation_details(const sessions::Violation& violation);
+/// What a violation is, in one sentence in the console's language (sessions' own message is English).
+QString violation_sentence(const sessions::Violation& violation);
+/// The suggested fix in the words of the composer's form: "Set “To” of exercise 2 from 25° to 20°."
+QString suggestion_in_words(const sessions::Suggestion& suggestion);
 /// "3:05" from seconds.
 QString clock_text(double seconds);
 
