@@ -79,15 +79,25 @@ void expect_nothing_lost(const Logged& logged, const StreamOutcome& outcome) {
     EXPECT_GE(measured + 5, logged.samples.size());
 }
 
-TEST_F(StreamerTest, PlaysAWholePlanAndLogsWhatItSentAndMeasured) {
-    testing::ScratchRun scratch("complete");
-    const sessions::Trajectory plan = trajectory();
-    Streamer streamer(*driver, plan, scratch.writer(), options);
+/// One whole run of `plan` in a scratch database of its own, and what it left there.
+struct Played {
+    StreamOutcome outcome;
+    Logged logged;
+};
+Played play(Driver& driver, const sessions::Trajectory& plan, const StreamerOptions& options,
+            const std::string& name) {
+    testing::ScratchRun scratch(name);
+    Streamer streamer(driver, plan, scratch.writer(), options);
     streamer.start();
     const StreamOutcome outcome = streamer.wait();
+    return {outcome, read_back(scratch)};
+}
+
+TEST_F(StreamerTest, PlaysAWholePlanAndLogsWhatItSentAndMeasured) {
+    const sessions::Trajectory plan = trajectory();
+    const auto [outcome, logged] = play(*driver, plan, options, "complete");
     ASSERT_EQ(outcome.outcome, sessions::RunOutcome::kCompleted) << outcome.reason;
     EXPECT_TRUE(outcome.reason.empty());
-    const Logged logged = read_back(scratch);
     expect_nothing_lost(logged, outcome);
 
     // After the lead-in, the setpoints are the plan's samples, one per tick, in order.
@@ -284,11 +294,8 @@ TEST_F(StreamerTest, AFaultedDeviceIsNotResumedWithoutANewRun) {
 }
 
 TEST_F(StreamerTest, ProgressCarriesWhatWasLastCommandedAndThePoseMeasured) {
-    testing::ScratchRun scratch("progress");
     const sessions::Trajectory plan = trajectory();
-    Streamer streamer(*driver, plan, scratch.writer(), options);
-    streamer.start();
-    const StreamOutcome outcome = streamer.wait();
+    const StreamOutcome outcome = play(*driver, plan, options, "progress").outcome;
     ASSERT_EQ(outcome.outcome, sessions::RunOutcome::kCompleted) << outcome.reason;
     ASSERT_TRUE(outcome.progress.commanded);
     EXPECT_LT((outcome.progress.commanded->lengths_m - plan.samples.back().lengths_m).cwiseAbs().maxCoeff(),
@@ -334,20 +341,6 @@ void home_and_disconnect(Driver& driver) {
     }
     driver.disconnect();
     ASSERT_TRUE(ready) << "the simulated device did not home";
-}
-
-/// One whole run of `plan` in a scratch database of its own, and what it left there.
-struct Played {
-    StreamOutcome outcome;
-    Logged logged;
-};
-Played play(Driver& driver, const sessions::Trajectory& plan, const StreamerOptions& options,
-            const std::string& name) {
-    testing::ScratchRun scratch(name);
-    Streamer streamer(driver, plan, scratch.writer(), options);
-    streamer.start();
-    const StreamOutcome outcome = streamer.wait();
-    return {outcome, read_back(scratch)};
 }
 
 TEST_F(StreamerTest, ADeviceHomedBeforeTheRunIsNotHomedAgain) {
