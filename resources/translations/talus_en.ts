@@ -1403,6 +1403,10 @@
         <source>Home and Start are off; plans can still be composed.</source>
         <translation>Home and Start are off; plans can still be composed.</translation>
     </message>
+    <message>
+        <source>Blocked</source>
+        <translation>Blocked</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunSession</name>

@@ -1403,6 +1403,10 @@
         <source>Home and Start are off; plans can still be composed.</source>
         <translation>Origen e Iniciar están desactivados; los planes se pueden seguir componiendo.</translation>
     </message>
+    <message>
+        <source>Blocked</source>
+        <translation>Bloqueado</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunSession</name>

@@ -115,6 +115,7 @@ class MainWindowTest : public QObject {
         QVERIFY(!run->banner()->isHidden());
         QVERIFY2(run->banner()->text().contains(QStringLiteral("Settings")),
                  qPrintable(run->banner()->text()));
+        QCOMPARE(run->state_label()->text(), QStringLiteral("Blocked"));
         // Planning goes on meanwhile, on the stand-in profile.
         QCOMPARE(window.clinic()->profile().name, talus::ui::test::default_profile().name);
 
@@ -123,6 +124,7 @@ class MainWindowTest : public QObject {
         QVERIFY(run->home_button()->isEnabled());
         QVERIFY(run->start_button()->isEnabled());
         QVERIFY(run->banner()->isHidden());
+        QCOMPARE(run->state_label()->text(), QStringLiteral("Ready"));
     }
 
     void the_start_up_problem_is_said_in_the_saved_language() {

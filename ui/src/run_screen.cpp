@@ -266,8 +266,10 @@ void RunScreen::show_run_block() {
     if (clinic_->run_blocked()) {
         banner_->show_fault([this] { return clinic_->run_block(); },
                             [] { return tr("Home and Start are off; plans can still be composed."); });
+        state_words_.show([] { return tr("Blocked"); });  // not "Ready": nothing can move
     } else if (showing_run_block_) {
         banner_->hide();
+        state_words_.show([] { return tr("Ready"); });
     }
     showing_run_block_ = clinic_->run_blocked();
     update_buttons();
