@@ -86,7 +86,6 @@ QString RunSession::start(const RunSetup& setup) {
             .arg(text_of(error));
     }
     run_id_ = recorder_->run().id;
-    trajectory_ = trajectory;
     plan_ = plan;
     driver_ = std::move(driver);
 

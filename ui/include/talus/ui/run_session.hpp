@@ -77,8 +77,6 @@ class RunSession : public QObject {
     /// Whether anything can be moving now (a run or a homing move).
     bool device_active() const { return running() || homing(); }
     std::optional<device::StreamProgress> progress() const;
-    /// The trajectory being played (valid while running and after, until the next start).
-    const sessions::Trajectory& trajectory() const { return trajectory_; }
     /// The plan being played, as it was when the run started.
     const sessions::SessionPlan& plan() const { return plan_; }
     std::optional<std::int64_t> run_id() const { return run_id_; }
@@ -104,7 +102,6 @@ class RunSession : public QObject {
     QString driver_made_for_;
     std::unique_ptr<sessions::RunRecorder> recorder_;
     std::unique_ptr<device::Streamer> streamer_;
-    sessions::Trajectory trajectory_;
     sessions::SessionPlan plan_;
     std::optional<std::int64_t> run_id_;
     device::StreamerState state_ = device::StreamerState::kIdle;
