@@ -23,7 +23,7 @@
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
 #include "talus/sessions/plan_json.hpp"
-#include "talus/sessions/sample_writer.hpp"
+#include "talus/sessions/run_recorder.hpp"
 #include "talus/sessions/session_store.hpp"
 
 namespace {
@@ -120,8 +120,7 @@ void BM_SetpointPacing(benchmark::State& state) {
         new_run.plan_json = talus::sessions::plan_to_json(plan_at(rate_hz));
         new_run.profile_json = talus::kinematics::device_profile_to_json(profile);
         new_run.device = "sim";
-        const auto run = store.begin_run(new_run);
-        talus::sessions::SampleWriter writer(database, run.id);
+        talus::sessions::RunRecorder recorder(store, new_run);
         std::vector<Clock::time_point> stamps;
         stamps.reserve(trajectory.samples.size() + 2000);
         talus::device::ProtocolDriver driver(
@@ -135,11 +134,11 @@ void BM_SetpointPacing(benchmark::State& state) {
         }
         talus::device::StreamerOptions options;
         options.spin_margin = std::chrono::microseconds(spin_margin_us);
-        talus::device::Streamer streamer(driver, trajectory, writer, options);
+        talus::device::Streamer streamer(driver, trajectory, recorder.writer(), options);
         streamer.start();
         const auto outcome = streamer.wait();
         busy.reset();
-        writer.close();
+        recorder.finish(outcome.outcome);
         if (outcome.outcome != talus::sessions::RunOutcome::kCompleted) {
             state.SkipWithError(("run did not complete: " + outcome.reason).c_str());
             break;
