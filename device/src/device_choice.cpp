@@ -1,5 +1,6 @@
 #include "talus/device/device_choice.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "talus/device/loopback_link.hpp"
@@ -34,6 +35,14 @@ std::unique_ptr<Driver> make_driver(std::string_view choice, const kinematics::M
     }
     constexpr std::string_view kSerial = "serial:";
     if (choice.starts_with(kSerial) && choice.size() > kSerial.size()) {
+        if (time_scale != 1.0) {
+            // The host's speed checks assume setpoints play in real time; a real device moves in real time.
+            char scale[32];
+            std::snprintf(scale, sizeof scale, "%g", time_scale);
+            throw std::invalid_argument("--time-scale " + std::string(scale) +
+                                        " is only for --device sim: '" + std::string(choice) +
+                                        "' is a real device, which moves in real time (use --time-scale 1)");
+        }
         return std::make_unique<ProtocolDriver>(
             std::make_unique<SerialLink>(std::string(choice.substr(kSerial.size()))), mechanism);
     }

@@ -114,5 +114,14 @@ TEST_F(RunCommandTest, SigkillMidRunLeavesAnIntactDatabase) {
     EXPECT_GT(store.sample_count(runs[0].id), 50);
 }
 
+TEST_F(RunCommandTest, TimeScaleIsRefusedWithAnyDeviceButTheSimulatedOne) {
+    // A real device moves in real time: ten times faster setpoints than the limiter's speed check assumed.
+    EXPECT_EQ(run({"--patient", "P-7", "--device", "serial:/dev/null", "--time-scale", "10"})->wait(), 2)
+        << log();
+    EXPECT_NE(log().find("--time-scale"), std::string::npos) << log();
+    sessions::SessionStore store(database);
+    EXPECT_TRUE(store.runs().empty());
+}
+
 }  // namespace
 }  // namespace talus::device

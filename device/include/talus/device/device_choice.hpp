@@ -17,7 +17,9 @@ namespace talus::device {
 SimulatedDeviceConfig simulated_device_for(const kinematics::Mechanism& mechanism, double time_scale = 1.0);
 inline constexpr double kSimulatedDefaultSpeed_m_s = 0.05;
 
-/// Throws std::invalid_argument naming what is wrong with the text.
+/// Throws std::invalid_argument naming what is wrong with the text. A time scale other than 1 is for the
+/// simulated device only: a real device (or talus-devsim) moves in real time, and setpoints played K times
+/// faster would move it K times faster than the safety limiter's speed check assumed.
 std::unique_ptr<Driver> make_driver(std::string_view choice, const kinematics::Mechanism& mechanism,
                                     double time_scale = 1.0);
 
