@@ -6,7 +6,10 @@
 //
 // Prints the pty path on stdout (one line), then logs state changes and a status line on stderr. Faults
 // given with --fault fire that many device seconds after the first setpoint; typed on stdin without "@..."
-// ("stall:2", "silence", "garble", "delay:0.3", "drift:0.002", "disconnect") they fire at once.
+// ("stall:2", "silence", "garble", "delay:0.3", "drift:0.002", "disconnect") they fire at once. Besides the
+// faults an honest device has, it can lie on the wire so that a human can watch the host refuse to believe
+// it: "ack-ahead", "ack-stale", "flood", "skip-setpoints:2", "fault-bits-while-moving", "clock-backwards",
+// "clock-jump:5", "absurd-lengths" (device/PROTOCOL.md says what the host makes of each).
 #include <poll.h>
 #include <unistd.h>
 
@@ -46,10 +49,13 @@ struct Options {
     bool trace = false;
 };
 
-constexpr const char* kUsage =
-    "usage: talus-devsim [--profile FILE] [--time-scale K] [--fault KIND[:ARG]@SECONDS]... [--link PATH]\n"
-    "                    [--seed N] [--status-interval S] [--trace]\n"
-    "  faults: stall:ACTUATOR, silence, garble, drift:M_PER_S, delay:SECONDS, disconnect\n";
+std::string usage() {
+    return "usage: talus-devsim [--profile FILE] [--time-scale K] [--fault KIND[:ARG]@SECONDS]... [--link "
+           "PATH]\n"
+           "                    [--seed N] [--status-interval S] [--trace]\n"
+           "  faults: " +
+           talus::device::fault_kind_usage() + "\n";
+}
 
 double parse_positive(const std::string& text, const char* what) {
     std::size_t used = 0;
@@ -223,7 +229,7 @@ int main(int argc, char** argv) {
     try {
         return serve(parse_options(argc, argv));
     } catch (const std::invalid_argument& error) {
-        std::fprintf(stderr, "talus-devsim: %s\n%s", error.what(), kUsage);
+        std::fprintf(stderr, "talus-devsim: %s\n%s", error.what(), usage().c_str());
         return 2;
     } catch (const std::exception& error) {
         std::fprintf(stderr, "talus-devsim: %s\n", error.what());

@@ -38,7 +38,7 @@ std::string LoopbackLink::read_available() {
     require_open();
     const double now_s = clock_.now_s();
     device_.advance(now_s);
-    return device_.take_output(now_s);
+    return device_.take_output(now_s, kMaxReadBytes);
 }
 
 std::string LoopbackLink::read_waiting(int timeout_ms) {

@@ -66,6 +66,7 @@ void SimulatedDevice::advance(double now_s) {
                                                         now_s - last_valid_frame_s_));
     }
     fire_scheduled_faults(now_s);
+    flood(now_s);
 }
 
 void SimulatedDevice::fire_scheduled_faults(double now_s) {
@@ -103,13 +104,51 @@ void SimulatedDevice::inject(SimulatedFaultKind kind, double argument) {
         case SimulatedFaultKind::kDisconnect:
             disconnected_ = true;
             break;
+        case SimulatedFaultKind::kAckAhead:
+            lies_.ack_ahead = true;
+            break;
+        case SimulatedFaultKind::kAckStale:
+            lies_.stale_ack = last_acknowledged_;
+            break;
+        case SimulatedFaultKind::kFlood:
+            lies_.flood_from_s = now_s_;
+            break;
+        case SimulatedFaultKind::kSkipSetpoints:
+            lies_.skip_every_setpoint = static_cast<int>(argument);
+            break;
+        case SimulatedFaultKind::kFaultBitsWhileMoving:
+            lies_.fault_bits_while_moving = true;
+            break;
+        case SimulatedFaultKind::kClockBackwards:
+            lies_.clock_backwards_from_s = now_s_;
+            break;
+        case SimulatedFaultKind::kClockJump:
+            lies_.clock_jump_s += argument;
+            break;
+        case SimulatedFaultKind::kAbsurdLengths:
+            lies_.absurd_lengths = true;
+            break;
     }
 }
 
-std::string SimulatedDevice::take_output(double now_s) {
+void SimulatedDevice::flood(double now_s) {
+    if (!lies_.flood_from_s || last_feedback_line_.empty() || silent_ || disconnected_) {
+        return;
+    }
+    const auto due = static_cast<std::int64_t>((now_s - *lies_.flood_from_s) * kFloodLinesPerSecond);
+    for (; lies_.flooded_lines < due && pending_output_bytes_ < kMaxPendingOutputBytes;
+         ++lies_.flooded_lines) {
+        queue(last_feedback_line_, now_s);
+    }
+    lies_.flooded_lines = due;  // what did not fit is lost, as on a line that cannot keep up
+}
+
+std::string SimulatedDevice::take_output(double now_s, std::size_t max_bytes) {
     std::string bytes;
-    while (!replies_.empty() && replies_.front().due_s <= now_s) {
+    while (!replies_.empty() && replies_.front().due_s <= now_s &&
+           bytes.size() + replies_.front().line.size() <= max_bytes) {
         bytes += replies_.front().line;
+        pending_output_bytes_ -= replies_.front().line.size();
         replies_.pop_front();
     }
     return bytes;
@@ -244,7 +283,7 @@ void SimulatedDevice::handle_setpoint(const protocol::SetpointFrame& frame, doub
     if (state_ != DeviceState::kMoving) {
         set_state(DeviceState::kMoving, "following setpoints");
     }
-    reply_feedback(frame.sequence, now_s);
+    reply_feedback(frame.sequence, now_s, true);
 }
 
 void SimulatedDevice::halt_with_fault(std::uint32_t bit, const std::string& why) {
@@ -261,14 +300,27 @@ void SimulatedDevice::set_state(DeviceState state, const std::string& why) {
     }
 }
 
-void SimulatedDevice::reply_feedback(std::uint32_t acknowledged, double now_s) {
+void SimulatedDevice::reply_feedback(std::uint32_t acknowledged, double now_s, bool answers_setpoint) {
+    if (answers_setpoint && lies_.skip_every_setpoint > 0 &&
+        ++lies_.setpoints_answered % static_cast<std::size_t>(lies_.skip_every_setpoint) == 0) {
+        return;
+    }
     protocol::FeedbackFrame feedback;
-    feedback.acknowledged = acknowledged;
-    feedback.time_us = to_microseconds(now_s);
+    feedback.acknowledged = lies_.stale_ack ? *lies_.stale_ack : acknowledged + (lies_.ack_ahead ? 1 : 0);
+    double time_s = now_s + lies_.clock_jump_s;
+    if (lies_.clock_backwards_from_s) {
+        time_s -= 2.0 * (now_s - *lies_.clock_backwards_from_s);
+    }
+    feedback.time_us = to_microseconds(time_s);
     feedback.measured_um = lengths_to_micrometres(actuators_.measured_m());
+    if (lies_.absurd_lengths) {
+        feedback.measured_um[0] = 10'000'000;
+    }
     feedback.state = static_cast<char>(state_);
-    feedback.faults = fault_bits_;
-    queue(protocol::encode(feedback), now_s);
+    feedback.faults = fault_bits_ | (lies_.fault_bits_while_moving ? fault_bit::kActuatorStall : 0u);
+    last_acknowledged_ = acknowledged;
+    last_feedback_line_ = protocol::encode(feedback);
+    queue(last_feedback_line_, now_s);
 }
 
 void SimulatedDevice::reply_error(std::uint32_t acknowledged, const std::string& code,
@@ -281,10 +333,15 @@ void SimulatedDevice::queue(std::string line, double now_s) {
     if (silent_ || disconnected_) {
         return;
     }
+    if (pending_output_bytes_ + line.size() > kMaxPendingOutputBytes) {
+        ++replies_dropped_;
+        return;
+    }
     if (garble_ && line.size() > 8) {
         // One flipped bit in the payload: the checksum no longer matches.
         line[line.size() / 2] = static_cast<char>(line[line.size() / 2] ^ 0x01);
     }
+    pending_output_bytes_ += line.size();
     replies_.push_back({now_s + reply_delay_s_, std::move(line)});
 }
 

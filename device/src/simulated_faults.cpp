@@ -21,13 +21,24 @@ double parse_double(std::string_view text, std::string_view what, std::string_vi
 struct KindSpec {
     std::string_view name;
     SimulatedFaultKind kind;
-    bool needs_argument;
+    std::string_view argument;  // what the argument is, empty when the kind takes none
 };
 
 constexpr KindSpec kKinds[] = {
-    {"stall", SimulatedFaultKind::kStall, true},    {"silence", SimulatedFaultKind::kSilence, false},
-    {"garble", SimulatedFaultKind::kGarble, false}, {"drift", SimulatedFaultKind::kDrift, true},
-    {"delay", SimulatedFaultKind::kDelay, true},    {"disconnect", SimulatedFaultKind::kDisconnect, false},
+    {"stall", SimulatedFaultKind::kStall, "ACTUATOR"},
+    {"silence", SimulatedFaultKind::kSilence, ""},
+    {"garble", SimulatedFaultKind::kGarble, ""},
+    {"drift", SimulatedFaultKind::kDrift, "M_PER_S"},
+    {"delay", SimulatedFaultKind::kDelay, "SECONDS"},
+    {"disconnect", SimulatedFaultKind::kDisconnect, ""},
+    {"ack-ahead", SimulatedFaultKind::kAckAhead, ""},
+    {"ack-stale", SimulatedFaultKind::kAckStale, ""},
+    {"flood", SimulatedFaultKind::kFlood, ""},
+    {"skip-setpoints", SimulatedFaultKind::kSkipSetpoints, "EVERY"},
+    {"fault-bits-while-moving", SimulatedFaultKind::kFaultBitsWhileMoving, ""},
+    {"clock-backwards", SimulatedFaultKind::kClockBackwards, ""},
+    {"clock-jump", SimulatedFaultKind::kClockJump, "SECONDS"},
+    {"absurd-lengths", SimulatedFaultKind::kAbsurdLengths, ""},
 };
 
 }  // namespace
@@ -39,6 +50,15 @@ std::string fault_kind_name(SimulatedFaultKind kind) {
         }
     }
     return "unknown";
+}
+
+std::string fault_kind_usage() {
+    std::string usage;
+    for (const KindSpec& spec : kKinds) {
+        usage += usage.empty() ? "" : ", ";
+        usage += std::string(spec.name) + (spec.argument.empty() ? "" : ":" + std::string(spec.argument));
+    }
+    return usage;
 }
 
 ScheduledFault parse_scheduled_fault(std::string_view text) {
@@ -60,12 +80,14 @@ ScheduledFault parse_scheduled_fault(std::string_view text) {
             continue;
         }
         fault.kind = spec.kind;
-        if (spec.needs_argument != (colon != std::string_view::npos)) {
-            throw std::invalid_argument(
-                "fault '" + std::string(text) + "': " + std::string(name) +
-                (spec.needs_argument ? " needs an argument (NAME:VALUE@SECONDS)" : " takes no argument"));
+        const bool needs_argument = !spec.argument.empty();
+        if (needs_argument != (colon != std::string_view::npos)) {
+            throw std::invalid_argument("fault '" + std::string(text) + "': " + std::string(name) +
+                                        (needs_argument ? " needs an argument (" + std::string(name) + ":" +
+                                                              std::string(spec.argument) + "@SECONDS)"
+                                                        : std::string(" takes no argument")));
         }
-        if (spec.needs_argument) {
+        if (needs_argument) {
             fault.argument = parse_double(head.substr(colon + 1), "argument", text);
         }
         if (fault.kind == SimulatedFaultKind::kStall &&
@@ -75,10 +97,19 @@ ScheduledFault parse_scheduled_fault(std::string_view text) {
         if (fault.kind == SimulatedFaultKind::kDelay && fault.argument <= 0.0) {
             throw std::invalid_argument("fault '" + std::string(text) + "': the delay must be positive");
         }
+        if (fault.kind == SimulatedFaultKind::kSkipSetpoints &&
+            (fault.argument < 1.0 || fault.argument != std::floor(fault.argument))) {
+            throw std::invalid_argument(
+                "fault '" + std::string(text) +
+                "': EVERY must be a whole number, 1 or more (1 skips every setpoint)");
+        }
+        if (fault.kind == SimulatedFaultKind::kClockJump && fault.argument <= 0.0) {
+            throw std::invalid_argument("fault '" + std::string(text) + "': the jump must be positive");
+        }
         return fault;
     }
-    throw std::invalid_argument("fault '" + std::string(text) +
-                                "': unknown kind (stall, silence, garble, drift, delay, disconnect)");
+    throw std::invalid_argument("fault '" + std::string(text) + "': unknown kind (" + fault_kind_usage() +
+                                ")");
 }
 
 }  // namespace talus::device

@@ -171,6 +171,74 @@ TEST_F(SimulatedDeviceTest, InjectedFaultsDoWhatTheySay) {
     EXPECT_NE(late.take_output(0.32), "");
 }
 
+TEST_F(SimulatedDeviceTest, ItsLiesAreTheOnesTheirNamesSay) {
+    home();
+    const kinematics::LegLengths here_m = device.actuators().positions_m();
+    device.inject(SimulatedFaultKind::kAckAhead, 0);
+    const FeedbackFrame ahead = feedback(setpoint(here_m));
+    EXPECT_EQ(ahead.acknowledged, sequence + 1);
+
+    SimulatedDevice stale(config, 0.0);
+    stale.receive(encode(QueryFrame{1}) + encode(HeartbeatFrame{2}), 0.01);
+    stale.take_output(0.01);
+    stale.inject(SimulatedFaultKind::kAckStale, 0);
+    stale.receive(encode(HeartbeatFrame{3}) + encode(HeartbeatFrame{4}), 0.02);
+    LineFramer framer(kMaxFrameBytes);
+    for (const std::string& line : framer.feed(stale.take_output(0.02))) {
+        EXPECT_EQ(std::get<FeedbackFrame>(*decode(line).frame).acknowledged, 2u) << line;
+    }
+
+    device.inject(SimulatedFaultKind::kAckAhead, 0);  // (still on: an injected lie stays)
+    device.inject(SimulatedFaultKind::kFaultBitsWhileMoving, 0);
+    device.inject(SimulatedFaultKind::kAbsurdLengths, 0);
+    const FeedbackFrame lying = feedback(setpoint(here_m));
+    EXPECT_EQ(lying.state, 'M');
+    EXPECT_EQ(lying.faults, fault_bit::kActuatorStall);
+    EXPECT_EQ(device.fault_bits(), 0u);  // it says so, but nothing is latched: it keeps moving
+    EXPECT_EQ(lying.measured_um[0], 10'000'000);
+}
+
+TEST_F(SimulatedDeviceTest, ItsClockCanRunBackwardsOrJump) {
+    home();
+    const std::int64_t before_us = feedback(HeartbeatFrame{++sequence}).time_us;
+    device.inject(SimulatedFaultKind::kClockBackwards, 0);
+    const std::int64_t back_us = feedback(HeartbeatFrame{++sequence}, 0.1).time_us;
+    EXPECT_LT(back_us, before_us);
+    SimulatedDevice jumping(config, 0.0);
+    jumping.inject(SimulatedFaultKind::kClockJump, 5.0);
+    jumping.receive(encode(QueryFrame{1}) + encode(HeartbeatFrame{2}), 0.01);
+    LineFramer framer(kMaxFrameBytes);
+    const auto lines = framer.feed(jumping.take_output(0.01));
+    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_EQ(std::get<FeedbackFrame>(*decode(lines[1]).frame).time_us, 5'010'000);
+}
+
+TEST_F(SimulatedDeviceTest, SkippingSetpointsStillAnswersHeartbeats) {
+    home();
+    const kinematics::LegLengths here_m = device.actuators().positions_m();
+    device.inject(SimulatedFaultKind::kSkipSetpoints, 2);
+    EXPECT_EQ(exchange(setpoint(here_m)).size(), 1u);
+    EXPECT_EQ(exchange(setpoint(here_m)).size(), 0u);
+    EXPECT_EQ(exchange(setpoint(here_m)).size(), 1u);
+    EXPECT_EQ(exchange(HeartbeatFrame{++sequence}).size(), 1u);
+    EXPECT_EQ(exchange(setpoint(here_m)).size(), 0u);
+}
+
+TEST_F(SimulatedDeviceTest, AFloodFillsABoundedOutputAndDropsTheRest) {
+    home();
+    feedback(HeartbeatFrame{++sequence});
+    device.inject(SimulatedFaultKind::kFlood, 0);
+    device.advance(now_s + 0.001);
+    const std::string first = device.take_output(now_s + 0.001, 100'000);
+    EXPECT_GT(first.size(), 100u * 50u);  // a hundred lines and more in a millisecond
+    device.advance(now_s + 5.0);          // a million lines due
+    EXPECT_LE(device.pending_output_bytes(), SimulatedDevice::kMaxPendingOutputBytes);
+    EXPECT_GT(device.replies_dropped(), 0u);
+    const std::string some = device.take_output(now_s + 5.0, 1000);
+    EXPECT_LE(some.size(), 1000u);
+    EXPECT_EQ(some.back(), '\n');  // whole lines only
+}
+
 TEST(ScheduledFault, ParsesAndNamesWhatIsWrong) {
     const ScheduledFault stall = parse_scheduled_fault("stall:2@1.5");
     EXPECT_EQ(stall.kind, SimulatedFaultKind::kStall);
@@ -183,6 +251,16 @@ TEST(ScheduledFault, ParsesAndNamesWhatIsWrong) {
     EXPECT_THROW(parse_scheduled_fault("melt@1"), std::invalid_argument);
     EXPECT_THROW(parse_scheduled_fault("silence"), std::invalid_argument);
     EXPECT_THROW(parse_scheduled_fault("delay:-1@1"), std::invalid_argument);
+    EXPECT_EQ(parse_scheduled_fault("ack-stale@1").kind, SimulatedFaultKind::kAckStale);
+    EXPECT_EQ(parse_scheduled_fault("skip-setpoints:2@1").argument, 2);
+    EXPECT_THROW(parse_scheduled_fault("skip-setpoints:0.5@1"), std::invalid_argument);
+    EXPECT_THROW(parse_scheduled_fault("clock-jump@1"), std::invalid_argument);
+    try {
+        parse_scheduled_fault("melt@1");
+    } catch (const std::invalid_argument& error) {
+        EXPECT_NE(std::string(error.what()).find("fault-bits-while-moving"), std::string::npos)
+            << error.what();
+    }
 }
 
 }  // namespace
