@@ -7,6 +7,10 @@ add_library(talus_device STATIC
   src/device_status.cpp
   src/safety_limits.cpp
   src/safety_limiter.cpp
+  src/sent_frame.cpp
+  src/pending_answers.cpp
+  src/feedback_judge.cpp
+  src/measured_poses.cpp
   src/driver.cpp
   src/protocol_driver.cpp
   src/loopback_link.cpp

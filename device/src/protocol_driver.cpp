@@ -37,11 +37,22 @@ ProtocolDriver::~ProtocolDriver() {
 
 void ProtocolDriver::send(const std::string& line) {
     link_->write(line);
+    ++frames_sent_;
+    allowance_.host_frame_sent();
+}
+
+std::string ProtocolDriver::flood_message() const {
+    return "the device sent " + std::to_string(allowance_.excess()) + " lines more than the " +
+           std::to_string(frames_sent_) + " frames the host sent can explain (it may answer with " +
+           std::to_string(InboundAllowance::kLinesPerHostFrame) + " lines per frame, " +
+           std::to_string(InboundAllowance::kBurstLines) + " at once): a flood, the link cannot be trusted";
 }
 
 Capabilities ProtocolDriver::do_connect() {
     link_->open();
     framer_ = LineFramer(protocol::kMaxFrameBytes);
+    allowance_.reset();
+    frames_sent_ = 0;
     oversized_seen_ = 0;
     consecutive_bad_frames_ = 0;
     const std::uint32_t query = next_sequence();
@@ -51,12 +62,26 @@ Capabilities ProtocolDriver::do_connect() {
     std::string last_problem = "no answer";
     while (std::chrono::steady_clock::now() < deadline) {
         for (const std::string& line : framer_.feed(link_->read_waiting(10))) {
+            if (!allowance_.take_line()) {
+                if (allowance_.flooded()) {
+                    link_->close();
+                    throw DeviceError(link_->name() + ": " + flood_message());
+                }
+                continue;
+            }
             const protocol::DecodeResult decoded = protocol::decode(line);
             if (!decoded.frame) {
                 last_problem = decoded.message;
                 continue;
             }
-            if (const auto* answer = std::get_if<protocol::CapabilitiesFrame>(&*decoded.frame)) {
+            const auto* answer = std::get_if<protocol::CapabilitiesFrame>(&*decoded.frame);
+            if (answer && answer->acknowledged != query) {
+                last_problem = "a capabilities frame answering frame " +
+                               std::to_string(answer->acknowledged) + ", not the query " +
+                               std::to_string(query);
+                continue;
+            }
+            if (answer) {
                 if (answer->version != protocol::kVersion) {
                     link_->close();
                     throw DeviceError(link_->name() + " speaks protocol version " +
@@ -96,8 +121,10 @@ std::uint32_t ProtocolDriver::do_heartbeat() {
     return sequence;
 }
 
-void ProtocolDriver::do_emergency_stop() {
-    send(protocol::encode(protocol::EmergencyStopFrame{next_sequence()}));
+std::uint32_t ProtocolDriver::do_emergency_stop() {
+    const std::uint32_t sequence = next_sequence();
+    send(protocol::encode(protocol::EmergencyStopFrame{sequence}));
+    return sequence;
 }
 
 std::uint32_t ProtocolDriver::do_reset_faults() {
@@ -115,7 +142,14 @@ FeedbackBatch ProtocolDriver::do_poll_feedback() {
         batch.failure = error.what();
         return batch;
     }
+    if (bytes.size() > Link::kMaxReadBytes) {
+        bytes.resize(Link::kMaxReadBytes);  // a link that breaks its bound: the rest is lost, never buffered
+    }
     for (const std::string& line : framer_.feed(bytes)) {
+        if (!allowance_.take_line()) {
+            ++batch.excess_lines;  // beyond what the host's frames explain: not even decoded
+            continue;
+        }
         if (!take_line(line, batch)) {
             return batch;
         }
@@ -123,6 +157,9 @@ FeedbackBatch ProtocolDriver::do_poll_feedback() {
     if (framer_.oversized_lines() != oversized_seen_) {
         oversized_seen_ = framer_.oversized_lines();
         count_bad_frame("a line longer than any frame", batch);
+    }
+    if (allowance_.flooded() && !batch.failure) {
+        batch.failure = flood_message();
     }
     return batch;
 }
@@ -142,7 +179,7 @@ bool ProtocolDriver::take_line(const std::string& line, FeedbackBatch& batch) {
         }
         batch.feedback.push_back(Feedback{feedback->acknowledged, from_microseconds(feedback->time_us),
                                           lengths_from_micrometres(feedback->measured_um), *state,
-                                          feedback->faults});
+                                          feedback->faults, {}});
         return true;
     }
     if (const auto* error = std::get_if<protocol::ErrorFrame>(&*decoded.frame)) {
@@ -156,6 +193,7 @@ bool ProtocolDriver::take_line(const std::string& line, FeedbackBatch& batch) {
 
 void ProtocolDriver::count_bad_frame(const std::string& why, FeedbackBatch& batch) {
     ++consecutive_bad_frames_;
+    ++batch.corrupted_lines;
     const std::string message = "corrupted frame from the device: " + why;
     if (consecutive_bad_frames_ >= options_.max_consecutive_bad_frames) {
         batch.failure =

@@ -17,6 +17,10 @@ bool SerialLink::is_open() const {
     return port_ && port_->isOpen();
 }
 
+std::size_t SerialLink::buffered_bytes() const {
+    return port_ ? static_cast<std::size_t>(port_->bytesAvailable()) : 0;
+}
+
 void SerialLink::open() {
     close();
     port_ = std::make_unique<QSerialPort>();
@@ -37,6 +41,8 @@ void SerialLink::open() {
                           " baud 8N1): " + why);
     }
     port_->clear();  // whatever a previous session left in the buffers is not ours
+    // Bounded: beyond this the bytes wait in the kernel's tty buffer, and a device that floods loses them.
+    port_->setReadBufferSize(static_cast<qint64>(kMaxReadBytes));
 }
 
 void SerialLink::close() {
@@ -88,7 +94,7 @@ std::string SerialLink::read_waiting(int timeout_ms) {
         port_->waitForReadyRead(timeout_ms);
         throw_if_failed("reading from");
     }
-    const QByteArray bytes = port_->readAll();
+    const QByteArray bytes = port_->read(static_cast<qint64>(kMaxReadBytes));
     return bytes.toStdString();
 }
 

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <deque>
 
+#include "talus/device/feedback_judge.hpp"
 #include "talus/device/glide.hpp"
+#include "talus/device/measured_poses.hpp"
 #include "talus/device/pacer.hpp"
 #include "talus/device/rate_ramp.hpp"
+#include "talus/device/sequence_numbers.hpp"
 #include "talus/device/trajectory_cursor.hpp"
 #include "talus/device/watchdog.hpp"
 #include "talus/kinematics/forward_kinematics.hpp"
@@ -42,6 +44,10 @@ struct RunEnded {
 
 enum Command : unsigned { kPause = 1, kResume = 2, kStop = 4, kEmergencyStop = 8 };
 
+/// Warnings (a corrupted frame, a measurement with no pose) are events up to this many; the rest are counted
+/// and summed up at the end, so a device that keeps sending garbage cannot fill the log.
+constexpr int kMaxWarningEvents = 20;
+
 }  // namespace
 
 class Streamer::Run {
@@ -56,7 +62,8 @@ class Streamer::Run {
           cursor_(trajectory),
           period_s_(1.0 / trajectory.rate_hz),
           pacer_(period_s_, options.time_scale, options.spin_margin),
-          watchdog_(options.watchdog_bound) {
+          watchdog_(options.watchdog_bound),
+          poses_(driver.mechanism()) {
         progress_.plan_duration_s = trajectory.duration_s();
     }
 
@@ -86,19 +93,13 @@ class Streamer::Run {
         }
         drain_feedback();
         driver_.disconnect();
+        note_what_was_not_believed();
         set_state(StreamerState::kFinished, outcome.reason.empty() ? "completed" : outcome.reason, false);
         outcome.progress = progress();
         return outcome;
     }
 
   private:
-    struct InFlight {
-        std::uint32_t wire_sequence;
-        std::int64_t sample_sequence;
-        Clock::time_point sent_at;
-        kinematics::LegLengths lengths_m;
-    };
-
     // ---- start -------------------------------------------------------------------------------------------
     void ask_for_realtime_scheduling() {
         if (options_.realtime_priority <= 0) {
@@ -129,9 +130,24 @@ class Streamer::Run {
                            format("the plan's rate %.0f Hz is above what the device accepts (%.0f Hz)",
                                   trajectory_.rate_hz, max_rate_hz)};
         }
+        judge_.emplace(judge_settings(capabilities, limits));
         pacer_.start();
         watchdog_.arm(Clock::now());
         driver_.heartbeat();
+    }
+
+    /// The device's lengths are believed within either stroke, the device's or the profile's, widened by the
+    /// tracking bound; its clock may run ahead of the host's by the watchdog bound and two periods.
+    FeedbackJudgeSettings judge_settings(const Capabilities& capabilities, const SafetyLimits& limits) const {
+        FeedbackJudgeSettings settings;
+        settings.stroke_min_m = std::min(capabilities.stroke_min_m, limits.stroke_min_m);
+        settings.stroke_max_m = std::max(capabilities.stroke_max_m, limits.stroke_max_m);
+        settings.length_margin_m = options_.tracking_error_max_m;
+        settings.time_scale = options_.time_scale;
+        settings.clock_slack_s =
+            std::chrono::duration<double>(options_.watchdog_bound).count() * options_.time_scale +
+            2.0 * period_s_;
+        return settings;
     }
 
     // ---- the loop ----------------------------------------------------------------------------------------
@@ -172,56 +188,63 @@ class Streamer::Run {
     // ---- feedback ----------------------------------------------------------------------------------------
     void take_feedback(Clock::time_point now) {
         const FeedbackBatch batch = driver_.poll_feedback();
+        count(batch);
         for (const Feedback& feedback : batch.feedback) {
-            watchdog_.feed(now);
-            take_one(feedback, now);
+            take_answer(feedback, now);
+        }
+        if (batch.stale_alarm) {
+            if (const std::optional<std::string> reported = judge_->stale(*batch.stale_alarm)) {
+                throw_fault(*reported);
+            }
         }
         for (const std::string& warning : batch.warnings) {
-            note(warning);
+            warn(warning);
         }
         if (batch.failure) {
             throw_fault(*batch.failure);
         }
-        if (watchdog_.expired(now)) {
-            throw_fault(format("no feedback from the device for %.0f ms (the bound is %.0f ms)",
-                               milliseconds(watchdog_.silence(now)), milliseconds(watchdog_.bound())));
-        }
+        check_for_answers_overdue(now);
     }
 
-    void take_one(const Feedback& feedback, Clock::time_point now) {
+    void count(const FeedbackBatch& batch) {
+        stale_since_answer_ += batch.stale;
+        std::lock_guard lock(progress_mutex_);
+        progress_.stale_answers += batch.stale;
+        progress_.corrupted_lines += batch.corrupted_lines;
+        progress_.excess_lines += batch.excess_lines;
+        progress_.excused_answers += batch.excused;
+    }
+
+    /// Feedback that answers a frame the host sent and had not had answered: the only kind that counts.
+    void take_answer(const Feedback& feedback, Clock::time_point now) {
+        watchdog_.feed(now);
+        stale_since_answer_ = 0;
         {
             std::lock_guard lock(progress_mutex_);
             ++progress_.feedback_received;
             progress_.measured_m = feedback.measured_m;
         }
         last_feedback_ = feedback;
-        // The device answers every frame in order; older setpoints still in flight lost their answer.
-        while (!in_flight_.empty() && static_cast<std::int32_t>(in_flight_.front().wire_sequence -
-                                                                feedback.acknowledged_sequence) < 0) {
-            in_flight_.pop_front();
+        const bool answers_setpoint =
+            feedback.answered.kind == FrameKind::kSetpoint && feedback.answered.reference >= 0;
+        if (answers_setpoint) {
+            log_measurement(feedback.answered.reference, feedback);
         }
-        if (!in_flight_.empty() && in_flight_.front().wire_sequence == feedback.acknowledged_sequence) {
-            const InFlight answered = in_flight_.front();
-            in_flight_.pop_front();
-            log_measurement(answered.sample_sequence, feedback);
-            check_answer(answered, feedback, now);
+        if (const std::optional<std::string> refused = judge_->answer(feedback, now)) {
+            throw_fault(*refused);
         }
-        const bool answers_after_reset =
-            !reset_sequence_ ||
-            static_cast<std::int32_t>(feedback.acknowledged_sequence - *reset_sequence_) > 0;
-        if (is_halted(feedback.state) && !halted_by_us_ && state_ != StreamerState::kConnecting &&
-            answers_after_reset) {
-            throw_fault("the device halted itself (" + state_name(feedback.state) +
-                        ", faults: " + describe_fault_bits(feedback.fault_bits) + ")");
+        if (answers_setpoint) {
+            check_answer(feedback, now);
         }
     }
 
-    void check_answer(const InFlight& answered, const Feedback& feedback, Clock::time_point now) {
+    void check_answer(const Feedback& feedback, Clock::time_point now) {
+        const SentFrame& answered = feedback.answered;
         const auto delay = now - answered.sent_at;
         if (judge_lateness_ && delay > watchdog_.bound()) {
             throw_fault(
                 format("late feedback: the answer to setpoint %lld came after %.0f ms (the bound is %.0f ms)",
-                       static_cast<long long>(answered.sample_sequence), milliseconds(delay),
+                       static_cast<long long>(answered.reference), milliseconds(delay),
                        milliseconds(watchdog_.bound())));
         }
         const kinematics::LegLengths error_m = (feedback.measured_m - answered.lengths_m).cwiseAbs();
@@ -235,25 +258,46 @@ class Streamer::Run {
         }
     }
 
+    /// The watchdog: no answer for longer than the bound, or a frame (the oldest unanswered setpoint, or
+    /// any other) waiting longer than the bound for its answer, whatever else the device sent meanwhile.
+    /// Never excused by a late tick: everything the device sent by now has just been read.
+    void check_for_answers_overdue(Clock::time_point now) {
+        if (watchdog_.expired(now)) {
+            std::string reason =
+                format("no feedback from the device for %.0f ms (the bound is %.0f ms)",
+                       milliseconds(watchdog_.silence(now)), milliseconds(watchdog_.bound()));
+            if (stale_since_answer_ > 0) {
+                reason += format(
+                    "; %lld stale frames came meanwhile, acknowledging frames already answered or "
+                    "never pending, which answer nothing",
+                    static_cast<long long>(stale_since_answer_));
+            }
+            throw_fault(reason);
+        }
+        const SentFrame* oldest = driver_.oldest_unanswered();
+        if (oldest && now - oldest->sent_at > watchdog_.bound()) {
+            throw_fault(format("no answer to %s for %.0f ms (the bound is %.0f ms)",
+                               describe_frame(*oldest).c_str(), milliseconds(now - oldest->sent_at),
+                               milliseconds(watchdog_.bound())));
+        }
+    }
+
     void log_measurement(std::int64_t sample_sequence, const Feedback& feedback) {
-        const kinematics::LegLengths& measured_m = feedback.measured_m;
         sessions::Measurement measurement;
         measurement.sequence = sample_sequence;
-        measurement.lengths_m = measured_m;
+        measurement.lengths_m = feedback.measured_m;
         measurement.device =
             sessions::DeviceReport{feedback.device_time_s, state_name(feedback.state), feedback.fault_bits};
-        kinematics::ForwardKinematicsOptions fk;
-        fk.initial_angles_rad = measured_angles_rad_;
-        fk.tolerance_m = 1e-9;
-        const kinematics::ForwardKinematicsResult pose =
-            kinematics::forward_kinematics(driver_.mechanism(), measured_m, fk);
-        if (pose.converged) {
-            measured_angles_rad_ = pose.angles_rad;
-            measurement.angles_rad = pose.angles_rad;
+        const MeasuredPoses::Solved pose =
+            poses_.solve(feedback.measured_m, "the measurement of sample " + std::to_string(sample_sequence));
+        measurement.angles_rad = pose.angles_rad;
+        if (pose.warning) {
+            warn(*pose.warning);
         }
         {
             std::lock_guard lock(progress_mutex_);
             progress_.measured_angles_rad = measurement.angles_rad;
+            progress_.unposed_measurements = poses_.unsolved();
         }
         writer_.push(measurement);
     }
@@ -265,22 +309,43 @@ class Streamer::Run {
         }
         const auto until =
             Clock::now() + std::min<Clock::duration>(watchdog_.bound(), std::chrono::milliseconds(50));
-        while (!in_flight_.empty() && Clock::now() < until) {
+        while (driver_.setpoint_unanswered() && Clock::now() < until) {
             const FeedbackBatch batch = driver_.poll_feedback();
+            count(batch);
             for (const Feedback& feedback : batch.feedback) {
-                while (!in_flight_.empty() &&
-                       static_cast<std::int32_t>(in_flight_.front().wire_sequence -
-                                                 feedback.acknowledged_sequence) <= 0) {
-                    if (in_flight_.front().wire_sequence == feedback.acknowledged_sequence) {
-                        log_measurement(in_flight_.front().sample_sequence, feedback);
-                    }
-                    in_flight_.pop_front();
+                if (feedback.answered.kind == FrameKind::kSetpoint && feedback.answered.reference >= 0) {
+                    log_measurement(feedback.answered.reference, feedback);
                 }
             }
             if (batch.failure) {
                 return;
             }
             QThread::usleep(1000);
+        }
+    }
+
+    /// What the device sent that answered nothing or could not be used, in one event at the end.
+    void note_what_was_not_believed() {
+        const StreamProgress counted = progress();
+        std::string summary;
+        const auto add = [&summary](std::int64_t count, const char* what) {
+            if (count > 0) {
+                summary += (summary.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+            }
+        };
+        add(counted.stale_answers, "stale frames (answering nothing)");
+        add(counted.corrupted_lines, "corrupted lines");
+        add(counted.excess_lines, "lines beyond what the host's frames explain (dropped unread)");
+        add(counted.excused_answers, "answers lost to a corrupted line");
+        if (!summary.empty()) {
+            note("from the device: " + summary);
+        }
+        if (const std::optional<std::string> unposed = poses_.summary()) {
+            note(*unposed);
+        }
+        if (warnings_ > kMaxWarningEvents) {
+            note(format("%d warnings in all, the first %d of them logged one by one", warnings_,
+                        kMaxWarningEvents));
         }
     }
 
@@ -333,7 +398,9 @@ class Streamer::Run {
     }
 
     void halt_device() {
-        halted_by_us_ = true;
+        if (judge_) {
+            judge_->host_halted();
+        }
         driver_.emergency_stop();
     }
 
@@ -363,11 +430,14 @@ class Streamer::Run {
             driver_.heartbeat();
             return;
         }
+        // From here on latched faults are this run's: the answers to every later frame must have none.
+        // Before the reset is answered they are the old run's, and the reset clears them.
+        judge_->judge_faults_after(*driver_.last_sequence_sent());
         if (is_halted(last_feedback_->state) || last_feedback_->fault_bits != 0) {
             note("the device reported " + state_name(last_feedback_->state) +
                  " (faults: " + describe_fault_bits(last_feedback_->fault_bits) +
                  ") when connected; cleared for this new run");
-            reset_sequence_ = driver_.reset_faults();
+            judge_->judge_faults_after(driver_.reset_faults());
         } else if (last_feedback_->state == DeviceState::kReady && !options_.home_even_when_ready) {
             note("the device is already homed (ready, no fault): no new homing move");
             begin_lead_in();
@@ -379,10 +449,9 @@ class Streamer::Run {
     }
 
     void step_homing() {
-        const bool homed =
-            last_feedback_ &&
-            static_cast<std::int32_t>(last_feedback_->acknowledged_sequence - home_sequence_) > 0 &&
-            last_feedback_->state == DeviceState::kReady;
+        const bool homed = last_feedback_ &&
+                           sequence_after(last_feedback_->answered.sequence, home_sequence_) &&
+                           last_feedback_->state == DeviceState::kReady;
         if (!homed) {
             if (run_time_s_ - homing_started_s_ > options_.homing_timeout_s) {
                 throw_fault(format("homing did not finish within %.0f s", options_.homing_timeout_s));
@@ -403,7 +472,7 @@ class Streamer::Run {
             throw_fault("cannot tell the platform's pose from its measured lengths before the lead-in (" +
                         pose.failure + ")");
         }
-        measured_angles_rad_ = pose.angles_rad;
+        poses_.start_from(pose.angles_rad);
         start_glide(pose.angles_rad, trajectory_.samples.front().angles_rad);
         set_state(StreamerState::kLeadIn,
                   format("lead-in to the plan's first pose (%.2f s)", glide_->duration_s()));
@@ -438,11 +507,13 @@ class Streamer::Run {
     void step_playing() {
         rate_ = state_ == StreamerState::kPlaying ? 1.0 : ramp_.at(run_time_s_);
         if (plan_finished_) {
-            if (in_flight_.empty()) {
+            if (!driver_.setpoint_unanswered()) {
                 event(EventKind::kNote, "completed");
                 throw RunEnded{RunOutcome::kCompleted, {}};
             }
-            driver_.heartbeat();  // the device holds the last pose; wait for its feedback
+            // The device holds the last pose; its answers are due within the watchdog bound, or the run
+            // faults (check_for_answers_overdue): this wait is bounded whatever the device does.
+            driver_.heartbeat();
             return;
         }
         sessions::TrajectorySample sample = cursor_.at(plan_time_s_);
@@ -477,14 +548,14 @@ class Streamer::Run {
     }
 
     void send(sessions::TrajectorySample sample) {
-        const Setpoint sent = driver_.send_setpoint(run_time_s_, sample.lengths_m);
-        last_commanded_ = sample;
         sessions::LoggedSample logged;
-        logged.sequence = next_sample_sequence_++;
+        logged.sequence = next_sample_sequence_;
+        driver_.send_setpoint(run_time_s_, sample.lengths_m, logged.sequence);
+        ++next_sample_sequence_;
+        last_commanded_ = sample;
         logged.commanded = sample;
         logged.commanded.t_s = run_time_s_;
         writer_.push(logged);
-        in_flight_.push_back({sent.sequence, logged.sequence, Clock::now(), sample.lengths_m});
         std::lock_guard lock(progress_mutex_);
         ++progress_.setpoints_sent;
         progress_.commanded = sample;
@@ -513,6 +584,12 @@ class Streamer::Run {
     }
 
     void note(const std::string& message) { event(EventKind::kNote, message); }
+    void warn(const std::string& message) {
+        if (++warnings_ <= kMaxWarningEvents) {
+            note(warnings_ == kMaxWarningEvents ? message + " (further warnings are counted, not logged)"
+                                                : message);
+        }
+    }
     void event(EventKind kind, const std::string& message) {
         writer_.push(sessions::RunEvent{run_time_s_, kind, message});
     }
@@ -544,6 +621,8 @@ class Streamer::Run {
     double period_s_;
     Pacer pacer_;
     Watchdog watchdog_;
+    MeasuredPoses poses_;
+    std::optional<FeedbackJudge> judge_;  // from connect on, when the stroke is known
     std::atomic<unsigned> commands_{0};
     mutable std::mutex progress_mutex_;
     StreamProgress progress_;
@@ -557,14 +636,12 @@ class Streamer::Run {
     std::optional<Glide> glide_;
     double glide_started_s_ = 0.0;
     std::uint32_t home_sequence_ = 0;
-    std::optional<std::uint32_t> reset_sequence_;
     double homing_started_s_ = 0.0;
     std::optional<Feedback> last_feedback_;
     sessions::TrajectorySample last_commanded_;
-    kinematics::Angles measured_angles_rad_ = kinematics::Angles::Zero();
-    std::deque<InFlight> in_flight_;
     std::int64_t next_sample_sequence_ = 0;
-    bool halted_by_us_ = false;
+    std::int64_t stale_since_answer_ = 0;
+    int warnings_ = 0;
     bool judge_lateness_ = true;
     bool log_failure_noted_ = false;
     std::string stop_reason_;

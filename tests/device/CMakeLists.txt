@@ -11,6 +11,8 @@ add_executable(talus_device_tests
   test_serial_end_to_end.cpp
   test_run_command.cpp
   test_device_choice.cpp
+  test_lying_device.cpp
+  test_device_trust.cpp
 )
 target_link_libraries(talus_device_tests PRIVATE talus_device talus_resources nlohmann_json::nlohmann_json
                       Qt6::Core GTest::gtest)

@@ -123,5 +123,69 @@ TEST_F(RunCommandTest, TimeScaleIsRefusedWithAnyDeviceButTheSimulatedOne) {
     EXPECT_TRUE(store.runs().empty());
 }
 
+TEST_F(RunCommandTest, TheFirstInterruptEndsARunAgainstADeviceThatRepeatsAnOldAnswer) {
+    // The pty peer acknowledges one old frame over and over from 1 s on. The old host waited for answers
+    // forever at the plan's end ("100.0% ... playing"), and its first Ctrl-C waited on the same.
+    std::string pty;
+    const auto devsim = testing::start_devsim({"--fault", "ack-stale@1"}, directory / "devsim.log", pty);
+    auto cli = run({"--patient", "P-7", "--device", "serial:" + pty});
+    // Interrupted once the plan has been played (or sooner, when the run has already ended by itself).
+    const auto played_by = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (log().find("100.0%") == std::string::npos && std::chrono::steady_clock::now() < played_by &&
+           !cli->wait_for(std::chrono::milliseconds(20))) {
+    }
+    cli->signal(SIGINT);
+    // The bound (docs/device-safety.md): watchdog bound + the glide to neutral + 1 s, here under 3 s; the
+    // rest is room for a busy machine. Beyond it the run is taken to hang.
+    const std::optional<int> status = cli->wait_for(std::chrono::seconds(5));
+    if (!status) {
+        cli->signal(SIGKILL);
+    }
+    ASSERT_TRUE(status) << "talus-cli run did not end within 5 s of the first SIGINT\n" << log();
+    EXPECT_EQ(*status, 1) << log();
+    const nlohmann::json outcome = nlohmann::json::parse(cli->read_rest());
+    EXPECT_NE(outcome["outcome"], "completed") << log();
+    sessions::SessionStore store(database);
+    ASSERT_EQ(store.runs().size(), 1u);
+    EXPECT_TRUE(store.runs()[0].outcome);
+    EXPECT_NE(*store.runs()[0].outcome, sessions::RunOutcome::kCompleted);
+}
+
+TEST_F(RunCommandTest, TheFirstInterruptEndsARunOnARealTimeDeviceWithinTheBound) {
+    write_plan(testing::short_plan(4));
+    std::string pty;
+    const auto devsim = testing::start_devsim({}, directory / "devsim.log", pty);
+    auto cli = run({"--patient", "P-7", "--device", "serial:" + pty});
+    const auto playing_by = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (log().find("repetition 2") == std::string::npos && std::chrono::steady_clock::now() < playing_by) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    cli->signal(SIGINT);
+    // The ramp to a hold (0.6 s), the glide to neutral from at most 15 degrees at 20 deg/s (1.2 s) and 1 s:
+    // under 3 s, the rest is room for a busy machine.
+    const std::optional<int> status = cli->wait_for(std::chrono::seconds(5));
+    if (!status) {
+        cli->signal(SIGKILL);
+    }
+    ASSERT_TRUE(status) << "talus-cli run did not end within 5 s of the first SIGINT\n" << log();
+    EXPECT_EQ(*status, 1) << log();
+    EXPECT_EQ(nlohmann::json::parse(cli->read_rest())["outcome"], "stopped") << log();
+}
+
+TEST_F(RunCommandTest, AFloodingDeviceFaultsTheRun) {
+    std::string pty;
+    const auto devsim = testing::start_devsim({"--fault", "flood@1"}, directory / "devsim.log", pty);
+    auto cli = run({"--patient", "P-7", "--device", "serial:" + pty});
+    const std::optional<int> status = cli->wait_for(std::chrono::seconds(30));
+    if (!status) {
+        cli->signal(SIGKILL);
+    }
+    ASSERT_TRUE(status) << log();
+    EXPECT_EQ(*status, 1) << log();
+    const nlohmann::json outcome = nlohmann::json::parse(cli->read_rest());
+    EXPECT_EQ(outcome["outcome"], "device_fault") << outcome.dump();
+    EXPECT_NE(outcome["reason"].get<std::string>().find("flood"), std::string::npos) << outcome.dump();
+}
+
 }  // namespace
 }  // namespace talus::device

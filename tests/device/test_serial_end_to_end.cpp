@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <thread>
 
 #include "talus/device/protocol_driver.hpp"
+#include "talus/device/protocol_frames.hpp"
 #include "talus/device/serial_link.hpp"
 #include "talus/device/streamer.hpp"
 #include "test_support.hpp"
@@ -101,6 +103,52 @@ INSTANTIATE_TEST_SUITE_P(Faults, SerialFaultTest,
                                            SerialFault{"late_feedback", "delay:0.5@1", "feedback"},
                                            SerialFault{"stalled_actuator", "stall:2@1", "stalled actuator"}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SerialEndToEnd, AFloodThroughAPtyIsAFailureAndTheHostsBuffersStayBounded) {
+    testing::ScratchRun scratch("serial-flood");
+    std::string pty;
+    const auto devsim =
+        testing::start_devsim({"--fault", "flood@0"}, scratch.directory() / "devsim.log", pty);
+    auto serial = std::make_unique<SerialLink>(pty);
+    const SerialLink* link = serial.get();
+    ProtocolDriver driver(std::move(serial), testing::default_mechanism());
+    driver.connect();
+    driver.home();
+    std::optional<kinematics::LegLengths> homed_m;
+    const auto homing_until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (!homed_m && std::chrono::steady_clock::now() < homing_until) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        for (const Feedback& feedback : driver.poll_feedback().feedback) {
+            if (feedback.state == DeviceState::kReady) {
+                homed_m = feedback.measured_m;
+            }
+        }
+        driver.heartbeat();
+    }
+    ASSERT_TRUE(homed_m) << "talus-devsim did not home";
+    driver.send_setpoint(1.0, *homed_m);  // the flood starts with the first setpoint
+    // Three seconds of it, polled as the streamer polls (a frame a tick), after the failure too.
+    bool failed = false;
+    std::size_t most_in_port = 0;
+    std::size_t most_in_framer = 0;
+    std::size_t most_unanswered = 0;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    while (std::chrono::steady_clock::now() < until) {
+        driver.heartbeat();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        const FeedbackBatch batch = driver.poll_feedback();
+        failed = failed || (batch.failure && batch.failure->find("flood") != std::string::npos);
+        most_in_port = std::max(most_in_port, link->buffered_bytes());
+        most_in_framer = std::max(most_in_framer, driver.buffered_bytes());
+        most_unanswered = std::max(most_unanswered, driver.unanswered());
+    }
+    EXPECT_TRUE(failed);
+    EXPECT_GT(driver.excess_lines(), 1000);
+    EXPECT_LE(most_in_port, Link::kMaxReadBytes);
+    EXPECT_LE(most_in_framer, protocol::kMaxFrameBytes);
+    EXPECT_LE(most_unanswered, PendingAnswers::kMaxPending);
+    driver.disconnect();
+}
 
 TEST(SerialEndToEnd, APortThatIsNotThereIsAClearError) {
     ProtocolDriver driver(std::make_unique<SerialLink>("/dev/talus-no-such-port"),

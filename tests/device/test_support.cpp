@@ -159,6 +159,22 @@ int Child::wait() {
     return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
 }
 
+std::optional<int> Child::wait_for(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (!reaped_) {
+        const pid_t done = ::waitpid(pid_, &status_, WNOHANG);
+        if (done == pid_) {
+            reaped_ = true;
+            break;
+        }
+        if (std::chrono::steady_clock::now() >= deadline) {
+            return std::nullopt;
+        }
+        ::usleep(10000);
+    }
+    return wait();
+}
+
 std::unique_ptr<Child> start_devsim(const std::vector<std::string>& arguments,
                                     const std::filesystem::path& log, std::string& pty) {
     auto child = std::make_unique<Child>(TALUS_DEVSIM_PATH, arguments, log);

@@ -3,8 +3,10 @@
 // the children (talus-devsim, talus-cli) that the end-to-end tests start.
 #include <sys/types.h>
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +60,8 @@ class Child {
     void signal(int number);
     /// Waits for the exit; returns the exit status, or 128 + signal.
     int wait();
+    /// Waits up to timeout for the exit: the status as wait() gives it, or nothing while it still runs.
+    std::optional<int> wait_for(std::chrono::milliseconds timeout);
     pid_t pid() const { return pid_; }
 
   private:

@@ -15,6 +15,8 @@ class LineFramer {
     /// Appends bytes; returns every line completed by them, without "\n".
     std::vector<std::string> feed(std::string_view bytes);
     std::size_t oversized_lines() const { return oversized_lines_; }
+    /// The line begun and not yet ended: at most max_line_bytes.
+    std::size_t buffered_bytes() const { return partial_.size(); }
 
   private:
     std::size_t max_line_bytes_;

@@ -24,6 +24,8 @@ class SerialLink : public Link {
     std::string read_available() override;
     std::string read_waiting(int timeout_ms) override;
     std::string name() const override { return "serial:" + port_path_; }
+    /// Bytes read from the port and not yet handed out: never more than kMaxReadBytes.
+    std::size_t buffered_bytes() const;
 
   private:
     void throw_if_failed(const char* doing);

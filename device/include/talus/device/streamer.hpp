@@ -7,10 +7,19 @@
 //   stop: slow to a hold, then glide to neutral; emergency_stop: halt at once, from any state
 //   fault: the device halts (emergency stop) and the run ends; nothing is retried and nothing resumes
 //
-// Faults: a setpoint the safety limiter refuses; no feedback for longer than the watchdog bound; feedback
-// that answers a setpoint later than that bound; the device reporting itself halted; a measured length
-// further from its setpoint than tracking_error_max_m (a stalled actuator, a drifting sensor); a broken or
-// garbled link; the device refusing a frame.
+// Faults: a setpoint the safety limiter refuses; no answer for longer than the watchdog bound, or a frame
+// left unanswered longer than that (whatever else the device sends); feedback that answers a setpoint later
+// than that bound; an acknowledgement of a frame never sent, or answers out of order; a flood; latched
+// fault bits in any state, or the device halting itself; a measured length further from its setpoint than
+// tracking_error_max_m (a stalled actuator, a drifting sensor) or outside any stroke; the device's clock
+// running backwards or jumping ahead of the host's; a broken or garbled link; the device refusing a frame.
+// Only feedback that answers a frame the host sent and had not had answered counts (Driver::poll_feedback);
+// see device/PROTOCOL.md for what the host accepts and docs/device-safety.md for the bounds.
+//
+// Every run ends within a bound whatever the device does: at the plan's end, once the last setpoints are
+// answered, or at the latest the watchdog bound after they were sent (a fault); on stop, after the ramp to a
+// hold (ramp_s) and the glide to neutral, with no wait for the device; on an emergency stop or a fault, at
+// once (plus a drain of at most 50 ms for answers already on their way).
 //
 // Every setpoint is pushed to the SampleWriter as a LoggedSample (sequence 0, 1, 2, ... in the run; t_s is
 // run time), every feedback as the Measurement of the setpoint it answers, every state change as a RunEvent.
@@ -42,7 +51,8 @@ namespace talus::device {
 struct StreamerOptions {
     /// Session seconds per wall second: 1 for a patient, more to play a session faster in tests.
     double time_scale = 1.0;
-    /// Wall-clock bound on silence from the device, and on how late a setpoint's feedback may come.
+    /// Wall-clock bound on silence from the device, on how long any frame may wait for its answer, and on
+    /// how late a setpoint's feedback may come.
     std::chrono::milliseconds watchdog_bound{100};
     /// How long a pause takes to come to a hold, and a resume to get back up to speed (session seconds).
     double ramp_s = 0.6;
@@ -90,6 +100,12 @@ struct StreamProgress {
     std::optional<kinematics::Angles> measured_angles_rad;
     /// Wall-clock lateness of the tick deadlines (how late the thread woke): the pacing jitter.
     double max_lateness_ms = 0.0;
+    /// What the device sent that the host did not believe or could not use (device/PROTOCOL.md).
+    std::int64_t stale_answers = 0;         // acknowledged a frame already answered, or none pending
+    std::int64_t corrupted_lines = 0;       // not a frame (checksum, format, too long)
+    std::int64_t excess_lines = 0;          // beyond what the host's frames explain, dropped unread
+    std::int64_t excused_answers = 0;       // never came, a corrupted line in their place
+    std::int64_t unposed_measurements = 0;  // forward kinematics found no pose (logged without one)
 };
 
 struct StreamOutcome {

@@ -1,0 +1,44 @@
+#pragma once
+// How many lines the device may send. It answers each host frame with one frame, so what it sends is
+// explained by what the host sent: every host frame earns the device kLinesPerHostFrame lines, banked up to
+// kBurstLines (leftovers of an earlier session, line noise). A line beyond the allowance is dropped unread
+// and counted; more than kFloodLines of them in a session is a flood, and the link cannot be trusted.
+//
+// An honest device sends one line per host frame, so it keeps the allowance full and never comes near the
+// bound, however late the host reads; a device that sends three lines per frame is a flood after about
+// (kBurstLines + kFloodLines) frames, one that floods hundreds of lines a millisecond within one read.
+#include <algorithm>
+#include <cstdint>
+
+namespace talus::device {
+
+class InboundAllowance {
+  public:
+    static constexpr std::int64_t kLinesPerHostFrame = 2;
+    static constexpr std::int64_t kBurstLines = 64;
+    static constexpr std::int64_t kFloodLines = 64;
+
+    void reset() {
+        lines_allowed_ = kBurstLines;
+        excess_ = 0;
+    }
+    void host_frame_sent() { lines_allowed_ = std::min(kBurstLines, lines_allowed_ + kLinesPerHostFrame); }
+    /// One line arrived: true when the allowance covers it (read it), false when it is excess (drop it).
+    bool take_line() {
+        if (lines_allowed_ > 0) {
+            --lines_allowed_;
+            return true;
+        }
+        ++excess_;
+        return false;
+    }
+    /// Lines dropped for being beyond the allowance since reset().
+    std::int64_t excess() const { return excess_; }
+    bool flooded() const { return excess_ > kFloodLines; }
+
+  private:
+    std::int64_t lines_allowed_ = kBurstLines;
+    std::int64_t excess_ = 0;
+};
+
+}  // namespace talus::device

@@ -1,0 +1,36 @@
+#pragma once
+// A frame the host sent, as the driver remembers it until the device answers it.
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "talus/kinematics/pose.hpp"
+
+namespace talus::device {
+
+enum class FrameKind : char {
+    kHome = 'H',
+    kSetpoint = 'S',
+    kHeartbeat = 'B',
+    kEmergencyStop = 'E',
+    kReset = 'R',
+};
+
+/// "home", "setpoint", "heartbeat", "emergency stop", "reset".
+std::string frame_kind_name(FrameKind kind);
+
+struct SentFrame {
+    std::uint32_t sequence = 0;
+    FrameKind kind = FrameKind::kHeartbeat;
+    std::chrono::steady_clock::time_point sent_at{};
+    /// For a setpoint: its session time and the lengths it asked for.
+    double time_s = 0.0;
+    kinematics::LegLengths lengths_m = kinematics::LegLengths::Zero();
+    /// What the caller calls this frame (the streamer: the logged sample's sequence); -1 when nothing.
+    std::int64_t reference = -1;
+};
+
+/// "setpoint 41 (frame 212)" or "heartbeat (frame 7)": how a reason names a frame.
+std::string describe_frame(const SentFrame& frame);
+
+}  // namespace talus::device
