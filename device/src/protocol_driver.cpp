@@ -177,9 +177,12 @@ bool ProtocolDriver::take_line(const std::string& line, FeedbackBatch& batch) {
             batch.failure = "the device reported an unknown state '" + std::string(1, feedback->state) + "'";
             return false;
         }
-        batch.feedback.push_back(Feedback{feedback->acknowledged, from_microseconds(feedback->time_us),
-                                          lengths_from_micrometres(feedback->measured_um), *state,
-                                          feedback->faults, {}});
+        batch.feedback.push_back(Feedback{feedback->acknowledged,
+                                          from_microseconds(feedback->time_us),
+                                          lengths_from_micrometres(feedback->measured_um),
+                                          *state,
+                                          feedback->faults,
+                                          {}});
         return true;
     }
     if (const auto* error = std::get_if<protocol::ErrorFrame>(&*decoded.frame)) {

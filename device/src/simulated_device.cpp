@@ -6,6 +6,7 @@
 
 #include "talus/device/frame_codec.hpp"
 #include "talus/device/micrometres.hpp"
+#include "talus/device/sequence_numbers.hpp"
 
 namespace talus::device {
 
@@ -24,10 +25,6 @@ constexpr double kFirmwareSpeedAllowance = 1.1;
 constexpr double kFirstStepWindow_s = 0.05;
 /// Corrupted host frames in a row that make the firmware stop trusting the link while it moves.
 constexpr int kMaxConsecutiveBadFrames = 5;
-
-bool sequence_after(std::uint32_t sequence, std::uint32_t previous) {
-    return static_cast<std::int32_t>(sequence - previous) > 0;  // modulo 2^32
-}
 
 std::string format(const char* pattern, auto... values) {
     char buffer[256];
