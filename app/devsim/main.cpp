@@ -110,10 +110,12 @@ talus::kinematics::DeviceProfile load_profile(const Options& options) {
 
 void print_status(const talus::device::SimulatedDevice& device, double now_s) {
     const auto& position = device.actuators().positions_m();
-    std::fprintf(stderr, "[%9.3f s] %-17s faults %-12s legs %.6f %.6f %.6f m  setpoints %zu  last seq %u\n",
+    std::fprintf(stderr,
+                 "[%9.3f s] %-17s faults %-12s legs %.6f %.6f %.6f m  setpoints %zu  last seq %u  replies "
+                 "dropped %zu\n",
                  now_s, talus::device::state_name(device.state()).c_str(),
                  talus::device::describe_fault_bits(device.fault_bits()).c_str(), position[0], position[1],
-                 position[2], device.setpoints_received(), device.last_sequence());
+                 position[2], device.setpoints_received(), device.last_sequence(), device.replies_dropped());
 }
 
 /// Faults typed on stdin fire at once.
