@@ -3,38 +3,35 @@
 #include <array>
 #include <utility>
 
+#include "talus/kinematics/enum_names.hpp"
+
 namespace talus::device {
 
+namespace {
+
+/// The state letters of the wire protocol are the enum's values; the names are the log's and the CLI's.
+constexpr EnumNames<DeviceState, 6> kStateNames{{{
+    {DeviceState::kIdle, "idle"},
+    {DeviceState::kHoming, "homing"},
+    {DeviceState::kReady, "ready"},
+    {DeviceState::kMoving, "moving"},
+    {DeviceState::kEmergencyStopped, "emergency_stopped"},
+    {DeviceState::kFaulted, "faulted"},
+}}};
+
+}  // namespace
+
 std::optional<DeviceState> device_state_from_letter(char letter) {
-    switch (letter) {
-        case 'I':
-        case 'H':
-        case 'R':
-        case 'M':
-        case 'E':
-        case 'F':
-            return static_cast<DeviceState>(letter);
-        default:
-            return std::nullopt;
+    for (const auto& [state, name] : kStateNames.entries) {
+        if (static_cast<char>(state) == letter) {
+            return state;
+        }
     }
+    return std::nullopt;
 }
 
 std::string state_name(DeviceState state) {
-    switch (state) {
-        case DeviceState::kIdle:
-            return "idle";
-        case DeviceState::kHoming:
-            return "homing";
-        case DeviceState::kReady:
-            return "ready";
-        case DeviceState::kMoving:
-            return "moving";
-        case DeviceState::kEmergencyStopped:
-            return "emergency_stopped";
-        case DeviceState::kFaulted:
-            return "faulted";
-    }
-    return "unknown";
+    return std::string(kStateNames.name(state));
 }
 
 std::string describe_fault_bits(std::uint32_t bits) {

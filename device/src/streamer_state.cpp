@@ -1,31 +1,27 @@
 #include "talus/device/streamer_state.hpp"
 
+#include "talus/kinematics/enum_names.hpp"
+
 namespace talus::device {
+namespace {
+
+constexpr EnumNames<StreamerState, 10> kStateNames{{{
+    {StreamerState::kIdle, "idle"},
+    {StreamerState::kConnecting, "connecting"},
+    {StreamerState::kHoming, "homing"},
+    {StreamerState::kLeadIn, "lead_in"},
+    {StreamerState::kPlaying, "playing"},
+    {StreamerState::kPausing, "pausing"},
+    {StreamerState::kPaused, "paused"},
+    {StreamerState::kResuming, "resuming"},
+    {StreamerState::kStopping, "stopping"},
+    {StreamerState::kFinished, "finished"},
+}}};
+
+}  // namespace
 
 std::string streamer_state_name(StreamerState state) {
-    switch (state) {
-        case StreamerState::kIdle:
-            return "idle";
-        case StreamerState::kConnecting:
-            return "connecting";
-        case StreamerState::kHoming:
-            return "homing";
-        case StreamerState::kLeadIn:
-            return "lead_in";
-        case StreamerState::kPlaying:
-            return "playing";
-        case StreamerState::kPausing:
-            return "pausing";
-        case StreamerState::kPaused:
-            return "paused";
-        case StreamerState::kResuming:
-            return "resuming";
-        case StreamerState::kStopping:
-            return "stopping";
-        case StreamerState::kFinished:
-            return "finished";
-    }
-    return "unknown";
+    return std::string(kStateNames.name(state));
 }
 
 }  // namespace talus::device

@@ -5,6 +5,7 @@
 
 #include "reachability.hpp"
 #include "talus/kinematics/angles.hpp"
+#include "talus/kinematics/enum_names.hpp"
 #include "talus/kinematics/inverse_kinematics_geometric.hpp"
 #include "talus/kinematics/joint_angles.hpp"
 #include "talus/kinematics/rotation.hpp"
@@ -58,19 +59,14 @@ bool is_pose_reachable(const Mechanism& mechanism, const Pose& pose) {
 }
 
 std::string limit_name(PoseLimit limit) {
-    switch (limit) {
-        case PoseLimit::kNotFinite:
-            return "not_finite";
-        case PoseLimit::kStrokeMin:
-            return "stroke_min";
-        case PoseLimit::kStrokeMax:
-            return "stroke_max";
-        case PoseLimit::kUniversalJoint:
-            return "universal_joint";
-        case PoseLimit::kSphericalJoint:
-            return "spherical_joint";
-    }
-    return "unknown";
+    static constexpr EnumNames<PoseLimit, 5> kLimitNames{{{
+        {PoseLimit::kNotFinite, "not_finite"},
+        {PoseLimit::kStrokeMin, "stroke_min"},
+        {PoseLimit::kStrokeMax, "stroke_max"},
+        {PoseLimit::kUniversalJoint, "universal_joint"},
+        {PoseLimit::kSphericalJoint, "spherical_joint"},
+    }}};
+    return std::string(kLimitNames.name(limit));
 }
 
 std::string describe(const PoseViolation& violation) {

@@ -8,6 +8,7 @@ add_executable(talus_kinematics_tests
   workspace_test.cpp
   singularities_test.cpp
   range_of_motion_check_test.cpp
+  enum_names_test.cpp
 )
 target_compile_definitions(talus_kinematics_tests PRIVATE TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")
 target_link_libraries(talus_kinematics_tests PRIVATE talus_kinematics GTest::gtest_main)
