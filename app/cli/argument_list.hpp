@@ -32,9 +32,15 @@ class ArgumentList {
     std::vector<std::string> positionals_;
 };
 
-/// "0.1,0.2,3" into exactly `count` finite numbers; throws UsageError naming `what` otherwise.
+// The one number parser of talus-cli. A number is spelled in decimal only: an optional sign, digits, an
+// optional fraction and an optional exponent ("-5", "+0.5", ".25", "2.65e-1"). Hexadecimal, inf, nan,
+// surrounding space, thousands separators and empty list items are refused with a UsageError that names
+// `what` (the option) and the item. Locale-independent.
+
+/// "0.1,0.2,3" into exactly `count` finite numbers; the message names the item ("--rom: item 2 ...").
 std::vector<double> parse_number_list(const std::string& text, std::size_t count, const std::string& what);
 double parse_number(const std::string& text, const std::string& what);
+/// A whole number in [min_value, max_value]: an optional sign and decimal digits.
 long parse_integer(const std::string& text, const std::string& what, long min_value, long max_value);
 
 }  // namespace talus::cli

@@ -14,3 +14,6 @@ gtest_discover_tests(talus_cli_tests DISCOVERY_TIMEOUT 60)
 # sessions/: validate, expand, patients, runs, replay (the store is filled through the library for replay).
 target_sources(talus_cli_tests PRIVATE sessions_cli_test.cpp)
 target_link_libraries(talus_cli_tests PRIVATE talus_sessions)
+
+# The strict number parser behind every numeric option.
+target_sources(talus_cli_tests PRIVATE number_options_cli_test.cpp)
