@@ -19,7 +19,8 @@ add_executable(talus-cli
 target_link_libraries(talus-cli PRIVATE talus_kinematics talus_resources nlohmann_json::nlohmann_json)
 
 # Plans and the store (sessions/): validate, expand, patients, runs, replay; Qt Core finds the data directory.
-target_sources(talus-cli PRIVATE cli/database_option.cpp cli/plan_option.cpp cli/store_json.cpp)
+target_sources(talus-cli PRIVATE cli/database_option.cpp cli/plan_option.cpp cli/store_json.cpp
+  cli/command_db.cpp)
 target_link_libraries(talus-cli PRIVATE talus_sessions Qt6::Core)
 
 # Streaming to a device (device/): talus-cli run, and the simulated platform on a pty.

@@ -9,8 +9,14 @@ add_library(talus_sessions STATIC
   src/trajectory_segments.cpp
   src/trajectory.cpp
   src/plan_validation.cpp
+  src/utf8_text.cpp
+  src/case_folding.cpp
+  src/stored_text.cpp
+  src/private_files.cpp
   src/statement.cpp
+  src/schema.cpp
   src/session_store.cpp
+  src/database_check.cpp
   src/sample_writer.cpp
   src/run_recorder.cpp
   src/replay.cpp

@@ -1,4 +1,4 @@
-// talus-cli patients: add a patient, list them, record a pain-free range, show progress.
+// talus-cli patients: add a patient, list them, rename one, record a pain-free range, show progress.
 #include <ostream>
 
 #include "argument_list.hpp"
@@ -53,19 +53,51 @@ int add(const ArgumentList& arguments, CommandContext& context) {
         }
     }
     patient.notes = arguments.option_or("notes", "");
-    sessions::SessionStore store = open_database(arguments);
+    sessions::SessionStore store = open_database(arguments, context.err);
     context.out << to_json(store.add_patient(patient)).dump(2) << "\n";
     return kAnswered;
 }
 
+/// A patient as JSON; text an older talus stored that was not UTF-8 is shown repaired, and named.
+nlohmann::json patient_json(const sessions::Patient& patient) {
+    nlohmann::json out = to_json(patient);
+    if (!patient.repaired_fields.empty()) {
+        out["text_repaired"] = patient.repaired_fields;
+    }
+    return out;
+}
+
 int list(const ArgumentList& arguments, CommandContext& context) {
     arguments.allow_only({"db"});
-    const sessions::SessionStore store = open_database(arguments);
+    const sessions::SessionStore store = open_database(arguments, context.err);
     nlohmann::json out = nlohmann::json::array();
+    int repaired = 0;
     for (const sessions::Patient& patient : store.patients()) {
-        out.push_back(to_json(patient));
+        out.push_back(patient_json(patient));
+        repaired += patient.repaired_fields.empty() ? 0 : 1;
     }
     context.out << out.dump(2) << "\n";
+    if (repaired > 0) {
+        context.err
+            << "talus-cli patients list: note: " << repaired
+            << " patient(s) hold text that is not valid UTF-8 (written by an older talus); it is shown "
+               "with U+FFFD replacement characters, and text_repaired names the fields. Edit them to "
+               "fix it (talus-cli patients rename for a code).\n";
+    }
+    return kAnswered;
+}
+
+int rename(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db", "code", "to"});
+    const auto to = arguments.option("to");
+    if (!to) {
+        throw UsageError("--to NEW-CODE is required: the patient's new code");
+    }
+    sessions::SessionStore store = open_database(arguments, context.err);
+    sessions::Patient patient = existing_patient(store, arguments);
+    patient.code = *to;
+    store.update_patient(patient);
+    context.out << patient_json(*store.patient(patient.id)).dump(2) << "\n";
     return kAnswered;
 }
 
@@ -83,7 +115,7 @@ int assess(const ArgumentList& arguments, CommandContext& context) {
     }
     const kinematics::RangeOfMotion range{
         {values[0], values[1]}, {values[2], values[3]}, {values[4], values[5]}};
-    sessions::SessionStore store = open_database(arguments);
+    sessions::SessionStore store = open_database(arguments, context.err);
     const sessions::Patient patient = existing_patient(store, arguments);
     context.out << to_json(store.add_assessment(patient.id, range, arguments.option_or("notes", ""))).dump(2)
                 << "\n";
@@ -92,7 +124,7 @@ int assess(const ArgumentList& arguments, CommandContext& context) {
 
 int progress(const ArgumentList& arguments, CommandContext& context) {
     arguments.allow_only({"db", "code"});
-    const sessions::SessionStore store = open_database(arguments);
+    const sessions::SessionStore store = open_database(arguments, context.err);
     const sessions::Patient patient = existing_patient(store, arguments);
     context.out << sessions::patient_progress_to_json(sessions::patient_progress(store, patient.id));
     return kAnswered;
@@ -104,7 +136,7 @@ int run_patients(const std::vector<std::string>& words, CommandContext& context)
     const ArgumentList arguments(words);
     const std::vector<std::string> action = after_action(arguments);
     if (action.empty()) {
-        throw UsageError("which action? add, list, assess or progress");
+        throw UsageError("which action? add, list, rename, assess or progress");
     }
     if (action.front() == "add") {
         return add(arguments, context);
@@ -112,13 +144,16 @@ int run_patients(const std::vector<std::string>& words, CommandContext& context)
     if (action.front() == "list") {
         return list(arguments, context);
     }
+    if (action.front() == "rename") {
+        return rename(arguments, context);
+    }
     if (action.front() == "assess") {
         return assess(arguments, context);
     }
     if (action.front() == "progress") {
         return progress(arguments, context);
     }
-    throw UsageError("unknown action '" + action.front() + "' (add, list, assess or progress)");
+    throw UsageError("unknown action '" + action.front() + "' (add, list, rename, assess or progress)");
 }
 
 }  // namespace talus::cli

@@ -16,6 +16,7 @@ int run_expand(const std::vector<std::string>& words, CommandContext& context);
 int run_patients(const std::vector<std::string>& words, CommandContext& context);
 int run_runs(const std::vector<std::string>& words, CommandContext& context);
 int run_replay(const std::vector<std::string>& words, CommandContext& context);
+int run_db(const std::vector<std::string>& words, CommandContext& context);
 // Streaming to a device (device/)
 int run_run(const std::vector<std::string>& words, CommandContext& context);
 

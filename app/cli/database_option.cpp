@@ -1,5 +1,7 @@
 #include "database_option.hpp"
 
+#include <ostream>
+
 #include <QStandardPaths>
 #include <QString>
 
@@ -21,6 +23,14 @@ std::filesystem::path database_path_from_option(const ArgumentList& arguments) {
 
 sessions::SessionStore open_database(const ArgumentList& arguments) {
     return sessions::SessionStore(database_path_from_option(arguments));
+}
+
+sessions::SessionStore open_database(const ArgumentList& arguments, std::ostream& notes) {
+    sessions::SessionStore store(database_path_from_option(arguments));
+    for (const std::string& notice : store.notices()) {
+        notes << "talus-cli: note: " << notice << "\n";
+    }
+    return store;
 }
 
 }  // namespace talus::cli

@@ -28,11 +28,13 @@ constexpr std::array kCommands{
     Command{
         "patients",
         "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] | patients list"
-        " | patients assess --code CODE --rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi"
+        " | patients rename --code CODE --to NEW | patients assess --code CODE --rom "
+        "psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi"
         " | patients progress --code CODE  [--db FILE]",
         talus::cli::run_patients},
     Command{"runs", "runs list [--patient CODE] [--db FILE]", talus::cli::run_runs},
     Command{"replay", "replay --run ID [--csv OUT] [--db FILE]", talus::cli::run_replay},
+    Command{"db", "db check [--db FILE]", talus::cli::run_db},
     Command{"run", "run PLAN --patient ID [--device sim|serial:PATH] [--db FILE] [--time-scale K]",
             talus::cli::run_run},
 };

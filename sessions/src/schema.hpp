@@ -1,13 +1,29 @@
 #pragma once
-// Internal: the database schema as forward migrations; migration i takes user_version i to i + 1.
+// Internal: the database schema as forward migrations; migration i takes user_version i to i + 1, in one
+// transaction with its program step (work SQL cannot do) when it has one.
 #include <array>
+#include <string>
 #include <string_view>
+#include <vector>
+
+#include <sqlite3.h>
 
 namespace talus::sessions::detail {
 
-inline constexpr std::array<std::string_view, 3> kMigrations{
+/// Migration 4's program step: every patient's code_key (the case-folded code, which SQLite cannot compute
+/// beyond ASCII), then the unique index on it. Codes that already differ only in case are all kept: the
+/// first (lowest id) gets the plain key, each later one a key no new code can take, and a note says which
+/// to rename.
+void fill_patient_code_keys(sqlite3* db, std::vector<std::string>& notes);
+
+struct Migration {
+    std::string_view sql;
+    void (*program_step)(sqlite3* db, std::vector<std::string>& notes) = nullptr;
+};
+
+inline constexpr std::array<Migration, 4> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
-    R"sql(
+    Migration{R"sql(
 CREATE TABLE patients (
     id INTEGER PRIMARY KEY,
     code TEXT NOT NULL UNIQUE,
@@ -69,20 +85,25 @@ CREATE TABLE samples (
     measured_l1_m REAL, measured_l2_m REAL, measured_l3_m REAL,
     PRIMARY KEY (run_id, sequence)
 ) WITHOUT ROWID;
-)sql",
+)sql"},
     // 2: the measured pose beside the measured lengths (streamers that run FK log it), events by time.
-    R"sql(
+    Migration{R"sql(
 ALTER TABLE samples ADD COLUMN measured_psi_rad REAL;
 ALTER TABLE samples ADD COLUMN measured_theta_rad REAL;
 ALTER TABLE samples ADD COLUMN measured_phi_rad REAL;
 CREATE INDEX events_by_run ON events(run_id, t_s);
-)sql",
+)sql"},
     // 3: what the device said of itself in each answer (its clock, state and latched fault bits).
-    R"sql(
+    Migration{R"sql(
 ALTER TABLE samples ADD COLUMN device_time_s REAL;
 ALTER TABLE samples ADD COLUMN device_state TEXT;
 ALTER TABLE samples ADD COLUMN device_fault_bits INTEGER;
+)sql"},
+    // 4: patient codes unique regardless of case (code_key and its unique index, filled by the program).
+    Migration{R"sql(
+ALTER TABLE patients ADD COLUMN code_key TEXT NOT NULL DEFAULT '';
 )sql",
+              fill_patient_code_keys},
 };
 
 }  // namespace talus::sessions::detail

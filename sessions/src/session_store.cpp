@@ -1,5 +1,6 @@
 #include "talus/sessions/session_store.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <numbers>
@@ -8,20 +9,24 @@
 #include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
+#include "private_files.hpp"
 #include "schema.hpp"
 #include "statement.hpp"
+#include "stored_text.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "utf8_text.hpp"
 
 namespace talus::sessions {
 namespace {
 
 using detail::Statement;
 
-/// Binds the three device columns from `first` on; left unbound (NULL) when the device said nothing.
+/// Binds the three device columns from `first` on; left unbound (NULL) when the device said nothing. What a
+/// device says is recorded whatever bytes it holds: text that is not UTF-8 is kept with U+FFFD in its place.
 void bind_device_report(Statement& statement, int first, const std::optional<DeviceReport>& report) {
     if (report) {
         statement.bind(first, report->device_time_s)
-            .bind(first + 1, report->state)
+            .bind(first + 1, detail::with_replacement_characters(report->state))
             .bind(first + 2, static_cast<std::int64_t>(report->fault_bits));
     }
 }
@@ -30,21 +35,48 @@ constexpr int kBusyTimeoutMs = 5000;
 
 constexpr const char* kPatientColumns = "id, code, name, birth_year, sport, injured_side, notes, created_at";
 
+/// A text column of a patient, noting in repaired_fields when it was not UTF-8 in the file.
+std::string patient_text(const Statement& row, int column, const char* field, Patient& patient) {
+    if (row.text_was_repaired(column)) {
+        patient.repaired_fields.emplace_back(field);
+    }
+    return row.text(column);
+}
+
 Patient read_patient(const Statement& row) {
     Patient patient;
     patient.id = row.integer(0);
-    patient.code = row.text(1);
-    patient.name = row.text(2);
+    patient.code = patient_text(row, 1, "code", patient);
+    patient.name = patient_text(row, 2, "name", patient);
     if (const auto year = row.optional_integer(3)) {
         patient.birth_year = static_cast<int>(*year);
     }
-    patient.sport = row.text(4);
+    patient.sport = patient_text(row, 4, "sport", patient);
     if (const auto side = row.optional_text(5)) {
         patient.injured_side = side_from_name(*side);
     }
-    patient.notes = row.text(6);
+    patient.notes = patient_text(row, 6, "notes", patient);
     patient.created_at = row.text(7);
     return patient;
+}
+
+/// The code as it is stored: trimmed and checked; throws StoreError naming what is wrong.
+std::string checked_patient_code(std::string_view code) {
+    const std::string trimmed = trimmed_patient_code(code);
+    if (trimmed.empty()) {
+        throw StoreError("a patient needs a code");
+    }
+    if (const auto problem = patient_code_problem(trimmed)) {
+        throw StoreError("patient code " + detail::printable_quote(trimmed) + " " + *problem +
+                         "; nothing was written");
+    }
+    return trimmed;
+}
+
+void check_patient_text(const std::string& name, const std::string& sport, const std::string& notes) {
+    detail::check_stored_text("patient name", name, detail::TextKind::kLine, kPatientNameMaxCharacters);
+    detail::check_stored_text("patient sport", sport, detail::TextKind::kLine, kPatientSportMaxCharacters);
+    detail::check_stored_text("patient notes", notes, detail::TextKind::kMultiline, kNotesMaxCharacters);
 }
 
 constexpr const char* kAssessmentColumns =
@@ -108,6 +140,75 @@ bool is_unique_violation(sqlite3* db) {
     return sqlite3_extended_errcode(db) == SQLITE_CONSTRAINT_UNIQUE;
 }
 
+/// Which patient already holds a code (exactly, or but for case), for the message that refuses it.
+std::string code_taken_message(sqlite3* db, const std::string& code) {
+    Statement select(db,
+                     "SELECT code FROM patients WHERE code = ?1 OR code_key = ?2 ORDER BY code = ?1 DESC");
+    select.bind(1, code).bind(2, patient_code_key(code));
+    if (select.step() && select.raw_text(0) != code) {
+        return "patient code " + detail::printable_quote(code) + " already exists as " +
+               detail::printable_quote(select.raw_text(0)) + " (codes are unique regardless of case)";
+    }
+    return "patient code '" + code + "' already exists";
+}
+
+/// Pages up to which the open check reads the whole file (64 MiB, about 290 000 samples): a full quick_check
+/// costs about 12 us of CPU per page (measured on a 1M-sample file of 54 766 pages: 0.65 s of CPU), so a
+/// larger file is checked table by table without its samples, and the samples wait for talus-cli db check.
+constexpr std::int64_t kFullOpenCheckPages = 16384;
+
+/// A check pragma's findings, one per line, without "ok" and the "*** in database main ***" heading; an error
+/// that stops the check (SQLITE_CORRUPT) is a finding too.
+std::vector<std::string> pragma_findings(sqlite3* db, const std::string& pragma) {
+    std::vector<std::string> findings;
+    try {
+        Statement check(db, pragma);
+        while (check.step()) {
+            const std::string row = check.text(0);
+            std::size_t start = 0;
+            while (start <= row.size()) {
+                const std::size_t end = std::min(row.find('\n', start), row.size());
+                std::string line = row.substr(start, end - start);
+                if (!line.empty() && line != "ok" && line != "*** in database main ***") {
+                    findings.push_back(std::move(line));
+                }
+                start = end + 1;
+            }
+        }
+    } catch (const DamagedDatabaseError&) {
+        findings.push_back(std::string(sqlite3_errmsg(db)));
+    }
+    return findings;
+}
+
+/// PRAGMA quick_check, bounded as kFullOpenCheckPages says.
+std::vector<std::string> open_check_findings(sqlite3* db) {
+    Statement pages(db, "PRAGMA page_count");
+    const std::int64_t page_count = pages.step() ? pages.integer(0) : 0;
+    if (page_count <= kFullOpenCheckPages) {
+        return pragma_findings(db, "PRAGMA quick_check(10)");
+    }
+    std::vector<std::string> findings;
+    Statement tables(db, "SELECT name FROM sqlite_schema WHERE type = 'table' AND name <> 'samples'");
+    while (tables.step()) {
+        for (std::string& finding : pragma_findings(db, "PRAGMA quick_check('" + tables.raw_text(0) + "')")) {
+            findings.push_back(std::move(finding));
+        }
+    }
+    return findings;
+}
+
+std::string joined(const std::vector<std::string>& lines, std::size_t at_most) {
+    std::string out;
+    for (std::size_t i = 0; i < lines.size() && i < at_most; ++i) {
+        out += (i == 0 ? "" : "; ") + lines[i];
+    }
+    if (lines.size() > at_most) {
+        out += "; and " + std::to_string(lines.size() - at_most) + " more";
+    }
+    return out;
+}
+
 }  // namespace
 
 std::string utc_now_iso8601() {
@@ -119,13 +220,18 @@ std::string utc_now_iso8601() {
     return text;
 }
 
-SessionStore::SessionStore(const std::filesystem::path& file) : file_(file) {
-    if (file.has_parent_path()) {
-        std::error_code ignored;
-        std::filesystem::create_directories(file.parent_path(), ignored);
+SessionStore::SessionStore(const std::filesystem::path& file, OpenCheck check) : file_(file) {
+    try {
+        if (file.has_parent_path()) {
+            detail::create_private_directories(file.parent_path());
+        }
+        notices_ = detail::make_database_files_private(file);
+    } catch (const StoreError& error) {
+        throw StoreError(file.string() + ": " + error.what());
     }
-    if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
-        SQLITE_OK) {
+    // No SQLITE_OPEN_CREATE: the file exists now, made private above, and SQLite's -wal and -shm copy its
+    // permissions.
+    if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
         const std::string reason = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
         sqlite3_close(db_);
         db_ = nullptr;
@@ -134,16 +240,26 @@ SessionStore::SessionStore(const std::filesystem::path& file) : file_(file) {
     try {
         sqlite3_busy_timeout(db_, kBusyTimeoutMs);
         detail::execute(db_, "PRAGMA foreign_keys = ON");
+        // Everything up to the migrations only reads: a file that is refused is left exactly as it was.
+        const int version = read_known_version();
+        if (check == OpenCheck::kQuick) {
+            if (const auto findings = open_check_findings(db_); !findings.empty()) {
+                throw DamagedDatabaseError(
+                    detail::damaged_message(file.string(), "PRAGMA quick_check: " + joined(findings, 3)));
+            }
+        }
         {
-            // journal_mode is the first statement that reads the file: a file that is not a database fails
-            // here.
             Statement journal(db_, "PRAGMA journal_mode = WAL");
             journal.step();
         }
         // WAL with synchronous NORMAL survives a killed process intact; only a power cut can lose the last
         // commits.
         detail::execute(db_, "PRAGMA synchronous = NORMAL");
-        migrate();
+        migrate(version);
+    } catch (const DamagedDatabaseError&) {
+        sqlite3_close(db_);
+        db_ = nullptr;
+        throw;
     } catch (const StoreError& error) {
         sqlite3_close(db_);
         db_ = nullptr;
@@ -151,11 +267,41 @@ SessionStore::SessionStore(const std::filesystem::path& file) : file_(file) {
     }
 }
 
+int SessionStore::read_known_version() const {
+    int version = 0;
+    try {
+        version = schema_version();  // the first read of the file: junk fails here
+    } catch (const DamagedDatabaseError&) {
+        throw DamagedDatabaseError(file_.string() +
+                                   " is not a talus database: it is not an SQLite file, or its first page is "
+                                   "damaged; nothing was changed. Check it with: talus-cli db check --db " +
+                                   file_.string());
+    }
+    if (version < 0 || version > kSchemaVersion) {
+        throw StoreError(
+            "schema version " + std::to_string(version) +
+            (version < 0 ? " is not one talus ever writes (the file may be damaged or from another program)"
+                         : " is newer than this program's " + std::to_string(kSchemaVersion) +
+                               "; use a newer talus") +
+            "; nothing was changed");
+    }
+    if (version == 0) {
+        Statement tables(db_, "SELECT count(*) FROM sqlite_schema");
+        if (tables.step() && tables.integer(0) > 0) {
+            throw StoreError(
+                "is an SQLite database but not a talus one (it has tables and no talus schema version); "
+                "nothing was changed");
+        }
+    }
+    return version;
+}
+
 SessionStore::~SessionStore() {
     sqlite3_close(db_);
 }
 
-SessionStore::SessionStore(SessionStore&& other) noexcept : file_(std::move(other.file_)), db_(other.db_) {
+SessionStore::SessionStore(SessionStore&& other) noexcept
+    : file_(std::move(other.file_)), notices_(std::move(other.notices_)), db_(other.db_) {
     other.db_ = nullptr;
 }
 
@@ -163,21 +309,22 @@ SessionStore& SessionStore::operator=(SessionStore&& other) noexcept {
     if (this != &other) {
         sqlite3_close(db_);
         file_ = std::move(other.file_);
+        notices_ = std::move(other.notices_);
         db_ = other.db_;
         other.db_ = nullptr;
     }
     return *this;
 }
 
-void SessionStore::migrate() {
-    const int version = schema_version();
-    if (version > kSchemaVersion) {
-        throw StoreError("schema version " + std::to_string(version) + " is newer than this program's " +
-                         std::to_string(kSchemaVersion) + "; use a newer talus");
-    }
+void SessionStore::migrate(int version) {
+    // read_known_version() made sure that 0 <= version <= kSchemaVersion.
     for (int next = version; next < kSchemaVersion; ++next) {
+        const detail::Migration& migration = detail::kMigrations[static_cast<std::size_t>(next)];
         detail::Transaction transaction(db_);
-        detail::execute(db_, std::string(detail::kMigrations[static_cast<std::size_t>(next)]));
+        detail::execute(db_, std::string(migration.sql));
+        if (migration.program_step != nullptr) {
+            migration.program_step(db_, notices_);
+        }
         detail::execute(db_, "PRAGMA user_version = " + std::to_string(next + 1));
         transaction.commit();
     }
@@ -198,24 +345,24 @@ std::string SessionStore::integrity_check() const {
 }
 
 Patient SessionStore::add_patient(const NewPatient& patient) {
-    if (patient.code.empty()) {
-        throw StoreError("a patient needs a code");
-    }
+    const std::string code = checked_patient_code(patient.code);
+    check_patient_text(patient.name, patient.sport, patient.notes);
     Statement insert(db_,
-                     "INSERT INTO patients (code, name, birth_year, sport, injured_side, notes, created_at) "
-                     "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
-    insert.bind(1, patient.code).bind(2, patient.name).bind(3, patient.birth_year).bind(4, patient.sport);
+                     "INSERT INTO patients (code, code_key, name, birth_year, sport, injured_side, notes, "
+                     "created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+    insert.bind(1, code).bind(2, patient_code_key(code)).bind(3, patient.name).bind(4, patient.birth_year);
+    insert.bind(5, patient.sport);
     if (patient.injured_side) {
-        insert.bind(5, side_name(*patient.injured_side));
+        insert.bind(6, side_name(*patient.injured_side));
     } else {
-        insert.bind_null(5);
+        insert.bind_null(6);
     }
-    insert.bind(6, patient.notes).bind(7, utc_now_iso8601());
+    insert.bind(7, patient.notes).bind(8, utc_now_iso8601());
     try {
         insert.run();
     } catch (const StoreError&) {
         if (is_unique_violation(db_)) {
-            throw StoreError("patient code '" + patient.code + "' already exists");
+            throw StoreError(code_taken_message(db_, code));
         }
         throw;
     }
@@ -223,23 +370,27 @@ Patient SessionStore::add_patient(const NewPatient& patient) {
 }
 
 void SessionStore::update_patient(const Patient& patient) {
+    const std::string code = checked_patient_code(patient.code);
+    check_patient_text(patient.name, patient.sport, patient.notes);
+    // A code kept as it was keeps its key: two old codes that differ only in case (see schema.hpp) stay
+    // editable.
     Statement update(
         db_,
-        "UPDATE patients SET code = ?2, name = ?3, birth_year = ?4, sport = ?5, injured_side = ?6, "
-        "notes = ?7 WHERE id = ?1");
-    update.bind(1, patient.id).bind(2, patient.code).bind(3, patient.name).bind(4, patient.birth_year);
+        "UPDATE patients SET code = ?2, code_key = CASE WHEN code = ?2 THEN code_key ELSE ?8 END, name = ?3, "
+        "birth_year = ?4, sport = ?5, injured_side = ?6, notes = ?7 WHERE id = ?1");
+    update.bind(1, patient.id).bind(2, code).bind(3, patient.name).bind(4, patient.birth_year);
     update.bind(5, patient.sport);
     if (patient.injured_side) {
         update.bind(6, side_name(*patient.injured_side));
     } else {
         update.bind_null(6);
     }
-    update.bind(7, patient.notes);
+    update.bind(7, patient.notes).bind(8, patient_code_key(code));
     try {
         update.run();
     } catch (const StoreError&) {
         if (is_unique_violation(db_)) {
-            throw StoreError("patient code '" + patient.code + "' already exists");
+            throw StoreError(code_taken_message(db_, code));
         }
         throw;
     }
@@ -264,9 +415,25 @@ std::optional<Patient> SessionStore::patient(std::int64_t id) const {
 }
 
 std::optional<Patient> SessionStore::patient_by_code(const std::string& code) const {
-    Statement select(db_, std::string("SELECT ") + kPatientColumns + " FROM patients WHERE code = ?1");
-    select.bind(1, code);
-    return select.step() ? std::optional(read_patient(select)) : std::nullopt;
+    // The exact code first (two old codes may differ only in case), then the same code in any case.
+    Statement select(
+        db_, std::string("SELECT ") + kPatientColumns +
+                 " FROM patients WHERE code = ?1 OR code_key = ?2 ORDER BY code = ?1 DESC, id LIMIT 1");
+    const std::string trimmed = trimmed_patient_code(code);
+    select.bind(1, trimmed).bind(2, patient_code_key(trimmed));
+    if (select.step()) {
+        return read_patient(select);
+    }
+    // A code with U+FFFD may be how a code that is not UTF-8 is shown (an old row, or one another program
+    // wrote): find it by what was shown.
+    if (trimmed.find("\xEF\xBF\xBD") != std::string::npos) {
+        for (Patient& patient : patients()) {
+            if (patient.code == trimmed) {
+                return patient;
+            }
+        }
+    }
+    return std::nullopt;
 }
 
 RomAssessment SessionStore::add_assessment(std::int64_t patient_id,
@@ -282,6 +449,10 @@ RomAssessment SessionStore::add_assessment(std::int64_t patient_id,
             throw StoreError("a pain-free range must be finite with min <= max (axis " +
                              std::to_string(axis) + ")");
         }
+    }
+    detail::check_stored_text("assessment notes", notes, detail::TextKind::kMultiline, kNotesMaxCharacters);
+    if (assessed_at) {
+        detail::check_stored_text("assessment time", *assessed_at, detail::TextKind::kLine, 64);
     }
     Statement insert(
         db_,
@@ -321,6 +492,13 @@ std::optional<RomAssessment> SessionStore::latest_assessment(std::int64_t patien
 
 StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::int64_t> patient_id) {
     check_plan(plan);
+    detail::check_utf8("plan name", plan.name);
+    detail::check_utf8("plan patient code", plan.patient_code.value_or(""));
+    detail::check_utf8("plan source", plan.source);
+    detail::check_utf8("plan notes", plan.notes);
+    for (std::size_t i = 0; i < plan.exercises.size(); ++i) {
+        detail::check_utf8("plan exercises[" + std::to_string(i) + "].notes", plan.exercises[i].notes);
+    }
     Statement insert(db_,
                      "INSERT INTO plans (patient_id, name, plan_json, created_at) VALUES (?1, ?2, ?3, ?4)");
     insert.bind(1, patient_id).bind(2, plan.name).bind(3, plan_to_json(plan)).bind(4, utc_now_iso8601());
@@ -360,6 +538,9 @@ RunRecord SessionStore::begin_run(const NewRun& run) {
     if (run.profile_json.empty()) {
         throw StoreError("a run must freeze a copy of its device profile");
     }
+    detail::check_utf8("the run's plan", run.plan_json);
+    detail::check_utf8("the run's device profile", run.profile_json);
+    detail::check_utf8("the run's device name", run.device);
     Statement insert(
         db_,
         "INSERT INTO runs (patient_id, plan_id, plan_name, plan_json, profile_json, device, started_at) "
@@ -463,7 +644,7 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
             insert.bind(1, run_id)
                 .bind(2, event.t_s)
                 .bind(3, event_kind_name(event.kind))
-                .bind(4, event.message);
+                .bind(4, detail::with_replacement_characters(event.message));
             insert.run();
         }
     }

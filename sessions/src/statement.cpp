@@ -1,11 +1,28 @@
 #include "statement.hpp"
 
 #include "talus/sessions/store_error.hpp"
+#include "utf8_text.hpp"
 
 namespace talus::sessions::detail {
 
+bool is_damage(int sqlite_code) {
+    const int primary = sqlite_code & 0xff;
+    return primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB;
+}
+
+std::string damaged_message(const std::string& file, const std::string& found) {
+    return file + " is damaged (" + found +
+           "); nothing was changed. Check it with: talus-cli db check --db " + file;
+}
+
 void throw_sqlite_error(sqlite3* db, const std::string& doing) {
-    throw StoreError(doing + ": " + sqlite3_errmsg(db));
+    const std::string reason = sqlite3_errmsg(db);
+    if (is_damage(sqlite3_extended_errcode(db))) {
+        const char* file = sqlite3_db_filename(db, "main");
+        throw DamagedDatabaseError(
+            damaged_message(file != nullptr ? file : "the database", doing + ": " + reason));
+    }
+    throw StoreError(doing + ": " + reason);
 }
 
 Statement::Statement(sqlite3* db, std::string_view sql) : db_(db) {
@@ -71,6 +88,14 @@ double Statement::real(int column) const {
 }
 
 std::string Statement::text(int column) const {
+    return with_replacement_characters(raw_text(column));
+}
+
+bool Statement::text_was_repaired(int column) const {
+    return !is_valid_utf8(raw_text(column));
+}
+
+std::string Statement::raw_text(int column) const {
     const auto* bytes = sqlite3_column_text(statement_, column);
     return bytes == nullptr ? std::string()
                             : std::string(reinterpret_cast<const char*>(bytes),
@@ -92,7 +117,13 @@ void execute(sqlite3* db, const std::string& sql) {
     if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
         const std::string reason = message != nullptr ? message : sqlite3_errmsg(db);
         sqlite3_free(message);
-        throw StoreError("running '" + sql.substr(0, 60) + "': " + reason);
+        const std::string doing = "running '" + sql.substr(0, 60) + "'";
+        if (is_damage(sqlite3_extended_errcode(db))) {
+            const char* file = sqlite3_db_filename(db, "main");
+            throw DamagedDatabaseError(
+                damaged_message(file != nullptr ? file : "the database", doing + ": " + reason));
+        }
+        throw StoreError(doing + ": " + reason);
     }
 }
 

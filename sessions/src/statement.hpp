@@ -39,7 +39,13 @@ class Statement {
     bool is_null(int column) const;
     std::int64_t integer(int column) const;
     double real(int column) const;
+    /// The text as UTF-8: bytes that are not (a row written by an older talus) become U+FFFD, so that no
+    /// reader, JSON export or screen ever meets them.
     std::string text(int column) const;
+    /// True when text(column) had to replace something.
+    bool text_was_repaired(int column) const;
+    /// The bytes as stored.
+    std::string raw_text(int column) const;
     std::optional<std::int64_t> optional_integer(int column) const;
     std::optional<double> optional_real(int column) const;
     std::optional<std::string> optional_text(int column) const;
@@ -51,7 +57,13 @@ class Statement {
 
 /// Runs SQL without parameters (schema and pragmas); throws StoreError with SQLite's message.
 void execute(sqlite3* db, const std::string& sql);
+/// Throws StoreError with SQLite's message; a damaged file (SQLITE_CORRUPT, SQLITE_NOTADB) is named as such,
+/// with how to check it.
 [[noreturn]] void throw_sqlite_error(sqlite3* db, const std::string& doing);
+/// SQLITE_CORRUPT or SQLITE_NOTADB, extended or not.
+bool is_damage(int sqlite_code);
+/// "FILE is damaged (what was found); nothing was changed. Check it with: talus-cli db check --db FILE"
+std::string damaged_message(const std::string& file, const std::string& found);
 
 /// BEGIN IMMEDIATE ... COMMIT, rolled back when not committed (an exception left the scope).
 class Transaction {

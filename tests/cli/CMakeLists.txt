@@ -17,3 +17,7 @@ target_link_libraries(talus_cli_tests PRIVATE talus_sessions)
 
 # The strict number parser behind every numeric option.
 target_sources(talus_cli_tests PRIVATE number_options_cli_test.cpp)
+
+# The clinic's database file: permissions, schema versions, text, damage, db check.
+target_sources(talus_cli_tests PRIVATE clinic_files_cli_test.cpp)
+target_link_libraries(talus_cli_tests PRIVATE SQLite::SQLite3)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 
 #include <sqlite3.h>
 
@@ -36,7 +37,7 @@ TEST(SessionStore, MigratesAVersionOneFileForwardKeepingItsRows) {
     const auto file = temp_path("v1.sqlite");
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
-    const std::string v1 = std::string(detail::kMigrations[0]) +
+    const std::string v1 = std::string(detail::kMigrations[0].sql) +
                            "INSERT INTO patients (code, created_at) VALUES ('OLD-1', '2025-01-01T00:00:00Z');"
                            "PRAGMA user_version = 1;";
     ASSERT_EQ(sqlite3_exec(db, v1.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
@@ -92,6 +93,72 @@ TEST(SessionStore, RefusesAFileFromANewerProgram) {
         const std::string what = error.what();
         EXPECT_NE(what.find(file.string()), std::string::npos) << what;
         EXPECT_NE(what.find("99"), std::string::npos) << what;
+    }
+}
+
+TEST(SessionStore, RefusesEveryVersionItDoesNotKnowAndWritesNothing) {
+    for (const int version :
+         {-1, -7, std::numeric_limits<int>::min(), kSchemaVersion + 1, std::numeric_limits<int>::max()}) {
+        const auto file = temp_path("unknown" + std::to_string(version) + ".sqlite");
+        {
+            SessionStore store(file);
+            store.add_patient(NewPatient{"P-1", "", std::nullopt, "", std::nullopt, ""});
+        }
+        testing::execute_sql(file, "PRAGMA user_version = " + std::to_string(version));
+        const std::string before = testing::file_bytes(file);
+        try {
+            SessionStore store(file);
+            ADD_FAILURE() << "opened at version " << version;
+        } catch (const StoreError& error) {
+            const std::string what = error.what();
+            EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+            EXPECT_NE(what.find("schema version " + std::to_string(version)), std::string::npos) << what;
+            EXPECT_NE(what.find("nothing was changed"), std::string::npos) << what;
+        }
+        EXPECT_EQ(testing::file_bytes(file), before) << "version " << version;
+        EXPECT_FALSE(std::filesystem::exists(file.string() + "-wal"));
+    }
+}
+
+TEST(SessionStore, RefusesAnSQLiteFileThatIsNotATalusOne) {
+    const auto file = temp_path("other.sqlite");
+    testing::execute_sql(file, "CREATE TABLE recipes (name TEXT); INSERT INTO recipes VALUES ('soup');");
+    const std::string before = testing::file_bytes(file);
+    try {
+        SessionStore store(file);
+        ADD_FAILURE() << "opened";
+    } catch (const StoreError& error) {
+        EXPECT_NE(std::string(error.what()).find("not a talus one"), std::string::npos) << error.what();
+    }
+    EXPECT_EQ(testing::file_bytes(file), before);
+}
+
+TEST(SessionStore, ADamagedPageIsFoundOnOpenAndNothingIsChanged) {
+    const auto file = temp_path("damaged.sqlite");
+    {
+        auto fixture = testing::store_with_run(file);
+        fixture.store.append(fixture.run.id, testing::logged_samples(20000, true));
+    }
+    const std::int64_t page = testing::corrupt_a_page_of(file, "samples");
+    const std::string before = testing::file_bytes(file);
+    try {
+        SessionStore store(file);
+        ADD_FAILURE() << "a file with garbage over page " << page << " was opened";
+    } catch (const DamagedDatabaseError& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find(file.string() + " is damaged"), std::string::npos) << what;
+        EXPECT_NE(what.find("quick_check"), std::string::npos) << what;
+        EXPECT_NE(what.find("nothing was changed"), std::string::npos) << what;
+        EXPECT_NE(what.find("talus-cli db check --db " + file.string()), std::string::npos) << what;
+    }
+    EXPECT_EQ(testing::file_bytes(file), before);
+    // A second connection that skips the check still names the damage when it reads the page.
+    SessionStore unchecked(file, OpenCheck::kNone);
+    try {
+        unchecked.samples(1);
+        ADD_FAILURE() << "read a damaged page";
+    } catch (const DamagedDatabaseError& error) {
+        EXPECT_NE(std::string(error.what()).find("is damaged"), std::string::npos) << error.what();
     }
 }
 

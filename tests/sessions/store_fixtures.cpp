@@ -1,5 +1,14 @@
 #include "store_fixtures.hpp"
 
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <stdexcept>
+
+#include <sqlite3.h>
+
+#include "schema.hpp"
+
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_json.hpp"
@@ -42,6 +51,72 @@ std::vector<sessions::LoggedSample> logged_samples(std::size_t count, bool with_
         samples.push_back(sample);
     }
     return samples;
+}
+
+void execute_sql(const std::filesystem::path& file, const std::string& sql) {
+    sqlite3* db = nullptr;
+    if (sqlite3_open(file.c_str(), &db) != SQLITE_OK) {
+        sqlite3_close(db);
+        throw std::runtime_error("cannot open " + file.string());
+    }
+    char* message = nullptr;
+    const int status = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message);
+    const std::string reason = message != nullptr ? message : "";
+    sqlite3_free(message);
+    sqlite3_close(db);
+    if (status != SQLITE_OK) {
+        throw std::runtime_error(file.string() + ": " + reason + " in: " + sql);
+    }
+}
+
+std::string file_bytes(const std::filesystem::path& file) {
+    std::ifstream stream(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
+}
+
+std::int64_t corrupt_a_page_of(const std::filesystem::path& file, const std::string& table) {
+    std::vector<std::int64_t> leaves;
+    std::int64_t page_size = 0;
+    {
+        sqlite3* db = nullptr;
+        sqlite3_open(file.c_str(), &db);
+        sqlite3_stmt* statement = nullptr;
+        sqlite3_prepare_v2(db,
+                           "SELECT pageno FROM dbstat WHERE name = ?1 AND pagetype = 'leaf' ORDER BY pageno",
+                           -1, &statement, nullptr);
+        sqlite3_bind_text(statement, 1, table.c_str(), -1, SQLITE_TRANSIENT);
+        while (sqlite3_step(statement) == SQLITE_ROW) {
+            leaves.push_back(sqlite3_column_int64(statement, 0));
+        }
+        sqlite3_finalize(statement);
+        sqlite3_prepare_v2(db, "PRAGMA page_size", -1, &statement, nullptr);
+        sqlite3_step(statement);
+        page_size = sqlite3_column_int64(statement, 0);
+        sqlite3_finalize(statement);
+        sqlite3_close(db);
+    }
+    if (leaves.size() < 3) {
+        throw std::runtime_error(table + " has too few pages to damage one in the middle");
+    }
+    const std::int64_t page = leaves[leaves.size() / 2];
+    std::mt19937 random(20261214);
+    std::string garbage(static_cast<std::size_t>(page_size), '\0');
+    for (char& byte : garbage) {
+        byte = static_cast<char>(random() & 0xff);
+    }
+    garbage[0] = '\xff';  // no b-tree page starts so
+    std::fstream stream(file, std::ios::in | std::ios::out | std::ios::binary);
+    stream.seekp((page - 1) * page_size);
+    stream.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+    return page;
+}
+
+void database_at_version(const std::filesystem::path& file, int version) {
+    std::string sql;
+    for (int i = 0; i < version; ++i) {
+        sql += std::string(sessions::detail::kMigrations[static_cast<std::size_t>(i)].sql) + ";";
+    }
+    execute_sql(file, sql + "PRAGMA user_version = " + std::to_string(version) + ";");
 }
 
 }  // namespace talus::testing

@@ -1,5 +1,8 @@
 #pragma once
 // A store with one patient and one begun run, and logged samples built from a real trajectory.
+#include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include "talus/sessions/logged_sample.hpp"
@@ -14,6 +17,16 @@ struct StoreWithRun {
 };
 
 StoreWithRun store_with_run(const std::filesystem::path& file);
+/// Runs SQL on the file through a connection of its own (to build what an older or broken talus left).
+void execute_sql(const std::filesystem::path& file, const std::string& sql);
+/// The file's bytes, to show that something left it unchanged.
+std::string file_bytes(const std::filesystem::path& file);
+/// Writes a page of garbage over a leaf page in the middle of `table` (found with the dbstat table) and
+/// returns its page number. The file must be closed by every connection (its WAL checkpointed).
+std::int64_t corrupt_a_page_of(const std::filesystem::path& file, const std::string& table);
+/// A file at schema version `version`, made by migrations 1..version as the talus of that version did.
+void database_at_version(const std::filesystem::path& file, int version);
+
 /// count samples of a short dorsiflexion trajectory, every other one with measured lengths and a device
 /// report (and angles when with_measured_angles).
 std::vector<sessions::LoggedSample> logged_samples(std::size_t count, bool with_measured_angles = false);

@@ -1,9 +1,17 @@
 #pragma once
 // A patient as the clinic keeps them: a pseudonymous code (unique per clinic) and what the therapist needs.
+//
+// Text rules (checked by the store before anything is written): every field is valid UTF-8; name and sport
+// are one line without control characters; notes may hold tabs and line breaks. The code is kept without
+// surrounding white space, holds only printable characters (no control, invisible or unusual space
+// characters), is at most kPatientCodeMaxCharacters long and is unique regardless of case: "p-001" and
+// "P-001" are the same patient (Unicode simple case folding, patient_code_key).
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace talus::sessions {
 
@@ -11,6 +19,18 @@ enum class Side { kLeft, kRight };
 /// "left", "right".
 std::string_view side_name(Side side);
 std::optional<Side> side_from_name(std::string_view name);
+
+inline constexpr std::size_t kPatientCodeMaxCharacters = 32;
+inline constexpr std::size_t kPatientNameMaxCharacters = 200;
+inline constexpr std::size_t kPatientSportMaxCharacters = 100;
+inline constexpr std::size_t kNotesMaxCharacters = 10000;
+
+/// The code without surrounding white space (ASCII and Unicode spaces), as the store keeps and looks it up.
+std::string trimmed_patient_code(std::string_view code);
+/// Why a trimmed code cannot be stored ("has a control character (U+0009) at character 3"), or nothing.
+std::optional<std::string> patient_code_problem(std::string_view code);
+/// The key codes are unique by: the trimmed code with Unicode simple case folding.
+std::string patient_code_key(std::string_view code);
 
 /// What a clinician enters for a new patient; only the code is required.
 struct NewPatient {
@@ -31,6 +51,9 @@ struct Patient {
     std::optional<Side> injured_side;
     std::string notes;
     std::string created_at;  // ISO 8601 UTC, "2026-12-14T00:45:42Z"
+    /// Fields that were not valid UTF-8 in the file (written by an older talus) and are shown with U+FFFD
+    /// replacement characters: "code", "name", "sport", "notes". Empty for every patient written now.
+    std::vector<std::string> repaired_fields;
 };
 
 }  // namespace talus::sessions

@@ -4,6 +4,16 @@
 // migrated forward on open; WAL journal, foreign keys on, a busy timeout so that a reader and the sample
 // writer can work on the same file at once; every statement prepared with bound parameters.
 //
+// The file holds health data: it is created 0600 (and any directory made for it 0700) whatever the umask,
+// and an existing file open to its group or to others is tightened to 0600 with a note in notices(). On
+// open, before anything is written: a schema version this program does not know (negative, or newer) is
+// refused, and the file is checked with PRAGMA quick_check (the whole file up to 64 MiB; beyond that every
+// table but the samples, which talus-cli db check reads); a damaged file is a DamagedDatabaseError that
+// says so, that nothing was changed and how to check it.
+//
+// Text is valid UTF-8 everywhere: what does not follow the rules of patient.hpp is refused before any write;
+// a row an older talus wrote with other bytes is read with U+FFFD in their place (Patient::repaired_fields).
+//
 // Threads: one SessionStore is one SQLite connection and belongs to one thread at a time. Open another
 // SessionStore on the same file for another thread (the SampleWriter does that for its own thread).
 #include <cstdint>
@@ -28,7 +38,7 @@ struct sqlite3;
 namespace talus::sessions {
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 
 struct StoredPlan {
     std::int64_t id = 0;
@@ -54,11 +64,16 @@ struct AchievedRange {
     std::int64_t sample_count = 0;
 };
 
+/// What opening checks. kNone is for a second connection to a file another one has just checked (the
+/// SampleWriter's).
+enum class OpenCheck { kQuick, kNone };
+
 class SessionStore {
   public:
-    /// Opens or creates the file (and its parent directory) and migrates it to kSchemaVersion.
-    /// Throws StoreError naming the file when it cannot be opened, is not a database or is too new.
-    explicit SessionStore(const std::filesystem::path& file);
+    /// Opens or creates the file (and its parent directories) and migrates it to kSchemaVersion.
+    /// Throws StoreError naming the file when it cannot be opened, is not a talus database or has a schema
+    /// version this program does not know, and DamagedDatabaseError when the check finds it damaged.
+    explicit SessionStore(const std::filesystem::path& file, OpenCheck check = OpenCheck::kQuick);
     ~SessionStore();
     SessionStore(const SessionStore&) = delete;
     SessionStore& operator=(const SessionStore&) = delete;
@@ -66,11 +81,15 @@ class SessionStore {
     SessionStore& operator=(SessionStore&&) noexcept;
 
     const std::filesystem::path& file() const { return file_; }
+    /// What opening did or found that the user should hear about: permissions tightened, codes of old
+    /// patients that differ only in case. Empty when there was nothing to say.
+    const std::vector<std::string>& notices() const { return notices_; }
     int schema_version() const;
     /// "ok", or what PRAGMA integrity_check reports.
     std::string integrity_check() const;
 
-    // Patients. The code is unique: adding it twice is a StoreError naming the code.
+    // Patients (text rules in patient.hpp). The code is unique regardless of case: adding it twice is a
+    // StoreError naming the code. Looked up by code: the exact code first, else the same code in any case.
     Patient add_patient(const NewPatient& patient);
     void update_patient(const Patient& patient);
     std::vector<Patient> patients() const;
@@ -107,8 +126,10 @@ class SessionStore {
     std::vector<AchievedRange> achieved_ranges(std::int64_t patient_id) const;
 
   private:
-    void migrate();
+    int read_known_version() const;
+    void migrate(int version);
     std::filesystem::path file_;
+    std::vector<std::string> notices_;
     sqlite3* db_ = nullptr;
 };
 

@@ -11,4 +11,11 @@ class StoreError : public std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// The file is damaged (SQLite found a malformed page, or it is not an SQLite file at all): what() names the
+/// file, says that nothing was changed and how to check it (talus-cli db check --db FILE).
+class DamagedDatabaseError : public StoreError {
+  public:
+    using StoreError::StoreError;
+};
+
 }  // namespace talus::sessions

@@ -1,0 +1,72 @@
+// talus-cli db: the clinic's database file itself.
+//   db check [--db FILE]: is it intact? Reads the whole file (PRAGMA integrity_check and foreign_key_check)
+//     and its schema version, and changes nothing. Exit 0 intact, 1 damaged (what, on stderr and in the
+//     JSON), 2 bad input (no such file, cannot be opened).
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "argument_list.hpp"
+#include "commands.hpp"
+#include "database_option.hpp"
+#include "talus/sessions/database_check.hpp"
+
+namespace talus::cli {
+namespace {
+
+nlohmann::json lines_json(const std::vector<std::string>& lines) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const std::string& line : lines) {
+        out.push_back(line);
+    }
+    return out;
+}
+
+int check(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db"});
+    const sessions::DatabaseCheck check = sessions::check_database(database_path_from_option(arguments));
+    const nlohmann::json out{
+        {"file", check.file.string()},
+        {"intact", check.intact()},
+        {"schema_version", check.schema_version ? nlohmann::json(*check.schema_version) : nlohmann::json()},
+        {"integrity", check.integrity_problems.empty() && check.schema_problems.empty()
+                          ? nlohmann::json::array({"ok"})
+                          : lines_json(check.integrity_problems)},
+        {"foreign_keys", lines_json(check.foreign_key_problems)},
+        {"schema_problems", lines_json(check.schema_problems)},
+        {"warnings", lines_json(check.warnings)},
+    };
+    context.out << out.dump(2) << "\n";
+    for (const std::string& warning : check.warnings) {
+        context.err << "talus-cli db check: note: " << warning << "\n";
+    }
+    if (check.intact()) {
+        return kAnswered;
+    }
+    context.err << "talus-cli db check: " << check.file.string() << " is damaged:\n";
+    for (const auto* lines :
+         {&check.schema_problems, &check.integrity_problems, &check.foreign_key_problems}) {
+        for (const std::string& line : *lines) {
+            context.err << "  " << line << "\n";
+        }
+    }
+    return kAnswerIsNo;
+}
+
+}  // namespace
+
+int run_db(const std::vector<std::string>& words, CommandContext& context) {
+    const ArgumentList arguments(words);
+    const auto& action = arguments.positionals();
+    if (action.empty()) {
+        throw UsageError("which action? check");
+    }
+    if (action.front() == "check") {
+        if (action.size() > 1) {
+            throw UsageError("unexpected argument '" + action[1] + "'");
+        }
+        return check(arguments, context);
+    }
+    throw UsageError("unknown action '" + action.front() + "' (check)");
+}
+
+}  // namespace talus::cli

@@ -1,0 +1,46 @@
+#include "schema.hpp"
+
+#include <map>
+
+#include "statement.hpp"
+#include "talus/sessions/patient.hpp"
+#include "utf8_text.hpp"
+
+namespace talus::sessions::detail {
+
+void fill_patient_code_keys(sqlite3* db, std::vector<std::string>& notes) {
+    struct Row {
+        std::int64_t id;
+        std::string code;
+    };
+    std::vector<Row> rows;
+    {
+        Statement select(db, "SELECT id, code FROM patients ORDER BY id");
+        while (select.step()) {
+            rows.push_back({select.integer(0), select.raw_text(1)});
+        }
+    }
+    std::map<std::string, const Row*> first_with_key;
+    Statement update(db, "UPDATE patients SET code_key = ?2 WHERE id = ?1");
+    for (const Row& row : rows) {
+        // Keyed by the code as it is shown (bytes that are not UTF-8 as U+FFFD), so that it can be found by
+        // what a user sees.
+        std::string key = patient_code_key(with_replacement_characters(row.code));
+        const auto [first, inserted] = first_with_key.emplace(key, &row);
+        if (!inserted) {
+            // A control character cannot be part of any code written from now on, so this key is the
+            // later patient's alone and the earlier one keeps the plain key.
+            key += "\x1f" + std::to_string(row.id);
+            notes.push_back("patients " + printable_quote(first->second->code) + " (id " +
+                            std::to_string(first->second->id) + ") and " + printable_quote(row.code) +
+                            " (id " + std::to_string(row.id) +
+                            ") have codes that differ only in case; both are kept, but one should be renamed "
+                            "(talus-cli patients rename --code OLD --to NEW)");
+        }
+        update.bind(1, row.id).bind(2, key);
+        update.run();
+    }
+    execute(db, "CREATE UNIQUE INDEX patients_by_code_key ON patients(code_key)");
+}
+
+}  // namespace talus::sessions::detail

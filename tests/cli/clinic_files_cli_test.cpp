@@ -1,0 +1,276 @@
+// The clinic's database file as talus-cli leaves it: owner-only whatever the umask, refused when its schema
+// version is unknown or a page is damaged (with nothing changed), text that is not UTF-8 refused on the way
+// in and repaired on the way out, and talus-cli db check.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+
+#include <sqlite3.h>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/kinematics/mechanism.hpp"
+#include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/session_store.hpp"
+#include "talus/sessions/trajectory.hpp"
+
+namespace talus::testing {
+namespace {
+
+using nlohmann::json;
+
+const std::string kResources = TALUS_RESOURCE_DIR;
+const std::string kPlan = R"({"format": "talus-plan", "version": 1, "name": "cli", "exercises": [
+    {"movement": "dorsiflexion", "from_deg": -10, "to_deg": 15, "speed_deg_s": 10, "repetitions": 2}]})";
+
+std::string fresh_path(const std::string& name) {
+    const std::string path = write_temp_file(name, "");
+    std::filesystem::remove(path);
+    return path;
+}
+
+unsigned mode_of(const std::filesystem::path& path) {
+    struct stat status {};
+    EXPECT_EQ(::stat(path.c_str(), &status), 0) << path;
+    return status.st_mode & 07777;
+}
+
+std::string bytes_of(const std::filesystem::path& file) {
+    std::ifstream stream(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(stream), std::istreambuf_iterator<char>()};
+}
+
+void execute_sql(const std::string& file, const std::string& sql) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    char* message = nullptr;
+    const int status = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message);
+    EXPECT_EQ(status, SQLITE_OK) << (message != nullptr ? message : "") << " in " << sql;
+    sqlite3_free(message);
+    sqlite3_close(db);
+}
+
+/// Sets the umask for one scope: the child talus-cli inherits it.
+class UmaskGuard {
+  public:
+    explicit UmaskGuard(mode_t mask) : previous_(::umask(mask)) {}
+    ~UmaskGuard() { ::umask(previous_); }
+
+  private:
+    mode_t previous_;
+};
+
+void expect_exit(const CliResult& result, int status, const std::vector<std::string>& in_stderr) {
+    EXPECT_EQ(result.exit_status, status) << result.err << result.out;
+    for (const std::string& part : in_stderr) {
+        EXPECT_NE(result.err.find(part), std::string::npos)
+            << "stderr should say '" << part << "', got: " << result.err;
+    }
+}
+
+TEST(ClinicFilesCli, TheDatabaseAndItsDirectoriesAreOwnerOnlyWhateverTheUmask) {
+    const std::filesystem::path home = fresh_path("umask-home");
+    const std::filesystem::path data = home / "share";
+    {
+        const UmaskGuard open_to_all(0);
+        ::setenv("XDG_DATA_HOME", data.c_str(), 1);
+        const CliResult added = run_cli({"patients", "add", "--code", "U-1"});
+        ::unsetenv("XDG_DATA_HOME");
+        ASSERT_EQ(added.exit_status, 0) << added.err;
+    }
+    const std::filesystem::path file = data / "talus" / "talus.sqlite";
+    ASSERT_TRUE(std::filesystem::exists(file));
+    EXPECT_EQ(mode_of(file), 0600u);
+    EXPECT_EQ(mode_of(data / "talus"), 0700u);
+    EXPECT_EQ(mode_of(data), 0700u);
+    EXPECT_EQ(mode_of(home), 0700u);
+}
+
+TEST(ClinicFilesCli, AnExistingFileOpenToOthersIsMadePrivateWithANote) {
+    const std::string db = fresh_path("open.sqlite");
+    ASSERT_EQ(run_cli({"patients", "add", "--code", "O-1", "--db", db}).exit_status, 0);
+    ASSERT_EQ(::chmod(db.c_str(), 0644), 0);
+    const CliResult listed = run_cli({"patients", "list", "--db", db});
+    expect_exit(listed, 0, {"note", db, "0644", "0600"});
+    EXPECT_EQ(json::parse(listed.out).size(), 1u);
+    EXPECT_EQ(mode_of(db), 0600u);
+}
+
+TEST(ClinicFilesCli, ASchemaVersionTheProgramDoesNotKnowIsRefusedAndNothingIsWritten) {
+    for (const int version : {-1, -2147483647 - 1, 5, 99}) {
+        const std::string db = fresh_path("version" + std::to_string(version) + ".sqlite");
+        ASSERT_EQ(run_cli({"patients", "add", "--code", "V-1", "--db", db}).exit_status, 0);
+        execute_sql(db, "PRAGMA user_version = " + std::to_string(version));
+        const std::string before = bytes_of(db);
+        const CliResult listed = run_cli({"patients", "list", "--db", db});
+        expect_exit(listed, 2, {db, "schema version " + std::to_string(version), "nothing was changed"});
+        EXPECT_TRUE(listed.out.empty()) << listed.out;
+        EXPECT_EQ(bytes_of(db), before) << "version " << version;
+        const CliResult added = run_cli({"patients", "add", "--code", "V-2", "--db", db});
+        expect_exit(added, 2, {"schema version " + std::to_string(version)});
+        EXPECT_EQ(bytes_of(db), before) << "version " << version;
+    }
+}
+
+TEST(ClinicFilesCli, TextThatIsNotUtf8IsRefusedAndNothingIsWritten) {
+    const std::string db = fresh_path("utf8.sqlite");
+    expect_exit(run_cli({"patients", "add", "--code", "T-1", "--name", "Ana \xff", "--db", db}), 2,
+                {"patient name", "not valid UTF-8"});
+    expect_exit(run_cli({"patients", "add", "--code", "T-\xc3", "--db", db}), 2,
+                {"patient code", "not valid UTF-8"});
+    expect_exit(run_cli({"patients", "add", "--code", "T-1", "--sport", "f\xe9tbol", "--db", db}), 2,
+                {"patient sport", "not valid UTF-8"});
+    expect_exit(run_cli({"patients", "add", "--code", "T-1", "--notes", "grade \xc0\xaf", "--db", db}), 2,
+                {"patient notes", "not valid UTF-8"});
+    expect_exit(run_cli({"patients", "add", "--code", "T\x01", "--db", db}), 2,
+                {"patient code", "control character (U+0001)"});
+    expect_exit(run_cli({"patients", "add", "--code", std::string(33, 'X'), "--db", db}), 2,
+                {"patient code", "33 characters"});
+    const CliResult listed = run_cli({"patients", "list", "--db", db});
+    ASSERT_EQ(listed.exit_status, 0) << listed.err;
+    EXPECT_TRUE(json::parse(listed.out).empty()) << listed.out;
+}
+
+TEST(ClinicFilesCli, CodesAreTrimmedAndUniqueRegardlessOfCase) {
+    const std::string db = fresh_path("case.sqlite");
+    const CliResult added = run_cli({"patients", "add", "--code", "  Ñu-1 ", "--db", db});
+    ASSERT_EQ(added.exit_status, 0) << added.err;
+    EXPECT_EQ(json::parse(added.out)["code"], "Ñu-1");
+    expect_exit(run_cli({"patients", "add", "--code", "ñU-1", "--db", db}), 2,
+                {"already exists as 'Ñu-1'", "regardless of case"});
+    // Found in any case, as the one patient it is.
+    const CliResult assessed =
+        run_cli({"patients", "assess", "--code", "ÑU-1", "--rom", "-5,5,-10,12,-3,10", "--db", db});
+    ASSERT_EQ(assessed.exit_status, 0) << assessed.err;
+    EXPECT_EQ(json::parse(run_cli({"patients", "list", "--db", db}).out).size(), 1u);
+}
+
+TEST(ClinicFilesCli, RowsAnOlderTalusWroteWithOtherBytesDoNotBreakTheListForEveryone) {
+    const std::string db = fresh_path("old-bytes.sqlite");
+    ASSERT_EQ(run_cli({"patients", "add", "--code", "OK-1", "--name", "Ana", "--db", db}).exit_status, 0);
+    ASSERT_EQ(run_cli({"patients", "add", "--code", "OLD-2", "--db", db}).exit_status, 0);
+    execute_sql(db,
+                "UPDATE patients SET name = CAST(X'4265ff6e' AS TEXT), code = CAST(X'4f4c442dfe32' AS TEXT) "
+                "WHERE code = 'OLD-2'");
+    const CliResult listed = run_cli({"patients", "list", "--db", db});
+    expect_exit(listed, 0, {"not valid UTF-8", "replacement characters"});
+    const json patients = json::parse(listed.out);
+    ASSERT_EQ(patients.size(), 2u);
+    EXPECT_EQ(patients[0]["code"], "OK-1");
+    EXPECT_FALSE(patients[0].contains("text_repaired"));
+    EXPECT_EQ(patients[1]["code"],
+              "OLD-\xef\xbf\xbd"
+              "2");
+    EXPECT_EQ(patients[1]["name"], "Be\xef\xbf\xbdn");
+    EXPECT_EQ(patients[1]["text_repaired"], json::array({"code", "name"}));
+    // The repaired patient can be given a proper code.
+    const CliResult renamed = run_cli({"patients", "rename", "--code",
+                                       "OLD-\xef\xbf\xbd"
+                                       "2",
+                                       "--to", "OLD-2", "--db", db});
+    ASSERT_EQ(renamed.exit_status, 0) << renamed.err;
+    EXPECT_EQ(json::parse(renamed.out)["code"], "OLD-2");
+}
+
+/// A database with one patient and one run of `count` samples, written through the library.
+void database_with_samples(const std::string& db, int count) {
+    sessions::SessionStore store(db);
+    sessions::NewPatient new_patient;
+    new_patient.code = "D-1";
+    const sessions::Patient patient = store.add_patient(new_patient);
+    const kinematics::DeviceProfile profile =
+        kinematics::load_device_profile(kResources + "/devices/default.json");
+    const sessions::SessionPlan plan = sessions::parse_plan(kPlan);
+    const sessions::RunRecord run = store.begin_run({patient.id, std::nullopt, sessions::plan_to_json(plan),
+                                                     kinematics::device_profile_to_json(profile), "sim"});
+    const sessions::Trajectory trajectory = sessions::expand_plan(plan, kinematics::make_mechanism(profile));
+    std::vector<sessions::LoggedSample> samples;
+    for (int i = 0; i < count; ++i) {
+        sessions::LoggedSample sample;
+        sample.sequence = i;
+        sample.commanded = trajectory.samples[static_cast<std::size_t>(i) % trajectory.samples.size()];
+        sample.measured_lengths_m = sample.commanded.lengths_m;
+        samples.push_back(sample);
+    }
+    store.append(run.id, samples);
+    store.finish_run(run.id, sessions::RunOutcome::kCompleted);
+}
+
+/// Garbage over the leaf page in the middle of the samples table; the file must be closed.
+void corrupt_a_samples_page(const std::string& db) {
+    sqlite3* connection = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &connection), SQLITE_OK);
+    sqlite3_stmt* statement = nullptr;
+    ASSERT_EQ(sqlite3_prepare_v2(connection,
+                                 "SELECT pageno FROM dbstat WHERE name = 'samples' AND pagetype = 'leaf' "
+                                 "ORDER BY pageno",
+                                 -1, &statement, nullptr),
+              SQLITE_OK);
+    std::vector<std::int64_t> leaves;
+    while (sqlite3_step(statement) == SQLITE_ROW) {
+        leaves.push_back(sqlite3_column_int64(statement, 0));
+    }
+    sqlite3_finalize(statement);
+    sqlite3_close(connection);
+    ASSERT_GT(leaves.size(), 100u);
+    std::mt19937 random(7);
+    std::string garbage(4096, '\0');
+    for (char& byte : garbage) {
+        byte = static_cast<char>(random() & 0xff);
+    }
+    garbage[0] = '\xff';
+    std::fstream file(db, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp((leaves[leaves.size() / 2] - 1) * 4096);
+    file.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+}
+
+TEST(ClinicFilesCli, ADamagedFileIsNamedAsDamagedAndDbCheckSaysWhat) {
+    const std::string db = fresh_path("damaged.sqlite");
+    database_with_samples(db, 20000);
+    const CliResult intact = run_cli({"db", "check", "--db", db});
+    ASSERT_EQ(intact.exit_status, 0) << intact.err << intact.out;
+    const json fine = json::parse(intact.out);
+    EXPECT_TRUE(fine["intact"].get<bool>());
+    EXPECT_EQ(fine["integrity"], json::array({"ok"}));
+    EXPECT_EQ(fine["schema_version"], sessions::kSchemaVersion);
+
+    corrupt_a_samples_page(db);
+    const std::string before = bytes_of(db);
+    const CliResult listed = run_cli({"patients", "list", "--db", db});
+    expect_exit(listed, 2, {db + " is damaged", "nothing was changed", "talus-cli db check --db " + db});
+    EXPECT_TRUE(listed.out.empty()) << listed.out;
+    expect_exit(run_cli({"patients", "add", "--code", "D-2", "--db", db}), 2, {"is damaged"});
+    EXPECT_EQ(bytes_of(db), before);
+
+    const CliResult checked = run_cli({"db", "check", "--db", db});
+    expect_exit(checked, 1, {db + " is damaged", "Page "});
+    const json report = json::parse(checked.out);
+    EXPECT_FALSE(report["intact"].get<bool>());
+    ASSERT_FALSE(report["integrity"].empty());
+    EXPECT_NE(report["integrity"][0].get<std::string>().find("Page "), std::string::npos) << report.dump(2);
+    EXPECT_EQ(bytes_of(db), before);
+}
+
+TEST(ClinicFilesCli, DbCheckBadInputAndFilesThatAreNotDatabases) {
+    expect_exit(run_cli({"db", "check", "--db", "/nonexistent/talus.sqlite"}), 2,
+                {"/nonexistent/talus.sqlite"});
+    expect_exit(run_cli({"db"}), 2, {"which action"});
+    expect_exit(run_cli({"db", "repair"}), 2, {"unknown action 'repair'"});
+    expect_exit(run_cli({"db", "check", "--db", fresh_path("x.sqlite"), "--fast", "1"}), 2,
+                {"unknown option --fast"});
+    const std::string junk = write_temp_file("junk-check.sqlite", std::string(8192, 'j'));
+    const CliResult checked = run_cli({"db", "check", "--db", junk});
+    expect_exit(checked, 1, {"not an SQLite database"});
+    EXPECT_FALSE(json::parse(checked.out)["intact"].get<bool>());
+    EXPECT_EQ(bytes_of(junk), std::string(8192, 'j'));
+}
+
+}  // namespace
+}  // namespace talus::testing
