@@ -17,7 +17,10 @@ add_library(talus_sessions STATIC
   src/schema.cpp
   src/session_store.cpp
   src/database_check.cpp
+  src/run_recovery_file.cpp
   src/sample_writer.cpp
+  src/run_recovery.cpp
+  src/run_log_space.cpp
   src/run_recorder.cpp
   src/replay.cpp
   src/patient_progress.cpp

@@ -2,6 +2,8 @@
 //   db check [--db FILE]: is it intact? Reads the whole file (PRAGMA integrity_check and foreign_key_check)
 //     and its schema version, and changes nothing. Exit 0 intact, 1 damaged (what, on stderr and in the
 //     JSON), 2 bad input (no such file, cannot be opened).
+//   db recover RECOVERY-FILE [--db FILE]: adds what a run saved outside the database (disk full) to its
+//     run. Exit 0 imported, 2 bad input (not a recovery file, not this database's run, imported before).
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -9,6 +11,7 @@
 #include "commands.hpp"
 #include "database_option.hpp"
 #include "talus/sessions/database_check.hpp"
+#include "talus/sessions/run_recovery.hpp"
 
 namespace talus::cli {
 namespace {
@@ -52,13 +55,36 @@ int check(const ArgumentList& arguments, CommandContext& context) {
     return kAnswerIsNo;
 }
 
+int recover(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db"});
+    const auto& positionals = arguments.positionals();
+    if (positionals.size() != 2) {
+        throw UsageError(positionals.size() < 2 ? "which recovery file? db recover FILE"
+                                                : "unexpected argument '" + positionals[2] + "'");
+    }
+    sessions::SessionStore store = open_database(arguments, context.err);
+    const sessions::RecoveredRows recovered = sessions::import_run_recovery(store, positionals[1]);
+    context.out << nlohmann::json{{"run_id", recovered.run_id},
+                                  {"samples", recovered.samples},
+                                  {"measurements", recovered.measurements},
+                                  {"events", recovered.events},
+                                  {"outcome", recovered.outcome ? nlohmann::json(std::string(
+                                                                      outcome_name(*recovered.outcome)))
+                                                                : nlohmann::json()}}
+                       .dump(2)
+                << "\n";
+    context.err << "talus-cli db recover: imported into run " << recovered.run_id << "; " << positionals[1]
+                << " can be deleted\n";
+    return kAnswered;
+}
+
 }  // namespace
 
 int run_db(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
     const auto& action = arguments.positionals();
     if (action.empty()) {
-        throw UsageError("which action? check");
+        throw UsageError("which action? check or recover");
     }
     if (action.front() == "check") {
         if (action.size() > 1) {
@@ -66,7 +92,10 @@ int run_db(const std::vector<std::string>& words, CommandContext& context) {
         }
         return check(arguments, context);
     }
-    throw UsageError("unknown action '" + action.front() + "' (check)");
+    if (action.front() == "recover") {
+        return recover(arguments, context);
+    }
+    throw UsageError("unknown action '" + action.front() + "' (check or recover)");
 }
 
 }  // namespace talus::cli

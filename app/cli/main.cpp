@@ -34,7 +34,7 @@ constexpr std::array kCommands{
         talus::cli::run_patients},
     Command{"runs", "runs list [--patient CODE] [--db FILE]", talus::cli::run_runs},
     Command{"replay", "replay --run ID [--csv OUT] [--db FILE]", talus::cli::run_replay},
-    Command{"db", "db check [--db FILE]", talus::cli::run_db},
+    Command{"db", "db check [--db FILE] | db recover RECOVERY-FILE [--db FILE]", talus::cli::run_db},
     Command{"run", "run PLAN --patient ID [--device sim|serial:PATH] [--db FILE] [--time-scale K]",
             talus::cli::run_run},
 };

@@ -1,8 +1,9 @@
 #include "talus/sessions/sample_writer.hpp"
 
-#include "talus/sessions/session_store.hpp"
-
 #include <string_view>
+
+#include "run_recovery_file.hpp"
+#include "talus/sessions/session_store.hpp"
 
 namespace talus::sessions {
 namespace {
@@ -13,11 +14,22 @@ void append_all(std::vector<T>& into, std::vector<T>& from) {
     from.clear();
 }
 
+bool is_constraint_failure(const std::exception& error) {
+    return std::string_view(error.what()).find("constraint failed") != std::string_view::npos;
+}
+
 }  // namespace
 
 SampleWriter::SampleWriter(const std::filesystem::path& database, std::int64_t run_id,
                            SampleWriterOptions options)
-    : run_id_(run_id), options_(options), store_(std::make_unique<SessionStore>(database)) {
+    : database_(database),
+      run_id_(run_id),
+      options_(options),
+      // The run's recorder opened (and checked) the file a moment ago.
+      store_(std::make_unique<SessionStore>(database, OpenCheck::kNone)) {
+    if (options_.max_page_count > 0) {
+        store_->set_max_page_count(options_.max_page_count);
+    }
     if (!store_->run(run_id)) {
         throw StoreError(database.string() + ": no run with id " + std::to_string(run_id) +
                          " to log samples into");
@@ -86,31 +98,30 @@ std::int64_t SampleWriter::samples_committed() const {
     return samples_committed_;
 }
 
-namespace {
-
-bool is_constraint_failure(const std::exception& error) {
-    return std::string_view(error.what()).find("constraint failed") != std::string_view::npos;
+RecoveryReport SampleWriter::recovery() const {
+    std::lock_guard lock(mutex_);
+    return recovery_;
 }
 
-}  // namespace
-
-bool SampleWriter::commit(Queue& batch) {
+SampleWriter::CommitResult SampleWriter::commit(Queue& batch) {
+    CommitResult result;
     try {
         store_->append(run_id_, batch.samples, batch.measurements, batch.events);
-        return true;
+        result.samples_committed = static_cast<std::int64_t>(batch.samples.size());
+        batch = Queue{};
+        return result;
     } catch (const std::exception& error) {
-        {
-            std::lock_guard lock(mutex_);
-            error_ = error.what();
-        }
+        result.ok = false;
+        result.error = error.what();
         if (!is_constraint_failure(error)) {
-            return false;  // disk full, file gone, locked: the whole batch waits for the next try
+            return result;  // disk full, file gone, locked: the whole batch waits for the next try
         }
     }
     // A row the database refuses for good (a sequence logged twice) must not hold back the rows around it:
     // commit one by one, drop only what is refused, and say so.
     Queue kept;
     std::string refused;
+    std::string other_failure;
     auto one_by_one = [&](auto& items, auto&& append_one, auto& kept_items) {
         for (auto& item : items) {
             try {
@@ -119,17 +130,17 @@ bool SampleWriter::commit(Queue& batch) {
                 if (is_constraint_failure(error)) {
                     refused = error.what();
                 } else {
+                    other_failure = error.what();
                     kept_items.push_back(std::move(item));
                 }
             }
         }
     };
-    std::int64_t committed = 0;
     one_by_one(
         batch.samples,
         [&](const LoggedSample& sample) {
             store_->append(run_id_, std::span(&sample, 1));
-            ++committed;
+            ++result.samples_committed;
         },
         kept.samples);
     one_by_one(
@@ -138,16 +149,79 @@ bool SampleWriter::commit(Queue& batch) {
     one_by_one(
         batch.events, [&](const RunEvent& event) { store_->append(run_id_, {}, {}, std::span(&event, 1)); },
         kept.events);
-    std::lock_guard lock(mutex_);
-    samples_committed_ += committed;
-    error_ = "refused by the database and dropped: " + refused;
-    // What was committed one by one is no longer part of the batch; what failed for another reason stays.
+    // What failed for another reason than a refusal is what the caller must keep; say that first.
+    result.error = other_failure.empty()
+                       ? "refused by the database and dropped: " + refused
+                       : other_failure + " (and refused by the database and dropped: " + refused + ")";
     batch = std::move(kept);
-    return false;
+    return result;
+}
+
+std::string SampleWriter::keep_message(const std::string& failure) {
+    if (first_failure_.empty()) {
+        first_failure_ = failure;
+    }
+    if (!recovery_file_ && recovery_unavailable_.empty()) {
+        std::string why_not;
+        if (auto created = detail::RecoveryFile::create(database_, run_id_, 0, why_not)) {
+            recovery_file_ = std::make_unique<detail::RecoveryFile>(std::move(*created));
+        } else {
+            recovery_unavailable_ = why_not;
+        }
+    }
+    const std::string where = recovery_file_ ? "saved to " + recovery_file_->path().string()
+                                             : "lost, because no recovery file could be made either (" +
+                                                   recovery_unavailable_ + ")";
+    return failure + "; the run log is kept in memory and retried, and " + where +
+           " if the database stays unwritable";
+}
+
+void SampleWriter::save_to_recovery(Queue& batch) {
+    saving_to_recovery_ = true;
+    const std::string lines = detail::recovery_lines(batch.samples, batch.measurements, batch.events);
+    std::size_t next_place = 0;
+    bool saved = false;
+    while (!saved) {
+        if (!recovery_file_) {
+            std::string why_not;
+            auto created = detail::RecoveryFile::create(database_, run_id_, next_place, why_not);
+            if (!created) {
+                recovery_unavailable_ = why_not;
+                break;
+            }
+            recovery_file_ = std::make_unique<detail::RecoveryFile>(std::move(*created));
+        }
+        saved = recovery_file_->append(lines);
+        if (!saved) {
+            // That place is full too: what it holds stays there, the rest goes to the next place.
+            next_place = recovery_file_->place() + 1;
+            if (!recovery_file_holds_rows_) {
+                recovery_file_->remove();
+            }
+            recovery_file_.reset();
+            recovery_file_holds_rows_ = false;
+        }
+    }
+    std::lock_guard lock(mutex_);
+    if (saved) {
+        if (!recovery_file_holds_rows_) {
+            recovery_.files.push_back(recovery_file_->path());
+            recovery_file_holds_rows_ = true;
+        }
+        recovery_.samples += static_cast<std::int64_t>(batch.samples.size());
+        recovery_.measurements += static_cast<std::int64_t>(batch.measurements.size());
+        recovery_.events += static_cast<std::int64_t>(batch.events.size());
+        error_ = first_failure_ + "; the run log from then on is saved to " + recovery_file_->path().string();
+    } else {
+        recovery_.rows_lost += static_cast<std::int64_t>(batch.rows());
+        error_ = first_failure_ + "; " + std::to_string(recovery_.rows_lost) +
+                 " rows of the run log could not be saved anywhere (" + recovery_unavailable_ + ")";
+    }
+    batch = Queue{};
 }
 
 void SampleWriter::run() {
-    Queue batch;
+    Queue batch;  // what the database has not taken yet, oldest first
     for (;;) {
         std::uint64_t requests_seen = 0;
         bool stopping = false;
@@ -157,40 +231,66 @@ void SampleWriter::run() {
                            [&] { return stopping_ || flush_requests_ > flushes_done_; });
             requests_seen = flush_requests_;
             stopping = stopping_;
-            // A batch that failed before goes first, so the rows stay in order.
             append_all(batch.samples, queue_.samples);
             append_all(batch.measurements, queue_.measurements);
             append_all(batch.events, queue_.events);
         }
-        bool ok = true;
-        std::int64_t committed = 0;
+        CommitResult result;
+        std::optional<std::string> message;
         if (!batch.empty()) {
-            ok = commit(batch);
-            if (ok) {
-                committed = static_cast<std::int64_t>(batch.samples.size());
-                batch = Queue{};
+            if (saving_to_recovery_) {
+                save_to_recovery(batch);
+                result.ok = false;
+            } else {
+                result = commit(batch);
+                message = result.error;
+                if (!result.ok && !batch.empty()) {
+                    message = keep_message(*result.error);
+                    if (batch.rows() > options_.max_kept_rows) {
+                        save_to_recovery(batch);
+                        message.reset();  // save_to_recovery said where
+                    }
+                }
             }
         }
         {
             std::lock_guard lock(mutex_);
-            samples_committed_ += committed;
-            if (ok && committed > 0) {
+            samples_committed_ += result.samples_committed;
+            if (message) {
+                error_ = message;
+            } else if (result.ok && result.samples_committed > 0 && !saving_to_recovery_) {
                 error_.reset();
             }
-            last_flush_ok_ = ok;
+            last_flush_ok_ = result.ok;
             flushes_done_ = requests_seen;
         }
         flushed_.notify_all();
         if (stopping) {
-            // On close: one more try for a batch that failed; what still fails is reported, not hidden.
-            if (!ok && !batch.empty() && commit(batch)) {
-                std::lock_guard lock(mutex_);
-                samples_committed_ += static_cast<std::int64_t>(batch.samples.size());
-                error_.reset();
-                last_flush_ok_ = true;
-            }
+            finish(batch);
             return;
         }
+    }
+}
+
+void SampleWriter::finish(Queue& batch) {
+    // One more try for what the database refused; what it still refuses goes to the recovery file.
+    if (!batch.empty() && !saving_to_recovery_) {
+        const CommitResult result = commit(batch);
+        std::lock_guard lock(mutex_);
+        samples_committed_ += result.samples_committed;
+        if (result.ok) {
+            error_.reset();
+            last_flush_ok_ = true;
+        } else if (batch.empty()) {
+            error_ = result.error;  // only refusals: dropped, and said so
+        }
+    }
+    if (!batch.empty()) {
+        save_to_recovery(batch);
+    }
+    if (recovery_file_ && !recovery_file_holds_rows_) {
+        recovery_file_->remove();  // made at a failure the database recovered from: nothing in it
+        recovery_file_.reset();
     }
 }
 

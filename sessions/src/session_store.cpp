@@ -152,9 +152,11 @@ std::string code_taken_message(sqlite3* db, const std::string& code) {
     return "patient code '" + code + "' already exists";
 }
 
-/// Pages up to which the open check reads the whole file (64 MiB, about 290 000 samples): a full quick_check
-/// costs about 12 us of CPU per page (measured on a 1M-sample file of 54 766 pages: 0.65 s of CPU), so a
-/// larger file is checked table by table without its samples, and the samples wait for talus-cli db check.
+/// Pages up to which the open check reads the whole file (64 MiB, about 360 000 samples): a full quick_check
+/// costs about 18 us of CPU per page (a log of 1M samples written by the SampleWriter, 45 058 pages: 0.83 s
+/// of CPU, 2.0 s wall on the loaded 2-core VM; 250 000 samples: 0.2 s CPU, 0.5 s wall), so a larger file is
+/// checked table by table without its samples (14 ms for the 1M-sample file), and the samples wait for
+/// talus-cli db check.
 constexpr std::int64_t kFullOpenCheckPages = 16384;
 
 /// A check pragma's findings, one per line, without "ok" and the "*** in database main ***" heading; an error
@@ -328,6 +330,11 @@ void SessionStore::migrate(int version) {
         detail::execute(db_, "PRAGMA user_version = " + std::to_string(next + 1));
         transaction.commit();
     }
+}
+
+void SessionStore::set_max_page_count(std::int64_t pages) {
+    Statement limit(db_, "PRAGMA max_page_count = " + std::to_string(pages));
+    limit.step();
 }
 
 int SessionStore::schema_version() const {
@@ -561,9 +568,13 @@ RunRecord SessionStore::begin_run(const NewRun& run) {
     return *this->run(sqlite3_last_insert_rowid(db_));
 }
 
-void SessionStore::finish_run(std::int64_t run_id, RunOutcome outcome) {
+void SessionStore::finish_run(std::int64_t run_id, RunOutcome outcome,
+                              const std::optional<std::string>& ended_at) {
+    if (ended_at) {
+        detail::check_stored_text("the run's end time", *ended_at, detail::TextKind::kLine, 64);
+    }
     Statement update(db_, "UPDATE runs SET ended_at = ?2, outcome = ?3 WHERE id = ?1");
-    update.bind(1, run_id).bind(2, utc_now_iso8601()).bind(3, outcome_name(outcome));
+    update.bind(1, run_id).bind(2, ended_at.value_or(utc_now_iso8601())).bind(3, outcome_name(outcome));
     update.run();
     if (sqlite3_changes(db_) == 0) {
         throw StoreError("no run with id " + std::to_string(run_id));

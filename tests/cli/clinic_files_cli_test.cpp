@@ -18,6 +18,7 @@
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/run_recorder.hpp"
 #include "talus/sessions/session_store.hpp"
 #include "talus/sessions/trajectory.hpp"
 
@@ -270,6 +271,59 @@ TEST(ClinicFilesCli, DbCheckBadInputAndFilesThatAreNotDatabases) {
     expect_exit(checked, 1, {"not an SQLite database"});
     EXPECT_FALSE(json::parse(checked.out)["intact"].get<bool>());
     EXPECT_EQ(bytes_of(junk), std::string(8192, 'j'));
+}
+
+std::int64_t page_count(const std::string& db) {
+    sqlite3* connection = nullptr;
+    sqlite3_open(db.c_str(), &connection);
+    sqlite3_stmt* statement = nullptr;
+    sqlite3_prepare_v2(connection, "PRAGMA page_count", -1, &statement, nullptr);
+    sqlite3_step(statement);
+    const std::int64_t pages = sqlite3_column_int64(statement, 0);
+    sqlite3_finalize(statement);
+    sqlite3_close(connection);
+    return pages;
+}
+
+TEST(ClinicFilesCli, DbRecoverImportsWhatAFullDatabaseCouldNotTakeOnce) {
+    const std::string db = fresh_path("recover.sqlite");
+    database_with_samples(db, 10);
+    sessions::RecordedRun recorded;
+    {
+        sessions::SessionStore store(db);
+        const sessions::RunRecord first = store.runs().front();
+        sessions::SampleWriterOptions full;
+        full.max_page_count = page_count(db) + 1;
+        sessions::RunRecorder recorder(
+            store, {first.patient_id, std::nullopt, first.plan_json, first.profile_json, "sim"}, full);
+        const kinematics::DeviceProfile profile =
+            kinematics::load_device_profile(kResources + "/devices/default.json");
+        const sessions::Trajectory trajectory =
+            sessions::expand_plan(sessions::parse_plan(kPlan), kinematics::make_mechanism(profile));
+        for (int i = 0; i < 300; ++i) {
+            sessions::LoggedSample sample;
+            sample.sequence = i;
+            sample.commanded = trajectory.samples[static_cast<std::size_t>(i)];
+            recorder.writer().push(sample);
+        }
+        recorded = recorder.finish(sessions::RunOutcome::kStopped);
+    }
+    ASSERT_EQ(recorded.recovery_files.size(), 1u) << recorded.log_problem.value_or("");
+    const std::string file = recorded.recovery_files[0].string();
+    const CliResult imported = run_cli({"db", "recover", file, "--db", db});
+    ASSERT_EQ(imported.exit_status, 0) << imported.err;
+    const json out = json::parse(imported.out);
+    EXPECT_EQ(out["run_id"], recorded.run_id);
+    EXPECT_EQ(out["samples"], 300);
+    const CliResult listed = run_cli({"runs", "list", "--db", db});
+    ASSERT_EQ(listed.exit_status, 0) << listed.err;
+    EXPECT_EQ(json::parse(listed.out)[0]["samples"], 300);
+    expect_exit(run_cli({"db", "recover", file, "--db", db}), 2,
+                {file, "nothing was imported", "imported before"});
+    expect_exit(run_cli({"db", "recover", "--db", db}), 2, {"which recovery file"});
+    expect_exit(run_cli({"db", "recover", write_temp_file("not-recovery.jsonl", "{}\n"), "--db", db}), 2,
+                {"not a talus run recovery file"});
+    std::filesystem::remove(file);
 }
 
 }  // namespace

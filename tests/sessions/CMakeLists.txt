@@ -13,6 +13,7 @@ add_executable(talus_sessions_tests
   store_files_test.cpp
   patient_text_test.cpp
   database_check_test.cpp
+  full_disk_test.cpp
 )
 target_include_directories(talus_sessions_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../../sessions/src)
 target_compile_definitions(talus_sessions_tests PRIVATE TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")

@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "store_fixtures.hpp"
+#include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/run_log_space.hpp"
 #include "talus/sessions/run_recorder.hpp"
+#include "talus/sessions/run_recovery.hpp"
 #include "talus/sessions/session_store.hpp"
+#include "talus/sessions/trajectory.hpp"
 #include "test_profiles.hpp"
 
 namespace talus::sessions {
@@ -79,6 +83,49 @@ TEST(RunRecorder, ARefusedRowIsALogProblemAndTheRestIsKept) {
     EXPECT_NE(recorded.log_problem->find("UNIQUE"), std::string::npos) << *recorded.log_problem;
     EXPECT_EQ(recorded.samples_kept, 2);
     EXPECT_EQ(fixture.store.run(recorder.run().id)->outcome, RunOutcome::kStopped);
+}
+
+TEST(RunRecorder, AFullDatabaseMidRunSavesTheRestAndNamesTheFileInTheResult) {
+    const auto file = testing::temp_path("recorder-full.sqlite");
+    auto fixture = testing::store_with_run(file);
+    SampleWriterOptions options;
+    options.max_page_count = testing::page_count(file) + 1;  // the run's own row still fits
+    RunRecorder recorder(fixture.store, another_run(fixture), options);
+    for (const LoggedSample& sample : testing::logged_samples(475)) {
+        recorder.writer().push(sample);
+    }
+    const RecordedRun recorded = recorder.finish(RunOutcome::kStopped);
+    EXPECT_EQ(recorded.samples_kept, 0);
+    EXPECT_EQ(recorded.samples_recovered, 475);
+    ASSERT_EQ(recorded.recovery_files.size(), 1u);
+    ASSERT_TRUE(recorded.log_problem);
+    const std::string& problem = *recorded.log_problem;
+    EXPECT_NE(problem.find("full"), std::string::npos) << problem;
+    EXPECT_NE(problem.find("475 samples"), std::string::npos) << problem;
+    EXPECT_NE(problem.find(recorded.recovery_files[0].string()), std::string::npos) << problem;
+    EXPECT_NE(problem.find("talus-cli db recover " + recorded.recovery_files[0].string() + " --db " +
+                           file.string()),
+              std::string::npos)
+        << problem;
+    EXPECT_EQ(fixture.store.run(recorded.run_id)->outcome, RunOutcome::kStopped);
+    EXPECT_EQ(import_run_recovery(fixture.store, recorded.recovery_files[0]).samples, 475);
+    EXPECT_EQ(fixture.store.sample_count(recorded.run_id), 475);
+}
+
+TEST(RunRecorder, TheSpaceALogNeedsIsComparedWithTheDisk) {
+    const auto file = testing::temp_path("space.sqlite");
+    auto fixture = testing::store_with_run(file);
+    const SessionPlan plan = parse_plan(fixture.run.plan_json);
+    const std::int64_t samples = samples_to_log(plan);
+    EXPECT_GE(samples, static_cast<std::int64_t>(plan_duration_s(plan) * plan.rate_hz));
+    EXPECT_EQ(log_bytes_needed(1000), static_cast<std::int64_t>(1000 * kLogBytesPerSample * kLogSpaceMargin) +
+                                          kLogSpaceAllowanceBytes);
+    const LogSpace space = log_space_for(file, samples);
+    EXPECT_GT(space.free_bytes, 0);
+    EXPECT_EQ(space.needed_bytes, log_bytes_needed(samples));
+    // No disk holds an exabyte of samples.
+    EXPECT_FALSE(log_space_for(file, std::int64_t{1} << 52).enough());
+    EXPECT_THROW(log_space_for("/nonexistent-dir/x/talus.sqlite", 10), StoreError);
 }
 
 TEST(RunRecorder, ARunForAPatientWhoDoesNotExistIsRefused) {

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <thread>
 
 #include <signal.h>
@@ -11,7 +12,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <sys/stat.h>
+
 #include "store_fixtures.hpp"
+#include "talus/sessions/run_recovery.hpp"
 #include "talus/sessions/sample_writer.hpp"
 #include "test_profiles.hpp"
 
@@ -70,6 +74,157 @@ TEST(SampleWriter, AFailedCommitIsReportedNotHidden) {
     EXPECT_TRUE(writer.flush());
     EXPECT_FALSE(writer.error());
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 2);
+}
+
+/// A second run in the fixture's database with `count` samples: deleting them frees pages for a writer
+/// whose file may not grow.
+std::int64_t run_with_samples(testing::StoreWithRun& fixture, std::size_t count) {
+    const RunRecord other = fixture.store.begin_run(
+        {fixture.patient.id, std::nullopt, fixture.run.plan_json, fixture.run.profile_json, "sim"});
+    fixture.store.append(other.id, testing::logged_samples(count));
+    return other.id;
+}
+
+SampleWriterOptions full_at(const std::filesystem::path& file, std::size_t max_kept_rows = 360000) {
+    SampleWriterOptions options;
+    options.flush_interval = std::chrono::milliseconds(10);
+    options.max_kept_rows = max_kept_rows;
+    options.max_page_count = testing::page_count(file);
+    return options;
+}
+
+TEST(SampleWriter, AFullDatabaseKeepsTheRowsRetriesThemAndNamesWhereTheyWouldGo) {
+    const auto file = testing::temp_path("full.sqlite");
+    auto fixture = testing::store_with_run(file);
+    const std::int64_t other = run_with_samples(fixture, 3000);
+    SampleWriter writer(file, fixture.run.id, full_at(file));
+    for (const LoggedSample& sample : testing::logged_samples(500)) {
+        writer.push(sample);
+    }
+    writer.push(RunEvent{0.5, EventKind::kNote, "kept"});
+    EXPECT_FALSE(writer.flush());
+    ASSERT_TRUE(writer.error());
+    EXPECT_NE(writer.error()->find("full"), std::string::npos) << *writer.error();
+    EXPECT_NE(writer.error()->find("kept in memory and retried"), std::string::npos) << *writer.error();
+    const auto named = testing::recovery_files_named_in(*writer.error());
+    ASSERT_EQ(named.size(), 1u) << *writer.error();
+    EXPECT_EQ(named[0].parent_path(), file.parent_path()) << "beside the database first";
+    EXPECT_TRUE(std::filesystem::exists(named[0]));
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
+    // Space comes back (another run's samples deleted): the kept rows go in at the next try, in order.
+    testing::execute_sql(file, "DELETE FROM samples WHERE run_id = " + std::to_string(other));
+    EXPECT_TRUE(writer.flush());
+    EXPECT_FALSE(writer.error());
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 500);
+    EXPECT_EQ(fixture.store.events(fixture.run.id).size(), 1u);
+    writer.close();
+    EXPECT_TRUE(writer.recovery().empty());
+    EXPECT_FALSE(std::filesystem::exists(named[0])) << "a recovery file nothing went to is removed";
+}
+
+TEST(SampleWriter, WhatTheDatabaseStillRefusesAtCloseIsSavedAndReadsBackExactly) {
+    const auto file = testing::temp_path("full-at-close.sqlite");
+    auto fixture = testing::store_with_run(file);
+    SampleWriter writer(file, fixture.run.id, full_at(file));
+    const auto samples = testing::logged_samples(475, true);
+    for (const LoggedSample& sample : samples) {
+        writer.push(sample);
+    }
+    for (std::int64_t sequence = 0; sequence < 475; sequence += 2) {
+        writer.push(Measurement{sequence, Eigen::Vector3d(0.25, 0.26, 0.27),
+                                Eigen::Vector3d(0.01, 0.02, 0.03), DeviceReport{1.25, "moving", 4}});
+    }
+    writer.push(RunEvent{4.75, EventKind::kStop, "the run log cannot be written"});
+    writer.close();
+    const RecoveryReport recovery = writer.recovery();
+    ASSERT_EQ(recovery.files.size(), 1u);
+    EXPECT_EQ(recovery.samples, 475);
+    EXPECT_EQ(recovery.measurements, 238);
+    EXPECT_EQ(recovery.events, 1);
+    EXPECT_EQ(recovery.rows_lost, 0);
+    ASSERT_TRUE(writer.error());
+    EXPECT_NE(writer.error()->find(recovery.files[0].string()), std::string::npos) << *writer.error();
+    struct stat status {};
+    ASSERT_EQ(::stat(recovery.files[0].c_str(), &status), 0);
+    EXPECT_EQ(status.st_mode & 07777, 0600u) << "the recovery file holds health data too";
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
+
+    // Read back into the run (the main connection has no size limit): every column as it was pushed.
+    const RecoveredRows recovered = import_run_recovery(fixture.store, recovery.files[0]);
+    EXPECT_EQ(recovered.run_id, fixture.run.id);
+    EXPECT_EQ(recovered.samples, 475);
+    EXPECT_EQ(recovered.measurements, 238);
+    EXPECT_EQ(recovered.events, 1);
+    const std::vector<LoggedSample> read = fixture.store.samples(fixture.run.id);
+    ASSERT_EQ(read.size(), samples.size());
+    for (std::size_t i = 0; i < read.size(); ++i) {
+        EXPECT_EQ(read[i].commanded.t_s, samples[i].commanded.t_s);
+        EXPECT_EQ(read[i].commanded.angles_rad, samples[i].commanded.angles_rad);
+        EXPECT_EQ(read[i].commanded.angular_velocity_rad_s, samples[i].commanded.angular_velocity_rad_s);
+        EXPECT_EQ(read[i].commanded.lengths_m, samples[i].commanded.lengths_m);
+        EXPECT_EQ(read[i].commanded.leg_speeds_m_s, samples[i].commanded.leg_speeds_m_s);
+        EXPECT_EQ(read[i].commanded.phase, samples[i].commanded.phase);
+        if (i % 2 == 0) {
+            EXPECT_EQ(*read[i].measured_lengths_m, Eigen::Vector3d(0.25, 0.26, 0.27));
+            EXPECT_EQ(*read[i].device, (DeviceReport{1.25, "moving", 4}));
+        } else {
+            EXPECT_EQ(read[i].measured_lengths_m, samples[i].measured_lengths_m);
+            EXPECT_EQ(read[i].measured_angles_rad, samples[i].measured_angles_rad);
+            EXPECT_EQ(read[i].device, samples[i].device);
+        }
+    }
+    EXPECT_EQ(fixture.store.events(fixture.run.id)[0].event.message, "the run log cannot be written");
+    // Twice is refused, whole.
+    EXPECT_THROW(import_run_recovery(fixture.store, recovery.files[0]), StoreError);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 475);
+}
+
+TEST(SampleWriter, MoreRowsThanItMayKeepGoToTheRecoveryFileAtOnceAndSoDoesEverythingAfter) {
+    const auto file = testing::temp_path("full-spill.sqlite");
+    auto fixture = testing::store_with_run(file);
+    const std::int64_t other = run_with_samples(fixture, 3000);
+    SampleWriter writer(file, fixture.run.id, full_at(file, 100));
+    const auto samples = testing::logged_samples(520);
+    for (std::size_t i = 0; i < 500; ++i) {
+        writer.push(samples[i]);
+    }
+    EXPECT_FALSE(writer.flush());
+    EXPECT_EQ(writer.recovery().samples, 500);
+    ASSERT_TRUE(writer.error());
+    EXPECT_NE(writer.error()->find("from then on is saved to"), std::string::npos) << *writer.error();
+    // Space comes back, but feedback must stay with its samples: the rest goes to the file too.
+    testing::execute_sql(file, "DELETE FROM samples WHERE run_id = " + std::to_string(other));
+    for (std::size_t i = 500; i < samples.size(); ++i) {
+        writer.push(samples[i]);
+    }
+    writer.push(Measurement{3, Eigen::Vector3d(0.2, 0.2, 0.2), std::nullopt, std::nullopt});
+    writer.close();
+    EXPECT_EQ(writer.recovery().samples, 520);
+    EXPECT_EQ(writer.recovery().measurements, 1);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
+    import_run_recovery(fixture.store, writer.recovery().files[0]);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 520);
+    EXPECT_EQ(*fixture.store.samples(fixture.run.id)[3].measured_lengths_m, Eigen::Vector3d(0.2, 0.2, 0.2));
+}
+
+TEST(SampleWriter, ARecoveryFileThatIsNotOneIsRefusedNamingTheLine) {
+    auto fixture = testing::store_with_run(testing::temp_path("bad-recovery.sqlite"));
+    const auto file = testing::temp_path("bad.recovery.jsonl");
+    std::ofstream(file) << "{\"format\": \"talus-run-recovery\", \"version\": 1, \"run_id\": "
+                        << fixture.run.id << "}\n{\"sample\": {\"sequence\": \"zero\"}}\n";
+    try {
+        import_run_recovery(fixture.store, file);
+        ADD_FAILURE() << "imported";
+    } catch (const StoreError& error) {
+        EXPECT_NE(std::string(error.what()).find(file.string() + " line 2: 'sequence' is not a whole number"),
+                  std::string::npos)
+            << error.what();
+    }
+    std::ofstream(file) << "{\"format\": \"talus-run-recovery\", \"version\": 1, \"run_id\": 999}\n";
+    EXPECT_THROW(import_run_recovery(fixture.store, file), StoreError);
+    std::ofstream(file) << "not json\n";
+    EXPECT_THROW(import_run_recovery(fixture.store, file), StoreError);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
 }
 
 TEST(SampleWriter, RefusesARunThatDoesNotExist) {

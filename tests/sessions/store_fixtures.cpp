@@ -1,5 +1,6 @@
 #include "store_fixtures.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -109,6 +110,42 @@ std::int64_t corrupt_a_page_of(const std::filesystem::path& file, const std::str
     stream.seekp((page - 1) * page_size);
     stream.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
     return page;
+}
+
+std::int64_t page_count(const std::filesystem::path& file) {
+    sqlite3* db = nullptr;
+    sqlite3_open(file.c_str(), &db);
+    sqlite3_stmt* statement = nullptr;
+    sqlite3_prepare_v2(db, "PRAGMA page_count", -1, &statement, nullptr);
+    sqlite3_step(statement);
+    const std::int64_t pages = sqlite3_column_int64(statement, 0);
+    sqlite3_finalize(statement);
+    sqlite3_close(db);
+    return pages;
+}
+
+std::vector<std::filesystem::path> recovery_files_named_in(const std::string& message) {
+    const std::string suffix = ".recovery.jsonl";
+    std::vector<std::filesystem::path> files;
+    for (std::size_t end = message.find(suffix); end != std::string::npos;
+         end = message.find(suffix, end + suffix.size())) {
+        const std::size_t start = message.rfind(' ', end);
+        const std::size_t from = start == std::string::npos ? 0 : start + 1;
+        const std::filesystem::path file = message.substr(from, end + suffix.size() - from);
+        if (std::find(files.begin(), files.end(), file) == files.end()) {
+            files.push_back(file);
+        }
+    }
+    return files;
+}
+
+std::int64_t samples_in_recovery_file(const std::filesystem::path& file) {
+    std::ifstream stream(file);
+    std::int64_t samples = 0;
+    for (std::string line; std::getline(stream, line);) {
+        samples += line.rfind("{\"sample\":", 0) == 0 ? 1 : 0;
+    }
+    return samples;
 }
 
 void database_at_version(const std::filesystem::path& file, int version) {

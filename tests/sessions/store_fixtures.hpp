@@ -27,6 +27,13 @@ std::int64_t corrupt_a_page_of(const std::filesystem::path& file, const std::str
 /// A file at schema version `version`, made by migrations 1..version as the talus of that version did.
 void database_at_version(const std::filesystem::path& file, int version);
 
+/// PRAGMA page_count of the file: a writer limited to it cannot grow the file at all.
+std::int64_t page_count(const std::filesystem::path& file);
+/// Every ".recovery.jsonl" path a message names.
+std::vector<std::filesystem::path> recovery_files_named_in(const std::string& message);
+/// The "sample" lines of a recovery file.
+std::int64_t samples_in_recovery_file(const std::filesystem::path& file);
+
 /// count samples of a short dorsiflexion trajectory, every other one with measured lengths and a device
 /// report (and angles when with_measured_angles).
 std::vector<sessions::LoggedSample> logged_samples(std::size_t count, bool with_measured_angles = false);

@@ -5,12 +5,19 @@
 // crash or a SIGKILL loses at most the last flush_interval (+ one commit) of samples and never corrupts
 // the file (SQLite's WAL journal).
 //
-// When a commit fails (disk full, file removed) nothing is dropped: the batch stays queued, is retried at
-// the next interval, and error() says what went wrong so the streamer can stop the run. A row the database
-// refuses for good (a sequence pushed twice) is dropped alone, the rest of its batch committed, and
-// error() says so.
+// When a commit fails (disk full, file removed, locked) nothing is dropped: the rows are kept in memory and
+// retried at every interval, and error() says what went wrong, and where the rows go if the database stays
+// unwritable, so that the streamer can stop the run. That place, a recovery file (run_recovery_file.hpp:
+// beside the database, else $XDG_RUNTIME_DIR, $TMPDIR or /tmp), is created at the first failure. The rows
+// go there when more than max_kept_rows are waiting, or when close() finds the database still refusing;
+// from then on everything goes there, so that feedback stays with its samples. recovery() says what went
+// where; a recovery file nobody needed in the end is removed. import_run_recovery reads one back.
+//
+// A row the database refuses for good (a sequence pushed twice) is dropped alone, the rest of its batch
+// committed, and error() says so.
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -26,9 +33,28 @@
 namespace talus::sessions {
 
 class SessionStore;
+namespace detail {
+class RecoveryFile;
+}
 
 struct SampleWriterOptions {
     std::chrono::milliseconds flush_interval{50};
+    /// Rows (samples, measurements and events) kept in memory while the database refuses them; beyond this
+    /// many they go to the recovery file. An hour at 100 Hz, about 90 MB.
+    std::size_t max_kept_rows = 360000;
+    /// PRAGMA max_page_count for the writer's connection, 0 for none (SessionStore::set_max_page_count).
+    std::int64_t max_page_count = 0;
+};
+
+/// What the writer saved outside the database because the database would not take it.
+struct RecoveryReport {
+    std::vector<std::filesystem::path> files;  // usually one; another when the first place filled up too
+    std::int64_t samples = 0;
+    std::int64_t measurements = 0;
+    std::int64_t events = 0;
+    /// Rows neither in the database nor in a file: every place refused them. Zero unless every disk is full.
+    std::int64_t rows_lost = 0;
+    bool empty() const { return samples == 0 && measurements == 0 && events == 0 && rows_lost == 0; }
 };
 
 class SampleWriter {
@@ -47,13 +73,17 @@ class SampleWriter {
 
     /// Blocks until everything pushed so far is committed (or a commit failed); false when it failed.
     bool flush();
-    /// Flushes and stops the thread; pushes after close() are ignored. Idempotent.
+    /// Flushes and stops the thread (what the database still refuses goes to the recovery file); pushes
+    /// after close() are ignored. Idempotent.
     void close();
 
-    /// The last commit failure, cleared by the next successful commit.
+    /// The last commit failure, cleared by the next successful commit; once rows went to a recovery file it
+    /// stays, naming the file.
     std::optional<std::string> error() const;
     std::int64_t samples_committed() const;
     std::int64_t run_id() const { return run_id_; }
+    /// What went to recovery files so far (all of it once close() returned).
+    RecoveryReport recovery() const;
 
   private:
     struct Queue {
@@ -61,17 +91,30 @@ class SampleWriter {
         std::vector<Measurement> measurements;
         std::vector<RunEvent> events;
         bool empty() const { return samples.empty() && measurements.empty() && events.empty(); }
+        std::size_t rows() const { return samples.size() + measurements.size() + events.size(); }
+    };
+    struct CommitResult {
+        bool ok = true;
+        std::int64_t samples_committed = 0;
+        std::optional<std::string> error;
     };
     void run();
-    bool commit(Queue& batch);
+    CommitResult commit(Queue& batch);
+    /// After a failed commit whose rows are kept: the error to show, naming where they would go (the
+    /// recovery file is made now, so that the streamer's reason for stopping can name it).
+    std::string keep_message(const std::string& failure);
+    /// Writes the batch to a recovery file (another place when one fills up) and empties it.
+    void save_to_recovery(Queue& batch);
+    /// On close: the last try, then the recovery file for what is left.
+    void finish(Queue& batch);
 
+    std::filesystem::path database_;
     std::int64_t run_id_;
     SampleWriterOptions options_;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::condition_variable flushed_;
     Queue queue_;
-    Queue retry_;  // a batch whose commit failed, owned by the thread
     bool stopping_ = false;
     bool closed_ = false;
     std::uint64_t flush_requests_ = 0;
@@ -79,7 +122,14 @@ class SampleWriter {
     bool last_flush_ok_ = true;
     std::optional<std::string> error_;
     std::int64_t samples_committed_ = 0;
-    std::unique_ptr<SessionStore> store_;  // used by the thread only
+    RecoveryReport recovery_;
+    // Used by the thread only:
+    std::unique_ptr<SessionStore> store_;
+    std::unique_ptr<detail::RecoveryFile> recovery_file_;
+    bool recovery_file_holds_rows_ = false;
+    bool saving_to_recovery_ = false;
+    std::string first_failure_;
+    std::string recovery_unavailable_;
     std::thread thread_;
 };
 

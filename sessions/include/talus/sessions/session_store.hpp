@@ -87,6 +87,10 @@ class SessionStore {
     int schema_version() const;
     /// "ok", or what PRAGMA integrity_check reports.
     std::string integrity_check() const;
+    /// A ceiling on the file's size, in pages, for this connection (PRAGMA max_page_count): a write past it
+    /// fails with SQLITE_FULL exactly as on a full disk. For a writer that must stay within a quota, and for
+    /// tests of what a full disk does.
+    void set_max_page_count(std::int64_t pages);
 
     // Patients (text rules in patient.hpp). The code is unique regardless of case: adding it twice is a
     // StoreError naming the code. Looked up by code: the exact code first, else the same code in any case.
@@ -110,7 +114,9 @@ class SessionStore {
 
     // Runs.
     RunRecord begin_run(const NewRun& run);
-    void finish_run(std::int64_t run_id, RunOutcome outcome);
+    /// ended_at defaults to now (a recovery file brings the time the run really ended).
+    void finish_run(std::int64_t run_id, RunOutcome outcome,
+                    const std::optional<std::string>& ended_at = std::nullopt);
     std::vector<RunRecord> runs(std::optional<std::int64_t> patient_id = std::nullopt) const;  // newest first
     std::optional<RunRecord> run(std::int64_t run_id) const;
 

@@ -1,0 +1,201 @@
+#include "run_recovery_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+
+#include <nlohmann/json.hpp>
+
+#include "talus/sessions/session_store.hpp"
+
+namespace talus::sessions::detail {
+namespace {
+
+using nlohmann::json;
+
+json vector_json(const Eigen::Vector3d& vector) {
+    return json::array({vector[0], vector[1], vector[2]});
+}
+
+json device_json(const DeviceReport& report) {
+    return {{"time_s", report.device_time_s}, {"state", report.state}, {"fault_bits", report.fault_bits}};
+}
+
+json sample_json(const LoggedSample& sample) {
+    const TrajectorySample& c = sample.commanded;
+    json out{{"sequence", sample.sequence},
+             {"t_s", c.t_s},
+             {"exercise", c.exercise_index},
+             {"repetition", c.repetition},
+             {"phase", static_cast<int>(c.phase)},
+             {"angles_rad", vector_json(c.angles_rad)},
+             {"angular_velocity_rad_s", vector_json(c.angular_velocity_rad_s)},
+             {"lengths_m", vector_json(c.lengths_m)},
+             {"leg_speeds_m_s", vector_json(c.leg_speeds_m_s)}};
+    if (sample.measured_lengths_m) {
+        out["measured_lengths_m"] = vector_json(*sample.measured_lengths_m);
+    }
+    if (sample.measured_angles_rad) {
+        out["measured_angles_rad"] = vector_json(*sample.measured_angles_rad);
+    }
+    if (sample.device) {
+        out["device"] = device_json(*sample.device);
+    }
+    return out;
+}
+
+json measurement_json(const Measurement& measurement) {
+    json out{{"sequence", measurement.sequence}, {"lengths_m", vector_json(measurement.lengths_m)}};
+    if (measurement.angles_rad) {
+        out["angles_rad"] = vector_json(*measurement.angles_rad);
+    }
+    if (measurement.device) {
+        out["device"] = device_json(*measurement.device);
+    }
+    return out;
+}
+
+/// One line; what a device said that is not UTF-8 is written with U+FFFD rather than lost.
+std::string line(const json& value) {
+    return value.dump(-1, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+std::string file_stamp() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y%m%dT%H%M%SZ", &utc);
+    return text;
+}
+
+bool write_all(int fd, const std::string& text) {
+    std::size_t written = 0;
+    while (written < text.size()) {
+        const ssize_t now = ::write(fd, text.data() + written, text.size() - written);
+        if (now < 0 && errno == EINTR) {
+            continue;
+        }
+        if (now <= 0) {
+            return false;
+        }
+        written += static_cast<std::size_t>(now);
+    }
+    return ::fsync(fd) == 0;
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> recovery_directories(const std::filesystem::path& database) {
+    std::vector<std::filesystem::path> places;
+    auto add = [&](const std::filesystem::path& place) {
+        if (place.empty()) {
+            return;
+        }
+        std::error_code ignored;
+        const std::filesystem::path absolute = std::filesystem::absolute(place, ignored);
+        for (const std::filesystem::path& known : places) {
+            if (known == absolute) {
+                return;
+            }
+        }
+        places.push_back(absolute);
+    };
+    add(database.has_parent_path() ? database.parent_path() : std::filesystem::path("."));
+    for (const char* variable : {"XDG_RUNTIME_DIR", "TMPDIR"}) {
+        if (const char* value = std::getenv(variable); value != nullptr && *value != '\0') {
+            add(value);
+        }
+    }
+    add("/tmp");
+    return places;
+}
+
+std::optional<RecoveryFile> RecoveryFile::create(const std::filesystem::path& database, std::int64_t run_id,
+                                                 std::size_t skip, std::string& why_not) {
+    const std::vector<std::filesystem::path> places = recovery_directories(database);
+    const std::string name = database.filename().string() + ".run-" + std::to_string(run_id) + "-" +
+                             file_stamp() + ".recovery.jsonl";
+    std::error_code ignored;
+    const std::string header =
+        line({{"format", kRecoveryFormat},
+              {"version", 1},
+              {"database", std::filesystem::absolute(database, ignored).string()},
+              {"run_id", run_id},
+              {"created_at", utc_now_iso8601()},
+              {"note",
+               "what the database could not take; import with: talus-cli db recover THIS-FILE --db "
+               "DATABASE"}});
+    why_not.clear();
+    for (std::size_t place = skip; place < places.size(); ++place) {
+        const std::filesystem::path path = places[place] / name;
+        const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+        if (fd < 0) {
+            why_not += (why_not.empty() ? "" : "; ") + path.string() + ": " + std::strerror(errno);
+            continue;
+        }
+        ::fchmod(fd, 0600);
+        const bool written = write_all(fd, header);
+        const int error = errno;
+        ::close(fd);
+        if (written) {
+            return RecoveryFile(path, place);
+        }
+        ::unlink(path.c_str());
+        why_not += (why_not.empty() ? "" : "; ") + path.string() + ": " + std::strerror(error);
+    }
+    return std::nullopt;
+}
+
+bool RecoveryFile::append(const std::string& lines) {
+    return append_to_recovery_file(path_, lines);
+}
+
+bool append_to_recovery_file(const std::filesystem::path& file, const std::string& lines) {
+    const int fd = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) {
+        return false;
+    }
+    struct stat before {};
+    ::fstat(fd, &before);
+    const bool written = write_all(fd, lines);
+    if (!written) {
+        // A line cut short would make the file unreadable past it: take back what this write added.
+        [[maybe_unused]] const int cut = ::ftruncate(fd, before.st_size);
+    }
+    ::close(fd);
+    return written;
+}
+
+void RecoveryFile::remove() const {
+    ::unlink(path_.c_str());
+}
+
+std::string recovery_lines(std::span<const LoggedSample> samples, std::span<const Measurement> measurements,
+                           std::span<const RunEvent> events) {
+    std::string out;
+    for (const LoggedSample& sample : samples) {
+        out += line({{"sample", sample_json(sample)}});
+    }
+    for (const Measurement& measurement : measurements) {
+        out += line({{"measurement", measurement_json(measurement)}});
+    }
+    for (const RunEvent& event : events) {
+        out += line({{"event",
+                      {{"t_s", event.t_s},
+                       {"kind", std::string(event_kind_name(event.kind))},
+                       {"message", event.message}}}});
+    }
+    return out;
+}
+
+std::string recovery_outcome_line(RunOutcome outcome, const std::string& ended_at) {
+    return line({{"outcome", std::string(outcome_name(outcome))}, {"ended_at", ended_at}});
+}
+
+}  // namespace talus::sessions::detail

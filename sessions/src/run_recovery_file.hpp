@@ -1,0 +1,60 @@
+#pragma once
+// Internal: where a run's log goes when the database will not take it (disk full, file gone), so that
+// nothing the platform did goes unrecorded. One JSON object per line, fsynced after every write:
+//
+//   {"format": "talus-run-recovery", "version": 1, "database": "/.../talus.sqlite", "run_id": 7, ...}
+//   {"sample": {"sequence": 0, "t_s": 0, ...}}        every column of a LoggedSample
+//   {"measurement": {"sequence": 0, ...}}             feedback that arrived after its sample was kept
+//   {"event": {"t_s": 1.5, "kind": "pause", "message": "..."}}
+//   {"outcome": "stopped", "ended_at": "..."}         when the run could not be closed in the database
+//
+// The file is created owner-only (0600) in the first place that takes it: beside the database, then
+// $XDG_RUNTIME_DIR, $TMPDIR, /tmp (a full disk usually fills the database's own directory first).
+// import_run_recovery (run_recovery.hpp) reads it back into the database.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "talus/sessions/logged_sample.hpp"
+#include "talus/sessions/run_event.hpp"
+#include "talus/sessions/run_record.hpp"
+
+namespace talus::sessions::detail {
+
+inline constexpr std::string_view kRecoveryFormat = "talus-run-recovery";
+
+/// Where recovery files may go, in order of preference.
+std::vector<std::filesystem::path> recovery_directories(const std::filesystem::path& database);
+
+class RecoveryFile {
+  public:
+    /// The first directory of recovery_directories (after `skip` of them) where a new file takes its header
+    /// line, or nothing; `why_not` then says what each place answered.
+    static std::optional<RecoveryFile> create(const std::filesystem::path& database, std::int64_t run_id,
+                                              std::size_t skip, std::string& why_not);
+
+    const std::filesystem::path& path() const { return path_; }
+    /// Which of recovery_directories it is in.
+    std::size_t place() const { return place_; }
+    /// Appends and fsyncs; false (and nothing half-said: the file is cut back) when the disk refuses.
+    bool append(const std::string& lines);
+    /// Deletes the file (when everything reached the database after all).
+    void remove() const;
+
+  private:
+    RecoveryFile(std::filesystem::path path, std::size_t place) : path_(std::move(path)), place_(place) {}
+    std::filesystem::path path_;
+    std::size_t place_ = 0;
+};
+
+/// Appends to a recovery file made before (RecoveryFile::append's rules); false when it cannot.
+bool append_to_recovery_file(const std::filesystem::path& file, const std::string& lines);
+
+std::string recovery_lines(std::span<const LoggedSample> samples, std::span<const Measurement> measurements,
+                           std::span<const RunEvent> events);
+std::string recovery_outcome_line(RunOutcome outcome, const std::string& ended_at);
+
+}  // namespace talus::sessions::detail
