@@ -9,9 +9,18 @@ add_library(talus_sessions STATIC
   src/trajectory_segments.cpp
   src/trajectory.cpp
   src/plan_validation.cpp
+  src/utf8_text.cpp
+  src/case_folding.cpp
+  src/stored_text.cpp
+  src/private_files.cpp
   src/statement.cpp
+  src/schema.cpp
   src/session_store.cpp
+  src/database_check.cpp
+  src/run_recovery_file.cpp
   src/sample_writer.cpp
+  src/run_recovery.cpp
+  src/run_log_space.cpp
   src/run_recorder.cpp
   src/replay.cpp
   src/patient_progress.cpp
