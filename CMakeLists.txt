@@ -13,6 +13,7 @@ endif()
 option(TALUS_BUILD_UI "Build the Qt6 console (needs Qt6 Widgets, Charts, VTK)" ON)
 option(TALUS_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TALUS_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TALUS_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; scripts/talus fuzz uses build-fuzz/)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
@@ -21,6 +22,13 @@ if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(TALUS_BUILD_FUZZERS)
+  # Every library a harness links is instrumented for coverage and checked by ASan and UBSan; assertions
+  # (the code's and libstdc++'s bounds checks) stay on, since an assertion that fires is a finding.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -UNDEBUG -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -48,6 +56,9 @@ if(TALUS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(TALUS_BUILD_TESTS OR TALUS_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(TALUS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
