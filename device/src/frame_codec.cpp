@@ -10,6 +10,11 @@ namespace talus::device::protocol {
 
 namespace {
 
+/// What a text field can carry: no field or frame delimiter and no control character (PROTOCOL.md).
+bool allowed_in_text(char c) {
+    return c != ',' && c != '*' && c != '$' && static_cast<unsigned char>(c) >= 0x20 && c != 0x7F;
+}
+
 template <class... Ts>
 struct Overloaded : Ts... {
     using Ts::operator()...;
@@ -89,7 +94,19 @@ class FieldReader {
     Micrometres lengths(const char* name) {
         return {integer<std::int64_t>(name), integer<std::int64_t>(name), integer<std::int64_t>(name)};
     }
-    std::string_view text(const char* name) { return next(name); }
+    /// A text the encoder could not have sent is refused, not passed on: it would not survive re-encoding.
+    std::string_view text(const char* name) {
+        const std::string_view text = next(name);
+        for (const char c : text) {
+            if (!failed() && !allowed_in_text(c)) {
+                char code[8];
+                std::snprintf(code, sizeof code, "0x%02X",
+                              static_cast<unsigned>(static_cast<unsigned char>(c)));
+                fail(std::string(name) + " contains " + code + ", which a text field cannot carry");
+            }
+        }
+        return text;
+    }
     /// Call last: extra fields are an error too, since they mean the two sides disagree on the format.
     bool finish() {
         if (!failed() && index_ != fields_.size()) {
@@ -181,7 +198,7 @@ DecodeResult failure(DecodeError error, std::string message) {
 std::string sanitize_text(std::string_view text) {
     std::string clean;
     for (const char c : text) {
-        if (c != ',' && c != '*' && c != '$' && static_cast<unsigned char>(c) >= 0x20 && c != 0x7F) {
+        if (allowed_in_text(c)) {
             clean.push_back(c);
         }
     }
