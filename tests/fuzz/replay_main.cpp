@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include <signal.h>
 #include <unistd.h>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
@@ -22,16 +23,32 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A signal handler can reach only static storage, so the file being replayed is kept here for it.
+// A signal handler can reach only static storage, so the file being replayed is kept here for it, and so is
+// the stack it runs on: a stack overflow (deep JSON nesting) leaves no room on the thread's own.
 char replaying[4096];
+char handler_stack[64 * 1024];
 
+/// SA_RESETHAND has put the default action back: re-raising ends the process with the signal's own status.
 void name_the_input(int signal_number) {
     constexpr char kPrefix[] = "fuzz replay: crashed on ";
     [[maybe_unused]] auto written = ::write(STDERR_FILENO, kPrefix, sizeof kPrefix - 1);
     written = ::write(STDERR_FILENO, replaying, std::strlen(replaying));
     written = ::write(STDERR_FILENO, "\n", 1);
-    std::signal(signal_number, SIG_DFL);
     std::raise(signal_number);
+}
+
+void name_the_input_on_crash() {
+    stack_t alternate{};
+    alternate.ss_sp = handler_stack;
+    alternate.ss_size = sizeof handler_stack;
+    sigaltstack(&alternate, nullptr);
+    struct sigaction action {};
+    action.sa_handler = name_the_input;
+    action.sa_flags = SA_ONSTACK | SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    for (const int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) {
+        sigaction(signal_number, &action, nullptr);
+    }
 }
 
 std::vector<fs::path> inputs_of(const fs::path& path) {
@@ -60,9 +77,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: %s CORPUS_DIR_OR_FILE...\n", argv[0]);
         return 2;
     }
-    for (const int signal_number : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) {
-        std::signal(signal_number, name_the_input);
-    }
+    name_the_input_on_crash();
     std::size_t replayed = 0;
     for (int i = 1; i < argc; ++i) {
         const fs::path path(argv[i]);
