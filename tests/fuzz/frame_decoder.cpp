@@ -58,22 +58,23 @@ void check_round_trip(std::string_view line) {
     const DecodeResult decoded = decode(line);
     if (!decoded.frame) {
         talus::fuzz::require(decoded.error != DecodeError::kNone && !decoded.message.empty(), kHarness,
-                             "no frame and no error for " + quoted(line));
+                             [&] { return "no frame and no error for " + quoted(line); });
         return;
     }
     talus::fuzz::require(decoded.error == DecodeError::kNone, kHarness,
-                         "a frame and an error for " + quoted(line) + ": " + decoded.message);
+                         [&] { return "a frame and an error for " + quoted(line) + ": " + decoded.message; });
     const std::string encoded = encode(*decoded.frame);
     talus::fuzz::require(
         !encoded.empty() && encoded.back() == '\n' && encoded.find('\n') == encoded.size() - 1, kHarness,
-        "encode wrote " + quoted(encoded) + ", not one line, for " + quoted(line));
+        [&] { return "encode wrote " + quoted(encoded) + ", not one line, for " + quoted(line); });
     const DecodeResult again = decode(std::string_view(encoded).substr(0, encoded.size() - 1));
-    talus::fuzz::require(
-        again.frame.has_value(), kHarness,
-        quoted(line) + " decodes, but its encoding " + quoted(encoded) + " does not: " + again.message);
-    talus::fuzz::require(describe(*decoded.frame) == describe(*again.frame), kHarness,
-                         quoted(line) + " decodes to " + describe(*decoded.frame) + " but its encoding " +
-                             quoted(encoded) + " to " + describe(*again.frame));
+    talus::fuzz::require(again.frame.has_value(), kHarness, [&] {
+        return quoted(line) + " decodes, but its encoding " + quoted(encoded) + " does not: " + again.message;
+    });
+    talus::fuzz::require(describe(*decoded.frame) == describe(*again.frame), kHarness, [&] {
+        return quoted(line) + " decodes to " + describe(*decoded.frame) + " but its encoding " +
+               quoted(encoded) + " to " + describe(*again.frame);
+    });
 }
 
 std::string with_valid_checksum(std::string_view payload) {

@@ -14,9 +14,11 @@ namespace talus::fuzz {
     std::abort();
 }
 
-inline void require(bool condition, std::string_view harness, const std::string& what) {
+/// what() makes the message only when the check fails: the checks run millions of times, the messages once.
+template <class What>
+void require(bool condition, std::string_view harness, What&& what) {
     if (!condition) {
-        fail(harness, what);
+        fail(harness, std::string(what()));
     }
 }
 

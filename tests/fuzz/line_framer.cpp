@@ -58,34 +58,43 @@ class Cuts {
     std::uint64_t state_;
 };
 
+/// What the framer must give for the stream, and for the stream and one "\n" more.
+struct Expected {
+    Framing after_stream;
+    Framing after_newline;
+};
+
 /// Feeds the stream in chunks of the lengths chunk_length() gives, then one "\n" more.
 template <class ChunkLength>
-void check_framing(std::string_view stream, std::size_t max_line_bytes, const char* how,
-                   ChunkLength chunk_length) {
+void check_framing(std::string_view stream, std::size_t max_line_bytes, const Expected& expected_framings,
+                   const char* how, ChunkLength chunk_length) {
     LineFramer framer(max_line_bytes);
     Framing got;
     auto take = [&](std::string_view chunk) {
         for (std::string& line : framer.feed(chunk)) {
-            talus::fuzz::require(line.size() <= max_line_bytes, kHarness,
-                                 std::string(how) + ": a line of " + std::to_string(line.size()) +
-                                     " bytes, the bound is " + std::to_string(max_line_bytes));
+            talus::fuzz::require(line.size() <= max_line_bytes, kHarness, [&] {
+                return std::string(how) + ": a line of " + std::to_string(line.size()) +
+                       " bytes, the bound is " + std::to_string(max_line_bytes);
+            });
             got.lines.push_back(std::move(line));
         }
         got.oversized_lines = framer.oversized_lines();
     };
-    auto compare = [&](std::string_view read, const char* when) {
-        const Framing expected = expected_framing(read, max_line_bytes);
-        talus::fuzz::require(got.oversized_lines == expected.oversized_lines, kHarness,
-                             std::string(how) + ", " + when + ": " + std::to_string(got.oversized_lines) +
-                                 " oversized lines, expected " + std::to_string(expected.oversized_lines));
-        talus::fuzz::require(got.lines.size() == expected.lines.size(), kHarness,
-                             std::string(how) + ", " + when + ": " + std::to_string(got.lines.size()) +
-                                 " lines, expected " + std::to_string(expected.lines.size()));
+    auto compare = [&](const Framing& expected, const char* when) {
+        talus::fuzz::require(got.oversized_lines == expected.oversized_lines, kHarness, [&] {
+            return std::string(how) + ", " + when + ": " + std::to_string(got.oversized_lines) +
+                   " oversized lines, expected " + std::to_string(expected.oversized_lines);
+        });
+        talus::fuzz::require(got.lines.size() == expected.lines.size(), kHarness, [&] {
+            return std::string(how) + ", " + when + ": " + std::to_string(got.lines.size()) +
+                   " lines, expected " + std::to_string(expected.lines.size());
+        });
         for (std::size_t i = 0; i < got.lines.size(); ++i) {
-            talus::fuzz::require(got.lines[i] == expected.lines[i], kHarness,
-                                 std::string(how) + ", " + when + ": line " + std::to_string(i) + " is " +
-                                     talus::fuzz::quoted(got.lines[i]) + ", expected " +
-                                     talus::fuzz::quoted(expected.lines[i]));
+            talus::fuzz::require(got.lines[i] == expected.lines[i], kHarness, [&] {
+                return std::string(how) + ", " + when + ": line " + std::to_string(i) + " is " +
+                       talus::fuzz::quoted(got.lines[i]) + ", expected " +
+                       talus::fuzz::quoted(expected.lines[i]);
+            });
         }
     };
     for (std::size_t at = 0; at < stream.size();) {
@@ -93,9 +102,9 @@ void check_framing(std::string_view stream, std::size_t max_line_bytes, const ch
         take(stream.substr(at, length));
         at += length;
     }
-    compare(stream, "after the stream");
+    compare(expected_framings.after_stream, "after the stream");
     take("\n");
-    compare(std::string(stream) + "\n", "after one more newline");
+    compare(expected_framings.after_newline, "after one more newline");
 }
 
 }  // namespace
@@ -109,11 +118,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint64_t seed = data[1] | (data[2] << 8) | (data[3] << 16) | (std::uint64_t{data[4]} << 24);
     const std::string_view stream(reinterpret_cast<const char*>(data) + kHeaderBytes, size - kHeaderBytes);
 
-    check_framing(stream, max_line_bytes, "in one chunk", [&] { return stream.size(); });
-    check_framing(stream, max_line_bytes, "byte by byte", [] { return std::size_t{1}; });
+    const Expected expected{expected_framing(stream, max_line_bytes),
+                            expected_framing(std::string(stream) + "\n", max_line_bytes)};
+
+    check_framing(stream, max_line_bytes, expected, "in one chunk", [&] { return stream.size(); });
+    check_framing(stream, max_line_bytes, expected, "byte by byte", [] { return std::size_t{1}; });
     Cuts cuts(seed);
     // Empty chunks too, and chunks longer than a line, so a cut can fall anywhere.
-    check_framing(stream, max_line_bytes, "in random chunks",
+    check_framing(stream, max_line_bytes, expected, "in random chunks",
                   [&] { return cuts.next(2 * max_line_bytes + 3); });
     return 0;
 }

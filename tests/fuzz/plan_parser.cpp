@@ -95,8 +95,9 @@ std::optional<SessionPlan> parse_or_refuse(std::string_view text) {
         return parse_plan(text);
     } catch (const PlanError& error) {
 #ifdef TALUS_FUZZ_CHECK_MESSAGES
-        talus::fuzz::require(!talus::fuzz::has_raw_library_text(error.what()), kHarness,
-                             std::string("the PlanError shows library text: ") + error.what());
+        talus::fuzz::require(!talus::fuzz::has_raw_library_text(error.what()), kHarness, [&] {
+            return std::string("the PlanError shows library text: ") + error.what();
+        });
 #endif
         return std::nullopt;
     }
@@ -119,8 +120,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                         error.what() + "\n" + written);
     }
     const std::string difference = PlanDifference().between(*plan, reread);
-    talus::fuzz::require(difference.empty(), kHarness, "the round trip changed the plan: " + difference);
+    talus::fuzz::require(difference.empty(), kHarness,
+                         [&] { return "the round trip changed the plan: " + difference; });
     talus::fuzz::require(plan_to_json(reread) == written, kHarness,
-                         "plan_to_json wrote the re-read plan differently:\n" + written);
+                         [&] { return "plan_to_json wrote the re-read plan differently:\n" + written; });
     return 0;
 }

@@ -69,8 +69,9 @@ std::optional<DeviceProfile> parse_or_refuse(std::string_view text) {
         return parse_device_profile(text);
     } catch (const ProfileError& error) {
 #ifdef TALUS_FUZZ_CHECK_MESSAGES
-        talus::fuzz::require(!talus::fuzz::has_raw_library_text(error.what()), kHarness,
-                             std::string("the ProfileError shows library text: ") + error.what());
+        talus::fuzz::require(!talus::fuzz::has_raw_library_text(error.what()), kHarness, [&] {
+            return std::string("the ProfileError shows library text: ") + error.what();
+        });
 #endif
         return std::nullopt;
     }
@@ -94,8 +95,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                               error.what() + "\n" + written);
     }
     const std::string difference = ProfileDifference().between(*profile, reread);
-    talus::fuzz::require(difference.empty(), kHarness, "the round trip changed the profile: " + difference);
-    talus::fuzz::require(device_profile_to_json(reread) == written, kHarness,
-                         "device_profile_to_json wrote the re-read profile differently:\n" + written);
+    talus::fuzz::require(difference.empty(), kHarness,
+                         [&] { return "the round trip changed the profile: " + difference; });
+    talus::fuzz::require(device_profile_to_json(reread) == written, kHarness, [&] {
+        return "device_profile_to_json wrote the re-read profile differently:\n" + written;
+    });
     return 0;
 }
