@@ -2,6 +2,7 @@
 add_library(talus_kinematics STATIC
   src/device_profile.cpp
   src/device_profile_json.cpp
+  src/json_reader.cpp
   src/mechanism.cpp
   src/rotation.cpp
   src/leg_vectors.cpp

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <fstream>
+#include <new>
 #include <set>
 #include <sstream>
+#include <system_error>
 
-#include <nlohmann/json.hpp>
+#include "talus/kinematics/json_reader.hpp"
 
 namespace talus::kinematics {
 namespace {
@@ -27,16 +29,52 @@ const std::set<std::string> kKnownFields{"name",
                                          "notes"};
 const std::array<const char*, 3> kRomFields{"abduction_deg", "dorsiflexion_deg", "eversion_deg"};
 
+/// A profile is a page of numbers: far smaller bounds than a plan's.
+constexpr JsonLimits kProfileJsonLimits{64, 1024 * 1024, 10'000};
+
+/// Where a number must lie; `open_min` excludes the minimum itself (a length of zero is no length).
+struct NumberRange {
+    double min;
+    double max;
+    bool open_min;
+    const char* unit;
+    bool contains(double value) const {
+        return std::isfinite(value) && (open_min ? value > min : value >= min) && value <= max;
+    }
+    std::string text() const {
+        std::ostringstream out;
+        out << (open_min ? "(" : "[") << min << ", " << max << "] " << unit;
+        return out.str();
+    }
+};
+
+constexpr NumberRange kRadius_m{0.0, kMaxProfileLength_m, true, "m"};
+constexpr NumberRange kLength_m{0.0, kMaxProfileLength_m, true, "m"};
+constexpr NumberRange kSpeed_m_s{0.0, kMaxActuatorSpeed_m_s, true, "m/s"};
+constexpr NumberRange kForce_n{0.0, kMaxActuatorForce_n, true, "N"};
+constexpr NumberRange kJointLimit_deg{0.0, 180.0, true, "degrees"};
+constexpr NumberRange kRomAngle_deg{-kMaxProfileAngle_deg, kMaxProfileAngle_deg, false, "degrees"};
+
+std::string format_number(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+void require_in(double value, const NumberRange& range, const std::string& field) {
+    if (!range.contains(value)) {
+        throw ProfileError(
+            field, "field '" + field + "' must be in " + range.text() + ", got " + format_number(value));
+    }
+}
+
 double finite_number(const json& object, const std::string& field) {
     const json& value = object.at(field);
     if (!value.is_number()) {
-        throw ProfileError(field, "field '" + field + "' must be a number, got " + value.dump());
+        throw ProfileError(field,
+                           "field '" + field + "' must be a number, got " + describe_json_value(value));
     }
-    const double number = value.get<double>();
-    if (!std::isfinite(number)) {
-        throw ProfileError(field, "field '" + field + "' must be finite");
-    }
-    return number;
+    return value.get<double>();
 }
 
 double required_number(const json& object, const std::string& field) {
@@ -60,18 +98,15 @@ AngleRange parse_range(const json& rom, const std::string& field) {
     }
     const json& pair = rom.at(field);
     if (!pair.is_array() || pair.size() != 2 || !pair[0].is_number() || !pair[1].is_number()) {
-        throw ProfileError(path, "field '" + path + "' must be [min_deg, max_deg], got " + pair.dump());
+        throw ProfileError(
+            path, "field '" + path + "' must be [min_deg, max_deg], got " + describe_json_value(pair));
     }
-    const AngleRange range{pair[0].get<double>(), pair[1].get<double>()};
-    if (!std::isfinite(range.min_deg) || !std::isfinite(range.max_deg) || range.min_deg > range.max_deg) {
-        throw ProfileError(path, "field '" + path + "' must be two finite numbers with min <= max");
-    }
-    return range;
+    return AngleRange{pair[0].get<double>(), pair[1].get<double>()};
 }
 
 RangeOfMotion parse_rom(const json& rom) {
     if (!rom.is_object()) {
-        throw ProfileError("rom", "field 'rom' must be an object");
+        throw ProfileError("rom", "field 'rom' must be an object, got " + describe_json_value(rom));
     }
     for (const auto& [key, value] : rom.items()) {
         if (std::find(kRomFields.begin(), kRomFields.end(), key) == kRomFields.end()) {
@@ -84,25 +119,24 @@ RangeOfMotion parse_rom(const json& rom) {
             parse_range(rom, "eversion_deg")};
 }
 
-void require_positive(double value, const std::string& field) {
-    if (!std::isfinite(value) || value <= 0.0) {
-        std::ostringstream message;
-        message << "field '" << field << "' must be a positive finite number, got " << value;
-        throw ProfileError(field, message.str());
-    }
-}
-
-void require_angle_limit(const std::optional<double>& value_deg, const std::string& field) {
-    if (value_deg && (!(*value_deg > 0.0) || *value_deg > 180.0)) {
-        std::ostringstream message;
-        message << "field '" << field << "' must be in (0, 180] degrees, got " << *value_deg;
-        throw ProfileError(field, message.str());
+void require_rom(const RangeOfMotion& rom) {
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::string path = std::string("rom.") + kRomFields[axis];
+        const AngleRange& range = rom.axis(axis);
+        require_in(range.min_deg, kRomAngle_deg, path + "[0]");
+        require_in(range.max_deg, kRomAngle_deg, path + "[1]");
+        if (range.min_deg > range.max_deg) {
+            throw ProfileError(path, "field '" + path + "' must have min <= max, got [" +
+                                         format_number(range.min_deg) + ", " + format_number(range.max_deg) +
+                                         "]");
+        }
     }
 }
 
 DeviceProfile profile_from_json(const json& document) {
     if (!document.is_object()) {
-        throw ProfileError("", "a device profile must be a JSON object");
+        throw ProfileError("",
+                           "a device profile must be a JSON object, got " + describe_json_value(document));
     }
     for (const auto& [key, value] : document.items()) {
         if (!kKnownFields.contains(key)) {
@@ -116,6 +150,10 @@ DeviceProfile profile_from_json(const json& document) {
     if (!document.at("name").is_string() || document.at("name").get<std::string>().empty()) {
         throw ProfileError("name", "field 'name' must be a non-empty string");
     }
+    if (document.contains("notes") && !document.at("notes").is_string()) {
+        throw ProfileError(
+            "notes", "field 'notes' must be a string, got " + describe_json_value(document.at("notes")));
+    }
     profile.name = document.at("name").get<std::string>();
     profile.base_radius_m = required_number(document, "base_radius_m");
     profile.platform_radius_m = required_number(document, "platform_radius_m");
@@ -125,23 +163,32 @@ DeviceProfile profile_from_json(const json& document) {
     profile.platform_joint_offset_deg = optional_number(document, "platform_joint_offset_deg").value_or(0.0);
     profile.max_actuator_speed_m_s = optional_number(document, "max_actuator_speed_m_s");
     profile.max_actuator_force_n = optional_number(document, "max_actuator_force_n");
-    profile.universal_joint_max_deg = optional_number(document, "universal_joint_max_deg");
-    profile.spherical_joint_max_deg = optional_number(document, "spherical_joint_max_deg");
+    profile.universal_joint_max_deg =
+        optional_number(document, "universal_joint_max_deg").value_or(kDefaultJointMaxDeg);
+    profile.spherical_joint_max_deg =
+        optional_number(document, "spherical_joint_max_deg").value_or(kDefaultJointMaxDeg);
     if (document.contains("rom")) {
         profile.rom = parse_rom(document.at("rom"));
     }
     validate_device_profile(profile);
+    // Last, so that a value out of range is named first: without a speed limit neither a plan nor a
+    // setpoint could be checked for speed, and no default speed is safe for every device.
+    if (!profile.max_actuator_speed_m_s) {
+        throw ProfileError("max_actuator_speed_m_s",
+                           "missing required field 'max_actuator_speed_m_s' (the actuators' speed limit in "
+                           "m/s, which every plan and every setpoint is checked against)");
+    }
     return profile;
 }
 
 }  // namespace
 
 void validate_device_profile(const DeviceProfile& profile) {
-    require_positive(profile.base_radius_m, "base_radius_m");
-    require_positive(profile.platform_radius_m, "platform_radius_m");
-    require_positive(profile.stroke_min_m, "stroke_min_m");
-    require_positive(profile.stroke_max_m, "stroke_max_m");
-    require_positive(profile.pivot_height_m, "pivot_height_m");
+    require_in(profile.base_radius_m, kRadius_m, "base_radius_m");
+    require_in(profile.platform_radius_m, kRadius_m, "platform_radius_m");
+    require_in(profile.stroke_min_m, kLength_m, "stroke_min_m");
+    require_in(profile.stroke_max_m, kLength_m, "stroke_max_m");
+    require_in(profile.pivot_height_m, kLength_m, "pivot_height_m");
     if (profile.stroke_min_m >= profile.stroke_max_m) {
         std::ostringstream message;
         message << "field 'stroke_min_m' (" << profile.stroke_min_m << ") must be below 'stroke_max_m' ("
@@ -152,39 +199,70 @@ void validate_device_profile(const DeviceProfile& profile) {
         std::abs(profile.platform_joint_offset_deg) >= 60.0) {
         // Beyond +-60 degrees the platform joints pass the neighbouring base joints: another layout.
         throw ProfileError("platform_joint_offset_deg",
-                           "field 'platform_joint_offset_deg' must be within (-60, 60)");
+                           "field 'platform_joint_offset_deg' must be within (-60, 60) degrees, got " +
+                               format_number(profile.platform_joint_offset_deg));
     }
     if (profile.max_actuator_speed_m_s) {
-        require_positive(*profile.max_actuator_speed_m_s, "max_actuator_speed_m_s");
+        require_in(*profile.max_actuator_speed_m_s, kSpeed_m_s, "max_actuator_speed_m_s");
     }
     if (profile.max_actuator_force_n) {
-        require_positive(*profile.max_actuator_force_n, "max_actuator_force_n");
+        require_in(*profile.max_actuator_force_n, kForce_n, "max_actuator_force_n");
     }
-    require_angle_limit(profile.universal_joint_max_deg, "universal_joint_max_deg");
-    require_angle_limit(profile.spherical_joint_max_deg, "spherical_joint_max_deg");
+    if (profile.universal_joint_max_deg) {
+        require_in(*profile.universal_joint_max_deg, kJointLimit_deg, "universal_joint_max_deg");
+    }
+    if (profile.spherical_joint_max_deg) {
+        require_in(*profile.spherical_joint_max_deg, kJointLimit_deg, "spherical_joint_max_deg");
+    }
+    if (profile.rom) {
+        require_rom(*profile.rom);
+    }
 }
 
 DeviceProfile parse_device_profile(std::string_view json_text) {
     json document;
     try {
-        document = json::parse(json_text);
-    } catch (const json::parse_error& error) {
-        throw ProfileError("", std::string("not valid JSON: ") + error.what());
+        document = parse_strict(json_text, kProfileJsonLimits);
+    } catch (const JsonReadError& error) {
+        if (error.path().empty()) {
+            throw ProfileError("", error.what());
+        }
+        throw ProfileError(error.path(), "field '" + error.path() + "' " + error.what());
     }
-    return profile_from_json(document);
+    try {
+        return profile_from_json(document);
+    } catch (const ProfileError&) {
+        throw;
+    } catch (const std::exception&) {
+        // Every access above is checked first; this is the boundary that keeps library words out anyway.
+        throw ProfileError("", "the device profile could not be read");
+    }
 }
 
 DeviceProfile load_device_profile(const std::filesystem::path& file) {
-    std::ifstream stream(file);
+    const auto named = [&](const std::string& message) {
+        return "device profile '" + file.string() + "': " + message;
+    };
+    std::error_code size_error;
+    const auto size = std::filesystem::file_size(file, size_error);
+    if (!size_error && size > kProfileJsonLimits.max_bytes) {
+        throw ProfileError(
+            "", named("is " + std::to_string(size) + " bytes long, more than the " +
+                      std::to_string(kProfileJsonLimits.max_bytes) + " bytes a device profile may have"));
+    }
+    std::ifstream stream(file, std::ios::binary);
     if (!stream) {
         throw ProfileError("", "cannot read device profile '" + file.string() + "'");
     }
     std::ostringstream text;
     text << stream.rdbuf();
+    if (stream.bad()) {
+        throw ProfileError("", "cannot read device profile '" + file.string() + "'");
+    }
     try {
         return parse_device_profile(text.str());
     } catch (const ProfileError& error) {
-        throw ProfileError(error.field(), "device profile '" + file.string() + "': " + error.what());
+        throw ProfileError(error.field(), named(error.what()));
     }
 }
 

@@ -2,6 +2,7 @@
 add_executable(talus_kinematics_tests
   random_mechanisms.cpp
   device_profile_json_test.cpp
+  json_reader_test.cpp
   inverse_kinematics_test.cpp
   jacobian_test.cpp
   forward_kinematics_test.cpp
@@ -10,5 +11,5 @@ add_executable(talus_kinematics_tests
   range_of_motion_check_test.cpp
 )
 target_compile_definitions(talus_kinematics_tests PRIVATE TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")
-target_link_libraries(talus_kinematics_tests PRIVATE talus_kinematics GTest::gtest_main)
+target_link_libraries(talus_kinematics_tests PRIVATE talus_kinematics nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(talus_kinematics_tests DISCOVERY_TIMEOUT 60)
