@@ -4,6 +4,7 @@ add_library(talus_sessions STATIC
   src/patient.cpp
   src/run_record.cpp
   src/run_event.cpp
+  src/plan_fields_check.cpp
   src/plan_json.cpp
   src/motion_timing.cpp
   src/trajectory_segments.cpp

@@ -1,29 +1,27 @@
 #include "talus/sessions/plan_json.hpp"
 
-#include <cmath>
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <initializer_list>
+#include <new>
 #include <sstream>
+#include <system_error>
 
-#include <nlohmann/json.hpp>
+#include "plan_fields_check.hpp"
+#include "talus/kinematics/json_reader.hpp"
+#include "talus/sessions/plan_limits.hpp"
+#include "trajectory_segments.hpp"
 
 namespace talus::sessions {
 namespace {
 
 using nlohmann::json;
 
-constexpr double kMaxAngleDeg = 90.0;  // beyond this no ankle and no Euler-angle convention make sense
-constexpr double kMaxRateHz = 2000.0;
-constexpr int kMaxRepetitions = 1000;
+constexpr kinematics::JsonLimits kPlanJsonLimits{64, kMaxPlanFileBytes, 1'000'000};
 
-std::string type_name(const json& value) {
-    return value.type_name();
-}
-
-std::string format_number(double value) {
-    std::ostringstream text;
-    text << value;
-    return text.str();
+std::string index_path(const std::string& path, std::size_t index) {
+    return path + "[" + std::to_string(index) + "]";
 }
 
 /// One JSON object being read: every member must be consumed, so that an unknown field is an error.
@@ -31,11 +29,11 @@ class ObjectReader {
   public:
     ObjectReader(const json& object, std::string path) : object_(object), path_(std::move(path)) {
         if (!object_.is_object()) {
-            throw PlanError(path_, "expected an object, got " + type_name(object_));
+            throw PlanError(path_, "expected an object, got " + kinematics::describe_json_value(object_));
         }
     }
 
-    std::string field_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+    std::string field_path(const std::string& key) const { return kinematics::json_member_path(path_, key); }
     bool has(const std::string& key) const { return object_.contains(key); }
 
     const json* find(const std::string& key) {
@@ -53,9 +51,10 @@ class ObjectReader {
             return std::nullopt;
         }
         if (!value->is_number()) {
-            throw PlanError(field_path(key), "expected a number, got " + type_name(*value));
+            throw PlanError(field_path(key),
+                            "expected a number, got " + kinematics::describe_json_value(*value));
         }
-        return value->get<double>();
+        return value->get<double>();  // finite: the reader refuses numbers beyond a double's range
     }
 
     double required_number(const std::string& key) {
@@ -66,20 +65,30 @@ class ObjectReader {
         return *value;
     }
 
-    std::optional<int> integer(const std::string& key) {
+    /// A whole number in [min, max]; checked before it is narrowed to an int.
+    std::optional<int> integer(const std::string& key, int min, int max) {
         const json* value = find(key);
         if (value == nullptr) {
             return std::nullopt;
         }
         if (!value->is_number_integer()) {
-            throw PlanError(field_path(key), "expected a whole number, got " +
-                                                 (value->is_number() ? value->dump() : type_name(*value)));
+            throw PlanError(field_path(key),
+                            "expected a whole number, got " + kinematics::describe_json_value(*value));
         }
-        const auto wide = value->get<long long>();
-        if (wide < -1000000 || wide > 1000000) {
-            throw PlanError(field_path(key), "out of range: " + value->dump());
+        bool in_range = false;
+        if (value->is_number_unsigned()) {
+            const auto whole = value->get<std::uint64_t>();
+            in_range = max >= 0 && whole <= static_cast<std::uint64_t>(max) &&
+                       (min <= 0 || whole >= static_cast<std::uint64_t>(min));
+        } else {
+            const auto whole = value->get<std::int64_t>();
+            in_range = whole >= min && whole <= max;
         }
-        return static_cast<int>(wide);
+        if (!in_range) {
+            throw PlanError(field_path(key), "must be " + std::to_string(min) + ".." + std::to_string(max) +
+                                                 ", got " + value->dump());
+        }
+        return static_cast<int>(value->get<std::int64_t>());
     }
 
     std::optional<std::string> string(const std::string& key) {
@@ -88,7 +97,8 @@ class ObjectReader {
             return std::nullopt;
         }
         if (!value->is_string()) {
-            throw PlanError(field_path(key), "expected a string, got " + type_name(*value));
+            throw PlanError(field_path(key),
+                            "expected a string, got " + kinematics::describe_json_value(*value));
         }
         return value->get<std::string>();
     }
@@ -108,9 +118,23 @@ class ObjectReader {
         }
         if (!value->is_array() || value->size() != 2 || !(*value)[0].is_number() ||
             !(*value)[1].is_number()) {
-            throw PlanError(field_path(key), "expected [from, to] in degrees, got " + value->dump());
+            throw PlanError(field_path(key),
+                            "expected [from, to] in degrees, got " + kinematics::describe_json_value(*value));
         }
         return DegreeRange{(*value)[0].get<double>(), (*value)[1].get<double>()};
+    }
+
+    /// An array of at most max_items items (checked before any is read).
+    const json& array(const json& value, const std::string& key, std::size_t max_items, const char* items) {
+        if (!value.is_array()) {
+            throw PlanError(field_path(key),
+                            "expected an array, got " + kinematics::describe_json_value(value));
+        }
+        if (value.size() > max_items) {
+            throw PlanError(field_path(key), "has " + std::to_string(value.size()) + " " + items +
+                                                 "; a plan has at most " + std::to_string(max_items));
+        }
+        return value;
     }
 
     /// Throws for the first member that no reader asked for.
@@ -177,13 +201,11 @@ Exercise read_exercise(const json& value, const std::string& path) {
             if (keyframes == nullptr) {
                 throw PlanError(reader.field_path("keyframes"), "missing");
             }
-            if (!keyframes->is_array()) {
-                throw PlanError(reader.field_path("keyframes"),
-                                "expected an array, got " + type_name(*keyframes));
-            }
+            reader.array(*keyframes, "keyframes", kMaxKeyframes, "keyframes in one exercise");
+            exercise.keyframes.reserve(keyframes->size());
             for (std::size_t i = 0; i < keyframes->size(); ++i) {
-                exercise.keyframes.push_back(read_keyframe(
-                    (*keyframes)[i], reader.field_path("keyframes") + "[" + std::to_string(i) + "]"));
+                exercise.keyframes.push_back(
+                    read_keyframe((*keyframes)[i], index_path(reader.field_path("keyframes"), i)));
             }
             break;
         }
@@ -196,7 +218,7 @@ Exercise read_exercise(const json& value, const std::string& path) {
     if (exercise.movement != Movement::kKeyframes) {
         exercise.speed_deg_s = reader.required_number("speed_deg_s");
     }
-    exercise.repetitions = reader.integer("repetitions").value_or(1);
+    exercise.repetitions = reader.integer("repetitions", 1, kMaxRepetitions).value_or(1);
     exercise.hold_s = reader.number("hold_s").value_or(0.0);
     exercise.rest_s = reader.number("rest_s").value_or(0.0);
     if (const auto profile = reader.string("profile")) {
@@ -219,77 +241,44 @@ void require(bool condition, const std::string& path, const std::string& message
     }
 }
 
-void check_angle(double value_deg, const std::string& path) {
-    require(std::isfinite(value_deg), path, "not a finite number");
-    require(std::abs(value_deg) <= kMaxAngleDeg, path,
-            format_number(value_deg) + " degrees is beyond +/-" + format_number(kMaxAngleDeg));
-}
-
-void check_range(const DegreeRange& range, const std::string& path) {
-    check_angle(range.from_deg, path + "[0]");
-    check_angle(range.to_deg, path + "[1]");
-    require(range.from_deg != range.to_deg, path, "the range is empty (from equals to)");
-}
-
-void check_keyframes(const std::vector<Keyframe>& keyframes, const std::string& path) {
-    require(keyframes.size() >= 2, path,
-            "needs at least two keyframes, got " + std::to_string(keyframes.size()));
-    for (std::size_t i = 0; i < keyframes.size(); ++i) {
-        const std::string item = path + "[" + std::to_string(i) + "]";
-        check_angle(keyframes[i].psi_deg, item + ".psi_deg");
-        check_angle(keyframes[i].theta_deg, item + ".theta_deg");
-        check_angle(keyframes[i].phi_deg, item + ".phi_deg");
-        require(std::isfinite(keyframes[i].time_s), item + ".time_s", "not a finite number");
-        if (i == 0) {
-            require(keyframes[i].time_s == 0.0, item + ".time_s",
-                    "the first keyframe is the start of the repetition and must be at 0, got " +
-                        format_number(keyframes[i].time_s));
-        } else {
-            require(
-                keyframes[i].time_s > keyframes[i - 1].time_s, item + ".time_s",
-                "must be later than the keyframe before (" + format_number(keyframes[i - 1].time_s) + " s)");
-        }
+SessionPlan read_plan(const json& document) {
+    ObjectReader reader(document, "");
+    const auto format = reader.string("format");
+    require(format.has_value(), "format", "missing (a plan file starts with \"format\": \"talus-plan\")");
+    require(*format == "talus-plan", "format",
+            "expected \"talus-plan\", got " + kinematics::describe_json_value(json(*format)));
+    const auto version = reader.integer("version", 0, 1000000);
+    require(version.has_value(), "version", "missing");
+    require(*version == kPlanFormatVersion, "version",
+            "this program reads version " + std::to_string(kPlanFormatVersion) + ", got " +
+                std::to_string(*version));
+    SessionPlan plan;
+    plan.name = reader.required_string("name");
+    plan.patient_code = reader.string("patient");
+    plan.rate_hz = reader.number("rate_hz").value_or(plan.rate_hz);
+    plan.transition_speed_deg_s =
+        reader.number("transition_speed_deg_s").value_or(plan.transition_speed_deg_s);
+    if (const json* warm_up = reader.find("warm_up")) {
+        ObjectReader warm_reader(*warm_up, "warm_up");
+        WarmUp parsed;
+        parsed.repetitions =
+            warm_reader.integer("repetitions", 1, kMaxRepetitions).value_or(parsed.repetitions);
+        parsed.range_fraction = warm_reader.number("range_fraction").value_or(parsed.range_fraction);
+        warm_reader.finish();
+        plan.warm_up = parsed;
     }
-}
-
-void check_exercise(const Exercise& exercise, const std::string& path) {
-    switch (exercise.movement) {
-        case Movement::kCircumduction:
-            check_range(exercise.dorsiflexion_range, path + ".dorsiflexion_deg");
-            check_range(exercise.eversion_range, path + ".eversion_deg");
-            break;
-        case Movement::kKeyframes:
-            check_keyframes(exercise.keyframes, path + ".keyframes");
-            break;
-        default:
-            check_angle(exercise.from_deg, path + ".from_deg");
-            check_angle(exercise.to_deg, path + ".to_deg");
-            require(exercise.from_deg != exercise.to_deg, path + ".to_deg",
-                    "equals from_deg: nothing would move");
-            break;
+    plan.source = reader.string("source").value_or("");
+    plan.notes = reader.string("notes").value_or("");
+    const json* exercises = reader.find("exercises");
+    require(exercises != nullptr, "exercises", "missing");
+    reader.array(*exercises, "exercises", kMaxExercises, "exercises");
+    plan.exercises.reserve(exercises->size());
+    for (std::size_t i = 0; i < exercises->size(); ++i) {
+        plan.exercises.push_back(read_exercise((*exercises)[i], index_path("exercises", i)));
     }
-    if (exercise.movement != Movement::kKeyframes) {
-        require(
-            std::isfinite(exercise.speed_deg_s) && exercise.speed_deg_s > 0.0, path + ".speed_deg_s",
-            "must be a positive number of degrees per second, got " + format_number(exercise.speed_deg_s));
-    }
-    require(
-        exercise.repetitions >= 1 && exercise.repetitions <= kMaxRepetitions, path + ".repetitions",
-        "must be 1.." + std::to_string(kMaxRepetitions) + ", got " + std::to_string(exercise.repetitions));
-    require(std::isfinite(exercise.hold_s) && exercise.hold_s >= 0.0, path + ".hold_s",
-            "must be zero or more seconds, got " + format_number(exercise.hold_s));
-    require(std::isfinite(exercise.rest_s) && exercise.rest_s >= 0.0, path + ".rest_s",
-            "must be zero or more seconds, got " + format_number(exercise.rest_s));
-    if (exercise.profile == MotionProfile::kTrapezoid) {
-        require(exercise.accel_deg_s2.has_value(), path + ".accel_deg_s2",
-                "missing (a trapezoid profile needs it)");
-        require(std::isfinite(*exercise.accel_deg_s2) && *exercise.accel_deg_s2 > 0.0, path + ".accel_deg_s2",
-                "must be a positive number of degrees per second squared, got " +
-                    format_number(*exercise.accel_deg_s2));
-    } else {
-        require(!exercise.accel_deg_s2.has_value(), path + ".accel_deg_s2",
-                "only a trapezoid profile uses an acceleration");
-    }
+    reader.finish();
+    check_plan(plan);
+    return plan;
 }
 
 json range_json(const DegreeRange& range) {
@@ -337,81 +326,53 @@ json exercise_json(const Exercise& exercise) {
 }  // namespace
 
 void check_plan(const SessionPlan& plan) {
-    require(!plan.name.empty(), "name", "must not be empty");
-    if (plan.patient_code) {
-        require(!plan.patient_code->empty(), "patient", "must not be empty (leave it out for a template)");
-    }
-    require(std::isfinite(plan.rate_hz) && plan.rate_hz >= 1.0 && plan.rate_hz <= kMaxRateHz, "rate_hz",
-            "must be 1.." + format_number(kMaxRateHz) + " Hz, got " + format_number(plan.rate_hz));
-    require(
-        std::isfinite(plan.transition_speed_deg_s) && plan.transition_speed_deg_s > 0.0,
-        "transition_speed_deg_s",
-        "must be a positive number of degrees per second, got " + format_number(plan.transition_speed_deg_s));
-    if (plan.warm_up) {
-        require(plan.warm_up->repetitions >= 1 && plan.warm_up->repetitions <= kMaxRepetitions,
-                "warm_up.repetitions", "must be 1.." + std::to_string(kMaxRepetitions));
-        require(std::isfinite(plan.warm_up->range_fraction) && plan.warm_up->range_fraction > 0.0 &&
-                    plan.warm_up->range_fraction <= 1.0,
-                "warm_up.range_fraction",
-                "must be in (0, 1], got " + format_number(plan.warm_up->range_fraction));
-    }
-    require(!plan.exercises.empty(), "exercises", "a plan needs at least one exercise");
-    for (std::size_t i = 0; i < plan.exercises.size(); ++i) {
-        check_exercise(plan.exercises[i], "exercises[" + std::to_string(i) + "]");
-    }
+    detail::check_plan_fields(plan);
+    // Its length (at most 4 hours) and a trapezoid's keyframe timing are only known once it is laid out.
+    detail::plan_segments(plan);
 }
 
 SessionPlan parse_plan(std::string_view json_text) {
     json document;
     try {
-        document = json::parse(json_text.begin(), json_text.end());
-    } catch (const json::parse_error& error) {
-        throw PlanError("", std::string("not valid JSON: ") + error.what());
+        document = kinematics::parse_strict(json_text, kPlanJsonLimits);
+    } catch (const kinematics::JsonReadError& error) {
+        throw PlanError(error.path(), error.what());
     }
-    ObjectReader reader(document, "");
-    const auto format = reader.string("format");
-    require(format.has_value(), "format", "missing (a plan file starts with \"format\": \"talus-plan\")");
-    require(*format == "talus-plan", "format", "expected \"talus-plan\", got \"" + *format + "\"");
-    const auto version = reader.integer("version");
-    require(version.has_value(), "version", "missing");
-    require(*version == kPlanFormatVersion, "version",
-            "this program reads version " + std::to_string(kPlanFormatVersion) + ", got " +
-                std::to_string(*version));
-    SessionPlan plan;
-    plan.name = reader.required_string("name");
-    plan.patient_code = reader.string("patient");
-    plan.rate_hz = reader.number("rate_hz").value_or(plan.rate_hz);
-    plan.transition_speed_deg_s =
-        reader.number("transition_speed_deg_s").value_or(plan.transition_speed_deg_s);
-    if (const json* warm_up = reader.find("warm_up")) {
-        ObjectReader warm_reader(*warm_up, "warm_up");
-        WarmUp parsed;
-        parsed.repetitions = warm_reader.integer("repetitions").value_or(parsed.repetitions);
-        parsed.range_fraction = warm_reader.number("range_fraction").value_or(parsed.range_fraction);
-        warm_reader.finish();
-        plan.warm_up = parsed;
+    try {
+        return read_plan(document);
+    } catch (const PlanError&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw PlanError("", "the plan is too large to hold in memory");
+    } catch (const std::exception&) {
+        // Every value is checked before it is used; this is the boundary that keeps library words out anyway.
+        throw PlanError("", "the plan could not be read");
     }
-    plan.source = reader.string("source").value_or("");
-    plan.notes = reader.string("notes").value_or("");
-    const json* exercises = reader.find("exercises");
-    require(exercises != nullptr, "exercises", "missing");
-    require(exercises->is_array(), "exercises", "expected an array, got " + type_name(*exercises));
-    for (std::size_t i = 0; i < exercises->size(); ++i) {
-        plan.exercises.push_back(read_exercise((*exercises)[i], "exercises[" + std::to_string(i) + "]"));
-    }
-    reader.finish();
-    check_plan(plan);
-    return plan;
 }
 
 SessionPlan load_plan(const std::filesystem::path& file) {
+    std::error_code size_error;
+    const auto size = std::filesystem::file_size(file, size_error);
+    if (!size_error && size > kMaxPlanFileBytes) {
+        throw PlanError("",
+                        "is " + std::to_string(size) + " bytes long, more than the " +
+                            std::to_string(kMaxPlanFileBytes) + " bytes a plan file may have",
+                        file.string());
+    }
     std::ifstream stream(file, std::ios::binary);
     if (!stream) {
-        throw PlanError("", file.string() + ": cannot be read (missing or not permitted)");
+        throw PlanError("", "cannot be read (missing or not permitted)", file.string());
     }
     std::ostringstream text;
     text << stream.rdbuf();
-    return parse_plan(text.str());
+    if (stream.bad()) {
+        throw PlanError("", "cannot be read (missing or not permitted)", file.string());
+    }
+    try {
+        return parse_plan(text.str());
+    } catch (const PlanError& error) {
+        throw PlanError(error.path(), error.reason(), file.string());
+    }
 }
 
 std::string plan_to_json(const SessionPlan& plan) {

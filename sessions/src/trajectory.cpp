@@ -1,10 +1,12 @@
 #include "talus/sessions/trajectory.hpp"
 
 #include <algorithm>
+#include <new>
 
 #include "parallel_ranges.hpp"
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/jacobian.hpp"
+#include "talus/sessions/plan_json.hpp"
 #include "trajectory_segments.hpp"
 
 namespace talus::sessions {
@@ -57,7 +59,13 @@ Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mec
         tick += segment.ticks;
     }
     const std::size_t total = static_cast<std::size_t>(segments.total_ticks) + 1;
-    trajectory.samples.resize(total);
+    try {
+        trajectory.samples.resize(total);
+    } catch (const std::bad_alloc&) {
+        // At most 4 hours at 500 Hz (7.2 million samples); a machine short of memory is told so in words.
+        throw PlanError(
+            "", "not enough memory to expand the plan into its " + std::to_string(total) + " samples");
+    }
     detail::for_each_range(total, [&](std::size_t begin, std::size_t end) {
         std::size_t index = static_cast<std::size_t>(
             std::upper_bound(first_tick.begin(), first_tick.end(), static_cast<long long>(begin)) -

@@ -5,16 +5,17 @@
 #include <sstream>
 #include <string>
 
+#include "plan_fields_check.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/plan_limits.hpp"
 
 namespace talus::sessions::detail {
 namespace {
 
 using Vector3 = Eigen::Vector3d;
 
-long long ticks_for(double duration_s, double rate_hz) {
-    // Rounded up: a move may be a fraction of a sample slower than asked, never faster.
-    return static_cast<long long>(std::ceil(duration_s * rate_hz - 1e-9));
+std::string exercise_path(int index) {
+    return "exercises[" + std::to_string(index) + "]";
 }
 
 Vector3 axis_vector(Movement movement, double value_deg) {
@@ -37,7 +38,10 @@ Vector3 axis_vector(Movement movement, double value_deg) {
 
 class SegmentBuilder {
   public:
-    explicit SegmentBuilder(double rate_hz) { plan_.rate_hz = rate_hz; }
+    explicit SegmentBuilder(double rate_hz)
+        : max_ticks_(static_cast<long long>(std::floor(kMaxPlanDurationS * rate_hz + 1e-9))) {
+        plan_.rate_hz = rate_hz;
+    }
 
     const Vector3& current() const { return current_; }
     SegmentPlan take() { return std::move(plan_); }
@@ -121,7 +125,17 @@ class SegmentBuilder {
 
     void append(Segment segment, double duration_s, MotionProfile profile, double distance_deg,
                 std::optional<double> accel, SamplePhase phase, int repetition) {
-        segment.ticks = std::max<long long>(1, ticks_for(duration_s, plan_.rate_hz));
+        // Compared as a double before it becomes a count of samples, so that no duration can overflow the
+        // conversion; rounded up: a move may be a fraction of a sample slower than asked, never faster.
+        const double exact_ticks = duration_s * plan_.rate_hz;
+        const long long ticks_left = max_ticks_ - plan_.total_ticks;
+        if (!(exact_ticks - 1e-9 <= static_cast<double>(ticks_left))) {
+            throw_too_long();
+        }
+        segment.ticks = std::max<long long>(1, static_cast<long long>(std::ceil(exact_ticks - 1e-9)));
+        if (segment.ticks > ticks_left) {
+            throw_too_long();
+        }
         const double rounded_s = static_cast<double>(segment.ticks) / plan_.rate_hz;
         // Rounding up only lengthens the move, so a trapezoid that fitted still fits.
         segment.timing = timing_for_duration(profile, distance_deg, rounded_s, accel)
@@ -133,6 +147,14 @@ class SegmentBuilder {
         plan_.segments.push_back(segment);
     }
 
+    [[noreturn]] void throw_too_long() const {
+        std::ostringstream message;
+        message << "with this exercise the plan lasts more than " << kMaxPlanDurationS
+                << " s (4 hours), the longest a plan may last";
+        throw PlanError(exercise_path(exercise_), message.str());
+    }
+
+    long long max_ticks_;
     SegmentPlan plan_;
     Vector3 current_ = Vector3::Zero();
     int exercise_ = 0;
@@ -192,7 +214,7 @@ void add_keyframes(SegmentBuilder& builder, const SessionPlan& plan, const Exerc
 }  // namespace
 
 SegmentPlan plan_segments(const SessionPlan& plan) {
-    check_plan(plan);
+    check_plan_fields(plan);
     SegmentBuilder builder(plan.rate_hz);
     for (std::size_t index = 0; index < plan.exercises.size(); ++index) {
         const Exercise& exercise = plan.exercises[index];
@@ -202,7 +224,7 @@ SegmentPlan plan_segments(const SessionPlan& plan) {
                 add_circumduction(builder, plan, exercise);
                 break;
             case Movement::kKeyframes:
-                add_keyframes(builder, plan, exercise, "exercises[" + std::to_string(index) + "]");
+                add_keyframes(builder, plan, exercise, exercise_path(static_cast<int>(index)));
                 break;
             default:
                 add_single_axis(builder, plan, exercise);

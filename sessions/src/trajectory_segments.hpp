@@ -36,7 +36,8 @@ struct SegmentPlan {
     long long total_ticks = 0;
 };
 
-/// Throws PlanError for a plan check_plan rejects or whose keyframe timing a trapezoid cannot meet.
+/// Throws PlanError for a field out of its range, a plan longer than 4 hours (found while it is laid out,
+/// before any duration becomes a count of samples) or keyframe timing a trapezoid cannot meet.
 SegmentPlan plan_segments(const SessionPlan& plan);
 
 struct SegmentState {

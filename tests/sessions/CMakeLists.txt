@@ -5,6 +5,7 @@ add_executable(talus_sessions_tests
   plan_json_test.cpp
   trajectory_test.cpp
   plan_validation_test.cpp
+  plan_limits_test.cpp
   protocol_templates_test.cpp
   session_store_test.cpp
   sample_writer_test.cpp

@@ -101,13 +101,13 @@ TEST(PlanJson, PlanLevelValueErrors) {
         return R"({"format": "talus-plan", "version": 1, "name": "p", )" + fields + R"(, "exercises": [)" +
                exercise + "]}";
     };
-    expect_error(plan_with(R"("rate_hz": 0)"), "rate_hz", "1..2000");
+    expect_error(plan_with(R"("rate_hz": 0)"), "rate_hz", "10..500");
     expect_error(plan_with(R"("rate_hz": "fast")"), "rate_hz", "expected a number");
     expect_error(plan_with(R"("transition_speed_deg_s": -1)"), "transition_speed_deg_s", "positive");
     expect_error(plan_with(R"("patient": 12)"), "patient", "expected a string");
     expect_error(plan_with(R"("patient": "")"), "patient", "must not be empty");
     expect_error(plan_with(R"("warm_up": {"repetitions": 0})"), "warm_up.repetitions", "1..");
-    expect_error(plan_with(R"("warm_up": {"range_fraction": 1.5})"), "warm_up.range_fraction", "(0, 1]");
+    expect_error(plan_with(R"("warm_up": {"range_fraction": 1.5})"), "warm_up.range_fraction", "[0.05, 1]");
     expect_error(plan_with(R"("warm_up": {"fraction": 0.5})"), "warm_up.fraction", "unknown field");
     expect_error(plan_with(R"("warm_up": 3)"), "warm_up", "expected an object");
     expect_error(R"({"format": "talus-plan", "version": 1, "name": "", "exercises": [)" + exercise + "]}",

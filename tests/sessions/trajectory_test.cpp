@@ -190,15 +190,26 @@ TEST(Trajectory, RateSetsTheSamplePeriod) {
 }
 
 TEST(Trajectory, TrapezoidThatCannotMeetAKeyframeTimeNamesTheKeyframe) {
+    // Refused as the file is read (check_plan lays the plan out), and again by a hand-built plan's expansion.
+    const std::string text = R"({"format": "talus-plan", "version": 1, "name": "k", "exercises": [
+        {"movement": "keyframes", "profile": "trapezoid", "accel_deg_s2": 5,
+         "keyframes": [{"time_s": 0}, {"theta_deg": 20, "time_s": 1}]}]})";
     SessionPlan plan = parse_plan(R"({"format": "talus-plan", "version": 1, "name": "k", "exercises": [
         {"movement": "keyframes", "profile": "trapezoid", "accel_deg_s2": 5,
-         "keyframes": [{"time_s": 0}, {"theta_deg": 20, "time_s": 1}]}]})");
-    try {
-        expand_plan(plan, mechanism());
-        ADD_FAILURE() << "expanded";
-    } catch (const PlanError& error) {
-        EXPECT_EQ(error.path(), "exercises[0].keyframes[1].time_s");
-        EXPECT_NE(std::string(error.what()).find("needs at least 4"), std::string::npos) << error.what();
+         "keyframes": [{"time_s": 0}, {"theta_deg": 20, "time_s": 5}]}]})");
+    plan.exercises[0].keyframes[1].time_s = 1;
+    for (const bool from_text : {true, false}) {
+        try {
+            if (from_text) {
+                parse_plan(text);
+            } else {
+                expand_plan(plan, mechanism());
+            }
+            ADD_FAILURE() << "accepted";
+        } catch (const PlanError& error) {
+            EXPECT_EQ(error.path(), "exercises[0].keyframes[1].time_s");
+            EXPECT_NE(std::string(error.what()).find("needs at least 4"), std::string::npos) << error.what();
+        }
     }
 }
 

@@ -49,8 +49,8 @@ struct Trajectory {
 };
 
 /// Every sample of the plan with its leg lengths and speeds on this mechanism. Throws PlanError
-/// (plan_json.hpp) for a plan that check_plan rejects or whose timing cannot be met (a trapezoid whose
-/// keyframe interval is too short for its acceleration).
+/// (plan_json.hpp) for a plan that check_plan rejects (a field out of range, longer than 4 hours, a trapezoid
+/// whose keyframe interval is too short for its acceleration), or when memory runs out, in words.
 Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mechanism);
 /// The same plan's length in seconds without computing the samples (for the composer while editing).
 double plan_duration_s(const SessionPlan& plan);

@@ -1,0 +1,37 @@
+#pragma once
+// The ranges every number of a plan must lie in, and the bounds on its size and length. check_plan
+// (plan_json.hpp) refuses anything outside them, naming the field and the range, before any duration is
+// turned into a count of samples or anything is allocated; docs/plan-limits.md has the table and the why.
+#include <cstddef>
+
+namespace talus::sessions {
+
+/// rate_hz: [10, 500] Hz. The streamer plays at most 500 Hz; below 10 Hz a setpoint step is a jolt.
+inline constexpr double kMinRateHz = 10.0;
+inline constexpr double kMaxRateHz = 500.0;
+/// speed_deg_s and transition_speed_deg_s: [0.1, 120] degrees per second.
+inline constexpr double kMinSpeedDegS = 0.1;
+inline constexpr double kMaxSpeedDegS = 120.0;
+/// accel_deg_s2 (trapezoid): [0.1, 10000] degrees per second squared.
+inline constexpr double kMinAccelDegS2 = 0.1;
+inline constexpr double kMaxAccelDegS2 = 10000.0;
+/// Every angle (from_deg, to_deg, the ranges, the keyframes): [-90, 90] degrees.
+inline constexpr double kMaxAngleDeg = 90.0;
+/// repetitions and warm_up.repetitions: [1, 1000].
+inline constexpr int kMaxRepetitions = 1000;
+/// warm_up.range_fraction: [0.05, 1].
+inline constexpr double kMinRangeFraction = 0.05;
+/// hold_s and rest_s: [0, 3600] seconds.
+inline constexpr double kMaxPauseS = 3600.0;
+/// A plan lasts at most 4 hours, glides included; keyframe times lie in [0, 4 hours] too.
+inline constexpr double kMaxPlanDurationS = 4.0 * 3600.0;
+/// At most 1000 exercises, at most 10 000 keyframes in one exercise.
+inline constexpr std::size_t kMaxExercises = 1000;
+inline constexpr std::size_t kMaxKeyframes = 10000;
+/// At most 100 000 moves in a plan (each exercise's repetitions times the moves of one repetition): what a
+/// 4-hour session could hold if every move took a seventh of a second.
+inline constexpr long long kMaxMoves = 100000;
+/// A plan file is at most 16 MiB.
+inline constexpr std::size_t kMaxPlanFileBytes = 16 * 1024 * 1024;
+
+}  // namespace talus::sessions
