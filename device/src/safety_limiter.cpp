@@ -93,7 +93,7 @@ std::optional<std::string> SafetyLimiter::check_workspace(const Setpoint& setpoi
     }
     kinematics::ForwardKinematicsOptions options;
     options.initial_angles_rad = last_angles_rad_;
-    options.tolerance_m = 1e-9;
+    options.tolerance_m = sessions::kSetpointPoseTolerance_m;
     const kinematics::ForwardKinematicsResult pose =
         kinematics::forward_kinematics(*mechanism_, setpoint.lengths_m, options);
     if (!pose.converged) {

@@ -4,16 +4,21 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <new>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "parallel_ranges.hpp"
+#include "talus/kinematics/angles.hpp"
 #include "talus/kinematics/device_pose.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/kinematics/jacobian.hpp"
 #include "talus/kinematics/pose_check.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/setpoint_tolerances.hpp"
 
 namespace talus::sessions {
 namespace {
@@ -24,6 +29,16 @@ using kinematics::RangeOfMotion;
 constexpr double kRangeToleranceDeg = 1e-9;
 constexpr double kSuggestionStepDeg = 0.1;
 constexpr double kSpeedMargin = 0.95;  // suggest a little below the limit, not on it
+/// The limiter judges each setpoint's pose from forward kinematics solved to kSetpointPoseTolerance_m, so
+/// the pose it checks may differ from the planned one by that much in the lengths and, through the inverse
+/// Jacobian, by about 1e-7 rad in the joints (condition number 50, 0.1 m/rad): the validator checks the
+/// stroke and the joints that much inside the profile's limits, so that it is never the looser of the two.
+constexpr double kStrokeMargin_m = 2.0 * kSetpointPoseTolerance_m;
+constexpr double kJointMargin_rad = 1e-6;
+/// The limiter's speed check divides by the run clock's tick (n + 1) / rate - n / rate, which rounding can
+/// make a few parts in 1e9 shorter than 1 / rate over a 4-hour plan: the validator's bound is a part per
+/// million tighter than the limiter's.
+constexpr double kStepSpeedTightening = 1.0 - 1e-6;
 constexpr std::array<const char*, 3> kAxisNames{"abduction", "dorsiflexion", "eversion"};
 constexpr std::array<const char*, 3> kAxisFields{"psi_deg", "theta_deg", "phi_deg"};
 
@@ -69,11 +84,27 @@ struct Breach {
     double excess() const { return std::abs(value - bound); }
 };
 
+/// The mechanism with its stroke and joint limits narrowed by the margins above.
+kinematics::Mechanism inside_the_limiters_view(const kinematics::Mechanism& mechanism) {
+    kinematics::Mechanism narrowed = mechanism;
+    narrowed.stroke_min_m += kStrokeMargin_m;
+    narrowed.stroke_max_m -= kStrokeMargin_m;
+    for (std::optional<double>* limit :
+         {&narrowed.universal_joint_max_rad, &narrowed.spherical_joint_max_rad}) {
+        if (*limit) {
+            **limit -= kJointMargin_rad;
+        }
+    }
+    return narrowed;
+}
+
 /// The limits that depend on the pose alone (what a suggested range must also pass).
 class PoseLimits {
   public:
     PoseLimits(const kinematics::Mechanism& mechanism, double condition_bound)
-        : mechanism_(mechanism), condition_bound_(condition_bound) {}
+        : mechanism_(mechanism),
+          checked_(inside_the_limiters_view(mechanism)),
+          condition_bound_(condition_bound) {}
 
     void collect(const kinematics::Angles& angles_rad, std::vector<Breach>& breaches) const {
         const kinematics::Pose pose = kinematics::device_pose(mechanism_, angles_rad);
@@ -82,13 +113,13 @@ class PoseLimits {
             return;
         }
         // The same verdict as check_pose, several times cheaper; the report is built only for a failing pose.
-        if (!kinematics::is_pose_reachable(mechanism_, pose)) {
-            const kinematics::PoseCheck check = kinematics::check_pose(mechanism_, pose);
+        if (!kinematics::is_pose_reachable(checked_, pose)) {
+            const kinematics::PoseCheck check = kinematics::check_pose(checked_, pose);
             for (const kinematics::PoseViolation& violation : check.violations) {
                 const Limit limit = from_pose_limit(violation.limit);
                 const bool stroke = limit == Limit::kStrokeMin || limit == Limit::kStrokeMax;
-                breaches.push_back(
-                    {limit, violation.leg, -1, violation.value, violation.bound, stroke ? "m" : "deg"});
+                breaches.push_back({limit, violation.leg, -1, violation.value,
+                                    profile_bound(limit, violation.bound), stroke ? "m" : "deg"});
             }
         }
         const Eigen::Matrix3d jacobian = kinematics::orientation_jacobian(mechanism_, pose);
@@ -109,6 +140,22 @@ class PoseLimits {
     }
 
   private:
+    /// The profile's own limit for a violation found against the narrowed mechanism (what the user set).
+    double profile_bound(Limit limit, double narrowed_bound) const {
+        switch (limit) {
+            case Limit::kStrokeMin:
+                return mechanism_.stroke_min_m;
+            case Limit::kStrokeMax:
+                return mechanism_.stroke_max_m;
+            case Limit::kUniversalJoint:
+                return kinematics::degrees(mechanism_.universal_joint_max_rad.value_or(0.0));
+            case Limit::kSphericalJoint:
+                return kinematics::degrees(mechanism_.spherical_joint_max_rad.value_or(0.0));
+            default:
+                return narrowed_bound;
+        }
+    }
+
     /// The closed-form eigenvalues of J^T J are far cheaper than the SVD behind kinematics::conditioning and
     /// accurate for well-conditioned matrices; only poses that come within a factor of two of the bound
     /// (or are ill-conditioned enough for that estimate to lose precision) get the exact SVD.
@@ -122,8 +169,38 @@ class PoseLimits {
     }
 
     const kinematics::Mechanism& mechanism_;
+    kinematics::Mechanism checked_;
     double condition_bound_;
 };
+
+/// The condition bound the validator applies: the one asked for, but never looser than what the limiter's
+/// forward kinematics accepts (its 1-norm condition number is at most 3 times the 2-norm one used here).
+double effective_condition_bound(double asked) {
+    return std::min(asked, kinematics::ForwardKinematicsOptions{}.max_condition_number / 3.0);
+}
+
+/// What the limiter checks between consecutive setpoints: no leg faster, from one sample to the next, than
+/// the speed limit with the limiter's allowance. A move one sample long has zero analytic speed at both
+/// ends, so only this sees it. Reported against the profile's limit, as the analytic speed is.
+void collect_step_speed(const TrajectorySample& sample, const TrajectorySample& next, double rate_hz,
+                        double max_speed_m_s, std::vector<Breach>& breaches) {
+    const double allowed_m_s = max_speed_m_s * kSetpointSpeedAllowance * kStepSpeedTightening;
+    for (int leg = 0; leg < 3; ++leg) {
+        const double step_speed_m_s = std::abs(next.lengths_m[leg] - sample.lengths_m[leg]) * rate_hz;
+        if (!(step_speed_m_s <= allowed_m_s)) {
+            // One breach per leg and sample: the worse of the analytic and the step speed.
+            auto same_leg = std::find_if(breaches.begin(), breaches.end(), [&](const Breach& breach) {
+                return breach.limit == Limit::kActuatorSpeed && breach.leg == leg;
+            });
+            const double value = std::isfinite(step_speed_m_s) ? step_speed_m_s : 1e300;
+            if (same_leg == breaches.end()) {
+                breaches.push_back({Limit::kActuatorSpeed, leg, -1, value, max_speed_m_s, "m/s"});
+            } else {
+                same_leg->value = std::max(same_leg->value, value);
+            }
+        }
+    }
+}
 
 void collect_range(const Eigen::Vector3d& angles_deg, const RangeOfMotion& clinical,
                    const std::optional<RangeOfMotion>& patient, std::vector<Breach>& breaches) {
@@ -530,13 +607,22 @@ kinematics::RangeOfMotion allowed_range(const kinematics::DeviceProfile& profile
     return range;
 }
 
-ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& trajectory,
-                                     const kinematics::DeviceProfile& profile,
-                                     const kinematics::Mechanism& mechanism,
-                                     const ValidationOptions& options) {
+namespace {
+
+ValidationReport check_samples(const SessionPlan& plan, const Trajectory& trajectory,
+                               const kinematics::DeviceProfile& profile,
+                               const kinematics::Mechanism& mechanism, const ValidationOptions& options) {
+    if (!mechanism.max_actuator_speed_m_s) {
+        // Never "no check": the limiter would hold every setpoint to the device's speed all the same.
+        throw kinematics::ProfileError("max_actuator_speed_m_s",
+                                       "the device profile '" + profile.name +
+                                           "' has no max_actuator_speed_m_s: a plan cannot be checked for "
+                                           "speed without the actuators' speed limit");
+    }
     const RangeOfMotion clinical = profile.clinical_range();
-    const PoseLimits pose_limits(mechanism, options.condition_bound);
-    const std::optional<double> max_speed = mechanism.max_actuator_speed_m_s;
+    const PoseLimits pose_limits(mechanism, effective_condition_bound(options.condition_bound));
+    const double max_speed = *mechanism.max_actuator_speed_m_s;
+    const std::size_t count = trajectory.samples.size();
     // Every sample is checked on its own (in parallel); merging into runs of samples is done in order after.
     std::vector<std::vector<Breach>> breaches(trajectory.samples.size());
     detail::for_each_range(trajectory.samples.size(), [&](std::size_t begin, std::size_t end) {
@@ -550,13 +636,17 @@ ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& 
             }
             std::vector<Breach>& found = breaches[index];
             found = pose_breaches;
-            if (max_speed) {
-                for (int leg = 0; leg < 3; ++leg) {
-                    const double speed = std::abs(sample.leg_speeds_m_s[leg]);
-                    if (!(speed <= *max_speed)) {
-                        found.push_back({Limit::kActuatorSpeed, leg, -1, speed, *max_speed, "m/s"});
-                    }
+            for (int leg = 0; leg < 3; ++leg) {
+                const double speed = std::abs(sample.leg_speeds_m_s[leg]);
+                if (!(speed <= max_speed)) {
+                    found.push_back({Limit::kActuatorSpeed, leg, -1, speed, max_speed, "m/s"});
                 }
+            }
+            // The step to the next sample belongs to this one's segment (a move one sample long starts
+            // here).
+            if (index + 1 < count) {
+                collect_step_speed(sample, trajectory.samples[index + 1], trajectory.rate_hz, max_speed,
+                                   found);
             }
             collect_range(sample.angles_rad * (180.0 / std::numbers::pi), clinical, options.patient_range,
                           found);
@@ -578,6 +668,20 @@ ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& 
         violation.message = describe(violation, plan);
     }
     return report;
+}
+
+}  // namespace
+
+ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& trajectory,
+                                     const kinematics::DeviceProfile& profile,
+                                     const kinematics::Mechanism& mechanism,
+                                     const ValidationOptions& options) {
+    try {
+        return check_samples(plan, trajectory, profile, mechanism, options);
+    } catch (const std::bad_alloc&) {
+        throw PlanError("", "not enough memory to check the plan's " +
+                                std::to_string(trajectory.samples.size()) + " samples");
+    }
 }
 
 ValidationReport validate_plan(const SessionPlan& plan, const kinematics::DeviceProfile& profile,

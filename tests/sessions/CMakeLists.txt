@@ -6,6 +6,7 @@ add_executable(talus_sessions_tests
   trajectory_test.cpp
   plan_validation_test.cpp
   plan_limits_test.cpp
+  step_speed_validation_test.cpp
   protocol_templates_test.cpp
   session_store_test.cpp
   sample_writer_test.cpp

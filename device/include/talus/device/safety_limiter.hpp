@@ -9,13 +9,15 @@
 #include "talus/device/safety_limits.hpp"
 #include "talus/device/setpoint.hpp"
 #include "talus/kinematics/mechanism.hpp"
+#include "talus/sessions/setpoint_tolerances.hpp"
 
 namespace talus::device {
 
 class SafetyLimiter {
   public:
-    /// Speeds are compared with a small allowance for the micrometre rounding on the wire.
-    static constexpr double kSpeedAllowance = 1.02;
+    /// Speeds are compared with a small allowance for the micrometre rounding on the wire (plan validation
+    /// holds every pair of samples to the same one).
+    static constexpr double kSpeedAllowance = sessions::kSetpointSpeedAllowance;
     /// How far from the last measured lengths the first setpoint may be, in seconds at full speed.
     static constexpr double kFirstStepWindow_s = 0.02;
 

@@ -1,8 +1,12 @@
 #pragma once
 // Every sample of a plan checked against the device and the patient; a plan that fails is never run.
 // Limits: the stroke and the joint limits (kinematics::check_pose), the actuator speed
-// (profile.max_actuator_speed_m_s), a margin from singular poses (condition number of the orientation
-// Jacobian), the profile's clinical range and the patient's pain-free range (which narrows the others).
+// (profile.max_actuator_speed_m_s) both at each sample (J(q) q') and from each sample to the next (what the
+// device's safety limiter checks between setpoints, with its allowance), a margin from singular poses
+// (condition number of the orientation Jacobian), the profile's clinical range and the patient's pain-free
+// range (which narrows the others). Wherever the limiter could be stricter (the pose it solves by forward
+// kinematics, the run clock's rounding), the validator is a hair stricter still: a plan called valid is
+// never refused by the limiter (docs/plan-limits.md).
 #include <optional>
 #include <string>
 #include <string_view>
@@ -69,6 +73,7 @@ struct ValidationOptions {
     /// The patient's pain-free range (their latest assessment); narrows the profile's clinical range.
     std::optional<kinematics::RangeOfMotion> patient_range;
     /// Poses whose orientation-Jacobian condition number exceeds this are too close to a singular pose.
+    /// Never looser than the limiter's forward kinematics accepts (1e6 in the 1-norm, 1e6 / 3 here).
     double condition_bound = kDefaultConditionBound;
 };
 
@@ -76,7 +81,9 @@ struct ValidationOptions {
 kinematics::RangeOfMotion allowed_range(const kinematics::DeviceProfile& profile,
                                         const ValidationOptions& options);
 
-/// Checks the samples of an expanded plan (the plan is needed to name fields in suggestions).
+/// Checks the samples of an expanded plan (the plan is needed to name fields in suggestions). Throws
+/// kinematics::ProfileError when the mechanism has no actuator speed limit (a hand-built profile): no
+/// plan is called valid unchecked for speed.
 ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& trajectory,
                                      const kinematics::DeviceProfile& profile,
                                      const kinematics::Mechanism& mechanism,
