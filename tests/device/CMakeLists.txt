@@ -8,6 +8,7 @@ add_executable(talus_device_tests
   test_safety_limiter.cpp
   test_simulated_device.cpp
   test_streamer.cpp
+  test_valid_plans_play.cpp
   test_serial_end_to_end.cpp
   test_run_command.cpp
 )
