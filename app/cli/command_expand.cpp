@@ -1,5 +1,6 @@
 // talus-cli expand: the samples a plan expands to, as CSV (degrees and metres).
 #include <ostream>
+#include <sstream>
 
 #include "argument_list.hpp"
 #include "commands.hpp"
@@ -7,9 +8,19 @@
 #include "profile_option.hpp"
 #include "talus/kinematics/angles.hpp"
 #include "talus/kinematics/mechanism.hpp"
+#include "talus/sessions/plan_limits.hpp"
 #include "talus/sessions/trajectory.hpp"
 
 namespace talus::cli {
+namespace {
+
+std::string format_rate(double rate_hz) {
+    std::ostringstream text;
+    text << rate_hz;
+    return text.str();
+}
+
+}  // namespace
 
 int run_expand(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
@@ -17,8 +28,9 @@ int run_expand(const std::vector<std::string>& words, CommandContext& context) {
     sessions::SessionPlan plan = plan_from_positional(arguments);
     if (const auto rate = arguments.option("rate")) {
         plan.rate_hz = parse_number(*rate, "--rate");
-        if (plan.rate_hz < 1.0 || plan.rate_hz > 2000.0) {
-            throw UsageError("--rate must be 1..2000 Hz");
+        if (!(plan.rate_hz >= sessions::kMinRateHz && plan.rate_hz <= sessions::kMaxRateHz)) {
+            throw UsageError("--rate must be " + format_rate(sessions::kMinRateHz) + ".." +
+                             format_rate(sessions::kMaxRateHz) + " Hz");
         }
     }
     const kinematics::DeviceProfile profile = profile_from_option(arguments);

@@ -80,6 +80,33 @@ TEST(SessionsCli, ValidateBadInput) {
     expect_bad_input({"validate", plan, "--patient-rom"}, "needs a value");
 }
 
+TEST(SessionsCli, ValidateRefusesWhatTheLimiterWouldRefuse) {
+    // A keyframe one tick after the one before: zero analytic speed at both samples, 20 degrees in 10 ms.
+    const std::string jump =
+        write_temp_file("jump.json", R"({"format": "talus-plan", "version": 1, "name": "j",
+        "exercises": [{"movement": "keyframes", "keyframes": [{"time_s": 0}, {"theta_deg": 20, "time_s": 0.01}]}]})");
+    const CliResult result = run_cli({"validate", jump});
+    ASSERT_EQ(result.exit_status, 1) << result.err << result.out;
+    const json out = json::parse(result.out);
+    ASSERT_FALSE(out["violations"].empty());
+    EXPECT_EQ(out["violations"][0]["limit"], "actuator_speed");
+}
+
+TEST(SessionsCli, ValidateNamesTheFileOfADeepOrDuplicatedPlan) {
+    const std::string deep =
+        write_temp_file("deep.json", std::string(100000, '[') + std::string(100000, ']'));
+    expect_bad_input({"validate", deep}, deep + ": nested deeper than 64 levels");
+    const std::string twice =
+        write_temp_file("twice.json", R"({"format": "talus-plan", "version": 1, "name": "t",
+        "exercises": [{"movement": "eversion", "from_deg": 0, "to_deg": 5, "speed_deg_s": 5, "hold_s": 1,
+                       "hold_s": 2}]})");
+    expect_bad_input({"validate", twice}, twice + ": exercises[0].hold_s: appears twice");
+    const std::string no_speed = write_temp_file("no-speed.json", R"({"name": "x", "base_radius_m": 0.08,
+        "platform_radius_m": 0.1, "stroke_min_m": 0.2, "stroke_max_m": 0.35, "pivot_height_m": 0.265})");
+    expect_bad_input({"validate", write_temp_file("plan.json", kPlan), "--profile", no_speed},
+                     "missing required field 'max_actuator_speed_m_s'");
+}
+
 TEST(SessionsCli, ExpandWritesCsvFromNeutralToNeutral) {
     const std::string plan = write_temp_file("plan.json", kPlan);
     const CliResult result = run_cli({"expand", plan, "--rate", "50"});
@@ -103,7 +130,8 @@ TEST(SessionsCli, ExpandWritesCsvFromNeutralToNeutral) {
 TEST(SessionsCli, ExpandBadInput) {
     const std::string plan = write_temp_file("plan.json", kPlan);
     expect_bad_input({"expand"}, "which plan");
-    expect_bad_input({"expand", plan, "--rate", "0"}, "--rate must be 1..2000");
+    expect_bad_input({"expand", plan, "--rate", "0"}, "--rate must be 10..500 Hz");
+    expect_bad_input({"expand", plan, "--rate", "1000"}, "--rate must be 10..500 Hz");
     expect_bad_input({"expand", plan, "--rate", "fast"}, "--rate: 'fast' is not a number");
     expect_bad_input({"expand", plan, "--rates", "5"}, "unknown option --rates");
     expect_bad_input({"expand", write_temp_file("e.json", R"({"format": "talus-plan", "version": 1})")},
