@@ -110,9 +110,10 @@ RangeOfMotion parse_rom(const json& rom) {
     }
     for (const auto& [key, value] : rom.items()) {
         if (std::find(kRomFields.begin(), kRomFields.end(), key) == kRomFields.end()) {
-            throw ProfileError("rom." + key, "unknown field 'rom." + key +
-                                                 "' (known: abduction_deg, dorsiflexion_deg, "
-                                                 "eversion_deg)");
+            throw ProfileError("rom." + json_text_excerpt(key),
+                               "unknown field 'rom." + json_text_excerpt(key) +
+                                   "' (known: abduction_deg, dorsiflexion_deg, "
+                                   "eversion_deg)");
         }
     }
     return {parse_range(rom, "abduction_deg"), parse_range(rom, "dorsiflexion_deg"),
@@ -140,7 +141,7 @@ DeviceProfile profile_from_json(const json& document) {
     }
     for (const auto& [key, value] : document.items()) {
         if (!kKnownFields.contains(key)) {
-            throw ProfileError(key, "unknown field '" + key + "'");
+            throw ProfileError(json_text_excerpt(key), "unknown field '" + json_text_excerpt(key) + "'");
         }
     }
     DeviceProfile profile;

@@ -1,6 +1,7 @@
 #include "talus/kinematics/json_reader.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <new>
 #include <optional>
 #include <sstream>
@@ -82,8 +83,9 @@ void require_utf8(std::string_view text) {
     }
 }
 
-/// At most kMaxShownBytes of text, control characters escaped, cut on a character boundary.
-std::string printable(std::string_view text) {
+}  // namespace
+
+std::string json_text_excerpt(std::string_view text) {
     std::string shown;
     std::size_t i = 0;
     for (; i < text.size() && shown.size() < kMaxShownBytes; ++i) {
@@ -97,16 +99,24 @@ std::string printable(std::string_view text) {
         }
     }
     if (i < text.size()) {
-        while (!shown.empty() && (static_cast<unsigned char>(shown.back()) & 0xC0) == 0x80) {
-            shown.pop_back();  // a continuation byte: drop the cut character's beginning too
+        // Cut on a character boundary: drop a multi-byte character the cut left incomplete.
+        std::size_t lead = shown.size();
+        while (lead > 0 && (static_cast<unsigned char>(shown[lead - 1]) & 0xC0) == 0x80) {
+            --lead;
         }
-        if (!shown.empty() && static_cast<unsigned char>(shown.back()) >= 0xC0) {
-            shown.pop_back();
+        if (lead > 0 && static_cast<unsigned char>(shown[lead - 1]) >= 0xC0) {
+            const auto first = static_cast<unsigned char>(shown[lead - 1]);
+            const std::size_t length = first >= 0xF0 ? 4 : first >= 0xE0 ? 3 : 2;
+            if (shown.size() - (lead - 1) < length) {
+                shown.resize(lead - 1);
+            }
         }
         shown += "...";
     }
     return shown;
 }
+
+namespace {
 
 bool is_letter(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
@@ -151,7 +161,7 @@ std::string syntax_problem(std::string_view text, std::size_t at, int error_id) 
         while (end < text.size() && is_letter(text[end])) {
             ++end;
         }
-        return "an unknown word '" + printable(text.substr(begin, end - begin)) +
+        return "an unknown word '" + json_text_excerpt(text.substr(begin, end - begin)) +
                "' (JSON knows only true, false and null; strings need double quotes)";
     }
     const char previous = at > 0 ? text[at - 1] : ' ';
@@ -159,7 +169,7 @@ std::string syntax_problem(std::string_view text, std::size_t at, int error_id) 
         return "a malformed number (no leading zeros, no '+', digits after '-', '.' and 'e')";
     }
     const std::size_t length = utf8_sequence(text, at).value_or(1);
-    return "unexpected '" + printable(text.substr(at, length)) + "'";
+    return "unexpected '" + json_text_excerpt(text.substr(at, length)) + "'";
 }
 
 /// Builds the document from nlohmann's SAX events, refusing what the plain parser would accept silently.
@@ -186,7 +196,7 @@ class StrictBuilder {
     bool key(json::string_t& key) {
         Level& level = levels_.back();
         if (level.container->contains(key)) {
-            return fail(json_member_path(level.path, printable(key)),
+            return fail(json_member_path(level.path, json_text_excerpt(key)),
                         "appears twice in the same object (the second value would silently replace the "
                         "first)");
         }
@@ -220,7 +230,7 @@ class StrictBuilder {
         }
         const Level& level = levels_.back();
         if (level.container->is_object()) {
-            return json_member_path(level.path, printable(level.key));
+            return json_member_path(level.path, json_text_excerpt(level.key));
         }
         return level.path + "[" + std::to_string(level.container->size()) + "]";
     }
@@ -319,7 +329,7 @@ std::string describe_json_value(const nlohmann::json& value) {
         case json::value_t::number_float:
             return "the number " + value.dump();
         case json::value_t::string:
-            return "the string \"" + printable(value.get_ref<const std::string&>()) + "\"";
+            return "the string \"" + json_text_excerpt(value.get_ref<const std::string&>()) + "\"";
         case json::value_t::array:
             return value.empty() ? "an empty array"
                                  : "an array of " + std::to_string(value.size()) +

@@ -141,7 +141,7 @@ class ObjectReader {
     void finish() const {
         for (const auto& [key, value] : object_.items()) {
             if (std::find(used_.begin(), used_.end(), key) == used_.end()) {
-                throw PlanError(field_path(key), "unknown field");
+                throw PlanError(field_path(kinematics::json_text_excerpt(key)), "unknown field");
             }
         }
     }
@@ -179,7 +179,7 @@ Exercise read_exercise(const json& value, const std::string& path) {
     const auto parsed_movement = movement_from_name(movement);
     if (!parsed_movement) {
         throw PlanError(reader.field_path("movement"),
-                        "unknown movement '" + movement +
+                        "unknown movement '" + kinematics::json_text_excerpt(movement) +
                             "' (dorsiflexion, eversion, abduction, circumduction or keyframes)");
     }
     exercise.movement = *parsed_movement;
@@ -224,8 +224,9 @@ Exercise read_exercise(const json& value, const std::string& path) {
     if (const auto profile = reader.string("profile")) {
         const auto parsed = profile_from_name(*profile);
         if (!parsed) {
-            throw PlanError(reader.field_path("profile"),
-                            "unknown profile '" + *profile + "' (minimum-jerk, cosine or trapezoid)");
+            throw PlanError(reader.field_path("profile"), "unknown profile '" +
+                                                              kinematics::json_text_excerpt(*profile) +
+                                                              "' (minimum-jerk, cosine or trapezoid)");
         }
         exercise.profile = *parsed;
     }

@@ -179,6 +179,12 @@ TEST(PlanLimits, MalformedTextIsWordedWithoutLibraryText) {
     expect_refused(plan_text(dorsiflexion(), "\"notes\": \"\xed\xa0\x80\""), "", {"UTF-8"});  // a surrogate
     expect_refused(std::string("{\"a\": 1}\0garbage", 16), "", {"not valid JSON"});
     expect_refused("", "", {"not valid JSON"});
+    // Text of the file quoted in a message is cut short and shows its control characters.
+    expect_refused(
+        plan_text(R"({"movement": "dorsi\nflexion", "from_deg": 0, "to_deg": 5, "speed_deg_s": 5})"),
+        "exercises[0].movement", {"'dorsi\\x0aflexion'"});
+    expect_refused(plan_text(dorsiflexion(), "\"" + std::string(5000, 'k') + "\": 1"),
+                   std::string(60, 'k') + "...", {"unknown field"});
 }
 
 }  // namespace

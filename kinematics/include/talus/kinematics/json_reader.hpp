@@ -39,6 +39,10 @@ nlohmann::json parse_strict(std::string_view text, const JsonLimits& limits = {}
 /// Never the whole value (it may be huge or deep).
 std::string describe_json_value(const nlohmann::json& value);
 
+/// Text from a document as a message may quote it: at most 60 bytes (cut on a character boundary, "..."
+/// after), control characters escaped (\x0a).
+std::string json_text_excerpt(std::string_view text);
+
 /// "exercises[2]" + "hold_s" -> "exercises[2].hold_s"; "" + "name" -> "name".
 std::string json_member_path(const std::string& object_path, const std::string& key);
 
