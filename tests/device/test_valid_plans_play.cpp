@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "talus/device/device_choice.hpp"
+#include "talus/device/glide.hpp"
 #include "talus/device/safety_limiter.hpp"
 #include "talus/device/streamer.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
@@ -156,6 +157,29 @@ std::optional<std::string> limiter_refusal(const Candidate& candidate) {
     return std::nullopt;
 }
 
+/// The glide to neutral the streamer makes up when a run is stopped at `from` (at rest there), fed to a
+/// limiter tick by tick from the plan's sample there; the first refusal, if any.
+std::optional<std::string> stop_glide_refusal(const Candidate& candidate,
+                                              const sessions::TrajectorySample& from) {
+    const kinematics::Mechanism& mechanism = candidate.mechanism;
+    const StreamerOptions defaults;
+    const double limit_m_s = *mechanism.max_actuator_speed_m_s;
+    const Glide glide(mechanism, from.angles_rad, kinematics::Angles::Zero(),
+                      defaults.glide_angular_speed_deg_s, limit_m_s * defaults.glide_speed_fraction);
+    SafetyLimiter limiter(SafetyLimits{mechanism.stroke_min_m, mechanism.stroke_max_m, limit_m_s}, mechanism);
+    limiter.note_measured(from.lengths_m);
+    const double period_s = 1.0 / candidate.trajectory.rate_hz;
+    for (std::uint32_t tick = 0;; ++tick) {
+        const double elapsed_s = tick * period_s;
+        if (auto refusal = limiter.check({tick, elapsed_s, glide.at(elapsed_s).lengths_m})) {
+            return "stop glide from t=" + std::to_string(from.t_s) + " s: " + *refusal;
+        }
+        if (elapsed_s >= glide.duration_s()) {
+            return std::nullopt;
+        }
+    }
+}
+
 StreamOutcome play(const Candidate& candidate, int index, bool stop_midway, double stop_fraction) {
     auto driver = make_driver("sim", candidate.mechanism, kTimeScale);
     testing::ScratchRun scratch("valid-plays-" + std::to_string(index));
@@ -191,6 +215,7 @@ TEST(ValidPlansPlay, ValidPlansAreNeverRefusedByTheLimiter) {
     int played = 0;
     int stopped = 0;
     int tracking_faults_at_low_rates = 0;
+    int glides_checked = 0;
     for (int attempt = 0; valid < kValidWanted && attempt < 20 * kValidWanted; ++attempt) {
         Candidate candidate;
         candidate.profile = shipped;
@@ -230,6 +255,15 @@ TEST(ValidPlansPlay, ValidPlansAreNeverRefusedByTheLimiter) {
         ++valid;
         const std::optional<std::string> refusal = limiter_refusal(candidate);
         ASSERT_FALSE(refusal) << "valid, but the limiter refuses " << *refusal << "\n" << described;
+        // Stopped anywhere in it, the streamer's own glide to neutral passes the limiter too.
+        for (int glide = 0; glide < 3; ++glide) {
+            const auto& samples = candidate.trajectory.samples;
+            const auto& from =
+                samples[static_cast<std::size_t>(generate.uniform(0.0, 1.0) * (samples.size() - 1))];
+            const std::optional<std::string> glide_refusal = stop_glide_refusal(candidate, from);
+            ASSERT_FALSE(glide_refusal) << *glide_refusal << "\n" << described;
+            ++glides_checked;
+        }
         if (valid % kPlayEvery != 0) {
             continue;
         }
@@ -254,7 +288,8 @@ TEST(ValidPlansPlay, ValidPlansAreNeverRefusedByTheLimiter) {
     counts << valid << " valid (" << played << " played, " << stopped << " of them stopped midway, "
            << tracking_faults_at_low_rates << " faulted on tracking below " << kTrackedRate_hz << " Hz), "
            << refused_by_validator << " refused by the validator (" << refused_for_speed_between_samples_only
-           << " only for a leg's speed between samples), " << refused_by_format << " refused by the format";
+           << " only for a leg's speed between samples), " << refused_by_format << " refused by the format, "
+           << glides_checked << " stop glides checked";
     std::cout << "[ property ] " << counts.str() << "\n";
     EXPECT_EQ(valid, kValidWanted) << counts.str();
     EXPECT_GE(played, kValidWanted / kPlayEvery) << counts.str();
