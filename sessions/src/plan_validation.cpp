@@ -81,6 +81,7 @@ struct Breach {
     double value = 0.0;
     double bound = 0.0;
     const char* unit = "";
+    bool between_samples = false;  // actuator speed from one sample to the next, not at the sample
     double excess() const { return std::abs(value - bound); }
 };
 
@@ -194,9 +195,10 @@ void collect_step_speed(const TrajectorySample& sample, const TrajectorySample& 
             });
             const double value = std::isfinite(step_speed_m_s) ? step_speed_m_s : 1e300;
             if (same_leg == breaches.end()) {
-                breaches.push_back({Limit::kActuatorSpeed, leg, -1, value, max_speed_m_s, "m/s"});
-            } else {
-                same_leg->value = std::max(same_leg->value, value);
+                breaches.push_back({Limit::kActuatorSpeed, leg, -1, value, max_speed_m_s, "m/s", true});
+            } else if (value > same_leg->value) {
+                same_leg->value = value;
+                same_leg->between_samples = true;
             }
         }
     }
@@ -244,6 +246,7 @@ class ViolationRuns {
                 if (breach.excess() > std::abs(violation.value - violation.bound)) {
                     violation.value = breach.value;
                     violation.bound = breach.bound;
+                    violation.between_samples = breach.between_samples;
                 }
                 open->second.last_sample = sample_index;
                 return;
@@ -261,6 +264,7 @@ class ViolationRuns {
         violation.value = breach.value;
         violation.bound = breach.bound;
         violation.unit = breach.unit;
+        violation.between_samples = breach.between_samples;
         violations_.push_back(violation);
         open_[key] = {sample_index, violations_.size() - 1};
     }
@@ -375,7 +379,10 @@ class SuggestionMaker {
     }
 
     std::optional<Suggestion> for_speed(const Violation& violation) const {
-        const double factor = violation.bound / violation.value * kSpeedMargin;
+        // A speed between two samples is the mean over a move one sample long; stretched, the move's
+        // profile peaks above its mean (minimum jerk by 1.875, a cosine by pi/2, a trapezoid by up to 2).
+        const double factor = violation.bound / violation.value * kSpeedMargin /
+                              (violation.between_samples ? peak_over_mean(violation) : 1.0);
         const Exercise& exercise = plan_.exercises[violation.exercise_index];
         const std::string path = exercise_path(violation.exercise_index);
         const std::string reason = " (leg " + std::to_string(violation.leg + 1) + " reached " +
@@ -401,6 +408,21 @@ class SuggestionMaker {
         return Suggestion{
             path + ".speed_deg_s", exercise.speed_deg_s, suggested,
             "lower speed_deg_s from " + number(exercise.speed_deg_s) + " to " + number(suggested) + reason};
+    }
+
+    double peak_over_mean(const Violation& violation) const {
+        const MotionProfile profile = violation.phase == SamplePhase::kGlide
+                                          ? MotionProfile::kMinimumJerk
+                                          : plan_.exercises[violation.exercise_index].profile;
+        switch (profile) {
+            case MotionProfile::kMinimumJerk:
+                return 1.875;
+            case MotionProfile::kCosine:
+                return std::numbers::pi / 2.0;
+            case MotionProfile::kTrapezoid:
+                return 2.0;
+        }
+        return 2.0;
     }
 
     std::optional<Suggestion> for_pose(const Violation& violation) {
@@ -512,7 +534,7 @@ class SuggestionMaker {
     std::map<std::pair<int, double>, double> reach_cache_;
 };
 
-std::string describe(const Violation& violation, const SessionPlan& plan) {
+std::string describe(const Violation& violation, const SessionPlan& plan, double rate_hz) {
     std::ostringstream text;
     text << "exercise " << violation.exercise_index + 1;
     if (violation.exercise_index < static_cast<int>(plan.exercises.size())) {
@@ -542,8 +564,14 @@ std::string describe(const Violation& violation, const SessionPlan& plan) {
                  << number(violation.value) << " deg, beyond its limit " << number(violation.bound) << " deg";
             break;
         case Limit::kActuatorSpeed:
-            text << "leg " << violation.leg + 1 << " moves at " << number(violation.value)
-                 << " m/s, above the actuator limit " << number(violation.bound) << " m/s";
+            if (violation.between_samples) {
+                text << "leg " << violation.leg + 1 << " jumps " << number(violation.value * 1000.0 / rate_hz)
+                     << " mm from one sample to the next (" << number(violation.value)
+                     << " m/s), above the actuator limit " << number(violation.bound) << " m/s";
+            } else {
+                text << "leg " << violation.leg + 1 << " moves at " << number(violation.value)
+                     << " m/s, above the actuator limit " << number(violation.bound) << " m/s";
+            }
             break;
         case Limit::kConditionNumber:
             text << "orientation Jacobian condition number "
@@ -665,7 +693,7 @@ ValidationReport check_samples(const SessionPlan& plan, const Trajectory& trajec
     SuggestionMaker suggestions(plan, pose_limits);
     for (Violation& violation : report.violations) {
         violation.suggestion = suggestions.suggest(violation);
-        violation.message = describe(violation, plan);
+        violation.message = describe(violation, plan, trajectory.rate_hz);
     }
     return report;
 }
@@ -713,6 +741,9 @@ std::string validation_report_to_json(const ValidationReport& report) {
         item["value"] = violation.value;
         item["bound"] = violation.bound;
         item["unit"] = violation.unit;
+        if (violation.limit == Limit::kActuatorSpeed) {
+            item["between_samples"] = violation.between_samples;
+        }
         if (violation.suggestion) {
             item["suggestion"] = {{"field", violation.suggestion->field},
                                   {"current", violation.suggestion->current},

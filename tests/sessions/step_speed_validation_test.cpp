@@ -43,9 +43,17 @@ TEST(StepSpeedValidation, AOneTickKeyframeMoveIsAnActuatorSpeedViolation) {
     EXPECT_EQ(speed.front()->exercise_index, 0);
     EXPECT_EQ(speed.front()->repetition, 0);
     EXPECT_EQ(speed.front()->unit, "m/s");
+    EXPECT_TRUE(speed.front()->between_samples);
+    EXPECT_NE(speed.front()->message.find("from one sample to the next"), std::string::npos)
+        << speed.front()->message;
     ASSERT_TRUE(speed.front()->suggestion);
     EXPECT_EQ(speed.front()->suggestion->field, "exercises[0].keyframes[1].time_s");
     EXPECT_GT(speed.front()->suggestion->suggested, 0.01);
+    // Applied, the suggestion leaves a move whose peak (not only its mean) is within the limit.
+    SessionPlan stretched = plan;
+    stretched.exercises[0].keyframes[1].time_s = speed.front()->suggestion->suggested;
+    const ValidationReport after = validate_plan(stretched, default_profile());
+    EXPECT_TRUE(after.valid()) << validation_report_to_json(after);
 }
 
 TEST(StepSpeedValidation, ATinyKeyframeIntervalIsAnActuatorSpeedViolation) {

@@ -56,6 +56,9 @@ struct Violation {
     double value = 0.0;  // the worst over the run: metres, degrees, m/s or a plain number
     double bound = 0.0;
     std::string unit;  // "m", "deg", "m/s", ""
+    /// Actuator speed only: the worst value is a leg's displacement from one sample to the next times the
+    /// rate (what the device's safety limiter checks), not its speed at a sample.
+    bool between_samples = false;
     std::optional<Suggestion> suggestion;
     std::string message;  // one sentence naming all of the above
 };
