@@ -4,16 +4,21 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <new>
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 
 #include "parallel_ranges.hpp"
+#include "talus/kinematics/angles.hpp"
 #include "talus/kinematics/device_pose.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/kinematics/jacobian.hpp"
 #include "talus/kinematics/pose_check.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/setpoint_tolerances.hpp"
 
 namespace talus::sessions {
 namespace {
@@ -24,6 +29,16 @@ using kinematics::RangeOfMotion;
 constexpr double kRangeToleranceDeg = 1e-9;
 constexpr double kSuggestionStepDeg = 0.1;
 constexpr double kSpeedMargin = 0.95;  // suggest a little below the limit, not on it
+/// The limiter judges each setpoint's pose from forward kinematics solved to kSetpointPoseTolerance_m, so
+/// the pose it checks may differ from the planned one by that much in the lengths and, through the inverse
+/// Jacobian, by about 1e-7 rad in the joints (condition number 50, 0.1 m/rad): the validator checks the
+/// stroke and the joints that much inside the profile's limits, so that it is never the looser of the two.
+constexpr double kStrokeMargin_m = 2.0 * kSetpointPoseTolerance_m;
+constexpr double kJointMargin_rad = 1e-6;
+/// The limiter's speed check divides by the run clock's tick (n + 1) / rate - n / rate, which rounding can
+/// make a few parts in 1e9 shorter than 1 / rate over a 4-hour plan: the validator's bound is a part per
+/// million tighter than the limiter's.
+constexpr double kStepSpeedTightening = 1.0 - 1e-6;
 constexpr std::array<const char*, 3> kAxisNames{"abduction", "dorsiflexion", "eversion"};
 constexpr std::array<const char*, 3> kAxisFields{"psi_deg", "theta_deg", "phi_deg"};
 
@@ -66,14 +81,31 @@ struct Breach {
     double value = 0.0;
     double bound = 0.0;
     const char* unit = "";
+    bool between_samples = false;  // actuator speed from one sample to the next, not at the sample
     double excess() const { return std::abs(value - bound); }
 };
+
+/// The mechanism with its stroke and joint limits narrowed by the margins above.
+kinematics::Mechanism inside_the_limiters_view(const kinematics::Mechanism& mechanism) {
+    kinematics::Mechanism narrowed = mechanism;
+    narrowed.stroke_min_m += kStrokeMargin_m;
+    narrowed.stroke_max_m -= kStrokeMargin_m;
+    for (std::optional<double>* limit :
+         {&narrowed.universal_joint_max_rad, &narrowed.spherical_joint_max_rad}) {
+        if (*limit) {
+            **limit -= kJointMargin_rad;
+        }
+    }
+    return narrowed;
+}
 
 /// The limits that depend on the pose alone (what a suggested range must also pass).
 class PoseLimits {
   public:
     PoseLimits(const kinematics::Mechanism& mechanism, double condition_bound)
-        : mechanism_(mechanism), condition_bound_(condition_bound) {}
+        : mechanism_(mechanism),
+          checked_(inside_the_limiters_view(mechanism)),
+          condition_bound_(condition_bound) {}
 
     void collect(const kinematics::Angles& angles_rad, std::vector<Breach>& breaches) const {
         const kinematics::Pose pose = kinematics::device_pose(mechanism_, angles_rad);
@@ -82,13 +114,13 @@ class PoseLimits {
             return;
         }
         // The same verdict as check_pose, several times cheaper; the report is built only for a failing pose.
-        if (!kinematics::is_pose_reachable(mechanism_, pose)) {
-            const kinematics::PoseCheck check = kinematics::check_pose(mechanism_, pose);
+        if (!kinematics::is_pose_reachable(checked_, pose)) {
+            const kinematics::PoseCheck check = kinematics::check_pose(checked_, pose);
             for (const kinematics::PoseViolation& violation : check.violations) {
                 const Limit limit = from_pose_limit(violation.limit);
                 const bool stroke = limit == Limit::kStrokeMin || limit == Limit::kStrokeMax;
-                breaches.push_back(
-                    {limit, violation.leg, -1, violation.value, violation.bound, stroke ? "m" : "deg"});
+                breaches.push_back({limit, violation.leg, -1, violation.value,
+                                    profile_bound(limit, violation.bound), stroke ? "m" : "deg"});
             }
         }
         const Eigen::Matrix3d jacobian = kinematics::orientation_jacobian(mechanism_, pose);
@@ -109,6 +141,22 @@ class PoseLimits {
     }
 
   private:
+    /// The profile's own limit for a violation found against the narrowed mechanism (what the user set).
+    double profile_bound(Limit limit, double narrowed_bound) const {
+        switch (limit) {
+            case Limit::kStrokeMin:
+                return mechanism_.stroke_min_m;
+            case Limit::kStrokeMax:
+                return mechanism_.stroke_max_m;
+            case Limit::kUniversalJoint:
+                return kinematics::degrees(mechanism_.universal_joint_max_rad.value_or(0.0));
+            case Limit::kSphericalJoint:
+                return kinematics::degrees(mechanism_.spherical_joint_max_rad.value_or(0.0));
+            default:
+                return narrowed_bound;
+        }
+    }
+
     /// The closed-form eigenvalues of J^T J are far cheaper than the SVD behind kinematics::conditioning and
     /// accurate for well-conditioned matrices; only poses that come within a factor of two of the bound
     /// (or are ill-conditioned enough for that estimate to lose precision) get the exact SVD.
@@ -122,8 +170,39 @@ class PoseLimits {
     }
 
     const kinematics::Mechanism& mechanism_;
+    kinematics::Mechanism checked_;
     double condition_bound_;
 };
+
+/// The condition bound the validator applies: the one asked for, but never looser than what the limiter's
+/// forward kinematics accepts (its 1-norm condition number is at most 3 times the 2-norm one used here).
+double effective_condition_bound(double asked) {
+    return std::min(asked, kinematics::ForwardKinematicsOptions{}.max_condition_number / 3.0);
+}
+
+/// What the limiter checks between consecutive setpoints: no leg faster, from one sample to the next, than
+/// the speed limit with the limiter's allowance. A move one sample long has zero analytic speed at both
+/// ends, so only this sees it. Reported against the profile's limit, as the analytic speed is.
+void collect_step_speed(const TrajectorySample& sample, const TrajectorySample& next, double rate_hz,
+                        double max_speed_m_s, std::vector<Breach>& breaches) {
+    const double allowed_m_s = max_speed_m_s * kSetpointSpeedAllowance * kStepSpeedTightening;
+    for (int leg = 0; leg < 3; ++leg) {
+        const double step_speed_m_s = std::abs(next.lengths_m[leg] - sample.lengths_m[leg]) * rate_hz;
+        if (!(step_speed_m_s <= allowed_m_s)) {
+            // One breach per leg and sample: the worse of the analytic and the step speed.
+            auto same_leg = std::find_if(breaches.begin(), breaches.end(), [&](const Breach& breach) {
+                return breach.limit == Limit::kActuatorSpeed && breach.leg == leg;
+            });
+            const double value = std::isfinite(step_speed_m_s) ? step_speed_m_s : 1e300;
+            if (same_leg == breaches.end()) {
+                breaches.push_back({Limit::kActuatorSpeed, leg, -1, value, max_speed_m_s, "m/s", true});
+            } else if (value > same_leg->value) {
+                same_leg->value = value;
+                same_leg->between_samples = true;
+            }
+        }
+    }
+}
 
 void collect_range(const Eigen::Vector3d& angles_deg, const RangeOfMotion& clinical,
                    const std::optional<RangeOfMotion>& patient, std::vector<Breach>& breaches) {
@@ -167,6 +246,7 @@ class ViolationRuns {
                 if (breach.excess() > std::abs(violation.value - violation.bound)) {
                     violation.value = breach.value;
                     violation.bound = breach.bound;
+                    violation.between_samples = breach.between_samples;
                 }
                 open->second.last_sample = sample_index;
                 return;
@@ -184,6 +264,7 @@ class ViolationRuns {
         violation.value = breach.value;
         violation.bound = breach.bound;
         violation.unit = breach.unit;
+        violation.between_samples = breach.between_samples;
         violations_.push_back(violation);
         open_[key] = {sample_index, violations_.size() - 1};
     }
@@ -298,7 +379,10 @@ class SuggestionMaker {
     }
 
     std::optional<Suggestion> for_speed(const Violation& violation) const {
-        const double factor = violation.bound / violation.value * kSpeedMargin;
+        // A speed between two samples is the mean over a move one sample long; stretched, the move's
+        // profile peaks above its mean (minimum jerk by 1.875, a cosine by pi/2, a trapezoid by up to 2).
+        const double factor = violation.bound / violation.value * kSpeedMargin /
+                              (violation.between_samples ? peak_over_mean(violation) : 1.0);
         const Exercise& exercise = plan_.exercises[violation.exercise_index];
         const std::string path = exercise_path(violation.exercise_index);
         const std::string reason = " (leg " + std::to_string(violation.leg + 1) + " reached " +
@@ -324,6 +408,21 @@ class SuggestionMaker {
         return Suggestion{
             path + ".speed_deg_s", exercise.speed_deg_s, suggested,
             "lower speed_deg_s from " + number(exercise.speed_deg_s) + " to " + number(suggested) + reason};
+    }
+
+    double peak_over_mean(const Violation& violation) const {
+        const MotionProfile profile = violation.phase == SamplePhase::kGlide
+                                          ? MotionProfile::kMinimumJerk
+                                          : plan_.exercises[violation.exercise_index].profile;
+        switch (profile) {
+            case MotionProfile::kMinimumJerk:
+                return 1.875;
+            case MotionProfile::kCosine:
+                return std::numbers::pi / 2.0;
+            case MotionProfile::kTrapezoid:
+                return 2.0;
+        }
+        return 2.0;
     }
 
     std::optional<Suggestion> for_pose(const Violation& violation) {
@@ -435,7 +534,7 @@ class SuggestionMaker {
     std::map<std::pair<int, double>, double> reach_cache_;
 };
 
-std::string describe(const Violation& violation, const SessionPlan& plan) {
+std::string describe(const Violation& violation, const SessionPlan& plan, double rate_hz) {
     std::ostringstream text;
     text << "exercise " << violation.exercise_index + 1;
     if (violation.exercise_index < static_cast<int>(plan.exercises.size())) {
@@ -465,8 +564,14 @@ std::string describe(const Violation& violation, const SessionPlan& plan) {
                  << number(violation.value) << " deg, beyond its limit " << number(violation.bound) << " deg";
             break;
         case Limit::kActuatorSpeed:
-            text << "leg " << violation.leg + 1 << " moves at " << number(violation.value)
-                 << " m/s, above the actuator limit " << number(violation.bound) << " m/s";
+            if (violation.between_samples) {
+                text << "leg " << violation.leg + 1 << " jumps " << number(violation.value * 1000.0 / rate_hz)
+                     << " mm from one sample to the next (" << number(violation.value)
+                     << " m/s), above the actuator limit " << number(violation.bound) << " m/s";
+            } else {
+                text << "leg " << violation.leg + 1 << " moves at " << number(violation.value)
+                     << " m/s, above the actuator limit " << number(violation.bound) << " m/s";
+            }
             break;
         case Limit::kConditionNumber:
             text << "orientation Jacobian condition number "
@@ -530,13 +635,22 @@ kinematics::RangeOfMotion allowed_range(const kinematics::DeviceProfile& profile
     return range;
 }
 
-ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& trajectory,
-                                     const kinematics::DeviceProfile& profile,
-                                     const kinematics::Mechanism& mechanism,
-                                     const ValidationOptions& options) {
+namespace {
+
+ValidationReport check_samples(const SessionPlan& plan, const Trajectory& trajectory,
+                               const kinematics::DeviceProfile& profile,
+                               const kinematics::Mechanism& mechanism, const ValidationOptions& options) {
+    if (!mechanism.max_actuator_speed_m_s) {
+        // Never "no check": the limiter would hold every setpoint to the device's speed all the same.
+        throw kinematics::ProfileError("max_actuator_speed_m_s",
+                                       "the device profile '" + profile.name +
+                                           "' has no max_actuator_speed_m_s: a plan cannot be checked for "
+                                           "speed without the actuators' speed limit");
+    }
     const RangeOfMotion clinical = profile.clinical_range();
-    const PoseLimits pose_limits(mechanism, options.condition_bound);
-    const std::optional<double> max_speed = mechanism.max_actuator_speed_m_s;
+    const PoseLimits pose_limits(mechanism, effective_condition_bound(options.condition_bound));
+    const double max_speed = *mechanism.max_actuator_speed_m_s;
+    const std::size_t count = trajectory.samples.size();
     // Every sample is checked on its own (in parallel); merging into runs of samples is done in order after.
     std::vector<std::vector<Breach>> breaches(trajectory.samples.size());
     detail::for_each_range(trajectory.samples.size(), [&](std::size_t begin, std::size_t end) {
@@ -550,13 +664,17 @@ ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& 
             }
             std::vector<Breach>& found = breaches[index];
             found = pose_breaches;
-            if (max_speed) {
-                for (int leg = 0; leg < 3; ++leg) {
-                    const double speed = std::abs(sample.leg_speeds_m_s[leg]);
-                    if (!(speed <= *max_speed)) {
-                        found.push_back({Limit::kActuatorSpeed, leg, -1, speed, *max_speed, "m/s"});
-                    }
+            for (int leg = 0; leg < 3; ++leg) {
+                const double speed = std::abs(sample.leg_speeds_m_s[leg]);
+                if (!(speed <= max_speed)) {
+                    found.push_back({Limit::kActuatorSpeed, leg, -1, speed, max_speed, "m/s"});
                 }
+            }
+            // The step to the next sample belongs to this one's segment (a move one sample long starts
+            // here).
+            if (index + 1 < count) {
+                collect_step_speed(sample, trajectory.samples[index + 1], trajectory.rate_hz, max_speed,
+                                   found);
             }
             collect_range(sample.angles_rad * (180.0 / std::numbers::pi), clinical, options.patient_range,
                           found);
@@ -575,9 +693,23 @@ ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& 
     SuggestionMaker suggestions(plan, pose_limits);
     for (Violation& violation : report.violations) {
         violation.suggestion = suggestions.suggest(violation);
-        violation.message = describe(violation, plan);
+        violation.message = describe(violation, plan, trajectory.rate_hz);
     }
     return report;
+}
+
+}  // namespace
+
+ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& trajectory,
+                                     const kinematics::DeviceProfile& profile,
+                                     const kinematics::Mechanism& mechanism,
+                                     const ValidationOptions& options) {
+    try {
+        return check_samples(plan, trajectory, profile, mechanism, options);
+    } catch (const std::bad_alloc&) {
+        throw PlanError("", "not enough memory to check the plan's " +
+                                std::to_string(trajectory.samples.size()) + " samples");
+    }
 }
 
 ValidationReport validate_plan(const SessionPlan& plan, const kinematics::DeviceProfile& profile,
@@ -609,6 +741,9 @@ std::string validation_report_to_json(const ValidationReport& report) {
         item["value"] = violation.value;
         item["bound"] = violation.bound;
         item["unit"] = violation.unit;
+        if (violation.limit == Limit::kActuatorSpeed) {
+            item["between_samples"] = violation.between_samples;
+        }
         if (violation.suggestion) {
             item["suggestion"] = {{"field", violation.suggestion->field},
                                   {"current", violation.suggestion->current},
