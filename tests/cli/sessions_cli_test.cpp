@@ -130,8 +130,8 @@ TEST(SessionsCli, ExpandWritesCsvFromNeutralToNeutral) {
 TEST(SessionsCli, ExpandBadInput) {
     const std::string plan = write_temp_file("plan.json", kPlan);
     expect_bad_input({"expand"}, "which plan");
-    expect_bad_input({"expand", plan, "--rate", "0"}, "--rate must be 10..500 Hz");
-    expect_bad_input({"expand", plan, "--rate", "1000"}, "--rate must be 10..500 Hz");
+    expect_bad_input({"expand", plan, "--rate", "0"}, "--rate must be 50..500 Hz");
+    expect_bad_input({"expand", plan, "--rate", "1000"}, "--rate must be 50..500 Hz");
     expect_bad_input({"expand", plan, "--rate", "fast"}, "--rate: 'fast' is not a number");
     expect_bad_input({"expand", plan, "--rates", "5"}, "unknown option --rates");
     expect_bad_input({"expand", write_temp_file("e.json", R"({"format": "talus-plan", "version": 1})")},

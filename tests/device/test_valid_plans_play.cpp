@@ -34,10 +34,6 @@ using sessions::SessionPlan;
 
 constexpr double kTimeScale = 25.0;
 constexpr double kLongestPlan_s = 6.0;  // plan time, so that a run takes a fraction of a second
-/// Below this rate a plan near the speed limit may fault on the streamer's tracking bound (3 mm) on the
-/// simulated device: each setpoint steps v / rate ahead of actuators that lag 15 ms behind. That is the
-/// tracking check, not the limiter, and the validator does not model it (docs/plan-limits.md).
-constexpr double kTrackedRate_hz = 50.0;
 
 unsigned seed_from_environment() {
     if (const char* text = std::getenv("TALUS_PROPERTY_SEED")) {
@@ -54,7 +50,7 @@ class PlanGenerator {
     SessionPlan plan() {
         SessionPlan plan;
         plan.name = "random";
-        plan.rate_hz = pick({10.0, 20.0, 50.0, 100.0, 100.0, 200.0, 250.0, 500.0});
+        plan.rate_hz = pick({50.0, 60.0, 100.0, 100.0, 200.0, 250.0, 500.0});
         plan.transition_speed_deg_s = chance(0.2) ? pick({60.0, 120.0}) : uniform(5.0, 40.0);
         if (chance(0.3)) {
             plan.warm_up = sessions::WarmUp{integer(1, 2), uniform(0.05, 1.0)};
@@ -214,7 +210,6 @@ TEST(ValidPlansPlay, ValidPlansAreNeverRefusedByTheLimiter) {
     int refused_for_speed_between_samples_only = 0;
     int played = 0;
     int stopped = 0;
-    int tracking_faults_at_low_rates = 0;
     int glides_checked = 0;
     for (int attempt = 0; valid < kValidWanted && attempt < 20 * kValidWanted; ++attempt) {
         Candidate candidate;
@@ -276,17 +271,10 @@ TEST(ValidPlansPlay, ValidPlansAreNeverRefusedByTheLimiter) {
             ++stopped;
             continue;
         }
-        if (candidate.plan.rate_hz < kTrackedRate_hz &&
-            outcome.outcome == sessions::RunOutcome::kDeviceFault &&
-            outcome.reason.find("stalled actuator or a drifting sensor") != std::string::npos) {
-            ++tracking_faults_at_low_rates;
-            continue;
-        }
         ASSERT_EQ(outcome.outcome, sessions::RunOutcome::kCompleted) << outcome.reason << "\n" << described;
     }
     std::ostringstream counts;
-    counts << valid << " valid (" << played << " played, " << stopped << " of them stopped midway, "
-           << tracking_faults_at_low_rates << " faulted on tracking below " << kTrackedRate_hz << " Hz), "
+    counts << valid << " valid (" << played << " played, " << stopped << " of them stopped midway), "
            << refused_by_validator << " refused by the validator (" << refused_for_speed_between_samples_only
            << " only for a leg's speed between samples), " << refused_by_format << " refused by the format, "
            << glides_checked << " stop glides checked";

@@ -101,7 +101,7 @@ TEST(PlanJson, PlanLevelValueErrors) {
         return R"({"format": "talus-plan", "version": 1, "name": "p", )" + fields + R"(, "exercises": [)" +
                exercise + "]}";
     };
-    expect_error(plan_with(R"("rate_hz": 0)"), "rate_hz", "10..500");
+    expect_error(plan_with(R"("rate_hz": 0)"), "rate_hz", "50..500");
     expect_error(plan_with(R"("rate_hz": "fast")"), "rate_hz", "expected a number");
     expect_error(plan_with(R"("transition_speed_deg_s": -1)"), "transition_speed_deg_s", "positive");
     expect_error(plan_with(R"("patient": 12)"), "patient", "expected a string");

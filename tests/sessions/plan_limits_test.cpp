@@ -76,8 +76,8 @@ TEST(PlanLimits, DurationsBeyondTheirRangeAreRefusedBeforeAnyConversion) {
     expect_refused(plan_text(R"({"movement": "keyframes", "keyframes": [{"time_s": 0},
                                   {"theta_deg": 5, "time_s": 1e300}]})"),
                    "exercises[0].keyframes[1].time_s", {"14400"});
-    expect_refused(plan_text(dorsiflexion(), R"("rate_hz": 1e308)"), "rate_hz", {"10..500"});
-    expect_refused(plan_text(dorsiflexion(), R"("rate_hz": 5000)"), "rate_hz", {"10..500"});
+    expect_refused(plan_text(dorsiflexion(), R"("rate_hz": 1e308)"), "rate_hz", {"50..500"});
+    expect_refused(plan_text(dorsiflexion(), R"("rate_hz": 5000)"), "rate_hz", {"50..500"});
     expect_refused(plan_text(dorsiflexion(), R"("warm_up": {"range_fraction": 1e-300})"),
                    "warm_up.range_fraction", {"[0.05, 1]"});
 }

@@ -27,6 +27,7 @@
 #include <QVBoxLayout>
 
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/plan_limits.hpp"
 #include "talus/ui/clinic_context.hpp"
 #include "talus/ui/exercise_editor.hpp"
 #include "talus/ui/exercise_list_model.hpp"
@@ -346,7 +347,7 @@ QWidget* ComposerScreen::build_plan_settings() {
     auto* box = new QWidget(this);
     name_ = new QLineEdit(box);
     rate_ = new QDoubleSpinBox(box);
-    rate_->setRange(10.0, 500.0);
+    rate_->setRange(sessions::kMinRateHz, sessions::kMaxRateHz);
     rate_->setDecimals(0);
     rate_->setSuffix(QStringLiteral(" Hz"));
     rate_->setKeyboardTracking(false);

@@ -6,8 +6,10 @@
 
 namespace talus::sessions {
 
-/// rate_hz: [10, 500] Hz. The streamer plays at most 500 Hz; below 10 Hz a setpoint step is a jolt.
-inline constexpr double kMinRateHz = 10.0;
+/// rate_hz: [50, 500] Hz. The streamer plays at most 500 Hz. Below 50 Hz each setpoint steps so far ahead of
+/// actuators that lag behind it (15 ms on the simulated device) that a plan near the speed limit trips the
+/// streamer's 3 mm tracking bound: a plan called valid must play, so slower rates are refused.
+inline constexpr double kMinRateHz = 50.0;
 inline constexpr double kMaxRateHz = 500.0;
 /// speed_deg_s and transition_speed_deg_s: [0.1, 120] degrees per second.
 inline constexpr double kMinSpeedDegS = 0.1;
