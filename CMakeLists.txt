@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because Debian's VTK config needs it (see ../shared/notes/vtk-in-qt6.md).
+# C is enabled because Debian's VTK config needs it (see docs/vtk-in-qt6.md).
 project(talus VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -1,5 +1,5 @@
-# The console's widgets (issue 5): main window, 3D view, workspace, settings, and the screens of the sessions
-# work. Qt6 Widgets/Charts plus VTK's rendering without its Qt5 module (see ../shared/notes/vtk-in-qt6.md).
+# The console's widgets: main window, 3D view, workspace, settings, and the screens of the sessions
+# work. Qt6 Widgets/Charts plus VTK's rendering without its Qt5 module (see docs/vtk-in-qt6.md).
 find_package(Qt6 6.4 REQUIRED COMPONENTS Concurrent)
 find_package(X11 REQUIRED)
 

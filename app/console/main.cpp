@@ -1,4 +1,4 @@
-// talus: the therapist console (issue 5). Runs on a desktop, under Xvfb, or with QT_QPA_PLATFORM=offscreen
+// talus: the therapist console. Runs on a desktop, under Xvfb, or with QT_QPA_PLATFORM=offscreen
 // (where the 3D view shows a placeholder).
 #include <QApplication>
 
