@@ -1,7 +1,7 @@
 #pragma once
 // A QWidget that shows what VTK renders in its own offscreen X window (see docs/vtk-in-qt6.md): VTK's Qt
-// module is built for Qt5, so no VTK widget class is used. Mouse
-// and wheel events go to a vtkGenericRenderWindowInteractor, whose renders only schedule a repaint.
+// module is built for Qt5, so no VTK widget class is used. Mouse and wheel events go to a
+// vtkGenericRenderWindowInteractor, whose renders only schedule a repaint.
 //
 // Create it only when x_display_available() says yes: VTK aborts the process without an X server.
 #include <memory>
