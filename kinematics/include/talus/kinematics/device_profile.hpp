@@ -14,6 +14,7 @@ struct AngleRange {
     double span_deg() const { return max_deg - min_deg; }
     /// Values from min to max, both included, at most step_deg apart (one value for a zero-width range).
     std::vector<double> samples(double step_deg) const;
+    bool operator==(const AngleRange&) const = default;
 };
 
 /// The clinical range per movement, in each axis's signed convention (see pose.hpp).
@@ -22,6 +23,7 @@ struct RangeOfMotion {
     AngleRange dorsiflexion;  // theta
     AngleRange eversion;      // phi
     const AngleRange& axis(int index) const;
+    bool operator==(const RangeOfMotion&) const = default;
 };
 
 /// The ranges the paper requires (section IV.A): theta -20..30, phi -10..20, psi -10..10 degrees.
@@ -43,6 +45,8 @@ struct DeviceProfile {
 
     /// The profile's own clinical range, or the paper's when the profile sets none.
     RangeOfMotion clinical_range() const { return rom.value_or(paper_clinical_range()); }
+    /// Field by field: two profiles are the same device when every number and the name agree.
+    bool operator==(const DeviceProfile&) const = default;
 };
 
 }  // namespace talus::kinematics
