@@ -9,6 +9,7 @@ add_library(talus_ui STATIC
   include/talus/ui/console_settings.hpp
   include/talus/ui/clinical_labels.hpp
   include/talus/ui/display_probe.hpp
+  include/talus/ui/emergency_stop_keys.hpp
   include/talus/ui/flow_layout.hpp
   include/talus/ui/main_window.hpp
   include/talus/ui/offscreen_vtk_widget.hpp
@@ -29,6 +30,7 @@ add_library(talus_ui STATIC
   src/clinical_labels.cpp
   src/console_settings.cpp
   src/display_probe.cpp
+  src/emergency_stop_keys.cpp
   src/flow_layout.cpp
   src/main_window.cpp
   src/offscreen_vtk_widget.cpp
@@ -49,7 +51,6 @@ add_library(talus_ui STATIC
 target_include_directories(talus_ui PUBLIC include)
 # The clinical screens: patients, composer, run, replay (and the widgets only they use).
 target_sources(talus_ui PRIVATE
-  include/talus/ui/clinic_context.hpp
   include/talus/ui/composer_screen.hpp
   include/talus/ui/exercise_editor.hpp
   include/talus/ui/exercise_list_model.hpp
@@ -70,10 +71,8 @@ target_sources(talus_ui PRIVATE
   include/talus/ui/rom_assessment_editor.hpp
   include/talus/ui/run_report.hpp
   include/talus/ui/run_screen.hpp
-  include/talus/ui/run_session.hpp
   include/talus/ui/run_wording.hpp
   include/talus/ui/session_timeline.hpp
-  src/clinic_context.cpp
   src/composer_screen.cpp
   src/exercise_editor.cpp
   src/exercise_list_model.cpp
@@ -95,30 +94,32 @@ target_sources(talus_ui PRIVATE
   src/rom_assessment_editor.cpp
   src/run_report.cpp
   src/run_screen.cpp
-  src/run_session.cpp
   src/run_wording.cpp
   src/session_timeline.cpp
 )
 target_link_libraries(talus_ui PRIVATE Qt6::SerialPort nlohmann_json::nlohmann_json)
-# The protocol templates, compiled in as :/protocols/<file>.json so the composer finds them anywhere.
-file(GLOB TALUS_PROTOCOL_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/protocols/*.json)
-if(TALUS_PROTOCOL_TEMPLATES)
-  qt_add_resources(talus_ui talus_protocol_templates
-    PREFIX /protocols
-    BASE ${PROJECT_SOURCE_DIR}/resources/protocols
-    FILES ${TALUS_PROTOCOL_TEMPLATES})
-endif()
 # End of the clinical screens.
 target_link_libraries(talus_ui
-  PUBLIC talus_device talus_sessions talus_kinematics talus_resources
+  PUBLIC talus_clinic talus_device talus_sessions talus_kinematics talus_resources
          Qt6::Widgets Qt6::Charts Qt6::Gui Qt6::Concurrent
   PRIVATE ${VTK_LIBRARIES} X11::X11)
 vtk_module_autoinit(TARGETS talus_ui MODULES ${VTK_LIBRARIES})
 
-# English and Spanish, compiled into the library as :/i18n/talus_<lang>.qm.
+# English and Spanish, compiled into the library as :/i18n/talus_<lang>.qm: the console's words and the
+# clinic's (its refusals and its messages are shown on these screens).
+get_target_property(TALUS_CLINIC_DIR talus_clinic SOURCE_DIR)
+get_target_property(TALUS_CLINIC_LISTED talus_clinic SOURCES)
+set(TALUS_CLINIC_SOURCES)
+foreach(source IN LISTS TALUS_CLINIC_LISTED)
+  cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${TALUS_CLINIC_DIR})
+  list(APPEND TALUS_CLINIC_SOURCES ${source})
+endforeach()
+get_target_property(TALUS_UI_SOURCES talus_ui SOURCES)
 qt_add_translations(talus_ui
   TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/talus_en.ts
            ${PROJECT_SOURCE_DIR}/resources/translations/talus_es.ts
+  SOURCES ${TALUS_UI_SOURCES} ${TALUS_CLINIC_SOURCES}
+  INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/include ${TALUS_CLINIC_DIR}/include
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
 qt_add_resources(talus_ui talus_ui_icons

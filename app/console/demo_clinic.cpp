@@ -8,12 +8,12 @@
 #include <exception>
 #include <functional>
 
+#include "talus/clinic/clinic.hpp"
+#include "talus/clinic/run_service.hpp"
 #include "talus/sessions/session_store.hpp"
-#include "talus/ui/clinic_context.hpp"
 #include "talus/ui/main_window.hpp"
 #include "talus/ui/replay_screen.hpp"
 #include "talus/ui/run_screen.hpp"
-#include "talus/ui/run_session.hpp"
 
 namespace talus::console {
 
@@ -69,8 +69,8 @@ void wait_while(const std::function<bool()>& busy, int timeout_ms) {
 }  // namespace
 
 QString seed_demo_clinic(ui::MainWindow& window) {
-    ui::ClinicContext* clinic = window.clinic();
-    if (clinic->store() == nullptr) {
+    clinic::Clinic& clinic = window.clinic();
+    if (clinic.store() == nullptr) {
         return QStringLiteral("no database is open");
     }
     std::int64_t patient_id = 0;
@@ -82,8 +82,8 @@ QString seed_demo_clinic(ui::MainWindow& window) {
         athlete.sport = "football";
         athlete.injured_side = sessions::Side::kRight;
         athlete.notes = "Grade II lateral sprain (ATFL), week 3.";
-        patient_id = clinic->store()->add_patient(athlete).id;
-        sessions::SessionStore& store = *clinic->store();
+        patient_id = clinic.store()->add_patient(athlete).id;
+        sessions::SessionStore& store = *clinic.store();
         store.add_assessment(patient_id, pain_free(8, 15, 5, 4, 6, 6), "week 1: guarded, swelling",
                              days_ago(14));
         store.add_assessment(patient_id, pain_free(11, 20, 8, 6, 8, 8), "week 2", days_ago(7));
@@ -92,24 +92,24 @@ QString seed_demo_clinic(ui::MainWindow& window) {
     } catch (const std::exception& error) {
         return QString::fromStdString(error.what());
     }
-    clinic->notify_patients_changed();
-    clinic->notify_assessments_changed();
-    clinic->select_patient(patient_id);
+    clinic.notify_patients_changed();
+    clinic.notify_assessments_changed();
+    clinic.select_patient(patient_id);
 
     ui::RunScreen* run = window.run_screen();
     run->set_time_scale(kRunTimeScale);
-    clinic->set_run_plan(demo_plan(), std::nullopt);
+    clinic.set_run_plan(demo_plan(), std::nullopt);
     if (!run->start_button()->isEnabled()) {
         return QStringLiteral("the run screen does not let the demo session start");
     }
     run->start_button()->click();
-    wait_while([run] { return run->session()->device_active(); }, kRunTimeoutMs);
-    const std::optional<std::int64_t> run_id = run->session()->run_id();
-    if (run->session()->device_active() || !run_id) {
+    const clinic::RunService& runs = window.run_service();
+    wait_while([&runs] { return runs.device_active(); }, kRunTimeoutMs);
+    if (runs.device_active() || !runs.latest_run()) {
         return QStringLiteral("the demo session did not finish on the simulated device");
     }
     ui::ReplayScreen* replay = window.replay_screen();
-    if (const QString problem = replay->load_run(*run_id); !problem.isEmpty()) {
+    if (const QString problem = replay->load_run(runs.latest_run()->run_id); !problem.isEmpty()) {
         return problem;
     }
     return {};

@@ -2,6 +2,79 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>talus::clinic::Clinic</name>
+    <message>
+        <source>The database %1 cannot be opened: %2</source>
+        <translation>The database %1 cannot be opened: %2</translation>
+    </message>
+    <message>
+        <source>The database folder %1 cannot be created.</source>
+        <translation>The database folder %1 cannot be created.</translation>
+    </message>
+    <message>
+        <source>The database cannot change now: %1.</source>
+        <translation>The database cannot change now: %1.</translation>
+    </message>
+    <message>
+        <source>The device profile cannot change now: %1.</source>
+        <translation>The device profile cannot change now: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::clinic::RunService</name>
+    <message>
+        <source>The device is busy: wait for it or press the emergency stop.</source>
+        <translation>The device is busy: wait for it or press the emergency stop.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
+        <translation>
+            <numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform>
+            <numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The plan cannot be played: %1</source>
+        <translation>The plan cannot be played: %1</translation>
+    </message>
+    <message>
+        <source>The device cannot be used: %1</source>
+        <translation>The device cannot be used: %1</translation>
+    </message>
+    <message>
+        <source>The run could not be opened in the database, so it does not start: %1</source>
+        <translation>The run could not be opened in the database, so it does not start: %1</translation>
+    </message>
+    <message>
+        <source>The device is busy.</source>
+        <translation>The device is busy.</translation>
+    </message>
+    <message>
+        <source>Homing did not start: %1</source>
+        <translation>Homing did not start: %1</translation>
+    </message>
+    <message>
+        <source>the device halted (%1)</source>
+        <translation>the device halted (%1)</translation>
+    </message>
+    <message>
+        <source>the device did not report itself homed within %1 s</source>
+        <translation>the device did not report itself homed within %1 s</translation>
+    </message>
+    <message>
+        <source>emergency stop pressed during homing</source>
+        <translation>emergency stop pressed during homing</translation>
+    </message>
+    <message>
+        <source>a run is in progress (it logs into this database and moves with this device profile); stop it or let it finish first</source>
+        <translation>a run is in progress (it logs into this database and moves with this device profile); stop it or let it finish first</translation>
+    </message>
+    <message>
+        <source>the device is homing with this device profile; wait for it to finish, or press the emergency stop, first</source>
+        <translation>the device is homing with this device profile; wait for it to finish, or press the emergency stop, first</translation>
+    </message>
+</context>
+<context>
     <name>talus::console</name>
     <message>
         <source>The saved device profile %1 cannot be used (%2). Plans are checked against the built-in default device; Home and Start stay off until you choose a device profile in Settings.</source>
@@ -326,12 +399,29 @@
         <source>%1 of exercise %2</source>
         <translation>%1 of exercise %2</translation>
     </message>
-</context>
-<context>
-    <name>talus::ui::ClinicContext</name>
     <message>
-        <source>The database %1 cannot be opened: %2</source>
-        <translation>The database %1 cannot be opened: %2</translation>
+        <source>The session is complete.</source>
+        <translation>The session is complete.</translation>
+    </message>
+    <message>
+        <source>Stopped at %1 of the plan; the platform went back to neutral.</source>
+        <translation>Stopped at %1 of the plan; the platform went back to neutral.</translation>
+    </message>
+    <message>
+        <source>Emergency stop at %1 of the plan: the platform halted where it was.</source>
+        <translation>Emergency stop at %1 of the plan: the platform halted where it was.</translation>
+    </message>
+    <message>
+        <source>Device fault at %1 of the plan: %2. The platform was halted.</source>
+        <translation>Device fault at %1 of the plan: %2. The platform was halted.</translation>
+    </message>
+    <message>
+        <source>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</source>
+        <translation>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</translation>
+    </message>
+    <message>
+        <source>The log of run %1 is incomplete: %2. What was written before is kept.</source>
+        <translation>The log of run %1 is incomplete: %2. What was written before is kept.</translation>
     </message>
 </context>
 <context>
@@ -800,10 +890,6 @@
     <message>
         <source>Settings</source>
         <translation>Settings</translation>
-    </message>
-    <message>
-        <source>The database folder %1 cannot be created.</source>
-        <translation>The database folder %1 cannot be created.</translation>
     </message>
     <message>
         <source>The plan “%1” cannot be played back: %2</source>
@@ -1407,79 +1493,9 @@
         <source>Blocked</source>
         <translation>Blocked</translation>
     </message>
-</context>
-<context>
-    <name>talus::ui::RunSession</name>
-    <message>
-        <source>The device is busy: wait for it or press the emergency stop.</source>
-        <translation>The device is busy: wait for it or press the emergency stop.</translation>
-    </message>
     <message>
         <source>No database is open: the run could not be logged, so it does not start.</source>
         <translation>No database is open: the run could not be logged, so it does not start.</translation>
-    </message>
-    <message numerus="yes">
-        <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
-        <translation>
-            <numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform>
-            <numerusform>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>The plan cannot be played: %1</source>
-        <translation>The plan cannot be played: %1</translation>
-    </message>
-    <message>
-        <source>The device cannot be used: %1</source>
-        <translation>The device cannot be used: %1</translation>
-    </message>
-    <message>
-        <source>The run could not be opened in the database, so it does not start: %1</source>
-        <translation>The run could not be opened in the database, so it does not start: %1</translation>
-    </message>
-    <message>
-        <source>The session is complete.</source>
-        <translation>The session is complete.</translation>
-    </message>
-    <message>
-        <source>Stopped at %1 of the plan; the platform went back to neutral.</source>
-        <translation>Stopped at %1 of the plan; the platform went back to neutral.</translation>
-    </message>
-    <message>
-        <source>Emergency stop at %1 of the plan: the platform halted where it was.</source>
-        <translation>Emergency stop at %1 of the plan: the platform halted where it was.</translation>
-    </message>
-    <message>
-        <source>Device fault at %1 of the plan: %2. The platform was halted.</source>
-        <translation>Device fault at %1 of the plan: %2. The platform was halted.</translation>
-    </message>
-    <message>
-        <source>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</source>
-        <translation>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</translation>
-    </message>
-    <message>
-        <source>The log of run %1 is incomplete: %2. What was written before is kept.</source>
-        <translation>The log of run %1 is incomplete: %2. What was written before is kept.</translation>
-    </message>
-    <message>
-        <source>The device is busy.</source>
-        <translation>The device is busy.</translation>
-    </message>
-    <message>
-        <source>Homing did not start: %1</source>
-        <translation>Homing did not start: %1</translation>
-    </message>
-    <message>
-        <source>the device halted (%1)</source>
-        <translation>the device halted (%1)</translation>
-    </message>
-    <message>
-        <source>the device did not report itself homed within %1 s</source>
-        <translation>the device did not report itself homed within %1 s</translation>
-    </message>
-    <message>
-        <source>emergency stop pressed during homing</source>
-        <translation>emergency stop pressed during homing</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,79 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="es">
 <context>
+    <name>talus::clinic::Clinic</name>
+    <message>
+        <source>The database %1 cannot be opened: %2</source>
+        <translation>No se puede abrir la base de datos %1: %2</translation>
+    </message>
+    <message>
+        <source>The database folder %1 cannot be created.</source>
+        <translation>No se puede crear la carpeta de la base de datos %1.</translation>
+    </message>
+    <message>
+        <source>The database cannot change now: %1.</source>
+        <translation>La base de datos no puede cambiar ahora: %1.</translation>
+    </message>
+    <message>
+        <source>The device profile cannot change now: %1.</source>
+        <translation>El perfil del dispositivo no puede cambiar ahora: %1.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::clinic::RunService</name>
+    <message>
+        <source>The device is busy: wait for it or press the emergency stop.</source>
+        <translation>El dispositivo está ocupado: espere o pulse la parada de emergencia.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
+        <translation>
+            <numerusform>El plan no es válido para este paciente y dispositivo (%n tramo no válido: %1). Corríjalo en el compositor; nada se movió.</numerusform>
+            <numerusform>El plan no es válido para este paciente y dispositivo (%n tramos no válidos, el primero: %1). Corríjalo en el compositor; nada se movió.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The plan cannot be played: %1</source>
+        <translation>El plan no se puede reproducir: %1</translation>
+    </message>
+    <message>
+        <source>The device cannot be used: %1</source>
+        <translation>El dispositivo no se puede usar: %1</translation>
+    </message>
+    <message>
+        <source>The run could not be opened in the database, so it does not start: %1</source>
+        <translation>La ejecución no se pudo abrir en la base de datos, así que no empieza: %1</translation>
+    </message>
+    <message>
+        <source>The device is busy.</source>
+        <translation>El dispositivo está ocupado.</translation>
+    </message>
+    <message>
+        <source>Homing did not start: %1</source>
+        <translation>La búsqueda del origen no empezó: %1</translation>
+    </message>
+    <message>
+        <source>the device halted (%1)</source>
+        <translation>el dispositivo se detuvo (%1)</translation>
+    </message>
+    <message>
+        <source>the device did not report itself homed within %1 s</source>
+        <translation>el dispositivo no informó estar en el origen en %1 s</translation>
+    </message>
+    <message>
+        <source>emergency stop pressed during homing</source>
+        <translation>se pulsó la parada de emergencia durante la búsqueda del origen</translation>
+    </message>
+    <message>
+        <source>a run is in progress (it logs into this database and moves with this device profile); stop it or let it finish first</source>
+        <translation>hay una ejecución en curso (se registra en esta base de datos y se mueve con este perfil del dispositivo); deténgala o deje que termine primero</translation>
+    </message>
+    <message>
+        <source>the device is homing with this device profile; wait for it to finish, or press the emergency stop, first</source>
+        <translation>el dispositivo está buscando el origen con este perfil del dispositivo; espere a que termine, o pulse la parada de emergencia, primero</translation>
+    </message>
+</context>
+<context>
     <name>talus::console</name>
     <message>
         <source>The saved device profile %1 cannot be used (%2). Plans are checked against the built-in default device; Home and Start stay off until you choose a device profile in Settings.</source>
@@ -326,12 +399,29 @@
         <source>%1 of exercise %2</source>
         <translation>%1 del ejercicio %2</translation>
     </message>
-</context>
-<context>
-    <name>talus::ui::ClinicContext</name>
     <message>
-        <source>The database %1 cannot be opened: %2</source>
-        <translation>No se puede abrir la base de datos %1: %2</translation>
+        <source>The session is complete.</source>
+        <translation>La sesión está completa.</translation>
+    </message>
+    <message>
+        <source>Stopped at %1 of the plan; the platform went back to neutral.</source>
+        <translation>Detenida en %1 del plan; la plataforma volvió a la posición neutra.</translation>
+    </message>
+    <message>
+        <source>Emergency stop at %1 of the plan: the platform halted where it was.</source>
+        <translation>Parada de emergencia en %1 del plan: la plataforma se detuvo donde estaba.</translation>
+    </message>
+    <message>
+        <source>Device fault at %1 of the plan: %2. The platform was halted.</source>
+        <translation>Falla del dispositivo en %1 del plan: %2. La plataforma se detuvo.</translation>
+    </message>
+    <message>
+        <source>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</source>
+        <translation>Conservado: ejecución %1 con %2 muestras y todos los eventos, guardada como «%3»; se puede repetir.</translation>
+    </message>
+    <message>
+        <source>The log of run %1 is incomplete: %2. What was written before is kept.</source>
+        <translation>El registro de la ejecución %1 está incompleto: %2. Se conserva lo escrito antes.</translation>
     </message>
 </context>
 <context>
@@ -800,10 +890,6 @@
     <message>
         <source>Settings</source>
         <translation>Configuración</translation>
-    </message>
-    <message>
-        <source>The database folder %1 cannot be created.</source>
-        <translation>No se puede crear la carpeta de la base de datos %1.</translation>
     </message>
     <message>
         <source>The plan “%1” cannot be played back: %2</source>
@@ -1407,79 +1493,9 @@
         <source>Blocked</source>
         <translation>Bloqueado</translation>
     </message>
-</context>
-<context>
-    <name>talus::ui::RunSession</name>
-    <message>
-        <source>The device is busy: wait for it or press the emergency stop.</source>
-        <translation>El dispositivo está ocupado: espere o pulse la parada de emergencia.</translation>
-    </message>
     <message>
         <source>No database is open: the run could not be logged, so it does not start.</source>
         <translation>No hay ninguna base de datos abierta: la ejecución no se podría registrar, así que no empieza.</translation>
-    </message>
-    <message numerus="yes">
-        <source>The plan is not valid for this patient and device (%n invalid stretch(es), the first: %1). Fix it in the composer; nothing moved.</source>
-        <translation>
-            <numerusform>El plan no es válido para este paciente y dispositivo (%n tramo no válido: %1). Corríjalo en el compositor; nada se movió.</numerusform>
-            <numerusform>El plan no es válido para este paciente y dispositivo (%n tramos no válidos, el primero: %1). Corríjalo en el compositor; nada se movió.</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>The plan cannot be played: %1</source>
-        <translation>El plan no se puede reproducir: %1</translation>
-    </message>
-    <message>
-        <source>The device cannot be used: %1</source>
-        <translation>El dispositivo no se puede usar: %1</translation>
-    </message>
-    <message>
-        <source>The run could not be opened in the database, so it does not start: %1</source>
-        <translation>La ejecución no se pudo abrir en la base de datos, así que no empieza: %1</translation>
-    </message>
-    <message>
-        <source>The session is complete.</source>
-        <translation>La sesión está completa.</translation>
-    </message>
-    <message>
-        <source>Stopped at %1 of the plan; the platform went back to neutral.</source>
-        <translation>Detenida en %1 del plan; la plataforma volvió a la posición neutra.</translation>
-    </message>
-    <message>
-        <source>Emergency stop at %1 of the plan: the platform halted where it was.</source>
-        <translation>Parada de emergencia en %1 del plan: la plataforma se detuvo donde estaba.</translation>
-    </message>
-    <message>
-        <source>Device fault at %1 of the plan: %2. The platform was halted.</source>
-        <translation>Falla del dispositivo en %1 del plan: %2. La plataforma se detuvo.</translation>
-    </message>
-    <message>
-        <source>Kept: run %1 with %2 samples and every event, saved as &quot;%3&quot;; it can be replayed.</source>
-        <translation>Conservado: ejecución %1 con %2 muestras y todos los eventos, guardada como «%3»; se puede repetir.</translation>
-    </message>
-    <message>
-        <source>The log of run %1 is incomplete: %2. What was written before is kept.</source>
-        <translation>El registro de la ejecución %1 está incompleto: %2. Se conserva lo escrito antes.</translation>
-    </message>
-    <message>
-        <source>The device is busy.</source>
-        <translation>El dispositivo está ocupado.</translation>
-    </message>
-    <message>
-        <source>Homing did not start: %1</source>
-        <translation>La búsqueda del origen no empezó: %1</translation>
-    </message>
-    <message>
-        <source>the device halted (%1)</source>
-        <translation>el dispositivo se detuvo (%1)</translation>
-    </message>
-    <message>
-        <source>the device did not report itself homed within %1 s</source>
-        <translation>el dispositivo no informó estar en el origen en %1 s</translation>
-    </message>
-    <message>
-        <source>emergency stop pressed during homing</source>
-        <translation>se pulsó la parada de emergencia durante la búsqueda del origen</translation>
     </message>
 </context>
 <context>

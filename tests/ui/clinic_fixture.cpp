@@ -12,7 +12,9 @@ ClinicFixture::ClinicFixture() {
     if (!dir.isValid()) {
         throw std::runtime_error("no temporary folder for the test database");
     }
-    clinic.set_profile(default_profile());
+    if (const QString problem = clinic.set_profile(default_profile()); !problem.isEmpty()) {
+        throw std::runtime_error(problem.toStdString());
+    }
     const QString problem = clinic.open_database(path(QStringLiteral("clinic.sqlite")));
     if (!problem.isEmpty()) {
         throw std::runtime_error(problem.toStdString());

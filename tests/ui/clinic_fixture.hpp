@@ -1,17 +1,19 @@
 #pragma once
 // A clinic for the clinical-screen suites: a fresh database in a temporary folder, the shipped profile,
-// and a patient to work for.
+// the run service its screens move the device through, and a patient to work for.
 #include <QTemporaryDir>
 #include <QWidget>
 
+#include "talus/clinic/clinic.hpp"
+#include "talus/clinic/run_service.hpp"
 #include "talus/sessions/session_plan.hpp"
-#include "talus/ui/clinic_context.hpp"
 
 namespace talus::ui::test {
 
 struct ClinicFixture {
     QTemporaryDir dir;
-    ClinicContext clinic;
+    clinic::RunService runs;
+    clinic::Clinic clinic{runs};
     ClinicFixture();
     QString path(const QString& name) const { return dir.filePath(name); }
     /// Adds a patient to the store and makes them the clinic's patient.

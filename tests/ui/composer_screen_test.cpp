@@ -37,7 +37,7 @@ class ComposerScreenTest : public QObject {
   private slots:
     void composes_a_valid_plan_with_the_widgets() {
         ClinicFixture fixture;
-        ComposerScreen composer(&fixture.clinic);
+        ComposerScreen composer(fixture.clinic);
         composer.show();
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
         QCOMPARE(composer.model()->exercise_count(), 1);
@@ -60,7 +60,7 @@ class ComposerScreenTest : public QObject {
 
     void a_violation_appears_says_why_and_goes_away() {
         ClinicFixture fixture;
-        ComposerScreen composer(&fixture.clinic);
+        ComposerScreen composer(fixture.clinic);
         composer.resize(1280, 800);
         composer.show();
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
@@ -111,7 +111,7 @@ class ComposerScreenTest : public QObject {
 
     void reorders_duplicates_and_removes_with_undo_and_redo() {
         ClinicFixture fixture;
-        ComposerScreen composer(&fixture.clinic);
+        ComposerScreen composer(fixture.clinic);
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
         composer.editor()->to_box()->setValue(11.0);
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
@@ -148,7 +148,7 @@ class ComposerScreenTest : public QObject {
 
     void saves_and_reopens_a_plan_file() {
         ClinicFixture fixture;
-        ComposerScreen composer(&fixture.clinic);
+        ComposerScreen composer(fixture.clinic);
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
         composer.editor()->from_box()->setValue(-12.0);
         composer.editor()->hold_box()->setValue(2.0);
@@ -158,7 +158,7 @@ class ComposerScreenTest : public QObject {
         QCOMPARE(composer.save_plan_file(file), QString());
         const std::string saved = talus::sessions::plan_to_json(composer.plan());
 
-        ComposerScreen reopened(&fixture.clinic);
+        ComposerScreen reopened(fixture.clinic);
         QCOMPARE(reopened.open_plan_file(file), QString());
         QCOMPARE(talus::sessions::plan_to_json(reopened.plan()), saved);
         QCOMPARE(reopened.plan().exercises[0].from_deg, -12.0);
@@ -178,7 +178,7 @@ class ComposerScreenTest : public QObject {
 
     void keeps_plans_in_the_database_per_patient() {
         ClinicFixture fixture;
-        ComposerScreen composer(&fixture.clinic);
+        ComposerScreen composer(fixture.clinic);
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
         QVERIFY(!composer.save_to_database().isEmpty());  // no patient chosen yet
         const auto patient = fixture.add_patient("DB-0001");
@@ -194,7 +194,7 @@ class ComposerScreenTest : public QObject {
 
     void starts_from_a_shipped_template() {
         ClinicFixture fixture;
-        ComposerScreen composer(&fixture.clinic);
+        ComposerScreen composer(fixture.clinic);
         QVERIFY2(!composer.template_files().isEmpty(), "no protocol template compiled in");
         for (int index = 0; index < composer.template_files().size(); ++index) {
             QCOMPARE(composer.start_from_template(index), QString());
@@ -209,7 +209,7 @@ class ComposerScreenTest : public QObject {
 
     void a_30_minute_plan_is_checked_without_freezing_the_window() {
         ClinicFixture fixture;
-        ComposerScreen composer(&fixture.clinic);
+        ComposerScreen composer(fixture.clinic);
         talus::sessions::SessionPlan plan =
             talus::ui::test::short_plan(500);  // 500 x 3.75 s: over 30 minutes
         composer.model()->set_plan(plan);

@@ -27,7 +27,6 @@
 
 #include "clinic_fixture.hpp"
 #include "talus/sessions/plan_json.hpp"
-#include "talus/ui/clinic_context.hpp"
 #include "talus/ui/composer_screen.hpp"
 #include "talus/ui/exercise_editor.hpp"
 #include "talus/ui/exercise_list_model.hpp"
@@ -40,8 +39,8 @@
 #include "talus/ui/profile_source.hpp"
 #include "talus/ui/replay_screen.hpp"
 #include "talus/ui/run_screen.hpp"
-#include "talus/ui/run_session.hpp"
 #include "talus/ui/run_table.hpp"
+#include "talus/ui/run_wording.hpp"
 #include "talus/ui/session_timeline.hpp"
 #include "talus/ui/settings_screen.hpp"
 #include "talus/ui/violin_chart.hpp"
@@ -196,9 +195,9 @@ talus::sessions::Patient add_patient(MainWindow& window, const std::string& code
     talus::sessions::NewPatient fields;
     fields.code = code;
     fields.name = "Test " + code;
-    const talus::sessions::Patient patient = window.clinic()->store()->add_patient(fields);
-    window.clinic()->notify_patients_changed();
-    window.clinic()->select_patient(patient.id);
+    const talus::sessions::Patient patient = window.clinic().store()->add_patient(fields);
+    window.clinic().notify_patients_changed();
+    window.clinic().select_patient(patient.id);
     return patient;
 }
 
@@ -310,8 +309,8 @@ class LiveLanguageTest : public QObject {
         QCOMPARE(composer->current_row(), row);
         QCOMPARE(composer->timeline()->selected_violation(), 0);
         QCOMPARE(window.screens()->currentIndex(), tab);
-        QVERIFY(window.clinic()->patient().has_value());
-        QCOMPARE(window.clinic()->patient()->id, patient.id);
+        QVERIFY(window.clinic().patient().has_value());
+        QCOMPARE(window.clinic().patient()->id, patient.id);
         QCOMPARE(window.patients_screen()->search_edit()->text(), QStringLiteral("LIVE"));
         QCOMPARE(window.settings().language, QStringLiteral("es"));
 
@@ -331,7 +330,7 @@ class LiveLanguageTest : public QObject {
         QCOMPARE(talus::sessions::plan_to_json(composer->plan()), plan_before);
         QCOMPARE(composer->undo_stack()->count(), undo_count);
         QCOMPARE(composer->current_row(), row);
-        QCOMPARE(window.clinic()->patient()->id, patient.id);
+        QCOMPARE(window.clinic().patient()->id, patient.id);
     }
 
     void a_change_of_language_during_a_run_leaves_the_run_alone() {
@@ -339,25 +338,25 @@ class LiveLanguageTest : public QObject {
         MainWindow window(settings_in(dir), talus::ui::test::default_profile());
         window.show();
         add_patient(window, "LIVE-0002");
-        window.clinic()->set_run_plan(talus::ui::test::short_plan(6), std::nullopt);
+        window.clinic().set_run_plan(talus::ui::test::short_plan(6), std::nullopt);
         talus::ui::RunScreen* run = window.run_screen();
         run->set_time_scale(kTimeScale);
         window.screens()->setCurrentWidget(run);
-        QSignalSpy finished(run->session(), &talus::ui::RunSession::finished);
+        QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
         QTest::mouseClick(run->start_button(), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(
-            run->session()->progress() &&
-                run->session()->progress()->state == talus::device::StreamerState::kPlaying &&
+            window.run_service().progress() &&
+                window.run_service().progress()->state == talus::device::StreamerState::kPlaying &&
                 run->live_chart()->commanded_point_count() > 0,
             kRunTimeoutMs);
-        const std::optional<std::int64_t> run_id = run->session()->run_id();
-        const double plan_time_before = run->session()->progress()->plan_time_s;
+        const std::int64_t run_id = window.run_service().latest_run()->run_id;
+        const double plan_time_before = window.run_service().progress()->plan_time_s;
 
         switch_language(window, QStringLiteral("es"));
 
         // The same run goes on, and its screen keeps moving, now in Spanish.
-        QVERIFY(run->session()->running());
-        QCOMPARE(run->session()->run_id(), run_id);
+        QVERIFY(window.run_service().running());
+        QCOMPARE(window.run_service().latest_run()->run_id, run_id);
         QVERIFY(finished.isEmpty());
         QCOMPARE(run->start_button()->text(), SPANISH("talus::ui::RunScreen", "Start"));
         const QString time_left =
@@ -365,25 +364,26 @@ class LiveLanguageTest : public QObject {
         QVERIFY(!time_left.isEmpty());
         QTRY_VERIFY_WITH_TIMEOUT(run->time_left_label()->text().startsWith(time_left), 5000);
         const int points = run->live_chart()->commanded_point_count();
-        QTRY_VERIFY_WITH_TIMEOUT(
-            run->session()->progress() && run->session()->progress()->plan_time_s > plan_time_before + 0.5,
-            kRunTimeoutMs);
+        QTRY_VERIFY_WITH_TIMEOUT(window.run_service().progress() &&
+                                     window.run_service().progress()->plan_time_s > plan_time_before + 0.5,
+                                 kRunTimeoutMs);
         QTRY_VERIFY_WITH_TIMEOUT(run->live_chart()->commanded_point_count() != points, 5000);
 
         // It ends as it would have: completed, and said so in Spanish; in English again after the switch
         // back.
         QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
-        const auto ending = finished.takeFirst().at(0).value<talus::ui::RunEnding>();
-        QVERIFY2(ending.outcome == talus::sessions::RunOutcome::kCompleted, qPrintable(ending.what_happened));
-        QCOMPARE(ending.run_id, run_id.value_or(-1));
-        QVERIFY2(run->banner()->text().contains(SPANISH("talus::ui::RunSession", "The session is complete.")),
+        const auto ending = finished.takeFirst().at(0).value<talus::clinic::RunEnding>();
+        QVERIFY2(ending.outcome == talus::sessions::RunOutcome::kCompleted,
+                 qPrintable(talus::ui::ending_what_happened(ending)));
+        QCOMPARE(ending.run_id, run_id);
+        QVERIFY2(run->banner()->text().contains(SPANISH("talus::ui", "The session is complete.")),
                  qPrintable(run->banner()->text()));
         QCOMPARE(run->state_label()->text(), SPANISH("talus::ui::RunScreen", "Completed"));
         switch_language(window, QStringLiteral("en"));
         QVERIFY2(run->banner()->text().contains(QStringLiteral("The session is complete.")),
                  qPrintable(run->banner()->text()));
         QCOMPARE(run->state_label()->text(), QStringLiteral("Completed"));
-        const auto runs = window.clinic()->store()->runs(std::nullopt);
+        const auto runs = window.clinic().store()->runs(std::nullopt);
         QCOMPARE(runs.size(), std::size_t{1});
         QVERIFY(runs.front().outcome == talus::sessions::RunOutcome::kCompleted);
     }

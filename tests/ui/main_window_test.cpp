@@ -4,14 +4,17 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "clinic_fixture.hpp"
-#include "talus/ui/clinic_context.hpp"
+#include "talus/clinic/run_service.hpp"
+#include "talus/ui/composer_screen.hpp"
 #include "talus/ui/fault_banner.hpp"
 #include "talus/ui/main_window.hpp"
 #include "talus/ui/platform_view.hpp"
@@ -27,6 +30,20 @@ namespace {
 talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
     return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
             QStringLiteral("en")};
+}
+
+constexpr int kRunTimeoutMs = 120'000;
+
+/// A patient, a long plan handed to the run, and the run started on the simulated device (time-scaled).
+bool start_a_long_run(MainWindow& window) {
+    talus::sessions::NewPatient new_patient;
+    new_patient.code = "LONG-01";
+    const auto patient = window.clinic().store()->add_patient(new_patient);
+    window.clinic().select_patient(patient.id);
+    window.clinic().set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
+    window.run_screen()->set_time_scale(4.0);
+    QTest::mouseClick(window.run_screen()->start_button(), Qt::LeftButton);
+    return window.run_service().running();
 }
 }  // namespace
 
@@ -106,9 +123,9 @@ class MainWindowTest : public QObject {
         // A patient and a plan, so that only the block holds the device back.
         talus::sessions::NewPatient new_patient;
         new_patient.code = "BLOCK-01";
-        const auto patient = window.clinic()->store()->add_patient(new_patient);
-        window.clinic()->select_patient(patient.id);
-        window.clinic()->set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
+        const auto patient = window.clinic().store()->add_patient(new_patient);
+        window.clinic().select_patient(patient.id);
+        window.clinic().set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
         talus::ui::RunScreen* run = window.run_screen();
         QVERIFY(!run->home_button()->isEnabled());
         QVERIFY(!run->start_button()->isEnabled());
@@ -117,10 +134,10 @@ class MainWindowTest : public QObject {
                  qPrintable(run->banner()->text()));
         QCOMPARE(run->state_label()->text(), QStringLiteral("Blocked"));
         // Planning goes on meanwhile, on the stand-in profile.
-        QCOMPARE(window.clinic()->profile().name, talus::ui::test::default_profile().name);
+        QCOMPARE(window.clinic().profile().name, talus::ui::test::default_profile().name);
 
         QVERIFY(window.settings_screen()->apply());
-        QVERIFY(!window.clinic()->run_blocked());
+        QVERIFY(!window.clinic().run_blocked());
         QVERIFY(run->home_button()->isEnabled());
         QVERIFY(run->start_button()->isEnabled());
         QVERIFY(run->banner()->isHidden());
@@ -147,6 +164,55 @@ class MainWindowTest : public QObject {
         QVERIFY(!saved.problem);
         QVERIFY(!saved.run_block);
         QCOMPARE(saved.profile.name, talus::ui::load_profile(talus::ui::kBuiltinPaperProfile).name);
+    }
+
+    void space_halts_the_device_from_any_tab() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        QVERIFY(start_a_long_run(window));
+        QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
+        // Tabs change under the run; the keys stay with the window.
+        window.screens()->setCurrentWidget(window.composer_screen());
+        window.screens()->setCurrentWidget(window.view_screen());
+        QTest::keyClick(window.view_screen(), Qt::Key_Space);
+        QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        QVERIFY(finished.takeFirst().at(0).value<talus::clinic::RunEnding>().outcome ==
+                talus::sessions::RunOutcome::kEmergencyStop);
+        // With nothing moving, Space is an ordinary key again.
+        QVERIFY(!window.run_service().device_active());
+    }
+
+    void settings_refuse_another_database_or_profile_while_a_run_plays() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        QVERIFY(start_a_long_run(window));
+        auto* settings = window.settings_screen();
+        const QString database = window.clinic().database_path();
+        settings->database_edit()->setText(dir.filePath(QStringLiteral("other.sqlite")));
+        settings->apply();
+        QVERIFY2(settings->message()->text().contains(QStringLiteral("Not applied")),
+                 qPrintable(settings->message()->text()));
+        QVERIFY2(settings->message()->text().contains(QStringLiteral("run is in progress")),
+                 qPrintable(settings->message()->text()));
+        QCOMPARE(window.clinic().database_path(), database);
+        QCOMPARE(window.settings().database_path, database);
+
+        settings->database_edit()->setText(database);
+        settings->profile_box()->setCurrentIndex(
+            settings->profile_box()->findData(talus::ui::kBuiltinPaperProfile));
+        settings->apply();
+        QVERIFY2(settings->message()->text().contains(QStringLiteral("run is in progress")),
+                 qPrintable(settings->message()->text()));
+        QCOMPARE(window.profile().name, talus::ui::test::default_profile().name);
+        QVERIFY(window.run_service().running());
+
+        QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
+        window.run_service().emergency_stop();
+        QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        QVERIFY(settings->apply());
+        QCOMPARE(window.profile().name, talus::ui::load_profile(talus::ui::kBuiltinPaperProfile).name);
     }
 
     void hand_controls_move_the_platform_and_flag_a_pose_out_of_reach() {

@@ -43,7 +43,7 @@ class PatientsScreenTest : public QObject {
   private slots:
     void adds_a_patient_through_the_form_and_chooses_them() {
         ClinicFixture fixture;
-        PatientsScreen screen(&fixture.clinic);
+        PatientsScreen screen(fixture.clinic);
         screen.show();
         add_through_form(screen, QStringLiteral("LIM-0001"), QStringLiteral("Ana"),
                          QStringLiteral("football"));
@@ -71,7 +71,7 @@ class PatientsScreenTest : public QObject {
         fixture.clinic.store()->finish_run(first.id, talus::sessions::RunOutcome::kEmergencyStop);
         const auto second = fixture.clinic.store()->begin_run(logged);
         fixture.clinic.store()->finish_run(second.id, talus::sessions::RunOutcome::kCompleted);
-        PatientsScreen screen(&fixture.clinic);
+        PatientsScreen screen(fixture.clinic);
         screen.resize(1280, 800);
         screen.show();
         QVERIFY(QTest::qWaitForWindowExposed(&screen));
@@ -87,7 +87,7 @@ class PatientsScreenTest : public QObject {
         QVERIFY(runs->isColumnHidden(talus::ui::RunTableModel::kPatient));
         QVERIFY(!runs->isColumnHidden(talus::ui::RunTableModel::kSamples));
 
-        QSignalSpy replay(&fixture.clinic, &talus::ui::ClinicContext::replay_requested);
+        QSignalSpy replay(&fixture.clinic, &talus::clinic::Clinic::replay_requested);
         const QRect cell = runs->visualRect(runs->model()->index(1, talus::ui::RunTableModel::kPlan));
         QVERIFY2(runs->viewport()->rect().contains(cell.center()), "the row is on screen");
         // A double click as the window system delivers it: a click, then the double click.
@@ -99,7 +99,7 @@ class PatientsScreenTest : public QObject {
 
     void refuses_a_missing_or_duplicate_code_with_a_message() {
         ClinicFixture fixture;
-        PatientsScreen screen(&fixture.clinic);
+        PatientsScreen screen(fixture.clinic);
         add_through_form(screen, QString(), QStringLiteral("Nobody"), QString());
         QVERIFY(!screen.form()->problem_label()->isHidden());
         QVERIFY(screen.form()->problem_label()->text().contains(QStringLiteral("code")));
@@ -115,7 +115,7 @@ class PatientsScreenTest : public QObject {
 
     void search_filters_by_code_name_or_sport() {
         ClinicFixture fixture;
-        PatientsScreen screen(&fixture.clinic);
+        PatientsScreen screen(fixture.clinic);
         add_through_form(screen, QStringLiteral("CUS-0001"), QStringLiteral("Carla"),
                          QStringLiteral("volleyball"));
         add_through_form(screen, QStringLiteral("CUS-0002"), QStringLiteral("Diego"),
@@ -137,7 +137,7 @@ class PatientsScreenTest : public QObject {
 
     void edits_a_patient() {
         ClinicFixture fixture;
-        PatientsScreen screen(&fixture.clinic);
+        PatientsScreen screen(fixture.clinic);
         add_through_form(screen, QStringLiteral("LIM-0009"), QStringLiteral("Fer"), QStringLiteral("tennis"));
         screen.form()->sport_edit()->setText(QStringLiteral("padel"));
         screen.form()->notes_edit()->setPlainText(QStringLiteral("grade II sprain"));
@@ -150,7 +150,7 @@ class PatientsScreenTest : public QObject {
 
     void records_a_pain_free_range_that_becomes_the_patients_range() {
         ClinicFixture fixture;
-        PatientsScreen screen(&fixture.clinic);
+        PatientsScreen screen(fixture.clinic);
         add_through_form(screen, QStringLiteral("LIM-0010"), QStringLiteral("Gabi"), QString());
         QVERIFY(!fixture.clinic.patient_range().has_value());
         RomAssessmentEditor* editor = screen.assessment_editor();

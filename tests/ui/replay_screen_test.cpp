@@ -6,7 +6,6 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QtTest>
-#include "talus/ui/run_table.hpp"
 
 #include "clinic_fixture.hpp"
 #include "talus/ui/leg_length_chart.hpp"
@@ -15,7 +14,7 @@
 #include "talus/ui/range_progress_chart.hpp"
 #include "talus/ui/replay_screen.hpp"
 #include "talus/ui/run_screen.hpp"
-#include "talus/ui/run_session.hpp"
+#include "talus/ui/run_table.hpp"
 #include "ui_test_support.hpp"
 
 using talus::ui::ReplayScreen;
@@ -31,14 +30,14 @@ class ReplayScreenTest : public QObject {
                                                "baseline");
         fixture.clinic.notify_assessments_changed();
         fixture.clinic.set_run_plan(talus::ui::test::short_plan(2), std::nullopt);
-        ReplayScreen replay(&fixture.clinic);
+        ReplayScreen replay(fixture.clinic);
         replay.resize(1280, 800);
         replay.show();
         QCOMPARE(replay.run_list()->runs()->rowCount(), 0);
         {
-            talus::ui::RunScreen run(&fixture.clinic);
+            talus::ui::RunScreen run(fixture.clinic, fixture.runs);
             run.set_time_scale(4.0);
-            QSignalSpy finished(run.session(), &talus::ui::RunSession::finished);
+            QSignalSpy finished(&fixture.runs, &talus::clinic::RunService::finished);
             QTest::mouseClick(run.start_button(), Qt::LeftButton);
             QVERIFY(finished.wait(120'000));
         }
@@ -88,7 +87,7 @@ class ReplayScreenTest : public QObject {
 
     void a_run_that_does_not_exist_is_a_message() {
         ClinicFixture fixture;
-        ReplayScreen replay(&fixture.clinic);
+        ReplayScreen replay(fixture.clinic);
         const QString problem = replay.load_run(4242);
         QVERIFY(!problem.isEmpty());
         QVERIFY(replay.replay() == nullptr);

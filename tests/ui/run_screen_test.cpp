@@ -9,14 +9,17 @@
 #include <QtTest>
 
 #include "clinic_fixture.hpp"
+#include "talus/clinic/run_service.hpp"
+#include "talus/ui/emergency_stop_keys.hpp"
 #include "talus/ui/fault_banner.hpp"
 #include "talus/ui/leg_length_chart.hpp"
 #include "talus/ui/run_screen.hpp"
-#include "talus/ui/run_session.hpp"
+#include "talus/ui/run_wording.hpp"
 #include "ui_test_support.hpp"
 
+using talus::clinic::RunEnding;
+using talus::clinic::RunService;
 using talus::sessions::RunOutcome;
-using talus::ui::RunEnding;
 using talus::ui::RunScreen;
 using talus::ui::test::ClinicFixture;
 
@@ -33,11 +36,15 @@ RunEnding wait_for_ending(QSignalSpy& spy) {
     return spy.takeFirst().at(0).value<RunEnding>();
 }
 
-bool wait_until_playing(RunScreen& screen) {
+QByteArray told(const RunEnding& ending) {
+    return talus::ui::ending_what_happened(ending).toUtf8();
+}
+
+bool wait_until_playing(const RunService& runs) {
     QElapsedTimer clock;
     clock.start();
     while (clock.elapsed() < kRunTimeoutMs) {
-        const auto progress = screen.session()->progress();
+        const auto progress = runs.progress();
         if (progress && progress->state == talus::device::StreamerState::kPlaying &&
             progress->plan_time_s > 0.5) {
             return true;
@@ -48,17 +55,20 @@ bool wait_until_playing(RunScreen& screen) {
 }
 
 /// A clinic with one patient whose plan is handed to a shown, time-scaled run screen, with a spy on the
-/// end of its runs: what every run on the simulated device starts from.
+/// end of its runs and the emergency-stop keys the main window would have: what every run on the
+/// simulated device starts from.
 struct ReadyToRun {
     ClinicFixture fixture;
     talus::sessions::Patient patient;
     RunScreen screen;
+    talus::ui::EmergencyStopKeys keys;
     QSignalSpy finished;
 
     ReadyToRun(const std::string& patient_code, const talus::sessions::SessionPlan& plan)
         : patient(fixture.add_patient(patient_code)),
-          screen(&fixture.clinic),
-          finished(screen.session(), &talus::ui::RunSession::finished) {
+          screen(fixture.clinic, fixture.runs),
+          keys(fixture.runs),
+          finished(&fixture.runs, &RunService::finished) {
         fixture.clinic.set_run_plan(plan, std::nullopt);
         screen.set_time_scale(kTimeScale);
         screen.resize(1280, 800);
@@ -78,10 +88,9 @@ class RunScreenTest : public QObject {
         QVERIFY(screen.start_button()->isEnabled());
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         QVERIFY2(screen.banner()->isHidden(), qPrintable(screen.banner()->text()));
-        QVERIFY(screen.session()->running());
+        QVERIFY(run.fixture.runs.running());
         const RunEnding ending = wait_for_ending(run.finished);
-        QVERIFY2(ending.outcome == RunOutcome::kCompleted && ending.run_id > 0,
-                 qPrintable(ending.what_happened));
+        QVERIFY2(ending.outcome == RunOutcome::kCompleted && ending.run_id > 0, told(ending).constData());
         QVERIFY(ending.samples_kept > 0);
         QVERIFY(screen.live_chart()->commanded_point_count() > 0);
         QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Completed")),
@@ -104,12 +113,12 @@ class RunScreenTest : public QObject {
         ReadyToRun run("RUN-0002", talus::ui::test::short_plan(20));
         RunScreen& screen = run.screen;
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        QVERIFY(wait_until_playing(screen));
+        QVERIFY(wait_until_playing(run.fixture.runs));
         QTest::qWait(1500);
         talus::ui::test::save_screenshot(screen, QStringLiteral("run-live"));
         QTest::keyClick(&screen, Qt::Key_Space);
         const RunEnding ending = wait_for_ending(run.finished);
-        QVERIFY2(ending.outcome == RunOutcome::kEmergencyStop, qPrintable(ending.what_happened));
+        QVERIFY2(ending.outcome == RunOutcome::kEmergencyStop, told(ending).constData());
         QVERIFY(!screen.banner()->isHidden());
         QVERIFY2(screen.banner()->text().contains(QStringLiteral("Emergency stop")),
                  qPrintable(screen.banner()->text()));
@@ -128,12 +137,12 @@ class RunScreenTest : public QObject {
         ReadyToRun run("RUN-0003", talus::ui::test::short_plan(20));
         RunScreen& screen = run.screen;
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        QVERIFY(wait_until_playing(screen));
+        QVERIFY(wait_until_playing(run.fixture.runs));
         QTest::keyClick(screen.start_button(), Qt::Key_Escape);
         QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kEmergencyStop);
 
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        QVERIFY(wait_until_playing(screen));
+        QVERIFY(wait_until_playing(run.fixture.runs));
         QTest::mouseClick(screen.emergency_stop_button(), Qt::LeftButton);
         QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kEmergencyStop);
     }
@@ -142,7 +151,7 @@ class RunScreenTest : public QObject {
         ReadyToRun run("RUN-0004", talus::ui::test::short_plan(20));
         RunScreen& screen = run.screen;
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        QVERIFY(wait_until_playing(screen));
+        QVERIFY(wait_until_playing(run.fixture.runs));
         QTRY_VERIFY(screen.pause_button()->isEnabled());
         QTest::mouseClick(screen.pause_button(), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(screen.resume_button()->isEnabled(), 10'000);
@@ -150,7 +159,7 @@ class RunScreenTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(screen.pause_button()->isEnabled(), 10'000);
         QTest::mouseClick(screen.stop_button(), Qt::LeftButton);
         const RunEnding ending = wait_for_ending(run.finished);
-        QVERIFY2(ending.outcome == RunOutcome::kStopped, qPrintable(ending.what_happened));
+        QVERIFY2(ending.outcome == RunOutcome::kStopped, told(ending).constData());
         const auto events = run.fixture.clinic.store()->events(ending.run_id);
         bool paused = false;
         bool resumed = false;
@@ -168,9 +177,9 @@ class RunScreenTest : public QObject {
         auto plan = talus::ui::test::short_plan(1);
         plan.exercises[0].to_deg = 70.0;
         fixture.clinic.set_run_plan(plan, std::nullopt);
-        RunScreen screen(&fixture.clinic);
+        RunScreen screen(fixture.clinic, fixture.runs);
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        QVERIFY(!screen.session()->running());
+        QVERIFY(!fixture.runs.running());
         QVERIFY(!screen.banner()->isHidden());
         QVERIFY2(screen.banner()->text().contains(QStringLiteral("not valid")),
                  qPrintable(screen.banner()->text()));
@@ -181,11 +190,11 @@ class RunScreenTest : public QObject {
         ClinicFixture fixture;
         fixture.add_patient("RUN-0006");
         fixture.clinic.set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
-        RunScreen screen(&fixture.clinic);
+        RunScreen screen(fixture.clinic, fixture.runs);
         screen.device_box()->setEditText(QStringLiteral("serial:/dev/does-not-exist"));
-        QSignalSpy finished(screen.session(), &talus::ui::RunSession::finished);
+        QSignalSpy finished(&fixture.runs, &RunService::finished);
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        if (screen.session()->running()) {
+        if (fixture.runs.running()) {
             // The port is opened on the streamer's thread: the run ends in a device fault, logged.
             const RunEnding ending = wait_for_ending(finished);
             QVERIFY(ending.outcome == RunOutcome::kDeviceFault);
@@ -195,9 +204,9 @@ class RunScreenTest : public QObject {
 
     void homes_the_simulated_device_on_its_own() {
         ClinicFixture fixture;
-        RunScreen screen(&fixture.clinic);
+        RunScreen screen(fixture.clinic, fixture.runs);
         screen.set_time_scale(kTimeScale);
-        QSignalSpy homed(screen.session(), &talus::ui::RunSession::homed);
+        QSignalSpy homed(&fixture.runs, &RunService::homed);
         QTest::mouseClick(screen.home_button(), Qt::LeftButton);
         QVERIFY(homed.wait(30'000));
         QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Homed")),
@@ -207,12 +216,12 @@ class RunScreenTest : public QObject {
     void a_run_started_after_homing_does_not_home_again() {
         ReadyToRun run("RUN-0009", talus::ui::test::short_plan(1));
         RunScreen& screen = run.screen;
-        QSignalSpy homed(screen.session(), &talus::ui::RunSession::homed);
+        QSignalSpy homed(&run.fixture.runs, &RunService::homed);
         QTest::mouseClick(screen.home_button(), Qt::LeftButton);
         QVERIFY(homed.wait(30'000));
         QTest::mouseClick(screen.start_button(), Qt::LeftButton);
         const RunEnding ending = wait_for_ending(run.finished);
-        QVERIFY2(ending.outcome == RunOutcome::kCompleted, qPrintable(ending.what_happened));
+        QVERIFY2(ending.outcome == RunOutcome::kCompleted, told(ending).constData());
         bool homed_again = false;
         bool kept_home = false;
         for (const auto& stored : run.fixture.clinic.store()->events(ending.run_id)) {

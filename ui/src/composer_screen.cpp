@@ -26,8 +26,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "talus/clinic/clinic.hpp"
 #include "talus/sessions/plan_json.hpp"
-#include "talus/ui/clinic_context.hpp"
 #include "talus/ui/exercise_editor.hpp"
 #include "talus/ui/exercise_list_model.hpp"
 #include "talus/ui/exercise_wording.hpp"
@@ -98,7 +98,7 @@ QString read_text_file(const QString& path, QString* problem) {
 
 }  // namespace
 
-ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+ComposerScreen::ComposerScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
     model_ = new ExerciseListModel(this);
     undo_ = new QUndoStack(this);
     checker_ = new PlanChecker(this);
@@ -106,7 +106,7 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
 
     editor_ = new ExerciseEditor(this);
     view_ = new PlatformView(this);
-    view_->set_mechanism(clinic_->mechanism());
+    view_->set_mechanism(clinic_.mechanism());
     playback_bar_ = new PlaybackBar(playback_, this);
     chart_ = new LegLengthChart(this);
 
@@ -180,15 +180,15 @@ ComposerScreen::ComposerScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     connect(playback_, &PosePlayback::position_changed, timeline_, &SessionTimeline::set_playback_time);
     connect(playback_, &PosePlayback::pose_changed, view_, &PlatformView::set_commanded);
     connect(undo_, &QUndoStack::cleanChanged, this, &ComposerScreen::update_title);
-    connect(clinic_, &ClinicContext::profile_changed, this, [this] {
-        view_->set_mechanism(clinic_->mechanism());
+    connect(&clinic_, &clinic::Clinic::profile_changed, this, [this] {
+        view_->set_mechanism(clinic_.mechanism());
         request_check();
     });
-    connect(clinic_, &ClinicContext::patient_changed, this, [this] {
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, [this] {
         reload_stored_plans();
         request_check();  // the patient's own range narrows what is allowed
     });
-    connect(clinic_, &ClinicContext::assessments_changed, this, &ComposerScreen::request_check);
+    connect(&clinic_, &clinic::Clinic::assessments_changed, this, &ComposerScreen::request_check);
     find_templates();
     reload_stored_plans();
     model_->set_plan(empty_plan());
@@ -454,7 +454,7 @@ QWidget* ComposerScreen::build_validation_panel() {
     layout->addLayout(buttons);
     connect(apply_fix_, &QPushButton::clicked, this, &ComposerScreen::apply_selected_suggestion);
     connect(use_for_run_, &QPushButton::clicked, this, [this] {
-        clinic_->set_run_plan(model_->plan(), std::nullopt);
+        clinic_.set_run_plan(model_->plan(), std::nullopt);
         status_words_.show([] { return tr("This plan is now the one the Run screen will play."); });
     });
     return group;
@@ -507,13 +507,13 @@ void ComposerScreen::find_templates() {
 
 void ComposerScreen::reload_stored_plans() {
     stored_plans_->clear();
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
     stored_plans_->setEnabled(patient.has_value());
-    if (!patient || clinic_->store() == nullptr) {
+    if (!patient || clinic_.store() == nullptr) {
         return;
     }
     try {
-        for (const sessions::StoredPlan& stored : clinic_->store()->plans(patient->id)) {
+        for (const sessions::StoredPlan& stored : clinic_.store()->plans(patient->id)) {
             stored_plans_->addItem(QStringLiteral("%1 (%2)").arg(QString::fromStdString(stored.name),
                                                                  QString::fromStdString(stored.created_at)),
                                    QVariant::fromValue<qlonglong>(stored.id));
@@ -541,8 +541,8 @@ QString ComposerScreen::start_from_template(int template_index) {
     }
     try {
         sessions::SessionPlan plan = sessions::parse_plan(text.toStdString());
-        if (clinic_->patient()) {
-            plan.patient_code = clinic_->patient()->code;
+        if (clinic_.patient()) {
+            plan.patient_code = clinic_.patient()->code;
         }
         replace_plan(plan, tr("Start from template %1").arg(QString::fromStdString(plan.name)));
         file_path_.clear();
@@ -594,15 +594,15 @@ QString ComposerScreen::save_plan_file(const QString& path) {
 }
 
 QString ComposerScreen::save_to_database() {
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
-    if (!patient || clinic_->store() == nullptr) {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    if (!patient || clinic_.store() == nullptr) {
         return tr("Choose a patient on the Patients screen first.");
     }
     sessions::SessionPlan plan = model_->plan();
     plan.patient_code = patient->code;
     try {
         sessions::check_plan(plan);
-        const sessions::StoredPlan stored = clinic_->store()->save_plan(plan, patient->id);
+        const sessions::StoredPlan stored = clinic_.store()->save_plan(plan, patient->id);
         reload_stored_plans();
         stored_plans_->setCurrentIndex(stored_plans_->findData(QVariant::fromValue<qlonglong>(stored.id)));
         status_words_.show(
@@ -614,11 +614,11 @@ QString ComposerScreen::save_to_database() {
 }
 
 QString ComposerScreen::open_stored_plan(std::int64_t plan_id) {
-    if (clinic_->store() == nullptr) {
+    if (clinic_.store() == nullptr) {
         return tr("No database is open.");
     }
     try {
-        const std::optional<sessions::StoredPlan> stored = clinic_->store()->plan(plan_id);
+        const std::optional<sessions::StoredPlan> stored = clinic_.store()->plan(plan_id);
         if (!stored) {
             return tr("Plan %1 is not in the database.").arg(plan_id);
         }
@@ -713,15 +713,15 @@ void ComposerScreen::show_current_exercise() {
 
 void ComposerScreen::request_check() {
     sessions::ValidationOptions options;
-    options.patient_range = clinic_->patient_range();
-    checker_->check(model_->plan(), clinic_->profile(), options);
+    options.patient_range = clinic_.patient_range();
+    checker_->check(model_->plan(), clinic_.profile(), options);
 }
 
 void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
     selected_violation_ = -1;
     details_words_.clear();
     apply_fix_->setEnabled(false);
-    chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+    chart_->set_stroke_limits(clinic_.profile().stroke_min_m, clinic_.profile().stroke_max_m);
     if (!check->expanded()) {
         status_words_.show(fixed_wording(
             QStringLiteral("<span style='color:#b00020'>%1</span>").arg(check->error.toHtmlEscaped())));

@@ -1,17 +1,13 @@
 #include "talus/ui/main_window.hpp"
 
-#include <QDir>
 #include <QEvent>
-#include <QFileInfo>
 #include <QLabel>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-#include "talus/kinematics/device_profile_json.hpp"
 #include "talus/sessions/trajectory.hpp"
-#include "talus/ui/clinic_context.hpp"
 #include "talus/ui/composer_screen.hpp"
 #include "talus/ui/patients_screen.hpp"
 #include "talus/ui/replay_screen.hpp"
@@ -27,9 +23,9 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     : QMainWindow(parent),
       settings_(settings),
       translations_(settings.language),
-      profile_(profile),
+      clinic_(run_service_),
+      emergency_stop_keys_(run_service_),
       screens_(new QTabWidget(this)),
-      clinic_(new ClinicContext(this)),
       banner_(new QLabel(this)),
       profile_status_(new QLabel(this)),
       patients_screen_(nullptr),
@@ -55,12 +51,12 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     setCentralWidget(central);
 
     // The clinical screens read the database and the profile as they are built: both come first.
-    clinic_->set_profile(profile);
-    clinic_->set_run_block(std::move(run_block));
-    const QString database_problem = open_database(settings.database_path);
+    clinic_.set_profile(profile);  // nothing moves yet: it cannot be refused
+    clinic_.set_run_block(std::move(run_block));
+    const QString database_problem = clinic_.open_database(settings.database_path);
     patients_screen_ = new PatientsScreen(clinic_, this);
     composer_screen_ = new ComposerScreen(clinic_, this);
-    run_screen_ = new RunScreen(clinic_, this);
+    run_screen_ = new RunScreen(clinic_, run_service_, this);
     replay_screen_ = new ReplayScreen(clinic_, this);
 
     patients_screen_->setObjectName(QStringLiteral("patients_screen"));
@@ -80,11 +76,12 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
 
     statusBar()->addPermanentWidget(profile_status_);
     connect(settings_screen_, &SettingsScreen::applied, this, &MainWindow::apply_settings);
-    connect(clinic_, &ClinicContext::replay_requested, this,
+    connect(&clinic_, &clinic::Clinic::replay_requested, this,
             [this] { screens_->setCurrentWidget(replay_screen_); });
-    connect(clinic_, &ClinicContext::run_plan_changed, this, &MainWindow::show_run_plan_in_3d);
+    connect(&clinic_, &clinic::Clinic::run_plan_changed, this, &MainWindow::show_run_plan_in_3d);
+    connect(&clinic_, &clinic::Clinic::profile_changed, this, &MainWindow::show_profile);
 
-    use_profile(profile);
+    show_profile();
     retranslate();
     if (startup_problem || !database_problem.isEmpty()) {
         show_banner(
@@ -97,6 +94,10 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
         screens_->setCurrentWidget(settings_screen_);
     }
     resize(1280, 800);
+}
+
+MainWindow::~MainWindow() {
+    delete centralWidget();
 }
 
 void MainWindow::changeEvent(QEvent* event) {
@@ -138,30 +139,20 @@ void MainWindow::show_banner(Wording wording, bool problem) {
                                                 "border: 1px solid #a7c3e3; }"));
 }
 
-void MainWindow::use_profile(const kinematics::DeviceProfile& profile) {
-    profile_ = profile;
-    clinic_->set_profile(profile);
-    view_screen_->set_mechanism(clinic_->mechanism());
-    workspace_screen_->set_profile(profile);
+void MainWindow::show_profile() {
+    view_screen_->set_mechanism(clinic_.mechanism());
+    workspace_screen_->set_profile(clinic_.profile());
     show_run_plan_in_3d();
     show_profile_in_status_bar();
 }
 
-QString MainWindow::open_database(const QString& path) {
-    const QString folder = QFileInfo(path).absolutePath();
-    if (!QDir().mkpath(folder)) {
-        return tr("The database folder %1 cannot be created.").arg(folder);
-    }
-    return clinic_->open_database(path);
-}
-
 void MainWindow::show_run_plan_in_3d() {
-    const auto& plan = clinic_->run_plan();
+    const auto& plan = clinic_.run_plan();
     if (!plan) {
         return;
     }
     try {
-        view_screen_->set_trajectory(timed_poses(sessions::expand_plan(*plan, clinic_->mechanism())),
+        view_screen_->set_trajectory(timed_poses(sessions::expand_plan(*plan, clinic_.mechanism())),
                                      QString::fromStdString(plan->name));
     } catch (const std::exception& error) {
         view_screen_->show_title_problem(
@@ -172,12 +163,20 @@ void MainWindow::show_run_plan_in_3d() {
 }
 
 void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile) {
-    if (settings.database_path != clinic_->database_path()) {
-        if (const QString problem = open_database(settings.database_path); !problem.isEmpty()) {
+    // The clinic refuses both while the device can move (a run logs into its database and moves with its
+    // profile); the language may change at any time.
+    if (settings.database_path != clinic_.database_path()) {
+        if (const QString problem = clinic_.open_database(settings.database_path); !problem.isEmpty()) {
             // The database that was open stays open, and the settings stay as they were.
             settings_screen_->show_message(tr("Not applied: %1").arg(problem), true);
             return;
         }
+    }
+    // The same profile again (Apply pressed for the language alone) changes nothing: the composer's plan is
+    // not checked again, the 3D view not rewound, the workspace not analysed again.
+    if (const QString problem = clinic_.set_profile(profile); !problem.isEmpty()) {
+        settings_screen_->show_message(tr("Not applied: %1").arg(problem), true);
+        return;
     }
     settings_ = settings;
     // Replacing the translators makes Qt send LanguageChange to every widget, which words itself again;
@@ -185,18 +184,14 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     translations_.use(settings.language);
     QSettings store;
     save_console_settings(store, settings);
-    // The same profile again (Apply pressed for the language alone) would re-check the composer's plan,
-    // rewind the 3D view and redo the workspace analysis: the screens keep what they show.
-    if (kinematics::device_profile_to_json(profile) != kinematics::device_profile_to_json(profile_)) {
-        use_profile(profile);
-    }
-    clinic_->set_run_block({});  // the profile is now one the clinician chose
+    clinic_.set_run_block({});  // the profile is now one the clinician chose
     show_banner(QString(), false);
 }
 
 void MainWindow::show_profile_in_status_bar() {
-    profile_status_->setText(tr("Device profile: %1 · Database: %2")
-                                 .arg(QString::fromStdString(profile_.name), settings_.database_path));
+    profile_status_->setText(
+        tr("Device profile: %1 · Database: %2")
+            .arg(QString::fromStdString(clinic_.profile().name), settings_.database_path));
 }
 
 }  // namespace talus::ui

@@ -19,7 +19,7 @@
 #include "talus/ui/run_table.hpp"
 #include "talus/ui/split_on_first_show.hpp"
 
-#include "talus/ui/clinic_context.hpp"
+#include "talus/clinic/clinic.hpp"
 #include "talus/ui/patient_form.hpp"
 #include "talus/ui/patient_table_model.hpp"
 #include "talus/ui/rom_assessment_editor.hpp"
@@ -27,7 +27,7 @@
 
 namespace talus::ui {
 
-PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+PatientsScreen::PatientsScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
     model_ = new PatientTableModel(this);
     filter_ = new QSortFilterProxyModel(this);
     filter_->setSourceModel(model_);
@@ -94,21 +94,21 @@ PatientsScreen::PatientsScreen(ClinicContext* clinic, QWidget* parent) : QWidget
     connect(list_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
             [this](const QModelIndex& current) {
                 if (current.isValid()) {
-                    clinic_->select_patient(current.data(PatientTableModel::kPatientIdRole).toLongLong());
+                    clinic_.select_patient(current.data(PatientTableModel::kPatientIdRole).toLongLong());
                 }
             });
     connect(new_patient_, &QPushButton::clicked, this, [this] {
         list_->clearSelection();
-        clinic_->select_patient(std::nullopt);
+        clinic_.select_patient(std::nullopt);
         form_->code_edit()->setFocus();
     });
     connect(form_, &PatientForm::save_requested, this, &PatientsScreen::save_patient);
     connect(assessments_, &RomAssessmentEditor::record_requested, this, &PatientsScreen::record_assessment);
-    connect(runs_, &RunTable::run_activated, clinic_, &ClinicContext::request_replay);
-    connect(clinic_, &ClinicContext::patients_changed, this, &PatientsScreen::reload_patients);
-    connect(clinic_, &ClinicContext::patient_changed, this, &PatientsScreen::show_current_patient);
-    connect(clinic_, &ClinicContext::runs_changed, this, &PatientsScreen::reload_runs);
-    connect(clinic_, &ClinicContext::assessments_changed, this, &PatientsScreen::show_current_patient);
+    connect(runs_, &RunTable::run_activated, &clinic_, &clinic::Clinic::request_replay);
+    connect(&clinic_, &clinic::Clinic::patients_changed, this, &PatientsScreen::reload_patients);
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, &PatientsScreen::show_current_patient);
+    connect(&clinic_, &clinic::Clinic::runs_changed, this, &PatientsScreen::reload_runs);
+    connect(&clinic_, &clinic::Clinic::assessments_changed, this, &PatientsScreen::show_current_patient);
     reload_patients();
     show_current_patient();
     retranslate();
@@ -144,21 +144,21 @@ void PatientsScreen::report(Wording message, bool problem) {
 }
 
 void PatientsScreen::reload_patients() {
-    if (clinic_->store() == nullptr) {
+    if (clinic_.store() == nullptr) {
         model_->set_patients({});
         report([] { return tr("No database is open: choose one in Settings."); }, true);
         return;
     }
     try {
-        model_->set_patients(clinic_->store()->patients());
+        model_->set_patients(clinic_.store()->patients());
     } catch (const std::exception& error) {
         report([why = QString::fromStdString(
                     error.what())] { return tr("The patients cannot be read: %1").arg(why); },
                true);
         return;
     }
-    if (clinic_->patient()) {
-        const int row = model_->row_of(clinic_->patient()->id);
+    if (clinic_.patient()) {
+        const int row = model_->row_of(clinic_.patient()->id);
         const QModelIndex index = filter_->mapFromSource(model_->index(row, 0));
         if (index.isValid()) {
             const QSignalBlocker blocker(list_->selectionModel());
@@ -168,7 +168,7 @@ void PatientsScreen::reload_patients() {
 }
 
 void PatientsScreen::show_current_patient() {
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
     form_->set_patient(patient);
     assessments_->setEnabled(patient.has_value());
     runs_->setEnabled(patient.has_value());
@@ -186,7 +186,7 @@ void PatientsScreen::show_current_patient() {
         return;
     }
     try {
-        assessments_->set_assessments(clinic_->store()->assessments(patient->id));
+        assessments_->set_assessments(clinic_.store()->assessments(patient->id));
     } catch (const std::exception& error) {
         report([why = QString::fromStdString(
                     error.what())] { return tr("The assessments cannot be read: %1").arg(why); },
@@ -196,14 +196,14 @@ void PatientsScreen::show_current_patient() {
 }
 
 void PatientsScreen::reload_runs() {
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
-    if (!patient || clinic_->store() == nullptr) {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    if (!patient || clinic_.store() == nullptr) {
         runs_->set_runs({});
         return;
     }
     std::vector<sessions::RunRecord> runs;
     try {
-        runs = clinic_->store()->runs(patient->id);
+        runs = clinic_.store()->runs(patient->id);
     } catch (const std::exception& error) {
         report([why = QString::fromStdString(
                     error.what())] { return tr("The runs cannot be read: %1").arg(why); },
@@ -214,7 +214,7 @@ void PatientsScreen::reload_runs() {
 }
 
 void PatientsScreen::save_patient() {
-    if (clinic_->store() == nullptr) {
+    if (clinic_.store() == nullptr) {
         form_->show_problem([] { return tr("No database is open: choose one in Settings."); });
         return;
     }
@@ -233,16 +233,16 @@ void PatientsScreen::save_patient() {
             changed.sport = entry.fields.sport;
             changed.injured_side = entry.fields.injured_side;
             changed.notes = entry.fields.notes;
-            clinic_->store()->update_patient(changed);
-            clinic_->notify_patients_changed();
+            clinic_.store()->update_patient(changed);
+            clinic_.notify_patients_changed();
             show_current_patient();
             report([code = QString::fromStdString(changed.code)] { return tr("Saved %1.").arg(code); },
                    false);
         } else {
-            const sessions::Patient added = clinic_->store()->add_patient(entry.fields);
-            clinic_->notify_patients_changed();
+            const sessions::Patient added = clinic_.store()->add_patient(entry.fields);
+            clinic_.notify_patients_changed();
             search_->clear();
-            clinic_->select_patient(added.id);
+            clinic_.select_patient(added.id);
             reload_patients();
             report([code = QString::fromStdString(added.code)] { return tr("Added %1.").arg(code); }, false);
         }
@@ -252,20 +252,20 @@ void PatientsScreen::save_patient() {
 }
 
 void PatientsScreen::record_assessment() {
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
-    if (!patient || clinic_->store() == nullptr) {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    if (!patient || clinic_.store() == nullptr) {
         return;
     }
     try {
-        clinic_->store()->add_assessment(patient->id, assessments_->range(),
-                                         assessments_->notes().toStdString());
+        clinic_.store()->add_assessment(patient->id, assessments_->range(),
+                                        assessments_->notes().toStdString());
     } catch (const std::exception& error) {
         report([why = QString::fromStdString(
                     error.what())] { return tr("The assessment was not recorded: %1").arg(why); },
                true);
         return;
     }
-    clinic_->notify_assessments_changed();
+    clinic_.notify_assessments_changed();
     report(
         [code = QString::fromStdString(patient->code)] {
             return tr("Assessment recorded: plans for %1 are now checked against it.").arg(code);

@@ -16,8 +16,8 @@
 #include "talus/ui/run_table.hpp"
 #include "talus/ui/split_on_first_show.hpp"
 
+#include "talus/clinic/clinic.hpp"
 #include "talus/kinematics/pose.hpp"
-#include "talus/ui/clinic_context.hpp"
 #include "talus/ui/clinical_labels.hpp"
 #include "talus/ui/exercise_wording.hpp"
 #include "talus/ui/leg_length_chart.hpp"
@@ -37,10 +37,10 @@ QString text_of(const std::exception& error) {
 }
 }  // namespace
 
-ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+ReplayScreen::ReplayScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
     playback_ = new PosePlayback(this);
     view_ = new PlatformView(this);
-    view_->set_mechanism(clinic_->mechanism());
+    view_->set_mechanism(clinic_.mechanism());
     playback_bar_ = new PlaybackBar(playback_, this);
     chart_ = new LegLengthChart(this);
     progress_chart_ = new RangeProgressChart(this);
@@ -92,22 +92,22 @@ ReplayScreen::ReplayScreen(ClinicContext* clinic, QWidget* parent) : QWidget(par
     connect(playback_, &PosePlayback::measured_changed, view_, &PlatformView::set_measured);
     connect(movement_, &QComboBox::currentIndexChanged, this,
             [this] { progress_chart_->set_axis(movement_->currentData().toInt()); });
-    connect(clinic_, &ClinicContext::patient_changed, this, [this] {
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, [this] {
         reload_runs();
         reload_progress();
     });
-    connect(clinic_, &ClinicContext::runs_changed, this, [this] {
+    connect(&clinic_, &clinic::Clinic::runs_changed, this, [this] {
         reload_runs();
         reload_progress();
     });
-    connect(clinic_, &ClinicContext::assessments_changed, this, &ReplayScreen::reload_progress);
-    connect(clinic_, &ClinicContext::replay_requested, this, [this](std::int64_t run_id) {
+    connect(&clinic_, &clinic::Clinic::assessments_changed, this, &ReplayScreen::reload_progress);
+    connect(&clinic_, &clinic::Clinic::replay_requested, this, [this](std::int64_t run_id) {
         const QString problem = load_run(run_id);
         if (!problem.isEmpty()) {
             report(fixed_wording(problem), true);
         }
     });
-    connect(clinic_, &ClinicContext::profile_changed, this,
+    connect(&clinic_, &clinic::Clinic::profile_changed, this,
             &ReplayScreen::show_profile_until_a_run_is_chosen);
     show_profile_until_a_run_is_chosen();
     progress_chart_->set_axis(movement_->currentData().toInt());
@@ -191,8 +191,8 @@ QWidget* ReplayScreen::build_run_column() {
 
 void ReplayScreen::show_profile_until_a_run_is_chosen() {
     if (!replay_) {  // a chosen run shows the profile frozen with it
-        view_->set_mechanism(clinic_->mechanism());
-        chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+        view_->set_mechanism(clinic_.mechanism());
+        chart_->set_stroke_limits(clinic_.profile().stroke_min_m, clinic_.profile().stroke_max_m);
     }
 }
 
@@ -202,14 +202,14 @@ void ReplayScreen::report(Wording message, bool problem) {
 }
 
 void ReplayScreen::reload_runs() {
-    if (clinic_->store() == nullptr) {
+    if (clinic_.store() == nullptr) {
         runs_->set_runs({});
         return;
     }
     std::vector<sessions::RunRecord> runs;
     try {
-        const std::optional<sessions::Patient>& patient = clinic_->patient();
-        runs = clinic_->store()->runs(patient ? std::optional<std::int64_t>(patient->id) : std::nullopt);
+        const std::optional<sessions::Patient>& patient = clinic_.patient();
+        runs = clinic_.store()->runs(patient ? std::optional<std::int64_t>(patient->id) : std::nullopt);
     } catch (const std::exception& error) {
         report([why = text_of(error)] { return tr("The runs cannot be read: %1").arg(why); }, true);
         return;
@@ -222,10 +222,10 @@ void ReplayScreen::reload_runs() {
 
 void ReplayScreen::reload_progress() {
     progress_.reset();
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
-    if (patient && clinic_->store() != nullptr) {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    if (patient && clinic_.store() != nullptr) {
         try {
-            progress_ = sessions::patient_progress(*clinic_->store(), patient->id);
+            progress_ = sessions::patient_progress(*clinic_.store(), patient->id);
         } catch (const std::exception& error) {
             report(
                 [why = text_of(error)] { return tr("The patient's progress cannot be read: %1").arg(why); },
@@ -236,13 +236,13 @@ void ReplayScreen::reload_progress() {
 }
 
 QString ReplayScreen::load_run(std::int64_t run_id) {
-    if (clinic_->store() == nullptr) {
+    if (clinic_.store() == nullptr) {
         return tr("No database is open.");
     }
     std::unique_ptr<sessions::RunReplay> loaded;
     std::vector<TimedPose> poses;
     try {
-        loaded = std::make_unique<sessions::RunReplay>(sessions::RunReplay::load(*clinic_->store(), run_id));
+        loaded = std::make_unique<sessions::RunReplay>(sessions::RunReplay::load(*clinic_.store(), run_id));
         poses = timed_poses(*loaded);
         playback_->set_samples(poses);
     } catch (const std::exception& error) {
@@ -319,9 +319,9 @@ QString ReplayScreen::export_pdf(const QString& path) const {
         return tr("Choose a run first.");
     }
     std::optional<sessions::PatientProgress> progress;
-    if (clinic_->store() != nullptr) {
+    if (clinic_.store() != nullptr) {
         try {
-            progress = sessions::patient_progress(*clinic_->store(), replay_->run().patient_id);
+            progress = sessions::patient_progress(*clinic_.store(), replay_->run().patient_id);
         } catch (const std::exception&) {
             // The report is still worth having without the progress section; it says so by leaving it out.
         }

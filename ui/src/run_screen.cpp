@@ -3,11 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <QApplication>
 #include <QComboBox>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QKeyEvent>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -16,8 +14,10 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "talus/clinic/clinic.hpp"
+#include "talus/clinic/run_request.hpp"
+#include "talus/clinic/run_service.hpp"
 #include "talus/device/streamer_state.hpp"
-#include "talus/ui/clinic_context.hpp"
 #include "talus/ui/exercise_wording.hpp"
 #include "talus/ui/fault_banner.hpp"
 #include "talus/ui/leg_length_chart.hpp"
@@ -63,15 +63,15 @@ Eigen::Vector3d degrees_of(const kinematics::Angles& radians) {
 
 }  // namespace
 
-RunScreen::RunScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
-    session_ = new RunSession(this);
+RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* parent)
+    : QWidget(parent), clinic_(clinic), runs_(runs) {
     live_timer_ = new QTimer(this);
     live_timer_->setInterval(kLiveRefreshMs);
     banner_ = new FaultBanner(this);
     view_ = new PlatformView(this);
-    view_->set_mechanism(clinic_->mechanism());
+    view_->set_mechanism(clinic_.mechanism());
     chart_ = new LegLengthChart(this);
-    chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+    chart_->set_stroke_limits(clinic_.profile().stroke_min_m, clinic_.profile().stroke_max_m);
 
     auto* live = new QSplitter(Qt::Horizontal, this);
     live->addWidget(view_);
@@ -84,28 +84,26 @@ RunScreen::RunScreen(ClinicContext* clinic, QWidget* parent) : QWidget(parent), 
     layout->addWidget(build_controls());
     layout->addWidget(live, 1);
 
-    connect(session_, &RunSession::state_changed, this, &RunScreen::show_state);
-    connect(session_, &RunSession::finished, this, &RunScreen::show_ending);
-    connect(session_, &RunSession::homed, this, [this](const QString& firmware) {
+    connect(&runs_, &clinic::RunService::state_changed, this, &RunScreen::show_state);
+    connect(&runs_, &clinic::RunService::finished, this, &RunScreen::show_ending);
+    connect(&runs_, &clinic::RunService::homed, this, [this](const QString& firmware) {
         state_words_.show([firmware] { return tr("Homed (%1). Ready to start.").arg(firmware); });
         update_buttons();
     });
-    connect(session_, &RunSession::home_failed, this, [this](const QString& why) {
+    connect(&runs_, &clinic::RunService::home_failed, this, [this](const QString& why) {
         banner_->show_fault([why] { return tr("Homing failed: %1.").arg(why); },
                             [] { return tr("Nothing was recorded; no run was started."); });
         state_words_.show([] { return tr("Not homed"); });
         update_buttons();
     });
     connect(live_timer_, &QTimer::timeout, this, &RunScreen::show_live);
-    connect(clinic_, &ClinicContext::run_plan_changed, this, &RunScreen::show_plan);
-    connect(clinic_, &ClinicContext::patient_changed, this, &RunScreen::show_plan);
-    connect(clinic_, &ClinicContext::run_block_changed, this, &RunScreen::show_run_block);
-    connect(clinic_, &ClinicContext::profile_changed, this, [this] {
-        view_->set_mechanism(clinic_->mechanism());
-        chart_->set_stroke_limits(clinic_->profile().stroke_min_m, clinic_->profile().stroke_max_m);
+    connect(&clinic_, &clinic::Clinic::run_plan_changed, this, &RunScreen::show_plan);
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, &RunScreen::show_plan);
+    connect(&clinic_, &clinic::Clinic::run_block_changed, this, &RunScreen::show_run_block);
+    connect(&clinic_, &clinic::Clinic::profile_changed, this, [this] {
+        view_->set_mechanism(clinic_.mechanism());
+        chart_->set_stroke_limits(clinic_.profile().stroke_min_m, clinic_.profile().stroke_max_m);
     });
-    // The emergency stop must answer Space and Esc whichever screen or widget has the focus.
-    qApp->installEventFilter(this);
     refresh_ports();
     show_plan();
     show_run_block();
@@ -207,11 +205,11 @@ QWidget* RunScreen::build_controls() {
 
     connect(find_ports_, &QPushButton::clicked, this, &RunScreen::refresh_ports);
     connect(home_, &QPushButton::clicked, this, [this] {
-        if (clinic_->run_blocked()) {
+        if (clinic_.run_blocked()) {
             return;
         }
         banner_->hide();
-        const QString problem = session_->home(device_choice(), clinic_->profile(), time_scale_);
+        const QString problem = runs_.home(device_setup());
         if (!problem.isEmpty()) {
             // The session words its refusal once; the screen's own sentence follows the language.
             banner_->show_fault(fixed_wording(problem),
@@ -222,16 +220,20 @@ QWidget* RunScreen::build_controls() {
         update_buttons();
     });
     connect(start_, &QPushButton::clicked, this, &RunScreen::start_run);
-    connect(pause_, &QPushButton::clicked, session_, &RunSession::pause);
-    connect(resume_, &QPushButton::clicked, session_, &RunSession::resume);
-    connect(stop_, &QPushButton::clicked, session_, &RunSession::stop);
-    connect(emergency_stop_, &QPushButton::pressed, session_, &RunSession::emergency_stop);
+    connect(pause_, &QPushButton::clicked, &runs_, &clinic::RunService::pause);
+    connect(resume_, &QPushButton::clicked, &runs_, &clinic::RunService::resume);
+    connect(stop_, &QPushButton::clicked, &runs_, &clinic::RunService::stop);
+    connect(emergency_stop_, &QPushButton::pressed, &runs_, &clinic::RunService::emergency_stop);
     return box;
 }
 
 QString RunScreen::device_choice() const {
     const QString text = device_->currentText().trimmed();
     return text.isEmpty() ? QStringLiteral("sim") : text;
+}
+
+clinic::DeviceSetup RunScreen::device_setup() const {
+    return {device_choice(), clinic_.profile(), time_scale_};
 }
 
 void RunScreen::refresh_ports() {
@@ -248,12 +250,12 @@ void RunScreen::refresh_ports() {
 }
 
 void RunScreen::show_plan() {
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
     patient_->setText(
         patient ? tr("Patient: %1 %2")
                       .arg(QString::fromStdString(patient->code), QString::fromStdString(patient->name))
                 : tr("Patient: none chosen (choose one on the Patients screen)"));
-    const std::optional<sessions::SessionPlan>& plan = clinic_->run_plan();
+    const std::optional<sessions::SessionPlan>& plan = clinic_.run_plan();
     plan_->setText(plan ? tr("Plan: %1, %2 exercises, %3")
                               .arg(QString::fromStdString(plan->name))
                               .arg(plan->exercises.size())
@@ -263,48 +265,47 @@ void RunScreen::show_plan() {
 }
 
 void RunScreen::show_run_block() {
-    if (clinic_->run_blocked()) {
-        banner_->show_fault([this] { return clinic_->run_block(); },
+    if (clinic_.run_blocked()) {
+        banner_->show_fault([this] { return clinic_.run_block(); },
                             [] { return tr("Home and Start are off; plans can still be composed."); });
         state_words_.show([] { return tr("Blocked"); });  // not "Ready": nothing can move
     } else if (showing_run_block_) {
         banner_->hide();
         state_words_.show([] { return tr("Ready"); });
     }
-    showing_run_block_ = clinic_->run_blocked();
+    showing_run_block_ = clinic_.run_blocked();
     update_buttons();
 }
 
 void RunScreen::start_run() {
-    if (clinic_->run_blocked()) {
+    if (clinic_.run_blocked()) {
         return;  // the button is off; a stray signal must not move the device either
     }
     banner_->hide();
-    const std::optional<sessions::Patient>& patient = clinic_->patient();
-    const std::optional<sessions::SessionPlan>& plan = clinic_->run_plan();
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    const std::optional<sessions::SessionPlan>& plan = clinic_.run_plan();
     if (!patient || !plan) {
         banner_->show_notice([] { return tr("Choose a patient and a plan first."); });
         return;
     }
-    RunSetup setup;
-    setup.store = clinic_->store();
-    setup.patient = *patient;
-    setup.plan = *plan;
-    setup.plan_id = clinic_->run_plan_id();
-    setup.profile = clinic_->profile();
-    setup.validation.patient_range = clinic_->patient_range();
-    setup.device = device_choice();
-    setup.time_scale = time_scale_;
-    const QString problem = session_->start(setup);
-    if (!problem.isEmpty()) {
-        banner_->show_fault(fixed_wording(problem),
+    if (clinic_.store() == nullptr) {
+        banner_->show_fault(
+            [] { return tr("No database is open: the run could not be logged, so it does not start."); },
+            [] { return tr("Nothing moved and nothing was recorded."); });
+        update_buttons();
+        return;
+    }
+    const clinic::RunRequest request{*patient, *plan, clinic_.run_plan_id(), device_setup()};
+    if (const std::optional<clinic::RunRefusal> refused = runs_.start(*clinic_.store(), request)) {
+        // The service words its refusal once; the screen's own sentence follows the language.
+        banner_->show_fault(fixed_wording(refused->message),
                             [] { return tr("Nothing moved and nothing was recorded."); });
         update_buttons();
         return;
     }
     chart_->clear_traces();
     live_timer_->start();
-    clinic_->notify_runs_changed();
+    clinic_.notify_runs_changed();
     update_buttons();
 }
 
@@ -315,7 +316,7 @@ void RunScreen::show_state(device::StreamerState state, const QString& why) {
     update_buttons();
 }
 
-void RunScreen::show_ending(const RunEnding& ending) {
+void RunScreen::show_ending(const clinic::RunEnding& ending) {
     live_timer_->stop();
     show_live();
     const sessions::RunOutcome outcome = ending.outcome;
@@ -333,7 +334,7 @@ void RunScreen::show_ending(const RunEnding& ending) {
         progress_->setValue(progress_->maximum());
         time_left_words_.show([] { return tr("Time left: 0:00"); });
     }
-    clinic_->notify_runs_changed();
+    clinic_.notify_runs_changed();
     update_buttons();
 }
 
@@ -352,7 +353,7 @@ QString RunScreen::outcome_state_text(sessions::RunOutcome outcome) {
 }
 
 void RunScreen::show_live() {
-    const std::optional<device::StreamProgress> progress = session_->progress();
+    const std::optional<device::StreamProgress> progress = runs_.progress();
     if (!progress || !progress->commanded) {
         return;  // nothing sent yet (connecting, homing)
     }
@@ -367,7 +368,7 @@ void RunScreen::show_live() {
     view_->set_measured(measured_deg);
     chart_->append_live(progress->run_time_s, commanded.lengths_m, progress->measured_m);
 
-    const sessions::SessionPlan& plan = session_->plan();
+    const sessions::SessionPlan& plan = runs_.latest_run()->plan;
     const int exercise = commanded.exercise_index;
     exercise_words_.show([this, exercise] { return exercise_text(exercise); });
     const int repetitions = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
@@ -384,7 +385,10 @@ void RunScreen::show_live() {
 }
 
 QString RunScreen::exercise_text(int exercise) const {
-    const sessions::SessionPlan& plan = session_->plan();
+    if (!runs_.latest_run()) {
+        return {};
+    }
+    const sessions::SessionPlan& plan = runs_.latest_run()->plan;
     const QString name = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
                              ? exercise_summary(plan.exercises[static_cast<std::size_t>(exercise)])
                              : QString();
@@ -393,27 +397,16 @@ QString RunScreen::exercise_text(int exercise) const {
 
 void RunScreen::update_buttons() {
     using device::StreamerState;
-    const bool running = session_->running();
-    const StreamerState state = session_->state();
-    const bool ready = clinic_->patient().has_value() && clinic_->run_plan().has_value();
-    const bool may_move = !session_->device_active() && !clinic_->run_blocked();
-    device_->setEnabled(!session_->device_active());
+    const bool running = runs_.running();
+    const StreamerState state = runs_.state();
+    const bool ready = clinic_.patient().has_value() && clinic_.run_plan().has_value();
+    const bool may_move = !runs_.device_active() && !clinic_.run_blocked();
+    device_->setEnabled(!runs_.device_active());
     home_->setEnabled(may_move);
     start_->setEnabled(may_move && ready);
     pause_->setEnabled(running && (state == StreamerState::kPlaying || state == StreamerState::kResuming));
     resume_->setEnabled(running && (state == StreamerState::kPaused || state == StreamerState::kPausing));
     stop_->setEnabled(running && state != StreamerState::kStopping);
-}
-
-bool RunScreen::eventFilter(QObject* watched, QEvent* event) {
-    if (event->type() == QEvent::KeyPress && session_->device_active()) {
-        const auto* key = static_cast<QKeyEvent*>(event);
-        if (key->key() == Qt::Key_Space || key->key() == Qt::Key_Escape) {
-            session_->emergency_stop();
-            return true;
-        }
-    }
-    return QWidget::eventFilter(watched, event);
 }
 
 }  // namespace talus::ui

@@ -50,41 +50,29 @@ QString event_label(sessions::EventKind kind) {
     return {};
 }
 
-// The endings were first worded in RunSession, and the .ts files hold them under its name.
-QString ending_what_happened(const RunEnding& ending) {
-    const QString at = clock_text(ending.plan_time_s);
+QString ending_what_happened(const clinic::RunEnding& ending) {
+    const QString at = clock_text(ending.progress.plan_time_s);
     switch (ending.outcome) {
         case sessions::RunOutcome::kCompleted:
-            return QCoreApplication::translate("talus::ui::RunSession", "The session is complete.");
+            return tr("The session is complete.");
         case sessions::RunOutcome::kStopped:
-            return QCoreApplication::translate(
-                       "talus::ui::RunSession",
-                       "Stopped at %1 of the plan; the platform went back to neutral.")
-                .arg(at);
+            return tr("Stopped at %1 of the plan; the platform went back to neutral.").arg(at);
         case sessions::RunOutcome::kEmergencyStop:
-            return QCoreApplication::translate(
-                       "talus::ui::RunSession",
-                       "Emergency stop at %1 of the plan: the platform halted where it was.")
-                .arg(at);
+            return tr("Emergency stop at %1 of the plan: the platform halted where it was.").arg(at);
         case sessions::RunOutcome::kDeviceFault:
-            return QCoreApplication::translate("talus::ui::RunSession",
-                                               "Device fault at %1 of the plan: %2. The platform was halted.")
-                .arg(at, ending.fault_reason);
+            return tr("Device fault at %1 of the plan: %2. The platform was halted.")
+                .arg(at, QString::fromStdString(ending.reason));
     }
     return {};
 }
 
-QString ending_what_was_kept(const RunEnding& ending) {
-    if (!ending.log_problem.isEmpty()) {
-        return QCoreApplication::translate(
-                   "talus::ui::RunSession",
-                   "The log of run %1 is incomplete: %2. What was written before is kept.")
+QString ending_what_was_kept(const clinic::RunEnding& ending) {
+    if (ending.log_problem) {
+        return tr("The log of run %1 is incomplete: %2. What was written before is kept.")
             .arg(ending.run_id)
-            .arg(ending.log_problem);
+            .arg(QString::fromStdString(*ending.log_problem));
     }
-    return QCoreApplication::translate(
-               "talus::ui::RunSession",
-               "Kept: run %1 with %2 samples and every event, saved as \"%3\"; it can be replayed.")
+    return tr("Kept: run %1 with %2 samples and every event, saved as \"%3\"; it can be replayed.")
         .arg(ending.run_id)
         .arg(ending.samples_kept)
         .arg(outcome_label(ending.outcome));

@@ -24,9 +24,12 @@ class QSpinBox;
 class QSplitter;
 class QUndoStack;
 
+namespace talus::clinic {
+class Clinic;
+}
+
 namespace talus::ui {
 
-class ClinicContext;
 class ExerciseEditor;
 class ExerciseListModel;
 class LegLengthChart;
@@ -40,7 +43,7 @@ struct PlanCheck;
 class ComposerScreen : public QWidget {
     Q_OBJECT
   public:
-    explicit ComposerScreen(ClinicContext* clinic, QWidget* parent = nullptr);
+    explicit ComposerScreen(clinic::Clinic& clinic, QWidget* parent = nullptr);
 
     const sessions::SessionPlan& plan() const;
     ExerciseListModel* model() const { return model_; }
@@ -111,7 +114,7 @@ class ComposerScreen : public QWidget {
     void update_buttons();
     void update_title();
 
-    ClinicContext* clinic_;
+    clinic::Clinic& clinic_;
     ExerciseListModel* model_;
     QUndoStack* undo_;
     PlanChecker* checker_;

@@ -1,10 +1,15 @@
 #pragma once
-// The console's main window: one tab per screen, the current device profile shared by all of them, and the
-// settings that choose it.
+// The console's main window: one tab per screen, and what they all share, owned here for as long as the
+// window lives: the clinic (database, device profile, patient), the run service (the device and its run)
+// and the emergency-stop keys. Screens take references to them. Settings choose the database, the profile
+// and the language.
 #include <QMainWindow>
 
+#include "talus/clinic/clinic.hpp"
+#include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/ui/console_settings.hpp"
+#include "talus/ui/emergency_stop_keys.hpp"
 #include "talus/ui/translations.hpp"
 #include "talus/ui/wording.hpp"
 
@@ -13,7 +18,6 @@ class QTabWidget;
 
 namespace talus::ui {
 
-class ClinicContext;
 class ComposerScreen;
 class PatientsScreen;
 class ReplayScreen;
@@ -26,13 +30,16 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
     /// `startup_problem` is shown in a banner when the saved settings could not be used as they are;
-    /// a `run_block` keeps Home and Start off until a profile is applied in Settings (ClinicContext). Both
+    /// a `run_block` keeps Home and Start off until a profile is applied in Settings (clinic::Clinic). Both
     /// are worded once the window has installed the settings' language, and again when it changes.
     MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
                Wording startup_problem = {}, Wording run_block = {}, QWidget* parent = nullptr);
+    /// The screens go first: they hold references to the clinic and the run service.
+    ~MainWindow() override;
 
     QTabWidget* screens() const { return screens_; }
-    ClinicContext* clinic() const { return clinic_; }
+    clinic::Clinic& clinic() { return clinic_; }
+    clinic::RunService& run_service() { return run_service_; }
     PatientsScreen* patients_screen() const { return patients_screen_; }
     ComposerScreen* composer_screen() const { return composer_screen_; }
     RunScreen* run_screen() const { return run_screen_; }
@@ -40,7 +47,8 @@ class MainWindow : public QMainWindow {
     ViewScreen* view_screen() const { return view_screen_; }
     WorkspaceScreen* workspace_screen() const { return workspace_screen_; }
     SettingsScreen* settings_screen() const { return settings_screen_; }
-    const kinematics::DeviceProfile& profile() const { return profile_; }
+    /// The clinic's: the one profile every screen uses.
+    const kinematics::DeviceProfile& profile() const { return clinic_.profile(); }
     const ConsoleSettings& settings() const { return settings_; }
     QLabel* banner() const { return banner_; }
     /// The language the console speaks now ("en", "es"); Settings change it in the open window.
@@ -56,9 +64,8 @@ class MainWindow : public QMainWindow {
     /// Sets every text of the window itself (title, tab titles, status bar, banner) in the current language.
     void retranslate();
     void show_banner(Wording wording, bool problem);
-    void use_profile(const kinematics::DeviceProfile& profile);
-    /// Opens the database (creating its folder); the problem, or an empty string.
-    QString open_database(const QString& path);
+    /// Shows the clinic's profile on the screens that are not the clinic's own.
+    void show_profile();
     void show_run_plan_in_3d();
     void apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile);
     void show_profile_in_status_bar();
@@ -66,9 +73,11 @@ class MainWindow : public QMainWindow {
     ConsoleSettings settings_;
     // Before every widget, so that each is worded in the saved language from its constructor on.
     InstalledTranslations translations_;
-    kinematics::DeviceProfile profile_;
+    // Before the clinic, which asks it whether the database and the profile may change.
+    clinic::RunService run_service_;
+    clinic::Clinic clinic_;
+    EmergencyStopKeys emergency_stop_keys_;
     QTabWidget* screens_;
-    ClinicContext* clinic_;
     QLabel* banner_;
     Wording banner_wording_;
     QLabel* profile_status_;

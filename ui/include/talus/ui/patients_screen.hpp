@@ -1,6 +1,6 @@
 #pragma once
 // Patients: search and list, add and edit, record a range-of-motion assessment, and the patient's runs.
-// Choosing a patient here makes them the patient of every other screen (through the ClinicContext).
+// Choosing a patient here makes them the patient of every other screen (through the clinic::Clinic).
 #include <QWidget>
 
 #include "talus/ui/wording.hpp"
@@ -12,9 +12,12 @@ class QPushButton;
 class QSortFilterProxyModel;
 class QTableView;
 
+namespace talus::clinic {
+class Clinic;
+}
+
 namespace talus::ui {
 
-class ClinicContext;
 class RunTable;
 class PatientForm;
 class PatientTableModel;
@@ -23,7 +26,7 @@ class RomAssessmentEditor;
 class PatientsScreen : public QWidget {
     Q_OBJECT
   public:
-    explicit PatientsScreen(ClinicContext* clinic, QWidget* parent = nullptr);
+    explicit PatientsScreen(clinic::Clinic& clinic, QWidget* parent = nullptr);
 
     QLineEdit* search_edit() const { return search_; }
     QTableView* patient_list() const { return list_; }
@@ -47,7 +50,7 @@ class PatientsScreen : public QWidget {
     void record_assessment();
     void report(Wording message, bool problem);
 
-    ClinicContext* clinic_;
+    clinic::Clinic& clinic_;
     PatientTableModel* model_;
     QSortFilterProxyModel* filter_;
     QLineEdit* search_;

@@ -21,7 +21,7 @@ struct SavedProfile {
     QString source;  // what is in use: the saved source, or kBuiltinDefaultProfile standing in for it
     kinematics::DeviceProfile profile;
     /// Empty when the saved profile loaded. Otherwise what went wrong (for the window's banner) and why the
-    /// device must not move until a profile is chosen (ClinicContext::set_run_block).
+    /// device must not move until a profile is chosen (clinic::Clinic::set_run_block).
     Wording problem;
     Wording run_block;
 };

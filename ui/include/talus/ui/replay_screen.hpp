@@ -18,9 +18,12 @@ class QLabel;
 class QListWidget;
 class QPushButton;
 
+namespace talus::clinic {
+class Clinic;
+}
+
 namespace talus::ui {
 
-class ClinicContext;
 class RunTable;
 class LegLengthChart;
 class PlatformView;
@@ -31,7 +34,7 @@ class RangeProgressChart;
 class ReplayScreen : public QWidget {
     Q_OBJECT
   public:
-    explicit ReplayScreen(ClinicContext* clinic, QWidget* parent = nullptr);
+    explicit ReplayScreen(clinic::Clinic& clinic, QWidget* parent = nullptr);
 
     /// Each returns what went wrong (what is shown stays as it was), or an empty string.
     QString load_run(std::int64_t run_id);
@@ -64,7 +67,7 @@ class ReplayScreen : public QWidget {
     void show_profile_until_a_run_is_chosen();
     void report(Wording message, bool problem);
 
-    ClinicContext* clinic_;
+    clinic::Clinic& clinic_;
     std::unique_ptr<sessions::RunReplay> replay_;
     std::optional<sessions::PatientProgress> progress_;
     QLabel* title_;

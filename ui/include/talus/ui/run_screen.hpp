@@ -1,14 +1,18 @@
 #pragma once
 // Running a plan: choose the device (the simulated platform by default, or a serial port), home, start,
-// pause, resume, stop, and a large emergency stop that Space and Esc also trigger from anywhere in the
-// console while the device may move. Live: the commanded and measured pose in 3D, the exercise and
-// repetition, the time left and a plot of the leg lengths. A fault is a banner that says what happened and
-// what was kept. The run is logged through the sessions store.
+// pause, resume, stop, and a large emergency stop (Space and Esc trigger it too, from anywhere in the
+// console: see EmergencyStopKeys, which the main window owns). Live: the commanded and measured pose in
+// 3D, the exercise and repetition, the time left and a plot of the leg lengths. A fault is a banner that
+// says what happened and what was kept. The run itself, and its log, are the clinic's RunService's: this
+// screen asks it to move and shows what it reports.
 #include <optional>
 
 #include <QWidget>
 
-#include "talus/ui/run_session.hpp"
+#include "talus/clinic/device_setup.hpp"
+#include "talus/clinic/run_ending.hpp"
+#include "talus/device/streamer_state.hpp"
+#include "talus/sessions/run_record.hpp"
 #include "talus/ui/wording.hpp"
 
 class QComboBox;
@@ -17,9 +21,13 @@ class QProgressBar;
 class QPushButton;
 class QTimer;
 
+namespace talus::clinic {
+class Clinic;
+class RunService;
+}  // namespace talus::clinic
+
 namespace talus::ui {
 
-class ClinicContext;
 class FaultBanner;
 class LegLengthChart;
 class PlatformView;
@@ -27,9 +35,8 @@ class PlatformView;
 class RunScreen : public QWidget {
     Q_OBJECT
   public:
-    explicit RunScreen(ClinicContext* clinic, QWidget* parent = nullptr);
+    RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* parent = nullptr);
 
-    RunSession* session() const { return session_; }
     FaultBanner* banner() const { return banner_; }
     QComboBox* device_box() const { return device_; }
     QPushButton* home_button() const { return home_; }
@@ -47,9 +54,10 @@ class RunScreen : public QWidget {
     void set_time_scale(double time_scale) { time_scale_ = time_scale; }
     /// The device text as chosen: "sim" or "serial:PATH".
     QString device_choice() const;
+    /// The chosen device with the clinic's profile and this screen's time scale.
+    clinic::DeviceSetup device_setup() const;
 
   protected:
-    bool eventFilter(QObject* watched, QEvent* event) override;
     void changeEvent(QEvent* event) override;
 
   private:
@@ -61,7 +69,7 @@ class RunScreen : public QWidget {
     /// The clinic's run block in the banner, Home and Start off while it stands.
     void show_run_block();
     void show_state(device::StreamerState state, const QString& why);
-    void show_ending(const RunEnding& ending);
+    void show_ending(const clinic::RunEnding& ending);
     void show_live();
     void refresh_ports();
     void update_buttons();
@@ -69,8 +77,8 @@ class RunScreen : public QWidget {
     /// "Exercise 2 of 5: ..." for the plan being run.
     QString exercise_text(int exercise) const;
 
-    ClinicContext* clinic_;
-    RunSession* session_;
+    clinic::Clinic& clinic_;
+    clinic::RunService& runs_;
     double time_scale_ = 1.0;
     QTimer* live_timer_;
     FaultBanner* banner_;

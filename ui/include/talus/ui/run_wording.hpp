@@ -5,9 +5,9 @@
 
 #include <QString>
 
+#include "talus/clinic/run_ending.hpp"
 #include "talus/sessions/run_event.hpp"
 #include "talus/sessions/run_record.hpp"
-#include "talus/ui/run_session.hpp"
 
 namespace talus::ui {
 
@@ -17,8 +17,8 @@ QString event_label(sessions::EventKind kind);
 /// An ISO 8601 UTC time as local "2026-12-14 01:45"; the text itself when it cannot be read.
 QString iso_to_local_text(const std::string& iso8601);
 /// How the run ended, from the ending's facts: "Stopped at 1:05 of the plan; ...".
-QString ending_what_happened(const RunEnding& ending);
+QString ending_what_happened(const clinic::RunEnding& ending);
 /// What the log kept of the run, or why it is incomplete.
-QString ending_what_was_kept(const RunEnding& ending);
+QString ending_what_was_kept(const clinic::RunEnding& ending);
 
 }  // namespace talus::ui

@@ -1,22 +1,18 @@
 #pragma once
-// Texts that depend on state (a status line, a verdict, a banner) are kept as the function that words them,
-// not as the words: when the language changes, the widget calls it again and the same state is said in
-// the new language. A text that came from elsewhere already worded (a library's error message, a name) is
-// kept as it is.
-#include <functional>
+// Texts that depend on state (a status line, a verdict, a banner) are kept as the function that words them
+// (clinic::Wording), not as the words: when the language changes, the widget calls it again and the same
+// state is said in the new language.
 #include <utility>
 
 #include <QLabel>
 #include <QString>
 
+#include "talus/clinic/wording.hpp"
+
 namespace talus::ui {
 
-using Wording = std::function<QString()>;
-
-/// A text that reads the same in every language.
-inline Wording fixed_wording(QString text) {
-    return [text = std::move(text)] { return text; };
-}
+using clinic::fixed_wording;
+using clinic::Wording;
 
 /// A label that shows a Wording and words it again on reword().
 class WordedLabel {

@@ -1,7 +1,10 @@
 #pragma once
-// What the clinical screens share: the clinic's database, the device profile in use and the patient being
-// treated. The main window owns one and hands it to the patients, composer, run and replay screens; each
-// screen listens to its signals instead of talking to the others.
+// The clinic the console works in: its database, the device profile in use (the one place it is held) and
+// the patient being treated, with the plan the composer hands to the run. Screens listen to its signals
+// instead of talking to each other.
+//
+// Neither the database nor the profile changes while the device can move: the RunService is asked first,
+// and says why not.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -9,31 +12,40 @@
 #include <QObject>
 #include <QString>
 
+#include "talus/clinic/wording.hpp"
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/patient.hpp"
 #include "talus/sessions/session_plan.hpp"
 #include "talus/sessions/session_store.hpp"
-#include "talus/ui/wording.hpp"
 
-namespace talus::ui {
+namespace talus::clinic {
 
-class ClinicContext : public QObject {
+class RunService;
+
+class Clinic : public QObject {
     Q_OBJECT
   public:
-    explicit ClinicContext(QObject* parent = nullptr);
-    ~ClinicContext() override;
+    /// Starts on the shipped default profile, with no database open. `runs` must outlive the clinic.
+    explicit Clinic(const RunService& runs, QObject* parent = nullptr);
+    ~Clinic() override;
 
-    /// Opens or creates the database file. On failure the message names the file and why, and the database
-    /// that was open stays open (nothing already recorded is lost); an empty string means success.
+    /// Opens or creates the database file (and its folder). On failure the message names the file and why,
+    /// and the database that was open stays open (nothing already recorded is lost); an empty string means
+    /// success. Refused while the device can move.
     QString open_database(const QString& path);
     /// Null until a database is open.
     sessions::SessionStore* store() const { return store_.get(); }
     QString database_path() const { return database_path_; }
 
-    void set_profile(const kinematics::DeviceProfile& profile);
+    /// Makes `profile` the one every screen and every run uses; the same profile again changes nothing.
+    /// Refused (with the reason) while the device can move; an empty string means it is in use.
+    QString set_profile(const kinematics::DeviceProfile& profile);
     const kinematics::DeviceProfile& profile() const { return profile_; }
     const kinematics::Mechanism& mechanism() const { return mechanism_; }
+    /// Why the database and the profile cannot change now; empty when they can.
+    QString why_settings_must_wait() const;
+
     /// Why nothing may home the device or start a run; empty when nothing stands in the way. Set when the
     /// console fell back to the built-in profile because the saved one no longer loads: planning with a
     /// geometry nobody chose is harmless, moving a real platform with it is not. Choosing a profile in
@@ -49,16 +61,16 @@ class ClinicContext : public QObject {
     /// The chosen patient's latest pain-free range, which narrows every plan's allowed range.
     std::optional<kinematics::RangeOfMotion> patient_range() const;
 
-    /// The plan the composer hands to the run screen (validated there again before anything moves), with its
-    /// id in the store when it was saved there.
+    /// The plan the composer hands to the run screen (validated again before anything moves), with its id
+    /// in the store when it was saved there.
     void set_run_plan(const sessions::SessionPlan& plan, std::optional<std::int64_t> stored_plan_id);
     const std::optional<sessions::SessionPlan>& run_plan() const { return run_plan_; }
     std::optional<std::int64_t> run_plan_id() const { return run_plan_id_; }
 
-    /// Asks the replay screen to show a run (the main window brings that screen forward).
+    /// Asks for a run to be replayed (the console brings its replay screen forward).
     void request_replay(std::int64_t run_id);
 
-    /// Screens that changed the database say so, so that the others refresh what they show.
+    /// Whoever changed the database says so, so that the others refresh what they show.
     void notify_patients_changed();
     void notify_assessments_changed();
     void notify_runs_changed();
@@ -75,6 +87,9 @@ class ClinicContext : public QObject {
     void replay_requested(std::int64_t run_id);
 
   private:
+    void use_profile(const kinematics::DeviceProfile& profile);
+
+    const RunService& runs_;
     std::unique_ptr<sessions::SessionStore> store_;
     QString database_path_;
     kinematics::DeviceProfile profile_;
@@ -85,4 +100,4 @@ class ClinicContext : public QObject {
     std::optional<std::int64_t> run_plan_id_;
 };
 
-}  // namespace talus::ui
+}  // namespace talus::clinic

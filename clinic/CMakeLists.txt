@@ -1,0 +1,29 @@
+# The clinic's use cases, for the console and talus-cli alike: the clinic (database, device profile,
+# patient) and the run service (the device and the run on it). Qt Core only: no widgets, no VTK.
+set(CMAKE_AUTOMOC ON)
+add_library(talus_clinic STATIC
+  include/talus/clinic/clinic.hpp
+  include/talus/clinic/device_setup.hpp
+  include/talus/clinic/run_ending.hpp
+  include/talus/clinic/run_refusal.hpp
+  include/talus/clinic/run_request.hpp
+  include/talus/clinic/run_service.hpp
+  include/talus/clinic/streamer_options_for.hpp
+  include/talus/clinic/wording.hpp
+  src/clinic.cpp
+  src/run_service.cpp
+  src/streamer_options_for.cpp
+)
+target_include_directories(talus_clinic PUBLIC include)
+target_link_libraries(talus_clinic
+  PUBLIC talus_device talus_sessions talus_kinematics Qt6::Core
+  PRIVATE talus_resources)
+
+# The protocol templates, compiled in as :/protocols/<file>.json so that a plan can start from one anywhere.
+file(GLOB TALUS_PROTOCOL_TEMPLATES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/protocols/*.json)
+if(TALUS_PROTOCOL_TEMPLATES)
+  qt_add_resources(talus_clinic talus_protocol_templates
+    PREFIX /protocols
+    BASE ${PROJECT_SOURCE_DIR}/resources/protocols
+    FILES ${TALUS_PROTOCOL_TEMPLATES})
+endif()

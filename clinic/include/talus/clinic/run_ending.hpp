@@ -1,0 +1,30 @@
+#pragma once
+// How a run ended: the facts, for whoever words them (the run screen in the clinician's language,
+// talus-cli as JSON).
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <QMetaType>
+
+#include "talus/device/streamer.hpp"
+#include "talus/sessions/run_record.hpp"
+
+namespace talus::clinic {
+
+struct RunEnding {
+    std::int64_t run_id = 0;
+    sessions::RunOutcome outcome = sessions::RunOutcome::kCompleted;
+    /// Why it ended when it did not complete, in the device layer's words (a fault's reason); empty when it
+    /// completed.
+    std::string reason;
+    /// The streamer's last progress: where in the plan it ended, what was sent and answered.
+    device::StreamProgress progress;
+    std::int64_t samples_kept = 0;
+    /// Why the log is incomplete; empty when everything was written.
+    std::optional<std::string> log_problem;
+};
+
+}  // namespace talus::clinic
+
+Q_DECLARE_METATYPE(talus::clinic::RunEnding)

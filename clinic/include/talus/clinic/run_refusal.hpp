@@ -1,0 +1,29 @@
+#pragma once
+// Why a run did not start (nothing moved, and nothing was recorded): in the clinician's words for the
+// console, and the underlying facts for talus-cli, which says them its own way.
+#include <string>
+
+#include <QString>
+
+#include "talus/sessions/plan_validation.hpp"
+
+namespace talus::clinic {
+
+struct RunRefusal {
+    enum class Reason {
+        kDeviceBusy,      // a run or a homing move is under way
+        kPlanInvalid,     // it fails validation for this patient and device: see report
+        kPlanUnplayable,  // it cannot even be expanded (detail says why)
+        kDeviceUnusable,  // the device choice cannot make a driver (detail: the device layer's words)
+        kLogNotOpened,    // the run could not be opened in the store (detail: the store's words)
+    };
+    Reason reason = Reason::kDeviceBusy;
+    /// In the clinician's words, in the language of the moment.
+    QString message;
+    /// The device layer's, the store's or the plan's own words; empty for kDeviceBusy and kPlanInvalid.
+    std::string detail;
+    /// Every violation, for kPlanInvalid.
+    sessions::ValidationReport report;
+};
+
+}  // namespace talus::clinic

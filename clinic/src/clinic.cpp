@@ -1,0 +1,121 @@
+#include "talus/clinic/clinic.hpp"
+
+#include <exception>
+
+#include <QDir>
+#include <QFileInfo>
+
+#include "talus/clinic/run_service.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/resources/embedded_resources.hpp"
+
+namespace talus::clinic {
+
+Clinic::Clinic(const RunService& runs, QObject* parent) : QObject(parent), runs_(runs) {
+    // The shipped default profile, so that nobody ever sees an empty mechanism.
+    use_profile(kinematics::parse_device_profile(resources::default_device_profile_json()));
+}
+
+Clinic::~Clinic() = default;
+
+QString Clinic::why_settings_must_wait() const {
+    return runs_.why_clinic_must_wait();
+}
+
+QString Clinic::open_database(const QString& path) {
+    if (const QString why = why_settings_must_wait(); !why.isEmpty()) {
+        return tr("The database cannot change now: %1.").arg(why);
+    }
+    const QString folder = QFileInfo(path).absolutePath();
+    if (!QDir().mkpath(folder)) {
+        return tr("The database folder %1 cannot be created.").arg(folder);
+    }
+    try {
+        auto opened = std::make_unique<sessions::SessionStore>(path.toStdString());
+        store_ = std::move(opened);
+        database_path_ = path;
+    } catch (const std::exception& error) {
+        return tr("The database %1 cannot be opened: %2").arg(path, QString::fromStdString(error.what()));
+    }
+    patient_.reset();
+    emit database_changed();
+    emit patient_changed();
+    emit patients_changed();
+    emit runs_changed();
+    return {};
+}
+
+QString Clinic::set_profile(const kinematics::DeviceProfile& profile) {
+    if (profile == profile_) {
+        return {};
+    }
+    if (const QString why = why_settings_must_wait(); !why.isEmpty()) {
+        return tr("The device profile cannot change now: %1.").arg(why);
+    }
+    use_profile(profile);
+    return {};
+}
+
+void Clinic::use_profile(const kinematics::DeviceProfile& profile) {
+    profile_ = profile;
+    mechanism_ = kinematics::make_mechanism(profile);
+    emit profile_changed();
+}
+
+void Clinic::set_run_block(Wording why) {
+    if (!why && !run_block_) {
+        return;
+    }
+    run_block_ = std::move(why);
+    emit run_block_changed();
+}
+
+void Clinic::select_patient(std::optional<std::int64_t> patient_id) {
+    std::optional<sessions::Patient> chosen;
+    if (patient_id && store_) {
+        chosen = store_->patient(*patient_id);
+    }
+    const bool same = chosen.has_value() == patient_.has_value() && (!chosen || chosen->id == patient_->id);
+    patient_ = std::move(chosen);
+    if (!same) {
+        emit patient_changed();
+    }
+}
+
+std::optional<kinematics::RangeOfMotion> Clinic::patient_range() const {
+    if (!patient_ || !store_) {
+        return std::nullopt;
+    }
+    const std::optional<sessions::RomAssessment> latest = store_->latest_assessment(patient_->id);
+    if (!latest) {
+        return std::nullopt;
+    }
+    return latest->pain_free;
+}
+
+void Clinic::set_run_plan(const sessions::SessionPlan& plan, std::optional<std::int64_t> stored_plan_id) {
+    run_plan_ = plan;
+    run_plan_id_ = stored_plan_id;
+    emit run_plan_changed();
+}
+
+void Clinic::request_replay(std::int64_t run_id) {
+    emit replay_requested(run_id);
+}
+
+void Clinic::notify_patients_changed() {
+    if (patient_ && store_) {
+        patient_ = store_->patient(patient_->id);
+    }
+    emit patients_changed();
+}
+
+void Clinic::notify_assessments_changed() {
+    emit assessments_changed();
+}
+
+void Clinic::notify_runs_changed() {
+    emit runs_changed();
+}
+
+}  // namespace talus::clinic

@@ -1,0 +1,303 @@
+#include "talus/clinic/run_service.hpp"
+
+#include <exception>
+
+#include <QDateTime>
+
+#include "talus/clinic/streamer_options_for.hpp"
+#include "talus/device/device_choice.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/plan_validation.hpp"
+#include "talus/sessions/trajectory.hpp"
+
+namespace talus::clinic {
+
+namespace {
+
+constexpr int kHomingPollMs = 20;
+constexpr double kHomingTimeoutS = 60.0;
+
+QString text_of(const std::exception& error) {
+    return QString::fromStdString(error.what());
+}
+
+double wall_seconds() {
+    return QDateTime::currentMSecsSinceEpoch() / 1000.0;
+}
+
+RunRefusal refusal(RunRefusal::Reason reason, QString message, std::string detail = {}) {
+    RunRefusal refused;
+    refused.reason = reason;
+    refused.message = std::move(message);
+    refused.detail = std::move(detail);
+    return refused;
+}
+
+/// The patient's latest pain-free range narrows what the plan may do.
+sessions::ValidationOptions validation_for(const sessions::SessionStore& store,
+                                           const sessions::Patient& patient) {
+    sessions::ValidationOptions options;
+    if (const std::optional<sessions::RomAssessment> latest = store.latest_assessment(patient.id)) {
+        options.patient_range = latest->pain_free;
+    }
+    return options;
+}
+
+}  // namespace
+
+RunService::RunService(QObject* parent) : QObject(parent) {
+    qRegisterMetaType<talus::device::StreamerState>();
+    qRegisterMetaType<talus::clinic::RunEnding>();
+    homing_timer_.setInterval(kHomingPollMs);
+    connect(&homing_timer_, &QTimer::timeout, this, &RunService::poll_homing);
+}
+
+RunService::~RunService() {
+    if (streamer_) {
+        streamer_->emergency_stop();
+        const device::StreamOutcome outcome = streamer_->wait();
+        streamer_.reset();
+        recorder_->finish(outcome.outcome);  // its queued on_finished will never run now
+    }
+    if (homing()) {
+        driver_->emergency_stop();
+    }
+}
+
+QString RunService::why_clinic_must_wait() const {
+    if (running()) {
+        return tr(
+            "a run is in progress (it logs into this database and moves with this device profile); stop "
+            "it or let it finish first");
+    }
+    if (homing()) {
+        return tr(
+            "the device is homing with this device profile; wait for it to finish, or press the "
+            "emergency stop, first");
+    }
+    return {};
+}
+
+QString RunService::use_device(const DeviceSetup& setup) {
+    if (device_active()) {
+        return tr("The device is busy.");
+    }
+    if (driver_ && driver_setup_ == setup) {
+        return {};
+    }
+    drop_driver();
+    try {
+        driver_ = device::make_driver(setup.device.toStdString(), kinematics::make_mechanism(setup.profile),
+                                      setup.time_scale);
+    } catch (const std::exception& error) {
+        return text_of(error);
+    }
+    driver_setup_ = setup;
+    return {};
+}
+
+void RunService::drop_driver() {
+    driver_.reset();
+    driver_setup_.reset();
+}
+
+std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const RunRequest& request) {
+    using Reason = RunRefusal::Reason;
+    if (device_active()) {
+        return refusal(Reason::kDeviceBusy,
+                       tr("The device is busy: wait for it or press the emergency stop."));
+    }
+    const kinematics::DeviceProfile& profile = request.device.profile;
+    const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
+    sessions::SessionPlan plan = request.plan;
+    plan.patient_code = request.patient.code;
+    sessions::Trajectory trajectory;
+    try {
+        trajectory = sessions::expand_plan(plan, mechanism);
+        sessions::ValidationReport report = sessions::validate_trajectory(
+            plan, trajectory, profile, mechanism, validation_for(store, request.patient));
+        if (!report.valid()) {
+            RunRefusal refused = refusal(
+                Reason::kPlanInvalid,
+                tr("The plan is not valid for this patient and device (%n invalid stretch(es), the first: "
+                   "%1). "
+                   "Fix it in the composer; nothing moved.",
+                   "", static_cast<int>(report.violations.size()))
+                    .arg(QString::fromStdString(report.violations.front().message)));
+            refused.report = std::move(report);
+            return refused;
+        }
+    } catch (const std::exception& error) {
+        return refusal(Reason::kPlanUnplayable, tr("The plan cannot be played: %1").arg(text_of(error)),
+                       error.what());
+    }
+    if (const QString problem = use_device(request.device); !problem.isEmpty()) {
+        return refusal(Reason::kDeviceUnusable, tr("The device cannot be used: %1").arg(problem),
+                       problem.toStdString());
+    }
+    try {
+        recorder_ = std::make_unique<sessions::RunRecorder>(
+            store, sessions::NewRun{request.patient.id, request.plan_id, sessions::plan_to_json(plan),
+                                    kinematics::device_profile_to_json(profile), driver_->name()});
+    } catch (const std::exception& error) {
+        return refusal(
+            Reason::kLogNotOpened,
+            tr("The run could not be opened in the database, so it does not start: %1").arg(text_of(error)),
+            error.what());
+    }
+    latest_run_ =
+        RunInfo{recorder_->run().id, plan, driver_->name(), trajectory.duration_s(), trajectory.rate_hz};
+    streamer_ = std::make_unique<device::Streamer>(*driver_, std::move(trajectory), recorder_->writer(),
+                                                   streamer_options_for(plan, request.device.time_scale),
+                                                   callbacks());
+    state_ = device::StreamerState::kConnecting;
+    streamer_->start();
+    emit state_changed(state_, {});
+    return std::nullopt;
+}
+
+device::StreamerCallbacks RunService::callbacks() {
+    device::StreamerCallbacks callbacks;
+    // The streamer calls these on its own thread; the work is done here, on the service's thread.
+    callbacks.on_state = [this](device::StreamerState state, const std::string& why) {
+        QMetaObject::invokeMethod(
+            this,
+            [this, state, why = QString::fromStdString(why)] {
+                state_ = state;
+                emit state_changed(state, why);
+            },
+            Qt::QueuedConnection);
+    };
+    callbacks.on_finished = [this](const device::StreamOutcome& outcome) {
+        QMetaObject::invokeMethod(
+            this, [this, outcome] { on_finished(outcome); }, Qt::QueuedConnection);
+    };
+    return callbacks;
+}
+
+void RunService::on_finished(const device::StreamOutcome& outcome) {
+    if (!streamer_) {
+        return;
+    }
+    streamer_->wait();
+    streamer_.reset();
+    const sessions::RecordedRun recorded = recorder_->finish(outcome.outcome);
+    recorder_.reset();
+    // Not kept: a device left silent after its last setpoint latches a host timeout, so the next run resets
+    // and homes it anyway, whatever driver it gets.
+    drop_driver();
+    RunEnding ending;
+    ending.run_id = recorded.run_id;
+    ending.outcome = outcome.outcome;
+    ending.reason = outcome.reason;
+    ending.progress = outcome.progress;
+    ending.samples_kept = recorded.samples_kept;
+    ending.log_problem = recorded.log_problem;
+    state_ = device::StreamerState::kFinished;
+    emit finished(ending);
+}
+
+QString RunService::home(const DeviceSetup& setup) {
+    if (device_active()) {
+        return tr("The device is busy.");
+    }
+    if (const QString problem = use_device(setup); !problem.isEmpty()) {
+        return tr("Homing did not start: %1").arg(problem);
+    }
+    try {
+        driver_->connect();
+        driver_->reset_faults();
+        driver_->home();
+    } catch (const std::exception& error) {
+        driver_->emergency_stop();
+        driver_->disconnect();
+        drop_driver();
+        return tr("Homing did not start: %1").arg(text_of(error));
+    }
+    homing_started_s_ = wall_seconds();
+    homing_time_scale_ = setup.time_scale;
+    homing_timer_.start();
+    return {};
+}
+
+void RunService::poll_homing() {
+    try {
+        const device::FeedbackBatch batch = driver_->poll_feedback();
+        if (batch.failure) {
+            end_homing(QString::fromStdString(*batch.failure));
+            return;
+        }
+        for (const device::Feedback& feedback : batch.feedback) {
+            if (device::is_halted(feedback.state)) {
+                end_homing(
+                    tr("the device halted (%1)")
+                        .arg(QString::fromStdString(device::describe_fault_bits(feedback.fault_bits))));
+                return;
+            }
+            if (feedback.state == device::DeviceState::kReady) {
+                end_homing({});
+                return;
+            }
+        }
+        if ((wall_seconds() - homing_started_s_) * homing_time_scale_ > kHomingTimeoutS) {
+            end_homing(tr("the device did not report itself homed within %1 s").arg(kHomingTimeoutS));
+            return;
+        }
+        driver_->heartbeat();  // keeps the device's host watchdog satisfied while it homes
+    } catch (const std::exception& error) {
+        end_homing(text_of(error));
+    }
+}
+
+void RunService::end_homing(const QString& failure) {
+    homing_timer_.stop();
+    const QString firmware = QString::fromStdString(driver_->capabilities().firmware);
+    if (!failure.isEmpty()) {
+        driver_->emergency_stop();
+    }
+    driver_->disconnect();
+    if (failure.isEmpty()) {
+        // Kept: the device stays homed while disconnected, and the next run's streamer finds it ready.
+        emit homed(firmware);
+    } else {
+        drop_driver();
+        emit home_failed(failure);
+    }
+}
+
+void RunService::pause() {
+    if (streamer_) {
+        streamer_->pause();
+    }
+}
+
+void RunService::resume() {
+    if (streamer_) {
+        streamer_->resume();
+    }
+}
+
+void RunService::stop() {
+    if (streamer_) {
+        streamer_->stop();
+    }
+}
+
+void RunService::emergency_stop() {
+    if (streamer_) {
+        streamer_->emergency_stop();
+    }
+    if (homing()) {
+        end_homing(tr("emergency stop pressed during homing"));
+    }
+}
+
+std::optional<device::StreamProgress> RunService::progress() const {
+    if (!streamer_) {
+        return std::nullopt;
+    }
+    return streamer_->progress();
+}
+
+}  // namespace talus::clinic

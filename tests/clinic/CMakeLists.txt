@@ -1,0 +1,14 @@
+# The clinic's use cases without a widget (GoogleTest with a QCoreApplication): the clinic, the run service
+# on the simulated device, the plan document, and talus-cli run going through the same service.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+add_executable(talus_clinic_tests
+  main.cpp
+  clinic_test_support.cpp
+  streamer_options_for_test.cpp
+  run_service_test.cpp
+  clinic_test.cpp
+)
+target_link_libraries(talus_clinic_tests PRIVATE talus_clinic talus_resources Qt6::Test GTest::gtest)
+# The runs share the machine with the rest of the suites: one at a time, like the device's end-to-end tests.
+gtest_discover_tests(talus_clinic_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 240
+                     LABELS clinic)

@@ -1,0 +1,145 @@
+// The clinic holds the database, the one device profile and the patient; neither the database nor the
+// profile changes under a run (its log goes to that database, its platform moves with that geometry) or
+// under a homing move, and the clinic says why.
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+
+#include "clinic_test_support.hpp"
+#include "talus/clinic/clinic.hpp"
+#include "talus/clinic/run_service.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/resources/embedded_resources.hpp"
+
+namespace talus::clinic {
+namespace {
+
+using sessions::RunOutcome;
+
+kinematics::DeviceProfile paper_profile() {
+    return kinematics::parse_device_profile(resources::paper_device_profile_json());
+}
+
+class ClinicTest : public ::testing::Test {
+  protected:
+    test::ScratchClinic scratch;
+    RunService runs;
+    Clinic clinic{runs};
+    std::optional<RunEnding> ending;
+
+    void SetUp() override {
+        ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+        ASSERT_EQ(clinic.set_profile(test::default_profile()), QString());
+        clinic.select_patient(scratch.patient().id);
+        ASSERT_TRUE(clinic.patient());
+        QObject::connect(&runs, &RunService::finished, [this](const RunEnding& ended) { ending = ended; });
+    }
+
+    void start_a_long_run() {
+        const RunRequest request{*clinic.patient(),
+                                 test::short_plan(20),
+                                 std::nullopt,
+                                 {QStringLiteral("sim"), clinic.profile(), test::kTimeScale}};
+        const std::optional<RunRefusal> refused = runs.start(*clinic.store(), request);
+        ASSERT_FALSE(refused) << refused->message.toStdString();
+    }
+};
+
+TEST_F(ClinicTest, StartsOnTheShippedProfileWithNoDatabase) {
+    RunService idle;
+    const Clinic fresh(idle);
+    EXPECT_EQ(fresh.profile(), test::default_profile());
+    EXPECT_EQ(fresh.store(), nullptr);
+    EXPECT_FALSE(fresh.patient());
+}
+
+TEST_F(ClinicTest, TheSameProfileAgainChangesNothingAndAnotherIsUsedEverywhere) {
+    QSignalSpy changed(&clinic, &Clinic::profile_changed);
+    EXPECT_EQ(clinic.set_profile(test::default_profile()), QString());
+    EXPECT_EQ(changed.count(), 0);
+    const kinematics::DeviceProfile paper = paper_profile();
+    EXPECT_EQ(clinic.set_profile(paper), QString());
+    EXPECT_EQ(changed.count(), 1);
+    EXPECT_EQ(clinic.profile(), paper);
+    EXPECT_DOUBLE_EQ(clinic.mechanism().pivot_m.z(), paper.pivot_height_m);
+}
+
+TEST_F(ClinicTest, ADatabaseChangeIsRefusedWhileARunPlaysAndTheRunsLogSurvives) {
+    start_a_long_run();
+    ASSERT_TRUE(test::wait_until([this] {
+        const auto progress = runs.progress();
+        return progress && progress->state == device::StreamerState::kPlaying;
+    }));
+    QSignalSpy database_changed(&clinic, &Clinic::database_changed);
+    const QString other = scratch.path(QStringLiteral("other.sqlite"));
+    const QString refused = clinic.open_database(other);
+    EXPECT_TRUE(refused.contains(QStringLiteral("run is in progress"))) << refused.toStdString();
+    EXPECT_EQ(clinic.database_path(), scratch.database_path());
+    EXPECT_EQ(database_changed.count(), 0);
+    EXPECT_TRUE(clinic.patient());
+    EXPECT_TRUE(runs.running());
+
+    runs.stop();
+    ASSERT_TRUE(test::wait_until([this] { return ending.has_value(); }));
+    EXPECT_EQ(ending->outcome, RunOutcome::kStopped);
+    // Everything went into the database the run started in.
+    EXPECT_FALSE(ending->log_problem);
+    const auto stored = clinic.store()->runs(clinic.patient()->id);
+    ASSERT_EQ(stored.size(), 1u);
+    EXPECT_EQ(stored.front().outcome, RunOutcome::kStopped);
+    EXPECT_EQ(stored.front().sample_count, ending->samples_kept);
+    EXPECT_EQ(ending->samples_kept, ending->progress.setpoints_sent);
+
+    // Once nothing moves, the change is made.
+    EXPECT_EQ(clinic.open_database(other), QString());
+    EXPECT_EQ(clinic.database_path(), other);
+    EXPECT_EQ(database_changed.count(), 1);
+}
+
+TEST_F(ClinicTest, AProfileChangeIsRefusedWhileARunPlays) {
+    start_a_long_run();
+    QSignalSpy profile_changed(&clinic, &Clinic::profile_changed);
+    const QString refused = clinic.set_profile(paper_profile());
+    EXPECT_TRUE(refused.contains(QStringLiteral("run is in progress"))) << refused.toStdString();
+    EXPECT_EQ(clinic.profile(), test::default_profile());
+    EXPECT_EQ(profile_changed.count(), 0);
+    EXPECT_EQ(clinic.set_profile(test::default_profile()), QString());  // the same one: nothing to refuse
+
+    runs.emergency_stop();
+    ASSERT_TRUE(test::wait_until([this] { return ending.has_value(); }));
+    EXPECT_EQ(clinic.set_profile(paper_profile()), QString());
+    EXPECT_EQ(profile_changed.count(), 1);
+}
+
+TEST_F(ClinicTest, NeitherChangesWhileTheDeviceHomes) {
+    QSignalSpy homed(&runs, &RunService::homed);
+    ASSERT_EQ(runs.home({QStringLiteral("sim"), clinic.profile(), test::kTimeScale}), QString());
+    const QString database = clinic.open_database(scratch.path(QStringLiteral("other.sqlite")));
+    EXPECT_TRUE(database.contains(QStringLiteral("homing"))) << database.toStdString();
+    const QString profile = clinic.set_profile(paper_profile());
+    EXPECT_TRUE(profile.contains(QStringLiteral("homing"))) << profile.toStdString();
+    EXPECT_EQ(clinic.database_path(), scratch.database_path());
+    EXPECT_EQ(clinic.profile(), test::default_profile());
+    ASSERT_TRUE(test::wait_until([&homed] { return !homed.isEmpty(); }, 30'000));
+    EXPECT_EQ(clinic.why_settings_must_wait(), QString());
+}
+
+TEST_F(ClinicTest, ADatabaseThatCannotBeOpenedLeavesTheOpenOneInUse) {
+    const QString folder = scratch.path(QString());  // a folder, not a file
+    const QString refused = clinic.open_database(folder);
+    EXPECT_FALSE(refused.isEmpty());
+    EXPECT_EQ(clinic.database_path(), scratch.database_path());
+    EXPECT_NE(clinic.store(), nullptr);
+}
+
+TEST_F(ClinicTest, ThePatientsLatestPainFreeRangeIsTheirs) {
+    EXPECT_FALSE(clinic.patient_range());
+    kinematics::RangeOfMotion range = kinematics::paper_clinical_range();
+    range.dorsiflexion = {-12.0, 9.0};
+    clinic.store()->add_assessment(clinic.patient()->id, range, "week 1");
+    ASSERT_TRUE(clinic.patient_range());
+    EXPECT_EQ(clinic.patient_range()->dorsiflexion, range.dorsiflexion);
+}
+
+}  // namespace
+}  // namespace talus::clinic
