@@ -22,8 +22,9 @@ target_link_libraries(talus-cli PRIVATE talus_kinematics talus_resources nlohman
 target_sources(talus-cli PRIVATE cli/database_option.cpp cli/plan_option.cpp cli/store_json.cpp)
 target_link_libraries(talus-cli PRIVATE talus_sessions Qt6::Core)
 
-# Streaming to a device (device/): talus-cli run, and the simulated platform on a pty.
-target_link_libraries(talus-cli PRIVATE talus_device)
+# Streaming to a device (device/): talus-cli run, through the console's own run service (clinic/), and the
+# simulated platform on a pty.
+target_link_libraries(talus-cli PRIVATE talus_device talus_clinic)
 add_subdirectory(devsim)
 
 if(TALUS_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt)

@@ -1,14 +1,15 @@
 // talus-cli run PLAN --patient CODE [--device sim|serial:PATH] [--db FILE] [--time-scale K] [--profile FILE]
 //
 // Validates the plan against the device and the patient's latest pain-free range (a plan that fails is never
-// run), then streams it and logs the run. Progress on stderr; the outcome as JSON on stdout.
-// Exit 0 completed, 1 stopped or faulted, 2 bad input. The first SIGINT stops the run (decelerate to
-// neutral, log, close); a second one is an emergency stop.
+// run), then streams it and logs the run: the same clinic::RunService the console runs its plans through.
+// Progress on stderr; the outcome as JSON on stdout. Exit 0 completed, 1 stopped or faulted, 2 bad input.
+// The first SIGINT stops the run (decelerate to neutral, log, close); a second one is an emergency stop.
 #include <QCoreApplication>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <thread>
 
@@ -17,13 +18,7 @@
 #include "database_option.hpp"
 #include "plan_option.hpp"
 #include "profile_option.hpp"
-#include "talus/device/device_choice.hpp"
-#include "talus/device/streamer.hpp"
-#include "talus/kinematics/device_profile_json.hpp"
-#include "talus/kinematics/mechanism.hpp"
-#include "talus/sessions/plan_json.hpp"
-#include "talus/sessions/plan_validation.hpp"
-#include "talus/sessions/run_recorder.hpp"
+#include "talus/clinic/run_service.hpp"
 #include "talus/sessions/session_store.hpp"
 
 namespace talus::cli {
@@ -53,22 +48,28 @@ sessions::Patient find_patient(const sessions::SessionStore& store, const std::s
                      " (add one with: talus-cli patients add --code " + code + ")");
 }
 
-sessions::ValidationOptions validation_for(const sessions::SessionStore& store,
-                                           const sessions::Patient& patient) {
-    sessions::ValidationOptions options;
-    if (auto assessment = store.latest_assessment(patient.id)) {
-        options.patient_range = assessment->pain_free;
+/// Says why the run did not start; nothing was sent to the device and nothing was recorded.
+int refuse(const clinic::RunRefusal& refusal, CommandContext& context) {
+    using Reason = clinic::RunRefusal::Reason;
+    switch (refusal.reason) {
+        case Reason::kPlanInvalid:
+            context.err << "talus-cli run: the plan fails validation (" << refusal.report.violations.size()
+                        << " violation(s)); nothing was sent to the device\n";
+            for (const sessions::Violation& violation : refusal.report.violations) {
+                context.err << "  " << violation.message << "\n";
+            }
+            return kBadInput;
+        case Reason::kDeviceUnusable:
+            throw UsageError(refusal.detail);
+        case Reason::kPlanUnplayable:
+        case Reason::kLogNotOpened:
+            // The plan's or the store's own words, naming what is wrong.
+            context.err << "talus-cli run: " << refusal.detail << "\n";
+            return kBadInput;
+        case Reason::kDeviceBusy:
+            break;
     }
-    return options;
-}
-
-/// Prints the violations and says no: the plan never reaches the device.
-int reject(const sessions::ValidationReport& report, CommandContext& context) {
-    context.err << "talus-cli run: the plan fails validation (" << report.violations.size()
-                << " violation(s)); nothing was sent to the device\n";
-    for (const sessions::Violation& violation : report.violations) {
-        context.err << "  " << violation.message << "\n";
-    }
+    context.err << "talus-cli run: " << refusal.message.toStdString() << "\n";
     return kBadInput;
 }
 
@@ -108,20 +109,19 @@ class ProgressPrinter {
     std::string last_line_;
 };
 
-nlohmann::json outcome_json(const sessions::RecordedRun& recorded, const device::StreamOutcome& outcome,
-                            const std::string& device_name) {
-    const device::StreamProgress& progress = outcome.progress;
+nlohmann::json outcome_json(const clinic::RunEnding& ending, const std::string& device_name) {
+    const device::StreamProgress& progress = ending.progress;
     return {
-        {"run_id", recorded.run_id},
-        {"outcome", std::string(sessions::outcome_name(outcome.outcome))},
-        {"reason", outcome.reason},
+        {"run_id", ending.run_id},
+        {"outcome", std::string(sessions::outcome_name(ending.outcome))},
+        {"reason", ending.reason},
         {"device", device_name},
         {"run_time_s", progress.run_time_s},
         {"plan_time_s", progress.plan_time_s},
         {"plan_duration_s", progress.plan_duration_s},
         {"setpoints_sent", progress.setpoints_sent},
         {"feedback_received", progress.feedback_received},
-        {"samples_logged", recorded.samples_kept},
+        {"samples_logged", ending.samples_kept},
         {"ticks_skipped", progress.ticks_skipped},
         {"max_tick_lateness_ms", progress.max_lateness_ms},
     };
@@ -145,83 +145,70 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
         throw UsageError("--patient CODE is required: every run is logged for one patient");
     }
     const double time_scale = time_scale_from(arguments);
-    const std::string device_choice = arguments.option_or("device", "sim");
-    const kinematics::DeviceProfile profile = profile_from_option(arguments);
-    const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
+    const clinic::DeviceSetup device{QString::fromStdString(arguments.option_or("device", "sim")),
+                                     profile_from_option(arguments), time_scale};
     const sessions::SessionPlan plan = plan_from_positional(arguments);
     if (plan.patient_code && *plan.patient_code != *patient_code) {
         throw UsageError("the plan is for patient '" + *plan.patient_code + "', not '" + *patient_code + "'");
     }
-    std::unique_ptr<device::Driver> driver;
-    try {
-        driver = device::make_driver(device_choice, mechanism, time_scale);
-    } catch (const std::invalid_argument& error) {
-        throw UsageError(error.what());
-    }
 
-    const std::filesystem::path database = database_path_from_option(arguments);
-    sessions::SessionStore store(database);
-    const sessions::Patient patient = find_patient(store, *patient_code);
-    const sessions::Trajectory trajectory = sessions::expand_plan(plan, mechanism);
-    const sessions::ValidationReport report =
-        sessions::validate_trajectory(plan, trajectory, profile, mechanism, validation_for(store, patient));
-    if (!report.valid()) {
-        return reject(report, context);
-    }
-
-    // QSerialPort and the streamer's QThread want a Qt application object to exist.
+    // The run service's timers and signals, QSerialPort and the streamer's QThread want a Qt application
+    // object to exist.
     int qt_argc = 1;
     char qt_name[] = "talus-cli";
     char* qt_argv[] = {qt_name, nullptr};
     const QCoreApplication application(qt_argc, qt_argv);
 
-    sessions::NewRun new_run;
-    new_run.patient_id = patient.id;
-    new_run.plan_json = sessions::plan_to_json(plan);
-    new_run.profile_json = kinematics::device_profile_to_json(profile);
-    new_run.device = device_choice;
-    sessions::RunRecorder recorder(store, new_run);
-    const sessions::RunRecord& run = recorder.run();
+    clinic::RunService runs;
+    // Before the database, so that a device that cannot be used is said first, as a usage error.
+    if (const QString problem = runs.use_device(device); !problem.isEmpty()) {
+        throw UsageError(problem.toStdString());
+    }
+    sessions::SessionStore store(database_path_from_option(arguments));
+    const sessions::Patient patient = find_patient(store, *patient_code);
 
-    device::StreamerOptions options;
-    options.time_scale = time_scale;
-    options.glide_angular_speed_deg_s = plan.transition_speed_deg_s;
-    device::Streamer streamer(*driver, trajectory, recorder.writer(), options);
+    std::optional<clinic::RunEnding> ending;
+    QObject::connect(&runs, &clinic::RunService::finished,
+                     [&ending](const clinic::RunEnding& ended) { ending = ended; });
+    if (const std::optional<clinic::RunRefusal> refused =
+            runs.start(store, clinic::RunRequest{patient, plan, std::nullopt, device})) {
+        return refuse(*refused, context);
+    }
+    const clinic::RunInfo run = *runs.latest_run();
     ProgressPrinter printer(context.err);
     const InterruptGuard interrupts;
-    context.err << "run " << run.id << ": " << plan.name << " for " << patient.code << " on "
-                << driver->name() << " (" << trajectory.duration_s() << " s at " << trajectory.rate_hz
-                << " Hz";
+    context.err << "run " << run.run_id << ": " << plan.name << " for " << patient.code << " on "
+                << run.device << " (" << run.duration_s << " s at " << run.rate_hz << " Hz";
     if (time_scale != 1.0) {
         context.err << ", time scale " << time_scale;
     }
     context.err << ")\n";
-    streamer.start();
     int interrupts_seen = 0;
-    while (!streamer.finished()) {
+    while (!ending) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        QCoreApplication::processEvents();  // the run's reports arrive as queued calls
         if (g_interrupts > interrupts_seen) {
             interrupts_seen = g_interrupts;
             if (interrupts_seen == 1) {
                 context.err << "interrupted: stopping (decelerating to neutral); interrupt again for an "
                                "emergency stop\n";
-                streamer.stop();
+                runs.stop();
             } else {
-                streamer.emergency_stop();
+                runs.emergency_stop();
             }
         }
-        printer.print(streamer.progress());
+        if (const std::optional<device::StreamProgress> progress = runs.progress()) {
+            printer.print(*progress);
+        }
     }
-    const device::StreamOutcome outcome = streamer.wait();
-    printer.print(outcome.progress, true);
-    const sessions::RecordedRun recorded = recorder.finish(outcome.outcome);
-    if (recorded.log_problem) {
-        context.err << "talus-cli run: the run log could not be written completely: " << *recorded.log_problem
+    printer.print(ending->progress, true);
+    if (ending->log_problem) {
+        context.err << "talus-cli run: the run log could not be written completely: " << *ending->log_problem
                     << "\n";
     }
-    context.out << outcome_json(recorded, outcome, driver->name()).dump(2) << "\n";
-    if (outcome.outcome != sessions::RunOutcome::kCompleted) {
-        context.err << "talus-cli run: " << sessions::outcome_name(outcome.outcome) << ": " << outcome.reason
+    context.out << outcome_json(*ending, run.device).dump(2) << "\n";
+    if (ending->outcome != sessions::RunOutcome::kCompleted) {
+        context.err << "talus-cli run: " << sessions::outcome_name(ending->outcome) << ": " << ending->reason
                     << "\n";
         return kAnswerIsNo;
     }
