@@ -1,9 +1,13 @@
 # The clinic's use cases, for the console and talus-cli alike: the clinic (database, device profile,
-# patient) and the run service (the device and the run on it). Qt Core only: no widgets, no VTK.
+# patient), the run service (the device and the run on it) and the plan document (the plan being composed,
+# its undo steps, its file). Qt Core only: no widgets, no VTK.
 set(CMAKE_AUTOMOC ON)
 add_library(talus_clinic STATIC
   include/talus/clinic/clinic.hpp
   include/talus/clinic/device_setup.hpp
+  include/talus/clinic/plan_change.hpp
+  include/talus/clinic/plan_document.hpp
+  include/talus/clinic/plan_template.hpp
   include/talus/clinic/run_ending.hpp
   include/talus/clinic/run_refusal.hpp
   include/talus/clinic/run_request.hpp
@@ -11,6 +15,10 @@ add_library(talus_clinic STATIC
   include/talus/clinic/streamer_options_for.hpp
   include/talus/clinic/wording.hpp
   src/clinic.cpp
+  src/plan_document.cpp
+  src/plan_file.cpp
+  src/plan_file.hpp
+  src/plan_template.cpp
   src/run_service.cpp
   src/streamer_options_for.cpp
 )

@@ -64,7 +64,6 @@ target_sources(talus_ui PRIVATE
   include/talus/ui/split_on_first_show.hpp
   include/talus/ui/patients_screen.hpp
   include/talus/ui/plan_checker.hpp
-  include/talus/ui/plan_commands.hpp
   include/talus/ui/plan_suggestion.hpp
   include/talus/ui/range_progress_chart.hpp
   include/talus/ui/replay_screen.hpp
@@ -87,7 +86,6 @@ target_sources(talus_ui PRIVATE
   src/split_on_first_show.cpp
   src/patients_screen.cpp
   src/plan_checker.cpp
-  src/plan_commands.cpp
   src/plan_suggestion.cpp
   src/range_progress_chart.cpp
   src/replay_screen.cpp

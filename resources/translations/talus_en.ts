@@ -21,6 +21,49 @@
     </message>
 </context>
 <context>
+    <name>talus::clinic::PlanDocument</name>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 cannot be read: %2</translation>
+    </message>
+    <message>
+        <source>Start from template %1</source>
+        <translation>Start from template %1</translation>
+    </message>
+    <message>
+        <source>The template %1 cannot be used: %2</source>
+        <translation>The template %1 cannot be used: %2</translation>
+    </message>
+    <message>
+        <source>Open %1</source>
+        <translation>Open %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be opened: %2</source>
+        <translation>%1 cannot be opened: %2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be saved yet: %1</source>
+        <translation>The plan cannot be saved yet: %1</translation>
+    </message>
+    <message>
+        <source>The plan was not saved: %1</source>
+        <translation>The plan was not saved: %1</translation>
+    </message>
+    <message>
+        <source>Plan %1 is not in the database.</source>
+        <translation>Plan %1 is not in the database.</translation>
+    </message>
+    <message>
+        <source>The stored plan cannot be opened: %1</source>
+        <translation>The stored plan cannot be opened: %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written: %2</source>
+        <translation>%1 cannot be written: %2</translation>
+    </message>
+</context>
+<context>
     <name>talus::clinic::RunService</name>
     <message>
         <source>The device is busy: wait for it or press the emergency stop.</source>
@@ -498,10 +541,6 @@
 <context>
     <name>talus::ui::ComposerScreen</name>
     <message>
-        <source>%1 cannot be read: %2</source>
-        <translation>%1 cannot be read: %2</translation>
-    </message>
-    <message>
         <source>Exercise</source>
         <translation>Exercise</translation>
     </message>
@@ -638,34 +677,6 @@
         <translation>Choose a template first.</translation>
     </message>
     <message>
-        <source>Start from template %1</source>
-        <translation>Start from template %1</translation>
-    </message>
-    <message>
-        <source>The template %1 cannot be used: %2</source>
-        <translation>The template %1 cannot be used: %2</translation>
-    </message>
-    <message>
-        <source>Open %1</source>
-        <translation>Open %1</translation>
-    </message>
-    <message>
-        <source>%1 cannot be opened: %2</source>
-        <translation>%1 cannot be opened: %2</translation>
-    </message>
-    <message>
-        <source>The plan cannot be saved yet: %1</source>
-        <translation>The plan cannot be saved yet: %1</translation>
-    </message>
-    <message>
-        <source>%1 cannot be written.</source>
-        <translation>%1 cannot be written.</translation>
-    </message>
-    <message>
-        <source>%1 cannot be written (the plan is in %2).</source>
-        <translation>%1 cannot be written (the plan is in %2).</translation>
-    </message>
-    <message>
         <source>Saved to %1.</source>
         <translation>Saved to %1.</translation>
     </message>
@@ -678,20 +689,8 @@
         <translation>Saved for %1.</translation>
     </message>
     <message>
-        <source>The plan was not saved: %1</source>
-        <translation>The plan was not saved: %1</translation>
-    </message>
-    <message>
         <source>No database is open.</source>
         <translation>No database is open.</translation>
-    </message>
-    <message>
-        <source>Plan %1 is not in the database.</source>
-        <translation>Plan %1 is not in the database.</translation>
-    </message>
-    <message>
-        <source>The stored plan cannot be opened: %1</source>
-        <translation>The stored plan cannot be opened: %1</translation>
     </message>
     <message>
         <source>Change %1</source>
@@ -732,9 +731,14 @@
         <source>The suggested fix cannot be applied: %1</source>
         <translation>The suggested fix cannot be applied: %1</translation>
     </message>
-</context>
-<context>
-    <name>talus::ui::EditExerciseCommand</name>
+    <message>
+        <source>Remove exercise %1</source>
+        <translation>Remove exercise %1</translation>
+    </message>
+    <message>
+        <source>Move exercise %1 to %2</source>
+        <translation>Move exercise %1 to %2</translation>
+    </message>
     <message>
         <source>Change %1 of exercise %2</source>
         <translation>Change %1 of exercise %2</translation>
@@ -902,13 +906,6 @@
     <message>
         <source>Device profile: %1 · Database: %2</source>
         <translation>Device profile: %1 · Database: %2</translation>
-    </message>
-</context>
-<context>
-    <name>talus::ui::MoveExerciseCommand</name>
-    <message>
-        <source>Move exercise %1 to %2</source>
-        <translation>Move exercise %1 to %2</translation>
     </message>
 </context>
 <context>
@@ -1178,13 +1175,6 @@
     <message>
         <source>reached %1</source>
         <translation>reached %1</translation>
-    </message>
-</context>
-<context>
-    <name>talus::ui::RemoveExerciseCommand</name>
-    <message>
-        <source>Remove exercise %1</source>
-        <translation>Remove exercise %1</translation>
     </message>
 </context>
 <context>

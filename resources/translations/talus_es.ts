@@ -21,6 +21,49 @@
     </message>
 </context>
 <context>
+    <name>talus::clinic::PlanDocument</name>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>No se puede leer %1: %2</translation>
+    </message>
+    <message>
+        <source>Start from template %1</source>
+        <translation>Empezar desde la plantilla %1</translation>
+    </message>
+    <message>
+        <source>The template %1 cannot be used: %2</source>
+        <translation>No se puede usar la plantilla %1: %2</translation>
+    </message>
+    <message>
+        <source>Open %1</source>
+        <translation>Abrir %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be opened: %2</source>
+        <translation>No se puede abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>The plan cannot be saved yet: %1</source>
+        <translation>El plan aún no se puede guardar: %1</translation>
+    </message>
+    <message>
+        <source>The plan was not saved: %1</source>
+        <translation>El plan no se guardó: %1</translation>
+    </message>
+    <message>
+        <source>Plan %1 is not in the database.</source>
+        <translation>El plan %1 no está en la base de datos.</translation>
+    </message>
+    <message>
+        <source>The stored plan cannot be opened: %1</source>
+        <translation>No se puede abrir el plan guardado: %1</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written: %2</source>
+        <translation>No se puede escribir %1: %2</translation>
+    </message>
+</context>
+<context>
     <name>talus::clinic::RunService</name>
     <message>
         <source>The device is busy: wait for it or press the emergency stop.</source>
@@ -498,10 +541,6 @@
 <context>
     <name>talus::ui::ComposerScreen</name>
     <message>
-        <source>%1 cannot be read: %2</source>
-        <translation>No se puede leer %1: %2</translation>
-    </message>
-    <message>
         <source>Exercise</source>
         <translation>Ejercicio</translation>
     </message>
@@ -638,34 +677,6 @@
         <translation>Elija primero una plantilla.</translation>
     </message>
     <message>
-        <source>Start from template %1</source>
-        <translation>Empezar desde la plantilla %1</translation>
-    </message>
-    <message>
-        <source>The template %1 cannot be used: %2</source>
-        <translation>No se puede usar la plantilla %1: %2</translation>
-    </message>
-    <message>
-        <source>Open %1</source>
-        <translation>Abrir %1</translation>
-    </message>
-    <message>
-        <source>%1 cannot be opened: %2</source>
-        <translation>No se puede abrir %1: %2</translation>
-    </message>
-    <message>
-        <source>The plan cannot be saved yet: %1</source>
-        <translation>El plan aún no se puede guardar: %1</translation>
-    </message>
-    <message>
-        <source>%1 cannot be written.</source>
-        <translation>No se puede escribir %1.</translation>
-    </message>
-    <message>
-        <source>%1 cannot be written (the plan is in %2).</source>
-        <translation>No se puede escribir %1 (el plan está en %2).</translation>
-    </message>
-    <message>
         <source>Saved to %1.</source>
         <translation>Guardado en %1.</translation>
     </message>
@@ -678,20 +689,8 @@
         <translation>Guardado para %1.</translation>
     </message>
     <message>
-        <source>The plan was not saved: %1</source>
-        <translation>El plan no se guardó: %1</translation>
-    </message>
-    <message>
         <source>No database is open.</source>
         <translation>No hay ninguna base de datos abierta.</translation>
-    </message>
-    <message>
-        <source>Plan %1 is not in the database.</source>
-        <translation>El plan %1 no está en la base de datos.</translation>
-    </message>
-    <message>
-        <source>The stored plan cannot be opened: %1</source>
-        <translation>No se puede abrir el plan guardado: %1</translation>
     </message>
     <message>
         <source>Change %1</source>
@@ -732,9 +731,14 @@
         <source>The suggested fix cannot be applied: %1</source>
         <translation>No se puede aplicar la corrección sugerida: %1</translation>
     </message>
-</context>
-<context>
-    <name>talus::ui::EditExerciseCommand</name>
+    <message>
+        <source>Remove exercise %1</source>
+        <translation>Quitar el ejercicio %1</translation>
+    </message>
+    <message>
+        <source>Move exercise %1 to %2</source>
+        <translation>Mover el ejercicio %1 a %2</translation>
+    </message>
     <message>
         <source>Change %1 of exercise %2</source>
         <translation>Cambiar %1 del ejercicio %2</translation>
@@ -902,13 +906,6 @@
     <message>
         <source>Device profile: %1 · Database: %2</source>
         <translation>Perfil de dispositivo: %1 · Base de datos: %2</translation>
-    </message>
-</context>
-<context>
-    <name>talus::ui::MoveExerciseCommand</name>
-    <message>
-        <source>Move exercise %1 to %2</source>
-        <translation>Mover el ejercicio %1 a %2</translation>
     </message>
 </context>
 <context>
@@ -1178,13 +1175,6 @@
     <message>
         <source>reached %1</source>
         <translation>%1 alcanzada</translation>
-    </message>
-</context>
-<context>
-    <name>talus::ui::RemoveExerciseCommand</name>
-    <message>
-        <source>Remove exercise %1</source>
-        <translation>Quitar el ejercicio %1</translation>
     </message>
 </context>
 <context>

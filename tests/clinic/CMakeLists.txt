@@ -8,6 +8,7 @@ add_executable(talus_clinic_tests
   run_service_test.cpp
   clinic_test.cpp
   cli_run_test.cpp
+  plan_document_test.cpp
 )
 target_link_libraries(talus_clinic_tests PRIVATE talus_clinic talus_resources Qt6::Test GTest::gtest)
 target_compile_definitions(talus_clinic_tests PRIVATE TALUS_CLI_PATH="$<TARGET_FILE:talus-cli>")

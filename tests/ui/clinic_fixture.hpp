@@ -1,10 +1,12 @@
 #pragma once
 // A clinic for the clinical-screen suites: a fresh database in a temporary folder, the shipped profile,
-// the run service its screens move the device through, and a patient to work for.
+// the run service its screens move the device through, the plan being composed, and a patient to work
+// for.
 #include <QTemporaryDir>
 #include <QWidget>
 
 #include "talus/clinic/clinic.hpp"
+#include "talus/clinic/plan_document.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/sessions/session_plan.hpp"
 
@@ -14,6 +16,7 @@ struct ClinicFixture {
     QTemporaryDir dir;
     clinic::RunService runs;
     clinic::Clinic clinic{runs};
+    clinic::PlanDocument document;
     ClinicFixture();
     QString path(const QString& name) const { return dir.filePath(name); }
     /// Adds a patient to the store and makes them the clinic's patient.

@@ -8,10 +8,10 @@
 #include <QListView>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QUndoStack>
 #include <QtTest>
 
 #include "clinic_fixture.hpp"
+#include "talus/clinic/plan_document.hpp"
 #include "talus/sessions/plan_json.hpp"
 #include "talus/ui/composer_screen.hpp"
 #include "talus/ui/exercise_editor.hpp"
@@ -37,7 +37,7 @@ class ComposerScreenTest : public QObject {
   private slots:
     void composes_a_valid_plan_with_the_widgets() {
         ClinicFixture fixture;
-        ComposerScreen composer(fixture.clinic);
+        ComposerScreen composer(fixture.clinic, fixture.document);
         composer.show();
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
         QCOMPARE(composer.model()->exercise_count(), 1);
@@ -60,7 +60,7 @@ class ComposerScreenTest : public QObject {
 
     void a_violation_appears_says_why_and_goes_away() {
         ClinicFixture fixture;
-        ComposerScreen composer(fixture.clinic);
+        ComposerScreen composer(fixture.clinic, fixture.document);
         composer.resize(1280, 800);
         composer.show();
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
@@ -88,14 +88,14 @@ class ComposerScreenTest : public QObject {
         talus::ui::test::save_screenshot(composer, QStringLiteral("composer-violation"));
 
         // Undo takes the edit back, and the plan is valid again.
-        composer.undo_stack()->undo();
+        QTest::mouseClick(composer.undo_button(), Qt::LeftButton);
         settle(composer);
         QCOMPARE(composer.plan().exercises[0].to_deg, 10.0);
         QVERIFY(composer.plan_is_valid());
         QCOMPARE(composer.timeline()->violation_count(), 0);
 
         // Redo brings it back; the suggested fixes, applied one after the other, clear it.
-        composer.undo_stack()->redo();
+        QTest::mouseClick(composer.redo_button(), Qt::LeftButton);
         settle(composer);
         QVERIFY(!composer.plan_is_valid());
         for (int attempt = 0; attempt < 6 && !composer.plan_is_valid(); ++attempt) {
@@ -111,7 +111,7 @@ class ComposerScreenTest : public QObject {
 
     void reorders_duplicates_and_removes_with_undo_and_redo() {
         ClinicFixture fixture;
-        ComposerScreen composer(fixture.clinic);
+        ComposerScreen composer(fixture.clinic, fixture.document);
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
         composer.editor()->to_box()->setValue(11.0);
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
@@ -127,58 +127,62 @@ class ComposerScreenTest : public QObject {
         QCOMPARE(composer.current_row(), 1);
         QCOMPARE(composer.plan().exercises[1].to_deg, 11.0);
         QVERIFY(composer.plan().exercises[0].movement == talus::sessions::Movement::kEversion);
-        composer.undo_stack()->undo();
+        QTest::mouseClick(composer.undo_button(), Qt::LeftButton);
         QCOMPARE(composer.plan().exercises[0].to_deg, 11.0);
-        composer.undo_stack()->redo();
+        QCOMPARE(composer.model()->data(composer.model()->index(0)).toString().left(3),
+                 QStringLiteral("1. "));
+        QTest::mouseClick(composer.redo_button(), Qt::LeftButton);
         QCOMPARE(composer.plan().exercises[1].to_deg, 11.0);
 
         composer.select_row(1);
         QTest::mouseClick(composer.remove_button(), Qt::LeftButton);
         QCOMPARE(composer.model()->exercise_count(), 2);
-        composer.undo_stack()->undo();
+        QCOMPARE(composer.exercise_list()->model()->rowCount(), 2);
+        QVERIFY(composer.undo_button()->toolTip().contains(QStringLiteral("Remove exercise 2")));
+        QTest::mouseClick(composer.undo_button(), Qt::LeftButton);
         QCOMPARE(composer.model()->exercise_count(), 3);
+        QCOMPARE(composer.exercise_list()->model()->rowCount(), 3);
         QCOMPARE(composer.plan().exercises[1].to_deg, 11.0);
 
-        // Every step can be taken back to the empty plan.
-        while (composer.undo_stack()->canUndo()) {
-            composer.undo_stack()->undo();
+        // Every step can be taken back to the empty plan, and then there is nothing left to undo.
+        while (composer.undo_button()->isEnabled()) {
+            QTest::mouseClick(composer.undo_button(), Qt::LeftButton);
         }
         QCOMPARE(composer.model()->exercise_count(), 0);
+        QVERIFY(!fixture.document.can_undo());
+        QVERIFY(composer.redo_button()->isEnabled());
     }
 
-    void saves_and_reopens_a_plan_file() {
+    void the_title_marks_a_plan_changed_since_it_was_saved_and_a_bad_file_is_a_message() {
         ClinicFixture fixture;
-        ComposerScreen composer(fixture.clinic);
+        ComposerScreen composer(fixture.clinic, fixture.document);
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan"));
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
-        composer.editor()->from_box()->setValue(-12.0);
-        composer.editor()->hold_box()->setValue(2.0);
-        QTest::mouseClick(composer.add_button(), Qt::LeftButton);
-        composer.editor()->movement_box()->setCurrentIndex(3);  // circumduction
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan *"));
         const QString file = fixture.path(QStringLiteral("plan.json"));
         QCOMPARE(composer.save_plan_file(file), QString());
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan"));
+        QCOMPARE(composer.title()->toolTip(), file);
+        QVERIFY2(composer.validation_status()->text().contains(file),
+                 qPrintable(composer.validation_status()->text()));
+
+        // A malformed file is refused with the reason (the document's words), and the plan on screen stays.
         const std::string saved = talus::sessions::plan_to_json(composer.plan());
-
-        ComposerScreen reopened(fixture.clinic);
-        QCOMPARE(reopened.open_plan_file(file), QString());
-        QCOMPARE(talus::sessions::plan_to_json(reopened.plan()), saved);
-        QCOMPARE(reopened.plan().exercises[0].from_deg, -12.0);
-        QVERIFY(reopened.plan().exercises[1].movement == talus::sessions::Movement::kCircumduction);
-
-        // A malformed file is refused with the reason, and the plan on screen stays.
         const QString broken = fixture.path(QStringLiteral("broken.json"));
         QFile out(broken);
         QVERIFY(out.open(QIODevice::WriteOnly));
         out.write(
             R"({"format": "talus-plan", "version": 1, "name": "x", "exercises": [{"movement": "twist"}]})");
         out.close();
-        const QString problem = reopened.open_plan_file(broken);
+        const QString problem = composer.open_plan_file(broken);
         QVERIFY2(problem.contains(QStringLiteral("exercises[0]")), qPrintable(problem));
-        QCOMPARE(talus::sessions::plan_to_json(reopened.plan()), saved);
+        QCOMPARE(talus::sessions::plan_to_json(composer.plan()), saved);
+        QCOMPARE(composer.model()->exercise_count(), 1);
     }
 
     void keeps_plans_in_the_database_per_patient() {
         ClinicFixture fixture;
-        ComposerScreen composer(fixture.clinic);
+        ComposerScreen composer(fixture.clinic, fixture.document);
         QTest::mouseClick(composer.add_button(), Qt::LeftButton);
         QVERIFY(!composer.save_to_database().isEmpty());  // no patient chosen yet
         const auto patient = fixture.add_patient("DB-0001");
@@ -194,7 +198,7 @@ class ComposerScreenTest : public QObject {
 
     void starts_from_a_shipped_template() {
         ClinicFixture fixture;
-        ComposerScreen composer(fixture.clinic);
+        ComposerScreen composer(fixture.clinic, fixture.document);
         QVERIFY2(!composer.template_files().isEmpty(), "no protocol template compiled in");
         for (int index = 0; index < composer.template_files().size(); ++index) {
             QCOMPARE(composer.start_from_template(index), QString());
@@ -203,16 +207,17 @@ class ComposerScreenTest : public QObject {
             QVERIFY2(composer.checker()->latest() && composer.checker()->latest()->expanded(),
                      qPrintable(composer.validation_status()->text()));
         }
-        composer.undo_stack()->undo();  // starting from a template is undoable too
+        QTest::mouseClick(composer.undo_button(),
+                          Qt::LeftButton);  // starting from a template is undoable too
         QVERIFY(composer.model()->exercise_count() > 0);
     }
 
     void a_30_minute_plan_is_checked_without_freezing_the_window() {
         ClinicFixture fixture;
-        ComposerScreen composer(fixture.clinic);
+        ComposerScreen composer(fixture.clinic, fixture.document);
         talus::sessions::SessionPlan plan =
             talus::ui::test::short_plan(500);  // 500 x 3.75 s: over 30 minutes
-        composer.model()->set_plan(plan);
+        fixture.document.replace_plan(plan, QStringLiteral("30 minutes"));
         composer.select_row(0);
         settle(composer);
         QVERIFY(composer.timeline()->duration_s() >= 1800.0);

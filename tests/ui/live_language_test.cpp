@@ -21,7 +21,6 @@
 #include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
-#include <QUndoStack>
 #include <QXmlStreamReader>
 #include <QtTest>
 
@@ -237,8 +236,8 @@ class LiveLanguageTest : public QObject {
         window.patients_screen()->search_edit()->setText(QStringLiteral("LIVE"));
 
         const std::string plan_before = talus::sessions::plan_to_json(composer->plan());
-        const int undo_count = composer->undo_stack()->count();
-        const int undo_index = composer->undo_stack()->index();
+        const int undo_count = window.plan_document().step_count();
+        const int undo_index = window.plan_document().step_index();
         const int row = composer->current_row();
         const QString english_movement = talus::ui::movement_label(composer->plan().exercises[0].movement);
         const QString english_violation = composer->timeline()->violation_summary(0);
@@ -304,8 +303,8 @@ class LiveLanguageTest : public QObject {
 
         // (b) Nothing of the work moved.
         QCOMPARE(talus::sessions::plan_to_json(composer->plan()), plan_before);
-        QCOMPARE(composer->undo_stack()->count(), undo_count);
-        QCOMPARE(composer->undo_stack()->index(), undo_index);
+        QCOMPARE(window.plan_document().step_count(), undo_count);
+        QCOMPARE(window.plan_document().step_index(), undo_index);
         QCOMPARE(composer->current_row(), row);
         QCOMPARE(composer->timeline()->selected_violation(), 0);
         QCOMPARE(window.screens()->currentIndex(), tab);
@@ -328,7 +327,7 @@ class LiveLanguageTest : public QObject {
                  QStringLiteral("Reachable orientations per movement"));
         QCOMPARE(composer->timeline()->violation_summary(0), english_violation);
         QCOMPARE(talus::sessions::plan_to_json(composer->plan()), plan_before);
-        QCOMPARE(composer->undo_stack()->count(), undo_count);
+        QCOMPARE(window.plan_document().step_count(), undo_count);
         QCOMPARE(composer->current_row(), row);
         QCOMPARE(window.clinic().patient()->id, patient.id);
     }

@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <exception>
-#include <fstream>
+#include <variant>
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
-#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -23,18 +21,16 @@
 #include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
-#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include "talus/clinic/clinic.hpp"
-#include "talus/sessions/plan_json.hpp"
+#include "talus/clinic/plan_document.hpp"
 #include "talus/ui/exercise_editor.hpp"
 #include "talus/ui/exercise_list_model.hpp"
 #include "talus/ui/exercise_wording.hpp"
 #include "talus/ui/flow_layout.hpp"
 #include "talus/ui/leg_length_chart.hpp"
 #include "talus/ui/plan_checker.hpp"
-#include "talus/ui/plan_commands.hpp"
 #include "talus/ui/plan_suggestion.hpp"
 #include "talus/ui/platform_view.hpp"
 #include "talus/ui/playback_bar.hpp"
@@ -59,12 +55,6 @@ sessions::Exercise default_exercise() {
     return exercise;
 }
 
-sessions::SessionPlan empty_plan() {
-    sessions::SessionPlan plan;
-    plan.name = "New plan";
-    return plan;
-}
-
 /// Scrolls its widget up and down only: as wide as the widget needs, as short as the screen needs.
 class VerticalScrollArea : public QScrollArea {
   public:
@@ -87,20 +77,11 @@ class VerticalScrollArea : public QScrollArea {
     int minimum_height_;
 };
 
-QString read_text_file(const QString& path, QString* problem) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        *problem = ComposerScreen::tr("%1 cannot be read: %2").arg(path, file.errorString());
-        return {};
-    }
-    return QString::fromUtf8(file.readAll());
-}
-
 }  // namespace
 
-ComposerScreen::ComposerScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
-    model_ = new ExerciseListModel(this);
-    undo_ = new QUndoStack(this);
+ComposerScreen::ComposerScreen(clinic::Clinic& clinic, clinic::PlanDocument& document, QWidget* parent)
+    : QWidget(parent), clinic_(clinic), document_(document) {
+    model_ = new ExerciseListModel(document_, this);
     checker_ = new PlanChecker(this);
     playback_ = new PosePlayback(this);
 
@@ -149,12 +130,13 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, QWidget* parent) : QWidge
     layout->addWidget(build_plan_settings());
     layout->addWidget(body, 1);
 
-    connect(model_, &ExerciseListModel::plan_changed, this, [this] {
+    const auto show_plan = [this] {
         show_plan_settings();
         show_current_exercise();
         update_buttons();
         request_check();
-    });
+    };
+    connect(model_, &ExerciseListModel::plan_changed, this, show_plan);
     // A whole-plan change (undo of a template, a fix, a settings edit) resets the list: keep the selection.
     connect(model_, &QAbstractItemModel::modelAboutToBeReset, this,
             [this] { row_before_reset_ = current_row(); });
@@ -167,7 +149,8 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, QWidget* parent) : QWidge
             [this](const sessions::Exercise& exercise, const QString& field) {
                 const int row = current_row();
                 if (row >= 0) {
-                    undo_->push(new EditExerciseCommand(model_, row, model_->exercise(row), exercise, field));
+                    document_.edit_exercise(row, exercise, field,
+                                            tr("Change %1 of exercise %2").arg(field).arg(row + 1));
                 }
             });
     connect(checker_, &PlanChecker::checking, this, [this] {
@@ -179,7 +162,8 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, QWidget* parent) : QWidge
     connect(timeline_, &SessionTimeline::time_clicked, playback_, &PosePlayback::seek);
     connect(playback_, &PosePlayback::position_changed, timeline_, &SessionTimeline::set_playback_time);
     connect(playback_, &PosePlayback::pose_changed, view_, &PlatformView::set_commanded);
-    connect(undo_, &QUndoStack::cleanChanged, this, &ComposerScreen::update_title);
+    connect(&document_, &clinic::PlanDocument::clean_changed, this, &ComposerScreen::update_title);
+    connect(&document_, &clinic::PlanDocument::undo_state_changed, this, &ComposerScreen::show_undo_state);
     connect(&clinic_, &clinic::Clinic::profile_changed, this, [this] {
         view_->set_mechanism(clinic_.mechanism());
         request_check();
@@ -191,7 +175,8 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, QWidget* parent) : QWidge
     connect(&clinic_, &clinic::Clinic::assessments_changed, this, &ComposerScreen::request_check);
     find_templates();
     reload_stored_plans();
-    model_->set_plan(empty_plan());
+    show_plan();  // whatever the document holds, from the start
+    show_undo_state();
     update_title();
     retranslate();
 }
@@ -306,8 +291,8 @@ QWidget* ComposerScreen::build_file_bar() {
     connect(start, &QPushButton::clicked, this,
             [this, report] { report(start_from_template(templates_->currentIndex())); });
     connect(blank, &QPushButton::clicked, this, [this] {
-        replace_plan(empty_plan(), tr("New empty plan"));
-        file_path_.clear();
+        document_.start_empty(tr("New empty plan"));
+        select_row(-1);
     });
     connect(open, &QPushButton::clicked, this, [this, report] {
         const QString path =
@@ -318,7 +303,7 @@ QWidget* ComposerScreen::build_file_bar() {
     });
     connect(save, &QPushButton::clicked, this, [this, report] {
         const QString path =
-            QFileDialog::getSaveFileName(this, tr("Save plan"), file_path_, tr("Plans (*.json)"));
+            QFileDialog::getSaveFileName(this, tr("Save plan"), document_.file_path(), tr("Plans (*.json)"));
         if (!path.isEmpty()) {
             report(save_plan_file(path));
         }
@@ -329,16 +314,8 @@ QWidget* ComposerScreen::build_file_bar() {
         }
     });
     connect(save_stored, &QPushButton::clicked, this, [this, report] { report(save_to_database()); });
-    connect(undo, &QPushButton::clicked, undo_, &QUndoStack::undo);
-    connect(redo, &QPushButton::clicked, undo_, &QUndoStack::redo);
-    connect(undo_, &QUndoStack::canUndoChanged, undo, &QPushButton::setEnabled);
-    connect(undo_, &QUndoStack::canRedoChanged, redo, &QPushButton::setEnabled);
-    connect(undo_, &QUndoStack::undoTextChanged, undo,
-            [undo](const QString& text) { undo->setToolTip(text); });
-    connect(undo_, &QUndoStack::redoTextChanged, redo,
-            [redo](const QString& text) { redo->setToolTip(text); });
-    undo->setEnabled(false);
-    redo->setEnabled(false);
+    connect(undo, &QPushButton::clicked, &document_, &clinic::PlanDocument::undo);
+    connect(redo, &QPushButton::clicked, &document_, &clinic::PlanDocument::redo);
     return bar;
 }
 
@@ -483,26 +460,26 @@ bool ComposerScreen::plan_is_valid() const {
 
 void ComposerScreen::find_templates() {
     templates_->clear();
-    template_files_.clear();
-    QDir directory(QStringLiteral(":/protocols"));
-    for (const QString& name : directory.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name)) {
-        const QString path = directory.filePath(name);
-        QString problem;
-        const QString text = read_text_file(path, &problem);
-        try {
-            const sessions::SessionPlan plan = sessions::parse_plan(text.toStdString());
-            templates_->addItem(QString::fromStdString(plan.name));
-            templates_->setItemData(templates_->count() - 1, QString::fromStdString(plan.source),
+    templates_found_ = clinic::find_plan_templates();
+    for (const clinic::PlanTemplate& found : templates_found_) {
+        if (found.plan) {
+            templates_->addItem(QString::fromStdString(found.plan->name));
+            templates_->setItemData(templates_->count() - 1, QString::fromStdString(found.plan->source),
                                     Qt::ToolTipRole);
-            template_files_.append(path);
-        } catch (const std::exception& error) {
+        } else {
             // A broken template is reported rather than hidden, but it does not stop the others.
-            templates_->addItem(tr("%1 (cannot be read)").arg(name));
-            templates_->setItemData(templates_->count() - 1, QString::fromStdString(error.what()),
-                                    Qt::ToolTipRole);
-            template_files_.append(path);
+            templates_->addItem(tr("%1 (cannot be read)").arg(QFileInfo(found.file).fileName()));
+            templates_->setItemData(templates_->count() - 1, found.problem, Qt::ToolTipRole);
         }
     }
+}
+
+QStringList ComposerScreen::template_files() const {
+    QStringList files;
+    for (const clinic::PlanTemplate& found : templates_found_) {
+        files.append(found.file);
+    }
+    return files;
 }
 
 void ComposerScreen::reload_stored_plans() {
@@ -525,72 +502,43 @@ void ComposerScreen::reload_stored_plans() {
     }
 }
 
-void ComposerScreen::replace_plan(const sessions::SessionPlan& plan, const QString& text) {
-    undo_->push(new ReplacePlanCommand(model_, plan, text));
-    select_row(plan.exercises.empty() ? -1 : 0);
+void ComposerScreen::show_undo_state() {
+    undo_button_->setEnabled(document_.can_undo());
+    redo_button_->setEnabled(document_.can_redo());
+    undo_button_->setToolTip(document_.undo_text());
+    redo_button_->setToolTip(document_.redo_text());
 }
 
 QString ComposerScreen::start_from_template(int template_index) {
-    if (template_index < 0 || template_index >= template_files_.size()) {
+    if (template_index < 0 || template_index >= static_cast<int>(templates_found_.size())) {
         return tr("Choose a template first.");
     }
-    QString problem;
-    const QString text = read_text_file(template_files_[template_index], &problem);
-    if (!problem.isEmpty()) {
-        return problem;
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    const QString problem =
+        document_.start_from_template(templates_found_[static_cast<std::size_t>(template_index)],
+                                      patient ? std::optional<std::string>(patient->code) : std::nullopt);
+    if (problem.isEmpty()) {
+        select_row(document_.exercise_count() > 0 ? 0 : -1);
     }
-    try {
-        sessions::SessionPlan plan = sessions::parse_plan(text.toStdString());
-        if (clinic_.patient()) {
-            plan.patient_code = clinic_.patient()->code;
-        }
-        replace_plan(plan, tr("Start from template %1").arg(QString::fromStdString(plan.name)));
-        file_path_.clear();
-    } catch (const std::exception& error) {
-        return tr("The template %1 cannot be used: %2").arg(template_files_[template_index], error.what());
-    }
-    return {};
+    return problem;
 }
 
 QString ComposerScreen::open_plan_file(const QString& path) {
-    try {
-        const sessions::SessionPlan plan = sessions::load_plan(path.toStdString());
-        replace_plan(plan, tr("Open %1").arg(QFileInfo(path).fileName()));
-        file_path_ = path;
-        undo_->setClean();
+    const QString problem = document_.open_file(path);
+    if (problem.isEmpty()) {
+        select_row(document_.exercise_count() > 0 ? 0 : -1);
         update_title();
-    } catch (const std::exception& error) {
-        return tr("%1 cannot be opened: %2").arg(path, QString::fromStdString(error.what()));
     }
-    return {};
+    return problem;
 }
 
 QString ComposerScreen::save_plan_file(const QString& path) {
-    try {
-        sessions::check_plan(model_->plan());
-    } catch (const std::exception& error) {
-        return tr("The plan cannot be saved yet: %1").arg(QString::fromStdString(error.what()));
+    const QString problem = document_.save_file(path);
+    if (problem.isEmpty()) {
+        update_title();
+        status_words_.show([path] { return tr("Saved to %1.").arg(path); });
     }
-    // Written beside the target first, then renamed over it, so a failed write never loses the old file.
-    const QString temporary = path + QStringLiteral(".saving");
-    {
-        std::ofstream out(temporary.toStdString(), std::ios::binary | std::ios::trunc);
-        out << sessions::plan_to_json(model_->plan());
-        out.close();
-        if (!out) {
-            QFile::remove(temporary);
-            return tr("%1 cannot be written.").arg(path);
-        }
-    }
-    QFile::remove(path);
-    if (!QFile::rename(temporary, path)) {
-        return tr("%1 cannot be written (the plan is in %2).").arg(path, temporary);
-    }
-    file_path_ = path;
-    undo_->setClean();
-    update_title();
-    status_words_.show([path] { return tr("Saved to %1.").arg(path); });
-    return {};
+    return problem;
 }
 
 QString ComposerScreen::save_to_database() {
@@ -598,18 +546,16 @@ QString ComposerScreen::save_to_database() {
     if (!patient || clinic_.store() == nullptr) {
         return tr("Choose a patient on the Patients screen first.");
     }
-    sessions::SessionPlan plan = model_->plan();
-    plan.patient_code = patient->code;
-    try {
-        sessions::check_plan(plan);
-        const sessions::StoredPlan stored = clinic_.store()->save_plan(plan, patient->id);
-        reload_stored_plans();
-        stored_plans_->setCurrentIndex(stored_plans_->findData(QVariant::fromValue<qlonglong>(stored.id)));
-        status_words_.show(
-            [code = QString::fromStdString(patient->code)] { return tr("Saved for %1.").arg(code); });
-    } catch (const std::exception& error) {
-        return tr("The plan was not saved: %1").arg(QString::fromStdString(error.what()));
+    const std::variant<sessions::StoredPlan, QString> saved =
+        document_.save_to_store(*clinic_.store(), *patient);
+    if (const auto* problem = std::get_if<QString>(&saved)) {
+        return *problem;
     }
+    reload_stored_plans();
+    stored_plans_->setCurrentIndex(
+        stored_plans_->findData(QVariant::fromValue<qlonglong>(std::get<sessions::StoredPlan>(saved).id)));
+    status_words_.show(
+        [code = QString::fromStdString(patient->code)] { return tr("Saved for %1.").arg(code); });
     return {};
 }
 
@@ -617,18 +563,11 @@ QString ComposerScreen::open_stored_plan(std::int64_t plan_id) {
     if (clinic_.store() == nullptr) {
         return tr("No database is open.");
     }
-    try {
-        const std::optional<sessions::StoredPlan> stored = clinic_.store()->plan(plan_id);
-        if (!stored) {
-            return tr("Plan %1 is not in the database.").arg(plan_id);
-        }
-        replace_plan(sessions::parse_plan(stored->plan_json),
-                     tr("Open %1").arg(QString::fromStdString(stored->name)));
-        file_path_.clear();
-    } catch (const std::exception& error) {
-        return tr("The stored plan cannot be opened: %1").arg(QString::fromStdString(error.what()));
+    const QString problem = document_.open_stored(*clinic_.store(), plan_id);
+    if (problem.isEmpty()) {
+        select_row(document_.exercise_count() > 0 ? 0 : -1);
     }
-    return {};
+    return problem;
 }
 
 void ComposerScreen::show_plan_settings() {
@@ -664,13 +603,13 @@ void ComposerScreen::edit_plan_settings(const QString& field) {
         return;
     }
     const int row = current_row();
-    undo_->push(new ReplacePlanCommand(model_, plan, tr("Change %1").arg(field)));
+    document_.replace_plan(plan, tr("Change %1").arg(field));
     select_row(row);
 }
 
 void ComposerScreen::add_exercise() {
     const int row = current_row() >= 0 ? current_row() + 1 : model_->exercise_count();
-    undo_->push(new AddExerciseCommand(model_, row, default_exercise(), tr("Add exercise")));
+    document_.insert_exercise(row, default_exercise(), tr("Add exercise"));
     select_row(row);
 }
 
@@ -679,8 +618,7 @@ void ComposerScreen::duplicate_exercise() {
     if (row < 0) {
         return;
     }
-    undo_->push(new AddExerciseCommand(model_, row + 1, model_->exercise(row),
-                                       tr("Duplicate exercise %1").arg(row + 1)));
+    document_.insert_exercise(row + 1, document_.exercise(row), tr("Duplicate exercise %1").arg(row + 1));
     select_row(row + 1);
 }
 
@@ -689,7 +627,7 @@ void ComposerScreen::remove_exercise() {
     if (row < 0) {
         return;
     }
-    undo_->push(new RemoveExerciseCommand(model_, row));
+    document_.remove_exercise(row, tr("Remove exercise %1").arg(row + 1));
     select_row(std::min(row, model_->exercise_count() - 1));
 }
 
@@ -699,7 +637,7 @@ void ComposerScreen::move_exercise(int delta) {
     if (row < 0 || target < 0 || target >= model_->exercise_count()) {
         return;
     }
-    undo_->push(new MoveExerciseCommand(model_, row, target));
+    document_.move_exercise(row, target, tr("Move exercise %1 to %2").arg(row + 1).arg(target + 1));
     select_row(target);
 }
 
@@ -815,8 +753,7 @@ void ComposerScreen::apply_selected_suggestion() {
     try {
         const int row = current_row();
         const sessions::SessionPlan fixed = apply_suggestion(model_->plan(), *violation.suggestion);
-        undo_->push(new ReplacePlanCommand(
-            model_, fixed, tr("Apply fix: %1").arg(suggestion_in_words(*violation.suggestion))));
+        document_.replace_plan(fixed, tr("Apply fix: %1").arg(suggestion_in_words(*violation.suggestion)));
         select_row(row);
     } catch (const std::exception& error) {
         details_words_.show([why = QString::fromStdString(error.what())] {
@@ -836,8 +773,8 @@ void ComposerScreen::update_buttons() {
 
 void ComposerScreen::update_title() {
     const QString name = QString::fromStdString(model_->plan().name);
-    title_->setText(undo_->isClean() ? name : name + QStringLiteral(" *"));
-    title_->setToolTip(file_path_);
+    title_->setText(document_.is_clean() ? name : name + QStringLiteral(" *"));
+    title_->setToolTip(document_.file_path());
 }
 
 }  // namespace talus::ui

@@ -1,18 +1,13 @@
 #include "talus/ui/exercise_list_model.hpp"
 
-#include <algorithm>
-
 #include "talus/ui/exercise_wording.hpp"
 
 namespace talus::ui {
 
-ExerciseListModel::ExerciseListModel(QObject* parent) : QAbstractListModel(parent) {}
-
-void ExerciseListModel::set_plan(sessions::SessionPlan plan) {
-    beginResetModel();
-    plan_ = std::move(plan);
-    endResetModel();
-    emit plan_changed();
+ExerciseListModel::ExerciseListModel(const clinic::PlanDocument& document, QObject* parent)
+    : QAbstractListModel(parent), document_(document) {
+    connect(&document_, &clinic::PlanDocument::about_to_change, this, &ExerciseListModel::begin_change);
+    connect(&document_, &clinic::PlanDocument::changed, this, &ExerciseListModel::end_change);
 }
 
 void ExerciseListModel::retranslate() {
@@ -21,43 +16,46 @@ void ExerciseListModel::retranslate() {
     }
 }
 
-void ExerciseListModel::insert_exercise(int row, sessions::Exercise exercise) {
-    row = std::clamp(row, 0, exercise_count());
-    beginInsertRows({}, row, row);
-    plan_.exercises.insert(plan_.exercises.begin() + row, std::move(exercise));
-    endInsertRows();
-    emit plan_changed();
+void ExerciseListModel::begin_change(const clinic::PlanChange& change) {
+    using Kind = clinic::PlanChange::Kind;
+    switch (change.kind) {
+        case Kind::kInsert:
+            beginInsertRows({}, change.row, change.row);
+            return;
+        case Kind::kRemove:
+            beginRemoveRows({}, change.row, change.row);
+            return;
+        case Kind::kMove:
+            // Qt counts the destination in the list before the move, one past the target when moving down.
+            beginMoveRows({}, change.row, change.row, {}, change.to > change.row ? change.to + 1 : change.to);
+            return;
+        case Kind::kReplaceExercise:
+            return;
+        case Kind::kReplacePlan:
+            beginResetModel();
+            return;
+    }
 }
 
-void ExerciseListModel::remove_exercise(int row) {
-    if (row < 0 || row >= exercise_count()) {
-        return;
+void ExerciseListModel::end_change(const clinic::PlanChange& change) {
+    using Kind = clinic::PlanChange::Kind;
+    switch (change.kind) {
+        case Kind::kInsert:
+            endInsertRows();
+            break;
+        case Kind::kRemove:
+            endRemoveRows();
+            break;
+        case Kind::kMove:
+            endMoveRows();
+            break;
+        case Kind::kReplaceExercise:
+            emit dataChanged(index(change.row), index(change.row));
+            break;
+        case Kind::kReplacePlan:
+            endResetModel();
+            break;
     }
-    beginRemoveRows({}, row, row);
-    plan_.exercises.erase(plan_.exercises.begin() + row);
-    endRemoveRows();
-    emit plan_changed();
-}
-
-void ExerciseListModel::move_exercise(int from, int to) {
-    if (from < 0 || from >= exercise_count() || to < 0 || to >= exercise_count() || from == to) {
-        return;
-    }
-    // Qt counts the destination in the list before the move, one past the target when moving down.
-    beginMoveRows({}, from, from, {}, to > from ? to + 1 : to);
-    sessions::Exercise moved = std::move(plan_.exercises[static_cast<std::size_t>(from)]);
-    plan_.exercises.erase(plan_.exercises.begin() + from);
-    plan_.exercises.insert(plan_.exercises.begin() + to, std::move(moved));
-    endMoveRows();
-    emit plan_changed();
-}
-
-void ExerciseListModel::replace_exercise(int row, sessions::Exercise exercise) {
-    if (row < 0 || row >= exercise_count()) {
-        return;
-    }
-    plan_.exercises[static_cast<std::size_t>(row)] = std::move(exercise);
-    emit dataChanged(index(row), index(row));
     emit plan_changed();
 }
 

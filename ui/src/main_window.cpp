@@ -55,7 +55,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     clinic_.set_run_block(std::move(run_block));
     const QString database_problem = clinic_.open_database(settings.database_path);
     patients_screen_ = new PatientsScreen(clinic_, this);
-    composer_screen_ = new ComposerScreen(clinic_, this);
+    composer_screen_ = new ComposerScreen(clinic_, plan_document_, this);
     run_screen_ = new RunScreen(clinic_, run_service_, this);
     replay_screen_ = new ReplayScreen(clinic_, this);
 

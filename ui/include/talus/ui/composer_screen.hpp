@@ -3,12 +3,15 @@
 // reorder, duplicate, all undoable), edit each in clinical words, and see at once whether the plan can be
 // run: a timeline marks every invalid stretch (a click says which limit, by how much and the suggested fix),
 // a plot shows the three leg lengths against the stroke limits, and the 3D view plays the plan back.
-// Plans are saved as files and in the database for the patient.
+// Plans are saved as files and in the database for the patient. The plan, its undo steps and its file are
+// the clinic::PlanDocument the main window owns; this screen shows it and edits it.
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <QWidget>
 
+#include "talus/clinic/plan_template.hpp"
 #include "talus/sessions/session_plan.hpp"
 #include "talus/ui/wording.hpp"
 
@@ -22,11 +25,11 @@ class QListView;
 class QPushButton;
 class QSpinBox;
 class QSplitter;
-class QUndoStack;
 
 namespace talus::clinic {
 class Clinic;
-}
+class PlanDocument;
+}  // namespace talus::clinic
 
 namespace talus::ui {
 
@@ -43,11 +46,11 @@ struct PlanCheck;
 class ComposerScreen : public QWidget {
     Q_OBJECT
   public:
-    explicit ComposerScreen(clinic::Clinic& clinic, QWidget* parent = nullptr);
+    ComposerScreen(clinic::Clinic& clinic, clinic::PlanDocument& document, QWidget* parent = nullptr);
 
     const sessions::SessionPlan& plan() const;
+    clinic::PlanDocument& document() const { return document_; }
     ExerciseListModel* model() const { return model_; }
-    QUndoStack* undo_stack() const { return undo_; }
     QListView* exercise_list() const { return list_; }
     ExerciseEditor* editor() const { return editor_; }
     SessionTimeline* timeline() const { return timeline_; }
@@ -65,6 +68,9 @@ class ComposerScreen : public QWidget {
     QPushButton* up_button() const { return up_; }
     QPushButton* down_button() const { return down_; }
     QPushButton* use_for_run_button() const { return use_for_run_; }
+    QPushButton* undo_button() const { return undo_button_; }
+    QPushButton* redo_button() const { return redo_button_; }
+    QLabel* title() const { return title_; }
 
     int current_row() const;
     void select_row(int row);
@@ -79,7 +85,7 @@ class ComposerScreen : public QWidget {
     QString open_stored_plan(std::int64_t plan_id);
 
     /// Template files found (compiled-in ones under ":/protocols"), in the template box's order.
-    QStringList template_files() const { return template_files_; }
+    QStringList template_files() const;
 
   signals:
     void plan_checked(bool valid);
@@ -99,7 +105,7 @@ class ComposerScreen : public QWidget {
     QWidget* build_validation_panel();
     void find_templates();
     void reload_stored_plans();
-    void replace_plan(const sessions::SessionPlan& plan, const QString& text);
+    void show_undo_state();
     void show_plan_settings();
     void edit_plan_settings(const QString& field);
     void add_exercise();
@@ -115,12 +121,11 @@ class ComposerScreen : public QWidget {
     void update_title();
 
     clinic::Clinic& clinic_;
+    clinic::PlanDocument& document_;
     ExerciseListModel* model_;
-    QUndoStack* undo_;
     PlanChecker* checker_;
     bool loading_settings_ = false;
-    QString file_path_;
-    QStringList template_files_;
+    std::vector<clinic::PlanTemplate> templates_found_;
     int selected_violation_ = -1;
     int row_before_reset_ = -1;
 

@@ -1,8 +1,11 @@
 #pragma once
-// The plan being composed, seen as the list of its exercises. It owns the SessionPlan; the composer's undo
-// commands are the only code that changes it, so every change can be undone.
+// The plan being composed (a clinic::PlanDocument), seen as the list of its exercises. It follows every
+// change of the document row by row, so that a list view keeps its selection and scroll position through
+// an edit, an undo or a redo; it changes nothing itself.
 #include <QAbstractListModel>
 
+#include "talus/clinic/plan_change.hpp"
+#include "talus/clinic/plan_document.hpp"
 #include "talus/sessions/session_plan.hpp"
 
 namespace talus::ui {
@@ -10,32 +13,27 @@ namespace talus::ui {
 class ExerciseListModel : public QAbstractListModel {
     Q_OBJECT
   public:
-    explicit ExerciseListModel(QObject* parent = nullptr);
+    explicit ExerciseListModel(const clinic::PlanDocument& document, QObject* parent = nullptr);
 
-    const sessions::SessionPlan& plan() const { return plan_; }
-    const sessions::Exercise& exercise(int row) const {
-        return plan_.exercises.at(static_cast<std::size_t>(row));
-    }
-    int exercise_count() const { return static_cast<int>(plan_.exercises.size()); }
+    const sessions::SessionPlan& plan() const { return document_.plan(); }
+    const sessions::Exercise& exercise(int row) const { return document_.exercise(row); }
+    int exercise_count() const { return document_.exercise_count(); }
 
-    void set_plan(sessions::SessionPlan plan);
     /// The language changed: every row's summary is worded again (dataChanged), the plan is untouched.
     void retranslate();
-    void insert_exercise(int row, sessions::Exercise exercise);
-    void remove_exercise(int row);
-    /// Moves the exercise at `from` so that it ends up at index `to` (both in the list as it is before).
-    void move_exercise(int from, int to);
-    void replace_exercise(int row, sessions::Exercise exercise);
 
     int rowCount(const QModelIndex& parent = {}) const override;
     QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
 
   signals:
-    /// After every change, whatever it was: what validation and the plots listen to.
+    /// After every change, whatever it was, once the rows show it: what validation and the plots listen to.
     void plan_changed();
 
   private:
-    sessions::SessionPlan plan_;
+    void begin_change(const clinic::PlanChange& change);
+    void end_change(const clinic::PlanChange& change);
+
+    const clinic::PlanDocument& document_;
 };
 
 }  // namespace talus::ui

@@ -1,11 +1,12 @@
 #pragma once
 // The console's main window: one tab per screen, and what they all share, owned here for as long as the
-// window lives: the clinic (database, device profile, patient), the run service (the device and its run)
-// and the emergency-stop keys. Screens take references to them. Settings choose the database, the profile
-// and the language.
+// window lives: the clinic (database, device profile, patient), the run service (the device and its run),
+// the plan being composed and the emergency-stop keys. Screens take references to them. Settings choose the
+// database, the profile and the language.
 #include <QMainWindow>
 
 #include "talus/clinic/clinic.hpp"
+#include "talus/clinic/plan_document.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/ui/console_settings.hpp"
@@ -40,6 +41,7 @@ class MainWindow : public QMainWindow {
     QTabWidget* screens() const { return screens_; }
     clinic::Clinic& clinic() { return clinic_; }
     clinic::RunService& run_service() { return run_service_; }
+    clinic::PlanDocument& plan_document() { return plan_document_; }
     PatientsScreen* patients_screen() const { return patients_screen_; }
     ComposerScreen* composer_screen() const { return composer_screen_; }
     RunScreen* run_screen() const { return run_screen_; }
@@ -76,6 +78,7 @@ class MainWindow : public QMainWindow {
     // Before the clinic, which asks it whether the database and the profile may change.
     clinic::RunService run_service_;
     clinic::Clinic clinic_;
+    clinic::PlanDocument plan_document_;
     EmergencyStopKeys emergency_stop_keys_;
     QTabWidget* screens_;
     QLabel* banner_;
