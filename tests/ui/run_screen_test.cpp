@@ -1,6 +1,8 @@
-// The run screen on the simulated device: a plan runs to completion and is logged; the emergency stop
-// (button, Space, Esc) halts a run mid-way and keeps what was logged; an invalid plan never moves; a
-// stop returns to neutral; homing works on its own.
+// The run screen on the simulated device, as the clinician sees it: a plan runs to completion and the
+// screen says what was kept; the emergency stop (button, Space, Esc) halts a run mid-way; pause, resume and
+// stop are offered when they apply; an invalid plan or a device that cannot be opened is a banner; Home
+// says when the device is homed. What the run service does underneath (the log, the glides, the kept
+// home) is tested in tests/clinic.
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
@@ -160,15 +162,10 @@ class RunScreenTest : public QObject {
         QTest::mouseClick(screen.stop_button(), Qt::LeftButton);
         const RunEnding ending = wait_for_ending(run.finished);
         QVERIFY2(ending.outcome == RunOutcome::kStopped, told(ending).constData());
-        const auto events = run.fixture.clinic.store()->events(ending.run_id);
-        bool paused = false;
-        bool resumed = false;
-        for (const auto& stored : events) {
-            paused = paused || stored.event.kind == talus::sessions::EventKind::kPause;
-            resumed = resumed || stored.event.kind == talus::sessions::EventKind::kResume;
-        }
-        QVERIFY(paused && resumed);
-        QVERIFY(run.fixture.clinic.store()->runs(run.patient.id).front().outcome == RunOutcome::kStopped);
+        QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Stopped")),
+                 qPrintable(screen.state_label()->text()));
+        QVERIFY(!screen.pause_button()->isEnabled());
+        QVERIFY(screen.start_button()->isEnabled());
     }
 
     void an_invalid_plan_never_moves_and_says_why() {
@@ -211,25 +208,6 @@ class RunScreenTest : public QObject {
         QVERIFY(homed.wait(30'000));
         QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Homed")),
                  qPrintable(screen.state_label()->text()));
-    }
-
-    void a_run_started_after_homing_does_not_home_again() {
-        ReadyToRun run("RUN-0009", talus::ui::test::short_plan(1));
-        RunScreen& screen = run.screen;
-        QSignalSpy homed(&run.fixture.runs, &RunService::homed);
-        QTest::mouseClick(screen.home_button(), Qt::LeftButton);
-        QVERIFY(homed.wait(30'000));
-        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-        const RunEnding ending = wait_for_ending(run.finished);
-        QVERIFY2(ending.outcome == RunOutcome::kCompleted, told(ending).constData());
-        bool homed_again = false;
-        bool kept_home = false;
-        for (const auto& stored : run.fixture.clinic.store()->events(ending.run_id)) {
-            homed_again = homed_again || stored.event.message.rfind("homing: ", 0) == 0;
-            kept_home = kept_home || stored.event.message.find("already homed") != std::string::npos;
-        }
-        QVERIFY(kept_home);
-        QVERIFY(!homed_again);
     }
 };
 
