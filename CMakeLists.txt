@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because Debian's VTK config needs it (see ../shared/notes/vtk-in-qt6.md).
+# C is enabled because Debian's VTK config needs it (see docs/vtk-in-qt6.md).
 project(talus VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -43,6 +43,7 @@ add_subdirectory(resources)
 add_subdirectory(kinematics)
 add_subdirectory(sessions)
 add_subdirectory(device)
+add_subdirectory(clinic)
 if(TALUS_BUILD_UI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets Charts LinguistTools Test)
   find_package(MPI COMPONENTS C)
