@@ -6,8 +6,8 @@
 #include <QCommandLineParser>
 #include <QSettings>
 
-#include "talus/ui/profile_source.hpp"
-#include "talus/ui/translations.hpp"
+#include "common/translations.hpp"
+#include "settings/profile_source.hpp"
 
 namespace talus::console {
 

@@ -4,9 +4,9 @@
 #include <QCoreApplication>
 #include <QString>
 
+#include "common/wording.hpp"
+#include "settings/console_settings.hpp"
 #include "talus/kinematics/device_profile.hpp"
-#include "talus/ui/console_settings.hpp"
-#include "talus/ui/wording.hpp"
 
 namespace talus::console {
 

@@ -8,12 +8,12 @@
 #include <exception>
 #include <functional>
 
+#include "replay/replay_screen.hpp"
+#include "run/run_screen.hpp"
+#include "shell/main_window.hpp"
 #include "talus/clinic/clinic.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/sessions/session_store.hpp"
-#include "talus/ui/main_window.hpp"
-#include "talus/ui/replay_screen.hpp"
-#include "talus/ui/run_screen.hpp"
 
 namespace talus::console {
 

@@ -3,7 +3,7 @@
 #include <QApplication>
 
 #include "console_options.hpp"
-#include "talus/ui/main_window.hpp"
+#include "shell/main_window.hpp"
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);

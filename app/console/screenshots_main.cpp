@@ -12,15 +12,15 @@
 #include <QTabWidget>
 #include <QThread>
 
+#include "composer/composer_screen.hpp"
+#include "composer/plan_checker.hpp"
 #include "console_options.hpp"
 #include "demo_clinic.hpp"
-#include "talus/ui/composer_screen.hpp"
-#include "talus/ui/main_window.hpp"
-#include "talus/ui/plan_checker.hpp"
-#include "talus/ui/pose_playback.hpp"
-#include "talus/ui/replay_screen.hpp"
-#include "talus/ui/view_screen.hpp"
-#include "talus/ui/workspace_screen.hpp"
+#include "replay/replay_screen.hpp"
+#include "shell/main_window.hpp"
+#include "view3d/pose_playback.hpp"
+#include "view3d/view_screen.hpp"
+#include "workspace/workspace_screen.hpp"
 
 namespace {
 

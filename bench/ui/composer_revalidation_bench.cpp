@@ -8,12 +8,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include "charts/leg_length_chart.hpp"
+#include "composer/plan_checker.hpp"
+#include "composer/session_timeline.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
-#include "talus/ui/leg_length_chart.hpp"
-#include "talus/ui/plan_checker.hpp"
-#include "talus/ui/pose_playback.hpp"
-#include "talus/ui/session_timeline.hpp"
+#include "view3d/pose_playback.hpp"
 
 namespace {
 

@@ -12,16 +12,16 @@
 #include <QStandardPaths>
 #include <QTabWidget>
 
+#include "settings/profile_source.hpp"
+#include "shell/main_window.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_json.hpp"
 #include "talus/sessions/trajectory.hpp"
-#include "talus/ui/display_probe.hpp"
-#include "talus/ui/main_window.hpp"
-#include "talus/ui/offscreen_vtk_widget.hpp"
-#include "talus/ui/platform_view.hpp"
-#include "talus/ui/pose_playback.hpp"
-#include "talus/ui/profile_source.hpp"
-#include "talus/ui/view_screen.hpp"
+#include "view3d/display_probe.hpp"
+#include "view3d/offscreen_vtk_widget.hpp"
+#include "view3d/platform_view.hpp"
+#include "view3d/pose_playback.hpp"
+#include "view3d/view_screen.hpp"
 
 namespace {
 

@@ -1,34 +1,50 @@
-# The console's QtTest suites, in one program (linking VTK once is what takes the time). Registered twice:
-# headless with no X display at all (the 3D view must show its placeholder), and under Xvfb (it must render).
+# The console's QtTest suites, one folder per ui/ folder, in one program (linking VTK once is what takes the
+# time). `talus_ui_tests --suite FOLDER` runs that folder's suites; every folder is registered twice with
+# ctest: headless with no X display at all (the 3D view must show its placeholder), and under Xvfb (it must
+# render). `ctest -R composer` runs the composer's suite in both modes, `ctest -L ui_headless` every suite
+# headless.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 set(CMAKE_AUTOMOC ON)
 add_executable(talus_ui_tests
-  ui_test_main.cpp
-  ui_test_support.cpp
-  platform_view_test.cpp
-  pose_playback_test.cpp
-  workspace_screen_test.cpp
-  settings_screen_test.cpp
-  main_window_test.cpp
-  translations_test.cpp
+  support/ui_test_main.cpp
+  support/ui_test_support.cpp
+  support/clinic_fixture.cpp
+  common/translations_test.cpp
+  view3d/platform_view_test.cpp
+  view3d/pose_playback_test.cpp
+  patients/patients_screen_test.cpp
+  composer/composer_screen_test.cpp
+  run/run_screen_test.cpp
+  replay/replay_screen_test.cpp
+  workspace/workspace_screen_test.cpp
+  settings/settings_screen_test.cpp
+  shell/main_window_test.cpp
+  shell/window_size_test.cpp
+  shell/live_language_test.cpp
 )
+target_include_directories(talus_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talus_ui_tests PRIVATE talus_ui Qt6::Test)
-# The clinical screens' suites: patients, composer, run, replay.
-target_sources(talus_ui_tests PRIVATE
-  clinic_fixture.cpp
-  patients_screen_test.cpp
-  composer_screen_test.cpp
-  run_screen_test.cpp
-  replay_screen_test.cpp
-  live_language_test.cpp
-  window_size_test.cpp
-)
 target_compile_definitions(talus_ui_tests PRIVATE
   TALUS_SPANISH_TS="${PROJECT_SOURCE_DIR}/resources/translations/talus_es.ts")
 
-add_test(NAME ui_headless_no_display
-  COMMAND env -u DISPLAY -u WAYLAND_DISPLAY QT_QPA_PLATFORM=offscreen TALUS_EXPECT_3D=0
-          $<TARGET_FILE:talus_ui_tests>)
-add_test(NAME ui_xvfb_renders_3d
-  COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" env TALUS_EXPECT_3D=1 $<TARGET_FILE:talus_ui_tests>)
-set_tests_properties(ui_headless_no_display ui_xvfb_renders_3d PROPERTIES TIMEOUT 600 LABELS ui)
+set(TALUS_UI_SUITES common view3d patients composer run replay workspace settings shell)
+foreach(suite IN LISTS TALUS_UI_SUITES)
+  add_test(NAME ui_${suite}_headless_no_display
+    COMMAND env -u DISPLAY -u WAYLAND_DISPLAY QT_QPA_PLATFORM=offscreen TALUS_EXPECT_3D=0
+            $<TARGET_FILE:talus_ui_tests> --suite ${suite})
+  add_test(NAME ui_${suite}_xvfb_renders_3d
+    COMMAND xvfb-run -a -s "-screen 0 1600x1000x24" env TALUS_EXPECT_3D=1
+            $<TARGET_FILE:talus_ui_tests> --suite ${suite})
+  set_tests_properties(ui_${suite}_headless_no_display PROPERTIES LABELS "ui;ui_headless")
+  set_tests_properties(ui_${suite}_xvfb_renders_3d PROPERTIES LABELS "ui;ui_xvfb")
+  # Runs on the simulated device are time-scaled against a 100 ms watchdog: one suite at a time.
+  set_tests_properties(ui_${suite}_headless_no_display ui_${suite}_xvfb_renders_3d
+                       PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()
+
+# A folder's private headers are its own: nothing outside it but its tests includes them.
+get_property(TALUS_UI_PRIVATE_HEADERS GLOBAL PROPERTY TALUS_UI_PRIVATE_HEADERS)
+add_test(NAME ui_private_headers_stay_in_their_folder
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DPRIVATE_HEADERS=${TALUS_UI_PRIVATE_HEADERS}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/private_headers_check.cmake)
+set_tests_properties(ui_private_headers_stay_in_their_folder PROPERTIES LABELS ui)

@@ -1,0 +1,178 @@
+// The patients screen driven as a clinician would: add a patient through the form, refuse a bad one with a
+// message, find them by search, edit them, record a pain-free range and see it become the patient's range.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSortFilterProxyModel>
+#include <QSpinBox>
+#include <QTableView>
+#include <QTableWidget>
+#include <QtTest>
+
+#include "common/run_table.hpp"
+#include "patients/patient_form.hpp"
+#include "patients/patients_screen.hpp"
+#include "patients/rom_assessment_editor.hpp"
+#include "support/clinic_fixture.hpp"
+#include "support/ui_test_support.hpp"
+#include "talus/sessions/plan_json.hpp"
+
+using talus::ui::PatientsScreen;
+using talus::ui::RomAssessmentEditor;
+using talus::ui::test::ClinicFixture;
+
+namespace {
+void add_through_form(PatientsScreen& screen, const QString& code, const QString& name,
+                      const QString& sport) {
+    QTest::mouseClick(screen.new_patient_button(), Qt::LeftButton);
+    screen.form()->code_edit()->setText(code);
+    screen.form()->name_edit()->setText(name);
+    screen.form()->sport_edit()->setText(sport);
+    screen.form()->birth_year_box()->setValue(1998);
+    screen.form()->side_box()->setCurrentIndex(2);  // right
+    QTest::mouseClick(screen.form()->save_button(), Qt::LeftButton);
+}
+}  // namespace
+
+class PatientsScreenTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void adds_a_patient_through_the_form_and_chooses_them() {
+        ClinicFixture fixture;
+        PatientsScreen screen(fixture.clinic);
+        screen.show();
+        add_through_form(screen, QStringLiteral("LIM-0001"), QStringLiteral("Ana"),
+                         QStringLiteral("football"));
+        QVERIFY2(screen.form()->problem_label()->isHidden(),
+                 qPrintable(screen.form()->problem_label()->text()));
+        QCOMPARE(screen.patient_list()->model()->rowCount(), 1);
+        QVERIFY(fixture.clinic.patient().has_value());
+        QCOMPARE(fixture.clinic.patient()->code, std::string("LIM-0001"));
+        QCOMPARE(fixture.clinic.patient()->birth_year.value_or(0), 1998);
+        QVERIFY(fixture.clinic.patient()->injured_side == talus::sessions::Side::kRight);
+        const auto stored = fixture.clinic.store()->patient_by_code("LIM-0001");
+        QVERIFY(stored.has_value());
+        QCOMPARE(stored->sport, std::string("football"));
+    }
+
+    void lists_the_patients_runs_and_a_double_click_asks_for_the_replay() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("RUNS-01");
+        talus::sessions::NewRun logged;
+        logged.patient_id = patient.id;
+        logged.plan_json = talus::sessions::plan_to_json(talus::ui::test::short_plan(1));
+        logged.profile_json = "{}";
+        logged.device = "sim";
+        const auto first = fixture.clinic.store()->begin_run(logged);
+        fixture.clinic.store()->finish_run(first.id, talus::sessions::RunOutcome::kEmergencyStop);
+        const auto second = fixture.clinic.store()->begin_run(logged);
+        fixture.clinic.store()->finish_run(second.id, talus::sessions::RunOutcome::kCompleted);
+        PatientsScreen screen(fixture.clinic);
+        screen.resize(1280, 800);
+        screen.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&screen));
+        fixture.clinic.notify_runs_changed();
+        talus::ui::RunTable* runs = screen.run_list();
+        QCOMPARE(runs->runs()->rowCount(), 2);
+        // Newest first, in clinical words; the patient column is hidden on the patient's own screen.
+        const auto outcome = [&](int row) {
+            return runs->model()->index(row, talus::ui::RunTableModel::kOutcome).data().toString();
+        };
+        QCOMPARE(outcome(0), QStringLiteral("completed"));
+        QCOMPARE(outcome(1), QStringLiteral("emergency stop"));
+        QVERIFY(runs->isColumnHidden(talus::ui::RunTableModel::kPatient));
+        QVERIFY(!runs->isColumnHidden(talus::ui::RunTableModel::kSamples));
+
+        QSignalSpy replay(&fixture.clinic, &talus::clinic::Clinic::replay_requested);
+        const QRect cell = runs->visualRect(runs->model()->index(1, talus::ui::RunTableModel::kPlan));
+        QVERIFY2(runs->viewport()->rect().contains(cell.center()), "the row is on screen");
+        // A double click as the window system delivers it: a click, then the double click.
+        QTest::mouseClick(runs->viewport(), Qt::LeftButton, {}, cell.center());
+        QTest::mouseDClick(runs->viewport(), Qt::LeftButton, {}, cell.center());
+        QCOMPARE(replay.count(), 1);
+        QCOMPARE(replay.takeFirst().at(0).toLongLong(), first.id);
+    }
+
+    void refuses_a_missing_or_duplicate_code_with_a_message() {
+        ClinicFixture fixture;
+        PatientsScreen screen(fixture.clinic);
+        add_through_form(screen, QString(), QStringLiteral("Nobody"), QString());
+        QVERIFY(!screen.form()->problem_label()->isHidden());
+        QVERIFY(screen.form()->problem_label()->text().contains(QStringLiteral("code")));
+        QCOMPARE(fixture.clinic.store()->patients().size(), std::size_t{0});
+
+        add_through_form(screen, QStringLiteral("LIM-0002"), QStringLiteral("Bea"), QString());
+        add_through_form(screen, QStringLiteral("LIM-0002"), QStringLiteral("Other"), QString());
+        QVERIFY(!screen.form()->problem_label()->isHidden());
+        QVERIFY2(screen.form()->problem_label()->text().contains(QStringLiteral("LIM-0002")),
+                 qPrintable(screen.form()->problem_label()->text()));
+        QCOMPARE(fixture.clinic.store()->patients().size(), std::size_t{1});
+    }
+
+    void search_filters_by_code_name_or_sport() {
+        ClinicFixture fixture;
+        PatientsScreen screen(fixture.clinic);
+        add_through_form(screen, QStringLiteral("CUS-0001"), QStringLiteral("Carla"),
+                         QStringLiteral("volleyball"));
+        add_through_form(screen, QStringLiteral("CUS-0002"), QStringLiteral("Diego"),
+                         QStringLiteral("football"));
+        add_through_form(screen, QStringLiteral("ARE-0003"), QStringLiteral("Elena"),
+                         QStringLiteral("running"));
+        QCOMPARE(screen.patient_list()->model()->rowCount(), 3);
+        QTest::keyClicks(screen.search_edit(), QStringLiteral("foot"));
+        QCOMPARE(screen.patient_list()->model()->rowCount(), 1);
+        screen.search_edit()->clear();
+        QTest::keyClicks(screen.search_edit(), QStringLiteral("cus"));
+        QCOMPARE(screen.patient_list()->model()->rowCount(), 2);
+        screen.search_edit()->clear();
+        QTest::keyClicks(screen.search_edit(), QStringLiteral("elena"));
+        QCOMPARE(screen.patient_list()->model()->rowCount(), 1);
+        screen.select_row(0);
+        QCOMPARE(fixture.clinic.patient()->code, std::string("ARE-0003"));
+    }
+
+    void edits_a_patient() {
+        ClinicFixture fixture;
+        PatientsScreen screen(fixture.clinic);
+        add_through_form(screen, QStringLiteral("LIM-0009"), QStringLiteral("Fer"), QStringLiteral("tennis"));
+        screen.form()->sport_edit()->setText(QStringLiteral("padel"));
+        screen.form()->notes_edit()->setPlainText(QStringLiteral("grade II sprain"));
+        QTest::mouseClick(screen.form()->save_button(), Qt::LeftButton);
+        const auto stored = fixture.clinic.store()->patient_by_code("LIM-0009");
+        QCOMPARE(stored->sport, std::string("padel"));
+        QCOMPARE(stored->notes, std::string("grade II sprain"));
+        QCOMPARE(fixture.clinic.store()->patients().size(), std::size_t{1});
+    }
+
+    void records_a_pain_free_range_that_becomes_the_patients_range() {
+        ClinicFixture fixture;
+        PatientsScreen screen(fixture.clinic);
+        add_through_form(screen, QStringLiteral("LIM-0010"), QStringLiteral("Gabi"), QString());
+        QVERIFY(!fixture.clinic.patient_range().has_value());
+        RomAssessmentEditor* editor = screen.assessment_editor();
+        editor->direction_box(RomAssessmentEditor::kDorsiflexion)->setValue(12);
+        editor->direction_box(RomAssessmentEditor::kPlantarflexion)->setValue(18);
+        editor->direction_box(RomAssessmentEditor::kEversion)->setValue(6);
+        editor->direction_box(RomAssessmentEditor::kInversion)->setValue(4);
+        editor->direction_box(RomAssessmentEditor::kAbduction)->setValue(5);
+        editor->direction_box(RomAssessmentEditor::kAdduction)->setValue(7);
+        QTest::mouseClick(editor->record_button(), Qt::LeftButton);
+        const auto range = fixture.clinic.patient_range();
+        QVERIFY(range.has_value());
+        QCOMPARE(range->dorsiflexion.max_deg, 12.0);
+        QCOMPARE(range->dorsiflexion.min_deg, -18.0);
+        QCOMPARE(range->eversion.min_deg, -4.0);
+        QCOMPARE(range->abduction.min_deg, -7.0);
+        QCOMPARE(editor->history()->rowCount(), 1);
+        screen.resize(1280, 800);
+        screen.show();
+        talus::ui::test::save_screenshot(screen, QStringLiteral("patients"));
+    }
+};
+
+TALUS_UI_SUITE(patients, PatientsScreenTest);
+#include "patients_screen_test.moc"

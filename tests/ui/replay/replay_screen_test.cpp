@@ -1,0 +1,99 @@
+// The replay screen on a run logged by the run screen: the runs listed, the run replayed with scrubbing,
+// commanded against measured, the patient's ranges over time, and exports to CSV and PDF.
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QtTest>
+
+#include "charts/leg_length_chart.hpp"
+#include "charts/range_progress_chart.hpp"
+#include "common/run_table.hpp"
+#include "replay/replay_screen.hpp"
+#include "run/run_screen.hpp"
+#include "support/clinic_fixture.hpp"
+#include "support/ui_test_support.hpp"
+#include "view3d/platform_view.hpp"
+#include "view3d/pose_playback.hpp"
+
+using talus::ui::ReplayScreen;
+using talus::ui::test::ClinicFixture;
+
+class ReplayScreenTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void replays_a_logged_run_and_exports_it() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("REP-0001");
+        fixture.clinic.store()->add_assessment(patient.id, talus::kinematics::paper_clinical_range(),
+                                               "baseline");
+        fixture.clinic.notify_assessments_changed();
+        fixture.clinic.set_run_plan(talus::ui::test::short_plan(2), std::nullopt);
+        ReplayScreen replay(fixture.clinic);
+        replay.resize(1280, 800);
+        replay.show();
+        QCOMPARE(replay.run_list()->runs()->rowCount(), 0);
+        {
+            talus::ui::RunScreen run(fixture.clinic, fixture.runs);
+            run.set_time_scale(4.0);
+            QSignalSpy finished(&fixture.runs, &talus::clinic::RunService::finished);
+            QTest::mouseClick(run.start_button(), Qt::LeftButton);
+            QVERIFY(finished.wait(120'000));
+        }
+        // The new run is listed at once; choosing it loads it.
+        QCOMPARE(replay.run_list()->runs()->rowCount(), 1);
+        replay.run_list()->setCurrentIndex(replay.run_list()->runs()->index(0, 0));  // as a click does
+        QVERIFY2(replay.replay() != nullptr, qPrintable(replay.status_label()->text()));
+        QVERIFY(replay.playback()->duration_s() > 3.0);
+        QVERIFY(replay.length_chart()->commanded_point_count() > 0);
+        QVERIFY(replay.length_chart()->measured_point_count() > 0);
+        QCOMPARE(replay.progress_chart()->assessment_count(), 1);
+        QCOMPARE(replay.progress_chart()->run_count(), 1);
+
+        // Scrubbing moves the platform: at the top of the first repetition it is dorsiflexed.
+        replay.playback()->seek(0.0);
+        const double start_theta = replay.view()->commanded_frame().angles_deg.y();
+        double highest_theta = start_theta;
+        for (double t = 0.0; t < replay.playback()->duration_s(); t += 0.25) {
+            replay.playback()->seek(t);
+            highest_theta = std::max(highest_theta, replay.view()->commanded_frame().angles_deg.y());
+        }
+        QVERIFY2(highest_theta > start_theta + 3.0, qPrintable(QString::number(highest_theta)));
+        replay.playback()->seek(replay.playback()->duration_s() / 3.0);
+        talus::ui::test::save_screenshot(replay, QStringLiteral("replay"));
+
+        const QString csv = fixture.path(QStringLiteral("run.csv"));
+        QCOMPARE(replay.export_csv(csv), QString());
+        QFile csv_file(csv);
+        QVERIFY(csv_file.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = csv_file.readAll().split('\n');
+        QVERIFY(lines.front().startsWith("sequence,t_s"));
+        QVERIFY(lines.size() > 100);
+
+        const QString pdf = fixture.path(QStringLiteral("report.pdf"));
+        QCOMPARE(replay.export_pdf(pdf), QString());
+        QFile pdf_file(pdf);
+        QVERIFY(pdf_file.open(QIODevice::ReadOnly));
+        QVERIFY(pdf_file.read(5) == "%PDF-");
+        QVERIFY(pdf_file.size() > 10'000);
+
+        // Exporting where nothing can be written says so and leaves nothing behind.
+        const QString nowhere = fixture.path(QStringLiteral("missing-folder/report.pdf"));
+        QVERIFY(!replay.export_pdf(nowhere).isEmpty());
+        QVERIFY(!QFile::exists(nowhere));
+        QVERIFY(!replay.export_csv(fixture.path(QStringLiteral("missing-folder/run.csv"))).isEmpty());
+    }
+
+    void a_run_that_does_not_exist_is_a_message() {
+        ClinicFixture fixture;
+        ReplayScreen replay(fixture.clinic);
+        const QString problem = replay.load_run(4242);
+        QVERIFY(!problem.isEmpty());
+        QVERIFY(replay.replay() == nullptr);
+        QVERIFY(!replay.export_csv(fixture.path(QStringLiteral("x.csv"))).isEmpty());
+    }
+};
+
+TALUS_UI_SUITE(replay, ReplayScreenTest);
+#include "replay_screen_test.moc"

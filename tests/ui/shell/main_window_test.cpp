@@ -1,0 +1,233 @@
+// The main window: its screens, clinical words throughout, settings that change the profile everywhere,
+// and a banner for a start that could not use the saved settings.
+#include <QAbstractButton>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "composer/composer_screen.hpp"
+#include "run/fault_banner.hpp"
+#include "run/run_screen.hpp"
+#include "settings/profile_source.hpp"
+#include "settings/settings_screen.hpp"
+#include "shell/main_window.hpp"
+#include "support/clinic_fixture.hpp"
+#include "support/ui_test_support.hpp"
+#include "talus/clinic/run_service.hpp"
+#include "view3d/platform_view.hpp"
+#include "view3d/view_screen.hpp"
+
+using talus::ui::MainWindow;
+
+namespace {
+talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
+    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
+            QStringLiteral("en")};
+}
+
+constexpr int kRunTimeoutMs = 120'000;
+
+/// A patient, a long plan handed to the run, and the run started on the simulated device (time-scaled).
+bool start_a_long_run(MainWindow& window) {
+    talus::sessions::NewPatient new_patient;
+    new_patient.code = "LONG-01";
+    const auto patient = window.clinic().store()->add_patient(new_patient);
+    window.clinic().select_patient(patient.id);
+    window.clinic().set_run_plan(talus::ui::test::short_plan(20), std::nullopt);
+    window.run_screen()->set_time_scale(4.0);
+    QTest::mouseClick(window.run_screen()->start_button(), Qt::LeftButton);
+    return window.run_service().running();
+}
+}  // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void has_its_screens_as_tabs() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        QStringList tabs;
+        for (int i = 0; i < window.screens()->count(); ++i) {
+            tabs << window.screens()->tabText(i);
+        }
+        for (const char* screen : {"Patients", "Composer", "3D view", "Run", "Replay and progress"}) {
+            QVERIFY2(tabs.contains(QString::fromUtf8(screen)), screen);
+        }
+        QVERIFY(tabs.contains(QStringLiteral("Workspace")));
+        QVERIFY(tabs.contains(QStringLiteral("Settings")));
+        QVERIFY(window.banner()->isHidden());
+    }
+
+    void speaks_in_clinical_words_not_symbols() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        const QRegularExpression symbols(QStringLiteral("\\b(psi|theta|phi)\\b"),
+                                         QRegularExpression::CaseInsensitiveOption);
+        for (const auto* label : window.findChildren<QLabel*>()) {
+            QVERIFY2(!symbols.match(label->text()).hasMatch(), qPrintable(label->text()));
+        }
+        for (const auto* button : window.findChildren<QAbstractButton*>()) {
+            QVERIFY2(!symbols.match(button->text()).hasMatch(), qPrintable(button->text()));
+        }
+        window.view_screen()->angle_box(talus::kinematics::kTheta)->setValue(-10.0);
+        QVERIFY(window.view_screen()
+                    ->findChild<QLabel*>(QStringLiteral("platform_view_status"))
+                    ->text()
+                    .contains(QStringLiteral("10.0° plantarflexion")));
+    }
+
+    void applied_settings_change_the_profile_of_every_screen() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        auto* settings = window.settings_screen();
+        settings->profile_box()->setCurrentIndex(
+            settings->profile_box()->findData(talus::ui::kBuiltinPaperProfile));
+        QVERIFY(settings->apply());
+        const auto paper = talus::ui::load_profile(talus::ui::kBuiltinPaperProfile);
+        QCOMPARE(window.profile().name, paper.name);
+        QCOMPARE(window.settings().device_profile, talus::ui::kBuiltinPaperProfile);
+        const auto& frame = window.view_screen()->view()->commanded_frame();
+        QCOMPARE(frame.pivot_m.z(), paper.pivot_height_m);
+    }
+
+    void a_start_that_could_not_use_the_settings_says_so_and_opens_settings() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile(),
+                          talus::ui::fixed_wording(QStringLiteral(
+                              "The saved device profile /gone.json cannot be used (missing).")));
+        window.show();
+        QVERIFY(window.banner()->isVisible());
+        QVERIFY(window.banner()->text().contains(QStringLiteral("/gone.json")));
+        QCOMPARE(window.screens()->currentWidget(), static_cast<QWidget*>(window.settings_screen()));
+    }
+
+    void a_saved_profile_that_no_longer_loads_keeps_the_device_still_until_one_is_chosen() {
+        QTemporaryDir dir;
+        const QString gone = dir.filePath(QStringLiteral("moved-away.json"));
+        const talus::ui::SavedProfile saved = talus::ui::load_saved_profile(gone);
+        QCOMPARE(saved.source, talus::ui::kBuiltinDefaultProfile);
+        QVERIFY(saved.problem && saved.run_block);
+        QVERIFY2(saved.problem().contains(gone), qPrintable(saved.problem()));
+        MainWindow window(settings_in(dir), saved.profile, saved.problem, saved.run_block);
+        window.show();
+        // A patient and a plan, so that only the block holds the device back.
+        talus::sessions::NewPatient new_patient;
+        new_patient.code = "BLOCK-01";
+        const auto patient = window.clinic().store()->add_patient(new_patient);
+        window.clinic().select_patient(patient.id);
+        window.clinic().set_run_plan(talus::ui::test::short_plan(1), std::nullopt);
+        talus::ui::RunScreen* run = window.run_screen();
+        QVERIFY(!run->home_button()->isEnabled());
+        QVERIFY(!run->start_button()->isEnabled());
+        QVERIFY(!run->banner()->isHidden());
+        QVERIFY2(run->banner()->text().contains(QStringLiteral("Settings")),
+                 qPrintable(run->banner()->text()));
+        QCOMPARE(run->state_label()->text(), QStringLiteral("Blocked"));
+        // Planning goes on meanwhile, on the stand-in profile.
+        QCOMPARE(window.clinic().profile().name, talus::ui::test::default_profile().name);
+
+        QVERIFY(window.settings_screen()->apply());
+        QVERIFY(!window.clinic().run_blocked());
+        QVERIFY(run->home_button()->isEnabled());
+        QVERIFY(run->start_button()->isEnabled());
+        QVERIFY(run->banner()->isHidden());
+        QCOMPARE(run->state_label()->text(), QStringLiteral("Ready"));
+    }
+
+    void the_start_up_problem_is_said_in_the_saved_language() {
+        QTemporaryDir dir;
+        const talus::ui::SavedProfile saved =
+            talus::ui::load_saved_profile(dir.filePath(QStringLiteral("x.json")));
+        talus::ui::ConsoleSettings spanish = settings_in(dir);
+        spanish.language = QStringLiteral("es");
+        MainWindow window(spanish, saved.profile, saved.problem, saved.run_block);
+        window.show();
+        QVERIFY2(window.banner()->text().contains(QStringLiteral("Configuración")),
+                 qPrintable(window.banner()->text()));
+        QVERIFY2(window.run_screen()->banner()->text().contains(QStringLiteral("Configuración")),
+                 qPrintable(window.run_screen()->banner()->text()));
+    }
+
+    void a_saved_profile_that_loads_blocks_nothing() {
+        const talus::ui::SavedProfile saved = talus::ui::load_saved_profile(talus::ui::kBuiltinPaperProfile);
+        QCOMPARE(saved.source, talus::ui::kBuiltinPaperProfile);
+        QVERIFY(!saved.problem);
+        QVERIFY(!saved.run_block);
+        QCOMPARE(saved.profile.name, talus::ui::load_profile(talus::ui::kBuiltinPaperProfile).name);
+    }
+
+    void space_halts_the_device_from_any_tab() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        QVERIFY(start_a_long_run(window));
+        QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
+        // Tabs change under the run; the keys stay with the window.
+        window.screens()->setCurrentWidget(window.composer_screen());
+        window.screens()->setCurrentWidget(window.view_screen());
+        QTest::keyClick(window.view_screen(), Qt::Key_Space);
+        QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        QVERIFY(finished.takeFirst().at(0).value<talus::clinic::RunEnding>().outcome ==
+                talus::sessions::RunOutcome::kEmergencyStop);
+        // With nothing moving, Space is an ordinary key again.
+        QVERIFY(!window.run_service().device_active());
+    }
+
+    void settings_refuse_another_database_or_profile_while_a_run_plays() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        QVERIFY(start_a_long_run(window));
+        auto* settings = window.settings_screen();
+        const QString database = window.clinic().database_path();
+        settings->database_edit()->setText(dir.filePath(QStringLiteral("other.sqlite")));
+        settings->apply();
+        QVERIFY2(settings->message()->text().contains(QStringLiteral("Not applied")),
+                 qPrintable(settings->message()->text()));
+        QVERIFY2(settings->message()->text().contains(QStringLiteral("run is in progress")),
+                 qPrintable(settings->message()->text()));
+        QCOMPARE(window.clinic().database_path(), database);
+        QCOMPARE(window.settings().database_path, database);
+
+        settings->database_edit()->setText(database);
+        settings->profile_box()->setCurrentIndex(
+            settings->profile_box()->findData(talus::ui::kBuiltinPaperProfile));
+        settings->apply();
+        QVERIFY2(settings->message()->text().contains(QStringLiteral("run is in progress")),
+                 qPrintable(settings->message()->text()));
+        QCOMPARE(window.profile().name, talus::ui::test::default_profile().name);
+        QVERIFY(window.run_service().running());
+
+        QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
+        window.run_service().emergency_stop();
+        QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        QVERIFY(settings->apply());
+        QCOMPARE(window.profile().name, talus::ui::load_profile(talus::ui::kBuiltinPaperProfile).name);
+    }
+
+    void hand_controls_move_the_platform_and_flag_a_pose_out_of_reach() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::ui::test::default_profile());
+        window.show();
+        auto* view = window.view_screen();
+        view->angle_box(talus::kinematics::kTheta)->setValue(12.0);
+        QCOMPARE(view->view()->commanded_frame().angles_deg.y(), 12.0);
+        QVERIFY(view->view()->commanded_frame().check.valid());
+        view->angle_box(talus::kinematics::kTheta)->setValue(70.0);
+        QVERIFY(!view->view()->commanded_frame().check.valid());
+        QVERIFY(view->view()->verdict().startsWith(QStringLiteral("Not reachable")));
+    }
+};
+
+TALUS_UI_SUITE(shell, MainWindowTest);
+#include "main_window_test.moc"

@@ -1,0 +1,42 @@
+#pragma once
+// What the console's UI suites share: which run this is, the shipped profile, and small helpers.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <QImage>
+#include <QString>
+
+#include "talus/kinematics/device_profile.hpp"
+
+namespace talus::ui::test {
+
+/// TALUS_EXPECT_3D=1 under Xvfb, 0 headless: the suites check the 3D view renders, or shows its
+/// placeholder. Unset is a mistake in how the suite was started, and fails the run.
+bool expect_3d();
+kinematics::DeviceProfile default_profile();
+/// How many pixels differ between two pictures of the same size (by more than a small tolerance).
+int differing_pixels(const QImage& a, const QImage& b);
+/// Pixels that are clearly red (the colour of an unreachable platform).
+int red_pixels(const QImage& image);
+
+/// One suite per QObject test class; each file registers its own, under its tests/ui folder.
+using SuiteRunner = std::function<int(int argc, char** argv)>;
+struct Suite {
+    std::string folder;
+    std::string name;
+    SuiteRunner run;
+};
+int register_suite(const char* folder, const char* name, SuiteRunner runner);
+/// By folder, then name.
+const std::vector<Suite>& suites();
+
+}  // namespace talus::ui::test
+
+/// Registers a QtTest class of tests/ui/FOLDER with the runner in ui_test_main.cpp.
+#define TALUS_UI_SUITE(folder, Class)                                            \
+    static const int talus_suite_##Class =                                       \
+        ::talus::ui::test::register_suite(#folder, #Class, [](int c, char** v) { \
+            Class suite;                                                         \
+            return QTest::qExec(&suite, c, v);                                   \
+        })

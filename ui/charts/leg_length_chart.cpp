@@ -1,0 +1,202 @@
+#include "charts/leg_length_chart.hpp"
+
+#include "charts/round_ticks.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QChart>
+#include <QEvent>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QPen>
+
+namespace talus::ui {
+
+namespace {
+
+// More points than pixels only costs time; pairs of (min, max) per bucket keep the peaks visible.
+constexpr std::size_t kMaxPointsPerSeries = 2000;
+const std::array<QColor, 3> kLegColours{QColor(0x1f, 0x77, 0xb4), QColor(0x2c, 0xa0, 0x2c),
+                                        QColor(0x94, 0x67, 0xbd)};
+
+double millimetres(double metres) {
+    return metres * 1000.0;
+}
+
+QList<QPointF> thinned(std::span<const double> time_s, std::span<const kinematics::LegLengths> lengths_m,
+                       int leg) {
+    QList<QPointF> points;
+    const std::size_t count = std::min(time_s.size(), lengths_m.size());
+    if (count <= kMaxPointsPerSeries) {
+        points.reserve(static_cast<qsizetype>(count));
+        for (std::size_t i = 0; i < count; ++i) {
+            points.append({time_s[i], millimetres(lengths_m[i][leg])});
+        }
+        return points;
+    }
+    const std::size_t buckets = kMaxPointsPerSeries / 2;
+    points.reserve(static_cast<qsizetype>(kMaxPointsPerSeries));
+    for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
+        const std::size_t begin = bucket * count / buckets;
+        const std::size_t end = std::max(begin + 1, (bucket + 1) * count / buckets);
+        std::size_t low = begin;
+        std::size_t high = begin;
+        for (std::size_t i = begin; i < end; ++i) {
+            low = lengths_m[i][leg] < lengths_m[low][leg] ? i : low;
+            high = lengths_m[i][leg] > lengths_m[high][leg] ? i : high;
+        }
+        for (std::size_t i : {std::min(low, high), std::max(low, high)}) {
+            points.append({time_s[i], millimetres(lengths_m[i][leg])});
+        }
+    }
+    return points;
+}
+
+QLineSeries* make_series(QChart* chart, const QPen& pen) {
+    auto* series = new QLineSeries(chart);
+    series->setPen(pen);
+    series->setUseOpenGL(false);
+    chart->addSeries(series);
+    return series;
+}
+
+}  // namespace
+
+LegLengthChart::LegLengthChart(QWidget* parent) : QChartView(parent) {
+    auto* chart = new QChart();
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->setAnimationOptions(QChart::NoAnimation);
+    for (int leg = 0; leg < 3; ++leg) {
+        commanded_[leg] = make_series(chart, QPen(kLegColours[leg], 2));
+    }
+    for (int leg = 0; leg < 3; ++leg) {
+        QPen pen(kLegColours[leg].darker(160), 1.5, Qt::DotLine);
+        measured_[leg] = make_series(chart, pen);
+    }
+    const QPen limit_pen(QColor(0xc6, 0x28, 0x28), 1.5, Qt::DashLine);
+    stroke_min_line_ = make_series(chart, limit_pen);
+    stroke_max_line_ = make_series(chart, limit_pen);
+
+    time_axis_ = new QValueAxis(chart);
+    length_axis_ = new QValueAxis(chart);
+    chart->addAxis(time_axis_, Qt::AlignBottom);
+    chart->addAxis(length_axis_, Qt::AlignLeft);
+    for (QAbstractSeries* series : chart->series()) {
+        series->attachAxis(time_axis_);
+        series->attachAxis(length_axis_);
+    }
+    // The second limit line shares the first one's legend entry.
+    chart->legend()->markers(stroke_max_line_).first()->setVisible(false);
+    for (QLineSeries* series : measured_) {
+        chart->legend()->markers(series).first()->setVisible(false);
+    }
+    setChart(chart);
+    setRenderHint(QPainter::Antialiasing, false);
+    setMinimumHeight(180);
+    setMinimumWidth(420);  // beside a 3D view a splitter would squeeze the plot to a sliver
+    update_time_axis(0.0, 1.0);
+    retranslate();
+}
+
+void LegLengthChart::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QChartView::changeEvent(event);
+}
+
+void LegLengthChart::retranslate() {
+    for (int leg = 0; leg < 3; ++leg) {
+        commanded_[leg]->setName(tr("leg %1").arg(leg + 1));
+        measured_[leg]->setName(tr("measured (dotted)"));
+    }
+    stroke_min_line_->setName(tr("stroke limits"));  // the second limit line has no legend entry of its own
+    time_axis_->setTitleText(tr("time (s)"));
+    length_axis_->setTitleText(tr("length (mm)"));
+}
+
+void LegLengthChart::set_stroke_limits(double stroke_min_m, double stroke_max_m) {
+    stroke_min_mm_ = millimetres(stroke_min_m);
+    stroke_max_mm_ = millimetres(stroke_max_m);
+    const double margin = std::max(1.0, 0.08 * (stroke_max_mm_ - stroke_min_mm_));
+    set_range_with_round_ticks(*length_axis_, stroke_min_mm_ - margin, stroke_max_mm_ + margin);
+    draw_limit_lines();
+}
+
+void LegLengthChart::set_trace(std::array<QLineSeries*, 3>& series, std::span<const double> time_s,
+                               std::span<const kinematics::LegLengths> lengths_m) {
+    for (int leg = 0; leg < 3; ++leg) {
+        series[leg]->replace(thinned(time_s, lengths_m, leg));
+    }
+    if (!time_s.empty()) {
+        update_time_axis(time_s.front(), time_s.back());
+    }
+}
+
+void LegLengthChart::set_commanded(std::span<const double> time_s,
+                                   std::span<const kinematics::LegLengths> lengths_m) {
+    set_trace(commanded_, time_s, lengths_m);
+}
+
+void LegLengthChart::set_measured(std::span<const double> time_s,
+                                  std::span<const kinematics::LegLengths> lengths_m) {
+    set_trace(measured_, time_s, lengths_m);
+    for (QLineSeries* series : measured_) {
+        chart()->legend()->markers(series).first()->setVisible(!time_s.empty() && series == measured_[0]);
+    }
+}
+
+void LegLengthChart::append_live(double time_s, const kinematics::LegLengths& commanded_m,
+                                 const std::optional<kinematics::LegLengths>& measured_m) {
+    const double oldest_kept_s = time_s - live_window_s_;
+    auto append_and_trim = [oldest_kept_s, time_s](QLineSeries* series, double length_m) {
+        series->append(time_s, millimetres(length_m));
+        int stale = 0;
+        while (stale < series->count() && series->at(stale).x() < oldest_kept_s) {
+            ++stale;
+        }
+        if (stale > 0) {
+            series->removePoints(0, stale);
+        }
+    };
+    for (int leg = 0; leg < 3; ++leg) {
+        append_and_trim(commanded_[leg], commanded_m[leg]);
+        if (measured_m) {
+            append_and_trim(measured_[leg], (*measured_m)[leg]);
+        }
+    }
+    if (measured_m) {
+        chart()->legend()->markers(measured_[0]).first()->setVisible(true);
+    }
+    update_time_axis(std::max(0.0, oldest_kept_s), std::max(time_s, live_window_s_));
+}
+
+void LegLengthChart::clear_traces() {
+    for (QLineSeries* series : commanded_) {
+        series->clear();
+    }
+    for (QLineSeries* series : measured_) {
+        series->clear();
+    }
+    update_time_axis(0.0, 1.0);
+}
+
+void LegLengthChart::update_time_axis(double first_s, double last_s) {
+    if (!(last_s > first_s)) {
+        last_s = first_s + 1.0;
+    }
+    // Anchored at zero, the ticks of a scrolling live plot stay on whole seconds.
+    set_range_with_round_ticks(*time_axis_, first_s, last_s);
+    draw_limit_lines();
+}
+
+void LegLengthChart::draw_limit_lines() {
+    const double from = time_axis_->min();
+    const double to = time_axis_->max();
+    stroke_min_line_->replace(QList<QPointF>{{from, stroke_min_mm_}, {to, stroke_min_mm_}});
+    stroke_max_line_->replace(QList<QPointF>{{from, stroke_max_mm_}, {to, stroke_max_mm_}});
+}
+
+}  // namespace talus::ui

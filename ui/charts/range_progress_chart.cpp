@@ -1,0 +1,144 @@
+#include "charts/range_progress_chart.hpp"
+
+#include "charts/round_ticks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <QChart>
+#include <QDateTime>
+#include <QDateTimeAxis>
+#include <QEvent>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+#include "common/clinical_labels.hpp"
+#include "talus/kinematics/pose.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+double msecs_of(const std::string& iso8601) {
+    const QDateTime time = QDateTime::fromString(QString::fromStdString(iso8601), Qt::ISODate);
+    return time.isValid() ? static_cast<double>(time.toMSecsSinceEpoch()) : 0.0;
+}
+
+const kinematics::AngleRange& range_on(const kinematics::RangeOfMotion& range, int axis) {
+    return range.axis(axis);
+}
+
+}  // namespace
+
+RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
+    auto* chart = new QChart();
+    chart->setAnimationOptions(QChart::NoAnimation);
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->setMargins(QMargins(4, 4, 4, 4));
+    assessed_max_ = new QLineSeries(chart);
+    assessed_min_ = new QLineSeries(chart);
+    reached_max_ = new QScatterSeries(chart);
+    reached_min_ = new QScatterSeries(chart);
+    const QColor assessed(0x2e, 0x7d, 0x32);
+    const QColor reached(0x15, 0x65, 0xc0);
+    assessed_max_->setPen(QPen(assessed, 2));
+    assessed_min_->setPen(QPen(assessed, 2, Qt::DashLine));
+    assessed_max_->setPointsVisible(true);
+    assessed_min_->setPointsVisible(true);
+    reached_max_->setColor(reached);
+    reached_min_->setColor(reached.lighter(150));
+    reached_max_->setMarkerSize(9);
+    reached_min_->setMarkerSize(9);
+    for (QAbstractSeries* series :
+         std::initializer_list<QAbstractSeries*>{assessed_max_, assessed_min_, reached_max_, reached_min_}) {
+        chart->addSeries(series);
+    }
+    time_axis_ = new QDateTimeAxis(chart);
+    time_axis_->setFormat(QStringLiteral("yyyy-MM-dd"));
+    time_axis_->setTickCount(3);  // more ticks than days would print the same date twice
+    angle_axis_ = new QValueAxis(chart);
+    chart->addAxis(time_axis_, Qt::AlignBottom);
+    chart->addAxis(angle_axis_, Qt::AlignLeft);
+    for (QAbstractSeries* series : chart->series()) {
+        series->attachAxis(time_axis_);
+        series->attachAxis(angle_axis_);
+    }
+    setChart(chart);
+    setMinimumHeight(200);
+    retranslate();
+}
+
+void RangeProgressChart::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QChartView::changeEvent(event);
+}
+
+void RangeProgressChart::retranslate() {
+    time_axis_->setTitleText(tr("date"));
+    angle_axis_->setTitleText(tr("degrees"));
+    redraw();
+}
+
+void RangeProgressChart::set_progress(const sessions::PatientProgress& progress) {
+    progress_ = progress;
+    redraw();
+}
+
+void RangeProgressChart::set_axis(int axis) {
+    axis_ = std::clamp(axis, 0, 2);
+    redraw();
+}
+
+void RangeProgressChart::redraw() {
+    const auto axis = static_cast<kinematics::Axis>(axis_);
+    chart()->setTitle(tr("%1 over time").arg(movement_name(axis)));
+    assessed_max_->setName(tr("pain-free %1").arg(positive_movement(axis).toLower()));
+    assessed_min_->setName(tr("pain-free %1").arg(negative_movement(axis).toLower()));
+    reached_max_->setName(tr("reached %1").arg(positive_movement(axis).toLower()));
+    reached_min_->setName(tr("reached %1").arg(negative_movement(axis).toLower()));
+    QList<QPointF> assessed_max, assessed_min, reached_max, reached_min;
+    double earliest = std::numeric_limits<double>::infinity();
+    double latest = -earliest;
+    double lowest = 0.0;
+    double highest = 0.0;
+    auto include = [&](double when, const kinematics::AngleRange& range) {
+        earliest = std::min(earliest, when);
+        latest = std::max(latest, when);
+        lowest = std::min(lowest, range.min_deg);
+        highest = std::max(highest, range.max_deg);
+    };
+    for (const sessions::RomAssessment& assessment : progress_.assessments) {
+        const double when = msecs_of(assessment.assessed_at);
+        const kinematics::AngleRange& range = range_on(assessment.pain_free, axis_);
+        assessed_max.append({when, range.max_deg});
+        assessed_min.append({when, range.min_deg});
+        include(when, range);
+    }
+    for (const sessions::AchievedRange& run : progress_.runs) {
+        const double when = msecs_of(run.started_at);
+        const kinematics::AngleRange& range = range_on(run.range, axis_);
+        reached_max.append({when, range.max_deg});
+        reached_min.append({when, range.min_deg});
+        include(when, range);
+    }
+    assessed_max_->replace(assessed_max);
+    assessed_min_->replace(assessed_min);
+    reached_max_->replace(reached_max);
+    reached_min_->replace(reached_min);
+    if (!(latest >= earliest)) {
+        const double now = static_cast<double>(QDateTime::currentMSecsSinceEpoch());
+        earliest = now - 86'400'000.0;
+        latest = now;
+    }
+    // A day either side, so that a single session still shows as a point inside the plot.
+    time_axis_->setRange(QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(earliest - 86'400'000.0)),
+                         QDateTime::fromMSecsSinceEpoch(static_cast<qint64>(latest + 86'400'000.0)));
+    set_range_with_round_ticks(*angle_axis_, std::floor(lowest / 5.0) * 5.0 - 5.0,
+                               std::ceil(highest / 5.0) * 5.0 + 5.0);
+}
+
+}  // namespace talus::ui

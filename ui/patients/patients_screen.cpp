@@ -1,0 +1,276 @@
+#include "patients/patients_screen.hpp"
+
+#include <exception>
+
+#include <QDateTime>
+#include <QEvent>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
+#include <QTableView>
+#include <QVBoxLayout>
+#include "common/run_table.hpp"
+#include "common/split_on_first_show.hpp"
+
+#include "common/run_wording.hpp"
+#include "patients/patient_form.hpp"
+#include "patients/patient_table_model.hpp"
+#include "patients/rom_assessment_editor.hpp"
+#include "talus/clinic/clinic.hpp"
+
+namespace talus::ui {
+
+PatientsScreen::PatientsScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(parent), clinic_(clinic) {
+    model_ = new PatientTableModel(this);
+    filter_ = new QSortFilterProxyModel(this);
+    filter_->setSourceModel(model_);
+    filter_->setFilterKeyColumn(-1);  // code, name and sport alike
+    filter_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    filter_->setSortCaseSensitivity(Qt::CaseInsensitive);
+
+    search_ = new QLineEdit(this);
+    search_->setClearButtonEnabled(true);
+    list_ = new QTableView(this);
+    list_->setModel(filter_);
+    list_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    list_->setSelectionMode(QAbstractItemView::SingleSelection);
+    list_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    list_->setSortingEnabled(true);
+    list_->sortByColumn(PatientTableModel::kCode, Qt::AscendingOrder);
+    list_->verticalHeader()->hide();
+    list_->horizontalHeader()->setStretchLastSection(true);
+    new_patient_ = new QPushButton(this);
+
+    auto* left = new QWidget(this);
+    auto* left_layout = new QVBoxLayout(left);
+    left_layout->addWidget(search_);
+    left_layout->addWidget(list_, 1);
+    left_layout->addWidget(new_patient_);
+
+    heading_ = new QLabel(this);
+    heading_->setStyleSheet(QStringLiteral("font-size: 15pt; font-weight: bold;"));
+    heading_words_ = WordedLabel(heading_);
+    status_ = new QLabel(this);
+    status_words_ = WordedLabel(status_);
+    status_->setWordWrap(true);
+    form_ = new PatientForm(this);
+    assessments_ = new RomAssessmentEditor(this);
+    runs_ = new RunTable({RunTableModel::kPatient}, this);  // all of them are this patient's
+
+    auto* details = new QWidget(this);
+    auto* details_layout = new QVBoxLayout(details);
+    form_group_ = new QGroupBox(details);
+    (new QVBoxLayout(form_group_))->addWidget(form_);
+    rom_group_ = new QGroupBox(details);
+    (new QVBoxLayout(rom_group_))->addWidget(assessments_);
+    runs_group_ = new QGroupBox(details);
+    (new QVBoxLayout(runs_group_))->addWidget(runs_);
+    details_layout->addWidget(heading_);
+    details_layout->addWidget(status_);
+    auto* columns = new QHBoxLayout();
+    columns->addWidget(form_group_, 1);
+    columns->addWidget(rom_group_, 1);
+    details_layout->addLayout(columns);
+    details_layout->addWidget(runs_group_, 1);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(details);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+
+    auto* splitter = new QSplitter(this);
+    splitter->addWidget(left);
+    splitter->addWidget(scroll);
+    split_on_first_show(*splitter, {360, 900});  // the list wide enough for code, name and year of birth
+    (new QVBoxLayout(this))->addWidget(splitter);
+
+    connect(search_, &QLineEdit::textChanged, filter_, &QSortFilterProxyModel::setFilterFixedString);
+    connect(list_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& current) {
+                if (current.isValid()) {
+                    clinic_.select_patient(current.data(PatientTableModel::kPatientIdRole).toLongLong());
+                }
+            });
+    connect(new_patient_, &QPushButton::clicked, this, [this] {
+        list_->clearSelection();
+        clinic_.select_patient(std::nullopt);
+        form_->code_edit()->setFocus();
+    });
+    connect(form_, &PatientForm::save_requested, this, &PatientsScreen::save_patient);
+    connect(assessments_, &RomAssessmentEditor::record_requested, this, &PatientsScreen::record_assessment);
+    connect(runs_, &RunTable::run_activated, &clinic_, &clinic::Clinic::request_replay);
+    connect(&clinic_, &clinic::Clinic::patients_changed, this, &PatientsScreen::reload_patients);
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, &PatientsScreen::show_current_patient);
+    connect(&clinic_, &clinic::Clinic::runs_changed, this, &PatientsScreen::reload_runs);
+    connect(&clinic_, &clinic::Clinic::assessments_changed, this, &PatientsScreen::show_current_patient);
+    reload_patients();
+    show_current_patient();
+    retranslate();
+}
+
+void PatientsScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void PatientsScreen::retranslate() {
+    search_->setPlaceholderText(tr("Search by code, name or sport"));
+    new_patient_->setText(tr("New patient"));
+    model_->retranslate();
+    runs_->runs()->retranslate();
+    runs_->setToolTip(tr("Double-click a run to replay it"));
+    form_group_->setTitle(tr("Patient"));
+    rom_group_->setTitle(tr("Range-of-motion assessment"));
+    runs_group_->setTitle(tr("Runs"));
+    heading_words_.reword();
+    status_words_.reword();
+}
+
+void PatientsScreen::select_row(int row) {
+    list_->setCurrentIndex(filter_->index(row, 0));
+}
+
+void PatientsScreen::report(Wording message, bool problem) {
+    status_->setStyleSheet(problem ? QStringLiteral("color: #b00020;") : QStringLiteral("color: #1b5e20;"));
+    status_words_.show(std::move(message));
+}
+
+void PatientsScreen::reload_patients() {
+    if (clinic_.store() == nullptr) {
+        model_->set_patients({});
+        report([] { return tr("No database is open: choose one in Settings."); }, true);
+        return;
+    }
+    try {
+        model_->set_patients(clinic_.store()->patients());
+    } catch (const std::exception& error) {
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The patients cannot be read: %1").arg(why); },
+               true);
+        return;
+    }
+    if (clinic_.patient()) {
+        const int row = model_->row_of(clinic_.patient()->id);
+        const QModelIndex index = filter_->mapFromSource(model_->index(row, 0));
+        if (index.isValid()) {
+            const QSignalBlocker blocker(list_->selectionModel());
+            list_->setCurrentIndex(index);
+        }
+    }
+}
+
+void PatientsScreen::show_current_patient() {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    form_->set_patient(patient);
+    assessments_->setEnabled(patient.has_value());
+    runs_->setEnabled(patient.has_value());
+    if (patient) {
+        heading_words_.show(
+            [code = QString::fromStdString(patient->code), name = QString::fromStdString(patient->name)] {
+                return tr("%1 %2").arg(code, name);
+            });
+    } else {
+        heading_words_.show([] { return tr("New patient"); });
+    }
+    if (!patient) {
+        assessments_->set_assessments({});
+        runs_->set_runs({});
+        return;
+    }
+    try {
+        assessments_->set_assessments(clinic_.store()->assessments(patient->id));
+    } catch (const std::exception& error) {
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The assessments cannot be read: %1").arg(why); },
+               true);
+    }
+    reload_runs();
+}
+
+void PatientsScreen::reload_runs() {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    if (!patient || clinic_.store() == nullptr) {
+        runs_->set_runs({});
+        return;
+    }
+    std::vector<sessions::RunRecord> runs;
+    try {
+        runs = clinic_.store()->runs(patient->id);
+    } catch (const std::exception& error) {
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The runs cannot be read: %1").arg(why); },
+               true);
+        return;
+    }
+    runs_->set_runs(std::move(runs));
+}
+
+void PatientsScreen::save_patient() {
+    if (clinic_.store() == nullptr) {
+        form_->show_problem([] { return tr("No database is open: choose one in Settings."); });
+        return;
+    }
+    const PatientForm::Entry entry = form_->entry();
+    if (!entry.problem.isEmpty()) {
+        // Checked again when worded again, so that it follows the language.
+        form_->show_problem([this] { return form_->entry().problem; });
+        return;
+    }
+    try {
+        if (const std::optional<sessions::Patient>& existing = form_->patient()) {
+            sessions::Patient changed = *existing;
+            changed.code = entry.fields.code;
+            changed.name = entry.fields.name;
+            changed.birth_year = entry.fields.birth_year;
+            changed.sport = entry.fields.sport;
+            changed.injured_side = entry.fields.injured_side;
+            changed.notes = entry.fields.notes;
+            clinic_.store()->update_patient(changed);
+            clinic_.notify_patients_changed();
+            show_current_patient();
+            report([code = QString::fromStdString(changed.code)] { return tr("Saved %1.").arg(code); },
+                   false);
+        } else {
+            const sessions::Patient added = clinic_.store()->add_patient(entry.fields);
+            clinic_.notify_patients_changed();
+            search_->clear();
+            clinic_.select_patient(added.id);
+            reload_patients();
+            report([code = QString::fromStdString(added.code)] { return tr("Added %1.").arg(code); }, false);
+        }
+    } catch (const std::exception& error) {
+        form_->show_problem(QString::fromStdString(error.what()));
+    }
+}
+
+void PatientsScreen::record_assessment() {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    if (!patient || clinic_.store() == nullptr) {
+        return;
+    }
+    try {
+        clinic_.store()->add_assessment(patient->id, assessments_->range(),
+                                        assessments_->notes().toStdString());
+    } catch (const std::exception& error) {
+        report([why = QString::fromStdString(
+                    error.what())] { return tr("The assessment was not recorded: %1").arg(why); },
+               true);
+        return;
+    }
+    clinic_.notify_assessments_changed();
+    report(
+        [code = QString::fromStdString(patient->code)] {
+            return tr("Assessment recorded: plans for %1 are now checked against it.").arg(code);
+        },
+        false);
+}
+
+}  // namespace talus::ui

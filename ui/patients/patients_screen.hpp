@@ -1,0 +1,71 @@
+#pragma once
+// Patients: search and list, add and edit, record a range-of-motion assessment, and the patient's runs.
+// Choosing a patient here makes them the patient of every other screen (through the clinic::Clinic).
+#include <QWidget>
+
+#include "common/wording.hpp"
+
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QSortFilterProxyModel;
+class QTableView;
+
+namespace talus::clinic {
+class Clinic;
+}
+
+namespace talus::ui {
+
+class RunTable;
+class PatientForm;
+class PatientTableModel;
+class RomAssessmentEditor;
+
+class PatientsScreen : public QWidget {
+    Q_OBJECT
+  public:
+    explicit PatientsScreen(clinic::Clinic& clinic, QWidget* parent = nullptr);
+
+    QLineEdit* search_edit() const { return search_; }
+    QTableView* patient_list() const { return list_; }
+    QPushButton* new_patient_button() const { return new_patient_; }
+    PatientForm* form() const { return form_; }
+    RomAssessmentEditor* assessment_editor() const { return assessments_; }
+    RunTable* run_list() const { return runs_; }
+    /// Selects a patient by row of the (filtered) list, as a click would.
+    void select_row(int row);
+
+  protected:
+    void changeEvent(QEvent* event) override;
+
+  private:
+    /// Sets every text of the screen in the current language; the patient, the search and the form stay.
+    void retranslate();
+    void reload_patients();
+    void show_current_patient();
+    void reload_runs();
+    void save_patient();
+    void record_assessment();
+    void report(Wording message, bool problem);
+
+    clinic::Clinic& clinic_;
+    PatientTableModel* model_;
+    QSortFilterProxyModel* filter_;
+    QLineEdit* search_;
+    QTableView* list_;
+    QPushButton* new_patient_;
+    QLabel* heading_;
+    WordedLabel heading_words_;
+    QLabel* status_;
+    WordedLabel status_words_;
+    QGroupBox* form_group_;
+    QGroupBox* rom_group_;
+    QGroupBox* runs_group_;
+    PatientForm* form_;
+    RomAssessmentEditor* assessments_;
+    RunTable* runs_;
+};
+
+}  // namespace talus::ui

@@ -1,0 +1,122 @@
+#include "patients/rom_assessment_editor.hpp"
+
+#include <cmath>
+
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QGridLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "common/run_wording.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+QString range_text(const kinematics::AngleRange& range) {
+    return QStringLiteral("%1° / %2°")
+        .arg(std::abs(range.max_deg), 0, 'f', 0)
+        .arg(std::abs(range.min_deg), 0, 'f', 0);
+}
+
+}  // namespace
+
+RomAssessmentEditor::RomAssessmentEditor(QWidget* parent) : QWidget(parent) {
+    auto* grid = new QGridLayout();
+    for (int direction = 0; direction < kDirections; ++direction) {
+        auto* box = new QDoubleSpinBox(this);
+        box->setRange(0.0, 90.0);
+        box->setDecimals(0);
+        box->setSuffix(QStringLiteral("°"));
+        boxes_[direction] = box;
+        box_labels_[direction] = new QLabel(this);
+        // Each movement's two directions side by side: up/down, out/in, away/towards.
+        const int row = direction / 2;
+        const int column = (direction % 2) * 2;
+        grid->addWidget(box_labels_[direction], row, column);
+        grid->addWidget(box, row, column + 1);
+    }
+    notes_ = new QLineEdit(this);
+    record_ = new QPushButton(this);
+    history_ = new QTableWidget(0, 4, this);
+    history_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    history_->verticalHeader()->hide();
+    history_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    history_->setMaximumHeight(130);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    intro_ = new QLabel(this);
+    layout->addWidget(intro_);
+    layout->addLayout(grid);
+    layout->addWidget(notes_);
+    layout->addWidget(record_);
+    layout->addWidget(history_);
+    connect(record_, &QPushButton::clicked, this, &RomAssessmentEditor::record_requested);
+    retranslate();
+}
+
+void RomAssessmentEditor::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void RomAssessmentEditor::retranslate() {
+    const std::array<QString, kDirections> labels{tr("Dorsiflexion"), tr("Plantarflexion"), tr("Eversion"),
+                                                  tr("Inversion"),    tr("Abduction"),      tr("Adduction")};
+    for (int direction = 0; direction < kDirections; ++direction) {
+        box_labels_[direction]->setText(labels[direction]);
+        boxes_[direction]->setAccessibleName(labels[direction]);
+    }
+    intro_->setText(tr("Pain-free range, in degrees from neutral:"));
+    notes_->setPlaceholderText(tr("How it was measured, pain reported, ..."));
+    record_->setText(tr("Record assessment"));
+    history_->setHorizontalHeaderLabels(
+        {tr("Assessed"), tr("Dorsi / plantar"), tr("Ever / inver"), tr("Abd / add")});
+}
+
+void RomAssessmentEditor::set_assessments(const std::vector<sessions::RomAssessment>& assessments) {
+    history_->setRowCount(static_cast<int>(assessments.size()));
+    // Newest on top: that is the one plans are validated against.
+    for (std::size_t i = 0; i < assessments.size(); ++i) {
+        const sessions::RomAssessment& assessment = assessments[assessments.size() - 1 - i];
+        const int row = static_cast<int>(i);
+        history_->setItem(row, 0, new QTableWidgetItem(iso_to_local_text(assessment.assessed_at)));
+        history_->setItem(row, 1, new QTableWidgetItem(range_text(assessment.pain_free.dorsiflexion)));
+        history_->setItem(row, 2, new QTableWidgetItem(range_text(assessment.pain_free.eversion)));
+        history_->setItem(row, 3, new QTableWidgetItem(range_text(assessment.pain_free.abduction)));
+        for (int column = 0; column < 4; ++column) {
+            history_->item(row, column)->setToolTip(QString::fromStdString(assessment.notes));
+        }
+    }
+    const kinematics::RangeOfMotion start =
+        assessments.empty() ? kinematics::paper_clinical_range() : assessments.back().pain_free;
+    boxes_[kDorsiflexion]->setValue(std::max(0.0, start.dorsiflexion.max_deg));
+    boxes_[kPlantarflexion]->setValue(std::max(0.0, -start.dorsiflexion.min_deg));
+    boxes_[kEversion]->setValue(std::max(0.0, start.eversion.max_deg));
+    boxes_[kInversion]->setValue(std::max(0.0, -start.eversion.min_deg));
+    boxes_[kAbduction]->setValue(std::max(0.0, start.abduction.max_deg));
+    boxes_[kAdduction]->setValue(std::max(0.0, -start.abduction.min_deg));
+    notes_->clear();
+}
+
+kinematics::RangeOfMotion RomAssessmentEditor::range() const {
+    kinematics::RangeOfMotion range;
+    range.dorsiflexion = {-boxes_[kPlantarflexion]->value(), boxes_[kDorsiflexion]->value()};
+    range.eversion = {-boxes_[kInversion]->value(), boxes_[kEversion]->value()};
+    range.abduction = {-boxes_[kAdduction]->value(), boxes_[kAbduction]->value()};
+    return range;
+}
+
+QString RomAssessmentEditor::notes() const {
+    return notes_->text().trimmed();
+}
+
+}  // namespace talus::ui

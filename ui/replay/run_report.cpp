@@ -1,0 +1,160 @@
+#include "replay/run_report.hpp"
+
+#include <vector>
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QTextDocument>
+#include <QUrl>
+
+#include "charts/leg_length_chart.hpp"
+#include "charts/range_progress_chart.hpp"
+#include "common/clinical_labels.hpp"
+#include "common/exercise_wording.hpp"
+#include "common/run_wording.hpp"
+#include "talus/kinematics/pose.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+const QSize kChartImageSize(1000, 420);
+
+// lupdate files free-function tr() calls under the enclosing namespace, so that is the context the .ts
+// files hold these messages in; looking them up anywhere else leaves them in English.
+QString tr(const char* text) {
+    return QCoreApplication::translate("talus::ui", text);
+}
+
+QImage length_chart_image(const sessions::RunReplay& replay) {
+    std::vector<double> commanded_time;
+    std::vector<kinematics::LegLengths> commanded;
+    std::vector<double> measured_time;
+    std::vector<kinematics::LegLengths> measured;
+    for (const sessions::ReplaySample& sample : replay.samples()) {
+        commanded_time.push_back(sample.commanded.t_s);
+        commanded.push_back(sample.commanded.lengths_m);
+        if (sample.measured_lengths_m) {
+            measured_time.push_back(sample.commanded.t_s);
+            measured.push_back(*sample.measured_lengths_m);
+        }
+    }
+    LegLengthChart chart;
+    chart.resize(kChartImageSize);
+    chart.set_stroke_limits(replay.profile().stroke_min_m, replay.profile().stroke_max_m);
+    chart.set_commanded(commanded_time, commanded);
+    chart.set_measured(measured_time, measured);
+    return chart.grab().toImage();
+}
+
+QImage progress_chart_image(const sessions::PatientProgress& progress, int axis) {
+    RangeProgressChart chart;
+    chart.resize(kChartImageSize);
+    chart.set_progress(progress);
+    chart.set_axis(axis);
+    return chart.grab().toImage();
+}
+
+QString cell(const QString& text) {
+    return QStringLiteral("<td>%1</td>").arg(text.toHtmlEscaped());
+}
+
+QString report_html(const sessions::RunReplay& replay,
+                    const std::optional<sessions::PatientProgress>& progress) {
+    const sessions::RunRecord& run = replay.run();
+    QString html = QStringLiteral("<h1>%1</h1>").arg(tr("Session report").toHtmlEscaped());
+    html += QStringLiteral("<table cellpadding='3'>");
+    auto row = [&html](const QString& label, const QString& value) {
+        html += QStringLiteral("<tr><td><b>%1</b></td>%2</tr>").arg(label.toHtmlEscaped(), cell(value));
+    };
+    if (progress) {
+        const sessions::Patient& patient = progress->patient;
+        row(tr("Patient"), QStringLiteral("%1 %2").arg(QString::fromStdString(patient.code),
+                                                       QString::fromStdString(patient.name)));
+        if (!patient.sport.empty()) {
+            row(tr("Sport"), QString::fromStdString(patient.sport));
+        }
+    } else {
+        row(tr("Patient"), QString::fromStdString(run.patient_code));
+    }
+    row(tr("Run"), QString::number(run.id));
+    row(tr("Plan"), QString::fromStdString(run.plan_name));
+    row(tr("Device"), QStringLiteral("%1 (%2)").arg(QString::fromStdString(run.device),
+                                                    QString::fromStdString(replay.profile().name)));
+    row(tr("Started"), iso_to_local_text(run.started_at));
+    row(tr("Ended"), run.ended_at ? iso_to_local_text(*run.ended_at) : tr("not recorded"));
+    row(tr("Outcome"), outcome_label(run.outcome));
+    row(tr("Duration"), clock_text(replay.duration_s()));
+    row(tr("Samples"), QString::number(replay.samples().size()));
+    html += QStringLiteral("</table>");
+
+    html += QStringLiteral("<h2>%1</h2><ol>").arg(tr("Exercises").toHtmlEscaped());
+    for (const sessions::Exercise& exercise : replay.plan().exercises) {
+        html += QStringLiteral("<li>%1</li>").arg(exercise_summary(exercise).toHtmlEscaped());
+    }
+    html += QStringLiteral("</ol>");
+
+    html += QStringLiteral("<h2>%1</h2>").arg(tr("Events").toHtmlEscaped());
+    if (replay.events().empty()) {
+        html += QStringLiteral("<p>%1</p>").arg(tr("None: the run went as planned.").toHtmlEscaped());
+    } else {
+        html += QStringLiteral("<table cellpadding='3' border='1' cellspacing='0'>");
+        for (const sessions::StoredEvent& stored : replay.events()) {
+            html += QStringLiteral("<tr>%1%2%3</tr>")
+                        .arg(cell(clock_text(stored.event.t_s)), cell(event_label(stored.event.kind)),
+                             cell(QString::fromStdString(stored.event.message)));
+        }
+        html += QStringLiteral("</table>");
+    }
+    html += QStringLiteral("<h2>%1</h2><img src='chart://lengths' width='640'>")
+                .arg(tr("Leg lengths, commanded (solid) and measured (dotted)").toHtmlEscaped());
+    if (progress) {
+        html += QStringLiteral("<h2>%1</h2>").arg(tr("Range of motion over time").toHtmlEscaped());
+        for (int axis = 0; axis < 3; ++axis) {
+            html += QStringLiteral("<p><img src='chart://progress%1' width='640'></p>").arg(axis);
+        }
+    }
+    return html;
+}
+
+}  // namespace
+
+QString write_run_report_pdf(const QString& path, const sessions::RunReplay& replay,
+                             const std::optional<sessions::PatientProgress>& progress) {
+    QTextDocument document;
+    document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("chart://lengths")),
+                         length_chart_image(replay));
+    if (progress) {
+        for (int axis = 0; axis < 3; ++axis) {
+            document.addResource(QTextDocument::ImageResource,
+                                 QUrl(QStringLiteral("chart://progress%1").arg(axis)),
+                                 progress_chart_image(*progress, axis));
+        }
+    }
+    document.setHtml(report_html(replay, progress));
+
+    // Written beside the target, then renamed over it: a failure never leaves half a report at `path`.
+    const QString temporary = path + QStringLiteral(".writing");
+    {
+        QPdfWriter writer(temporary);
+        writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setResolution(150);
+        writer.setTitle(QStringLiteral("Talus session report, run %1").arg(replay.run().id));
+        writer.setCreator(QStringLiteral("Talus"));
+        document.print(&writer);
+    }
+    QFile written(temporary);
+    if (!written.exists() || written.size() == 0) {
+        QFile::remove(temporary);
+        return tr("The report could not be written to %1.").arg(path);
+    }
+    QFile::remove(path);
+    if (!QFile::rename(temporary, path)) {
+        return tr("The report could not be moved to %1 (it is in %2).").arg(path, temporary);
+    }
+    return {};
+}
+
+}  // namespace talus::ui

@@ -1,0 +1,412 @@
+#include "run/run_screen.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QComboBox>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSerialPortInfo>
+#include <QSplitter>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "charts/leg_length_chart.hpp"
+#include "common/exercise_wording.hpp"
+#include "common/run_wording.hpp"
+#include "run/fault_banner.hpp"
+#include "talus/clinic/clinic.hpp"
+#include "talus/clinic/run_request.hpp"
+#include "talus/clinic/run_service.hpp"
+#include "talus/device/streamer_state.hpp"
+#include "view3d/platform_view.hpp"
+
+namespace talus::ui {
+
+namespace {
+
+constexpr int kLiveRefreshMs = 33;  // 30 updates a second: smooth enough, light on a shared machine
+
+QString state_text(device::StreamerState state) {
+    using device::StreamerState;
+    switch (state) {
+        case StreamerState::kIdle:
+            return RunScreen::tr("Ready");
+        case StreamerState::kConnecting:
+            return RunScreen::tr("Connecting to the device…");
+        case StreamerState::kHoming:
+            return RunScreen::tr("Homing…");
+        case StreamerState::kLeadIn:
+            return RunScreen::tr("Moving to the first pose…");
+        case StreamerState::kPlaying:
+            return RunScreen::tr("Running");
+        case StreamerState::kPausing:
+            return RunScreen::tr("Pausing…");
+        case StreamerState::kPaused:
+            return RunScreen::tr("Paused");
+        case StreamerState::kResuming:
+            return RunScreen::tr("Resuming…");
+        case StreamerState::kStopping:
+            return RunScreen::tr("Stopping: returning to neutral…");
+        case StreamerState::kFinished:
+            return RunScreen::tr("Finished");
+    }
+    return {};
+}
+
+Eigen::Vector3d degrees_of(const kinematics::Angles& radians) {
+    return radians * (180.0 / std::numbers::pi);
+}
+
+}  // namespace
+
+RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* parent)
+    : QWidget(parent), clinic_(clinic), runs_(runs) {
+    live_timer_ = new QTimer(this);
+    live_timer_->setInterval(kLiveRefreshMs);
+    banner_ = new FaultBanner(this);
+    view_ = new PlatformView(this);
+    view_->set_mechanism(clinic_.mechanism());
+    chart_ = new LegLengthChart(this);
+    chart_->set_stroke_limits(clinic_.profile().stroke_min_m, clinic_.profile().stroke_max_m);
+
+    auto* live = new QSplitter(Qt::Horizontal, this);
+    live->addWidget(view_);
+    live->addWidget(chart_);
+    live->setStretchFactor(0, 1);
+    live->setStretchFactor(1, 1);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(banner_);
+    layout->addWidget(build_controls());
+    layout->addWidget(live, 1);
+
+    connect(&runs_, &clinic::RunService::state_changed, this, &RunScreen::show_state);
+    connect(&runs_, &clinic::RunService::finished, this, &RunScreen::show_ending);
+    connect(&runs_, &clinic::RunService::homed, this, [this](const QString& firmware) {
+        state_words_.show([firmware] { return tr("Homed (%1). Ready to start.").arg(firmware); });
+        update_buttons();
+    });
+    connect(&runs_, &clinic::RunService::home_failed, this, [this](const QString& why) {
+        banner_->show_fault([why] { return tr("Homing failed: %1.").arg(why); },
+                            [] { return tr("Nothing was recorded; no run was started."); });
+        state_words_.show([] { return tr("Not homed"); });
+        update_buttons();
+    });
+    connect(live_timer_, &QTimer::timeout, this, &RunScreen::show_live);
+    connect(&clinic_, &clinic::Clinic::run_plan_changed, this, &RunScreen::show_plan);
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, &RunScreen::show_plan);
+    connect(&clinic_, &clinic::Clinic::run_block_changed, this, &RunScreen::show_run_block);
+    connect(&clinic_, &clinic::Clinic::profile_changed, this, [this] {
+        view_->set_mechanism(clinic_.mechanism());
+        chart_->set_stroke_limits(clinic_.profile().stroke_min_m, clinic_.profile().stroke_max_m);
+    });
+    refresh_ports();
+    show_plan();
+    show_run_block();
+    retranslate();
+}
+
+void RunScreen::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QWidget::changeEvent(event);
+}
+
+void RunScreen::retranslate() {
+    device_->setToolTip(tr("sim: the simulated platform; serial:PATH: a controller on a serial port"));
+    device_->setItemData(0, tr("The simulated platform"), Qt::ToolTipRole);
+    device_label_->setText(tr("Device"));
+    find_ports_->setText(tr("Find ports"));
+    home_->setText(tr("Home"));
+    start_->setText(tr("Start"));
+    pause_->setText(tr("Pause"));
+    resume_->setText(tr("Resume"));
+    stop_->setText(tr("Stop"));
+    emergency_stop_->setText(tr("EMERGENCY STOP\n(Space or Esc)"));
+    // Words only: the session, the live timer and the plot go on as they were.
+    show_plan();
+    state_words_.reword();
+    exercise_words_.reword();
+    repetition_words_.reword();
+    time_left_words_.reword();
+}
+
+QWidget* RunScreen::build_controls() {
+    auto* box = new QWidget(this);
+    device_ = new QComboBox(box);
+    device_->setEditable(true);  // a pseudo-terminal (talus-devsim) is typed as serial:/dev/pts/N
+    device_label_ = new QLabel(box);
+    find_ports_ = new QPushButton(box);
+    patient_ = new QLabel(box);
+    plan_ = new QLabel(box);
+    plan_->setWordWrap(true);
+    home_ = new QPushButton(box);
+    start_ = new QPushButton(box);
+    pause_ = new QPushButton(box);
+    resume_ = new QPushButton(box);
+    stop_ = new QPushButton(box);
+    for (QPushButton* button : {home_, start_, pause_, resume_, stop_}) {
+        button->setMinimumHeight(44);
+        // Space must reach the emergency stop, never "click" whichever button has the focus.
+        button->setFocusPolicy(Qt::NoFocus);
+    }
+    emergency_stop_ = new QPushButton(box);
+    emergency_stop_->setObjectName(QStringLiteral("emergencyStop"));
+    emergency_stop_->setFocusPolicy(Qt::NoFocus);
+    emergency_stop_->setMinimumSize(240, 96);
+    emergency_stop_->setStyleSheet(QStringLiteral(
+        "#emergencyStop { background: #c62828; color: white; font-size: 16pt; font-weight: bold;"
+        " border: 3px solid #7f0000; border-radius: 8px; }"
+        "#emergencyStop:pressed { background: #8e0000; }"));
+    state_ = new QLabel(box);
+    state_words_ = WordedLabel(state_);
+    state_words_.show([] { return tr("Ready"); });
+    state_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
+    exercise_ = new QLabel(box);
+    repetition_ = new QLabel(box);
+    time_left_ = new QLabel(box);
+    exercise_words_ = WordedLabel(exercise_);
+    repetition_words_ = WordedLabel(repetition_);
+    time_left_words_ = WordedLabel(time_left_);
+    time_left_->setStyleSheet(QStringLiteral("font-size: 14pt;"));
+    progress_ = new QProgressBar(box);
+    progress_->setRange(0, 1000);
+    progress_->setTextVisible(false);
+
+    auto* device_row = new QHBoxLayout();
+    device_row->addWidget(device_label_);
+    device_row->addWidget(device_, 1);
+    device_row->addWidget(find_ports_);
+    auto* buttons = new QHBoxLayout();
+    for (QPushButton* button : {home_, start_, pause_, resume_, stop_}) {
+        buttons->addWidget(button);
+    }
+    auto* left = new QVBoxLayout();
+    left->addLayout(device_row);
+    left->addWidget(patient_);
+    left->addWidget(plan_);
+    left->addLayout(buttons);
+    auto* status = new QVBoxLayout();
+    status->addWidget(state_);
+    status->addWidget(exercise_);
+    status->addWidget(repetition_);
+    status->addWidget(time_left_);
+    status->addWidget(progress_);
+    auto* layout = new QHBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addLayout(left, 3);
+    layout->addLayout(status, 2);
+    layout->addWidget(emergency_stop_);
+
+    connect(find_ports_, &QPushButton::clicked, this, &RunScreen::refresh_ports);
+    connect(home_, &QPushButton::clicked, this, [this] {
+        if (clinic_.run_blocked()) {
+            return;
+        }
+        banner_->hide();
+        const QString problem = runs_.home(device_setup());
+        if (!problem.isEmpty()) {
+            // The session words its refusal once; the screen's own sentence follows the language.
+            banner_->show_fault(fixed_wording(problem),
+                                [] { return tr("Nothing was recorded; no run was started."); });
+        } else {
+            state_words_.show([] { return tr("Homing…"); });
+        }
+        update_buttons();
+    });
+    connect(start_, &QPushButton::clicked, this, &RunScreen::start_run);
+    connect(pause_, &QPushButton::clicked, &runs_, &clinic::RunService::pause);
+    connect(resume_, &QPushButton::clicked, &runs_, &clinic::RunService::resume);
+    connect(stop_, &QPushButton::clicked, &runs_, &clinic::RunService::stop);
+    connect(emergency_stop_, &QPushButton::pressed, &runs_, &clinic::RunService::emergency_stop);
+    return box;
+}
+
+QString RunScreen::device_choice() const {
+    const QString text = device_->currentText().trimmed();
+    return text.isEmpty() ? QStringLiteral("sim") : text;
+}
+
+clinic::DeviceSetup RunScreen::device_setup() const {
+    return {device_choice(), clinic_.profile(), time_scale_};
+}
+
+void RunScreen::refresh_ports() {
+    const QString chosen = device_->currentText();
+    device_->clear();
+    device_->addItem(QStringLiteral("sim"));
+    device_->setItemData(0, tr("The simulated platform"), Qt::ToolTipRole);
+    for (const QSerialPortInfo& port : QSerialPortInfo::availablePorts()) {
+        device_->addItem(QStringLiteral("serial:") + port.systemLocation());
+        device_->setItemData(device_->count() - 1, port.description(), Qt::ToolTipRole);
+    }
+    const int index = device_->findText(chosen);
+    device_->setCurrentIndex(index >= 0 ? index : 0);
+}
+
+void RunScreen::show_plan() {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    patient_->setText(
+        patient ? tr("Patient: %1 %2")
+                      .arg(QString::fromStdString(patient->code), QString::fromStdString(patient->name))
+                : tr("Patient: none chosen (choose one on the Patients screen)"));
+    const std::optional<sessions::SessionPlan>& plan = clinic_.run_plan();
+    plan_->setText(plan ? tr("Plan: %1, %2 exercises, %3")
+                              .arg(QString::fromStdString(plan->name))
+                              .arg(plan->exercises.size())
+                              .arg(clock_text(sessions::plan_duration_s(*plan)))
+                        : tr("Plan: none (compose one and press \"Use this plan for the run\")"));
+    update_buttons();
+}
+
+void RunScreen::show_run_block() {
+    if (clinic_.run_blocked()) {
+        banner_->show_fault([this] { return clinic_.run_block(); },
+                            [] { return tr("Home and Start are off; plans can still be composed."); });
+        state_words_.show([] { return tr("Blocked"); });  // not "Ready": nothing can move
+    } else if (showing_run_block_) {
+        banner_->hide();
+        state_words_.show([] { return tr("Ready"); });
+    }
+    showing_run_block_ = clinic_.run_blocked();
+    update_buttons();
+}
+
+void RunScreen::start_run() {
+    if (clinic_.run_blocked()) {
+        return;  // the button is off; a stray signal must not move the device either
+    }
+    banner_->hide();
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    const std::optional<sessions::SessionPlan>& plan = clinic_.run_plan();
+    if (!patient || !plan) {
+        banner_->show_notice([] { return tr("Choose a patient and a plan first."); });
+        return;
+    }
+    if (clinic_.store() == nullptr) {
+        banner_->show_fault(
+            [] { return tr("No database is open: the run could not be logged, so it does not start."); },
+            [] { return tr("Nothing moved and nothing was recorded."); });
+        update_buttons();
+        return;
+    }
+    const clinic::RunRequest request{*patient, *plan, clinic_.run_plan_id(), device_setup()};
+    if (const std::optional<clinic::RunRefusal> refused = runs_.start(*clinic_.store(), request)) {
+        // The service words its refusal once; the screen's own sentence follows the language.
+        banner_->show_fault(fixed_wording(refused->message),
+                            [] { return tr("Nothing moved and nothing was recorded."); });
+        update_buttons();
+        return;
+    }
+    chart_->clear_traces();
+    live_timer_->start();
+    clinic_.notify_runs_changed();
+    update_buttons();
+}
+
+void RunScreen::show_state(device::StreamerState state, const QString& why) {
+    state_words_.show([state, why] {
+        return why.isEmpty() ? state_text(state) : tr("%1 (%2)").arg(state_text(state), why);
+    });
+    update_buttons();
+}
+
+void RunScreen::show_ending(const clinic::RunEnding& ending) {
+    live_timer_->stop();
+    show_live();
+    const sessions::RunOutcome outcome = ending.outcome;
+    state_words_.show([outcome] { return outcome_state_text(outcome); });
+    // Worded from the ending's facts, so that a change of language says the same ending again.
+    if (outcome == sessions::RunOutcome::kDeviceFault || outcome == sessions::RunOutcome::kEmergencyStop) {
+        banner_->show_fault([ending] { return ending_what_happened(ending); },
+                            [ending] { return ending_what_was_kept(ending); });
+    } else {
+        banner_->show_notice([ending] {
+            return ending_what_happened(ending) + QLatin1Char(' ') + ending_what_was_kept(ending);
+        });
+    }
+    if (outcome == sessions::RunOutcome::kCompleted) {
+        progress_->setValue(progress_->maximum());
+        time_left_words_.show([] { return tr("Time left: 0:00"); });
+    }
+    clinic_.notify_runs_changed();
+    update_buttons();
+}
+
+QString RunScreen::outcome_state_text(sessions::RunOutcome outcome) {
+    switch (outcome) {
+        case sessions::RunOutcome::kCompleted:
+            return tr("Completed");
+        case sessions::RunOutcome::kStopped:
+            return tr("Stopped");
+        case sessions::RunOutcome::kEmergencyStop:
+            return tr("EMERGENCY STOP");
+        case sessions::RunOutcome::kDeviceFault:
+            return tr("DEVICE FAULT");
+    }
+    return {};
+}
+
+void RunScreen::show_live() {
+    const std::optional<device::StreamProgress> progress = runs_.progress();
+    if (!progress || !progress->commanded) {
+        return;  // nothing sent yet (connecting, homing)
+    }
+    // The streamer's own record of what it sent and what it measured: during the lead-in and the glide
+    // back to neutral the commanded pose is not on the plan.
+    const sessions::TrajectorySample& commanded = *progress->commanded;
+    view_->set_commanded(degrees_of(commanded.angles_rad));
+    std::optional<Eigen::Vector3d> measured_deg;
+    if (progress->measured_angles_rad) {
+        measured_deg = degrees_of(*progress->measured_angles_rad);
+    }
+    view_->set_measured(measured_deg);
+    chart_->append_live(progress->run_time_s, commanded.lengths_m, progress->measured_m);
+
+    const sessions::SessionPlan& plan = runs_.latest_run()->plan;
+    const int exercise = commanded.exercise_index;
+    exercise_words_.show([this, exercise] { return exercise_text(exercise); });
+    const int repetitions = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
+                                ? plan.exercises[static_cast<std::size_t>(exercise)].repetitions
+                                : 0;
+    const int repetition = commanded.repetition;
+    repetition_words_.show([repetition, repetitions] {
+        return repetition >= 0 ? tr("Repetition %1 of %2").arg(repetition + 1).arg(repetitions)
+                               : tr("Between repetitions");
+    });
+    const QString left = clock_text(progress->plan_duration_s - progress->plan_time_s);
+    time_left_words_.show([left] { return tr("Time left: %1").arg(left); });
+    progress_->setValue(static_cast<int>(std::lround(progress->fraction() * progress_->maximum())));
+}
+
+QString RunScreen::exercise_text(int exercise) const {
+    if (!runs_.latest_run()) {
+        return {};
+    }
+    const sessions::SessionPlan& plan = runs_.latest_run()->plan;
+    const QString name = exercise >= 0 && exercise < static_cast<int>(plan.exercises.size())
+                             ? exercise_summary(plan.exercises[static_cast<std::size_t>(exercise)])
+                             : QString();
+    return tr("Exercise %1 of %2: %3").arg(exercise + 1).arg(plan.exercises.size()).arg(name);
+}
+
+void RunScreen::update_buttons() {
+    using device::StreamerState;
+    const bool running = runs_.running();
+    const StreamerState state = runs_.state();
+    const bool ready = clinic_.patient().has_value() && clinic_.run_plan().has_value();
+    const bool may_move = !runs_.device_active() && !clinic_.run_blocked();
+    device_->setEnabled(!runs_.device_active());
+    home_->setEnabled(may_move);
+    start_->setEnabled(may_move && ready);
+    pause_->setEnabled(running && (state == StreamerState::kPlaying || state == StreamerState::kResuming));
+    resume_->setEnabled(running && (state == StreamerState::kPaused || state == StreamerState::kPausing));
+    stop_->setEnabled(running && state != StreamerState::kStopping);
+}
+
+}  // namespace talus::ui

@@ -1,0 +1,110 @@
+#pragma once
+// Running a plan: choose the device (the simulated platform by default, or a serial port), home, start,
+// pause, resume, stop, and a large emergency stop (Space and Esc trigger it too, from anywhere in the
+// console: see EmergencyStopKeys, which the main window owns). Live: the commanded and measured pose in
+// 3D, the exercise and repetition, the time left and a plot of the leg lengths. A fault is a banner that
+// says what happened and what was kept. The run itself, and its log, are the clinic's RunService's: this
+// screen asks it to move and shows what it reports.
+#include <optional>
+
+#include <QWidget>
+
+#include "common/wording.hpp"
+#include "talus/clinic/device_setup.hpp"
+#include "talus/clinic/run_ending.hpp"
+#include "talus/device/streamer_state.hpp"
+#include "talus/sessions/run_record.hpp"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTimer;
+
+namespace talus::clinic {
+class Clinic;
+class RunService;
+}  // namespace talus::clinic
+
+namespace talus::ui {
+
+class FaultBanner;
+class LegLengthChart;
+class PlatformView;
+
+class RunScreen : public QWidget {
+    Q_OBJECT
+  public:
+    RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* parent = nullptr);
+
+    FaultBanner* banner() const { return banner_; }
+    QComboBox* device_box() const { return device_; }
+    QPushButton* home_button() const { return home_; }
+    QPushButton* start_button() const { return start_; }
+    QPushButton* pause_button() const { return pause_; }
+    QPushButton* resume_button() const { return resume_; }
+    QPushButton* stop_button() const { return stop_; }
+    QPushButton* emergency_stop_button() const { return emergency_stop_; }
+    QLabel* state_label() const { return state_; }
+    QLabel* exercise_label() const { return exercise_; }
+    QLabel* time_left_label() const { return time_left_; }
+    PlatformView* view() const { return view_; }
+    LegLengthChart* live_chart() const { return chart_; }
+    /// Session seconds per wall second for the simulated device (tests play sessions faster).
+    void set_time_scale(double time_scale) { time_scale_ = time_scale; }
+    /// The device text as chosen: "sim" or "serial:PATH".
+    QString device_choice() const;
+    /// The chosen device with the clinic's profile and this screen's time scale.
+    clinic::DeviceSetup device_setup() const;
+
+  protected:
+    void changeEvent(QEvent* event) override;
+
+  private:
+    /// Sets every text of the screen in the current language; a run in progress is not touched.
+    void retranslate();
+    QWidget* build_controls();
+    void start_run();
+    void show_plan();
+    /// The clinic's run block in the banner, Home and Start off while it stands.
+    void show_run_block();
+    void show_state(device::StreamerState state, const QString& why);
+    void show_ending(const clinic::RunEnding& ending);
+    void show_live();
+    void refresh_ports();
+    void update_buttons();
+    static QString outcome_state_text(sessions::RunOutcome outcome);
+    /// "Exercise 2 of 5: ..." for the plan being run.
+    QString exercise_text(int exercise) const;
+
+    clinic::Clinic& clinic_;
+    clinic::RunService& runs_;
+    double time_scale_ = 1.0;
+    QTimer* live_timer_;
+    FaultBanner* banner_;
+    QComboBox* device_;
+    QLabel* device_label_;
+    QPushButton* find_ports_;
+    QLabel* patient_;
+    QLabel* plan_;
+    QPushButton* home_;
+    QPushButton* start_;
+    QPushButton* pause_;
+    QPushButton* resume_;
+    QPushButton* stop_;
+    QPushButton* emergency_stop_;
+    QLabel* state_;
+    QLabel* exercise_;
+    QLabel* repetition_;
+    QLabel* time_left_;
+    WordedLabel state_words_;
+    WordedLabel exercise_words_;
+    WordedLabel repetition_words_;
+    WordedLabel time_left_words_;
+    QProgressBar* progress_;
+    PlatformView* view_;
+    LegLengthChart* chart_;
+    bool showing_run_block_ = false;
+};
+
+}  // namespace talus::ui

@@ -1,0 +1,197 @@
+#include "shell/main_window.hpp"
+
+#include <QEvent>
+#include <QLabel>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include "composer/composer_screen.hpp"
+#include "patients/patients_screen.hpp"
+#include "replay/replay_screen.hpp"
+#include "run/run_screen.hpp"
+#include "settings/settings_screen.hpp"
+#include "talus/sessions/trajectory.hpp"
+#include "view3d/view_screen.hpp"
+#include "workspace/workspace_screen.hpp"
+
+namespace talus::ui {
+
+MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
+                       Wording startup_problem, Wording run_block, QWidget* parent)
+    : QMainWindow(parent),
+      settings_(settings),
+      translations_(settings.language),
+      clinic_(run_service_),
+      emergency_stop_keys_(run_service_),
+      screens_(new QTabWidget(this)),
+      banner_(new QLabel(this)),
+      profile_status_(new QLabel(this)),
+      patients_screen_(nullptr),
+      composer_screen_(nullptr),
+      run_screen_(nullptr),
+      replay_screen_(nullptr),
+      view_screen_(new ViewScreen(this)),
+      workspace_screen_(new WorkspaceScreen(this)),
+      settings_screen_(new SettingsScreen(settings, this)) {
+    setWindowIcon(QIcon(QStringLiteral(":/icons/talus.svg")));
+
+    auto* central = new QWidget(this);
+    auto* layout = new QVBoxLayout(central);
+    layout->setContentsMargins(6, 6, 6, 6);
+    banner_->setObjectName(QStringLiteral("banner"));
+    banner_->setWordWrap(true);
+    banner_->setTextFormat(Qt::PlainText);
+    banner_->hide();
+    layout->addWidget(banner_);
+    screens_->setObjectName(QStringLiteral("screens"));
+    screens_->setDocumentMode(true);
+    layout->addWidget(screens_, 1);
+    setCentralWidget(central);
+
+    // The clinical screens read the database and the profile as they are built: both come first.
+    clinic_.set_profile(profile);  // nothing moves yet: it cannot be refused
+    clinic_.set_run_block(std::move(run_block));
+    const QString database_problem = clinic_.open_database(settings.database_path);
+    patients_screen_ = new PatientsScreen(clinic_, this);
+    composer_screen_ = new ComposerScreen(clinic_, plan_document_, this);
+    run_screen_ = new RunScreen(clinic_, run_service_, this);
+    replay_screen_ = new ReplayScreen(clinic_, this);
+
+    patients_screen_->setObjectName(QStringLiteral("patients_screen"));
+    composer_screen_->setObjectName(QStringLiteral("composer_screen"));
+    run_screen_->setObjectName(QStringLiteral("run_screen"));
+    replay_screen_->setObjectName(QStringLiteral("replay_screen"));
+    view_screen_->setObjectName(QStringLiteral("view_screen"));
+    workspace_screen_->setObjectName(QStringLiteral("workspace_screen"));
+    settings_screen_->setObjectName(QStringLiteral("settings_screen"));
+    // Titled in retranslate(), in the order added here.
+    for (QWidget* screen : {static_cast<QWidget*>(patients_screen_), static_cast<QWidget*>(composer_screen_),
+                            static_cast<QWidget*>(view_screen_), static_cast<QWidget*>(run_screen_),
+                            static_cast<QWidget*>(replay_screen_), static_cast<QWidget*>(workspace_screen_),
+                            static_cast<QWidget*>(settings_screen_)}) {
+        screens_->addTab(screen, QString());
+    }
+
+    statusBar()->addPermanentWidget(profile_status_);
+    connect(settings_screen_, &SettingsScreen::applied, this, &MainWindow::apply_settings);
+    connect(&clinic_, &clinic::Clinic::replay_requested, this,
+            [this] { screens_->setCurrentWidget(replay_screen_); });
+    connect(&clinic_, &clinic::Clinic::run_plan_changed, this, &MainWindow::show_run_plan_in_3d);
+    connect(&clinic_, &clinic::Clinic::profile_changed, this, &MainWindow::show_profile);
+
+    show_profile();
+    retranslate();
+    if (startup_problem || !database_problem.isEmpty()) {
+        show_banner(
+            [startup_problem = std::move(startup_problem), database_problem] {
+                return ((startup_problem ? startup_problem() : QString()) + QLatin1Char(' ') +
+                        database_problem)
+                    .trimmed();
+            },
+            true);
+        screens_->setCurrentWidget(settings_screen_);
+    }
+    resize(1280, 800);
+}
+
+MainWindow::~MainWindow() {
+    delete centralWidget();
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QMainWindow::changeEvent(event);
+}
+
+void MainWindow::retranslate() {
+    setWindowTitle(tr("Talus – ankle rehabilitation console"));
+    screens_->setTabText(screens_->indexOf(patients_screen_), tr("Patients"));
+    screens_->setTabText(screens_->indexOf(composer_screen_), tr("Composer"));
+    screens_->setTabText(screens_->indexOf(view_screen_), tr("3D view"));
+    screens_->setTabText(screens_->indexOf(run_screen_), tr("Run"));
+    screens_->setTabText(screens_->indexOf(replay_screen_), tr("Replay and progress"));
+    screens_->setTabText(screens_->indexOf(workspace_screen_), tr("Workspace"));
+    screens_->setTabText(screens_->indexOf(settings_screen_), tr("Settings"));
+    show_profile_in_status_bar();
+    if (banner_wording_) {
+        banner_->setText(banner_wording_());
+    }
+}
+
+void MainWindow::show_banner(const QString& text, bool problem) {
+    // What the start could not use arrives already worded (it was said before the window existed).
+    show_banner(text.isEmpty() ? Wording() : fixed_wording(text), problem);
+}
+
+void MainWindow::show_banner(Wording wording, bool problem) {
+    banner_wording_ = std::move(wording);
+    const QString text = banner_wording_ ? banner_wording_() : QString();
+    banner_->setVisible(!text.isEmpty());
+    banner_->setText(text);
+    banner_->setStyleSheet(problem
+                               ? QStringLiteral("QLabel { background: #fbe4e2; color: #8c1d18; padding: 8px; "
+                                                "border: 1px solid #e0a39e; font-weight: bold; }")
+                               : QStringLiteral("QLabel { background: #e6f0fa; color: #1d3f6b; padding: 8px; "
+                                                "border: 1px solid #a7c3e3; }"));
+}
+
+void MainWindow::show_profile() {
+    view_screen_->set_mechanism(clinic_.mechanism());
+    workspace_screen_->set_profile(clinic_.profile());
+    show_run_plan_in_3d();
+    show_profile_in_status_bar();
+}
+
+void MainWindow::show_run_plan_in_3d() {
+    const auto& plan = clinic_.run_plan();
+    if (!plan) {
+        return;
+    }
+    try {
+        view_screen_->set_trajectory(timed_poses(sessions::expand_plan(*plan, clinic_.mechanism())),
+                                     QString::fromStdString(plan->name));
+    } catch (const std::exception& error) {
+        view_screen_->show_title_problem(
+            [name = QString::fromStdString(plan->name), why = QString::fromStdString(error.what())] {
+                return tr("The plan “%1” cannot be played back: %2").arg(name, why);
+            });
+    }
+}
+
+void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile) {
+    // The clinic refuses both while the device can move (a run logs into its database and moves with its
+    // profile); the language may change at any time.
+    if (settings.database_path != clinic_.database_path()) {
+        if (const QString problem = clinic_.open_database(settings.database_path); !problem.isEmpty()) {
+            // The database that was open stays open, and the settings stay as they were.
+            settings_screen_->show_message(tr("Not applied: %1").arg(problem), true);
+            return;
+        }
+    }
+    // The same profile again (Apply pressed for the language alone) changes nothing: the composer's plan is
+    // not checked again, the 3D view not rewound, the workspace not analysed again.
+    if (const QString problem = clinic_.set_profile(profile); !problem.isEmpty()) {
+        settings_screen_->show_message(tr("Not applied: %1").arg(problem), true);
+        return;
+    }
+    settings_ = settings;
+    // Replacing the translators makes Qt send LanguageChange to every widget, which words itself again;
+    // nothing is rebuilt, so the plan, the selection and a running session stay as they are.
+    translations_.use(settings.language);
+    QSettings store;
+    save_console_settings(store, settings);
+    clinic_.set_run_block({});  // the profile is now one the clinician chose
+    show_banner(QString(), false);
+}
+
+void MainWindow::show_profile_in_status_bar() {
+    profile_status_->setText(
+        tr("Device profile: %1 · Database: %2")
+            .arg(QString::fromStdString(clinic_.profile().name), settings_.database_path));
+}
+
+}  // namespace talus::ui

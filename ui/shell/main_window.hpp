@@ -1,0 +1,96 @@
+#pragma once
+// The console's main window: one tab per screen, and what they all share, owned here for as long as the
+// window lives: the clinic (database, device profile, patient), the run service (the device and its run),
+// the plan being composed and the emergency-stop keys. Screens take references to them. Settings choose the
+// database, the profile and the language.
+#include <QMainWindow>
+
+#include "common/translations.hpp"
+#include "common/wording.hpp"
+#include "settings/console_settings.hpp"
+#include "shell/emergency_stop_keys.hpp"
+#include "talus/clinic/clinic.hpp"
+#include "talus/clinic/plan_document.hpp"
+#include "talus/clinic/run_service.hpp"
+#include "talus/kinematics/device_profile.hpp"
+
+class QLabel;
+class QTabWidget;
+
+namespace talus::ui {
+
+class ComposerScreen;
+class PatientsScreen;
+class ReplayScreen;
+class RunScreen;
+class SettingsScreen;
+class ViewScreen;
+class WorkspaceScreen;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    /// `startup_problem` is shown in a banner when the saved settings could not be used as they are;
+    /// a `run_block` keeps Home and Start off until a profile is applied in Settings (clinic::Clinic). Both
+    /// are worded once the window has installed the settings' language, and again when it changes.
+    MainWindow(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile,
+               Wording startup_problem = {}, Wording run_block = {}, QWidget* parent = nullptr);
+    /// The screens go first: they hold references to the clinic and the run service.
+    ~MainWindow() override;
+
+    QTabWidget* screens() const { return screens_; }
+    clinic::Clinic& clinic() { return clinic_; }
+    clinic::RunService& run_service() { return run_service_; }
+    clinic::PlanDocument& plan_document() { return plan_document_; }
+    PatientsScreen* patients_screen() const { return patients_screen_; }
+    ComposerScreen* composer_screen() const { return composer_screen_; }
+    RunScreen* run_screen() const { return run_screen_; }
+    ReplayScreen* replay_screen() const { return replay_screen_; }
+    ViewScreen* view_screen() const { return view_screen_; }
+    WorkspaceScreen* workspace_screen() const { return workspace_screen_; }
+    SettingsScreen* settings_screen() const { return settings_screen_; }
+    /// The clinic's: the one profile every screen uses.
+    const kinematics::DeviceProfile& profile() const { return clinic_.profile(); }
+    const ConsoleSettings& settings() const { return settings_; }
+    QLabel* banner() const { return banner_; }
+    /// The language the console speaks now ("en", "es"); Settings change it in the open window.
+    QString language() const { return translations_.language(); }
+
+    /// Shows a problem (red) or a notice across the top of every screen; an empty text hides it.
+    void show_banner(const QString& text, bool problem);
+
+  protected:
+    void changeEvent(QEvent* event) override;
+
+  private:
+    /// Sets every text of the window itself (title, tab titles, status bar, banner) in the current language.
+    void retranslate();
+    void show_banner(Wording wording, bool problem);
+    /// Shows the clinic's profile on the screens that are not the clinic's own.
+    void show_profile();
+    void show_run_plan_in_3d();
+    void apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile);
+    void show_profile_in_status_bar();
+
+    ConsoleSettings settings_;
+    // Before every widget, so that each is worded in the saved language from its constructor on.
+    InstalledTranslations translations_;
+    // Before the clinic, which asks it whether the database and the profile may change.
+    clinic::RunService run_service_;
+    clinic::Clinic clinic_;
+    clinic::PlanDocument plan_document_;
+    EmergencyStopKeys emergency_stop_keys_;
+    QTabWidget* screens_;
+    QLabel* banner_;
+    Wording banner_wording_;
+    QLabel* profile_status_;
+    PatientsScreen* patients_screen_;
+    ComposerScreen* composer_screen_;
+    RunScreen* run_screen_;
+    ReplayScreen* replay_screen_;
+    ViewScreen* view_screen_;
+    WorkspaceScreen* workspace_screen_;
+    SettingsScreen* settings_screen_;
+};
+
+}  // namespace talus::ui

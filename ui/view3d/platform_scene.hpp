@@ -1,0 +1,46 @@
+#pragma once
+// The whole 3D scene of the platform, assembled in one place: base, central strut and pivot, the three
+// actuators as housing and rod, their joints, the platform with a foot on it, an optional ghost of a second
+// pose, the reachable envelope and the verdict text. Knows VTK; knows nothing of Qt.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "talus/kinematics/mechanism.hpp"
+#include "view3d/camera_preset.hpp"
+#include "view3d/platform_frame.hpp"
+
+class vtkRenderer;
+
+namespace talus::ui {
+
+class PlatformScene {
+  public:
+    explicit PlatformScene(vtkRenderer* renderer);
+    ~PlatformScene();
+    PlatformScene(const PlatformScene&) = delete;
+    PlatformScene& operator=(const PlatformScene&) = delete;
+
+    /// Sizes every part after the device's geometry; call before the first frame and on a profile change.
+    void set_mechanism(const kinematics::Mechanism& mechanism);
+    /// The solid platform and legs. `verdict` is drawn in the corner (red when the pose is invalid).
+    void show_pose(const PlatformFrame& frame, const std::string& verdict);
+    /// A translucent second platform (the commanded pose while the solid one shows the measured one).
+    void show_ghost(const std::optional<PlatformFrame>& frame);
+    /// Points the toe of the foot reaches over the profile's reachable orientations, metres.
+    void set_envelope(const std::vector<Eigen::Vector3d>& toe_points_m);
+    void set_envelope_visible(bool visible);
+    void apply_camera(CameraPreset preset);
+
+    /// Where the toe of the foot is, on the platform's frame (forward is +x), for the envelope.
+    Eigen::Vector3d toe_on_platform_m() const;
+
+  private:
+    struct Parts;
+    std::unique_ptr<Parts> parts_;
+};
+
+}  // namespace talus::ui

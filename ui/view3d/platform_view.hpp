@@ -1,0 +1,93 @@
+#pragma once
+// The 3D view any screen embeds: the platform in a pose (commanded, and measured when a device reports
+// one), camera presets, the reachable-envelope overlay and a status line that says whether the pose is
+// reachable and why not. Without an X display it shows a placeholder that says so, and the status line
+// still checks every pose.
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+#include <QFutureWatcher>
+#include <QImage>
+#include <QWidget>
+
+#include "talus/kinematics/mechanism.hpp"
+#include "view3d/camera_preset.hpp"
+#include "view3d/platform_frame.hpp"
+
+class QLabel;
+class QPushButton;
+
+namespace talus::ui {
+
+class OffscreenVtkWidget;
+class PlatformScene;
+
+class PlatformView : public QWidget {
+    Q_OBJECT
+  public:
+    explicit PlatformView(QWidget* parent = nullptr);
+    ~PlatformView() override;
+
+    void set_mechanism(const kinematics::Mechanism& mechanism);
+    /// The pose the console asks for, degrees (psi, theta, phi).
+    void set_commanded(const Eigen::Vector3d& angles_deg);
+    /// The pose the device reports; while there is one, the solid platform shows it and the commanded
+    /// pose is a ghost.
+    void set_measured(const std::optional<Eigen::Vector3d>& angles_deg);
+    void set_camera(CameraPreset preset);
+    void set_envelope_visible(bool visible);
+
+    /// False when there is no X display and the placeholder is shown instead of the scene.
+    bool renders_3d() const { return vtk_widget_ != nullptr; }
+    /// Renders the scene now; a null image without a display.
+    QImage render_frame();
+    const PlatformFrame& commanded_frame() const { return commanded_; }
+    /// The status line's text: "Reachable · leg 1 54 % ..." or why the pose cannot be reached.
+    QString verdict() const;
+    bool envelope_ready() const { return envelope_ready_; }
+
+  signals:
+    /// After every pose change: whether the commanded pose is reachable, and the status line's text.
+    void pose_checked(bool reachable, const QString& verdict);
+    void envelope_computed();
+
+  protected:
+    void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+
+  private:
+    /// Sets every text of the view (controls, placeholder, verdict, the 3D picture's words) again.
+    void retranslate();
+    QWidget* build_controls();
+    /// Shows the poses and their verdict, then reports the check (pose_checked).
+    void refresh();
+    /// Shows the poses and their verdict in the current language, and reports nothing.
+    void show_poses();
+    void start_envelope_sweep();
+    QString legs_summary(const PlatformFrame& frame) const;
+    /// The verdict, one reason a line (the status line joins them).
+    QStringList verdict_lines() const;
+    /// The verdict as the 3D picture says it: short when the pose is reachable (the status line below has
+    /// every leg), each reason on its own lines when not, wrapped to the picture's width.
+    QString picture_verdict() const;
+
+    kinematics::Mechanism mechanism_;
+    bool has_mechanism_ = false;
+    PlatformFrame commanded_;
+    std::optional<PlatformFrame> measured_;
+    OffscreenVtkWidget* vtk_widget_ = nullptr;
+    std::unique_ptr<PlatformScene> scene_;
+    QLabel* status_ = nullptr;
+    QLabel* placeholder_ = nullptr;  // instead of the scene when there is no display
+    QLabel* camera_label_ = nullptr;
+    std::array<QPushButton*, 4> camera_buttons_{};  // front, side, top, free orbit
+    QPushButton* envelope_button_ = nullptr;
+    QFutureWatcher<std::vector<Eigen::Vector3d>> envelope_watcher_;
+    bool envelope_ready_ = false;
+    bool envelope_wanted_ = false;
+    int mechanism_generation_ = 0;
+    int envelope_generation_ = -1;
+};
+
+}  // namespace talus::ui
