@@ -900,10 +900,6 @@
         <translation>The plan “%1” cannot be played back: %2</translation>
     </message>
     <message>
-        <source>Not applied: %1</source>
-        <translation>Not applied: %1</translation>
-    </message>
-    <message>
         <source>Device profile: %1 · Database: %2</source>
         <translation>Device profile: %1 · Database: %2</translation>
     </message>

@@ -900,10 +900,6 @@
         <translation>No se puede reproducir el plan «%1»: %2</translation>
     </message>
     <message>
-        <source>Not applied: %1</source>
-        <translation>No aplicado: %1</translation>
-    </message>
-    <message>
         <source>Device profile: %1 · Database: %2</source>
         <translation>Perfil de dispositivo: %1 · Base de datos: %2</translation>
     </message>

@@ -166,6 +166,11 @@ void SettingsScreen::show_message(Wording message, bool problem) {
     message_words_.show(std::move(message));
 }
 
+void SettingsScreen::refuse(const QString& why, const ConsoleSettings& in_use) {
+    current_ = in_use;
+    show_message([why] { return tr("Not applied: %1").arg(why); }, true);
+}
+
 bool SettingsScreen::apply() {
     const ConsoleSettings settings = edited();
     if (const QString problem = check_database_path(settings.database_path); !problem.isEmpty()) {

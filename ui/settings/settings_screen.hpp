@@ -28,6 +28,9 @@ class SettingsScreen : public QWidget {
     void show_message(const QString& message, bool problem);
     /// The same, worded again when the language changes.
     void show_message(Wording message, bool problem);
+    /// What `applied` asked for could not be used after all (a run holds the database): says why, and
+    /// goes on comparing the next choice with `in_use`.
+    void refuse(const QString& why, const ConsoleSettings& in_use);
 
     QLineEdit* database_edit() const { return database_; }
     QComboBox* profile_box() const { return profile_; }

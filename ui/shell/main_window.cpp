@@ -168,14 +168,14 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     if (settings.database_path != clinic_.database_path()) {
         if (const QString problem = clinic_.open_database(settings.database_path); !problem.isEmpty()) {
             // The database that was open stays open, and the settings stay as they were.
-            settings_screen_->show_message(tr("Not applied: %1").arg(problem), true);
+            settings_screen_->refuse(problem, settings_);
             return;
         }
     }
     // The same profile again (Apply pressed for the language alone) changes nothing: the composer's plan is
     // not checked again, the 3D view not rewound, the workspace not analysed again.
     if (const QString problem = clinic_.set_profile(profile); !problem.isEmpty()) {
-        settings_screen_->show_message(tr("Not applied: %1").arg(problem), true);
+        settings_screen_->refuse(problem, settings_);
         return;
     }
     settings_ = settings;

@@ -199,20 +199,27 @@ class MainWindowTest : public QObject {
         QCOMPARE(window.clinic().database_path(), database);
         QCOMPARE(window.settings().database_path, database);
 
+        // A language chosen with the refused profile is not applied either.
         settings->database_edit()->setText(database);
         settings->profile_box()->setCurrentIndex(
             settings->profile_box()->findData(talus::ui::kBuiltinPaperProfile));
+        settings->language_box()->setCurrentIndex(settings->language_box()->findData(QStringLiteral("es")));
         settings->apply();
         QVERIFY2(settings->message()->text().contains(QStringLiteral("run is in progress")),
                  qPrintable(settings->message()->text()));
         QCOMPARE(window.profile().name, talus::ui::test::default_profile().name);
+        QCOMPARE(window.language(), QStringLiteral("en"));
         QVERIFY(window.run_service().running());
 
         QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
         window.run_service().emergency_stop();
         QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        settings->language_box()->setCurrentIndex(settings->language_box()->findData(QStringLiteral("en")));
         QVERIFY(settings->apply());
         QCOMPARE(window.profile().name, talus::ui::load_profile(talus::ui::kBuiltinPaperProfile).name);
+        // What is in use is what the screen compares the next choice with: English all along.
+        QVERIFY2(!settings->message()->text().contains(QStringLiteral("The language was changed.")),
+                 qPrintable(settings->message()->text()));
     }
 
     void hand_controls_move_the_platform_and_flag_a_pose_out_of_reach() {
