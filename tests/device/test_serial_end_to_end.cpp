@@ -77,8 +77,24 @@ TEST(SerialEndToEnd, AWholePlanCompletesThroughAPty) {
 struct SerialFault {
     const char* name;
     const char* devsim_fault;
+    /// What the reason must say; "a|b" accepts either, where two of the host's checks can catch the fault
+    /// first depending on when the host reads (answers held back are late, or not there at all yet).
     const char* reason;
 };
+
+bool says_one_of(const std::string& reason, const std::string& alternatives) {
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t bar = alternatives.find('|', start);
+        if (reason.find(alternatives.substr(start, bar - start)) != std::string::npos) {
+            return true;
+        }
+        if (bar == std::string::npos) {
+            return false;
+        }
+        start = bar + 1;
+    }
+}
 
 class SerialFaultTest : public ::testing::TestWithParam<SerialFault> {};
 
@@ -87,7 +103,7 @@ TEST_P(SerialFaultTest, EndsInAFaultWithNothingLost) {
     const SerialRun run =
         run_through_devsim(fault.name, {fault.devsim_fault}, 2, std::chrono::milliseconds(100));
     EXPECT_EQ(run.outcome.outcome, sessions::RunOutcome::kDeviceFault);
-    EXPECT_NE(run.outcome.reason.find(fault.reason), std::string::npos) << run.outcome.reason;
+    EXPECT_TRUE(says_one_of(run.outcome.reason, fault.reason)) << run.outcome.reason;
     EXPECT_GT(run.outcome.progress.setpoints_sent, 50);
     expect_nothing_lost(run);
     bool fault_logged = false;
@@ -100,7 +116,8 @@ TEST_P(SerialFaultTest, EndsInAFaultWithNothingLost) {
 INSTANTIATE_TEST_SUITE_P(Faults, SerialFaultTest,
                          ::testing::Values(SerialFault{"disconnect", "disconnect@1", "disconnected"},
                                            SerialFault{"garbled_checksum", "garble@1", "corrupted frames"},
-                                           SerialFault{"late_feedback", "delay:0.5@1", "feedback"},
+                                           SerialFault{"late_feedback", "delay:0.5@1",
+                                                       "feedback|no answer to setpoint"},
                                            SerialFault{"stalled_actuator", "stall:2@1", "stalled actuator"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
