@@ -2,9 +2,6 @@
 
 #include <exception>
 
-#include <QDir>
-#include <QFileInfo>
-
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
@@ -26,10 +23,7 @@ QString Clinic::open_database(const QString& path) {
     if (const QString why = why_settings_must_wait(); !why.isEmpty()) {
         return tr("The database cannot change now: %1.").arg(why);
     }
-    const QString folder = QFileInfo(path).absolutePath();
-    if (!QDir().mkpath(folder)) {
-        return tr("The database folder %1 cannot be created.").arg(folder);
-    }
+    // The store makes the folders it needs itself, owner-only (0700), as health data's folders must be.
     try {
         auto opened = std::make_unique<sessions::SessionStore>(path.toStdString());
         store_ = std::move(opened);

@@ -3,6 +3,8 @@
 // under a homing move, and the clinic says why.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <QSignalSpy>
 
 #include "clinic_test_support.hpp"
@@ -51,6 +53,16 @@ TEST_F(ClinicTest, StartsOnTheShippedProfileWithNoDatabase) {
     EXPECT_EQ(fresh.profile(), test::default_profile());
     EXPECT_EQ(fresh.store(), nullptr);
     EXPECT_FALSE(fresh.patient());
+}
+
+TEST_F(ClinicTest, ADatabaseInFoldersNotYetMadeGetsOwnerOnlyFolders) {
+    const QString folder = scratch.path(QStringLiteral("clinic/records"));
+    ASSERT_EQ(clinic.open_database(folder + QStringLiteral("/talus.sqlite")), QString());
+    for (const QString& made : {scratch.path(QStringLiteral("clinic")), folder}) {
+        struct stat status {};
+        ASSERT_EQ(::stat(made.toStdString().c_str(), &status), 0) << made.toStdString();
+        EXPECT_EQ(status.st_mode & 0777, 0700u) << made.toStdString();
+    }
 }
 
 TEST_F(ClinicTest, TheSameProfileAgainChangesNothingAndAnotherIsUsedEverywhere) {
