@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include "talus/kinematics/device_pose.hpp"
@@ -12,6 +14,27 @@
 
 namespace talus::kinematics {
 namespace {
+
+/// Below this condition number the closed-form route (eigenvalues of J^T J, cofactor inverse) is several
+/// times cheaper than the SVD: the leg forces agree with it to a part in 1e9, the condition number to a part
+/// in 1e7 (the closed-form cubic loses digits where two eigenvalues nearly coincide, and the smallest one's
+/// error grows as eps * condition^2), far finer than any bound it is compared with. Plans are held to a
+/// condition number of 50, so every sample of a valid plan is solved this way.
+constexpr double kClosedFormConditionLimit = 1e2;
+
+/// The condition number of J from the closed-form eigenvalues of J^T J; nothing when they give no
+/// trustworthy answer (a zero or negative smallest eigenvalue, a NaN) or it is beyond
+/// kClosedFormConditionLimit.
+std::optional<double> closed_form_condition(const Eigen::Matrix3d& jacobian) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(jacobian.transpose() * jacobian, Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d lambda = eigen.eigenvalues();  // ascending
+    if (!lambda.allFinite() || !(lambda[0] > 0.0)) {
+        return std::nullopt;
+    }
+    const double condition = std::sqrt(lambda[2] / lambda[0]);
+    return condition < kClosedFormConditionLimit ? std::optional<double>(condition) : std::nullopt;
+}
 
 bool is_finite(const PlatformLoad& load) {
     return load.force_n.allFinite() && load.point_m.allFinite() && load.couple_n_m.allFinite();
@@ -50,8 +73,17 @@ StaticsMap statics_map(const Mechanism& mechanism, const Angles& angles_rad, dou
     for (int i = 0; i < 3; ++i) {
         jacobian.row(i) = arms.col(i).cross(map.leg_units.col(i)).transpose();
     }
-    // J_w = U S V^T, so J_w^T f = b is solved by f = U S^-1 V^T b; the same decomposition gives the
-    // condition number (fixed-size: no allocation).
+    if (const std::optional<double> condition = closed_form_condition(jacobian)) {
+        map.condition_number = *condition;
+        if (!(map.condition_number <= singular_condition)) {
+            map.refusal = StaticsRefusal::kSingularPose;
+            return map;
+        }
+        map.leg_forces_per_moment = -jacobian.transpose().inverse();
+        return map;
+    }
+    // Near a singular pose: J_w = U S V^T, so J_w^T f = b is solved by f = U S^-1 V^T b; the same
+    // decomposition gives the condition number (fixed-size: no allocation).
     const Eigen::JacobiSVD<Eigen::Matrix3d> svd(jacobian, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::Vector3d sigma = svd.singularValues();
     map.condition_number = sigma[2] > 0.0 ? sigma[0] / sigma[2] : std::numeric_limits<double>::infinity();

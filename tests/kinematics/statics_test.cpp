@@ -183,5 +183,48 @@ TEST(Statics, MapAndSolveAgree) {
     }
 }
 
+TEST(Statics, TheCheapRouteAndTheSvdAgreeFromWellConditionedPosesToNearSingularOnes) {
+    // statics_map solves well-conditioned poses in closed form and the rest by SVD; both must give the
+    // SVD's answer. The paper's layout is singular at neutral, so walking abduction away from it passes
+    // every condition number from the singular pose to well-conditioned ones.
+    const Mechanism paper = make_mechanism(testing::shipped_profile("paper"));
+    const Mechanism device = make_mechanism(testing::shipped_profile("default"));
+    int closed_form = 0;
+    int by_svd = 0;
+    for (const Mechanism* mechanism : {&paper, &device}) {
+        std::vector<double> psis_deg;
+        for (double near_zero = 1e-7; near_zero < 0.1; near_zero *= 1.5) {
+            psis_deg.push_back(near_zero);  // from the paper's singular neutral outwards
+        }
+        for (double psi_deg = 0.1; psi_deg <= 20.0; psi_deg += 0.05) {
+            psis_deg.push_back(psi_deg);
+        }
+        for (const double psi_deg : psis_deg) {
+            const Angles angles = angles_from_degrees(psi_deg, 0.3 * psi_deg, -0.2 * psi_deg);
+            const Eigen::Matrix3d jacobian =
+                angular_velocity_jacobian(*mechanism, device_pose(*mechanism, angles));
+            const double svd_condition = conditioning(jacobian).condition_number;
+            const StaticsMap map = statics_map(*mechanism, angles);
+            if (!(svd_condition <= kStaticsSingularCondition)) {
+                EXPECT_TRUE(map.refusal) << psi_deg;
+                continue;
+            }
+            ASSERT_FALSE(map.refusal) << psi_deg << " condition " << svd_condition;
+            (svd_condition < 1e2 ? closed_form : by_svd) += 1;
+            // The closed-form cubic loses digits where two eigenvalues nearly coincide (the default layout
+            // near neutral), and near a singular pose two SVDs of J differ in the smallest singular value's
+            // last digits: a part in 1e7 is far finer than any bound it is compared with (50, 1e8).
+            EXPECT_NEAR(map.condition_number / svd_condition, 1.0, 1e-7) << psi_deg;
+            const Eigen::Matrix3d expected =
+                -Eigen::Matrix3d(jacobian.transpose()
+                                     .jacobiSvd(Eigen::ComputeFullU | Eigen::ComputeFullV)
+                                     .solve(Eigen::Matrix3d::Identity()));
+            EXPECT_LT((map.leg_forces_per_moment - expected).norm(), 1e-9 * expected.norm()) << psi_deg;
+        }
+    }
+    EXPECT_GT(closed_form, 100);
+    EXPECT_GT(by_svd, 5);
+}
+
 }  // namespace
 }  // namespace talus::kinematics
