@@ -14,6 +14,7 @@ add_library(talus_kinematics STATIC
   src/forward_kinematics.cpp
   src/joint_angles.cpp
   src/pose_check.cpp
+  src/foot_side.cpp
   src/axis_distribution.cpp
   src/workspace.cpp
   src/singularities.cpp

@@ -1,4 +1,4 @@
-// talus-cli expand: the samples a plan expands to, as CSV (degrees and metres).
+// talus-cli expand: the samples a plan expands to for one foot, as CSV (degrees and metres).
 #include <ostream>
 #include <sstream>
 
@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "plan_option.hpp"
 #include "profile_option.hpp"
+#include "side_option.hpp"
 #include "talus/kinematics/angles.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_limits.hpp"
@@ -24,7 +25,7 @@ std::string format_rate(double rate_hz) {
 
 int run_expand(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
-    arguments.allow_only({"profile", "rate"});
+    arguments.allow_only({"profile", "rate", "side", "db"});
     sessions::SessionPlan plan = plan_from_positional(arguments);
     if (const auto rate = arguments.option("rate")) {
         plan.rate_hz = parse_number(*rate, "--rate");
@@ -34,13 +35,26 @@ int run_expand(const std::vector<std::string>& words, CommandContext& context) {
         }
     }
     const kinematics::DeviceProfile profile = profile_from_option(arguments);
-    const sessions::Trajectory trajectory = sessions::expand_plan(plan, kinematics::make_mechanism(profile));
+    const ChosenSide side = side_from_option(arguments, plan_patient(arguments, plan));
+    const sessions::Trajectory trajectory =
+        sessions::expand_plan(plan, kinematics::make_mechanism(profile), side.side);
+    context.err << "talus-cli: expanded for the " << kinematics::kFootSideNames.name(side.side) << " foot ("
+                << (side.source == "option"    ? "--side"
+                    : side.source == "patient" ? "the patient's injured side"
+                                               : "no --side and no recorded side: the platform's default")
+                << ")\n";
     context.out.precision(10);
-    context.out << "t,psi,theta,phi,l1,l2,l3\n";
+    // The plan's angles (the foot's), then the platform's they are mirrored to, then the legs.
+    context.out << "t,psi,theta,phi,device_psi,device_theta,device_phi,l1,l2,l3\n";
     for (const sessions::TrajectorySample& sample : trajectory.samples) {
         context.out << sample.t_s;
+        const kinematics::Angles clinical_rad =
+            kinematics::clinical_angles(sample.angles_rad, trajectory.side);
         for (int axis = 0; axis < 3; ++axis) {
-            context.out << ',' << kinematics::degrees(sample.angles_rad[axis]);
+            context.out << ',' << kinematics::degrees(clinical_rad[axis]) + 0.0;  // + 0.0: no "-0"
+        }
+        for (int axis = 0; axis < 3; ++axis) {
+            context.out << ',' << kinematics::degrees(sample.angles_rad[axis]) + 0.0;
         }
         for (int leg = 0; leg < 3; ++leg) {
             context.out << ',' << sample.lengths_m[leg];

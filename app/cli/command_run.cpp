@@ -19,6 +19,7 @@
 #include "database_option.hpp"
 #include "plan_option.hpp"
 #include "profile_option.hpp"
+#include "side_option.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/sessions/session_store.hpp"
 
@@ -47,6 +48,17 @@ sessions::Patient find_patient(const sessions::SessionStore& store, const std::s
     }
     throw UsageError("no patient with code '" + code + "' in " + store.file().string() +
                      " (add one with: talus-cli patients add --code " + code + ")");
+}
+
+/// The foot on the platform. Nothing is assumed for a run: mirrored for the wrong foot, a plan's eversion
+/// inverts the foot, the very movement that sprained it.
+kinematics::FootSide run_side(const ArgumentList& arguments, const sessions::Patient& patient) {
+    const ChosenSide chosen = side_from_option(arguments, patient);
+    if (chosen.source == "default") {
+        throw UsageError("patient '" + patient.code +
+                         "' has no injured side recorded: give --side left|right, the foot on the platform");
+    }
+    return chosen.side;
 }
 
 /// Says why the run did not start; nothing was sent to the device and nothing was recorded.
@@ -141,7 +153,7 @@ double time_scale_from(const ArgumentList& arguments) {
 
 int run_run(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
-    arguments.allow_only({"patient", "device", "db", "time-scale", "profile"});
+    arguments.allow_only({"patient", "device", "db", "time-scale", "profile", "side"});
     const std::optional<std::string> patient_code = arguments.option("patient");
     if (!patient_code) {
         throw UsageError("--patient CODE is required: every run is logged for one patient");
@@ -168,12 +180,13 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
     }
     sessions::SessionStore store(database_path_from_option(arguments));
     const sessions::Patient patient = find_patient(store, *patient_code);
+    const kinematics::FootSide side = run_side(arguments, patient);
 
     std::optional<clinic::RunEnding> ending;
     QObject::connect(&runs, &clinic::RunService::finished,
                      [&ending](const clinic::RunEnding& ended) { ending = ended; });
     if (const std::optional<clinic::RunRefusal> refused =
-            runs.start(store, clinic::RunRequest{patient, plan, std::nullopt, device})) {
+            runs.start(store, clinic::RunRequest{patient, plan, std::nullopt, device, side})) {
         return refuse(*refused, context);
     }
     const clinic::RunInfo run = *runs.latest_run();

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "profile_option.hpp"
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/kinematics/singularities.hpp"
 
@@ -76,11 +77,24 @@ int run_singularities(const std::vector<std::string>& words, CommandContext& con
     }
     const kinematics::DeviceProfile profile = profile_from_option(arguments);
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
-    const nlohmann::json out{
-        {"profile", profile.name},
-        {"angle_sets", angle_sets_json(kinematics::singular_angle_sets(mechanism))},
-        {"clinical_range_margin",
-         margin_json(kinematics::singularity_margin(mechanism, profile.clinical_range(), bound, step))}};
+    // The clinical range is the foot's; mirrored onto the platform it differs per foot (foot_side.hpp). The
+    // foot whose range comes closer to a singular pose is reported; poses are the platform's angles.
+    kinematics::SingularityMargin margin;
+    kinematics::FootSide reported = kinematics::FootSide::kRight;
+    for (const kinematics::FootSide side : {kinematics::FootSide::kRight, kinematics::FootSide::kLeft}) {
+        const kinematics::SingularityMargin foot = kinematics::singularity_margin(
+            mechanism, kinematics::platform_range(profile.clinical_range(), side), bound, step);
+        if (side == kinematics::FootSide::kRight ||
+            foot.worst_condition_in_range > margin.worst_condition_in_range) {
+            margin = foot;
+            reported = side;
+        }
+    }
+    nlohmann::json margin_out = margin_json(margin);
+    margin_out["foot"] = std::string(kinematics::kFootSideNames.name(reported));
+    const nlohmann::json out{{"profile", profile.name},
+                             {"angle_sets", angle_sets_json(kinematics::singular_angle_sets(mechanism))},
+                             {"clinical_range_margin", margin_out}};
     context.out << out.dump(2) << "\n";
     return kAnswered;
 }

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "plan_option.hpp"
 #include "profile_option.hpp"
+#include "side_option.hpp"
 #include "talus/sessions/plan_validation.hpp"
 #include "talus/sessions/validation_report_json.hpp"
 
@@ -32,7 +33,7 @@ kinematics::RangeOfMotion patient_range_from(const std::string& text) {
 
 int run_validate(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
-    arguments.allow_only({"profile", "patient-rom", "condition-bound"});
+    arguments.allow_only({"profile", "patient-rom", "condition-bound", "side", "db"});
     const sessions::SessionPlan plan = plan_from_positional(arguments);
     const kinematics::DeviceProfile profile = profile_from_option(arguments);
     sessions::ValidationOptions options;
@@ -45,7 +46,8 @@ int run_validate(const std::vector<std::string>& words, CommandContext& context)
             throw UsageError("--condition-bound must be at least 1 (a condition number is never below 1)");
         }
     }
-    const sessions::ValidationReport report = sessions::validate_plan(plan, profile, options);
+    const ChosenSide side = side_from_option(arguments, plan_patient(arguments, plan));
+    const sessions::ValidationReport report = sessions::validate_plan(plan, profile, side.side, options);
     context.out << sessions::validation_report_to_json(report);
     return report.valid() ? kAnswered : kAnswerIsNo;
 }

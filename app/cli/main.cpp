@@ -20,15 +20,15 @@ constexpr std::array kCommands{
     Command{"workspace", "workspace --kind orientation|position [--samples N] [--csv OUT]",
             talus::cli::run_workspace},
     Command{"singularities", "singularities [--condition-bound K]", talus::cli::run_singularities},
-    Command{"rom", "rom [--step DEG]", talus::cli::run_rom},
+    Command{"rom", "rom [--step DEG] [--side left|right]", talus::cli::run_rom},
     Command{"statics", "statics --pose psi,theta,phi --force fx,fy,fz --point x,y,z",
             talus::cli::run_statics},
     Command{"requirements", "requirements [--step DEG] [--format json|text]", talus::cli::run_requirements},
-    Command{
-        "validate",
-        "validate PLAN [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi] [--condition-bound K]",
-        talus::cli::run_validate},
-    Command{"expand", "expand PLAN [--rate HZ]", talus::cli::run_expand},
+    Command{"validate",
+            "validate PLAN [--side left|right] [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi] "
+            "[--condition-bound K]",
+            talus::cli::run_validate},
+    Command{"expand", "expand PLAN [--side left|right] [--rate HZ] [--db FILE]", talus::cli::run_expand},
     Command{
         "patients",
         "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] | patients list"
@@ -39,8 +39,10 @@ constexpr std::array kCommands{
     Command{"runs", "runs list [--patient CODE] [--db FILE]", talus::cli::run_runs},
     Command{"replay", "replay --run ID [--csv OUT] [--db FILE]", talus::cli::run_replay},
     Command{"db", "db check [--db FILE] | db recover RECOVERY-FILE [--db FILE]", talus::cli::run_db},
-    Command{"run", "run PLAN --patient ID [--device sim|serial:PATH] [--db FILE] [--time-scale K]",
-            talus::cli::run_run},
+    Command{
+        "run",
+        "run PLAN --patient ID [--side left|right] [--device sim|serial:PATH] [--db FILE] [--time-scale K]",
+        talus::cli::run_run},
 };
 
 void print_usage(std::ostream& stream) {

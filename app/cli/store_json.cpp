@@ -15,16 +15,16 @@ nlohmann::json range_json(const kinematics::AngleRange& range) {
 }  // namespace
 
 nlohmann::json to_json(const sessions::Patient& patient) {
-    return {
-        {"id", patient.id},
-        {"code", patient.code},
-        {"name", patient.name},
-        {"birth_year", or_null(patient.birth_year)},
-        {"sport", patient.sport},
-        {"injured_side", patient.injured_side ? nlohmann::json(std::string(side_name(*patient.injured_side)))
-                                              : nlohmann::json()},
-        {"notes", patient.notes},
-        {"created_at", patient.created_at}};
+    return {{"id", patient.id},
+            {"code", patient.code},
+            {"name", patient.name},
+            {"birth_year", or_null(patient.birth_year)},
+            {"sport", patient.sport},
+            {"injured_side", patient.injured_side
+                                 ? nlohmann::json(std::string(sessions::side_name(*patient.injured_side)))
+                                 : nlohmann::json()},
+            {"notes", patient.notes},
+            {"created_at", patient.created_at}};
 }
 
 nlohmann::json to_json(const sessions::RomAssessment& assessment) {

@@ -103,7 +103,8 @@ void BM_SetpointPacing(benchmark::State& state) {
     const auto profile =
         talus::kinematics::parse_device_profile(talus::resources::default_device_profile_json());
     const auto mechanism = talus::kinematics::make_mechanism(profile);
-    const auto trajectory = talus::sessions::expand_plan(plan_at(rate_hz), mechanism);
+    const auto trajectory =
+        talus::sessions::expand_plan(plan_at(rate_hz), mechanism, talus::kinematics::FootSide::kRight);
     const std::filesystem::path directory =
         std::filesystem::temp_directory_path() / ("talus-bench-pacing-" + std::to_string(::getpid()));
     std::filesystem::create_directories(directory);

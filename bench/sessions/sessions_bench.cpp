@@ -54,7 +54,8 @@ void BM_ExpandAndValidateThirtyMinutePlan(benchmark::State& state) {
     const sessions::SessionPlan plan = thirty_minute_plan();
     std::size_t samples = 0;
     for (auto _ : state) {
-        const sessions::Trajectory trajectory = sessions::expand_plan(plan, mechanism);
+        const sessions::Trajectory trajectory =
+            sessions::expand_plan(plan, mechanism, talus::kinematics::FootSide::kRight);
         const sessions::ValidationReport report =
             sessions::validate_trajectory(plan, trajectory, device, mechanism);
         samples = report.samples_checked;
@@ -76,7 +77,8 @@ void BM_ExpandThirtyMinutePlan(benchmark::State& state) {
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
     const sessions::SessionPlan plan = thirty_minute_plan();
     for (auto _ : state) {
-        benchmark::DoNotOptimize(sessions::expand_plan(plan, mechanism).samples.data());
+        benchmark::DoNotOptimize(
+            sessions::expand_plan(plan, mechanism, talus::kinematics::FootSide::kRight).samples.data());
     }
 }
 BENCHMARK(BM_ExpandThirtyMinutePlan)
@@ -109,7 +111,8 @@ void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
     const std::filesystem::path file =
         std::filesystem::temp_directory_path() / ("talus-bench-" + std::to_string(::getpid()) + ".sqlite");
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
-    const sessions::Trajectory trajectory = sessions::expand_plan(thirty_minute_plan(), mechanism);
+    const sessions::Trajectory trajectory =
+        sessions::expand_plan(thirty_minute_plan(), mechanism, talus::kinematics::FootSide::kRight);
     double worst_push_us = 0.0;
     double drain_ms = 0.0;
     std::int64_t sequence = 0;
@@ -148,7 +151,8 @@ void BM_WriterThroughput(benchmark::State& state) {
     const std::filesystem::path file =
         std::filesystem::temp_directory_path() / ("talus-bench-tp-" + std::to_string(::getpid()) + ".sqlite");
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
-    const sessions::Trajectory trajectory = sessions::expand_plan(thirty_minute_plan(), mechanism);
+    const sessions::Trajectory trajectory =
+        sessions::expand_plan(thirty_minute_plan(), mechanism, talus::kinematics::FootSide::kRight);
     constexpr int kSamples = 20000;
     for (auto _ : state) {
         state.PauseTiming();

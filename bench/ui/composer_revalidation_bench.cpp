@@ -43,7 +43,8 @@ void BM_CheckThirtyMinutePlan(benchmark::State& state) {
     const auto device = profile();
     double duration_s = 0.0;
     for (auto _ : state) {
-        const talus::ui::PlanCheck check = talus::ui::PlanChecker::check_now(plan, device, {});
+        const talus::ui::PlanCheck check =
+            talus::ui::PlanChecker::check_now(plan, device, talus::kinematics::FootSide::kRight, {});
         duration_s = check.duration_s;
         benchmark::DoNotOptimize(check.report.violations.size());
     }
@@ -52,7 +53,8 @@ void BM_CheckThirtyMinutePlan(benchmark::State& state) {
 BENCHMARK(BM_CheckThirtyMinutePlan)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_ShowCheckOnUiThread(benchmark::State& state) {
-    const talus::ui::PlanCheck check = talus::ui::PlanChecker::check_now(thirty_minute_plan(), profile(), {});
+    const talus::ui::PlanCheck check = talus::ui::PlanChecker::check_now(
+        thirty_minute_plan(), profile(), talus::kinematics::FootSide::kRight, {});
     talus::ui::LegLengthChart chart;
     chart.resize(640, 300);
     talus::ui::SessionTimeline timeline;

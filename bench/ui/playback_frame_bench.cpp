@@ -34,8 +34,8 @@ ConsoleSettings bench_settings() {
 std::vector<talus::ui::TimedPose> template_trajectory(const talus::kinematics::DeviceProfile& profile) {
     const auto plan =
         talus::sessions::load_plan(TALUS_RESOURCE_DIR "/protocols/lateral-sprain-2-mobility.json");
-    return talus::ui::timed_poses(
-        talus::sessions::expand_plan(plan, talus::kinematics::make_mechanism(profile)));
+    return talus::ui::timed_poses(talus::sessions::expand_plan(
+        plan, talus::kinematics::make_mechanism(profile), talus::kinematics::FootSide::kRight));
 }
 
 void play_frames(benchmark::State& state, QWidget& painted, talus::ui::ViewScreen& view) {

@@ -94,10 +94,15 @@ std::optional<kinematics::RangeOfMotion> Clinic::patient_range() const {
     return latest->pain_free;
 }
 
+kinematics::FootSide Clinic::planning_side() const {
+    return patient_ && patient_->injured_side ? *patient_->injured_side : kinematics::FootSide::kRight;
+}
+
 PoseLimits Clinic::pose_limits() const {
     PoseLimits limits;
     limits.clinical_range = profile_.clinical_range();
     limits.pain_free = patient_range();
+    limits.side = planning_side();
     return limits;
 }
 

@@ -23,8 +23,10 @@ PoseVerdict judge_pose(const kinematics::Mechanism& mechanism, const PoseLimits&
     if (!(condition <= limits.condition_bound)) {
         verdict.condition_number = condition;
     }
+    // The ranges are the foot's: the platform's angles mirrored back.
+    const kinematics::Angles clinical_rad = kinematics::clinical_angles(angles_rad, limits.side);
     for (int axis = 0; axis < 3; ++axis) {
-        const double value_deg = angles_rad[axis] * 180.0 / std::numbers::pi;
+        const double value_deg = clinical_rad[axis] * 180.0 / std::numbers::pi;
         const sessions::AxisBounds bounds =
             sessions::axis_bounds(axis, limits.clinical_range, limits.pain_free);
         if (bounds.above(value_deg) || bounds.below(value_deg)) {

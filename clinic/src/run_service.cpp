@@ -124,7 +124,7 @@ std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const
     plan.patient_code = request.patient.code;
     sessions::Trajectory trajectory;
     try {
-        trajectory = sessions::expand_plan(plan, mechanism);
+        trajectory = sessions::expand_plan(plan, mechanism, request.side);
         sessions::ValidationReport report = sessions::validate_trajectory(
             plan, trajectory, profile, mechanism, validation_for(store, request.patient));
         if (!report.valid()) {
@@ -148,8 +148,9 @@ std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const
     }
     try {
         recorder_ = std::make_unique<sessions::RunRecorder>(
-            store, sessions::NewRun{request.patient.id, request.plan_id, sessions::plan_to_json(plan),
-                                    kinematics::device_profile_to_json(profile), driver_->name()});
+            store,
+            sessions::NewRun{request.patient.id, request.plan_id, sessions::plan_to_json(plan),
+                             kinematics::device_profile_to_json(profile), driver_->name(), request.side});
     } catch (const std::exception& error) {
         return refusal(
             Reason::kLogNotOpened,
@@ -159,6 +160,10 @@ std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const
     for (const std::string& note : notes) {
         recorder_->writer().push(sessions::RunEvent{0.0, sessions::EventKind::kNote, note});
     }
+    recorder_->writer().push(sessions::RunEvent{
+        0.0, sessions::EventKind::kNote,
+        "Foot on the platform: " + std::string(kinematics::kFootSideNames.name(request.side)) +
+            " (the plan is mirrored onto the platform for it)."});
     latest_run_ =
         RunInfo{recorder_->run().id, plan, driver_->name(), trajectory.duration_s(), trajectory.rate_hz};
     run_log_ = std::make_unique<StoreRunLog>(recorder_->writer());

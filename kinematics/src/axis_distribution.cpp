@@ -81,4 +81,18 @@ AxisDistribution distribution_of_sorted_counts(std::span<const double> values,
 }
 
 }  // namespace detail
+AxisDistribution mirrored(const AxisDistribution& distribution) {
+    AxisDistribution out;
+    out.min = -distribution.max;
+    out.max = -distribution.min;
+    // The levels are symmetric (0.05 with 0.95, 0.25 with 0.75): level i of -x is minus level 4 - i of x.
+    for (std::size_t i = 0; i < out.quantiles.size(); ++i) {
+        out.quantiles[i] = -distribution.quantiles[out.quantiles.size() - 1 - i];
+    }
+    out.histogram_lo = -distribution.histogram_hi;
+    out.histogram_hi = -distribution.histogram_lo;
+    out.density.assign(distribution.density.rbegin(), distribution.density.rend());
+    return out;
+}
+
 }  // namespace talus::kinematics

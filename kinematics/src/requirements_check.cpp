@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "talus/kinematics/device_pose.hpp"
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/load_case_forces.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/kinematics/pose_check.hpp"
@@ -27,6 +28,21 @@ constexpr std::array<Direction, 6> kDirections{{{"dorsiflexion", 1, +1},
                                                 {"adduction", 0, -1},
                                                 {"eversion", 2, +1},
                                                 {"inversion", 2, -1}}};
+/// The paper's requirements are the foot's, and a device serves either foot: every row is judged for both
+/// feet mirrored onto the platform (foot_side.hpp), and the worse of the two counts.
+constexpr std::array<FootSide, 2> kBothFeet{FootSide::kRight, FootSide::kLeft};
+
+const char* foot_name(FootSide side) {
+    return side == FootSide::kRight ? "right foot" : "left foot";
+}
+
+/// The same clinical direction on the platform for this foot (eversion is +phi for a right foot, -phi for a
+/// left one).
+Direction on_platform(const Direction& direction, FootSide side) {
+    const int sign = clinical_to_platform_signs(side)[direction.axis] > 0.0 ? 1 : -1;
+    return {direction.name, direction.axis, direction.sign * sign};
+}
+
 /// How far a direction's reach is sought: the largest angle a profile's range may name.
 constexpr double kReachLimit_deg = 90.0;
 
@@ -67,7 +83,17 @@ double range_end(const RangeOfMotion& range, const Direction& direction) {
 RequirementRow direction_row(const Mechanism& mechanism, const RangeOfMotion& range,
                              const Direction& direction, double step_deg) {
     const double bound = range_end(range, direction);
-    const double reached = reach_deg(mechanism, direction, step_deg);
+    // The clinical angle each foot reaches (the platform's reach mirrored back); the lesser one counts.
+    double reached = 0.0;
+    std::string per_foot;
+    for (std::size_t f = 0; f < kBothFeet.size(); ++f) {
+        const Direction platform = on_platform(direction, kBothFeet[f]);
+        const double foot_reach = reach_deg(mechanism, platform, step_deg) * platform.sign * direction.sign;
+        if (f == 0 || std::abs(foot_reach) < std::abs(reached)) {
+            reached = foot_reach;
+        }
+        per_foot += std::string(f == 0 ? "" : ", ") + foot_name(kBothFeet[f]) + " " + number(foot_reach);
+    }
     RequirementRow row;
     row.name = std::string("range_") + direction.name;
     row.requirement = std::string(direction.name) + " to " + number(bound) + " deg";
@@ -78,31 +104,57 @@ RequirementRow direction_row(const Mechanism& mechanism, const RangeOfMotion& ra
     row.how = std::string(direction.name) + " alone (the other angles zero), walked from neutral every " +
               number(step_deg) + " deg up to " + number(kReachLimit_deg) +
               " deg: the furthest angle up to which every step is reachable (stroke and joint limits, as "
-              "check_pose)";
+              "check_pose), for each foot mirrored onto the platform, the lesser (" +
+              per_foot + " deg)";
     return row;
 }
 
 RequirementRow combined_range_row(const Mechanism& mechanism, const RangeOfMotion& range, double step_deg) {
-    const RangeOfMotionReport report = check_range_of_motion(mechanism, range, step_deg);
+    std::int64_t unreachable = 0;
+    std::int64_t checked = 0;
+    std::string first_unreachable;
+    std::string tightest;
+    double least_spare_m = 0.0;
+    for (std::size_t f = 0; f < kBothFeet.size(); ++f) {
+        const RangeOfMotionReport report =
+            check_range_of_motion(mechanism, platform_range(range, kBothFeet[f]), step_deg);
+        unreachable += report.poses_unreachable;
+        checked += report.poses_checked;
+        if (report.first_unreachable_deg && first_unreachable.empty()) {
+            first_unreachable = std::string(foot_name(kBothFeet[f])) + ", platform " +
+                                pose_text(*report.first_unreachable_deg);
+            if (!report.first_unreachable_violations.empty()) {
+                first_unreachable += " (" + describe(report.first_unreachable_violations.front()) + ")";
+            }
+        }
+        if (f == 0 || report.min_stroke_spare_m < least_spare_m) {
+            least_spare_m = report.min_stroke_spare_m;
+            tightest =
+                std::string(foot_name(kBothFeet[f])) + ", platform " + pose_text(report.tightest_pose_deg);
+        }
+    }
     RequirementRow row;
     row.name = "range_all_combinations";
-    row.requirement = "every combination of the clinical range reachable";
+    row.requirement = "every combination of the clinical range reachable, for either foot";
     row.unit = "poses unreachable";
-    row.measured = static_cast<double>(report.poses_unreachable);
+    row.measured = static_cast<double>(unreachable);
     row.bound = 0.0;
-    row.met = report.covered();
+    row.met = unreachable == 0;
     row.how = "check_range_of_motion: every (psi, theta, phi) of the range on a " + number(step_deg) +
-              " deg grid, corners included (" + std::to_string(report.poses_checked) + " poses)";
-    if (report.first_unreachable_deg) {
-        row.where = "first unreachable: " + pose_text(*report.first_unreachable_deg);
-        if (!report.first_unreachable_violations.empty()) {
-            row.where += " (" + describe(report.first_unreachable_violations.front()) + ")";
-        }
-    } else {
-        row.where = "tightest: " + pose_text(report.tightest_pose_deg) + ", " +
-                    number(report.min_stroke_spare_m * 1000.0) + " mm of stroke to spare";
-    }
+              " deg grid, corners included, mirrored onto the platform for each foot (" +
+              std::to_string(checked) + " poses)";
+    row.where = !first_unreachable.empty() ? "first unreachable: " + first_unreachable
+                                           : "tightest: " + tightest + ", " + number(least_spare_m * 1000.0) +
+                                                 " mm of stroke to spare";
     return row;
+}
+
+/// Whether `a` is the worse case: a singular pose before any force, then the larger leg force.
+bool worse_than(const WorstLegForce& a, const WorstLegForce& b) {
+    if (a.all_solved() != b.all_solved()) {
+        return !a.all_solved();
+    }
+    return a.max_abs_leg_force_n > b.max_abs_leg_force_n;
 }
 
 /// A force row: worst |f_i| against the rating; singular poses fail it whatever the rating.
@@ -134,7 +186,14 @@ void judge_force(RequirementRow& row, const WorstLegForce& worst, const std::opt
 RequirementRow support_row(const Mechanism& mechanism, const DeviceProfile& profile, const LoadCases& cases,
                            double step_deg) {
     const RangeOfMotion range = profile.clinical_range();
-    const WorstLegForce worst = worst_support_leg_force(mechanism, range, cases, step_deg);
+    WorstLegForce worst;
+    for (std::size_t f = 0; f < kBothFeet.size(); ++f) {
+        const WorstLegForce foot =
+            worst_support_leg_force(mechanism, platform_range(range, kBothFeet[f]), cases, step_deg);
+        if (f == 0 || worse_than(foot, worst)) {
+            worst = foot;
+        }
+    }
     RequirementRow row;
     row.name = "support";
     row.requirement = "support " + number(cases.support_load_n) +
@@ -159,8 +218,15 @@ RequirementRow support_row(const Mechanism& mechanism, const DeviceProfile& prof
 RequirementRow mobilisation_row(const Mechanism& mechanism, const DeviceProfile& profile,
                                 const LoadCases& cases, const Direction& direction, double step_deg) {
     const RangeOfMotion range = profile.clinical_range();
-    const WorstLegForce worst =
-        worst_mobilisation_leg_force(mechanism, range, cases, direction.axis, direction.sign, step_deg);
+    WorstLegForce worst;
+    for (std::size_t f = 0; f < kBothFeet.size(); ++f) {
+        const Direction platform = on_platform(direction, kBothFeet[f]);
+        const WorstLegForce foot = worst_mobilisation_leg_force(
+            mechanism, platform_range(range, kBothFeet[f]), cases, platform.axis, platform.sign, step_deg);
+        if (f == 0 || worse_than(foot, worst)) {
+            worst = foot;
+        }
+    }
     const auto axis = static_cast<std::size_t>(direction.axis);
     const double end_deg = range_end(range, direction);
     const double paper_torque = cases.mobilisation_force_n * cases.mobilisation_lever_arm_m[axis];

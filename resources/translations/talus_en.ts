@@ -491,18 +491,6 @@
         <translation>in progress</translation>
     </message>
     <message>
-        <source>abduction / adduction</source>
-        <translation>abduction / adduction</translation>
-    </message>
-    <message>
-        <source>dorsiflexion / plantarflexion</source>
-        <translation>dorsiflexion / plantarflexion</translation>
-    </message>
-    <message>
-        <source>eversion / inversion</source>
-        <translation>eversion / inversion</translation>
-    </message>
-    <message>
         <source>angle</source>
         <translation>angle</translation>
     </message>
@@ -1330,6 +1318,22 @@ the patient is checked</translation>
         <source>Measured: unknown, nothing reported since the platform last moved</source>
         <translation>Measured: unknown, nothing reported since the platform last moved</translation>
     </message>
+    <message>
+        <source>Left foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>medial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lateral</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PlaybackBar</name>
@@ -1747,6 +1751,38 @@ the patient is checked</translation>
         <source>%1 The first: %2</source>
         <translation>%1 The first: %2</translation>
     </message>
+    <message>
+        <source>Foot on the platform</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation type="unfinished">Choose…</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Say which foot is strapped to the platform: the plan is mirrored for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not the injured side recorded for this patient; the run&apos;s events will say so.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The plan is mirrored for this foot and checked again before anything moves.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confirm which foot is on the platform first.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunTableModel</name>
@@ -2019,6 +2055,26 @@ the patient is checked</translation>
     <message>
         <source>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</source>
         <translation>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</translation>
+    </message>
+    <message>
+        <source>Foot:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For a left foot: the movements and the clinical range are the left foot&apos;s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For a right foot: the movements and the clinical range are the right foot&apos;s.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -491,18 +491,6 @@
         <translation>en curso</translation>
     </message>
     <message>
-        <source>abduction / adduction</source>
-        <translation>abducción / aducción</translation>
-    </message>
-    <message>
-        <source>dorsiflexion / plantarflexion</source>
-        <translation>dorsiflexión / flexión plantar</translation>
-    </message>
-    <message>
-        <source>eversion / inversion</source>
-        <translation>eversión / inversión</translation>
-    </message>
-    <message>
         <source>angle</source>
         <translation>ángulo</translation>
     </message>
@@ -1330,6 +1318,22 @@ paciente revisado</translation>
         <source>Measured: unknown, nothing reported since the platform last moved</source>
         <translation>Medida: desconocida, nada informado desde que la plataforma se movió por última vez</translation>
     </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Pie izquierdo</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Pie derecho</translation>
+    </message>
+    <message>
+        <source>medial</source>
+        <translation>medial</translation>
+    </message>
+    <message>
+        <source>lateral</source>
+        <translation>lateral</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PlaybackBar</name>
@@ -1747,6 +1751,38 @@ paciente revisado</translation>
         <source>%1 The first: %2</source>
         <translation>%1 La primera: %2</translation>
     </message>
+    <message>
+        <source>Foot on the platform</source>
+        <translation>Pie en la plataforma</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>Elegir…</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Pie izquierdo</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Pie derecho</translation>
+    </message>
+    <message>
+        <source>Say which foot is strapped to the platform: the plan is mirrored for it.</source>
+        <translation>Indique qué pie está sujeto a la plataforma: el plan se refleja para ese pie.</translation>
+    </message>
+    <message>
+        <source>Not the injured side recorded for this patient; the run&apos;s events will say so.</source>
+        <translation>No es el lado lesionado registrado para este paciente; los eventos de la sesión lo indicarán.</translation>
+    </message>
+    <message>
+        <source>The plan is mirrored for this foot and checked again before anything moves.</source>
+        <translation>El plan se refleja para este pie y se vuelve a comprobar antes de que nada se mueva.</translation>
+    </message>
+    <message>
+        <source>Confirm which foot is on the platform first.</source>
+        <translation>Confirme primero qué pie está en la plataforma.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunTableModel</name>
@@ -2019,6 +2055,26 @@ paciente revisado</translation>
     <message>
         <source>%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).</source>
         <translation>%1 de %2 orientaciones de una rejilla de %3 por eje en ±90° son alcanzables (%4 %).</translation>
+    </message>
+    <message>
+        <source>Foot:</source>
+        <translation>Pie:</translation>
+    </message>
+    <message>
+        <source>Right foot</source>
+        <translation>Pie derecho</translation>
+    </message>
+    <message>
+        <source>Left foot</source>
+        <translation>Pie izquierdo</translation>
+    </message>
+    <message>
+        <source>For a left foot: the movements and the clinical range are the left foot&apos;s.</source>
+        <translation>Para un pie izquierdo: los movimientos y el rango clínico son los del pie izquierdo.</translation>
+    </message>
+    <message>
+        <source>For a right foot: the movements and the clinical range are the right foot&apos;s.</source>
+        <translation>Para un pie derecho: los movimientos y el rango clínico son los del pie derecho.</translation>
     </message>
 </context>
 </TS>

@@ -75,7 +75,7 @@ TEST(ClinicFilesCli, AnExistingFileOpenToOthersIsMadePrivateWithANote) {
 }
 
 TEST(ClinicFilesCli, ASchemaVersionTheProgramDoesNotKnowIsRefusedAndNothingIsWritten) {
-    for (const int version : {-1, -2147483647 - 1, 5, 99}) {
+    for (const int version : {-1, -2147483647 - 1, 6, 99}) {
         const std::string db = fresh_path("version" + std::to_string(version) + ".sqlite");
         ASSERT_EQ(run_cli({"patients", "add", "--code", "V-1", "--db", db}).exit_status, 0);
         execute_sql(db, "PRAGMA user_version = " + std::to_string(version));
@@ -204,8 +204,8 @@ TEST(ClinicFilesCli, DbRecoverImportsWhatAFullDatabaseCouldNotTakeOnce) {
             store, {first.patient_id, std::nullopt, first.plan_json, first.profile_json, "sim"}, full);
         const kinematics::DeviceProfile profile =
             kinematics::load_device_profile(kResources + "/devices/default.json");
-        const sessions::Trajectory trajectory =
-            sessions::expand_plan(sessions::parse_plan(kPlan), kinematics::make_mechanism(profile));
+        const sessions::Trajectory trajectory = sessions::expand_plan(
+            sessions::parse_plan(kPlan), kinematics::make_mechanism(profile), kinematics::FootSide::kRight);
         for (int i = 0; i < 300; ++i) {
             sessions::LoggedSample sample;
             sample.sequence = i;

@@ -147,6 +147,23 @@ TEST(KinematicsCli, RomCoveredByDefaultNotByThePaper) {
     EXPECT_TRUE(out.contains("first_unreachable"));
 }
 
+TEST(KinematicsCli, RomChecksBothFeetUnlessToldWhich) {
+    const json both = json::parse(run_cli({"rom", "--step", "5"}).out);
+    EXPECT_EQ(both["side"], "both");
+    EXPECT_TRUE(both["foot_reported"] == "left" || both["foot_reported"] == "right") << both;
+    // The range is given as the foot's whichever foot is reported: eversion -10..20, not the left's mirror.
+    EXPECT_EQ(both["range_deg"]["eversion"], json::parse("[-10, 20]"));
+    for (const char* side : {"left", "right"}) {
+        const CliResult one = run_cli({"rom", "--step", "5", "--side", side});
+        ASSERT_EQ(one.exit_status, 0) << one.out << one.err;
+        EXPECT_EQ(json::parse(one.out)["side"], side);
+    }
+    // The two feet take different legs to their ends: the stroke to spare differs.
+    EXPECT_NE(json::parse(run_cli({"rom", "--step", "5", "--side", "left"}).out)["min_stroke_spare_m"],
+              json::parse(run_cli({"rom", "--step", "5", "--side", "right"}).out)["min_stroke_spare_m"]);
+    expect_bad_input({"rom", "--side", "up"}, "--side must be left or right, got 'up'");
+}
+
 TEST(KinematicsCli, MalformedProfilesAreNamed) {
     expect_bad_input({"rom", "--profile", write_temp_file("broken.json", "{\"name\": ")}, "not valid JSON");
     expect_bad_input({"rom", "--profile", write_temp_file("missing.json", R"({"name": "x"})")},

@@ -106,7 +106,7 @@ TEST(SessionsCli, ExpandWritesCsvFromNeutralToNeutral) {
     std::istringstream csv(result.out);
     std::string line;
     std::getline(csv, line);
-    EXPECT_EQ(line, "t,psi,theta,phi,l1,l2,l3");
+    EXPECT_EQ(line, "t,psi,theta,phi,device_psi,device_theta,device_phi,l1,l2,l3");
     std::getline(csv, line);
     EXPECT_EQ(line.rfind("0,0,0,0,", 0), 0u) << line;
     std::string second;
@@ -119,7 +119,88 @@ TEST(SessionsCli, ExpandWritesCsvFromNeutralToNeutral) {
     EXPECT_NE(last.find(",0,0,0,"), std::string::npos) << last;
 }
 
+/// The CSV's rows as numbers, header dropped.
+std::vector<std::vector<double>> csv_rows(const std::string& text) {
+    std::istringstream csv(text);
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::vector<double>> rows;
+    while (std::getline(csv, line)) {
+        std::vector<double> row;
+        std::istringstream cells(line);
+        std::string cell;
+        while (std::getline(cells, cell, ',')) {
+            row.push_back(std::stod(cell));
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+TEST(SessionsCli, ExpandMirrorsThePlanForTheFootAndSaysWhichFoot) {
+    const std::string plan = write_temp_file("eversion.json", R"({"format": "talus-plan", "version": 1,
+        "name": "ev", "exercises": [{"movement": "eversion", "from_deg": -5, "to_deg": 12, "speed_deg_s": 10,
+        "repetitions": 1}, {"movement": "abduction", "from_deg": -4, "to_deg": 6, "speed_deg_s": 10,
+        "repetitions": 1}]})");
+    const CliResult left = run_cli({"expand", plan, "--side", "left"});
+    const CliResult right = run_cli({"expand", plan, "--side", "right"});
+    ASSERT_EQ(left.exit_status, 0) << left.err;
+    ASSERT_EQ(right.exit_status, 0) << right.err;
+    EXPECT_NE(left.err.find("expanded for the left foot (--side)"), std::string::npos) << left.err;
+    const auto left_rows = csv_rows(left.out);
+    const auto right_rows = csv_rows(right.out);
+    ASSERT_EQ(left_rows.size(), right_rows.size());
+    double largest_left_device_phi = 0.0;
+    double largest_length_difference_m = 0.0;
+    for (std::size_t i = 0; i < left_rows.size(); ++i) {
+        const auto& l = left_rows[i];
+        const auto& r = right_rows[i];
+        ASSERT_EQ(l.size(), 10u);
+        for (int axis = 1; axis <= 3; ++axis) {
+            EXPECT_DOUBLE_EQ(l[axis], r[axis]) << "the plan's angles are the same for both feet, row " << i;
+        }
+        // Right foot: device psi = -abduction, phi = eversion; left foot: psi = abduction, phi = -eversion.
+        EXPECT_DOUBLE_EQ(r[4], -r[1]);
+        EXPECT_DOUBLE_EQ(r[6], r[3]);
+        EXPECT_DOUBLE_EQ(l[4], l[1]);
+        EXPECT_DOUBLE_EQ(l[6], -l[3]);
+        EXPECT_DOUBLE_EQ(l[5], l[2]);
+        largest_left_device_phi = std::max(largest_left_device_phi, -l[6]);
+        for (int leg = 7; leg < 10; ++leg) {
+            largest_length_difference_m = std::max(largest_length_difference_m, std::abs(l[leg] - r[leg]));
+        }
+    }
+    EXPECT_NEAR(largest_left_device_phi, 12.0, 1e-6);
+    EXPECT_GT(largest_length_difference_m, 1e-3);
+}
+
+TEST(SessionsCli, ExpandAndValidateTakeThePlansPatientsSideFromTheDatabase) {
+    const std::string db = fresh_db("sides.sqlite");
+    ASSERT_EQ(run_cli({"patients", "add", "--code", "L-1", "--side", "left", "--db", db}).exit_status, 0);
+    const std::string plan = write_temp_file("for-l1.json", R"({"format": "talus-plan", "version": 1,
+        "name": "ev", "patient": "L-1", "exercises": [{"movement": "eversion", "from_deg": -5, "to_deg": 12,
+        "speed_deg_s": 10, "repetitions": 1}]})");
+    const CliResult expanded = run_cli({"expand", plan, "--db", db});
+    ASSERT_EQ(expanded.exit_status, 0) << expanded.err;
+    EXPECT_NE(expanded.err.find("left foot (the patient's injured side)"), std::string::npos) << expanded.err;
+    const CliResult validated = run_cli({"validate", plan, "--db", db});
+    ASSERT_EQ(validated.exit_status, 0) << validated.err;
+    EXPECT_EQ(json::parse(validated.out)["side"], "left");
+    EXPECT_EQ(json::parse(run_cli({"validate", plan, "--db", db, "--side", "right"}).out)["side"], "right");
+    // Without a database the platform's default foot, said as such.
+    const CliResult no_db = run_cli({"expand", write_temp_file("plain.json", kPlan)});
+    EXPECT_NE(no_db.err.find("right foot (no --side and no recorded side"), std::string::npos) << no_db.err;
+}
+
 TEST(SessionsCli, ExpandBadInput) {
+    expect_bad_input({"expand", write_temp_file("s.json", kPlan), "--side", "middle"},
+                     "--side must be left or right, got 'middle'");
+    expect_bad_input({"validate", write_temp_file("s.json", kPlan), "--side", ""}, "--side");
+    expect_bad_input(
+        {"expand", write_temp_file("s.json", R"({"format": "talus-plan", "version": 1, "name": "x",
+        "patient": "Q", "exercises": [{"movement": "eversion", "from_deg": 0, "to_deg": 5, "speed_deg_s": 5}]})"),
+         "--db", "/nonexistent/talus.sqlite"},
+        "there is no database at /nonexistent/talus.sqlite");
     const std::string plan = write_temp_file("plan.json", kPlan);
     expect_bad_input({"expand"}, "which plan");
     expect_bad_input({"expand", plan, "--rate", "0"}, "--rate must be 50..500 Hz");

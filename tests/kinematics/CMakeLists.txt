@@ -14,6 +14,7 @@ add_executable(talus_kinematics_tests
   singularities_test.cpp
   range_of_motion_check_test.cpp
   enum_names_test.cpp
+  foot_side_test.cpp
 )
 target_compile_definitions(talus_kinematics_tests PRIVATE TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")
 target_link_libraries(talus_kinematics_tests PRIVATE talus_kinematics nlohmann_json::nlohmann_json GTest::gtest_main)

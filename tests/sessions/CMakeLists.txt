@@ -7,7 +7,9 @@ add_executable(talus_sessions_tests
   plans/step_speed_validation_test.cpp
   plans/protocol_templates_test.cpp
   plans/apply_suggestion_test.cpp
+  plans/foot_side_validation_test.cpp
   records/session_store_test.cpp
+  records/run_foot_side_test.cpp
   records/sample_writer_test.cpp
   records/run_recorder_test.cpp
   records/replay_test.cpp

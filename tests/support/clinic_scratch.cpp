@@ -26,6 +26,7 @@ sessions::Patient add_patient(sessions::SessionStore& store, const std::string& 
     sessions::NewPatient fields;
     fields.code = code;
     fields.name = "Test " + code;
+    fields.injured_side = sessions::Side::kRight;  // a run needs the foot on the platform
     return store.add_patient(fields);
 }
 

@@ -35,7 +35,7 @@ inline constexpr int kRunTimeoutMs = 120'000;
 /// The simulated device with the shipped profile, kTimeScale times faster than real time.
 clinic::DeviceSetup simulated_device();
 
-/// A temporary folder with a database in it holding one patient.
+/// A temporary folder with a database in it holding one patient (injured side: right).
 class ScratchClinic {
   public:
     explicit ScratchClinic(const std::string& patient_code = "CLIN-0001");

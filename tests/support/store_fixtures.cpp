@@ -35,8 +35,8 @@ StoreWithRun store_with_run(const std::filesystem::path& file, const std::string
 
 std::vector<sessions::LoggedSample> logged_samples(std::size_t count, bool with_measured_angles) {
     const auto plan = single_exercise_plan(sessions::Movement::kDorsiflexion, -10, 15, 10, 50);
-    const auto trajectory =
-        sessions::expand_plan(plan, kinematics::make_mechanism(well_conditioned_profile()));
+    const auto trajectory = sessions::expand_plan(
+        plan, kinematics::make_mechanism(well_conditioned_profile()), kinematics::FootSide::kRight);
     std::vector<sessions::LoggedSample> samples;
     for (std::size_t i = 0; i < count; ++i) {
         sessions::LoggedSample sample;

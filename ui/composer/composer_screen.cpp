@@ -165,6 +165,7 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, clinic::PlanDocument& doc
     connect(&document_, &clinic::PlanDocument::undo_state_changed, this, &ComposerScreen::show_undo_state);
     // The preview's "Reachable" means what validation would accept: the profile's and the patient's ranges.
     view_->set_pose_limits(clinic_.pose_limits());
+    view_->set_foot(clinic_.planning_side());
     connect(&clinic_, &clinic::Clinic::profile_changed, this, [this] {
         view_->set_mechanism(clinic_.mechanism());
         view_->set_pose_limits(clinic_.pose_limits());
@@ -173,7 +174,8 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, clinic::PlanDocument& doc
     connect(&clinic_, &clinic::Clinic::patient_changed, this, [this] {
         reload_stored_plans();
         view_->set_pose_limits(clinic_.pose_limits());
-        request_check();  // the patient's own range narrows what is allowed
+        view_->set_foot(clinic_.planning_side());
+        request_check();  // the patient's own range narrows what is allowed, their foot mirrors the plan
     });
     connect(&clinic_, &clinic::Clinic::assessments_changed, this, [this] {
         view_->set_pose_limits(clinic_.pose_limits());
@@ -658,7 +660,7 @@ void ComposerScreen::show_current_exercise() {
 void ComposerScreen::request_check() {
     sessions::ValidationOptions options;
     options.patient_range = clinic_.patient_range();
-    checker_->check(model_->plan(), clinic_.profile(), options);
+    checker_->check(model_->plan(), clinic_.profile(), clinic_.planning_side(), options);
 }
 
 void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {

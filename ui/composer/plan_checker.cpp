@@ -19,8 +19,8 @@ PlanChecker::~PlanChecker() {
 }
 
 void PlanChecker::check(const sessions::SessionPlan& plan, const kinematics::DeviceProfile& profile,
-                        const sessions::ValidationOptions& options) {
-    Request request{++generation_, plan, profile, options};
+                        kinematics::FootSide side, const sessions::ValidationOptions& options) {
+    Request request{++generation_, plan, profile, side, options};
     emit checking();
     if (watcher_.isRunning()) {
         queued_ = std::move(request);
@@ -31,7 +31,8 @@ void PlanChecker::check(const sessions::SessionPlan& plan, const kinematics::Dev
 
 void PlanChecker::start(Request request) {
     watcher_.setFuture(QtConcurrent::run([request = std::move(request)] {
-        auto result = std::make_shared<PlanCheck>(check_now(request.plan, request.profile, request.options));
+        auto result = std::make_shared<PlanCheck>(
+            check_now(request.plan, request.profile, request.side, request.options));
         result->generation = request.generation;
         return std::shared_ptr<const PlanCheck>(std::move(result));
     }));
@@ -66,7 +67,7 @@ void PlanChecker::wait_until_idle() {
 }
 
 PlanCheck PlanChecker::check_now(const sessions::SessionPlan& plan, const kinematics::DeviceProfile& profile,
-                                 const sessions::ValidationOptions& options) {
+                                 kinematics::FootSide side, const sessions::ValidationOptions& options) {
     const auto started = std::chrono::steady_clock::now();
     PlanCheck result;
     if (plan.exercises.empty()) {
@@ -76,7 +77,7 @@ PlanCheck PlanChecker::check_now(const sessions::SessionPlan& plan, const kinema
     }
     try {
         const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
-        const sessions::Trajectory trajectory = sessions::expand_plan(plan, mechanism);
+        const sessions::Trajectory trajectory = sessions::expand_plan(plan, mechanism, side);
         result.report = sessions::validate_trajectory(plan, trajectory, profile, mechanism, options);
         result.exercise_spans = trajectory.exercises;
         result.duration_s = trajectory.duration_s();

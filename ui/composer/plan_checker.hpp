@@ -40,8 +40,9 @@ class PlanChecker : public QObject {
     explicit PlanChecker(QObject* parent = nullptr);
     ~PlanChecker() override;
 
+    /// `side`: the foot the plan is mirrored onto the platform for (validation depends on it).
     void check(const sessions::SessionPlan& plan, const kinematics::DeviceProfile& profile,
-               const sessions::ValidationOptions& options);
+               kinematics::FootSide side, const sessions::ValidationOptions& options);
     bool busy() const { return watcher_.isRunning(); }
     /// The generation of the newest request: a result is current when it carries this one.
     std::uint64_t newest_generation() const { return generation_; }
@@ -57,7 +58,7 @@ class PlanChecker : public QObject {
 
     /// The check itself, on the calling thread.
     static PlanCheck check_now(const sessions::SessionPlan& plan, const kinematics::DeviceProfile& profile,
-                               const sessions::ValidationOptions& options);
+                               kinematics::FootSide side, const sessions::ValidationOptions& options);
 
   signals:
     void checking();
@@ -68,6 +69,7 @@ class PlanChecker : public QObject {
         std::uint64_t generation = 0;
         sessions::SessionPlan plan;
         kinematics::DeviceProfile profile;
+        kinematics::FootSide side;
         sessions::ValidationOptions options;
     };
     void start(Request request);

@@ -252,6 +252,9 @@ QString ReplayScreen::load_run(std::int64_t run_id) {
     runs_->show_run(run_id);  // chosen elsewhere (a double-click on the patients screen): marked here too
     // The run is shown on the device it ran on, whatever profile is in use today.
     view_->set_mechanism(kinematics::make_mechanism(replay_->profile()));
+    // The samples are the platform's angles, mirrored for the run's foot; runs logged before the foot was
+    // recorded were played as planned, which the right foot's drawing comes closest to.
+    view_->set_foot(replay_->run().side.value_or(kinematics::FootSide::kRight));
     playback_->seek(0.0);
 
     std::vector<double> commanded_time, measured_time;

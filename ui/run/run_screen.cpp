@@ -123,6 +123,7 @@ RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* 
     connect(live_timer_, &QTimer::timeout, this, &RunScreen::show_live);
     connect(&clinic_, &clinic::Clinic::run_plan_changed, this, &RunScreen::show_plan);
     connect(&clinic_, &clinic::Clinic::patient_changed, this, &RunScreen::show_plan);
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, &RunScreen::preselect_foot);
     connect(&clinic_, &clinic::Clinic::run_block_changed, this, &RunScreen::show_run_block);
     connect(&clinic_, &clinic::Clinic::profile_changed, this, [this] {
         view_->set_mechanism(clinic_.mechanism());
@@ -137,6 +138,7 @@ RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* 
     connect(&clinic_, &clinic::Clinic::assessments_changed, this,
             [this] { view_->set_pose_limits(clinic_.pose_limits()); });
     refresh_ports();
+    preselect_foot();
     show_plan();
     show_run_block();
     show_latch();
@@ -155,6 +157,11 @@ void RunScreen::retranslate() {
     device_->setToolTip(tr("sim: the simulated platform; serial:PATH: a controller on a serial port"));
     device_->setItemData(0, tr("The simulated platform"), Qt::ToolTipRole);
     device_label_->setText(tr("Device"));
+    foot_label_->setText(tr("Foot on the platform"));
+    foot_->setItemText(0, tr("Choose…"));
+    foot_->setItemText(1, tr("Left foot"));
+    foot_->setItemText(2, tr("Right foot"));
+    show_foot();
     find_ports_->setText(tr("Find ports"));
     home_->setText(tr("Home"));
     start_->setText(tr("Start"));
@@ -187,6 +194,13 @@ QWidget* RunScreen::build_controls() {
     device_->setEditable(true);  // a pseudo-terminal (talus-devsim) is typed as serial:/dev/pts/N
     device_label_ = new QLabel(box);
     find_ports_ = new QPushButton(box);
+    foot_label_ = new QLabel(box);
+    foot_ = new QComboBox(box);
+    // The words are set by retranslate(); the data is the side (none for "Choose…").
+    foot_->addItem(QString());
+    foot_->addItem(QString(), static_cast<int>(kinematics::FootSide::kLeft));
+    foot_->addItem(QString(), static_cast<int>(kinematics::FootSide::kRight));
+    foot_label_->setBuddy(foot_);
     patient_ = new ElidedLabel(box);
     plan_ = new QLabel(box);
     plan_->setWordWrap(true);
@@ -244,6 +258,10 @@ QWidget* RunScreen::build_controls() {
     auto* left = new QVBoxLayout();
     left->addLayout(device_row);
     left->addWidget(patient_);
+    auto* foot_row = new QHBoxLayout();
+    foot_row->addWidget(foot_label_);
+    foot_row->addWidget(foot_, 1);
+    left->addLayout(foot_row);
     left->addWidget(plan_);
     left->addLayout(buttons);
     auto* status = new QVBoxLayout();
@@ -259,6 +277,10 @@ QWidget* RunScreen::build_controls() {
     layout->addWidget(emergency_stop_, 0, Qt::AlignTop);
 
     connect(find_ports_, &QPushButton::clicked, this, &RunScreen::refresh_ports);
+    connect(foot_, &QComboBox::currentIndexChanged, this, [this] {
+        show_foot();
+        update_buttons();
+    });
     connect(home_, &QPushButton::clicked, this, [this] {
         if (clinic_.run_blocked()) {
             return;
@@ -320,6 +342,37 @@ void RunScreen::show_plan() {
     update_buttons();
 }
 
+std::optional<kinematics::FootSide> RunScreen::chosen_foot() const {
+    const QVariant side = foot_->currentData();
+    if (!side.isValid()) {
+        return std::nullopt;
+    }
+    return static_cast<kinematics::FootSide>(side.toInt());
+}
+
+void RunScreen::preselect_foot() {
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    const int index =
+        patient && patient->injured_side ? foot_->findData(static_cast<int>(*patient->injured_side)) : 0;
+    foot_->setCurrentIndex(index);
+    show_foot();
+}
+
+void RunScreen::show_foot() {
+    const std::optional<kinematics::FootSide> foot = chosen_foot();
+    // The live view draws the foot that will be moved; until one is confirmed, the patient's side.
+    view_->set_foot(foot.value_or(clinic_.planning_side()));
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    if (!foot) {
+        foot_->setToolTip(tr("Say which foot is strapped to the platform: the plan is mirrored for it."));
+    } else if (patient && patient->injured_side && *patient->injured_side != *foot) {
+        foot_->setToolTip(
+            tr("Not the injured side recorded for this patient; the run's events will say so."));
+    } else {
+        foot_->setToolTip(tr("The plan is mirrored for this foot and checked again before anything moves."));
+    }
+}
+
 void RunScreen::show_run_block() {
     if (clinic_.run_blocked()) {
         banner_->show_fault([this] { return clinic_.run_block(); },
@@ -351,9 +404,20 @@ void RunScreen::start_run() {
         update_buttons();
         return;
     }
-    const clinic::RunRequest request{*patient, *plan, clinic_.run_plan_id(), device_setup()};
-    if (const std::optional<clinic::RunRefusal> refused =
-            runs_.start(*clinic_.store(), request, clinic_.notes_for_next_run())) {
+    const std::optional<kinematics::FootSide> foot = chosen_foot();
+    if (!foot) {
+        banner_->show_notice([] { return tr("Confirm which foot is on the platform first."); });
+        return;
+    }
+    const clinic::RunRequest request{*patient, *plan, clinic_.run_plan_id(), device_setup(), *foot};
+    std::vector<std::string> notes = clinic_.notes_for_next_run();
+    if (patient->injured_side && *patient->injured_side != *foot) {
+        notes.push_back("The foot on the platform (" + std::string(kinematics::kFootSideNames.name(*foot)) +
+                        ") is not the patient's recorded injured side (" +
+                        std::string(kinematics::kFootSideNames.name(*patient->injured_side)) +
+                        "); confirmed by the clinician.");
+    }
+    if (const std::optional<clinic::RunRefusal> refused = runs_.start(*clinic_.store(), request, notes)) {
         // The service words its refusal once; the screen's own sentences follow the language.
         if (refused->reason == clinic::RunRefusal::Reason::kPlanInvalid &&
             !refused->report.violations.empty()) {
@@ -550,10 +614,12 @@ void RunScreen::update_buttons() {
     using device::StreamerState;
     const bool running = runs_.running();
     const StreamerState state = runs_.state();
-    const bool ready = clinic_.patient().has_value() && clinic_.run_plan().has_value();
+    const bool ready =
+        clinic_.patient().has_value() && clinic_.run_plan().has_value() && chosen_foot().has_value();
     // After an emergency stop or a fault nothing is offered until the patient has been checked.
     const bool may_move = !runs_.device_active() && !clinic_.run_blocked() && !runs_.awaiting_acknowledge();
     device_->setEnabled(!runs_.device_active());
+    foot_->setEnabled(!runs_.device_active());
     home_->setEnabled(may_move);
     start_->setEnabled(may_move && ready);
     pause_->setEnabled(running && (state == StreamerState::kPlaying || state == StreamerState::kResuming));

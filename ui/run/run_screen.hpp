@@ -17,6 +17,7 @@
 #include "talus/clinic/device_setup.hpp"
 #include "talus/clinic/run_ending.hpp"
 #include "talus/device/streaming/streamer_state.hpp"
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/sessions/run_record.hpp"
 
 class QComboBox;
@@ -46,6 +47,11 @@ class RunScreen : public QWidget {
     FaultBanner* banner() const { return banner_; }
     AcknowledgePanel* acknowledge_panel() const { return acknowledge_; }
     QComboBox* device_box() const { return device_; }
+    /// The foot on the platform, confirmed before Start: "Choose…", left, right.
+    QComboBox* foot_box() const { return foot_; }
+    /// The foot chosen in foot_box(); none until the clinician confirms one (the patient's injured side is
+    /// preselected when recorded).
+    std::optional<kinematics::FootSide> chosen_foot() const;
     QPushButton* home_button() const { return home_; }
     QPushButton* start_button() const { return start_; }
     QPushButton* pause_button() const { return pause_; }
@@ -73,6 +79,9 @@ class RunScreen : public QWidget {
     QWidget* build_controls();
     void start_run();
     void show_plan();
+    /// The patient's injured side preselected in foot_box(), or "Choose…" when none is recorded.
+    void preselect_foot();
+    void show_foot();
     /// The clinic's run block in the banner, Home and Start off while it stands.
     void show_run_block();
     void show_state(device::StreamerState state, const QString& why);
@@ -103,6 +112,8 @@ class RunScreen : public QWidget {
     AcknowledgePanel* acknowledge_;
     QComboBox* device_;
     QLabel* device_label_;
+    QComboBox* foot_;
+    QLabel* foot_label_;
     QPushButton* find_ports_;
     ElidedLabel* patient_;
     QLabel* plan_;

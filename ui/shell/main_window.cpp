@@ -118,6 +118,10 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     connect(&clinic_, &clinic::Clinic::replay_requested, this,
             [this] { screens_->setCurrentWidget(replay_screen_); });
     connect(&clinic_, &clinic::Clinic::run_plan_changed, this, &MainWindow::show_run_plan_in_3d);
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, [this] {
+        view_screen_->set_foot(clinic_.planning_side());  // the run plan is mirrored for the patient's foot
+        show_run_plan_in_3d();
+    });
     connect(&clinic_, &clinic::Clinic::profile_changed, this, &MainWindow::show_profile);
 
     show_profile();
@@ -204,8 +208,9 @@ void MainWindow::show_run_plan_in_3d() {
         return;
     }
     try {
-        view_screen_->set_trajectory(timed_poses(sessions::expand_plan(*plan, clinic_.mechanism())),
-                                     QString::fromStdString(plan->name));
+        view_screen_->set_trajectory(
+            timed_poses(sessions::expand_plan(*plan, clinic_.mechanism(), clinic_.planning_side())),
+            QString::fromStdString(plan->name));
     } catch (const std::exception& error) {
         view_screen_->show_title_problem(
             [name = QString::fromStdString(plan->name), why = QString::fromStdString(error.what())] {

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCylinderSource.h>
@@ -121,12 +122,15 @@ struct PlatformScene::Parts {
     vtkRenderer* renderer = nullptr;
     vtkNew<vtkCylinderSource> cylinder;
     vtkNew<vtkSphereSource> sphere;
-    vtkSmartPointer<vtkActor> base, strut, pivot, platform, sole, ankle, shin;
+    vtkSmartPointer<vtkActor> base, strut, pivot, platform, sole, ankle, shin, big_toe;
     vtkSmartPointer<vtkActor> ghost_platform, ghost_sole;
     std::array<LegActors, 3> legs;
     vtkNew<vtkPolyData> envelope_points;
     vtkSmartPointer<vtkActor> envelope;
     vtkNew<vtkTextActor> verdict;
+    vtkNew<vtkTextActor> foot_name;
+    vtkNew<vtkBillboardTextActor3D> medial_label, lateral_label;
+    kinematics::FootSide side = kinematics::FootSide::kRight;
     kinematics::Mechanism mechanism;
     double housing_length_m = 0.1;
     double platform_radius_m = 0.1;
@@ -149,6 +153,7 @@ PlatformScene::PlatformScene(vtkRenderer* renderer) : parts_(std::make_unique<Pa
     p.sole = make_actor(p.sphere, kFootColour, renderer);
     p.ankle = make_actor(p.sphere, kFootColour, renderer);
     p.shin = make_actor(p.cylinder, kFootColour, renderer);
+    p.big_toe = make_actor(p.sphere, kFootColour, renderer);
     for (auto& leg : p.legs) {
         leg.housing = make_actor(p.cylinder, kMetal, renderer);
         leg.rod = make_actor(p.cylinder, kMetal, renderer);
@@ -180,6 +185,18 @@ PlatformScene::PlatformScene(vtkRenderer* renderer) : parts_(std::make_unique<Pa
     p.verdict->GetTextProperty()->SetBold(true);
     p.verdict->SetPosition(12, 12);
     renderer->AddViewProp(p.verdict);
+    p.foot_name->GetTextProperty()->SetFontSize(16);
+    p.foot_name->GetTextProperty()->SetBold(true);
+    p.foot_name->GetTextProperty()->SetColor(0.25, 0.25, 0.30);
+    p.foot_name->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    p.foot_name->GetPositionCoordinate()->SetValue(0.02, 0.93);
+    renderer->AddViewProp(p.foot_name);
+    for (vtkBillboardTextActor3D* label : {p.medial_label.Get(), p.lateral_label.Get()}) {
+        label->GetTextProperty()->SetFontSize(14);
+        label->GetTextProperty()->SetColor(0.30, 0.30, 0.36);
+        label->GetTextProperty()->SetJustificationToCentered();
+        renderer->AddViewProp(label);
+    }
 
     renderer->SetBackground(0.96, 0.97, 0.98);
     renderer->SetBackground2(0.80, 0.85, 0.90);
@@ -224,6 +241,14 @@ void PlatformScene::show_pose(const PlatformFrame& frame, const std::string& ver
                                      {half_length, kFootHalfWidth, kFootSoleHalfThickness}));
     place(p.ankle, on_platform * ball({0, 0, sole_z + 0.04}, {0.045, 0.04, 0.045}));
     place(p.shin, on_platform * segment({0, 0, sole_z + 0.05}, {0, 0, sole_z + 0.15}, 0.035));
+    // The big toe on the medial side says which foot this is; the labels ride beside the forefoot.
+    const double medial_y = p.side == kinematics::FootSide::kRight ? -1.0 : 1.0;
+    place(p.big_toe,
+          on_platform * ball({kFootToeX + 0.025, medial_y * 0.022, sole_z + 0.014}, {0.026, 0.018, 0.016}));
+    const Eigen::Vector3d medial_at = on_platform * Eigen::Vector3d(-0.08, medial_y * 0.085, sole_z);
+    const Eigen::Vector3d lateral_at = on_platform * Eigen::Vector3d(-0.08, -medial_y * 0.085, sole_z);
+    p.medial_label->SetPosition(medial_at.x(), medial_at.y(), medial_at.z());
+    p.lateral_label->SetPosition(lateral_at.x(), lateral_at.y(), lateral_at.z());
     for (std::size_t i = 0; i < 3; ++i) {
         const LegFrame& leg = frame.legs[i];
         LegActors& actors = p.legs[i];
@@ -236,6 +261,15 @@ void PlatformScene::show_pose(const PlatformFrame& frame, const std::string& ver
         place(actors.platform_joint, ball(leg.platform_joint_m, Eigen::Vector3d::Constant(0.012)));
         paint(actors.housing, stroke_colour(leg.stroke_fraction));
     }
+}
+
+void PlatformScene::set_foot(kinematics::FootSide side, const std::string& foot_name,
+                             const std::string& medial, const std::string& lateral) {
+    auto& p = *parts_;
+    p.side = side;
+    p.foot_name->SetInput(foot_name.c_str());
+    p.medial_label->SetInput(medial.c_str());
+    p.lateral_label->SetInput(lateral.c_str());
 }
 
 void PlatformScene::show_ghost(const std::optional<PlatformFrame>& frame) {

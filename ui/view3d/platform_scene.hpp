@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "view3d/camera_preset.hpp"
 #include "view3d/platform_frame.hpp"
@@ -36,6 +37,10 @@ class PlatformScene {
     void set_envelope(const std::vector<Eigen::Vector3d>& toe_points_m);
     void set_envelope_visible(bool visible);
     void apply_camera(CameraPreset preset);
+    /// Which foot stands on the platform: its big toe is drawn on the medial side (the patient's left for a
+    /// right foot, -y; kinematics/foot_side.hpp), and the words name the foot and its two sides beside it.
+    void set_foot(kinematics::FootSide side, const std::string& foot_name, const std::string& medial,
+                  const std::string& lateral);
 
     /// Where the toe of the foot is, on the platform's frame (forward is +x), for the envelope.
     Eigen::Vector3d toe_on_platform_m() const;

@@ -44,7 +44,9 @@ std::vector<Eigen::Vector3d> toe_envelope(const kinematics::Mechanism& mechanism
     return toes;
 }
 
-QString pose_in_words(const Eigen::Vector3d& angles_deg) {
+/// The platform's angles in the foot's clinical words.
+QString pose_in_words(const Eigen::Vector3d& platform_deg, kinematics::FootSide side) {
+    const Eigen::Vector3d angles_deg = kinematics::clinical_angles(platform_deg, side);
     return QStringLiteral("%1 · %2 · %3")
         .arg(describe_angle(kinematics::kTheta, angles_deg.y()),
              describe_angle(kinematics::kPhi, angles_deg.z()),
@@ -116,8 +118,27 @@ void PlatformView::retranslate() {
     }
     envelope_button_->setText(tr("Show reachable envelope"));
     envelope_button_->setToolTip(tr("Where the toes can go over every orientation the device can reach"));
+    show_foot();
     if (has_mechanism_) {
         show_poses();
+    }
+}
+
+void PlatformView::set_foot(kinematics::FootSide side) {
+    if (side == foot_) {
+        return;
+    }
+    foot_ = side;
+    show_foot();
+    if (has_mechanism_) {
+        refresh();
+    }
+}
+
+void PlatformView::show_foot() {
+    if (scene_) {
+        const QString name = foot_ == kinematics::FootSide::kLeft ? tr("Left foot") : tr("Right foot");
+        scene_->set_foot(foot_, name.toStdString(), tr("medial").toStdString(), tr("lateral").toStdString());
     }
 }
 
@@ -239,9 +260,10 @@ QStringList PlatformView::beyond_limits_lines() const {
         return {};
     }
     const Eigen::Vector3d& angles_deg = commanded_.angles_deg;
-    const clinic::PoseVerdict judged =
-        clinic::judge_pose(mechanism_, *limits_,
-                           kinematics::angles_from_degrees(angles_deg.x(), angles_deg.y(), angles_deg.z()));
+    clinic::PoseLimits limits = *limits_;
+    limits.side = foot_;  // the foot this view draws, whatever the limits were made for
+    const clinic::PoseVerdict judged = clinic::judge_pose(
+        mechanism_, limits, kinematics::angles_from_degrees(angles_deg.x(), angles_deg.y(), angles_deg.z()));
     QStringList lines;
     for (const clinic::RangeBreach& breach : judged.ranges) {
         const auto axis = static_cast<kinematics::Axis>(breach.axis);
@@ -350,14 +372,14 @@ void PlatformView::refresh() {
 }
 
 void PlatformView::show_poses() {
-    const QString words = commanded_.finite ? pose_in_words(commanded_.angles_deg) : tr("No pose");
+    const QString words = commanded_.finite ? pose_in_words(commanded_.angles_deg, foot_) : tr("No pose");
     QString text = words + QLatin1Char('\n') + verdict();
     if (measured_) {
-        text += QLatin1Char('\n') + tr("Measured: %1").arg(pose_in_words(measured_->angles_deg));
+        text += QLatin1Char('\n') + tr("Measured: %1").arg(pose_in_words(measured_->angles_deg, foot_));
     } else if (measured_note_ == MeasuredNote::kStale) {
         text +=
             QLatin1Char('\n') + tr("Measured: not current, the device is not reporting (its last report: %1)")
-                                    .arg(pose_in_words(stale_deg_));
+                                    .arg(pose_in_words(stale_deg_, foot_));
     } else if (measured_note_ == MeasuredNote::kUnknown) {
         text += QLatin1Char('\n') + tr("Measured: unknown, nothing reported since the platform last moved");
     }

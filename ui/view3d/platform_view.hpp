@@ -31,7 +31,11 @@ class PlatformView : public QWidget {
     ~PlatformView() override;
 
     void set_mechanism(const kinematics::Mechanism& mechanism);
-    /// The pose the console asks for, degrees (psi, theta, phi).
+    /// The foot on the platform: drawn with its big toe on the medial side, named in the picture, and the
+    /// foot whose clinical words describe the platform's angles (right until told).
+    void set_foot(kinematics::FootSide side);
+    kinematics::FootSide foot() const { return foot_; }
+    /// The pose the console asks for: the platform's angles (psi, theta, phi; foot_side.hpp), degrees.
     void set_commanded(const Eigen::Vector3d& angles_deg);
     /// The pose the device reports; while there is one, the solid platform shows it and the commanded
     /// pose is a ghost.
@@ -78,6 +82,7 @@ class PlatformView : public QWidget {
     /// Sets every text of the view (controls, placeholder, verdict, the 3D picture's words) again.
     void retranslate();
     QWidget* build_controls();
+    void show_foot();
     /// Shows the poses and their verdict, then reports the check (pose_checked).
     void refresh();
     /// Shows the poses and their verdict in the current language, and reports nothing.
@@ -94,6 +99,7 @@ class PlatformView : public QWidget {
 
     kinematics::Mechanism mechanism_;
     bool has_mechanism_ = false;
+    kinematics::FootSide foot_ = kinematics::FootSide::kRight;
     PlatformFrame commanded_;
     std::optional<PlatformFrame> measured_;
     std::optional<clinic::PoseLimits> limits_;

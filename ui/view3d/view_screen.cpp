@@ -115,6 +115,11 @@ void ViewScreen::set_mechanism(const kinematics::Mechanism& mechanism) {
     view_->set_mechanism(mechanism);
 }
 
+void ViewScreen::set_foot(kinematics::FootSide side) {
+    foot_ = side;
+    view_->set_foot(side);
+}
+
 void ViewScreen::set_trajectory(std::vector<TimedPose> samples, const QString& title) {
     playback_->set_samples(std::move(samples));
     title_->setStyleSheet(QString());
@@ -126,7 +131,7 @@ void ViewScreen::set_trajectory(std::vector<TimedPose> samples, const QString& t
 bool ViewScreen::open_plan_file(const QString& path) {
     try {
         const sessions::SessionPlan plan = sessions::load_plan(path.toStdString());
-        const sessions::Trajectory trajectory = sessions::expand_plan(plan, mechanism_);
+        const sessions::Trajectory trajectory = sessions::expand_plan(plan, mechanism_, foot_);
         set_trajectory(timed_poses(trajectory), QString::fromStdString(plan.name));
         return true;
     } catch (const std::exception& error) {
@@ -145,8 +150,9 @@ void ViewScreen::show_title_problem(Wording wording) {
 void ViewScreen::show_pose(const Eigen::Vector3d& angles_deg) {
     // The hand controls follow the playback; their own signals must not stop it.
     showing_playback_ = true;
+    const Eigen::Vector3d clinical_deg = kinematics::clinical_angles(angles_deg, foot_);
     for (int axis = 0; axis < 3; ++axis) {
-        angle_box(axis)->setValue(angles_deg[axis]);
+        angle_box(axis)->setValue(clinical_deg[axis]);
     }
     showing_playback_ = false;
     view_->set_commanded(angles_deg);
@@ -158,7 +164,8 @@ void ViewScreen::set_pose_by_hand() {
     }
     playback_->pause();
     view_->set_measured(std::nullopt);
-    view_->set_commanded({angle_box(0)->value(), angle_box(1)->value(), angle_box(2)->value()});
+    view_->set_commanded(kinematics::platform_angles(
+        Eigen::Vector3d(angle_box(0)->value(), angle_box(1)->value(), angle_box(2)->value()), foot_));
 }
 
 }  // namespace talus::ui

@@ -28,6 +28,9 @@ class ViewScreen : public QWidget {
     explicit ViewScreen(QWidget* parent = nullptr);
 
     void set_mechanism(const kinematics::Mechanism& mechanism);
+    /// The foot on the platform: plans opened here are mirrored for it, the hand controls are its clinical
+    /// angles and the view draws it.
+    void set_foot(kinematics::FootSide side);
     /// A trajectory to play back, with the name the screen shows for it; throws std::invalid_argument for
     /// samples PosePlayback refuses (nothing shown changes then).
     void set_trajectory(std::vector<TimedPose> samples, const QString& title);
@@ -41,7 +44,7 @@ class ViewScreen : public QWidget {
     QLabel* title() const { return title_; }
     PosePlayback* playback() const { return playback_; }
     PlaybackBar* playback_bar() const { return bar_; }
-    /// The hand controls, in psi, theta, phi order.
+    /// The hand controls, the foot's clinical angles in abduction, dorsiflexion, eversion order.
     QDoubleSpinBox* angle_box(int axis) const { return angle_boxes_[static_cast<std::size_t>(axis)]; }
 
   protected:
@@ -66,6 +69,7 @@ class ViewScreen : public QWidget {
     QLabel* hint_;
     std::array<QDoubleSpinBox*, 3> angle_boxes_{};
     kinematics::Mechanism mechanism_;
+    kinematics::FootSide foot_ = kinematics::FootSide::kRight;
     bool showing_playback_ = false;
 };
 

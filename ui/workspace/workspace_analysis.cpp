@@ -6,10 +6,12 @@
 
 namespace talus::ui {
 
-WorkspaceAnalysis analyse_workspace(const kinematics::DeviceProfile& profile, int samples_per_axis) {
+WorkspaceAnalysis analyse_workspace(const kinematics::DeviceProfile& profile, int samples_per_axis,
+                                    kinematics::FootSide side) {
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
     WorkspaceAnalysis analysis;
     analysis.profile_name = profile.name;
+    analysis.side = side;
     analysis.clinical_range = profile.clinical_range();
     kinematics::WorkspaceOptions options;
     options.kind = kinematics::WorkspaceKind::kOrientation;
@@ -20,8 +22,15 @@ WorkspaceAnalysis analyse_workspace(const kinematics::DeviceProfile& profile, in
     // One core stays with the window: the sweep must not make the console stutter.
     options.threads = 1;
     analysis.workspace = kinematics::sweep_workspace(mechanism, options);
-    analysis.coverage = kinematics::check_range_of_motion(mechanism, analysis.clinical_range);
-    analysis.margin = kinematics::singularity_margin(mechanism, analysis.clinical_range);
+    const kinematics::Angles signs = kinematics::clinical_to_platform_signs(side);
+    for (std::size_t axis = 0; axis < analysis.workspace.axes.size(); ++axis) {
+        if (signs[static_cast<int>(axis)] < 0.0) {
+            analysis.workspace.axes[axis] = kinematics::mirrored(analysis.workspace.axes[axis]);
+        }
+    }
+    const kinematics::RangeOfMotion on_platform = kinematics::platform_range(analysis.clinical_range, side);
+    analysis.coverage = kinematics::check_range_of_motion(mechanism, on_platform);
+    analysis.margin = kinematics::singularity_margin(mechanism, on_platform);
     return analysis;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // Everything the workspace screen shows about one device profile, computed in one call off the UI thread:
-// the orientational workspace sweep, whether the clinical range is covered, and the singularity margin.
+// the orientational workspace sweep, whether the clinical range is covered, and the singularity margin, for
+// one foot: the clinical range mirrored onto the platform for it, and the platform's axes seen as that foot's
+// movements (kinematics/foot_side.hpp).
 #include "talus/kinematics/device_profile.hpp"
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/range_of_motion_check.hpp"
 #include "talus/kinematics/singularities.hpp"
 #include "talus/kinematics/workspace.hpp"
@@ -10,13 +13,18 @@ namespace talus::ui {
 
 struct WorkspaceAnalysis {
     std::string profile_name;
-    kinematics::RangeOfMotion clinical_range;
+    kinematics::FootSide side = kinematics::FootSide::kRight;
+    kinematics::RangeOfMotion clinical_range;  // the foot's
+    /// The sweep; its axes' distributions are the foot's clinical angles (mirrored where the platform's
+    /// angle is the movement's negative).
     kinematics::WorkspaceResult workspace;
+    /// Poses in these two are the platform's; clinical_angles(pose, side) gives the foot's.
     kinematics::RangeOfMotionReport coverage;
     kinematics::SingularityMargin margin;
 };
 
 /// `samples_per_axis` of the paper's [-90, 90] degree grid (150 reproduces the paper's figures).
-WorkspaceAnalysis analyse_workspace(const kinematics::DeviceProfile& profile, int samples_per_axis);
+WorkspaceAnalysis analyse_workspace(const kinematics::DeviceProfile& profile, int samples_per_axis,
+                                    kinematics::FootSide side);
 
 }  // namespace talus::ui

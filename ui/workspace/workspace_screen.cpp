@@ -17,7 +17,9 @@ namespace talus::ui {
 
 namespace {
 
-QString pose_in_words(const Eigen::Vector3d& angles_deg) {
+/// A platform pose of the analysis in the words of its foot.
+QString pose_in_words(const Eigen::Vector3d& platform_deg, kinematics::FootSide side) {
+    const Eigen::Vector3d angles_deg = kinematics::clinical_angles(platform_deg, side);
     return QStringLiteral("%1, %2, %3")
         .arg(describe_angle(kinematics::kTheta, angles_deg.y()),
              describe_angle(kinematics::kPhi, angles_deg.z()),
@@ -43,7 +45,7 @@ QString coverage_text(const WorkspaceAnalysis& a) {
             .arg(c.poses_checked)
             .arg(c.grid_step_deg, 0, 'f', 0)
             .arg(c.min_stroke_spare_m * 1000.0, 0, 'f', 1)
-            .arg(pose_in_words(c.tightest_pose_deg));
+            .arg(pose_in_words(c.tightest_pose_deg, a.side));
     }
     QString text = WorkspaceScreen::tr(
                        "<b style='color:#b3261e'>The device does not reach the whole clinical "
@@ -57,7 +59,7 @@ QString coverage_text(const WorkspaceAnalysis& a) {
         }
         text += QLatin1Char(' ') +
                 WorkspaceScreen::tr("For example %1: %2")
-                    .arg(pose_in_words(*c.first_unreachable_deg), reasons.join(QLatin1Char(' ')));
+                    .arg(pose_in_words(*c.first_unreachable_deg, a.side), reasons.join(QLatin1Char(' ')));
     }
     return text;
 }
@@ -70,7 +72,7 @@ QString margin_text(const WorkspaceAnalysis& a) {
             "%1 (at %2). Nearest ill-conditioned pose (condition above %3): %4. "
             "Nearest singular pose: %5.")
             .arg(m.worst_condition_in_range, 0, 'f', 1)
-            .arg(pose_in_words(m.worst_pose_deg))
+            .arg(pose_in_words(m.worst_pose_deg, a.side))
             .arg(m.condition_bound, 0, 'f', 0)
             .arg(distance_text(m.distance_to_ill_conditioned_deg), distance_text(m.distance_to_singular_deg));
     text += QLatin1Char(' ') +
@@ -104,6 +106,8 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
       heading_words_(heading_),
       resolution_label_(new QLabel(this)),
       resolution_(new QComboBox(this)),
+      foot_label_(new QLabel(this)),
+      foot_(new QComboBox(this)),
       chart_(new ViolinChart(this)),
       summary_(new QLabel(this)),
       summary_words_(summary_) {
@@ -115,6 +119,11 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
     resolution_->addItem(QString(), 61);  // worded in retranslate()
     resolution_->addItem(QString(), 150);
     top->addWidget(resolution_);
+    top->addWidget(foot_label_);
+    foot_->addItem(QString(), static_cast<int>(kinematics::FootSide::kRight));  // worded in retranslate()
+    foot_->addItem(QString(), static_cast<int>(kinematics::FootSide::kLeft));
+    foot_label_->setBuddy(foot_);
+    top->addWidget(foot_);
     layout->addLayout(top);
     // The findings beside the chart, not under it: a wrapped label below a stretching chart inside a tab
     // gets one line's height.
@@ -128,10 +137,12 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
     body->addWidget(summary_);
     layout->addLayout(body, 1);
 
-    connect(resolution_, &QComboBox::currentIndexChanged, this, [this] {
-        stale_ = true;
-        start_analysis();
-    });
+    for (QComboBox* choice : {resolution_, foot_}) {
+        connect(choice, &QComboBox::currentIndexChanged, this, [this] {
+            stale_ = true;
+            start_analysis();
+        });
+    }
     connect(&watcher_, &QFutureWatcher<Outcome>::finished, this, &WorkspaceScreen::show_analysis);
     retranslate();
 }
@@ -148,6 +159,9 @@ void WorkspaceScreen::retranslate() {
     resolution_label_->setText(tr("Resolution:"));
     resolution_->setItemText(resolution_->findData(61), tr("Quick (61 per axis)"));
     resolution_->setItemText(resolution_->findData(150), tr("As the paper (150 per axis)"));
+    foot_label_->setText(tr("Foot:"));
+    foot_->setItemText(foot_->findData(static_cast<int>(kinematics::FootSide::kRight)), tr("Right foot"));
+    foot_->setItemText(foot_->findData(static_cast<int>(kinematics::FootSide::kLeft)), tr("Left foot"));
     summary_words_.reword();
 }
 
@@ -176,13 +190,15 @@ void WorkspaceScreen::start_analysis() {
     summary_words_.show([name = QString::fromStdString(profile_->name)] {
         return tr("Computing the workspace of “%1”…").arg(name);
     });
-    watcher_.setFuture(QtConcurrent::run([profile = *profile_, samples = resolution_->currentData().toInt()] {
-        try {
-            return Outcome{analyse_workspace(profile, samples), {}};
-        } catch (const std::exception& error) {
-            return Outcome{std::nullopt, QString::fromStdString(error.what())};
-        }
-    }));
+    watcher_.setFuture(
+        QtConcurrent::run([profile = *profile_, samples = resolution_->currentData().toInt(),
+                           side = static_cast<kinematics::FootSide>(foot_->currentData().toInt())] {
+            try {
+                return Outcome{analyse_workspace(profile, samples, side), {}};
+            } catch (const std::exception& error) {
+                return Outcome{std::nullopt, QString::fromStdString(error.what())};
+            }
+        }));
 }
 
 void WorkspaceScreen::show_analysis() {
@@ -214,7 +230,12 @@ QString WorkspaceScreen::findings_text() const {
     const double reachable_percent =
         a.workspace.evaluated > 0 ? 100.0 * static_cast<double>(a.workspace.reachable) / a.workspace.evaluated
                                   : 0.0;
-    return tr("%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).")
+    const QString foot =
+        a.side == kinematics::FootSide::kLeft
+            ? tr("For a left foot: the movements and the clinical range are the left foot's.")
+            : tr("For a right foot: the movements and the clinical range are the right foot's.");
+    return foot + QStringLiteral("<br><br>") +
+           tr("%1 of %2 orientations on a %3-per-axis grid over ±90° are reachable (%4 %).")
                .arg(a.workspace.reachable)
                .arg(a.workspace.evaluated)
                .arg(a.workspace.samples)

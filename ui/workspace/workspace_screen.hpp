@@ -1,7 +1,7 @@
 #pragma once
 // The workspace screen: the profile's orientational workspace as violin plots against the clinical range,
 // whether the range is covered, and how far it stays from singular poses. Computed off the UI thread, the
-// first time the screen is shown and whenever the profile or the resolution changes.
+// first time the screen is shown and whenever the profile, the resolution or the foot changes.
 #include <optional>
 
 #include <QFutureWatcher>
@@ -36,6 +36,8 @@ class WorkspaceScreen : public QWidget {
     ViolinChart* chart() const { return chart_; }
     QLabel* summary() const { return summary_; }
     QComboBox* resolution_box() const { return resolution_; }
+    /// Which foot the clinical range and the movements are of (the platform is not mirror-symmetric).
+    QComboBox* foot_box() const { return foot_; }
 
   signals:
     void analysis_shown();
@@ -61,6 +63,8 @@ class WorkspaceScreen : public QWidget {
     WordedLabel heading_words_;
     QLabel* resolution_label_;
     QComboBox* resolution_;
+    QLabel* foot_label_;
+    QComboBox* foot_;
     ViolinChart* chart_;
     QLabel* summary_;
     WordedLabel summary_words_;

@@ -136,7 +136,7 @@ std::optional<Suggestion> PlanSuggestions::for_pose(const Violation& violation) 
             const double end = to_end ? exercise.to_deg : exercise.from_deg;
             const double reachable = reachable_along_axis(axis, end);
             if (std::abs(reachable - end) > 1e-9) {
-                if (reachable == 0.0 && !limits_.passes(Eigen::Vector3d::Zero())) {
+                if (reachable == 0.0 && !passes(Eigen::Vector3d::Zero())) {
                     return std::nullopt;
                 }
                 return Suggestion{exercise_field(to_end ? PlanSetting::kTo : PlanSetting::kFrom, index), end,
@@ -157,11 +157,11 @@ std::optional<Suggestion> PlanSuggestions::for_pose(const Violation& violation) 
     for (std::size_t i = 0; i < exercise.keyframes.size(); ++i) {
         const Keyframe& keyframe = exercise.keyframes[i];
         const Eigen::Vector3d angles(keyframe.psi_deg, keyframe.theta_deg, keyframe.phi_deg);
-        if (limits_.passes(angles)) {
+        if (passes(angles)) {
             continue;
         }
         double scale = 1.0;
-        while (scale > 0.0 && !limits_.passes(angles * scale)) {
+        while (scale > 0.0 && !passes(angles * scale)) {
             scale -= 0.05;
         }
         if (scale <= 1e-9) {
@@ -185,7 +185,7 @@ double PlanSuggestions::reachable_along_axis(int axis, double end) {
     const int steps = static_cast<int>(std::ceil(std::abs(end) / kSuggestionStepDeg));
     for (int step = 0; step <= steps; ++step) {
         const double value = step == steps ? end : direction * step * kSuggestionStepDeg;
-        if (!limits_.passes(axis_pose(axis, value))) {
+        if (!passes(axis_pose(axis, value))) {
             break;
         }
         last_good = value;
@@ -205,7 +205,7 @@ double PlanSuggestions::largest_ellipse_scale(const Exercise& exercise) const {
                                       (theta.to_deg - theta.from_deg) / 2.0 * std::cos(angle));
             const double p = scale * ((phi.from_deg + phi.to_deg) / 2.0 +
                                       (phi.to_deg - phi.from_deg) / 2.0 * std::sin(angle));
-            all_pass = limits_.passes(Eigen::Vector3d(0.0, t, p));
+            all_pass = passes(Eigen::Vector3d(0.0, t, p));
         }
         if (all_pass) {
             return scale;

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "pose_limits.hpp"
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/sessions/session_plan.hpp"
 #include "talus/sessions/violation.hpp"
 
@@ -14,8 +15,9 @@ namespace talus::sessions::detail {
 
 class PlanSuggestions {
   public:
-    /// Both must outlive this.
-    PlanSuggestions(const SessionPlan& plan, const PoseLimits& limits) : plan_(plan), limits_(limits) {}
+    /// Both must outlive this. The plan's poses are the side's foot's; the limits are the platform's.
+    PlanSuggestions(const SessionPlan& plan, const PoseLimits& limits, kinematics::FootSide side)
+        : plan_(plan), limits_(limits), side_(side) {}
 
     /// Nothing when no single setting helps (neutral itself breaks the limit, say).
     std::optional<Suggestion> suggest(const Violation& violation);
@@ -28,9 +30,14 @@ class PlanSuggestions {
     /// Walks from neutral towards end and returns the last value whose pose passes (end when all do).
     double reachable_along_axis(int axis, double end);
     double largest_ellipse_scale(const Exercise& exercise) const;
+    /// Whether the foot's pose (degrees) passes once mirrored onto the platform.
+    bool passes(const Eigen::Vector3d& clinical_deg) const {
+        return limits_.passes(kinematics::platform_angles(clinical_deg, side_));
+    }
 
     const SessionPlan& plan_;
     const PoseLimits& limits_;
+    kinematics::FootSide side_;
     std::map<std::pair<int, double>, double> reach_cache_;
 };
 

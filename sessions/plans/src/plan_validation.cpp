@@ -153,8 +153,10 @@ ValidationReport check_samples(const SessionPlan& plan, const Trajectory& trajec
                 collect_step_speed(sample, trajectory.samples[index + 1], trajectory.rate_hz, max_speed,
                                    found);
             }
-            collect_range(sample.angles_rad * (180.0 / std::numbers::pi), clinical, options.patient_range,
-                          found);
+            // The clinical range is the foot's: the sample's platform angles mirrored back.
+            collect_range(
+                kinematics::clinical_angles(sample.angles_rad, trajectory.side) * (180.0 / std::numbers::pi),
+                clinical, options.patient_range, found);
         }
     });
     ViolationRuns runs;
@@ -167,7 +169,8 @@ ValidationReport check_samples(const SessionPlan& plan, const Trajectory& trajec
     report.violations = runs.take();
     report.samples_checked = trajectory.samples.size();
     report.duration_s = trajectory.duration_s();
-    detail::PlanSuggestions suggestions(plan, pose_limits);
+    report.side = trajectory.side;
+    detail::PlanSuggestions suggestions(plan, pose_limits, trajectory.side);
     for (Violation& violation : report.violations) {
         violation.suggestion = suggestions.suggest(violation);
         if (violation.suggestion) {
@@ -203,9 +206,9 @@ ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& 
 }
 
 ValidationReport validate_plan(const SessionPlan& plan, const kinematics::DeviceProfile& profile,
-                               const ValidationOptions& options) {
+                               kinematics::FootSide side, const ValidationOptions& options) {
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
-    return validate_trajectory(plan, expand_plan(plan, mechanism), profile, mechanism, options);
+    return validate_trajectory(plan, expand_plan(plan, mechanism, side), profile, mechanism, options);
 }
 
 }  // namespace talus::sessions

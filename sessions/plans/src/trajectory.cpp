@@ -20,13 +20,13 @@ constexpr EnumNames<SamplePhase, 4> kPhaseNames{{{
     {SamplePhase::kRest, "rest"},
 }}};
 
-TrajectorySample make_sample(const kinematics::Mechanism& mechanism, const detail::Segment& segment,
-                             double t_s, double local_t_s) {
+TrajectorySample make_sample(const kinematics::Mechanism& mechanism, const kinematics::Angles& signs,
+                             const detail::Segment& segment, double t_s, double local_t_s) {
     const detail::SegmentState state = detail::evaluate(segment, local_t_s);
     TrajectorySample sample;
     sample.t_s = t_s;
-    sample.angles_rad = state.angles_deg * (std::numbers::pi / 180.0);
-    sample.angular_velocity_rad_s = state.velocity_deg_s * (std::numbers::pi / 180.0);
+    sample.angles_rad = (state.angles_deg * (std::numbers::pi / 180.0)).cwiseProduct(signs);
+    sample.angular_velocity_rad_s = (state.velocity_deg_s * (std::numbers::pi / 180.0)).cwiseProduct(signs);
     Eigen::Matrix3d jacobian;
     sample.lengths_m = kinematics::lengths_with_orientation_jacobian(
         mechanism, kinematics::device_pose(mechanism, sample.angles_rad), jacobian);
@@ -43,10 +43,13 @@ std::string_view phase_name(SamplePhase phase) {
     return kPhaseNames.name(phase);
 }
 
-Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mechanism) {
+Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mechanism,
+                       kinematics::FootSide side) {
     const detail::SegmentPlan segments = detail::plan_segments(plan);
     Trajectory trajectory;
     trajectory.rate_hz = segments.rate_hz;
+    trajectory.side = side;
+    const kinematics::Angles signs = kinematics::clinical_to_platform_signs(side);
     const double period_s = 1.0 / segments.rate_hz;
     // Where each segment starts, so that any range of ticks finds its segment by binary search.
     std::vector<long long> first_tick;
@@ -75,7 +78,7 @@ Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mec
             }
             // The last sample (k == total_ticks) closes the last piece: back at neutral, at rest.
             const detail::Segment& segment = segments.segments[index];
-            trajectory.samples[k] = make_sample(mechanism, segment, static_cast<double>(at) * period_s,
+            trajectory.samples[k] = make_sample(mechanism, signs, segment, static_cast<double>(at) * period_s,
                                                 static_cast<double>(at - first_tick[index]) * period_s);
         }
     });

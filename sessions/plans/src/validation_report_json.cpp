@@ -47,6 +47,7 @@ std::string validation_report_to_json(const ValidationReport& report) {
     nlohmann::json out;
     out["valid"] = report.valid();
     out["samples_checked"] = report.samples_checked;
+    out["side"] = std::string(kinematics::kFootSideNames.name(report.side));
     out["duration_s"] = report.duration_s;
     out["violations"] = nlohmann::json::array();
     for (const Violation& violation : report.violations) {

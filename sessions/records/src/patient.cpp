@@ -36,17 +36,11 @@ std::string code_point_name(char32_t c) {
 }  // namespace
 
 std::string_view side_name(Side side) {
-    return side == Side::kLeft ? "left" : "right";
+    return kinematics::kFootSideNames.name(side);
 }
 
 std::optional<Side> side_from_name(std::string_view name) {
-    if (name == "left") {
-        return Side::kLeft;
-    }
-    if (name == "right") {
-        return Side::kRight;
-    }
-    return std::nullopt;
+    return kinematics::kFootSideNames.from_name(name);
 }
 
 std::string trimmed_patient_code(std::string_view code) {

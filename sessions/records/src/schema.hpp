@@ -21,7 +21,7 @@ struct Migration {
     void (*program_step)(sqlite3* db, std::vector<std::string>& notes) = nullptr;
 };
 
-inline constexpr std::array<Migration, 4> kMigrations{
+inline constexpr std::array<Migration, 5> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -104,6 +104,11 @@ ALTER TABLE samples ADD COLUMN device_fault_bits INTEGER;
 ALTER TABLE patients ADD COLUMN code_key TEXT NOT NULL DEFAULT '';
 )sql",
               fill_patient_code_keys},
+    // 5: the foot each run was mirrored onto the platform for; runs logged before have none (their angles
+    // were the plan's as written, kinematics/foot_side.hpp).
+    Migration{R"sql(
+ALTER TABLE runs ADD COLUMN foot_side TEXT CHECK (foot_side IN ('left', 'right'));
+)sql"},
 };
 
 }  // namespace talus::sessions::detail

@@ -98,8 +98,8 @@ RomAssessment read_assessment(const Statement& row) {
 
 constexpr const char* kRunSelect =
     "SELECT r.id, r.patient_id, p.code, r.plan_id, r.plan_name, r.plan_json, r.profile_json, r.device, "
-    "r.started_at, r.ended_at, r.outcome, (SELECT count(*) FROM samples s WHERE s.run_id = r.id) "
-    "FROM runs r JOIN patients p ON p.id = r.patient_id ";
+    "r.started_at, r.ended_at, r.outcome, (SELECT count(*) FROM samples s WHERE s.run_id = r.id), "
+    "r.foot_side FROM runs r JOIN patients p ON p.id = r.patient_id ";
 
 RunRecord read_run(const Statement& row) {
     RunRecord run;
@@ -117,6 +117,9 @@ RunRecord read_run(const Statement& row) {
         run.outcome = outcome_from_name(*outcome);
     }
     run.sample_count = row.integer(11);
+    if (const auto side = row.optional_text(12)) {
+        run.side = kinematics::kFootSideNames.from_name(*side);
+    }
     return run;
 }
 
@@ -551,13 +554,14 @@ RunRecord SessionStore::begin_run(const NewRun& run) {
     detail::check_utf8("the run's device name", run.device);
     Statement insert(
         db_,
-        "INSERT INTO runs (patient_id, plan_id, plan_name, plan_json, profile_json, device, started_at) "
-        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)");
+        "INSERT INTO runs (patient_id, plan_id, plan_name, plan_json, profile_json, device, started_at, "
+        "foot_side) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
     insert.bind(1, run.patient_id)
         .bind(2, run.plan_id)
         .bind(3, plan_name_of(run.plan_json))
         .bind(4, run.plan_json);
     insert.bind(5, run.profile_json).bind(6, run.device).bind(7, utc_now_iso8601());
+    insert.bind(8, kinematics::kFootSideNames.name(run.side));
     try {
         insert.run();
     } catch (const StoreError&) {
@@ -739,7 +743,7 @@ std::vector<AchievedRange> SessionStore::achieved_ranges(std::int64_t patient_id
         "min(s.psi_rad), max(s.psi_rad), min(s.theta_rad), max(s.theta_rad), min(s.phi_rad), "
         "max(s.phi_rad), count(s.measured_psi_rad), min(s.measured_psi_rad), max(s.measured_psi_rad), "
         "min(s.measured_theta_rad), max(s.measured_theta_rad), min(s.measured_phi_rad), "
-        "max(s.measured_phi_rad) FROM runs r LEFT JOIN samples s ON s.run_id = r.id "
+        "max(s.measured_phi_rad), r.foot_side FROM runs r LEFT JOIN samples s ON s.run_id = r.id "
         "WHERE r.patient_id = ?1 GROUP BY r.id ORDER BY r.started_at, r.id");
     select.bind(1, patient_id);
     std::vector<AchievedRange> result;
@@ -757,6 +761,12 @@ std::vector<AchievedRange> SessionStore::achieved_ranges(std::int64_t patient_id
         achieved.range.abduction = {select.real(first) * to_deg, select.real(first + 1) * to_deg};
         achieved.range.dorsiflexion = {select.real(first + 2) * to_deg, select.real(first + 3) * to_deg};
         achieved.range.eversion = {select.real(first + 4) * to_deg, select.real(first + 5) * to_deg};
+        // Samples hold the platform's angles; runs from before the foot was recorded hold the plan's.
+        if (const auto side_name = select.optional_text(17)) {
+            if (const auto side = kinematics::kFootSideNames.from_name(*side_name)) {
+                achieved.range = kinematics::clinical_range(achieved.range, *side);
+            }
+        }
         result.push_back(achieved);
     }
     return result;

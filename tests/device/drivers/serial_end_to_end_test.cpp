@@ -41,7 +41,9 @@ SerialRun run_through_devsim(const std::string& name, const std::vector<std::str
     StreamerOptions options;
     options.time_scale = kTimeScale;
     options.watchdog_bound = watchdog;
-    Streamer streamer(driver, sessions::expand_plan(testing::dorsiflexion_sweep_plan(repetitions), mechanism),
+    Streamer streamer(driver,
+                      sessions::expand_plan(testing::dorsiflexion_sweep_plan(repetitions), mechanism,
+                                            kinematics::FootSide::kRight),
                       scratch.log(), options);
     streamer.start();
     SerialRun run;
@@ -72,8 +74,8 @@ TEST(SerialEndToEnd, AWholePlanCompletesThroughAPty) {
         measured += sample.measured_lengths_m.has_value();
     }
     EXPECT_GE(measured + 3, run.samples.size());
-    const sessions::Trajectory plan =
-        sessions::expand_plan(testing::dorsiflexion_sweep_plan(1), testing::default_mechanism());
+    const sessions::Trajectory plan = sessions::expand_plan(
+        testing::dorsiflexion_sweep_plan(1), testing::default_mechanism(), kinematics::FootSide::kRight);
     EXPECT_GE(run.samples.size(), plan.samples.size());
 }
 

@@ -45,7 +45,7 @@ class LyingDeviceTest : public ::testing::TestWithParam<Lie> {
 
     sessions::Trajectory trajectory(int repetitions) {
         const sessions::SessionPlan plan = testing::dorsiflexion_sweep_plan(repetitions);
-        return sessions::expand_plan(plan, mechanism);
+        return sessions::expand_plan(plan, mechanism, kinematics::FootSide::kRight);
     }
 };
 

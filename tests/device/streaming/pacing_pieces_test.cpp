@@ -86,7 +86,7 @@ TEST(RateRamp, IsSmoothAndEndsWhereItSays) {
 TEST(TrajectoryCursor, IsExactOnTheGridInterpolatesBetweenAndClampsOutside) {
     const kinematics::Mechanism mechanism = testing::default_mechanism();
     const sessions::Trajectory trajectory =
-        sessions::expand_plan(testing::dorsiflexion_sweep_plan(), mechanism);
+        sessions::expand_plan(testing::dorsiflexion_sweep_plan(), mechanism, kinematics::FootSide::kRight);
     TrajectoryCursor cursor(trajectory);
     const auto& samples = trajectory.samples;
     const std::size_t i = samples.size() / 3;

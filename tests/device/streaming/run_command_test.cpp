@@ -33,7 +33,11 @@ class RunCommandTest : public ::testing::Test {
             sessions::SessionStore store(database);
             sessions::NewPatient patient;
             patient.code = "P-7";
+            patient.injured_side = sessions::Side::kRight;
             store.add_patient(patient);
+            sessions::NewPatient no_side;
+            no_side.code = "P-8";  // no injured side recorded: a run must be told the foot
+            store.add_patient(no_side);
         }
         write_plan(testing::dorsiflexion_sweep_plan(1));
     }
@@ -68,6 +72,22 @@ TEST_F(RunCommandTest, CompletesOnTheSimulatedDeviceAndPrintsTheOutcome) {
     const auto runs = store.runs();
     ASSERT_EQ(runs.size(), 1u);
     EXPECT_EQ(runs[0].outcome, sessions::RunOutcome::kCompleted);
+    EXPECT_EQ(runs[0].side, kinematics::FootSide::kRight);  // the patient's recorded side
+}
+
+TEST_F(RunCommandTest, TheFootGivenWithSideIsTheOneTheRunIsMirroredForAndLogged) {
+    auto cli = run({"--patient", "P-8", "--side", "left", "--time-scale", "4"});
+    cli->read_rest();
+    ASSERT_EQ(cli->wait(), 0) << log();
+    sessions::SessionStore store(database);
+    const auto runs = store.runs();
+    ASSERT_EQ(runs.size(), 1u);
+    EXPECT_EQ(runs[0].side, kinematics::FootSide::kLeft);
+    bool said = false;
+    for (const auto& stored : store.events(runs[0].id)) {
+        said = said || stored.event.message.find("Foot on the platform: left") != std::string::npos;
+    }
+    EXPECT_TRUE(said);
 }
 
 TEST_F(RunCommandTest, BadInputIsExitTwoAndStartsNoRun) {
@@ -78,6 +98,10 @@ TEST_F(RunCommandTest, BadInputIsExitTwoAndStartsNoRun) {
     EXPECT_EQ(run({"--patient", "P-7", "--device", "usb"})->wait(), 2);
     EXPECT_EQ(run({"--patient", "P-7", "--time-scale", "nan"})->wait(), 2);
     EXPECT_EQ(run({"--patient", "P-7", "--devcie", "sim"})->wait(), 2);
+    EXPECT_EQ(run({"--patient", "P-8"})->wait(), 2);
+    EXPECT_NE(log().find("no injured side recorded: give --side left|right"), std::string::npos) << log();
+    EXPECT_EQ(run({"--patient", "P-7", "--side", "both"})->wait(), 2);
+    EXPECT_NE(log().find("--side must be left or right, got 'both'"), std::string::npos) << log();
     sessions::SessionPlan too_far = testing::dorsiflexion_sweep_plan(1);
     too_far.exercises[0].to_deg = 80.0;  // far beyond the stroke and the clinical range
     write_plan(too_far);

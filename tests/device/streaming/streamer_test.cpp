@@ -37,7 +37,7 @@ class StreamerTest : public ::testing::Test {
 
     sessions::Trajectory trajectory(int repetitions = 1, double rate_hz = 100.0) {
         const sessions::SessionPlan plan = testing::dorsiflexion_sweep_plan(repetitions, rate_hz);
-        sessions::Trajectory expanded = sessions::expand_plan(plan, mechanism);
+        sessions::Trajectory expanded = sessions::expand_plan(plan, mechanism, kinematics::FootSide::kRight);
         const auto report =
             sessions::validate_trajectory(plan, expanded, testing::default_profile(), mechanism);
         EXPECT_TRUE(report.valid()) << sessions::validation_report_to_json(report);

@@ -227,7 +227,8 @@ TEST(ValidPlansPlay, ValidPlansAreNeverRefusedByTheLimiter) {
             continue;
         }
         try {
-            candidate.trajectory = sessions::expand_plan(candidate.plan, candidate.mechanism);
+            candidate.trajectory =
+                sessions::expand_plan(candidate.plan, candidate.mechanism, kinematics::FootSide::kRight);
         } catch (const sessions::PlanError&) {
             ++refused_by_format;  // a trapezoid that cannot meet its keyframe times
             continue;

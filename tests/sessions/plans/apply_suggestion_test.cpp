@@ -29,7 +29,7 @@ SessionPlan circle_and_poses() {
 /// Applies the first suggestion until the plan passes; the number of rounds it took (-1: it never did).
 int rounds_to_valid(SessionPlan& plan, const kinematics::DeviceProfile& profile, int most = 8) {
     for (int round = 0; round <= most; ++round) {
-        const ValidationReport report = validate_plan(plan, profile);
+        const ValidationReport report = validate_plan(plan, profile, kinematics::FootSide::kRight);
         if (report.valid()) {
             return round;
         }
@@ -91,7 +91,7 @@ TEST(ApplySuggestion, ACircleTooLargeForTheMechanismShrinksBothRangesTogether) {
                               .dorsiflexion_range = {-50, 50},
                               .eversion_range = {-50, 50},
                               .speed_deg_s = 5});
-    const ValidationReport report = validate_plan(plan, profile);
+    const ValidationReport report = validate_plan(plan, profile, kinematics::FootSide::kRight);
     const auto scaled =
         std::find_if(report.violations.begin(), report.violations.end(),
                      [](const Violation& v) { return v.suggestion && v.suggestion->scale < 1.0; });
@@ -112,7 +112,8 @@ TEST(ApplySuggestion, KeyframesTooFastForTheActuatorsAreAllStretched) {
     plan.name = "quick poses";
     plan.exercises.push_back(
         {.movement = Movement::kKeyframes, .keyframes = {{0, 0, 0, 0}, {0, 15, 0, 0.3}, {0, -10, 0, 0.6}}});
-    const ValidationReport report = validate_plan(plan, well_conditioned_profile());
+    const ValidationReport report =
+        validate_plan(plan, well_conditioned_profile(), kinematics::FootSide::kRight);
     const auto speed =
         std::find_if(report.violations.begin(), report.violations.end(),
                      [](const Violation& v) { return v.limit == Limit::kActuatorSpeed && v.suggestion; });

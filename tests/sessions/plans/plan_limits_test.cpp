@@ -112,7 +112,9 @@ TEST(PlanLimits, HandBuiltPlansMeetTheSameBounds) {
     SessionPlan plan = testing::single_exercise_plan(Movement::kDorsiflexion, 0, 10, 10);
     plan.exercises[0].hold_s = 1e308;
     EXPECT_THROW(check_plan(plan), PlanError);
-    EXPECT_THROW(expand_plan(plan, kinematics::make_mechanism(testing::default_profile())), PlanError);
+    EXPECT_THROW(expand_plan(plan, kinematics::make_mechanism(testing::default_profile()),
+                             kinematics::FootSide::kRight),
+                 PlanError);
     plan.exercises[0].hold_s = 1;
     plan.rate_hz = 1e9;
     EXPECT_THROW(plan_duration_s(plan), PlanError);

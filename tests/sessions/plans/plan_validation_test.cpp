@@ -48,14 +48,15 @@ void apply(SessionPlan& plan, const Suggestion& suggestion) {
 
 TEST(PlanValidation, AComfortablePlanIsValid) {
     const SessionPlan plan = single_exercise_plan(Movement::kDorsiflexion, -10, 15, 10, 3);
-    const ValidationReport report = validate_plan(plan, well_conditioned_profile());
+    const ValidationReport report =
+        validate_plan(plan, well_conditioned_profile(), kinematics::FootSide::kRight);
     EXPECT_TRUE(report.valid()) << validation_report_to_json(report);
     EXPECT_GT(report.samples_checked, 100u);
 }
 
 TEST(PlanValidation, StrokeLimitsAreNamedPerLegWithAReachableSuggestion) {
     SessionPlan plan = single_exercise_plan(Movement::kDorsiflexion, -5, 60, 10);
-    const ValidationReport report = validate_plan(plan, wide_range_profile());
+    const ValidationReport report = validate_plan(plan, wide_range_profile(), kinematics::FootSide::kRight);
     const auto stroke = of_limit(report, Limit::kStrokeMin);
     const auto stroke_max = of_limit(report, Limit::kStrokeMax);
     ASSERT_FALSE(stroke.empty() && stroke_max.empty()) << validation_report_to_json(report);
@@ -71,7 +72,7 @@ TEST(PlanValidation, StrokeLimitsAreNamedPerLegWithAReachableSuggestion) {
     EXPECT_LT(first.suggestion->suggested, 60.0);
     EXPECT_GT(first.suggestion->suggested, 10.0);
     apply(plan, *first.suggestion);
-    const ValidationReport after = validate_plan(plan, wide_range_profile());
+    const ValidationReport after = validate_plan(plan, wide_range_profile(), kinematics::FootSide::kRight);
     EXPECT_FALSE(has_limit(after, Limit::kStrokeMin) || has_limit(after, Limit::kStrokeMax))
         << validation_report_to_json(after);
 }
@@ -99,7 +100,7 @@ TEST(PlanValidation, JointLimitsWhenTheProfileSetsThem) {
         kinematics::DeviceProfile profile = well_conditioned_profile();
         (universal ? profile.universal_joint_max_deg : profile.spherical_joint_max_deg) = limit_deg;
         const Limit limit = universal ? Limit::kUniversalJoint : Limit::kSphericalJoint;
-        const ValidationReport report = validate_plan(plan, profile);
+        const ValidationReport report = validate_plan(plan, profile, kinematics::FootSide::kRight);
         ASSERT_TRUE(has_limit(report, limit)) << validation_report_to_json(report);
         const Violation& violation = *of_limit(report, limit).front();
         EXPECT_NEAR(violation.value, tilted_deg, 1e-6);
@@ -123,7 +124,7 @@ TEST(PlanValidation, ActuatorForceUnderTheSessionsLoadsWithAReachableSuggestion)
     ASSERT_GT(at_20_n, at_neutral_n + 5.0) << "the test needs a force that grows towards 20 degrees";
     profile.max_actuator_force_n = (at_neutral_n + at_20_n) / 2.0;
     SessionPlan plan = single_exercise_plan(Movement::kDorsiflexion, 0, 20, 10);
-    const ValidationReport report = validate_plan(plan, profile);
+    const ValidationReport report = validate_plan(plan, profile, kinematics::FootSide::kRight);
     const auto force = of_limit(report, Limit::kActuatorForce);
     ASSERT_FALSE(force.empty()) << validation_report_to_json(report);
     EXPECT_NEAR(force.front()->value, at_20_n, 0.5);
@@ -133,15 +134,16 @@ TEST(PlanValidation, ActuatorForceUnderTheSessionsLoadsWithAReachableSuggestion)
     ASSERT_TRUE(force.front()->suggestion);
     EXPECT_EQ(field_path(force.front()->suggestion->field), "exercises[0].to_deg");
     apply(plan, *force.front()->suggestion);
-    EXPECT_TRUE(validate_plan(plan, profile).valid())
-        << validation_report_to_json(validate_plan(plan, profile));
+    EXPECT_TRUE(validate_plan(plan, profile, kinematics::FootSide::kRight).valid())
+        << validation_report_to_json(validate_plan(plan, profile, kinematics::FootSide::kRight));
     // Without a rating nothing is checked; the shipped 300 N rating passes this plan.
     profile.max_actuator_force_n.reset();
-    EXPECT_FALSE(has_limit(validate_plan(single_exercise_plan(Movement::kDorsiflexion, 0, 20, 10), profile),
+    EXPECT_FALSE(has_limit(validate_plan(single_exercise_plan(Movement::kDorsiflexion, 0, 20, 10), profile,
+                                         kinematics::FootSide::kRight),
                            Limit::kActuatorForce));
-    EXPECT_TRUE(
-        validate_plan(single_exercise_plan(Movement::kDorsiflexion, 0, 20, 10), well_conditioned_profile())
-            .valid());
+    EXPECT_TRUE(validate_plan(single_exercise_plan(Movement::kDorsiflexion, 0, 20, 10),
+                              well_conditioned_profile(), kinematics::FootSide::kRight)
+                    .valid());
 }
 
 TEST(PlanValidation, ActuatorSpeedSuggestsALowerSpeedThatPasses) {
@@ -149,7 +151,7 @@ TEST(PlanValidation, ActuatorSpeedSuggestsALowerSpeedThatPasses) {
     slow.max_actuator_speed_m_s = 0.004;
     SessionPlan plan = single_exercise_plan(Movement::kDorsiflexion, -10, 15, 20, 2);
     plan.transition_speed_deg_s = 2;
-    const ValidationReport report = validate_plan(plan, slow);
+    const ValidationReport report = validate_plan(plan, slow, kinematics::FootSide::kRight);
     const auto speed = of_limit(report, Limit::kActuatorSpeed);
     ASSERT_FALSE(speed.empty()) << validation_report_to_json(report);
     EXPECT_EQ(speed.front()->unit, "m/s");
@@ -158,7 +160,8 @@ TEST(PlanValidation, ActuatorSpeedSuggestsALowerSpeedThatPasses) {
     EXPECT_EQ(field_path(speed.front()->suggestion->field), "exercises[0].speed_deg_s");
     EXPECT_LT(speed.front()->suggestion->suggested, 20.0);
     apply(plan, *speed.front()->suggestion);
-    EXPECT_TRUE(validate_plan(plan, slow).valid()) << validation_report_to_json(validate_plan(plan, slow));
+    EXPECT_TRUE(validate_plan(plan, slow, kinematics::FootSide::kRight).valid())
+        << validation_report_to_json(validate_plan(plan, slow, kinematics::FootSide::kRight));
 }
 
 TEST(PlanValidation, FastGlidesAreBlamedOnTheTransitionSpeed) {
@@ -166,20 +169,21 @@ TEST(PlanValidation, FastGlidesAreBlamedOnTheTransitionSpeed) {
     slow.max_actuator_speed_m_s = 0.004;
     SessionPlan plan = single_exercise_plan(Movement::kDorsiflexion, 10, 15, 2);
     plan.transition_speed_deg_s = 30;
-    const ValidationReport report = validate_plan(plan, slow);
+    const ValidationReport report = validate_plan(plan, slow, kinematics::FootSide::kRight);
     const auto speed = of_limit(report, Limit::kActuatorSpeed);
     ASSERT_FALSE(speed.empty());
     EXPECT_EQ(speed.front()->phase, SamplePhase::kGlide);
     ASSERT_TRUE(speed.front()->suggestion);
     EXPECT_EQ(field_path(speed.front()->suggestion->field), "transition_speed_deg_s");
     apply(plan, *speed.front()->suggestion);
-    EXPECT_TRUE(validate_plan(plan, slow).valid());
+    EXPECT_TRUE(validate_plan(plan, slow, kinematics::FootSide::kRight).valid());
 }
 
 TEST(PlanValidation, SingularPosesBreakTheConditionBound) {
     // The paper's layout is singular at neutral: abduction is not driven there.
     const SessionPlan plan = single_exercise_plan(Movement::kDorsiflexion, -10, 15, 10);
-    const ValidationReport report = validate_plan(plan, testing::paper_profile());
+    const ValidationReport report =
+        validate_plan(plan, testing::paper_profile(), kinematics::FootSide::kRight);
     const auto condition = of_limit(report, Limit::kConditionNumber);
     ASSERT_FALSE(condition.empty());
     EXPECT_GT(condition.front()->value, kDefaultConditionBound);
@@ -189,15 +193,18 @@ TEST(PlanValidation, SingularPosesBreakTheConditionBound) {
     // A stricter bound catches the well-conditioned device too; a looser one lets it through.
     ValidationOptions strict;
     strict.condition_bound = 1.5;
-    EXPECT_TRUE(has_limit(validate_plan(plan, well_conditioned_profile(), strict), Limit::kConditionNumber));
-    EXPECT_FALSE(has_limit(validate_plan(plan, well_conditioned_profile()), Limit::kConditionNumber));
+    EXPECT_TRUE(
+        has_limit(validate_plan(plan, well_conditioned_profile(), kinematics::FootSide::kRight, strict),
+                  Limit::kConditionNumber));
+    EXPECT_FALSE(has_limit(validate_plan(plan, well_conditioned_profile(), kinematics::FootSide::kRight),
+                           Limit::kConditionNumber));
 }
 
 TEST(PlanValidation, ClinicalRangeOnePerRepetitionWithTheBoundAsSuggestion) {
     kinematics::DeviceProfile profile = well_conditioned_profile();
     profile.rom = kinematics::RangeOfMotion{{-10, 10}, {-20, 18}, {-10, 20}};
     SessionPlan plan = single_exercise_plan(Movement::kDorsiflexion, -10, 22, 10, 3);
-    const ValidationReport report = validate_plan(plan, profile);
+    const ValidationReport report = validate_plan(plan, profile, kinematics::FootSide::kRight);
     const auto range = of_limit(report, Limit::kClinicalRange);
     ASSERT_EQ(range.size(), 3u) << validation_report_to_json(report);
     for (int repetition = 0; repetition < 3; ++repetition) {
@@ -210,14 +217,15 @@ TEST(PlanValidation, ClinicalRangeOnePerRepetitionWithTheBoundAsSuggestion) {
     EXPECT_EQ(field_path(range.front()->suggestion->field), "exercises[0].to_deg");
     EXPECT_DOUBLE_EQ(range.front()->suggestion->suggested, 18.0);
     apply(plan, *range.front()->suggestion);
-    EXPECT_TRUE(validate_plan(plan, profile).valid());
+    EXPECT_TRUE(validate_plan(plan, profile, kinematics::FootSide::kRight).valid());
 }
 
 TEST(PlanValidation, PatientRangeNarrowsTheClinicalRange) {
     SessionPlan plan = single_exercise_plan(Movement::kEversion, -8, 15, 8);
     ValidationOptions options;
     options.patient_range = kinematics::RangeOfMotion{{-10, 10}, {-20, 30}, {-3, 25}};
-    const ValidationReport report = validate_plan(plan, well_conditioned_profile(), options);
+    const ValidationReport report =
+        validate_plan(plan, well_conditioned_profile(), kinematics::FootSide::kRight, options);
     const auto patient = of_limit(report, Limit::kPatientRange);
     ASSERT_FALSE(patient.empty()) << validation_report_to_json(report);
     for (const Violation* violation : patient) {
@@ -234,7 +242,8 @@ TEST(PlanValidation, PatientRangeNarrowsTheClinicalRange) {
     EXPECT_DOUBLE_EQ(allowed.eversion.min_deg, -3.0);
     EXPECT_DOUBLE_EQ(allowed.eversion.max_deg, 20.0);
     apply(plan, *patient.front()->suggestion);
-    EXPECT_TRUE(validate_plan(plan, well_conditioned_profile(), options).valid());
+    EXPECT_TRUE(
+        validate_plan(plan, well_conditioned_profile(), kinematics::FootSide::kRight, options).valid());
 }
 
 TEST(PlanValidation, CircumductionAndKeyframeRangeSuggestionsNameTheirFields) {
@@ -246,7 +255,8 @@ TEST(PlanValidation, CircumductionAndKeyframeRangeSuggestionsNameTheirFields) {
          .eversion_range = {-4, 24},
          .speed_deg_s = 8},
         {.movement = Movement::kKeyframes, .keyframes = {{0, 0, 0, 0}, {0, 5, 23, 4}, {0, 0, 0, 8}}}};
-    const ValidationReport report = validate_plan(plan, well_conditioned_profile());
+    const ValidationReport report =
+        validate_plan(plan, well_conditioned_profile(), kinematics::FootSide::kRight);
     const auto range = of_limit(report, Limit::kClinicalRange);
     ASSERT_GE(range.size(), 2u) << validation_report_to_json(report);
     std::vector<std::string> fields;
@@ -261,8 +271,8 @@ TEST(PlanValidation, CircumductionAndKeyframeRangeSuggestionsNameTheirFields) {
 TEST(PlanValidation, ReportAsJsonNamesEverything) {
     kinematics::DeviceProfile profile = well_conditioned_profile();
     profile.rom = kinematics::RangeOfMotion{{-10, 10}, {-20, 18}, {-10, 20}};
-    const ValidationReport report =
-        validate_plan(single_exercise_plan(Movement::kDorsiflexion, 0, 22, 10), profile);
+    const ValidationReport report = validate_plan(single_exercise_plan(Movement::kDorsiflexion, 0, 22, 10),
+                                                  profile, kinematics::FootSide::kRight);
     const nlohmann::json out = nlohmann::json::parse(validation_report_to_json(report));
     EXPECT_FALSE(out["valid"].get<bool>());
     ASSERT_EQ(out["violations"].size(), 1u);

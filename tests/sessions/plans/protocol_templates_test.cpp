@@ -38,7 +38,8 @@ TEST(ProtocolTemplates, EachIsATemplateThatCitesItsSource) {
 
 TEST(ProtocolTemplates, EachValidatesAgainstTheDefaultDeviceOnEveryLimit) {
     for (const auto& file : templates()) {
-        const ValidationReport report = validate_plan(load_plan(file), testing::default_profile());
+        const ValidationReport report =
+            validate_plan(load_plan(file), testing::default_profile(), kinematics::FootSide::kRight);
         EXPECT_TRUE(report.valid()) << file << "\n" << validation_report_to_json(report);
     }
 }

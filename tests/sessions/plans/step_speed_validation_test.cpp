@@ -38,7 +38,7 @@ TEST(StepSpeedValidation, AOneTickKeyframeMoveIsAnActuatorSpeedViolation) {
     // 10 ms.
     const SessionPlan plan = parse_plan(plan_text(R"({"movement": "keyframes", "keyframes": [{"time_s": 0},
                                                         {"theta_deg": 20, "time_s": 0.01}]})"));
-    const ValidationReport report = validate_plan(plan, default_profile());
+    const ValidationReport report = validate_plan(plan, default_profile(), kinematics::FootSide::kRight);
     const auto speed = speed_violations(report);
     ASSERT_FALSE(speed.empty()) << validation_report_to_json(report);
     EXPECT_GT(speed.front()->value, 1.0);  // metres per second from one sample to the next
@@ -54,21 +54,22 @@ TEST(StepSpeedValidation, AOneTickKeyframeMoveIsAnActuatorSpeedViolation) {
     // Applied, the suggestion leaves a move whose peak (not only its mean) is within the limit.
     SessionPlan stretched = plan;
     stretched.exercises[0].keyframes[1].time_s = speed.front()->suggestion->suggested;
-    const ValidationReport after = validate_plan(stretched, default_profile());
+    const ValidationReport after = validate_plan(stretched, default_profile(), kinematics::FootSide::kRight);
     EXPECT_TRUE(after.valid()) << validation_report_to_json(after);
 }
 
 TEST(StepSpeedValidation, ATinyKeyframeIntervalIsAnActuatorSpeedViolation) {
     const SessionPlan plan = parse_plan(plan_text(R"({"movement": "keyframes", "keyframes": [{"time_s": 0},
                                                         {"theta_deg": 20, "time_s": 1e-300}]})"));
-    EXPECT_FALSE(speed_violations(validate_plan(plan, default_profile())).empty());
+    EXPECT_FALSE(
+        speed_violations(validate_plan(plan, default_profile(), kinematics::FootSide::kRight)).empty());
 }
 
 TEST(StepSpeedValidation, AFastShortMoveWithinTheSpeedRangeIsAnActuatorSpeedViolation) {
     // 120 deg/s over half a degree is one sample long: the legs jump from one sample to the next.
     const SessionPlan plan = parse_plan(
         plan_text(R"({"movement": "dorsiflexion", "from_deg": 0, "to_deg": 0.5, "speed_deg_s": 120})"));
-    const ValidationReport report = validate_plan(plan, default_profile());
+    const ValidationReport report = validate_plan(plan, default_profile(), kinematics::FootSide::kRight);
     const auto speed = speed_violations(report);
     ASSERT_FALSE(speed.empty()) << validation_report_to_json(report);
     ASSERT_TRUE(speed.front()->suggestion);
@@ -81,7 +82,7 @@ TEST(StepSpeedValidation, ThePlansOwnGlidesAreCheckedBetweenSamplesToo) {
     const SessionPlan plan = parse_plan(
         plan_text(R"({"movement": "dorsiflexion", "from_deg": 0.5, "to_deg": 2, "speed_deg_s": 1})",
                   R"("transition_speed_deg_s": 120)"));
-    const ValidationReport report = validate_plan(plan, default_profile());
+    const ValidationReport report = validate_plan(plan, default_profile(), kinematics::FootSide::kRight);
     const auto speed = speed_violations(report);
     ASSERT_FALSE(speed.empty()) << validation_report_to_json(report);
     EXPECT_EQ(speed.front()->phase, SamplePhase::kGlide);
@@ -94,7 +95,7 @@ TEST(StepSpeedValidation, AProfileWithoutASpeedLimitCannotValidateAPlan) {
     profile.max_actuator_speed_m_s.reset();
     const SessionPlan plan = testing::single_exercise_plan(Movement::kDorsiflexion, 0, 10, 10);
     try {
-        validate_plan(plan, profile);
+        validate_plan(plan, profile, kinematics::FootSide::kRight);
         ADD_FAILURE() << "validated against a profile without a speed limit";
     } catch (const std::exception& error) {
         EXPECT_NE(std::string(error.what()).find("max_actuator_speed_m_s"), std::string::npos)

@@ -49,7 +49,8 @@ double peak_speed_deg_s(const Trajectory& trajectory, int exercise) {
 }
 
 TEST(Trajectory, StartsAndEndsAtNeutralAtRest) {
-    const Trajectory trajectory = expand_plan(every_kind_of_plan(), mechanism());
+    const Trajectory trajectory =
+        expand_plan(every_kind_of_plan(), mechanism(), kinematics::FootSide::kRight);
     ASSERT_GT(trajectory.samples.size(), 100u);
     for (const TrajectorySample* sample : {&trajectory.samples.front(), &trajectory.samples.back()}) {
         EXPECT_LT(sample->angles_rad.norm(), 1e-12);
@@ -60,7 +61,8 @@ TEST(Trajectory, StartsAndEndsAtNeutralAtRest) {
 }
 
 TEST(Trajectory, NoJumpInPositionOrVelocityAnywhere) {
-    const Trajectory trajectory = expand_plan(every_kind_of_plan(), mechanism());
+    const Trajectory trajectory =
+        expand_plan(every_kind_of_plan(), mechanism(), kinematics::FootSide::kRight);
     const double dt = 1.0 / trajectory.rate_hz;
     // The plan's fastest motion is 10 deg/s; a minimum-jerk, cosine or 20 deg/s^2 trapezoid move of these
     // sizes never accelerates by more than ~60 deg/s^2. A jump would show as a step many times larger.
@@ -87,7 +89,8 @@ TEST(Trajectory, NoJumpInPositionOrVelocityAnywhere) {
 }
 
 TEST(Trajectory, PeakSpeedIsTheExercisesSpeedForEveryProfile) {
-    const Trajectory trajectory = expand_plan(every_kind_of_plan(), mechanism());
+    const Trajectory trajectory =
+        expand_plan(every_kind_of_plan(), mechanism(), kinematics::FootSide::kRight);
     EXPECT_NEAR(peak_speed_deg_s(trajectory, 0), 10.0, 0.05);  // minimum jerk
     EXPECT_NEAR(peak_speed_deg_s(trajectory, 1), 8.0, 0.05);   // cosine
     EXPECT_NEAR(peak_speed_deg_s(trajectory, 2), 6.0, 0.05);   // trapezoid cruise
@@ -96,7 +99,8 @@ TEST(Trajectory, PeakSpeedIsTheExercisesSpeedForEveryProfile) {
 }
 
 TEST(Trajectory, TrapezoidAcceleratesAtItsAcceleration) {
-    const Trajectory trajectory = expand_plan(every_kind_of_plan(), mechanism());
+    const Trajectory trajectory =
+        expand_plan(every_kind_of_plan(), mechanism(), kinematics::FootSide::kRight);
     double max_accel = 0.0;
     for (std::size_t k = 0; k + 1 < trajectory.samples.size(); ++k) {
         const TrajectorySample& a = trajectory.samples[k];
@@ -111,7 +115,8 @@ TEST(Trajectory, TrapezoidAcceleratesAtItsAcceleration) {
 }
 
 TEST(Trajectory, SingleAxisRepetitionReachesBothEndsAndHolds) {
-    const Trajectory trajectory = expand_plan(every_kind_of_plan(), mechanism());
+    const Trajectory trajectory =
+        expand_plan(every_kind_of_plan(), mechanism(), kinematics::FootSide::kRight);
     double lowest = 0.0;
     double highest = 0.0;
     int hold_samples = 0;
@@ -129,7 +134,8 @@ TEST(Trajectory, SingleAxisRepetitionReachesBothEndsAndHolds) {
 }
 
 TEST(Trajectory, WarmUpRepetitionsUseTheReducedRange) {
-    const Trajectory trajectory = expand_plan(every_kind_of_plan(), mechanism());
+    const Trajectory trajectory =
+        expand_plan(every_kind_of_plan(), mechanism(), kinematics::FootSide::kRight);
     double warm_up_highest = 0.0;
     for (const TrajectorySample& sample : trajectory.samples) {
         if (sample.exercise_index == 0 && sample.repetition == 0) {
@@ -142,7 +148,7 @@ TEST(Trajectory, WarmUpRepetitionsUseTheReducedRange) {
 TEST(Trajectory, KeyframesAreReachedAtTheirTimes) {
     SessionPlan plan = every_kind_of_plan();
     plan.warm_up.reset();
-    const Trajectory trajectory = expand_plan(plan, mechanism());
+    const Trajectory trajectory = expand_plan(plan, mechanism(), kinematics::FootSide::kRight);
     const ExerciseSpan& span = trajectory.exercises[4];
     // The first repetition's movement starts, at the first keyframe, when the glide there ends.
     auto first_move = std::find_if(trajectory.samples.begin() + span.first_sample, trajectory.samples.end(),
@@ -150,9 +156,12 @@ TEST(Trajectory, KeyframesAreReachedAtTheirTimes) {
     ASSERT_NE(first_move, trajectory.samples.end());
     const std::size_t start = static_cast<std::size_t>(first_move - trajectory.samples.begin());
     const TrajectorySample& at_second = trajectory.samples[start + 300];
-    EXPECT_NEAR(degrees(at_second.angles_rad[0]), 2.0, 1e-9);
-    EXPECT_NEAR(degrees(at_second.angles_rad[1]), 10.0, 1e-9);
-    EXPECT_NEAR(degrees(at_second.angles_rad[2]), -3.0, 1e-9);
+    // The keyframe is the foot's pose; on the platform a right foot's abduction is -psi.
+    const kinematics::Angles clinical = kinematics::clinical_angles(at_second.angles_rad, trajectory.side);
+    EXPECT_NEAR(degrees(clinical[0]), 2.0, 1e-9);
+    EXPECT_NEAR(degrees(at_second.angles_rad[0]), -2.0, 1e-9);
+    EXPECT_NEAR(degrees(clinical[1]), 10.0, 1e-9);
+    EXPECT_NEAR(degrees(clinical[2]), -3.0, 1e-9);
     EXPECT_LT(at_second.angular_velocity_rad_s.norm(), 1e-12);
     const TrajectorySample& at_third = trajectory.samples[start + 800];
     EXPECT_NEAR(degrees(at_third.angles_rad[1]), -5.0, 1e-9);
@@ -160,7 +169,8 @@ TEST(Trajectory, KeyframesAreReachedAtTheirTimes) {
 }
 
 TEST(Trajectory, ExerciseSpansCoverEverySampleInOrder) {
-    const Trajectory trajectory = expand_plan(every_kind_of_plan(), mechanism());
+    const Trajectory trajectory =
+        expand_plan(every_kind_of_plan(), mechanism(), kinematics::FootSide::kRight);
     ASSERT_EQ(trajectory.exercises.size(), 5u);
     EXPECT_EQ(trajectory.exercises.front().first_sample, 0u);
     EXPECT_EQ(trajectory.exercises.back().end_sample, trajectory.samples.size());
@@ -187,7 +197,7 @@ TEST(Trajectory, MinimumJerkDurationFollowsFromSpeed) {
 TEST(Trajectory, RateSetsTheSamplePeriod) {
     SessionPlan plan = testing::single_exercise_plan(Movement::kEversion, 0, 10, 5);
     plan.rate_hz = 500;
-    const Trajectory trajectory = expand_plan(plan, mechanism());
+    const Trajectory trajectory = expand_plan(plan, mechanism(), kinematics::FootSide::kRight);
     EXPECT_NEAR(trajectory.samples[1].t_s, 0.002, 1e-12);
 }
 
@@ -205,7 +215,7 @@ TEST(Trajectory, TrapezoidThatCannotMeetAKeyframeTimeNamesTheKeyframe) {
             if (from_text) {
                 parse_plan(text);
             } else {
-                expand_plan(plan, mechanism());
+                expand_plan(plan, mechanism(), kinematics::FootSide::kRight);
             }
             ADD_FAILURE() << "accepted";
         } catch (const PlanError& error) {
@@ -218,7 +228,7 @@ TEST(Trajectory, TrapezoidThatCannotMeetAKeyframeTimeNamesTheKeyframe) {
 TEST(Trajectory, InvalidHandBuiltPlanIsRefused) {
     SessionPlan plan = testing::single_exercise_plan(Movement::kEversion, 0, 10, 5);
     plan.exercises[0].repetitions = 0;
-    EXPECT_THROW(expand_plan(plan, mechanism()), PlanError);
+    EXPECT_THROW(expand_plan(plan, mechanism(), kinematics::FootSide::kRight), PlanError);
 }
 
 }  // namespace

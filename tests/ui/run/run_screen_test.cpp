@@ -217,6 +217,46 @@ class RunScreenTest : public QObject {
         QVERIFY(screen.start_button()->isEnabled());
     }
 
+    void the_foot_on_the_platform_is_confirmed_before_start_and_kept_with_the_run() {
+        ClinicFixture fixture;
+        fixture.add_patient("RUN-FOOT", std::nullopt);  // no injured side recorded
+        fixture.clinic.set_run_plan(talus::testing::gentle_plan(1), std::nullopt);
+        RunScreen screen(fixture.clinic, fixture.runs);
+        screen.set_time_scale(kTimeScale);
+        QSignalSpy finished(&fixture.runs, &RunService::finished);
+        QVERIFY(!screen.chosen_foot());
+        QCOMPARE(screen.foot_box()->currentText(), QStringLiteral("Choose…"));
+        QVERIFY2(!screen.start_button()->isEnabled(), "Start waits for the foot");
+        screen.foot_box()->setCurrentIndex(screen.foot_box()->findText(QStringLiteral("Left foot")));
+        QVERIFY(screen.chosen_foot() == talus::kinematics::FootSide::kLeft);
+        QVERIFY(screen.view()->foot() == talus::kinematics::FootSide::kLeft);
+        QVERIFY(screen.start_button()->isEnabled());
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY2(screen.banner()->isHidden(), qPrintable(screen.banner()->text()));
+        QCOMPARE(wait_for_ending(finished).outcome, RunOutcome::kCompleted);
+        const auto runs = fixture.clinic.store()->runs();
+        QCOMPARE(runs.size(), std::size_t{1});
+        QVERIFY(runs.front().side == talus::kinematics::FootSide::kLeft);
+
+        // A patient with a recorded side has it preselected; another foot is allowed and the run says so.
+        const auto right = fixture.add_patient("RUN-FOOT-R", talus::sessions::Side::kRight);
+        QVERIFY(screen.chosen_foot() == talus::kinematics::FootSide::kRight);
+        QVERIFY(screen.view()->foot() == talus::kinematics::FootSide::kRight);
+        screen.foot_box()->setCurrentIndex(screen.foot_box()->findText(QStringLiteral("Left foot")));
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QCOMPARE(wait_for_ending(finished).outcome, RunOutcome::kCompleted);
+        const auto of_right = fixture.clinic.store()->runs(right.id);
+        QCOMPARE(of_right.size(), std::size_t{1});
+        QVERIFY(of_right.front().side == talus::kinematics::FootSide::kLeft);
+        bool mismatch_noted = false;
+        for (const auto& stored : fixture.clinic.store()->events(of_right.front().id)) {
+            mismatch_noted = mismatch_noted ||
+                             stored.event.message.find("not the patient's recorded injured side (right)") !=
+                                 std::string::npos;
+        }
+        QVERIFY(mismatch_noted);
+    }
+
     void an_invalid_plan_never_moves_and_says_why() {
         ClinicFixture fixture;
         const auto patient = fixture.add_patient("RUN-0005");
@@ -328,6 +368,7 @@ class RunScreenTest : public QObject {
             talus::testing::default_profile());
         talus::sessions::NewPatient new_patient;
         new_patient.code = "LONG-NAME-0001";
+        new_patient.injured_side = talus::sessions::Side::kRight;
         new_patient.name = "María Fernanda de los Ángeles Rodríguez-Villanueva Echeverría";
         const auto patient = window.clinic().store()->add_patient(new_patient);
         window.clinic().select_patient(patient.id);

@@ -195,6 +195,7 @@ void switch_language(MainWindow& window, const QString& language) {
 talus::sessions::Patient add_patient(MainWindow& window, const std::string& code) {
     talus::sessions::NewPatient fields;
     fields.code = code;
+    fields.injured_side = talus::sessions::Side::kRight;
     fields.name = "Test " + code;
     const talus::sessions::Patient patient = window.clinic().store()->add_patient(fields);
     window.clinic().notify_patients_changed();

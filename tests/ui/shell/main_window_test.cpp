@@ -44,6 +44,7 @@ constexpr int kRunTimeoutMs = 120'000;
 bool start_a_long_run(MainWindow& window) {
     talus::sessions::NewPatient new_patient;
     new_patient.code = "LONG-01";
+    new_patient.injured_side = talus::sessions::Side::kRight;
     const auto patient = window.clinic().store()->add_patient(new_patient);
     window.clinic().select_patient(patient.id);
     window.clinic().set_run_plan(talus::testing::gentle_plan(20), std::nullopt);
@@ -129,6 +130,7 @@ class MainWindowTest : public QObject {
         // A patient and a plan, so that only the block holds the device back.
         talus::sessions::NewPatient new_patient;
         new_patient.code = "BLOCK-01";
+        new_patient.injured_side = talus::sessions::Side::kRight;
         const auto patient = window.clinic().store()->add_patient(new_patient);
         window.clinic().select_patient(patient.id);
         window.clinic().set_run_plan(talus::testing::gentle_plan(1), std::nullopt);

@@ -22,10 +22,12 @@ ClinicFixture::ClinicFixture() {
     }
 }
 
-sessions::Patient ClinicFixture::add_patient(const std::string& code) {
+sessions::Patient ClinicFixture::add_patient(const std::string& code,
+                                             std::optional<sessions::Side> injured_side) {
     sessions::NewPatient fields;
     fields.code = code;
     fields.name = "Test " + code;
+    fields.injured_side = injured_side;
     const sessions::Patient patient = clinic.store()->add_patient(fields);
     clinic.notify_patients_changed();
     clinic.select_patient(patient.id);

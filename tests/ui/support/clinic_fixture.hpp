@@ -2,6 +2,8 @@
 // A clinic for the clinical-screen suites: a fresh database in a temporary folder, the shipped profile,
 // the run service its screens move the device through, the plan being composed, and a patient to work
 // for.
+#include <optional>
+
 #include <QTemporaryDir>
 #include <QWidget>
 
@@ -19,8 +21,10 @@ struct ClinicFixture {
     clinic::PlanDocument document;
     ClinicFixture();
     QString path(const QString& name) const { return dir.filePath(name); }
-    /// Adds a patient to the store and makes them the clinic's patient.
-    sessions::Patient add_patient(const std::string& code);
+    /// Adds a patient to the store and makes them the clinic's patient; their injured side (the foot the Run
+    /// screen preselects) is the right one unless told otherwise.
+    sessions::Patient add_patient(const std::string& code,
+                                  std::optional<sessions::Side> injured_side = sessions::Side::kRight);
 };
 
 /// When TALUS_SCREENSHOT_DIR is set, saves a picture of the widget there as NAME.png (to look at the

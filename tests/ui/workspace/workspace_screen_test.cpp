@@ -46,6 +46,34 @@ class WorkspaceScreenTest : public QObject {
         QVERIFY(!summary.contains(QStringLiteral("theta")));
     }
 
+    void the_movements_and_the_range_are_those_of_the_chosen_foot() {
+        WorkspaceScreen screen;
+        screen.set_profile(talus::testing::default_profile());
+        QSignalSpy shown(&screen, &WorkspaceScreen::analysis_shown);
+        screen.show();
+        QVERIFY(shown.wait(120000));
+        const auto right = *screen.analysis();
+        QVERIFY(right.side == talus::kinematics::FootSide::kRight);
+        QVERIFY(screen.summary()->text().contains(QStringLiteral("For a right foot")));
+        screen.foot_box()->setCurrentIndex(screen.foot_box()->findText(QStringLiteral("Left foot")));
+        QVERIFY(shown.wait(120000));
+        const auto left = *screen.analysis();
+        QVERIFY(left.side == talus::kinematics::FootSide::kLeft);
+        QVERIFY(screen.summary()->text().contains(QStringLiteral("For a left foot")));
+        // The same sweep of the platform: the foot's eversion and abduction are mirrored between the feet
+        // (eversion is +phi for a right foot, -phi for a left one; abduction the other way), dorsiflexion
+        // not.
+        for (const int axis : {talus::kinematics::kPsi, talus::kinematics::kPhi}) {
+            const auto& r = right.workspace.axes[static_cast<std::size_t>(axis)];
+            const auto& l = left.workspace.axes[static_cast<std::size_t>(axis)];
+            QCOMPARE(l.min, -r.max);
+            QCOMPARE(l.max, -r.min);
+        }
+        QCOMPARE(left.workspace.axes[1].min, right.workspace.axes[1].min);
+        QCOMPARE(left.clinical_range, right.clinical_range);  // the range is the foot's, as written
+        QVERIFY(left.coverage.covered() && right.coverage.covered());
+    }
+
     void a_new_profile_is_analysed_again() {
         WorkspaceScreen screen;
         screen.set_profile(talus::testing::default_profile());

@@ -64,6 +64,10 @@ class Clinic : public QObject {
     /// The patient every screen works for; nullopt when none is chosen.
     const std::optional<sessions::Patient>& patient() const { return patient_; }
     void select_patient(std::optional<std::int64_t> patient_id);
+    /// The foot plans are previewed and checked for: the chosen patient's injured side, else the right foot
+    /// (the one the platform's drawings show). A run is mirrored for the foot the clinician confirms on the
+    /// Run screen (RunRequest::side), which starts from this one.
+    kinematics::FootSide planning_side() const;
     /// The chosen patient's latest pain-free range, which narrows every plan's allowed range.
     std::optional<kinematics::RangeOfMotion> patient_range() const;
     /// The limits a previewed pose is judged against: the profile's clinical range and the patient's

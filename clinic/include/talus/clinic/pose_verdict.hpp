@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "talus/kinematics/device_profile.hpp"
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/kinematics/pose.hpp"
 #include "talus/kinematics/pose_check.hpp"
@@ -21,6 +22,9 @@ struct PoseLimits {
     /// The patient's latest pain-free range; none when no patient or no assessment.
     std::optional<kinematics::RangeOfMotion> pain_free;
     double condition_bound = sessions::kDefaultConditionBound;
+    /// The foot on the platform, which the ranges are mirrored by: the patient's injured side, right when
+    /// no patient is chosen (as talus-cli).
+    kinematics::FootSide side = kinematics::FootSide::kRight;
     bool operator==(const PoseLimits&) const = default;
 };
 
@@ -46,6 +50,7 @@ struct PoseVerdict {
     bool allowed() const { return mechanism.valid() && !condition_number && ranges.empty(); }
 };
 
+/// angles_rad: the platform's (the pose as drawn), not the foot's.
 PoseVerdict judge_pose(const kinematics::Mechanism& mechanism, const PoseLimits& limits,
                        const kinematics::Angles& angles_rad);
 

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "talus/clinic/device_setup.hpp"
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/sessions/patient.hpp"
 #include "talus/sessions/session_plan.hpp"
 
@@ -16,6 +17,9 @@ struct RunRequest {
     /// The plan's id in the store when it was saved there.
     std::optional<std::int64_t> plan_id;
     DeviceSetup device;
+    /// The foot on the platform, confirmed by the clinician (the patient's injured side unless they say
+    /// otherwise): the plan is mirrored onto the platform by it and validated so.
+    kinematics::FootSide side = kinematics::FootSide::kRight;
 };
 
 }  // namespace talus::clinic

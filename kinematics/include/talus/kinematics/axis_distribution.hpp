@@ -18,6 +18,10 @@ struct AxisDistribution {
     std::vector<double> density;
 };
 
+/// The distribution of the same values negated (a platform axis seen from the foot whose clinical angle is
+/// its negative; foot_side.hpp).
+AxisDistribution mirrored(const AxisDistribution& distribution);
+
 /// Over values that may come in any order; empty input gives an all-zero distribution with no bins.
 AxisDistribution distribution_of(std::span<const double> values, int histogram_bins = 30);
 

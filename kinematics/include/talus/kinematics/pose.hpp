@@ -1,9 +1,9 @@
 #pragma once
-// A pose of the moving platform: its centre p in the base frame and its orientation (psi, theta, phi).
-//   psi   about z: abduction (+) / adduction (-)
-//   theta about y: dorsiflexion (+) / plantarflexion (-)
-//   phi   about x: eversion (+) / inversion (-)
-// R = Rz(psi) * Ry(theta) * Rx(phi), the order eq. (9)-(11) of the paper expand.
+// A pose of the moving platform: its centre p in the base frame and its orientation (psi, theta, phi), the
+// platform's own angles about z, y and x: R = Rz(psi) * Ry(theta) * Rx(phi), the order eq. (9)-(11) of the
+// paper expand. Each axis carries one clinical movement (psi abduction/adduction, theta dorsiflexion/
+// plantarflexion, phi eversion/inversion); which sign is which depends on the foot (foot_side.hpp): +theta
+// is dorsiflexion for both, +phi eversion of a right foot, +psi abduction of a left one.
 #include <array>
 
 #include <Eigen/Core>

@@ -35,15 +35,18 @@ struct ValidationOptions {
 kinematics::RangeOfMotion allowed_range(const kinematics::DeviceProfile& profile,
                                         const ValidationOptions& options);
 
-/// Checks the samples of an expanded plan (the plan is needed to name fields in suggestions). Throws
+/// Checks the samples of an expanded plan (the plan is needed to name fields in suggestions): the mechanism's
+/// limits on the platform's angles, the clinical and the patient's range on the foot's (trajectory.side).
+/// Throws
 /// kinematics::ProfileError when the mechanism has no actuator speed limit (a hand-built profile): no
 /// plan is called valid unchecked for speed.
 ValidationReport validate_trajectory(const SessionPlan& plan, const Trajectory& trajectory,
                                      const kinematics::DeviceProfile& profile,
                                      const kinematics::Mechanism& mechanism,
                                      const ValidationOptions& options = {});
-/// Expands and checks; throws PlanError for a plan that cannot be expanded.
+/// Expands for the foot on the platform and checks; throws PlanError for a plan that cannot be expanded. A
+/// plan valid for one foot may not be for the other: the platform is not mirror-symmetric.
 ValidationReport validate_plan(const SessionPlan& plan, const kinematics::DeviceProfile& profile,
-                               const ValidationOptions& options = {});
+                               kinematics::FootSide side, const ValidationOptions& options = {});
 
 }  // namespace talus::sessions

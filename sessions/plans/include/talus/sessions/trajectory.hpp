@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/kinematics/pose.hpp"
 #include "talus/sessions/session_plan.hpp"
@@ -20,9 +21,11 @@ enum class SamplePhase {
 /// "glide", "move", "hold", "rest".
 std::string_view phase_name(SamplePhase phase);
 
+/// Angles here are the platform's (psi, theta, phi; kinematics/foot_side.hpp), what the legs are solved for;
+/// the plan's clinical angles are kinematics::clinical_angles(angles_rad, trajectory.side).
 struct TrajectorySample {
     double t_s = 0.0;
-    kinematics::Angles angles_rad = kinematics::Angles::Zero();  // psi, theta, phi
+    kinematics::Angles angles_rad = kinematics::Angles::Zero();  // the platform's psi, theta, phi
     kinematics::Angles angular_velocity_rad_s = kinematics::Angles::Zero();
     kinematics::LegLengths lengths_m = kinematics::LegLengths::Zero();
     Eigen::Vector3d leg_speeds_m_s = Eigen::Vector3d::Zero();  // d l_i / dt = J(q) * dq/dt
@@ -43,15 +46,18 @@ struct ExerciseSpan {
 
 struct Trajectory {
     double rate_hz = 100.0;
+    kinematics::FootSide side = kinematics::FootSide::kRight;  // the foot the plan was mirrored onto
     std::vector<TrajectorySample> samples;
     std::vector<ExerciseSpan> exercises;  // one per exercise, glides towards it included
     double duration_s() const { return samples.empty() ? 0.0 : samples.back().t_s; }
 };
 
-/// Every sample of the plan with its leg lengths and speeds on this mechanism. Throws PlanError
+/// Every sample of the plan, mirrored onto the platform for the foot on it, with its leg lengths and speeds
+/// on this mechanism. Throws PlanError
 /// (plan_json.hpp) for a plan that check_plan rejects (a field out of range, longer than 4 hours, a trapezoid
 /// whose keyframe interval is too short for its acceleration), or when memory runs out, in words.
-Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mechanism);
+Trajectory expand_plan(const SessionPlan& plan, const kinematics::Mechanism& mechanism,
+                       kinematics::FootSide side);
 /// The same plan's length in seconds without computing the samples (for the composer while editing).
 double plan_duration_s(const SessionPlan& plan);
 

@@ -6,7 +6,8 @@
 
 namespace talus::sessions {
 
-/// {"valid": false, "samples_checked": N, "duration_s": T, "violations": [{...}, ...]}; a suggestion's
+/// {"valid": false, "samples_checked": N, "side": "right", "duration_s": T, "violations": [{...}, ...]}; a
+/// suggestion's
 /// field is its path in the plan file.
 std::string validation_report_to_json(const ValidationReport& report);
 

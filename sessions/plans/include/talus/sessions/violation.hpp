@@ -49,6 +49,7 @@ struct ValidationReport {
     std::vector<Violation> violations;
     std::size_t samples_checked = 0;
     double duration_s = 0.0;
+    kinematics::FootSide side = kinematics::FootSide::kRight;  // the foot the plan was checked for
     bool valid() const { return violations.empty(); }
 };
 

@@ -13,9 +13,12 @@
 #include <string_view>
 #include <vector>
 
+#include "talus/kinematics/foot_side.hpp"
+
 namespace talus::sessions {
 
-enum class Side { kLeft, kRight };
+/// The injured side is also the foot on the platform: plans are mirrored onto the platform by it.
+using Side = kinematics::FootSide;
 /// "left", "right".
 std::string_view side_name(Side side);
 std::optional<Side> side_from_name(std::string_view name);

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "talus/kinematics/foot_side.hpp"
 #include "talus/sessions/run_outcome.hpp"
 
 namespace talus::sessions {
@@ -12,10 +13,11 @@ namespace talus::sessions {
 /// What begin_run needs.
 struct NewRun {
     std::int64_t patient_id = 0;
-    std::optional<std::int64_t> plan_id;  // when the plan was saved in the store
-    std::string plan_json;                // plan_to_json(plan)
-    std::string profile_json;             // kinematics::device_profile_to_json(profile)
-    std::string device;                   // "sim", "serial:/dev/ttyUSB0", ...
+    std::optional<std::int64_t> plan_id;                       // when the plan was saved in the store
+    std::string plan_json;                                     // plan_to_json(plan)
+    std::string profile_json;                                  // kinematics::device_profile_to_json(profile)
+    std::string device;                                        // "sim", "serial:/dev/ttyUSB0", ...
+    kinematics::FootSide side = kinematics::FootSide::kRight;  // the foot the plan was mirrored onto
 };
 
 struct RunRecord {
@@ -27,11 +29,20 @@ struct RunRecord {
     std::string plan_json;
     std::string profile_json;
     std::string device;
+    /// The foot on the platform; absent for runs logged before it was recorded, whose angles are the plan's
+    /// as written (see clinical_angles_of below).
+    std::optional<kinematics::FootSide> side;
     std::string started_at;  // ISO 8601 UTC
     std::optional<std::string> ended_at;
     /// Absent while running, or when the program died before finishing the run (an interrupted run).
     std::optional<RunOutcome> outcome;
     std::int64_t sample_count = 0;
 };
+
+/// A logged angle triple (the platform's) as the foot's clinical angles: mirrored back by the run's foot, or
+/// as logged for a run from before the foot was recorded.
+inline kinematics::Angles clinical_angles_of(const RunRecord& run, const kinematics::Angles& platform_rad) {
+    return run.side ? kinematics::clinical_angles(platform_rad, *run.side) : platform_rad;
+}
 
 }  // namespace talus::sessions

@@ -38,7 +38,7 @@ struct sqlite3;
 namespace talus::sessions {
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
-inline constexpr int kSchemaVersion = 4;
+inline constexpr int kSchemaVersion = 5;
 
 struct StoredPlan {
     std::int64_t id = 0;
@@ -59,7 +59,7 @@ struct AchievedRange {
     std::int64_t run_id = 0;
     std::string started_at;
     std::optional<RunOutcome> outcome;
-    kinematics::RangeOfMotion range;  // degrees
+    kinematics::RangeOfMotion range;  // degrees, the foot's (mirrored back from the platform's)
     bool measured = false;            // from measured angles (true) or, when none were logged, commanded ones
     std::int64_t sample_count = 0;
 };

@@ -1,0 +1,39 @@
+#include "side_option.hpp"
+
+#include <filesystem>
+
+#include "database_option.hpp"
+
+namespace talus::cli {
+
+ChosenSide side_from_option(const ArgumentList& arguments, const std::optional<sessions::Patient>& patient) {
+    if (const auto text = arguments.option("side")) {
+        const auto side = kinematics::kFootSideNames.from_name(*text);
+        if (!side) {
+            throw UsageError("--side must be left or right, got '" + *text + "'");
+        }
+        return {*side, "option"};
+    }
+    if (patient && patient->injured_side) {
+        return {*patient->injured_side, "patient"};
+    }
+    return {kinematics::FootSide::kRight, "default"};
+}
+
+std::optional<sessions::Patient> plan_patient(const ArgumentList& arguments,
+                                              const sessions::SessionPlan& plan) {
+    if (!plan.patient_code || arguments.option("side")) {
+        return std::nullopt;
+    }
+    const std::filesystem::path file = database_path_from_option(arguments);
+    std::error_code error;
+    if (!std::filesystem::exists(file, error)) {
+        if (arguments.option("db")) {
+            throw UsageError("--db: there is no database at " + file.string());
+        }
+        return std::nullopt;
+    }
+    return open_database(arguments).patient_by_code(*plan.patient_code);
+}
+
+}  // namespace talus::cli
