@@ -20,11 +20,14 @@ add_library(talus_device STATIC
   src/safety/sent_frame.cpp
   src/safety/pending_answers.cpp
   src/safety/feedback_judge.cpp
+  src/safety/queue_invariants.cpp
   src/sim/simulated_actuators.cpp
   src/sim/simulated_faults.cpp
   src/sim/simulated_device.cpp
+  src/sim/timed_queue.cpp
   src/streaming/measured_poses.cpp
   src/streaming/pacer.cpp
+  src/streaming/clock_sync.cpp
   src/streaming/glide.cpp
   src/streaming/trajectory_cursor.cpp
   src/streaming/streamer_state.cpp

@@ -2,7 +2,13 @@
 // backed by the simulated actuators, so the serial driver can be run end to end without hardware.
 //
 //   talus-devsim [--profile FILE] [--time-scale K] [--fault KIND[:ARG]@SECONDS]... [--link PATH]
-//                [--seed N] [--status-interval S] [--trace]
+//                [--seed N] [--status-interval S] [--trace] [--protocol 1|2] [--queue-depth N]
+//                [--control-rate HZ] [--lag-ms MS] [--record FILE]
+//
+// --protocol 1 is a device without the timed queue (version 1); --queue-depth is announced as given, so a
+// host can be shown an absurd one. --record FILE writes what the actuators executed at every control tick:
+// "device_time_us,l1_um,l2_um,l3_um", one line a tick. --lag-ms 0 makes the drives ideal (no lag), so the
+// record shows the commanded motion itself.
 //
 // Prints the pty path on stdout (one line), then logs state changes and a status line on stderr. Faults
 // given with --fault fire that many device seconds after the first setpoint; typed on stdin without "@..."
@@ -16,9 +22,11 @@
 #include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -47,12 +55,18 @@ struct Options {
     unsigned seed = 1;
     double status_interval_s = 1.0;
     bool trace = false;
+    int protocol_version = 2;
+    std::optional<std::int64_t> queue_depth;
+    std::optional<double> control_rate_hz;
+    std::optional<double> lag_ms;
+    std::optional<std::filesystem::path> record;
 };
 
 std::string usage() {
     return "usage: talus-devsim [--profile FILE] [--time-scale K] [--fault KIND[:ARG]@SECONDS]... [--link "
            "PATH]\n"
-           "                    [--seed N] [--status-interval S] [--trace]\n"
+           "                    [--seed N] [--status-interval S] [--trace] [--protocol 1|2] [--queue-depth N]\n"
+           "                    [--control-rate HZ] [--lag-ms MS] [--record FILE]\n"
            "  faults: " +
            talus::device::fault_kind_usage() + "\n";
 }
@@ -67,6 +81,27 @@ double parse_positive(const std::string& text, const char* what) {
     }
     if (used != text.size() || !(value > 0.0) || !std::isfinite(value)) {
         throw std::invalid_argument(std::string(what) + " '" + text + "' is not a positive number");
+    }
+    return value;
+}
+
+double parse_not_negative(const std::string& text, const char* what) {
+    if (text == "0") {
+        return 0.0;
+    }
+    return parse_positive(text, what);
+}
+
+std::int64_t parse_integer(const std::string& text, const char* what) {
+    std::size_t used = 0;
+    long long value = 0;
+    try {
+        value = std::stoll(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size()) {
+        throw std::invalid_argument(std::string(what) + " '" + text + "' is not an integer");
     }
     return value;
 }
@@ -95,6 +130,20 @@ Options parse_options(int argc, char** argv) {
             options.status_interval_s = parse_positive(value(), "--status-interval");
         } else if (word == "--trace") {
             options.trace = true;
+        } else if (word == "--protocol") {
+            const std::string version = value();
+            if (version != "1" && version != "2") {
+                throw std::invalid_argument("--protocol '" + version + "' is neither 1 nor 2");
+            }
+            options.protocol_version = version == "1" ? 1 : 2;
+        } else if (word == "--queue-depth") {
+            options.queue_depth = parse_integer(value(), "--queue-depth");
+        } else if (word == "--control-rate") {
+            options.control_rate_hz = parse_positive(value(), "--control-rate");
+        } else if (word == "--lag-ms") {
+            options.lag_ms = parse_not_negative(value(), "--lag-ms");
+        } else if (word == "--record") {
+            options.record = value();
         } else {
             throw std::invalid_argument("unknown option '" + word + "'");
         }
@@ -155,11 +204,37 @@ bool write_all(int fd, const std::string& bytes) {
     return true;
 }
 
+void write_record(std::ofstream& record, const std::vector<talus::device::ExecutedSample>& executed) {
+    for (const talus::device::ExecutedSample& sample : executed) {
+        record << sample.time_us << ',' << sample.lengths_um[0] << ',' << sample.lengths_um[1] << ','
+               << sample.lengths_um[2] << '\n';
+    }
+}
+
 int serve(const Options& options) {
     const talus::kinematics::Mechanism mechanism = talus::kinematics::make_mechanism(load_profile(options));
     talus::device::SimulatedDeviceConfig config =
         talus::device::simulated_device_for(mechanism, options.time_scale);
     config.actuators.seed = options.seed;
+    config.protocol_version = options.protocol_version;
+    if (options.queue_depth) {
+        config.queue_depth = *options.queue_depth;
+    }
+    if (options.control_rate_hz) {
+        config.control_rate_hz = *options.control_rate_hz;
+    }
+    if (options.lag_ms) {
+        config.actuators.lag_time_constant_s = *options.lag_ms * 1e-3;
+    }
+    std::ofstream record;
+    if (options.record) {
+        record.open(*options.record, std::ios::trunc);
+        if (!record) {
+            throw std::runtime_error("cannot write the record file '" + options.record->string() + "'");
+        }
+        record << "device_time_us,l1_um,l2_um,l3_um\n";
+        config.record_execution = true;
+    }
     talus::devsim::PseudoTerminal pty;
     if (options.link) {
         std::filesystem::remove(*options.link);
@@ -172,9 +247,11 @@ int serve(const Options& options) {
     for (const auto& fault : options.faults) {
         device.schedule(fault);
     }
-    std::fprintf(stderr, "talus-devsim: %s on %s, stroke %.3f..%.3f m, speed %.3f m/s, time scale %g\n",
-                 config.firmware.c_str(), pty.slave_path().c_str(), config.actuators.stroke_min_m,
-                 config.actuators.stroke_max_m, config.actuators.max_speed_m_s, options.time_scale);
+    std::fprintf(stderr,
+                 "talus-devsim: %s on %s, protocol %d, stroke %.3f..%.3f m, speed %.3f m/s, time scale %g\n",
+                 config.firmware.c_str(), pty.slave_path().c_str(), config.protocol_version,
+                 config.actuators.stroke_min_m, config.actuators.stroke_max_m, config.actuators.max_speed_m_s,
+                 options.time_scale);
 
     std::string console_pending;
     double next_status_s = 0.0;
@@ -203,6 +280,9 @@ int serve(const Options& options) {
             }
             write_all(pty.master_fd(), out);
         }
+        if (record.is_open()) {
+            write_record(record, device.take_executed());
+        }
         for (const std::string& line : device.take_log()) {
             std::fprintf(stderr, "[%9.3f s] %s\n", now_s, line.c_str());
         }
@@ -214,6 +294,11 @@ int serve(const Options& options) {
             print_status(device, now_s);
             next_status_s = now_s + options.status_interval_s * options.time_scale;
         }
+    }
+    if (record.is_open()) {
+        device.advance(clock.now_s());
+        write_record(record, device.take_executed());
+        record.close();
     }
     pty.close();
     if (options.link) {

@@ -9,11 +9,15 @@ add_executable(talus_device_tests
   safety/safety_limiter_test.cpp
   safety/device_trust_test.cpp
   safety/lying_device_test.cpp
+  safety/queue_invariants_test.cpp
   sim/simulated_device_test.cpp
+  sim/simulated_device_queue_test.cpp
   streaming/pacing_pieces_test.cpp
+  streaming/clock_sync_test.cpp
   streaming/streamer_test.cpp
   streaming/valid_plans_play_test.cpp
   streaming/run_command_test.cpp
+  streaming/timed_queue_run_test.cpp
 )
 target_link_libraries(talus_device_tests PRIVATE talus_device talus_test_support talus_resources
                       nlohmann_json::nlohmann_json Qt6::Core GTest::gtest)

@@ -30,11 +30,17 @@ struct FieldsOf {
         if constexpr (std::is_same_v<Type, SetpointFrame>) {
             return "S seq " + std::to_string(f.sequence) + " t " + std::to_string(f.time_us) + " um " +
                    lengths(f.lengths_um);
+        } else if constexpr (std::is_same_v<Type, TimedSetpointFrame>) {
+            return "T seq " + std::to_string(f.sequence) + " t " + std::to_string(f.time_us) + " um " +
+                   lengths(f.lengths_um) + " last " + std::to_string(f.last);
+        } else if constexpr (std::is_same_v<Type, CutFrame>) {
+            return "K seq " + std::to_string(f.sequence) + " after " + std::to_string(f.after_us);
         } else if constexpr (std::is_same_v<Type, CapabilitiesFrame>) {
             return "C ack " + std::to_string(f.acknowledged) + " v " + std::to_string(f.version) + " rate " +
                    std::to_string(f.max_rate_hz) + " stroke " + std::to_string(f.stroke_min_um) + " " +
                    std::to_string(f.stroke_max_um) + " speed " + std::to_string(f.max_speed_um_s) + " home " +
-                   lengths(f.home_um) + " firmware " + quoted(f.firmware);
+                   lengths(f.home_um) + " firmware " + quoted(f.firmware) + " queue " +
+                   std::to_string(f.queue_depth) + " control " + std::to_string(f.control_rate_hz);
         } else if constexpr (std::is_same_v<Type, FeedbackFrame>) {
             return "F ack " + std::to_string(f.acknowledged) + " t " + std::to_string(f.time_us) + " um " +
                    lengths(f.measured_um) + " state " + quoted(std::string_view(&f.state, 1)) + " faults " +

@@ -11,12 +11,14 @@ add_library(talus_test_support STATIC
   store_fixtures.cpp
   loopback_host.cpp
   file_modes.cpp
+  host_staller.cpp
+  executed_motion.cpp
 )
 target_include_directories(talus_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # store_fixtures builds databases at old schema versions with the store's own private migrations.
 target_include_directories(talus_test_support PRIVATE ${PROJECT_SOURCE_DIR}/sessions/records/src)
 target_link_libraries(talus_test_support
-  PUBLIC talus_clinic talus_records talus_plans talus_kinematics Qt6::Core GTest::gtest
+  PUBLIC talus_clinic talus_device talus_records talus_plans talus_kinematics Qt6::Core GTest::gtest
   PRIVATE talus_resources SQLite::SQLite3)
 # start_devsim starts the built simulator; the suites that call it depend on talus-devsim themselves.
 target_compile_definitions(talus_test_support PRIVATE TALUS_DEVSIM_PATH="$<TARGET_FILE:talus-devsim>")

@@ -39,9 +39,15 @@ void Driver::sent(std::uint32_t sequence, FrameKind kind) {
 std::uint32_t Driver::home() {
     require_connected("home");
     limiter_.forget_previous_setpoint();
+    queue_.forget();
     const std::uint32_t sequence = do_home();
     sent(sequence, FrameKind::kHome);
     return sequence;
+}
+
+void Driver::refuse(const std::string& violation) {
+    emergency_stop();
+    throw LimitViolation("safety limiter halted the device: " + violation);
 }
 
 Setpoint Driver::send_setpoint(double time_s, const kinematics::LegLengths& lengths_m,
@@ -49,13 +55,47 @@ Setpoint Driver::send_setpoint(double time_s, const kinematics::LegLengths& leng
     require_connected("send a setpoint");
     Setpoint setpoint{0, time_s, lengths_m};
     if (std::optional<std::string> violation = limiter_.check(setpoint)) {
-        emergency_stop();
-        throw LimitViolation("safety limiter halted the device: " + *violation);
+        refuse(*violation);
     }
     setpoint.sequence = do_send_setpoint(setpoint);
     pending_.sent(SentFrame{setpoint.sequence, FrameKind::kSetpoint, std::chrono::steady_clock::now(), time_s,
                             lengths_m, reference});
     return setpoint;
+}
+
+Setpoint Driver::send_timed_setpoint(double device_time_s, const kinematics::LegLengths& lengths_m, bool last,
+                                     double device_now_s, std::int64_t reference) {
+    require_connected("queue a timed setpoint");
+    if (!capabilities_.has_timed_queue()) {
+        throw DeviceError(name() + " speaks protocol version " + std::to_string(capabilities_.protocol_version) +
+                          ", which has no timed setpoints");
+    }
+    Setpoint setpoint{0, device_time_s, lengths_m};
+    // The queue first: the limiter remembers what it passes as the next one's predecessor.
+    if (std::optional<std::string> violation = queue_.check(setpoint, device_now_s)) {
+        refuse(*violation);
+    }
+    if (std::optional<std::string> violation = limiter_.check(setpoint)) {
+        refuse(*violation);
+    }
+    setpoint.sequence = do_send_timed_setpoint(setpoint, last);
+    queue_.queued(setpoint);
+    if (last) {
+        queue_.forget();  // the device holds once it has executed it; a new motion starts from there
+    }
+    pending_.sent(SentFrame{setpoint.sequence, FrameKind::kTimedSetpoint, std::chrono::steady_clock::now(),
+                            device_time_s, lengths_m, reference});
+    return setpoint;
+}
+
+std::uint32_t Driver::cut_queue(double after_device_s) {
+    require_connected("cut the queue");
+    if (const std::optional<Setpoint> kept = queue_.cut_after(after_device_s)) {
+        limiter_.continue_from(*kept);
+    }
+    const std::uint32_t sequence = do_cut_queue(after_device_s);
+    sent(sequence, FrameKind::kCut);
+    return sequence;
 }
 
 std::uint32_t Driver::heartbeat() {
@@ -67,6 +107,7 @@ std::uint32_t Driver::heartbeat() {
 
 void Driver::emergency_stop() noexcept {
     limiter_.forget_previous_setpoint();
+    queue_.forget();  // the device flushes its queue
     if (!connected_) {
         return;
     }
@@ -80,6 +121,7 @@ void Driver::emergency_stop() noexcept {
 std::uint32_t Driver::reset_faults() {
     require_connected("reset faults");
     limiter_.forget_previous_setpoint();
+    queue_.forget();
     const std::uint32_t sequence = do_reset_faults();
     sent(sequence, FrameKind::kReset);
     return sequence;

@@ -1,6 +1,8 @@
 #include "talus/device/drivers/protocol_driver.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "talus/device/protocol/frame_codec.hpp"
 #include "talus/device/protocol/micrometres.hpp"
@@ -9,7 +11,27 @@ namespace talus::device {
 
 namespace {
 
-Capabilities capabilities_from(const protocol::CapabilitiesFrame& frame) {
+/// A queue shorter than this cannot interpolate (it needs a segment) and leaves nothing to bridge a stall.
+constexpr std::int64_t kMinQueueDepth = 2;
+/// Beyond these a device's claim is not believed: no controller holds a million setpoints or interpolates
+/// at a megahertz, and a host that trusted such a number would size its checks by it.
+constexpr std::int64_t kMaxQueueDepth = 100'000;
+constexpr std::int64_t kMaxControlRate_hz = 100'000;
+
+/// Why a version 2 device's queue cannot be used as it describes it, if it cannot.
+std::optional<std::string> implausible_queue(const protocol::CapabilitiesFrame& frame) {
+    if (frame.queue_depth < kMinQueueDepth || frame.queue_depth > kMaxQueueDepth) {
+        return "announces a queue of " + std::to_string(frame.queue_depth) + " timed setpoints (a believable one holds " +
+               std::to_string(kMinQueueDepth) + " to " + std::to_string(kMaxQueueDepth) + ")";
+    }
+    if (frame.control_rate_hz < 1 || frame.control_rate_hz > kMaxControlRate_hz) {
+        return "announces a control rate of " + std::to_string(frame.control_rate_hz) +
+               " Hz (a believable one is 1 to " + std::to_string(kMaxControlRate_hz) + " Hz)";
+    }
+    return std::nullopt;
+}
+
+Capabilities capabilities_from(const protocol::CapabilitiesFrame& frame, int max_version) {
     Capabilities capabilities;
     capabilities.firmware = frame.firmware;
     capabilities.max_rate_hz = static_cast<double>(frame.max_rate_hz);
@@ -17,6 +39,11 @@ Capabilities capabilities_from(const protocol::CapabilitiesFrame& frame) {
     capabilities.stroke_max_m = from_micrometres(frame.stroke_max_um);
     capabilities.max_speed_m_s = from_micrometres(frame.max_speed_um_s);
     capabilities.home_lengths_m = lengths_from_micrometres(frame.home_um);
+    capabilities.protocol_version = std::min(frame.version, max_version);
+    if (capabilities.has_timed_queue()) {
+        capabilities.queue_depth = frame.queue_depth;
+        capabilities.control_rate_hz = static_cast<double>(frame.control_rate_hz);
+    }
     return capabilities;
 }
 
@@ -82,13 +109,20 @@ Capabilities ProtocolDriver::do_connect() {
                 continue;
             }
             if (answer) {
-                if (answer->version != protocol::kVersion) {
+                if (answer->version < protocol::kOldestVersion || answer->version > protocol::kVersion) {
                     link_->close();
                     throw DeviceError(link_->name() + " speaks protocol version " +
-                                      std::to_string(answer->version) + ", this program version " +
+                                      std::to_string(answer->version) + ", this program versions " +
+                                      std::to_string(protocol::kOldestVersion) + " to " +
                                       std::to_string(protocol::kVersion));
                 }
-                return capabilities_from(*answer);
+                if (answer->version >= protocol::kTimedQueueVersion) {
+                    if (const std::optional<std::string> problem = implausible_queue(*answer)) {
+                        link_->close();
+                        throw DeviceError(link_->name() + " " + *problem + ": refused");
+                    }
+                }
+                return capabilities_from(*answer, options_.max_protocol_version);
             }
         }
     }
@@ -112,6 +146,19 @@ std::uint32_t ProtocolDriver::do_send_setpoint(const Setpoint& setpoint) {
     const std::uint32_t sequence = next_sequence();
     send(protocol::encode(protocol::SetpointFrame{sequence, to_microseconds(setpoint.time_s),
                                                   lengths_to_micrometres(setpoint.lengths_m)}));
+    return sequence;
+}
+
+std::uint32_t ProtocolDriver::do_send_timed_setpoint(const Setpoint& setpoint, bool last) {
+    const std::uint32_t sequence = next_sequence();
+    send(protocol::encode(protocol::TimedSetpointFrame{sequence, to_microseconds(setpoint.time_s),
+                                                       lengths_to_micrometres(setpoint.lengths_m), last}));
+    return sequence;
+}
+
+std::uint32_t ProtocolDriver::do_cut_queue(double after_device_s) {
+    const std::uint32_t sequence = next_sequence();
+    send(protocol::encode(protocol::CutFrame{sequence, to_microseconds(after_device_s)}));
     return sequence;
 }
 

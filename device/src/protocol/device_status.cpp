@@ -35,13 +35,15 @@ std::string state_name(DeviceState state) {
 }
 
 std::string describe_fault_bits(std::uint32_t bits) {
-    static constexpr std::array<std::pair<std::uint32_t, const char*>, 7> kNames{{
+    static constexpr std::array<std::pair<std::uint32_t, const char*>, 9> kNames{{
         {fault_bit::kHostTimeout, "host_timeout"},
         {fault_bit::kStrokeLimit, "stroke_limit"},
         {fault_bit::kSpeedLimit, "speed_limit"},
         {fault_bit::kActuatorStall, "actuator_stall"},
         {fault_bit::kBadFrames, "bad_frames"},
         {fault_bit::kHardwareStop, "hardware_stop"},
+        {fault_bit::kQueueUnderrun, "queue_underrun"},
+        {fault_bit::kQueueRejected, "queue_rejected"},
         {fault_bit::kInternal, "internal"},
     }};
     std::string text;

@@ -43,6 +43,11 @@ std::string payload_of(const Frame& frame) {
                 return "S," + seq(f.sequence) + "," + std::to_string(f.time_us) + "," +
                        join_lengths(f.lengths_um);
             },
+            [&](const TimedSetpointFrame& f) {
+                return "T," + seq(f.sequence) + "," + std::to_string(f.time_us) + "," +
+                       join_lengths(f.lengths_um) + "," + (f.last ? "1" : "0");
+            },
+            [&](const CutFrame& f) { return "K," + seq(f.sequence) + "," + std::to_string(f.after_us); },
             [&](const HeartbeatFrame& f) { return "B," + seq(f.sequence); },
             [&](const EmergencyStopFrame& f) { return "E," + seq(f.sequence); },
             [&](const ResetFrame& f) { return "R," + seq(f.sequence); },
@@ -50,7 +55,10 @@ std::string payload_of(const Frame& frame) {
                 return "C," + seq(f.acknowledged) + "," + std::to_string(f.version) + "," +
                        std::to_string(f.max_rate_hz) + "," + std::to_string(f.stroke_min_um) + "," +
                        std::to_string(f.stroke_max_um) + "," + std::to_string(f.max_speed_um_s) + "," +
-                       join_lengths(f.home_um) + "," + sanitize_text(f.firmware);
+                       join_lengths(f.home_um) + "," + sanitize_text(f.firmware) +
+                       (f.version >= kTimedQueueVersion
+                            ? "," + std::to_string(f.queue_depth) + "," + std::to_string(f.control_rate_hz)
+                            : std::string());
             },
             [&](const FeedbackFrame& f) {
                 return "F," + seq(f.acknowledged) + "," + std::to_string(f.time_us) + "," +
@@ -90,6 +98,14 @@ class FieldReader {
             fail(std::string(name) + " is not an integer: '" + std::string(text) + "'");
         }
         return value;
+    }
+    /// "0" or "1", nothing else: a flag that reads as anything else means the sides disagree.
+    bool flag(const char* name) {
+        const std::string_view text = next(name);
+        if (!failed() && text != "0" && text != "1") {
+            fail(std::string(name) + " is not 0 or 1: '" + std::string(text) + "'");
+        }
+        return text == "1";
     }
     Micrometres lengths(const char* name) {
         return {integer<std::int64_t>(name), integer<std::int64_t>(name), integer<std::int64_t>(name)};
@@ -155,6 +171,20 @@ std::optional<Frame> read_frame(char type, FieldReader& in) {
             f.lengths_um = in.lengths("length_um");
             return f;
         }
+        case 'T': {
+            TimedSetpointFrame f;
+            f.sequence = in.integer<std::uint32_t>("sequence");
+            f.time_us = in.integer<std::int64_t>("time_us");
+            f.lengths_um = in.lengths("length_um");
+            f.last = in.flag("last");
+            return f;
+        }
+        case 'K': {
+            CutFrame f;
+            f.sequence = in.integer<std::uint32_t>("sequence");
+            f.after_us = in.integer<std::int64_t>("after_us");
+            return f;
+        }
         case 'C': {
             CapabilitiesFrame f;
             f.acknowledged = in.integer<std::uint32_t>("acknowledged");
@@ -165,6 +195,10 @@ std::optional<Frame> read_frame(char type, FieldReader& in) {
             f.max_speed_um_s = in.integer<std::int64_t>("max_speed_um_s");
             f.home_um = in.lengths("home_um");
             f.firmware = std::string(in.text("firmware"));
+            if (f.version >= kTimedQueueVersion) {
+                f.queue_depth = in.integer<std::int64_t>("queue_depth");
+                f.control_rate_hz = in.integer<std::int64_t>("control_rate_hz");
+            }
             return f;
         }
         case 'F': {

@@ -35,7 +35,7 @@ std::optional<std::string> FeedbackJudge::answer(const Feedback& feedback, Clock
         }
         const bool following =
             feedback.state == DeviceState::kMoving || feedback.state == DeviceState::kReady;
-        if (feedback.answered.kind == FrameKind::kSetpoint && !following) {
+        if (is_setpoint(feedback.answered.kind) && !following) {
             return "the device says it is " + state_name(feedback.state) + " " + in +
                    ": it is not following setpoints";
         }

@@ -22,7 +22,7 @@ void PendingAnswers::sent(const SentFrame& frame) {
         ++overflowed_;
     }
     pending_.push_back(frame);
-    setpoints_pending_ += frame.kind == FrameKind::kSetpoint;
+    setpoints_pending_ += is_setpoint(frame.kind);
     last_sent_ = frame.sequence;
 }
 
@@ -31,7 +31,7 @@ void PendingAnswers::corrupted_lines(std::size_t count) {
 }
 
 void PendingAnswers::pop_front() {
-    setpoints_pending_ -= pending_.front().kind == FrameKind::kSetpoint;
+    setpoints_pending_ -= is_setpoint(pending_.front().kind);
     pending_.pop_front();
 }
 

@@ -14,14 +14,19 @@ std::string frame_kind_name(FrameKind kind) {
             return "emergency stop";
         case FrameKind::kReset:
             return "reset";
+        case FrameKind::kTimedSetpoint:
+            return "timed setpoint";
+        case FrameKind::kCut:
+            return "queue cut";
     }
     return "frame";
 }
 
 std::string describe_frame(const SentFrame& frame) {
     const std::string wire = "frame " + std::to_string(frame.sequence);
-    if (frame.kind == FrameKind::kSetpoint && frame.reference >= 0) {
-        return "setpoint " + std::to_string(frame.reference) + " (" + wire + ")";
+    if (is_setpoint(frame.kind) && frame.reference >= 0) {
+        return std::string(frame.kind == FrameKind::kTimedSetpoint ? "timed setpoint " : "setpoint ") +
+               std::to_string(frame.reference) + " (" + wire + ")";
     }
     return "the " + frame_kind_name(frame.kind) + " (" + wire + ")";
 }

@@ -29,7 +29,9 @@ void SimulatedActuators::advance(double dt_s) {
 void SimulatedActuators::step(double dt_s) {
     const double max_move_m = model_.max_speed_m_s * speed_fraction_ * dt_s;
     // The exact response of a first-order lag over dt to a constant target, then the speed limit.
-    const double lag_fraction = 1.0 - std::exp(-dt_s / model_.lag_time_constant_s);
+    // No time constant: an ideal drive, at its target within the step (speed permitting).
+    const double lag_fraction =
+        model_.lag_time_constant_s > 0.0 ? 1.0 - std::exp(-dt_s / model_.lag_time_constant_s) : 1.0;
     for (int leg = 0; leg < 3; ++leg) {
         if (stalled_ && *stalled_ == leg) {
             continue;

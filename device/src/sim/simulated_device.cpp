@@ -1,5 +1,6 @@
 #include "talus/device/sim/simulated_device.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -25,6 +26,8 @@ constexpr double kFirmwareSpeedAllowance = 1.1;
 constexpr double kFirstStepWindow_s = 0.05;
 /// Corrupted host frames in a row that make the firmware stop trusting the link while it moves.
 constexpr int kMaxConsecutiveBadFrames = 5;
+/// The queue the simulator really allocates, whatever depth it is told to announce.
+constexpr std::int64_t kMaxRealQueueDepth = 1 << 16;
 
 std::string format(const char* pattern, auto... values) {
     char buffer[256];
@@ -39,6 +42,9 @@ SimulatedDevice::SimulatedDevice(SimulatedDeviceConfig config, double now_s)
       actuators_(config_.actuators, config_.power_on_lengths_m.value_or(config_.home_lengths_m)),
       framer_(protocol::kMaxFrameBytes),
       now_s_(now_s),
+      control_period_s_(1.0 / config_.control_rate_hz),
+      next_tick_s_(now_s),
+      queue_(static_cast<std::size_t>(std::clamp<std::int64_t>(config_.queue_depth, 0, kMaxRealQueueDepth))),
       last_valid_frame_s_(now_s) {}
 
 void SimulatedDevice::receive(std::string_view bytes, double now_s) {
@@ -49,6 +55,15 @@ void SimulatedDevice::receive(std::string_view bytes, double now_s) {
 }
 
 void SimulatedDevice::advance(double now_s) {
+    // The device's control loop: every tick on its own clock, however long since the last call.
+    while (next_tick_s_ <= now_s) {
+        if (next_tick_s_ > now_s_) {
+            actuators_.advance(next_tick_s_ - now_s_);
+            now_s_ = next_tick_s_;
+        }
+        control_tick(next_tick_s_);
+        next_tick_s_ += control_period_s_;
+    }
     if (now_s > now_s_) {
         actuators_.advance(now_s - now_s_);
         now_s_ = now_s;
@@ -64,6 +79,69 @@ void SimulatedDevice::advance(double now_s) {
     }
     fire_scheduled_faults(now_s);
     flood(now_s);
+}
+
+void SimulatedDevice::control_tick(double tick_s) {
+    if (config_.record_execution) {
+        executed_.push_back({to_microseconds(tick_s), lengths_to_micrometres(actuators_.positions_m())});
+    }
+    if (decelerating_m_s_) {
+        decelerate(control_period_s_);
+        return;
+    }
+    if (!queue_.active() || state_ != DeviceState::kMoving) {
+        return;
+    }
+    // The command for the end of the coming interval: an ideal drive is there when the next tick comes.
+    const TimedQueue::Command command = queue_.at(tick_s + control_period_s_);
+    switch (command.kind) {
+        case TimedQueue::Command::Kind::kFollow:
+        case TimedQueue::Command::Kind::kEnded:
+            actuators_.set_targets(command.lengths_m);
+            if (command.kind == TimedQueue::Command::Kind::kEnded) {
+                queue_.clear();
+                set_state(DeviceState::kReady, "the queued motion ended: holding");
+            }
+            return;
+        case TimedQueue::Command::Kind::kDry:
+            // The host went quiet mid-motion: neither jump nor freeze, slow down along the way it was going.
+            actuators_.set_targets(command.lengths_m);
+            decelerating_m_s_ = command.velocity_m_s;
+            queue_.clear();
+            fault_bits_ |= fault_bit::kQueueUnderrun;
+            set_state(DeviceState::kFaulted,
+                      format("fault queue_underrun: the queue ran dry at %.6f s; decelerating to a hold",
+                             tick_s + control_period_s_));
+            return;
+        case TimedQueue::Command::Kind::kIdle:
+        case TimedQueue::Command::Kind::kWait:
+            return;
+    }
+}
+
+void SimulatedDevice::decelerate(double dt_s) {
+    kinematics::LegLengths& velocity_m_s = *decelerating_m_s_;
+    const double speed_m_s = velocity_m_s.cwiseAbs().maxCoeff();
+    const double slower_m_s = std::max(0.0, speed_m_s - config_.underrun_deceleration_m_s2 * dt_s);
+    if (slower_m_s <= 0.0) {
+        decelerating_m_s_.reset();
+        actuators_.halt();
+        log_.push_back("held after the underrun");
+        return;
+    }
+    velocity_m_s *= slower_m_s / speed_m_s;
+    actuators_.set_targets(actuators_.targets_m() + velocity_m_s * dt_s);
+}
+
+void SimulatedDevice::halt_motion() {
+    actuators_.halt();
+    queue_.clear();
+    decelerating_m_s_.reset();
+    previous_setpoint_.reset();
+}
+
+std::vector<ExecutedSample> SimulatedDevice::take_executed() {
+    return std::exchange(executed_, {});
 }
 
 void SimulatedDevice::fire_scheduled_faults(double now_s) {
@@ -205,6 +283,9 @@ void SimulatedDevice::handle_frame(const protocol::Frame& frame, double now_s) {
                 answer.max_speed_um_s = to_micrometres(config_.actuators.max_speed_m_s);
                 answer.home_um = lengths_to_micrometres(config_.home_lengths_m);
                 answer.firmware = config_.firmware;
+                answer.version = config_.protocol_version;
+                answer.queue_depth = config_.queue_depth;
+                answer.control_rate_hz = std::llround(config_.control_rate_hz);
                 queue(protocol::encode(answer), now_s);
             },
             [&](const protocol::HomeFrame&) {
@@ -212,24 +293,24 @@ void SimulatedDevice::handle_frame(const protocol::Frame& frame, double now_s) {
                     reply_error(sequence, "STATE", "halted: send R (reset) before H (home)", now_s);
                     return;
                 }
-                previous_setpoint_.reset();
+                halt_motion();
                 actuators_.set_speed_fraction(config_.homing_speed_fraction);
                 actuators_.set_targets(config_.home_lengths_m);
                 set_state(DeviceState::kHoming, "homing");
                 reply_feedback(sequence, now_s);
             },
             [&](const protocol::SetpointFrame& f) { handle_setpoint(f, now_s); },
+            [&](const protocol::TimedSetpointFrame& f) { handle_timed_setpoint(f, now_s); },
+            [&](const protocol::CutFrame& f) { handle_cut(f, now_s); },
             [&](const protocol::HeartbeatFrame&) { reply_feedback(sequence, now_s); },
             [&](const protocol::EmergencyStopFrame&) {
-                actuators_.halt();
-                previous_setpoint_.reset();
+                halt_motion();  // the queue too: nothing queued may move the legs after an emergency stop
                 set_state(DeviceState::kEmergencyStopped, "emergency stop from the host");
                 reply_feedback(sequence, now_s);
             },
             [&](const protocol::ResetFrame&) {
                 fault_bits_ = 0;
-                previous_setpoint_.reset();
-                actuators_.halt();
+                halt_motion();
                 set_state(DeviceState::kIdle, "reset: faults cleared, home needed");
                 reply_feedback(sequence, now_s);
             },
@@ -238,37 +319,56 @@ void SimulatedDevice::handle_frame(const protocol::Frame& frame, double now_s) {
         frame);
 }
 
-void SimulatedDevice::handle_setpoint(const protocol::SetpointFrame& frame, double now_s) {
-    if (state_ != DeviceState::kReady && state_ != DeviceState::kMoving) {
-        reply_error(frame.sequence, "STATE",
-                    state_ == DeviceState::kIdle     ? "not homed: send H (home) first"
-                    : state_ == DeviceState::kHoming ? "still homing"
-                                                     : "halted: send R (reset) and H (home) first",
-                    now_s);
-        return;
+bool SimulatedDevice::accepts_setpoints(std::uint32_t sequence, double now_s) {
+    if (state_ == DeviceState::kReady || state_ == DeviceState::kMoving) {
+        return true;
     }
-    const kinematics::LegLengths target_m = lengths_from_micrometres(frame.lengths_um);
+    reply_error(sequence, "STATE",
+                state_ == DeviceState::kIdle     ? "not homed: send H (home) first"
+                : state_ == DeviceState::kHoming ? "still homing"
+                                                 : "halted: send R (reset) and H (home) first",
+                now_s);
+    return false;
+}
+
+bool SimulatedDevice::lengths_allowed(std::uint32_t sequence, const kinematics::LegLengths& target_m,
+                                      const kinematics::LegLengths& from_m, double dt_s, double now_s) {
     const ActuatorModel& model = config_.actuators;
     for (int leg = 0; leg < 3; ++leg) {
         if (target_m[leg] < model.stroke_min_m || target_m[leg] > model.stroke_max_m) {
             const std::string why =
                 format("leg %d setpoint %.6f m outside the stroke", leg + 1, target_m[leg]);
             halt_with_fault(fault_bit::kStrokeLimit, why);
-            reply_error(frame.sequence, "LIMIT", why, now_s);
-            return;
+            reply_error(sequence, "LIMIT", why, now_s);
+            return false;
         }
     }
     const double allowed_m_s = model.max_speed_m_s * kFirmwareSpeedAllowance;
+    const double step_m = (target_m - from_m).cwiseAbs().maxCoeff();
+    if (!(dt_s > 0.0) || step_m > allowed_m_s * dt_s) {
+        const std::string why = format("setpoint %u asks for %.6f m in %.6f s", sequence, step_m, dt_s);
+        halt_with_fault(fault_bit::kSpeedLimit, why);
+        reply_error(sequence, "LIMIT", why, now_s);
+        return false;
+    }
+    return true;
+}
+
+void SimulatedDevice::handle_setpoint(const protocol::SetpointFrame& frame, double now_s) {
+    if (!accepts_setpoints(frame.sequence, now_s)) {
+        return;
+    }
+    if (queue_.active()) {
+        reply_error(frame.sequence, "STATE", "timed setpoints are queued: an S frame cannot join them", now_s);
+        return;
+    }
     const bool first = !previous_setpoint_;
+    const kinematics::LegLengths target_m = lengths_from_micrometres(frame.lengths_um);
     const kinematics::LegLengths from_m =
         first ? actuators_.positions_m() : lengths_from_micrometres(previous_setpoint_->lengths_um);
     const double dt_s =
         first ? kFirstStepWindow_s : from_microseconds(frame.time_us - previous_setpoint_->time_us);
-    const double step_m = (target_m - from_m).cwiseAbs().maxCoeff();
-    if (!(dt_s > 0.0) || step_m > allowed_m_s * dt_s) {
-        const std::string why = format("setpoint %u asks for %.6f m in %.6f s", frame.sequence, step_m, dt_s);
-        halt_with_fault(fault_bit::kSpeedLimit, why);
-        reply_error(frame.sequence, "LIMIT", why, now_s);
+    if (!lengths_allowed(frame.sequence, target_m, from_m, dt_s, now_s)) {
         return;
     }
     previous_setpoint_ = frame;
@@ -283,10 +383,60 @@ void SimulatedDevice::handle_setpoint(const protocol::SetpointFrame& frame, doub
     reply_feedback(frame.sequence, now_s, true);
 }
 
+void SimulatedDevice::handle_timed_setpoint(const protocol::TimedSetpointFrame& frame, double now_s) {
+    if (config_.protocol_version < protocol::kTimedQueueVersion) {
+        reply_error(frame.sequence, "TYPE", "unknown frame type 'T'", now_s);
+        return;
+    }
+    if (!accepts_setpoints(frame.sequence, now_s)) {
+        return;
+    }
+    if (previous_setpoint_ && !queue_.active()) {
+        reply_error(frame.sequence, "STATE", "following S frames: a timed setpoint cannot join them", now_s);
+        return;
+    }
+    const QueuedSetpoint setpoint{from_microseconds(frame.time_us), lengths_from_micrometres(frame.lengths_um),
+                                  frame.last};
+    if (const std::optional<std::string> refused = queue_.refusal(setpoint, now_s)) {
+        halt_with_fault(fault_bit::kQueueRejected, *refused);
+        reply_error(frame.sequence, "LIMIT", *refused, now_s);
+        return;
+    }
+    // The firmware's own speed check, between queued neighbours (the first from where the legs are).
+    const QueuedSetpoint* before = queue_.latest();
+    const kinematics::LegLengths from_m = before ? before->lengths_m : actuators_.positions_m();
+    const double dt_s =
+        before ? setpoint.time_s - before->time_s : std::max(setpoint.time_s - now_s, kFirstStepWindow_s);
+    if (!lengths_allowed(frame.sequence, setpoint.lengths_m, from_m, dt_s, now_s)) {
+        return;
+    }
+    queue_.push(setpoint);
+    ++setpoints_received_;
+    if (!motion_started_s_) {
+        motion_started_s_ = now_s;
+    }
+    if (state_ != DeviceState::kMoving) {
+        set_state(DeviceState::kMoving, "executing queued setpoints");
+    }
+    reply_feedback(frame.sequence, now_s, true);
+}
+
+void SimulatedDevice::handle_cut(const protocol::CutFrame& frame, double now_s) {
+    if (config_.protocol_version < protocol::kTimedQueueVersion) {
+        reply_error(frame.sequence, "TYPE", "unknown frame type 'K'", now_s);
+        return;
+    }
+    if (const std::optional<std::string> refused = queue_.cut_after(from_microseconds(frame.after_us), now_s)) {
+        halt_with_fault(fault_bit::kQueueRejected, *refused);
+        reply_error(frame.sequence, "LIMIT", *refused, now_s);
+        return;
+    }
+    reply_feedback(frame.sequence, now_s);
+}
+
 void SimulatedDevice::halt_with_fault(std::uint32_t bit, const std::string& why) {
-    actuators_.halt();
+    halt_motion();
     fault_bits_ |= bit;
-    previous_setpoint_.reset();
     set_state(DeviceState::kFaulted, "fault " + describe_fault_bits(bit) + ": " + why);
 }
 

@@ -3,15 +3,18 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 
 #include <QThread>
 
 #include "talus/device/protocol/sequence_numbers.hpp"
 #include "talus/device/safety/feedback_judge.hpp"
 #include "talus/device/safety/watchdog.hpp"
+#include "talus/device/streaming/clock_sync.hpp"
 #include "talus/device/streaming/glide.hpp"
 #include "talus/device/streaming/measured_poses.hpp"
 #include "talus/device/streaming/pacer.hpp"
@@ -48,6 +51,20 @@ enum Command : unsigned { kPause = 1, kResume = 2, kStop = 4, kEmergencyStop = 8
 /// Warnings (a corrupted frame, a measurement with no pose) are events up to this many; the rest are counted
 /// and summed up at the end, so a device that keeps sending garbage cannot fill the log.
 constexpr int kMaxWarningEvents = 20;
+
+// Protocol version 2.
+/// A cut (pause, stop) leaves this much of the queued future, beyond two periods and the clock's
+/// uncertainty, so that it reaches the device before the device gets there.
+constexpr double kCutMargin_s = 0.004;
+/// The schedule's offset from the host's clock follows the estimate at most this fast (s per s): smooth
+/// in time, so the estimate's noise never shows as a jerk.
+constexpr double kMaxOffsetSlew = 200e-6;
+/// What the queue invariants allow beyond the lead: the clock estimate's slack.
+constexpr double kLeadSlack_s = 0.01;
+/// How long a setpoint executed stays in the host's mirror of the queue (answers are matched to it).
+constexpr double kScheduleHistory_s = 1.0;
+/// How often the clock estimate is written to the run's events.
+constexpr double kClockNoteInterval_s = 10.0;
 
 }  // namespace
 
@@ -132,6 +149,9 @@ class Streamer::Run {
                                   trajectory_.rate_hz, max_rate_hz)};
         }
         judge_.emplace(judge_settings(capabilities, limits));
+        if (capabilities.has_timed_queue()) {
+            setup_timed_queue(capabilities);
+        }
         pacer_.start();
         watchdog_.arm(Clock::now());
         driver_.heartbeat();
@@ -151,6 +171,238 @@ class Streamer::Run {
         return settings;
     }
 
+    // ---- protocol version 2: the timed queue -------------------------------------------------------------
+    /// How the run ends once the device has executed its last queued setpoint.
+    struct Final {
+        RunOutcome outcome;
+        std::string reason;
+        EventKind kind;
+        std::string message;
+        double run_s;
+    };
+    /// What a tick's computation of the next setpoint changes, so that a cut can go back to it.
+    struct Playhead {
+        StreamerState state;
+        double plan_time_s;
+        double rate;
+        RateRamp ramp;
+        bool plan_finished;
+        std::optional<Glide> glide;
+        double glide_started_s;
+        sessions::TrajectorySample last_commanded;
+        std::int64_t next_sample_sequence;
+        std::optional<Final> final_state;
+    };
+    /// One setpoint in the host's mirror of the device's queue.
+    struct Scheduled {
+        double run_s;
+        double device_s;
+        sessions::LoggedSample logged;
+        double plan_time_s;
+        std::optional<Playhead> before;  // the state that computed it
+    };
+
+    void setup_timed_queue(const Capabilities& capabilities) {
+        if (!(options_.queue_lead_s > 0.0) || !std::isfinite(options_.queue_lead_s)) {
+            throw RunEnded{RunOutcome::kDeviceFault,
+                           format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s)};
+        }
+        // One entry is being executed and one may be due early by the clock estimate's error.
+        const double queue_holds_s = static_cast<double>(capabilities.queue_depth - 2) * period_s_;
+        lead_s_ = std::min(options_.queue_lead_s, queue_holds_s);
+        if (lead_s_ < period_s_) {
+            throw RunEnded{RunOutcome::kDeviceFault,
+                           format("the device's queue holds %lld setpoints: too few to queue even one period "
+                                  "(%.1f ms) ahead",
+                                  static_cast<long long>(capabilities.queue_depth), period_s_ * 1e3)};
+        }
+        timed_ = true;
+        QueueLimits limits;
+        limits.max_ahead_s = lead_s_ + 2.0 * period_s_ + kLeadSlack_s;
+        limits.max_gap_s = 1.5 * period_s_;
+        limits.depth = static_cast<std::size_t>(capabilities.queue_depth);
+        driver_.set_queue_limits(limits);
+        note(format("protocol version %d: setpoints queued %.0f ms ahead on the device's clock (its queue "
+                    "holds %lld, interpolated at %.0f Hz)%s",
+                    capabilities.protocol_version, lead_s_ * 1e3,
+                    static_cast<long long>(capabilities.queue_depth), capabilities.control_rate_hz,
+                    lead_s_ < options_.queue_lead_s
+                        ? format("; the lead asked for, %.0f ms, is more than the queue holds",
+                                 options_.queue_lead_s * 1e3)
+                              .c_str()
+                        : ""));
+    }
+
+    bool queue_motion() const {
+        switch (state_) {
+            case StreamerState::kLeadIn:
+            case StreamerState::kPlaying:
+            case StreamerState::kPausing:
+            case StreamerState::kPaused:
+            case StreamerState::kResuming:
+            case StreamerState::kStopping:
+                return true;
+            default:
+                return false;
+        }
+    }
+
+    double host_seconds(Clock::time_point instant) const {
+        return std::chrono::duration<double>(instant - pacer_.deadline_of(0)).count() * options_.time_scale;
+    }
+    double device_now_s() const { return clock_.device_at(host_seconds(Clock::now())); }
+
+    /// The device time run time run_s is executed at: the estimate's offset, slewed smoothly.
+    double device_time_of(double run_s) {
+        const double target_s = clock_.offset_s(run_s);
+        if (!schedule_offset_s_) {
+            schedule_offset_s_ = target_s;
+        } else {
+            const double slew_s = kMaxOffsetSlew * period_s_;
+            *schedule_offset_s_ += std::clamp(target_s - *schedule_offset_s_, -slew_s, slew_s);
+        }
+        return run_s + *schedule_offset_s_;
+    }
+
+    Playhead snapshot() const {
+        return {state_,         plan_time_s_,    rate_,       ramp_, plan_finished_, glide_, glide_started_s_,
+                last_commanded_, next_sample_sequence_, final_};
+    }
+    void restore(const Playhead& playhead) {
+        plan_time_s_ = playhead.plan_time_s;
+        rate_ = playhead.rate;
+        ramp_ = playhead.ramp;
+        plan_finished_ = playhead.plan_finished;
+        glide_ = playhead.glide;
+        glide_started_s_ = playhead.glide_started_s;
+        last_commanded_ = playhead.last_commanded;
+        next_sample_sequence_ = playhead.next_sample_sequence;
+        final_ = playhead.final_state;
+        state_ = playhead.state;
+        std::lock_guard lock(progress_mutex_);
+        progress_.state = state_;
+    }
+
+    /// One host tick with a version 2 device: log what has come due, apply commands on the queued future,
+    /// queue up to the lead, and end the run once its last setpoint has been executed.
+    void play_timed() {
+        const double host_s = host_time_s_;
+        log_due(host_s);
+        if (!final_ && !schedule_.empty() && schedule_.back().run_s < host_s) {
+            throw_fault(format("the host fell %.0f ms behind its queue (the lead is %.0f ms): the device's queue "
+                               "ran dry and it decelerates to a hold",
+                               (host_s - schedule_.back().run_s) * 1e3, lead_s_ * 1e3));
+        }
+        if (commands_.load() & (kPause | kResume | kStop)) {
+            cut_after(host_s + std::min(lead_s_, 2.0 * period_s_ + kCutMargin_s + 2.0 * clock_.uncertainty_s()));
+            run_time_s_ = playhead_s_;
+            apply_commands();
+        }
+        bool sent = false;
+        while (!final_ && queue_motion() && playhead_s_ <= host_s + lead_s_ + 1e-9) {
+            run_time_s_ = playhead_s_;
+            Playhead before = snapshot();
+            const std::size_t scheduled = schedule_.size();
+            step();
+            if (schedule_.size() > scheduled) {
+                schedule_.back().before = std::move(before);
+                sent = true;
+            }
+            playhead_s_ += period_s_;
+        }
+        run_time_s_ = host_s;
+        if (final_ && host_s >= final_->run_s && !driver_.setpoint_unanswered()) {
+            log_due(host_s);
+            event(final_->kind, final_->message);
+            throw RunEnded{final_->outcome, final_->reason};
+        }
+        if (!sent) {
+            driver_.heartbeat();  // nothing to queue: the device still hears from the host every tick
+        }
+    }
+
+    /// Discards what is queued beyond run time cut_s, on the device and here, and goes back to the state
+    /// that computed the first setpoint discarded.
+    void cut_after(double cut_s) {
+        std::size_t keep = schedule_.size();
+        while (keep > logged_ && schedule_[keep - 1].run_s > cut_s + 1e-9) {
+            --keep;
+        }
+        if (keep == schedule_.size()) {
+            return;
+        }
+        const Scheduled& first_dropped = schedule_[keep];
+        playhead_s_ = first_dropped.run_s;
+        restore(*first_dropped.before);
+        driver_.cut_queue(keep > 0 ? schedule_[keep - 1].device_s : first_dropped.device_s - 0.5 * period_s_);
+        schedule_.erase(schedule_.begin() + static_cast<std::ptrdiff_t>(keep), schedule_.end());
+    }
+
+    /// Queues one setpoint for run time run_time_s_ on the device's clock; logged when its time comes.
+    void queue_setpoint(const sessions::TrajectorySample& sample, sessions::LoggedSample logged) {
+        const double device_s = device_time_of(run_time_s_);
+        driver_.send_timed_setpoint(device_s, sample.lengths_m, sending_last_, device_now_s(), logged.sequence);
+        sending_last_ = false;
+        ++next_sample_sequence_;
+        last_commanded_ = sample;
+        logged.commanded = sample;
+        logged.commanded.t_s = run_time_s_;
+        schedule_.push_back(Scheduled{run_time_s_, device_s, std::move(logged), plan_time_s_, std::nullopt});
+    }
+
+    /// Pushes to the log every queued setpoint whose time has come.
+    void log_due(double host_s) {
+        while (logged_ < schedule_.size() && schedule_[logged_].run_s <= host_s + 1e-9) {
+            const Scheduled& due = schedule_[logged_++];
+            log_.push(due.logged);
+            std::lock_guard lock(progress_mutex_);
+            ++progress_.setpoints_sent;
+            progress_.commanded = due.logged.commanded;
+            progress_.plan_time_s = due.plan_time_s;
+            progress_.exercise_index = due.logged.commanded.exercise_index;
+            progress_.repetition = due.logged.commanded.repetition;
+        }
+        while (logged_ > 1 && schedule_.front().run_s < host_s - kScheduleHistory_s) {
+            schedule_.pop_front();
+            --logged_;
+        }
+        if (clock_.ready() && host_s >= next_clock_note_s_) {
+            next_clock_note_s_ = host_s + kClockNoteInterval_s;
+            note_clock();
+        }
+    }
+
+    void note_clock() {
+        note(format("device clock: offset %+.6f s, drift %+.1f ppm, uncertainty %.3f ms (from %zu answers)",
+                    clock_.offset_s(host_time_s_), clock_.drift_ppm(), clock_.uncertainty_s() * 1e3,
+                    clock_.answers()));
+    }
+
+    /// The logged sample the device was executing at the answer's time stamp, if one has been logged.
+    std::optional<std::int64_t> executing_at(double device_s) const {
+        std::optional<std::int64_t> sequence;
+        for (std::size_t i = 0; i < logged_ && schedule_[i].device_s <= device_s + 0.5 * period_s_; ++i) {
+            sequence = schedule_[i].logged.sequence;
+        }
+        return sequence;
+    }
+
+    /// Where the queue had the legs at device time device_s: the device's own interpolation.
+    kinematics::LegLengths queued_lengths_at(double device_s) const {
+        const auto after = std::find_if(schedule_.begin(), schedule_.end(),
+                                        [&](const Scheduled& entry) { return entry.device_s > device_s; });
+        if (after == schedule_.begin()) {
+            return schedule_.front().logged.commanded.lengths_m;
+        }
+        if (after == schedule_.end()) {
+            return schedule_.back().logged.commanded.lengths_m;
+        }
+        const Scheduled& before = *(after - 1);
+        const double fraction = (device_s - before.device_s) / (after->device_s - before.device_s);
+        return before.logged.commanded.lengths_m +
+               fraction * (after->logged.commanded.lengths_m - before.logged.commanded.lengths_m);
+    }
+
     // ---- the loop ----------------------------------------------------------------------------------------
     void loop() {
         while (true) {
@@ -162,6 +414,7 @@ class Streamer::Run {
                 continue;
             }
             run_time_s_ = static_cast<double>(tick.index) * period_s_;
+            host_time_s_ = run_time_s_;
             note_pacing(tick);
             // Woken this late, the answers waited for us, not we for them: do not hold that against the
             // device.
@@ -172,8 +425,12 @@ class Streamer::Run {
                 stop_reason_ = "the run log cannot be written (" + *error + ")";
                 commands_.fetch_or(kStop);
             }
-            apply_commands();
-            step();
+            if (timed_ && queue_motion()) {
+                play_timed();
+            } else {
+                apply_commands();
+                step();
+            }
             publish_progress(tick.woke);
         }
     }
@@ -226,13 +483,15 @@ class Streamer::Run {
             progress_.measured_m = feedback.measured_m;
         }
         last_feedback_ = feedback;
-        const bool answers_setpoint =
-            feedback.answered.kind == FrameKind::kSetpoint && feedback.answered.reference >= 0;
+        const bool answers_setpoint = is_setpoint(feedback.answered.kind) && feedback.answered.reference >= 0;
         if (answers_setpoint) {
-            log_measurement(feedback.answered.reference, feedback);
+            log_answer(feedback);
         }
         if (const std::optional<std::string> refused = judge_->answer(feedback, now)) {
             throw_fault(*refused);
+        }
+        if (timed_) {
+            clock_.add(host_seconds(feedback.answered.sent_at), host_seconds(now), feedback.device_time_s);
         }
         if (answers_setpoint) {
             check_answer(feedback, now);
@@ -248,13 +507,19 @@ class Streamer::Run {
                        static_cast<long long>(answered.reference), milliseconds(delay),
                        milliseconds(watchdog_.bound())));
         }
-        const kinematics::LegLengths error_m = (feedback.measured_m - answered.lengths_m).cwiseAbs();
+        // A timed setpoint is for later: the legs are measured against where the queue had them when the
+        // device stamped its answer.
+        const bool timed = answered.kind == FrameKind::kTimedSetpoint && !schedule_.empty();
+        const kinematics::LegLengths expected_m =
+            timed ? queued_lengths_at(feedback.device_time_s) : answered.lengths_m;
+        const kinematics::LegLengths error_m = (feedback.measured_m - expected_m).cwiseAbs();
         int leg = 0;
         if (error_m.maxCoeff(&leg) > options_.tracking_error_max_m) {
             throw_fault(
-                format("leg %d measured %.6f m, %.6f m from its setpoint %.6f m (the bound is %.6f m): "
+                format("leg %d measured %.6f m, %.6f m from %s %.6f m (the bound is %.6f m): "
                        "a stalled actuator or a drifting sensor",
-                       leg + 1, feedback.measured_m[leg], error_m[leg], answered.lengths_m[leg],
+                       leg + 1, feedback.measured_m[leg], error_m[leg],
+                       timed ? "where its queue had it" : "its setpoint", expected_m[leg],
                        options_.tracking_error_max_m));
         }
     }
@@ -280,6 +545,16 @@ class Streamer::Run {
             throw_fault(format("no answer to %s for %.0f ms (the bound is %.0f ms)",
                                describe_frame(*oldest).c_str(), milliseconds(now - oldest->sent_at),
                                milliseconds(watchdog_.bound())));
+        }
+    }
+
+    /// An answer to a setpoint is the measurement of the sample it answers, or with a timed queue of the
+    /// sample the device was executing when it answered.
+    void log_answer(const Feedback& feedback) {
+        if (!timed_) {
+            log_measurement(feedback.answered.reference, feedback);
+        } else if (const std::optional<std::int64_t> executing = executing_at(feedback.device_time_s)) {
+            log_measurement(*executing, feedback);
         }
     }
 
@@ -314,8 +589,8 @@ class Streamer::Run {
             const FeedbackBatch batch = driver_.poll_feedback();
             count(batch);
             for (const Feedback& feedback : batch.feedback) {
-                if (feedback.answered.kind == FrameKind::kSetpoint && feedback.answered.reference >= 0) {
-                    log_measurement(feedback.answered.reference, feedback);
+                if (is_setpoint(feedback.answered.kind) && feedback.answered.reference >= 0) {
+                    log_answer(feedback);
                 }
             }
             if (batch.failure) {
@@ -347,6 +622,9 @@ class Streamer::Run {
         if (warnings_ > kMaxWarningEvents) {
             note(format("%d warnings in all, the first %d of them logged one by one", warnings_,
                         kMaxWarningEvents));
+        }
+        if (timed_ && clock_.ready()) {
+            note_clock();
         }
     }
 
@@ -474,9 +752,22 @@ class Streamer::Run {
                         pose.failure + ")");
         }
         poses_.start_from(pose.angles_rad);
+        if (timed_) {
+            if (!clock_.ready()) {
+                throw_fault("no answer from the device has told its clock yet: nothing can be queued");
+            }
+            // The motion starts a lead from now; the ticks until then fill the queue.
+            playhead_s_ = host_time_s_ + lead_s_;
+            run_time_s_ = playhead_s_;
+            note_clock();
+        }
         start_glide(pose.angles_rad, trajectory_.samples.front().angles_rad);
         set_state(StreamerState::kLeadIn,
                   format("lead-in to the plan's first pose (%.2f s)", glide_->duration_s()));
+        if (timed_) {
+            run_time_s_ = host_time_s_;
+            return;
+        }
         step_glide(StreamerState::kLeadIn);
     }
 
@@ -492,13 +783,20 @@ class Streamer::Run {
         const double elapsed_s = run_time_s_ - glide_started_s_;
         sessions::TrajectorySample sample = glide_->at(elapsed_s);
         sample.exercise_index = phase == StreamerState::kLeadIn ? 0 : last_commanded_.exercise_index;
+        const bool ends = elapsed_s >= glide_->duration_s();
+        sending_last_ = ends && phase == StreamerState::kStopping;
         send(sample);
-        if (elapsed_s < glide_->duration_s()) {
+        if (!ends) {
             return;
         }
         glide_.reset();
         if (phase == StreamerState::kLeadIn) {
             set_state(StreamerState::kPlaying, "playing the plan");
+            return;
+        }
+        if (timed_) {
+            final_ = Final{RunOutcome::kStopped, stop_reason_.empty() ? "stopped by the user" : stop_reason_,
+                           EventKind::kStop, "at neutral", run_time_s_};
             return;
         }
         event(EventKind::kStop, "at neutral");
@@ -522,8 +820,13 @@ class Streamer::Run {
             sample.angular_velocity_rad_s *= rate_;
             sample.leg_speeds_m_s *= rate_;
         }
+        const bool ends = plan_time_s_ >= cursor_.duration_s() && state_ == StreamerState::kPlaying;
+        sending_last_ = ends;
         send(sample);
-        plan_finished_ = plan_time_s_ >= cursor_.duration_s() && state_ == StreamerState::kPlaying;
+        plan_finished_ = ends;
+        if (timed_ && ends) {
+            final_ = Final{RunOutcome::kCompleted, {}, EventKind::kNote, "completed", run_time_s_};
+        }
         plan_time_s_ = std::min(plan_time_s_ + rate_ * period_s_, cursor_.duration_s());
         if (state_ != StreamerState::kPlaying && ramp_.done(run_time_s_)) {
             finish_ramp();
@@ -551,6 +854,10 @@ class Streamer::Run {
     void send(sessions::TrajectorySample sample) {
         sessions::LoggedSample logged;
         logged.sequence = next_sample_sequence_;
+        if (timed_) {
+            queue_setpoint(sample, std::move(logged));
+            return;
+        }
         driver_.send_setpoint(run_time_s_, sample.lengths_m, logged.sequence);
         ++next_sample_sequence_;
         last_commanded_ = sample;
@@ -647,6 +954,19 @@ class Streamer::Run {
     bool log_failure_noted_ = false;
     std::string stop_reason_;
     Clock::time_point last_progress_{};
+
+    // Protocol version 2.
+    bool timed_ = false;
+    double lead_s_ = 0.0;
+    double host_time_s_ = 0.0;  // this tick's run time; run_time_s_ is the setpoint's being computed
+    double playhead_s_ = 0.0;   // the run time of the next setpoint to queue
+    bool sending_last_ = false;
+    std::optional<Final> final_;
+    ClockSync clock_;
+    std::optional<double> schedule_offset_s_;
+    std::deque<Scheduled> schedule_;
+    std::size_t logged_ = 0;  // how many of schedule_ (from the front) have been logged
+    double next_clock_note_s_ = 0.0;
 };
 
 Streamer::Streamer(Driver& driver, sessions::Trajectory trajectory, RunLog& log, StreamerOptions options,

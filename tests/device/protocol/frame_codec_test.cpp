@@ -36,7 +36,11 @@ TEST(FrameCodec, EveryFrameTypeRoundTrips) {
         HeartbeatFrame{3},
         EmergencyStopFrame{4},
         ResetFrame{4294967295u},
-        CapabilitiesFrame{1, kVersion, 500, 165000, 265000, 50000, {215000, 215000, 215000}, "sim 1"},
+        CapabilitiesFrame{1, 1, 500, 165000, 265000, 50000, {215000, 215000, 215000}, "sim 1"},
+        CapabilitiesFrame{1, kVersion, 500, 165000, 265000, 50000, {215000, 215000, 215000}, "sim 2", 256, 1000},
+        TimedSetpointFrame{9, 1230000, {215000, 215001, 214999}, false},
+        TimedSetpointFrame{10, 1235000, {215000, 215001, 214999}, true},
+        CutFrame{11, 1232000},
         FeedbackFrame{7, 99, {1, -2, 3}, 'M', 0x8000001F},
         ErrorFrame{8, "LIMIT", "leg 1 too long"},
     };
@@ -48,6 +52,22 @@ TEST(FrameCodec, EveryFrameTypeRoundTrips) {
         EXPECT_EQ(decoded.frame->index(), frame.index()) << line;
         EXPECT_EQ(encode(*decoded.frame), encode(frame));
     }
+}
+
+TEST(FrameCodec, VersionTwoAddsTheQueueToTheCapabilitiesAndTwoTimedFrames) {
+    EXPECT_EQ(encode(TimedSetpointFrame{9, 1230000, {215000, 215001, 214999}, true}).substr(0, 35),
+              "$T,9,1230000,215000,215001,214999,1");
+    EXPECT_EQ(encode(CutFrame{11, 1232000}).substr(0, 13), "$K,11,1232000");
+    // A version 1 frame has no queue fields, a version 2 frame must have both.
+    const std::string v1 = encode(CapabilitiesFrame{1, 1, 500, 1, 2, 3, {4, 5, 6}, "old", 256, 1000});
+    EXPECT_EQ(v1.find("256"), std::string::npos) << v1;
+    const std::string v2 = encode(CapabilitiesFrame{1, 2, 500, 1, 2, 3, {4, 5, 6}, "new", 256, 1000});
+    EXPECT_NE(v2.find(",new,256,1000*"), std::string::npos) << v2;
+    std::string line = v2;
+    line.pop_back();
+    const auto decoded = std::get<CapabilitiesFrame>(*decode(line).frame);
+    EXPECT_EQ(decoded.queue_depth, 256);
+    EXPECT_EQ(decoded.control_rate_hz, 1000);
 }
 
 TEST(FrameCodec, AFlippedBitIsAChecksumError) {
@@ -68,6 +88,14 @@ std::string framed(const std::string& payload) {
 }
 
 TEST(FrameCodec, WrongFieldsAreFormatErrorsNamingTheField) {
+    const DecodeResult no_queue = decode(framed("C,1,2,500,1,2,3,4,5,6,new"));
+    EXPECT_EQ(no_queue.error, DecodeError::kFormat);
+    EXPECT_NE(no_queue.message.find("queue_depth"), std::string::npos) << no_queue.message;
+    const DecodeResult bad_flag = decode(framed("T,9,1230000,215000,215001,214999,2"));
+    EXPECT_EQ(bad_flag.error, DecodeError::kFormat);
+    EXPECT_NE(bad_flag.message.find("last is not 0 or 1"), std::string::npos) << bad_flag.message;
+    EXPECT_EQ(decode(framed("K,11")).error, DecodeError::kFormat);
+
     DecodeResult missing = decode(framed("S,1,100,1,2"));
     EXPECT_EQ(missing.error, DecodeError::kFormat);
     EXPECT_NE(missing.message.find("missing field length_um"), std::string::npos) << missing.message;

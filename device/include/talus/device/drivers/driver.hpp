@@ -20,6 +20,7 @@
 #include "talus/device/drivers/feedback_batch.hpp"
 #include "talus/device/drivers/setpoint.hpp"
 #include "talus/device/safety/pending_answers.hpp"
+#include "talus/device/safety/queue_invariants.hpp"
 #include "talus/device/safety/safety_limiter.hpp"
 #include "talus/kinematics/mechanism.hpp"
 
@@ -49,6 +50,16 @@ class Driver {
     /// caller calls it, handed back with its answer (Feedback::answered).
     Setpoint send_setpoint(double time_s, const kinematics::LegLengths& lengths_m,
                            std::int64_t reference = -1);
+    /// Protocol version 2: checks the setpoint as send_setpoint does, and the queue's invariants with the
+    /// caller's estimate of the device's clock now (device_now_s), then queues it on the device for
+    /// device_time_s. last: the end of a motion (the device holds there once it has executed it).
+    Setpoint send_timed_setpoint(double device_time_s, const kinematics::LegLengths& lengths_m, bool last,
+                                 double device_now_s, std::int64_t reference = -1);
+    /// Protocol version 2: the device discards every setpoint queued for after after_device_s, and the
+    /// next one queued continues from the last one kept. Returns the frame's sequence number.
+    std::uint32_t cut_queue(double after_device_s);
+    /// How timed setpoints are checked (the streamer sets it once it knows its lead).
+    void set_queue_limits(const QueueLimits& limits) { queue_ = QueueInvariants(limits); }
     /// Asks for feedback without commanding anything; returns the frame's sequence number.
     std::uint32_t heartbeat();
     /// Halts the device at once. Never throws: it is what is called when everything else went wrong.
@@ -73,6 +84,8 @@ class Driver {
     virtual void do_disconnect() = 0;
     virtual std::uint32_t do_home() = 0;
     virtual std::uint32_t do_send_setpoint(const Setpoint& setpoint) = 0;
+    virtual std::uint32_t do_send_timed_setpoint(const Setpoint& setpoint, bool last) = 0;
+    virtual std::uint32_t do_cut_queue(double after_device_s) = 0;
     virtual std::uint32_t do_heartbeat() = 0;
     virtual std::uint32_t do_emergency_stop() = 0;
     virtual std::uint32_t do_reset_faults() = 0;
@@ -81,12 +94,15 @@ class Driver {
   private:
     void require_connected(const char* what) const;
     void sent(std::uint32_t sequence, FrameKind kind);
+    /// A refused setpoint halts the device; the caller learns why.
+    [[noreturn]] void refuse(const std::string& violation);
     /// Sorts what the device sent into answers (kept), stale frames (counted) and protocol faults.
     void sort_answers(FeedbackBatch& raw, FeedbackBatch& batch);
 
     kinematics::Mechanism mechanism_;
     Capabilities capabilities_;
     SafetyLimiter limiter_;
+    QueueInvariants queue_;
     PendingAnswers pending_;
     bool connected_ = false;
 };

@@ -10,12 +10,16 @@
 #include "talus/device/drivers/driver.hpp"
 #include "talus/device/drivers/link.hpp"
 #include "talus/device/protocol/line_framer.hpp"
+#include "talus/device/protocol/protocol_frames.hpp"
 #include "talus/device/safety/inbound_allowance.hpp"
 
 namespace talus::device {
 
 struct ProtocolDriverOptions {
     int connect_timeout_ms = 2000;
+    /// The newest protocol version to use with a device that speaks a newer one too: 1 keeps a version 2
+    /// device to setpoints it reaches at once (for comparing the two).
+    int max_protocol_version = protocol::kVersion;
     /// A corrupted frame now and then is noise; this many in a row means the link cannot be trusted.
     int max_consecutive_bad_frames = 3;
 };
@@ -36,6 +40,8 @@ class ProtocolDriver : public Driver {
     void do_disconnect() override;
     std::uint32_t do_home() override;
     std::uint32_t do_send_setpoint(const Setpoint& setpoint) override;
+    std::uint32_t do_send_timed_setpoint(const Setpoint& setpoint, bool last) override;
+    std::uint32_t do_cut_queue(double after_device_s) override;
     std::uint32_t do_heartbeat() override;
     std::uint32_t do_emergency_stop() override;
     std::uint32_t do_reset_faults() override;

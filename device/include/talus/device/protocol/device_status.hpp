@@ -24,6 +24,8 @@ constexpr std::uint32_t kSpeedLimit = 0x04;      // a setpoint asking for more t
 constexpr std::uint32_t kActuatorStall = 0x08;   // the drive detected an actuator that does not move
 constexpr std::uint32_t kBadFrames = 0x10;       // too many corrupted frames from the host
 constexpr std::uint32_t kHardwareStop = 0x20;    // the hardware stop button
+constexpr std::uint32_t kQueueUnderrun = 0x40;   // version 2: the timed queue ran dry mid-motion
+constexpr std::uint32_t kQueueRejected = 0x100;  // version 2: a timed setpoint or cut the queue cannot take
 constexpr std::uint32_t kInternal = 0x80000000;  // anything else the firmware cannot go on with
 }  // namespace fault_bit
 

@@ -8,7 +8,11 @@
 
 namespace talus::device::protocol {
 
-constexpr int kVersion = 1;
+/// The newest version this program speaks, and the oldest it still accepts. A device announces its own
+/// version in its capabilities frame; version 2 adds the timed queue (TimedSetpointFrame, CutFrame).
+constexpr int kVersion = 2;
+constexpr int kOldestVersion = 1;
+constexpr int kTimedQueueVersion = 2;
 /// A frame longer than this is garbage by definition: the receiver drops it and reports a format error.
 constexpr std::size_t kMaxFrameBytes = 160;
 
@@ -25,6 +29,16 @@ struct SetpointFrame {  // S: reach these lengths
     std::uint32_t sequence = 0;
     std::int64_t time_us = 0;
     Micrometres lengths_um{};
+};
+struct TimedSetpointFrame {  // T (version 2): be at these lengths at device time time_us (queued)
+    std::uint32_t sequence = 0;
+    std::int64_t time_us = 0;  // on the device's own clock
+    Micrometres lengths_um{};
+    bool last = false;  // the end of a motion: the device holds here once it has executed it
+};
+struct CutFrame {  // K (version 2): discard every queued setpoint timed after after_us
+    std::uint32_t sequence = 0;
+    std::int64_t after_us = 0;
 };
 struct HeartbeatFrame {  // B: I am here; answer with feedback
     std::uint32_t sequence = 0;
@@ -46,6 +60,9 @@ struct CapabilitiesFrame {  // C
     std::int64_t max_speed_um_s = 0;
     Micrometres home_um{};
     std::string firmware;  // no ',' '*' '$' or control characters
+    // Version 2 and later only (absent from a version 1 frame):
+    std::int64_t queue_depth = 0;      // timed setpoints the device can hold
+    std::int64_t control_rate_hz = 0;  // how often it interpolates its queue
 };
 struct FeedbackFrame {  // F
     std::uint32_t acknowledged = 0;
@@ -61,6 +78,7 @@ struct ErrorFrame {  // X
 };
 
 using Frame = std::variant<QueryFrame, HomeFrame, SetpointFrame, HeartbeatFrame, EmergencyStopFrame,
-                           ResetFrame, CapabilitiesFrame, FeedbackFrame, ErrorFrame>;
+                           ResetFrame, CapabilitiesFrame, FeedbackFrame, ErrorFrame, TimedSetpointFrame,
+                           CutFrame>;
 
 }  // namespace talus::device::protocol

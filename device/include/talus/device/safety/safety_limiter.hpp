@@ -32,6 +32,8 @@ class SafetyLimiter {
     void note_measured(const kinematics::LegLengths& lengths_m);
     /// After homing, a reset or an emergency stop: motion starts again from the measured lengths.
     void forget_previous_setpoint() { previous_.reset(); }
+    /// After the queued future was discarded (protocol version 2): the next setpoint follows this one.
+    void continue_from(const Setpoint& setpoint) { previous_ = setpoint; }
     const SafetyLimits& limits() const { return limits_; }
 
   private:

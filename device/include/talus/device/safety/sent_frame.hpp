@@ -14,7 +14,14 @@ enum class FrameKind : char {
     kHeartbeat = 'B',
     kEmergencyStop = 'E',
     kReset = 'R',
+    kTimedSetpoint = 'T',  // version 2: queued for a device time
+    kCut = 'K',            // version 2: the queue's future discarded
 };
+
+/// A setpoint of either kind: its answer is checked against what was asked.
+inline bool is_setpoint(FrameKind kind) {
+    return kind == FrameKind::kSetpoint || kind == FrameKind::kTimedSetpoint;
+}
 
 /// "home", "setpoint", "heartbeat", "emergency stop", "reset".
 std::string frame_kind_name(FrameKind kind);
@@ -23,7 +30,7 @@ struct SentFrame {
     std::uint32_t sequence = 0;
     FrameKind kind = FrameKind::kHeartbeat;
     std::chrono::steady_clock::time_point sent_at{};
-    /// For a setpoint: its session time and the lengths it asked for.
+    /// For a setpoint: its session time (a timed setpoint's: device time) and the lengths it asked for.
     double time_s = 0.0;
     kinematics::LegLengths lengths_m = kinematics::LegLengths::Zero();
     /// What the caller calls this frame (the streamer: the logged sample's sequence); -1 when nothing.

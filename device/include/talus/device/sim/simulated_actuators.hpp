@@ -13,7 +13,7 @@ struct ActuatorModel {
     double stroke_min_m = 0.0;
     double stroke_max_m = 0.0;
     double max_speed_m_s = 0.0;
-    double lag_time_constant_s = 0.015;
+    double lag_time_constant_s = 0.015;  // 0: an ideal drive that follows its command exactly
     double noise_sd_m = 2e-6;
     unsigned seed = 1;
 };

@@ -19,6 +19,7 @@
 #include "talus/device/protocol/protocol_frames.hpp"
 #include "talus/device/sim/simulated_actuators.hpp"
 #include "talus/device/sim/simulated_faults.hpp"
+#include "talus/device/sim/timed_queue.hpp"
 
 namespace talus::device {
 
@@ -31,7 +32,24 @@ struct SimulatedDeviceConfig {
     double homing_speed_fraction = 0.5;
     /// Halts and latches kHostTimeout when no valid frame arrives for this long while homing or moving.
     double host_timeout_s = 0.5;
-    std::string firmware = "talus-devsim 1";
+    std::string firmware = "talus-devsim 2";
+    /// The protocol version announced in the capabilities frame: 2 executes timed setpoints from a queue,
+    /// 1 is a device that only knows setpoints to reach at once.
+    int protocol_version = 2;
+    /// Version 2: timed setpoints the queue holds (announced as is, so a test can make the device announce
+    /// an absurd depth), and how often the device interpolates it.
+    std::int64_t queue_depth = 256;
+    double control_rate_hz = 1000.0;
+    /// After an underrun the legs slow from the last segment's speed to a hold at this deceleration.
+    double underrun_deceleration_m_s2 = 1.0;
+    /// Keeps what the actuators executed at every control tick, for take_executed().
+    bool record_execution = false;
+};
+
+/// Where the actuators were at one control tick: what talus-devsim --record writes.
+struct ExecutedSample {
+    std::int64_t time_us = 0;
+    protocol::Micrometres lengths_um{};
 };
 
 class SimulatedDevice {
@@ -66,6 +84,9 @@ class SimulatedDevice {
     /// Bytes queued for the host, and lines dropped because the queue was full.
     std::size_t pending_output_bytes() const { return pending_output_bytes_; }
     std::size_t replies_dropped() const { return replies_dropped_; }
+    /// What the actuators executed at each control tick since the last call (record_execution only).
+    std::vector<ExecutedSample> take_executed();
+    const TimedQueue& queue() const { return queue_; }
     /// Human-readable lines about what happened (faults, state changes), for talus-devsim's log.
     std::vector<std::string> take_log();
 
@@ -73,6 +94,17 @@ class SimulatedDevice {
     void handle_line(std::string_view line, double now_s);
     void handle_frame(const protocol::Frame& frame, double now_s);
     void handle_setpoint(const protocol::SetpointFrame& frame, double now_s);
+    void handle_timed_setpoint(const protocol::TimedSetpointFrame& frame, double now_s);
+    void handle_cut(const protocol::CutFrame& frame, double now_s);
+    /// Refuses (halting, with the fault latched, and an X LIMIT answer) lengths outside the stroke or a
+    /// step from from_m faster than the firmware allows over dt_s; true when they may be executed.
+    bool lengths_allowed(std::uint32_t sequence, const kinematics::LegLengths& target_m,
+                         const kinematics::LegLengths& from_m, double dt_s, double now_s);
+    bool accepts_setpoints(std::uint32_t sequence, double now_s);
+    /// One control tick at device time tick_s: the queue's command for the interval that follows.
+    void control_tick(double tick_s);
+    void decelerate(double dt_s);
+    void halt_motion();
     void halt_with_fault(std::uint32_t bit, const std::string& why);
     void set_state(DeviceState state, const std::string& why);
     void reply_feedback(std::uint32_t acknowledged, double now_s, bool answers_setpoint = false);
@@ -95,6 +127,12 @@ class SimulatedDevice {
     std::uint32_t last_sequence_ = 0;
     bool session_open_ = false;
     double now_s_ = 0.0;
+    double control_period_s_ = 0.001;
+    double next_tick_s_ = 0.0;
+    TimedQueue queue_;
+    /// After an underrun: the legs' speed as they slow to a hold.
+    std::optional<kinematics::LegLengths> decelerating_m_s_;
+    std::vector<ExecutedSample> executed_;
     double last_valid_frame_s_ = 0.0;
     std::optional<double> motion_started_s_;
     std::optional<protocol::SetpointFrame> previous_setpoint_;

@@ -7,6 +7,13 @@
 //   stop: slow to a hold, then glide to neutral; emergency_stop: halt at once, from any state
 //   fault: the device halts (emergency stop) and the run ends; nothing is retried and nothing resumes
 //
+// With a version 2 device (device/PROTOCOL.md) the motion is queued on the device's clock queue_lead_s
+// ahead: each tick computes the setpoints up to that far ahead (after a late tick, all it missed), stamped
+// with the host's estimate of the device's time (ClockSync); a pause or a stop discards the queued future
+// (a cut) and computes the deceleration from the cut on; the plan's last setpoint is marked as the end of
+// the motion. A setpoint is logged when its time comes, so the log holds what the device was told to
+// execute, and each answer is measured against where the queue had the legs at the device's time stamp.
+//
 // Faults: a setpoint the safety limiter refuses; no answer for longer than the watchdog bound, or a frame
 // left unanswered longer than that (whatever else the device sends); feedback that answers a setpoint later
 // than that bound; an acknowledgement of a frame never sent, or answers out of order; a flood; latched
@@ -75,6 +82,10 @@ struct StreamerOptions {
     /// Pacer): it trades that much CPU per tick for wake-ups that are not late by the kernel's timer slack
     /// and an idle core's wake-up time. Zero sleeps to the deadline.
     std::chrono::microseconds spin_margin{200};
+    /// Protocol version 2: how far ahead of the device's clock setpoints are queued (session seconds). A
+    /// host stall shorter than this never reaches the motors; longer, the device's queue runs dry and it
+    /// decelerates to a hold with a fault. Shortened to what the device's queue holds.
+    double queue_lead_s = 0.1;
     /// The highest rate the streamer plays, whatever the device accepts.
     double max_rate_hz = 500.0;
     /// SCHED_FIFO priority asked for the streamer's thread, so that compilers and GUIs on the same cores
