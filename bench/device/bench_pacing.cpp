@@ -41,7 +41,7 @@ class TimestampingLink : public talus::device::Link {
     void close() override { inner_->close(); }
     bool is_open() const override { return inner_->is_open(); }
     void write(std::string_view bytes) override {
-        if (bytes.starts_with("$S")) {
+        if (bytes.starts_with("$S") || bytes.starts_with("$T")) {  // version 1 or 2
             stamps_.push_back(Clock::now());
         }
         inner_->write(bytes);

@@ -6,6 +6,7 @@ add_executable(talus_device_tests
   protocol/frame_codec_test.cpp
   drivers/device_choice_test.cpp
   drivers/serial_end_to_end_test.cpp
+  drivers/host_stall_end_to_end_test.cpp
   safety/safety_limiter_test.cpp
   safety/device_trust_test.cpp
   safety/lying_device_test.cpp

@@ -80,9 +80,6 @@ Setpoint Driver::send_timed_setpoint(double device_time_s, const kinematics::Leg
     }
     setpoint.sequence = do_send_timed_setpoint(setpoint, last);
     queue_.queued(setpoint);
-    if (last) {
-        queue_.forget();  // the device holds once it has executed it; a new motion starts from there
-    }
     pending_.sent(SentFrame{setpoint.sequence, FrameKind::kTimedSetpoint, std::chrono::steady_clock::now(),
                             device_time_s, lengths_m, reference});
     return setpoint;
@@ -92,6 +89,8 @@ std::uint32_t Driver::cut_queue(double after_device_s) {
     require_connected("cut the queue");
     if (const std::optional<Setpoint> kept = queue_.cut_after(after_device_s)) {
         limiter_.continue_from(*kept);
+    } else {
+        limiter_.forget_previous_setpoint();  // nothing queued is left: motion starts where the legs are
     }
     const std::uint32_t sequence = do_cut_queue(after_device_s);
     sent(sequence, FrameKind::kCut);

@@ -109,6 +109,7 @@ class Streamer::Run {
         } catch (const std::exception& error) {
             outcome = fault(error.what());
         }
+        run_time_s_ = host_time_s_;  // what was queued and never came due was never executed
         drain_feedback();
         driver_.disconnect();
         note_what_was_not_believed();
@@ -172,6 +173,13 @@ class Streamer::Run {
     }
 
     // ---- protocol version 2: the timed queue -------------------------------------------------------------
+    /// An event or a state change computed for a run time still ahead.
+    struct Deferred {
+        double t_s;
+        std::optional<sessions::RunEvent> event;
+        std::optional<StreamerState> state;
+        std::string why;
+    };
     /// How the run ends once the device has executed its last queued setpoint.
     struct Final {
         RunOutcome outcome;
@@ -210,6 +218,8 @@ class Streamer::Run {
         // One entry is being executed and one may be due early by the clock estimate's error.
         const double queue_holds_s = static_cast<double>(capabilities.queue_depth - 2) * period_s_;
         lead_s_ = std::min(options_.queue_lead_s, queue_holds_s);
+        lead_ticks_ = static_cast<std::int64_t>(std::floor(lead_s_ / period_s_ + 1e-9));
+        lead_s_ = static_cast<double>(lead_ticks_) * period_s_;
         if (lead_s_ < period_s_) {
             throw RunEnded{RunOutcome::kDeviceFault,
                            format("the device's queue holds %lld setpoints: too few to queue even one period "
@@ -251,6 +261,8 @@ class Streamer::Run {
         return std::chrono::duration<double>(instant - pacer_.deadline_of(0)).count() * options_.time_scale;
     }
     double device_now_s() const { return clock_.device_at(host_seconds(Clock::now())); }
+    /// Run times are whole ticks, so that comparing them is exact.
+    double playhead_s() const { return static_cast<double>(playhead_tick_) * period_s_; }
 
     /// The device time run time run_s is executed at: the estimate's offset, slewed smoothly.
     double device_time_of(double run_s) {
@@ -294,13 +306,15 @@ class Streamer::Run {
                                (host_s - schedule_.back().run_s) * 1e3, lead_s_ * 1e3));
         }
         if (commands_.load() & (kPause | kResume | kStop)) {
-            cut_after(host_s + std::min(lead_s_, 2.0 * period_s_ + kCutMargin_s + 2.0 * clock_.uncertainty_s()));
-            run_time_s_ = playhead_s_;
+            // From the time it is now, which may be well after the tick's deadline when reading took long.
+            const double now_s = std::max(host_s, host_seconds(Clock::now()));
+            cut_after(now_s + 2.0 * period_s_ + kCutMargin_s + 2.0 * clock_.uncertainty_s());
+            run_time_s_ = playhead_s();
             apply_commands();
         }
         bool sent = false;
-        while (!final_ && queue_motion() && playhead_s_ <= host_s + lead_s_ + 1e-9) {
-            run_time_s_ = playhead_s_;
+        while (!final_ && queue_motion() && playhead_tick_ <= host_tick_ + lead_ticks_) {
+            run_time_s_ = playhead_s();
             Playhead before = snapshot();
             const std::size_t scheduled = schedule_.size();
             step();
@@ -308,7 +322,7 @@ class Streamer::Run {
                 schedule_.back().before = std::move(before);
                 sent = true;
             }
-            playhead_s_ += period_s_;
+            ++playhead_tick_;
         }
         run_time_s_ = host_s;
         if (final_ && host_s >= final_->run_s && !driver_.setpoint_unanswered()) {
@@ -325,14 +339,15 @@ class Streamer::Run {
     /// that computed the first setpoint discarded.
     void cut_after(double cut_s) {
         std::size_t keep = schedule_.size();
-        while (keep > logged_ && schedule_[keep - 1].run_s > cut_s + 1e-9) {
+        while (keep > logged_ && schedule_[keep - 1].run_s > cut_s) {
             --keep;
         }
         if (keep == schedule_.size()) {
             return;
         }
         const Scheduled& first_dropped = schedule_[keep];
-        playhead_s_ = first_dropped.run_s;
+        std::erase_if(deferred_, [&](const Deferred& deferred) { return deferred.t_s >= first_dropped.run_s; });
+        playhead_tick_ = std::llround(first_dropped.run_s / period_s_);
         restore(*first_dropped.before);
         driver_.cut_queue(keep > 0 ? schedule_[keep - 1].device_s : first_dropped.device_s - 0.5 * period_s_);
         schedule_.erase(schedule_.begin() + static_cast<std::ptrdiff_t>(keep), schedule_.end());
@@ -352,7 +367,7 @@ class Streamer::Run {
 
     /// Pushes to the log every queued setpoint whose time has come.
     void log_due(double host_s) {
-        while (logged_ < schedule_.size() && schedule_[logged_].run_s <= host_s + 1e-9) {
+        while (logged_ < schedule_.size() && schedule_[logged_].run_s <= host_s) {
             const Scheduled& due = schedule_[logged_++];
             log_.push(due.logged);
             std::lock_guard lock(progress_mutex_);
@@ -362,6 +377,7 @@ class Streamer::Run {
             progress_.exercise_index = due.logged.commanded.exercise_index;
             progress_.repetition = due.logged.commanded.repetition;
         }
+        publish_due(host_s);
         while (logged_ > 1 && schedule_.front().run_s < host_s - kScheduleHistory_s) {
             schedule_.pop_front();
             --logged_;
@@ -378,10 +394,12 @@ class Streamer::Run {
                     clock_.answers()));
     }
 
-    /// The logged sample the device was executing at the answer's time stamp, if one has been logged.
-    std::optional<std::int64_t> executing_at(double device_s) const {
+    /// The logged sample the device was executing when the frame an answer answers reached it: the last
+    /// one logged before the frame left (the device answers on arrival).
+    std::optional<std::int64_t> executing_when_sent(Clock::time_point sent_at) const {
+        const double sent_s = host_seconds(sent_at) + 1e-9;
         std::optional<std::int64_t> sequence;
-        for (std::size_t i = 0; i < logged_ && schedule_[i].device_s <= device_s + 0.5 * period_s_; ++i) {
+        for (std::size_t i = 0; i < logged_ && schedule_[i].run_s <= sent_s; ++i) {
             sequence = schedule_[i].logged.sequence;
         }
         return sequence;
@@ -415,6 +433,7 @@ class Streamer::Run {
             }
             run_time_s_ = static_cast<double>(tick.index) * period_s_;
             host_time_s_ = run_time_s_;
+            host_tick_ = tick.index;
             note_pacing(tick);
             // Woken this late, the answers waited for us, not we for them: do not hold that against the
             // device.
@@ -484,8 +503,8 @@ class Streamer::Run {
         }
         last_feedback_ = feedback;
         const bool answers_setpoint = is_setpoint(feedback.answered.kind) && feedback.answered.reference >= 0;
-        if (answers_setpoint) {
-            log_answer(feedback);
+        if (answers_setpoint || (timed_ && !schedule_.empty())) {
+            log_answer(feedback);  // with a queue, every answer measures the sample being executed
         }
         if (const std::optional<std::string> refused = judge_->answer(feedback, now)) {
             throw_fault(*refused);
@@ -553,7 +572,7 @@ class Streamer::Run {
     void log_answer(const Feedback& feedback) {
         if (!timed_) {
             log_measurement(feedback.answered.reference, feedback);
-        } else if (const std::optional<std::int64_t> executing = executing_at(feedback.device_time_s)) {
+        } else if (const std::optional<std::int64_t> executing = executing_when_sent(feedback.answered.sent_at)) {
             log_measurement(*executing, feedback);
         }
     }
@@ -757,8 +776,8 @@ class Streamer::Run {
                 throw_fault("no answer from the device has told its clock yet: nothing can be queued");
             }
             // The motion starts a lead from now; the ticks until then fill the queue.
-            playhead_s_ = host_time_s_ + lead_s_;
-            run_time_s_ = playhead_s_;
+            playhead_tick_ = host_tick_ + lead_ticks_;
+            run_time_s_ = playhead_s();
             note_clock();
         }
         start_glide(pose.angles_rad, trajectory_.samples.front().angles_rad);
@@ -766,6 +785,7 @@ class Streamer::Run {
                   format("lead-in to the plan's first pose (%.2f s)", glide_->duration_s()));
         if (timed_) {
             run_time_s_ = host_time_s_;
+            driver_.heartbeat();  // every tick sends a frame: the queue begins filling with the next one
             return;
         }
         step_glide(StreamerState::kLeadIn);
@@ -875,9 +895,10 @@ class Streamer::Run {
     // ---- states, events, progress ------------------------------------------------------------------------
     void set_state(StreamerState state, const std::string& why, bool log = true) {
         state_ = state;
-        {
-            std::lock_guard lock(progress_mutex_);
-            progress_.state = state;
+        if (deferring()) {
+            deferred_.push_back({run_time_s_, std::nullopt, state, why});
+        } else {
+            publish_state(state, why);
         }
         if (log) {
             const EventKind kind = state == StreamerState::kPausing    ? EventKind::kPause
@@ -886,9 +907,34 @@ class Streamer::Run {
                                                                        : EventKind::kNote;
             event(kind, kind == EventKind::kNote ? streamer_state_name(state) + ": " + why : why);
         }
+    }
+
+    /// Computed ahead of the host's tick (a queued setpoint's run time): published when its time comes.
+    bool deferring() const { return timed_ && run_time_s_ > host_time_s_; }
+
+    void publish_state(StreamerState state, const std::string& why) {
+        {
+            std::lock_guard lock(progress_mutex_);
+            progress_.state = state;
+        }
         if (callbacks_.on_state) {
             callbacks_.on_state(state, why);
         }
+    }
+
+    void publish_due(double host_s) {
+        for (const Deferred& deferred : deferred_) {
+            if (deferred.t_s > host_s) {
+                continue;
+            }
+            if (deferred.event) {
+                log_.push(*deferred.event);
+            }
+            if (deferred.state) {
+                publish_state(*deferred.state, deferred.why);
+            }
+        }
+        std::erase_if(deferred_, [&](const Deferred& deferred) { return deferred.t_s <= host_s; });
     }
 
     void note(const std::string& message) { event(EventKind::kNote, message); }
@@ -899,10 +945,15 @@ class Streamer::Run {
         }
     }
     void event(EventKind kind, const std::string& message) {
+        if (deferring()) {
+            deferred_.push_back({run_time_s_, sessions::RunEvent{run_time_s_, kind, message}, std::nullopt, {}});
+            return;
+        }
         log_.push(sessions::RunEvent{run_time_s_, kind, message});
     }
 
     StreamOutcome fault(const std::string& why) {
+        run_time_s_ = host_time_s_;  // a fault is the host's news now, whatever was being queued
         halt_device();
         event(EventKind::kFault, why);
         return {RunOutcome::kDeviceFault, why, {}};
@@ -959,7 +1010,10 @@ class Streamer::Run {
     bool timed_ = false;
     double lead_s_ = 0.0;
     double host_time_s_ = 0.0;  // this tick's run time; run_time_s_ is the setpoint's being computed
-    double playhead_s_ = 0.0;   // the run time of the next setpoint to queue
+    std::int64_t host_tick_ = 0;
+    std::int64_t playhead_tick_ = 0;  // the tick of the next setpoint to queue
+    std::int64_t lead_ticks_ = 0;
+    std::vector<Deferred> deferred_;  // events and state changes computed ahead, published when due
     bool sending_last_ = false;
     std::optional<Final> final_;
     ClockSync clock_;

@@ -145,7 +145,21 @@ TEST(InboundAllowance, OneLinePerFrameNeverRunsOutAndThreeDo) {
         flooded.take_line();
     }
     EXPECT_TRUE(flooded.flooded());
-    EXPECT_EQ(flooded.excess(), 500 - InboundAllowance::kBurstLines);
+    EXPECT_EQ(flooded.excess(), 500 - 1 - InboundAllowance::kBurstLines);  // its answer, then the bank
+}
+
+TEST(InboundAllowance, ABurstOfFramesEarnsEveryOneItsAnswerHoweverLateTheyAreRead) {
+    // Protocol version 2: after a late tick the host queues many timed setpoints at once.
+    InboundAllowance burst;
+    burst.reset();
+    for (int i = 0; i < 500; ++i) {
+        burst.host_frame_sent();
+    }
+    for (int line = 0; line < 500 + InboundAllowance::kBurstLines; ++line) {
+        ASSERT_TRUE(burst.take_line()) << line;
+    }
+    EXPECT_FALSE(burst.take_line());
+    EXPECT_EQ(burst.excess(), 1);
 }
 
 // ---- FeedbackJudge ----------------------------------------------------------------------------------------

@@ -111,6 +111,50 @@ INSTANTIATE_TEST_SUITE_P(
         Lie{"absurd_lengths", SimulatedFaultKind::kAbsurdLengths, 0, "no leg can be"}),
     [](const auto& info) { return std::string(info.param.name); });
 
+/// A version 2 device that announces a queue no controller has: refused at connect, naming the number.
+struct AbsurdQueue {
+    std::int64_t depth;
+    double control_rate_hz;
+    const char* reason;
+};
+
+class AbsurdQueueTest : public ::testing::TestWithParam<AbsurdQueue> {};
+
+TEST_P(AbsurdQueueTest, IsRefusedAtConnectNamingWhatIsWrong) {
+    const AbsurdQueue& absurd = GetParam();
+    const kinematics::Mechanism mechanism = testing::default_mechanism();
+    SimulatedDeviceConfig config = simulated_device_for(mechanism);
+    config.queue_depth = absurd.depth;
+    config.control_rate_hz = absurd.control_rate_hz;
+    ProtocolDriver driver(std::make_unique<LoopbackLink>(config), mechanism);
+    try {
+        driver.connect();
+        FAIL() << "connected to a device announcing a queue of " << absurd.depth << " at "
+               << absurd.control_rate_hz << " Hz";
+    } catch (const DeviceError& error) {
+        EXPECT_NE(std::string(error.what()).find(absurd.reason), std::string::npos) << error.what();
+    }
+    EXPECT_FALSE(driver.is_connected());
+}
+
+INSTANTIATE_TEST_SUITE_P(Depths, AbsurdQueueTest,
+                         ::testing::Values(AbsurdQueue{0, 1000.0, "a queue of 0 timed setpoints"},
+                                           AbsurdQueue{1, 1000.0, "a queue of 1 timed setpoints"},
+                                           AbsurdQueue{-5, 1000.0, "a queue of -5 timed setpoints"},
+                                           AbsurdQueue{1'000'000'000'000, 1000.0,
+                                                       "a queue of 1000000000000 timed setpoints"},
+                                           AbsurdQueue{256, 1e9, "a control rate of 1000000000 Hz"}));
+
+TEST_F(LyingDeviceTest, AQueueTooShortForOnePeriodEndsTheRunSayingSo) {
+    testing::LoopbackHost shallow(kTimeScale, [](SimulatedDeviceConfig& config) { config.queue_depth = 2; });
+    testing::ScratchRun scratch("lie-shallow");
+    Streamer streamer(*shallow.driver, trajectory(1), scratch.log(), options);
+    streamer.start();
+    const StreamOutcome outcome = finish(streamer);
+    EXPECT_EQ(outcome.outcome, sessions::RunOutcome::kDeviceFault) << outcome.reason;
+    EXPECT_NE(outcome.reason.find("holds 2 setpoints"), std::string::npos) << outcome.reason;
+}
+
 TEST_F(LyingDeviceTest, ADeviceThatAnswersHeartbeatsButNotTheLastSetpointsFaults) {
     // Stops answering setpoints shortly before the plan ends, well within the watchdog bound, and answers
     // the heartbeats the host sends while it waits for those answers. The old host took a heartbeat's
@@ -182,6 +226,8 @@ Sluggish sluggish_driver(const kinematics::Mechanism& mechanism, std::chrono::mi
 TEST_F(LyingDeviceTest, ATickWokenLateExcusesTheLatenessOfAnswers) {
     // Every answer is read 120 ms after its setpoint left, beyond the 100 ms bound: the host's fault.
     options.watchdog_bound = std::chrono::milliseconds(100);
+    // Version 2: a queue longer than two of the host's reads (480 ms of session time each) apart.
+    options.queue_lead_s = 1.5;
     Sluggish host = sluggish_driver(mechanism, std::chrono::milliseconds(120));
     testing::ScratchRun scratch("sluggish-honest");
     Streamer streamer(*host.driver, trajectory(2), scratch.log(), options);
@@ -197,6 +243,7 @@ TEST_F(LyingDeviceTest, ATickWokenLateExcusesTheLatenessOfAnswers) {
 
 TEST_F(LyingDeviceTest, ATickWokenLateDoesNotExcuseADeviceThatNeverAnswers) {
     options.watchdog_bound = std::chrono::milliseconds(100);
+    options.queue_lead_s = 1.5;
     Sluggish host = sluggish_driver(mechanism, std::chrono::milliseconds(120));
     host.device->schedule({SimulatedFaultKind::kSkipSetpoints, 1, 2.0});
     testing::ScratchRun scratch("sluggish-silent");

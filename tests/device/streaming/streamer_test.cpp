@@ -364,15 +364,27 @@ TEST_F(StreamerTest, HomeEvenWhenReadyHomesAReadyDevice) {
 }
 
 TEST_F(StreamerTest, ADeviceLeftMovingAfterARunIsResetAndHomedForTheNext) {
-    ASSERT_EQ(play(*sim.driver, trajectory(), options, "left-moving").outcome.outcome,
+    // A version 1 device: one of version 2 holds once it has executed the plan's last setpoint, marked
+    // last, and is ready for the next run.
+    testing::LoopbackHost v1(kTimeScale, [](SimulatedDeviceConfig& config) { config.protocol_version = 1; });
+    ASSERT_EQ(play(*v1.driver, trajectory(), options, "left-moving").outcome.outcome,
               sessions::RunOutcome::kCompleted);
     // Silent after its last setpoint, the device latches a host timeout (after 0.5 s of wall time): the
     // next run clears it and homes.
     std::this_thread::sleep_for(std::chrono::milliseconds(700));
-    const Played played = play(*sim.driver, trajectory(), options, "after-moving");
+    const Played played = play(*v1.driver, trajectory(), options, "after-moving");
     ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
     EXPECT_TRUE(played.logged.has_event(sessions::EventKind::kNote, "host_timeout"));
     EXPECT_TRUE(played.logged.has_event(sessions::EventKind::kNote, "homing: "));
+}
+
+TEST_F(StreamerTest, AVersionTwoDeviceHoldsAfterARunAndIsNotHomedAgainForTheNext) {
+    ASSERT_EQ(play(*sim.driver, trajectory(), options, "held").outcome.outcome, sessions::RunOutcome::kCompleted);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));  // longer than the device's host timeout
+    const Played played = play(*sim.driver, trajectory(), options, "after-held");
+    ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
+    EXPECT_TRUE(played.logged.has_event(sessions::EventKind::kNote, "already homed"));
+    EXPECT_FALSE(played.logged.has_event(sessions::EventKind::kNote, "host_timeout"));
 }
 
 TEST_F(StreamerTest, ARateAboveTheDevicesIsRefusedBeforeAnythingMoves) {

@@ -182,6 +182,9 @@ StreamOutcome play(const Candidate& candidate, int index, bool stop_midway, doub
     StreamerOptions options;
     options.time_scale = kTimeScale;
     options.watchdog_bound = std::chrono::milliseconds(400);  // a busy 2-core machine, as the other runs
+    // Version 2: a tenth of a second of wall time queued ahead, as a patient's run has (or what the queue
+    // holds), not a tenth of a session second, 4 ms of wall time at this scale.
+    options.queue_lead_s = 0.1 * kTimeScale;
     Streamer streamer(*driver, candidate.trajectory, scratch.log(), options);
     streamer.start();
     if (stop_midway) {

@@ -1,8 +1,10 @@
 #pragma once
 // How many lines the device may send. It answers each host frame with one frame, so what it sends is
-// explained by what the host sent: every host frame earns the device kLinesPerHostFrame lines, banked up to
-// kBurstLines (leftovers of an earlier session, line noise). A line beyond the allowance is dropped unread
-// and counted; more than kFloodLines of them in a session is a flood, and the link cannot be trusted.
+// explained by what the host sent: every host frame earns the device kLinesPerHostFrame lines, its answer
+// (owed until it comes, however many frames the host sent at once: a burst of timed setpoints, protocol
+// version 2) and one more, banked up to kBurstLines (leftovers of an earlier session, line noise). A line
+// beyond the allowance is dropped unread and counted; more than kFloodLines of them in a session is a
+// flood, and the link cannot be trusted.
 //
 // An honest device sends one line per host frame, so it keeps the allowance full and never comes near the
 // bound, however late the host reads; a device that sends three lines per frame is a flood after about
@@ -19,14 +21,22 @@ class InboundAllowance {
     static constexpr std::int64_t kFloodLines = 64;
 
     void reset() {
-        lines_allowed_ = kBurstLines;
+        answers_owed_ = 0;
+        lines_banked_ = kBurstLines;
         excess_ = 0;
     }
-    void host_frame_sent() { lines_allowed_ = std::min(kBurstLines, lines_allowed_ + kLinesPerHostFrame); }
+    void host_frame_sent() {
+        ++answers_owed_;
+        lines_banked_ = std::min(kBurstLines, lines_banked_ + kLinesPerHostFrame - 1);
+    }
     /// One line arrived: true when the allowance covers it (read it), false when it is excess (drop it).
     bool take_line() {
-        if (lines_allowed_ > 0) {
-            --lines_allowed_;
+        if (answers_owed_ > 0) {
+            --answers_owed_;
+            return true;
+        }
+        if (lines_banked_ > 0) {
+            --lines_banked_;
             return true;
         }
         ++excess_;
@@ -37,7 +47,8 @@ class InboundAllowance {
     bool flooded() const { return excess_ > kFloodLines; }
 
   private:
-    std::int64_t lines_allowed_ = kBurstLines;
+    std::int64_t answers_owed_ = 0;
+    std::int64_t lines_banked_ = kBurstLines;
     std::int64_t excess_ = 0;
 };
 
