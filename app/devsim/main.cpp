@@ -65,7 +65,8 @@ struct Options {
 std::string usage() {
     return "usage: talus-devsim [--profile FILE] [--time-scale K] [--fault KIND[:ARG]@SECONDS]... [--link "
            "PATH]\n"
-           "                    [--seed N] [--status-interval S] [--trace] [--protocol 1|2] [--queue-depth N]\n"
+           "                    [--seed N] [--status-interval S] [--trace] [--protocol 1|2] [--queue-depth "
+           "N]\n"
            "                    [--control-rate HZ] [--lag-ms MS] [--record FILE]\n"
            "  faults: " +
            talus::device::fault_kind_usage() + "\n";

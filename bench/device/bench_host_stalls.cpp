@@ -5,8 +5,10 @@
 //
 // Counters: max_error_um (the worst leg's worst distance from the commanded motion, at the one clock offset
 // that fits best), timing_error_ms (how far the best offset of any half second strays from the run's),
-// host_lateness_max_ms (the stalls, as the host's ticks saw them), completed (1 when the run completed),
-// ticks (control ticks compared).
+// host_lateness_max_ms (the stalls, as the host's ticks saw them), standstill_max_ms (the longest the
+// executed motion stood still while the commanded one moved), completed (1 when the run completed), ticks
+// (control ticks compared). Under version 1 the device goes to each setpoint when it arrives: with ideal
+// drives its motion is a staircase at the plan's rate, so max_error_um is about a step even without stalls.
 #include <QCoreApplication>
 #include <benchmark/benchmark.h>
 
@@ -29,6 +31,7 @@ void BM_HostStalls(benchmark::State& state) {
     state.counters["host_lateness_max_ms"] = run.outcome.progress.max_lateness_ms;
     state.counters["completed"] = run.outcome.outcome == talus::sessions::RunOutcome::kCompleted ? 1.0 : 0.0;
     state.counters["ticks"] = static_cast<double>(run.match.ticks);
+    state.counters["standstill_max_ms"] = run.match.longest_standstill_s * 1e3;
 }
 
 BENCHMARK(BM_HostStalls)

@@ -24,8 +24,12 @@ std::vector<ExecutedTick> executed_ticks(const std::vector<device::ExecutedSampl
 struct MotionMatch {
     double offset_s = 0.0;     // device time - run time, best fit over the whole run
     double max_error_m = 0.0;  // at that offset, the worst leg's worst distance from the commanded motion
+    double worst_at_s = 0.0;   // the run time where it is
     /// The largest difference between the best offset of any half second and the whole run's.
     double max_timing_error_s = 0.0;
+    /// The longest the executed motion stood still (within a micrometre) while the commanded one moved more
+    /// than 20 micrometres: how a host stall shows when the device moves only on arrival.
+    double longest_standstill_s = 0.0;
     std::size_t ticks = 0;  // executed ticks compared
 };
 

@@ -13,7 +13,8 @@ namespace talus::testing {
 namespace {
 
 void sleep_for(std::chrono::milliseconds duration) {
-    timespec rest{static_cast<time_t>(duration.count() / 1000), static_cast<long>(duration.count() % 1000) * 1000000L};
+    timespec rest{static_cast<time_t>(duration.count() / 1000),
+                  static_cast<long>(duration.count() % 1000) * 1000000L};
     while (nanosleep(&rest, &rest) != 0) {
     }
 }

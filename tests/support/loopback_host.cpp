@@ -5,9 +5,11 @@
 
 namespace talus::testing {
 
-LoopbackHost::LoopbackHost(double time_scale) : LoopbackHost(time_scale, [](device::SimulatedDeviceConfig&) {}) {}
+LoopbackHost::LoopbackHost(double time_scale)
+    : LoopbackHost(time_scale, [](device::SimulatedDeviceConfig&) {}) {}
 
-LoopbackHost::LoopbackHost(double time_scale, const std::function<void(device::SimulatedDeviceConfig&)>& adjust)
+LoopbackHost::LoopbackHost(double time_scale,
+                           const std::function<void(device::SimulatedDeviceConfig&)>& adjust)
     : mechanism(default_mechanism()) {
     device::SimulatedDeviceConfig config = device::simulated_device_for(mechanism, time_scale);
     adjust(config);

@@ -30,7 +30,9 @@ StalledRun run_stalled_on_devsim(int protocol_version, const sessions::SessionPl
     {
         device::Streamer streamer(driver, sessions::expand_plan(plan, mechanism), scratch.log(), options);
         std::optional<HostStaller> staller;
-        staller.emplace(stall, interval);
+        if (stall.count() > 0) {
+            staller.emplace(stall, interval);
+        }
         streamer.start();
         run.outcome = streamer.wait();
         staller.reset();
@@ -40,6 +42,10 @@ StalledRun run_stalled_on_devsim(int protocol_version, const sessions::SessionPl
     sessions::SessionStore& store = scratch.finish();
     const std::vector<sessions::LoggedSample> samples = store.samples(scratch.run_id());
     run.samples = samples.size();
+    if (!samples.empty()) {
+        run.first_sample_s = samples.front().commanded.t_s;
+        run.last_sample_s = samples.back().commanded.t_s;
+    }
     run.match = match_motion(read_execution_record(record), samples);
     return run;
 }

@@ -67,8 +67,8 @@ Setpoint Driver::send_timed_setpoint(double device_time_s, const kinematics::Leg
                                      double device_now_s, std::int64_t reference) {
     require_connected("queue a timed setpoint");
     if (!capabilities_.has_timed_queue()) {
-        throw DeviceError(name() + " speaks protocol version " + std::to_string(capabilities_.protocol_version) +
-                          ", which has no timed setpoints");
+        throw DeviceError(name() + " speaks protocol version " +
+                          std::to_string(capabilities_.protocol_version) + ", which has no timed setpoints");
     }
     Setpoint setpoint{0, device_time_s, lengths_m};
     // The queue first: the limiter remembers what it passes as the next one's predecessor.

@@ -21,8 +21,9 @@ constexpr std::int64_t kMaxControlRate_hz = 100'000;
 /// Why a version 2 device's queue cannot be used as it describes it, if it cannot.
 std::optional<std::string> implausible_queue(const protocol::CapabilitiesFrame& frame) {
     if (frame.queue_depth < kMinQueueDepth || frame.queue_depth > kMaxQueueDepth) {
-        return "announces a queue of " + std::to_string(frame.queue_depth) + " timed setpoints (a believable one holds " +
-               std::to_string(kMinQueueDepth) + " to " + std::to_string(kMaxQueueDepth) + ")";
+        return "announces a queue of " + std::to_string(frame.queue_depth) +
+               " timed setpoints (a believable one holds " + std::to_string(kMinQueueDepth) + " to " +
+               std::to_string(kMaxQueueDepth) + ")";
     }
     if (frame.control_rate_hz < 1 || frame.control_rate_hz > kMaxControlRate_hz) {
         return "announces a control rate of " + std::to_string(frame.control_rate_hz) +

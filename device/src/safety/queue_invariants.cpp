@@ -16,9 +16,9 @@ std::string format(const char* pattern, auto... values) {
 }  // namespace
 
 std::size_t QueueInvariants::ahead_of(double device_now_s) const {
-    return static_cast<std::size_t>(std::count_if(queued_.begin(), queued_.end(), [&](const Setpoint& queued) {
-        return queued.time_s > device_now_s;
-    }));
+    return static_cast<std::size_t>(
+        std::count_if(queued_.begin(), queued_.end(),
+                      [&](const Setpoint& queued) { return queued.time_s > device_now_s; }));
 }
 
 std::optional<std::string> QueueInvariants::check(const Setpoint& setpoint, double device_now_s) {
@@ -32,26 +32,30 @@ std::optional<std::string> QueueInvariants::check(const Setpoint& setpoint, doub
             setpoint.time_s, device_now_s);
     }
     if (setpoint.time_s - device_now_s > limits_.max_ahead_s) {
-        return format("timed setpoint for device time %.6f s is %.3f s ahead of the device's clock, beyond the "
-                      "lead (%.3f s)",
-                      setpoint.time_s, setpoint.time_s - device_now_s, limits_.max_ahead_s);
+        return format(
+            "timed setpoint for device time %.6f s is %.3f s ahead of the device's clock, beyond the "
+            "lead (%.3f s)",
+            setpoint.time_s, setpoint.time_s - device_now_s, limits_.max_ahead_s);
     }
     if (!queued_.empty()) {
         const double gap_s = setpoint.time_s - queued_.back().time_s;
         if (!(gap_s > 0.0)) {
-            return format("timed setpoint for device time %.6f s does not come after the one queued for %.6f s",
-                          setpoint.time_s, queued_.back().time_s);
+            return format(
+                "timed setpoint for device time %.6f s does not come after the one queued for %.6f s",
+                setpoint.time_s, queued_.back().time_s);
         }
         if (gap_s > limits_.max_gap_s) {
-            return format("timed setpoint for device time %.6f s leaves a gap of %.4f s after the one before it "
-                          "(at most %.4f s)",
-                          setpoint.time_s, gap_s, limits_.max_gap_s);
+            return format(
+                "timed setpoint for device time %.6f s leaves a gap of %.4f s after the one before it "
+                "(at most %.4f s)",
+                setpoint.time_s, gap_s, limits_.max_gap_s);
         }
     }
     if (ahead_of(device_now_s) + 1 > limits_.depth) {
-        return format("timed setpoint for device time %.6f s would be queue entry %zu, beyond the device's depth "
-                      "(%zu)",
-                      setpoint.time_s, ahead_of(device_now_s) + 1, limits_.depth);
+        return format(
+            "timed setpoint for device time %.6f s would be queue entry %zu, beyond the device's depth "
+            "(%zu)",
+            setpoint.time_s, ahead_of(device_now_s) + 1, limits_.depth);
     }
     return std::nullopt;
 }

@@ -359,7 +359,8 @@ void SimulatedDevice::handle_setpoint(const protocol::SetpointFrame& frame, doub
         return;
     }
     if (queue_.active()) {
-        reply_error(frame.sequence, "STATE", "timed setpoints are queued: an S frame cannot join them", now_s);
+        reply_error(frame.sequence, "STATE", "timed setpoints are queued: an S frame cannot join them",
+                    now_s);
         return;
     }
     const bool first = !previous_setpoint_;
@@ -395,8 +396,8 @@ void SimulatedDevice::handle_timed_setpoint(const protocol::TimedSetpointFrame& 
         reply_error(frame.sequence, "STATE", "following S frames: a timed setpoint cannot join them", now_s);
         return;
     }
-    const QueuedSetpoint setpoint{from_microseconds(frame.time_us), lengths_from_micrometres(frame.lengths_um),
-                                  frame.last};
+    const QueuedSetpoint setpoint{from_microseconds(frame.time_us),
+                                  lengths_from_micrometres(frame.lengths_um), frame.last};
     if (const std::optional<std::string> refused = queue_.refusal(setpoint, now_s)) {
         halt_with_fault(fault_bit::kQueueRejected, *refused);
         reply_error(frame.sequence, "LIMIT", *refused, now_s);
@@ -426,7 +427,8 @@ void SimulatedDevice::handle_cut(const protocol::CutFrame& frame, double now_s) 
         reply_error(frame.sequence, "TYPE", "unknown frame type 'K'", now_s);
         return;
     }
-    if (const std::optional<std::string> refused = queue_.cut_after(from_microseconds(frame.after_us), now_s)) {
+    if (const std::optional<std::string> refused =
+            queue_.cut_after(from_microseconds(frame.after_us), now_s)) {
         halt_with_fault(fault_bit::kQueueRejected, *refused);
         reply_error(frame.sequence, "LIMIT", *refused, now_s);
         return;

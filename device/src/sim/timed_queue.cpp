@@ -23,11 +23,12 @@ const QueuedSetpoint* TimedQueue::latest() const {
 
 std::optional<std::string> TimedQueue::refusal(const QueuedSetpoint& setpoint, double now_s) const {
     if (!(setpoint.time_s > now_s)) {
-        return format("timed setpoint at %.6f s arrived at %.6f s, too late to execute", setpoint.time_s, now_s);
+        return format("timed setpoint at %.6f s arrived at %.6f s, too late to execute", setpoint.time_s,
+                      now_s);
     }
     if (const QueuedSetpoint* before = latest(); before && !(setpoint.time_s > before->time_s)) {
-        return format("timed setpoint at %.6f s does not come after the one queued at %.6f s", setpoint.time_s,
-                      before->time_s);
+        return format("timed setpoint at %.6f s does not come after the one queued at %.6f s",
+                      setpoint.time_s, before->time_s);
     }
     if (entries_.size() >= depth_) {
         return format("the queue already holds %zu setpoints, its depth", entries_.size());

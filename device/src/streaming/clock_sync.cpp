@@ -22,7 +22,8 @@ void ClockSync::add(double host_sent_s, double host_read_s, double device_s) {
         last_host_s_ = bracket.host_mid_s;
     } else {
         const double residual_s = std::abs(device_s - device_at(bracket.host_mid_s));
-        scatter_s_ += kScatterSmoothing * (std::max(0.0, residual_s - bracket.half_round_trip_s) - scatter_s_);
+        scatter_s_ +=
+            kScatterSmoothing * (std::max(0.0, residual_s - bracket.half_round_trip_s) - scatter_s_);
     }
     ++answers_;
     // Age the fit's sums, then add this answer with weight 1.

@@ -59,6 +59,9 @@ constexpr double kCutMargin_s = 0.004;
 /// The schedule's offset from the host's clock follows the estimate at most this fast (s per s): smooth
 /// in time, so the estimate's noise never shows as a jerk.
 constexpr double kMaxOffsetSlew = 200e-6;
+/// The schedule's offset is left alone while the estimate stays this close to it (or within twice its
+/// uncertainty): the estimate's noise would otherwise show as a wobble in the motion's timing.
+constexpr double kOffsetDeadband_s = 0.002;
 /// What the queue invariants allow beyond the lead: the clock estimate's slack.
 constexpr double kLeadSlack_s = 0.01;
 /// How long a setpoint executed stays in the host's mirror of the queue (answers are matched to it).
@@ -212,8 +215,9 @@ class Streamer::Run {
 
     void setup_timed_queue(const Capabilities& capabilities) {
         if (!(options_.queue_lead_s > 0.0) || !std::isfinite(options_.queue_lead_s)) {
-            throw RunEnded{RunOutcome::kDeviceFault,
-                           format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s)};
+            throw RunEnded{
+                RunOutcome::kDeviceFault,
+                format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s)};
         }
         // One entry is being executed and one may be due early by the clock estimate's error.
         const double queue_holds_s = static_cast<double>(capabilities.queue_depth - 2) * period_s_;
@@ -232,15 +236,16 @@ class Streamer::Run {
         limits.max_gap_s = 1.5 * period_s_;
         limits.depth = static_cast<std::size_t>(capabilities.queue_depth);
         driver_.set_queue_limits(limits);
-        note(format("protocol version %d: setpoints queued %.0f ms ahead on the device's clock (its queue "
-                    "holds %lld, interpolated at %.0f Hz)%s",
-                    capabilities.protocol_version, lead_s_ * 1e3,
-                    static_cast<long long>(capabilities.queue_depth), capabilities.control_rate_hz,
-                    lead_s_ < options_.queue_lead_s
-                        ? format("; the lead asked for, %.0f ms, is more than the queue holds",
-                                 options_.queue_lead_s * 1e3)
-                              .c_str()
-                        : ""));
+        note(
+            format("protocol version %d: setpoints queued %.0f ms ahead on the device's clock (its queue "
+                   "holds %lld, interpolated at %.0f Hz)%s",
+                   capabilities.protocol_version, lead_s_ * 1e3,
+                   static_cast<long long>(capabilities.queue_depth), capabilities.control_rate_hz,
+                   lead_s_ < options_.queue_lead_s
+                       ? format("; the lead asked for, %.0f ms, is more than the queue holds",
+                                options_.queue_lead_s * 1e3)
+                             .c_str()
+                       : ""));
     }
 
     bool queue_motion() const {
@@ -264,21 +269,31 @@ class Streamer::Run {
     /// Run times are whole ticks, so that comparing them is exact.
     double playhead_s() const { return static_cast<double>(playhead_tick_) * period_s_; }
 
+    double offset_deadband_s() const { return std::max(kOffsetDeadband_s, 2.0 * clock_.uncertainty_s()); }
+
     /// The device time run time run_s is executed at: the estimate's offset, slewed smoothly.
     double device_time_of(double run_s) {
         const double target_s = clock_.offset_s(run_s);
         if (!schedule_offset_s_) {
             schedule_offset_s_ = target_s;
         } else {
-            const double slew_s = kMaxOffsetSlew * period_s_;
-            *schedule_offset_s_ += std::clamp(target_s - *schedule_offset_s_, -slew_s, slew_s);
+            // Within the estimate's own uncertainty it cannot tell better: the schedule keeps its offset,
+            // and the motion its timing. Beyond, it follows (a drifting clock), smoothly.
+            const double deadband_s = offset_deadband_s();
+            const double error_s = target_s - *schedule_offset_s_;
+            if (std::abs(error_s) > deadband_s) {
+                const double slew_s = kMaxOffsetSlew * period_s_;
+                *schedule_offset_s_ +=
+                    std::clamp(error_s - std::copysign(deadband_s, error_s), -slew_s, slew_s);
+            }
         }
         return run_s + *schedule_offset_s_;
     }
 
     Playhead snapshot() const {
-        return {state_,         plan_time_s_,    rate_,       ramp_, plan_finished_, glide_, glide_started_s_,
-                last_commanded_, next_sample_sequence_, final_};
+        return {
+            state_,          plan_time_s_,          rate_, ramp_, plan_finished_, glide_, glide_started_s_,
+            last_commanded_, next_sample_sequence_, final_};
     }
     void restore(const Playhead& playhead) {
         plan_time_s_ = playhead.plan_time_s;
@@ -301,14 +316,18 @@ class Streamer::Run {
         const double host_s = host_time_s_;
         log_due(host_s);
         if (!final_ && !schedule_.empty() && schedule_.back().run_s < host_s) {
-            throw_fault(format("the host fell %.0f ms behind its queue (the lead is %.0f ms): the device's queue "
-                               "ran dry and it decelerates to a hold",
-                               (host_s - schedule_.back().run_s) * 1e3, lead_s_ * 1e3));
+            throw_fault(
+                format("the host fell %.0f ms behind its queue (the lead is %.0f ms): the device's queue "
+                       "ran dry and it decelerates to a hold",
+                       (host_s - schedule_.back().run_s) * 1e3, lead_s_ * 1e3));
         }
         if (commands_.load() & (kPause | kResume | kStop)) {
             // From the time it is now, which may be well after the tick's deadline when reading took long.
             const double now_s = std::max(host_s, host_seconds(Clock::now()));
-            cut_after(now_s + 2.0 * period_s_ + kCutMargin_s + 2.0 * clock_.uncertainty_s());
+            // Beyond what the device may already have reached: the schedule may be off the estimate by the
+            // deadband, and the estimate off the device by its uncertainty.
+            cut_after(now_s + 2.0 * period_s_ + kCutMargin_s + offset_deadband_s() +
+                      2.0 * clock_.uncertainty_s());
             run_time_s_ = playhead_s();
             apply_commands();
         }
@@ -346,7 +365,8 @@ class Streamer::Run {
             return;
         }
         const Scheduled& first_dropped = schedule_[keep];
-        std::erase_if(deferred_, [&](const Deferred& deferred) { return deferred.t_s >= first_dropped.run_s; });
+        std::erase_if(deferred_,
+                      [&](const Deferred& deferred) { return deferred.t_s >= first_dropped.run_s; });
         playhead_tick_ = std::llround(first_dropped.run_s / period_s_);
         restore(*first_dropped.before);
         driver_.cut_queue(keep > 0 ? schedule_[keep - 1].device_s : first_dropped.device_s - 0.5 * period_s_);
@@ -356,7 +376,8 @@ class Streamer::Run {
     /// Queues one setpoint for run time run_time_s_ on the device's clock; logged when its time comes.
     void queue_setpoint(const sessions::TrajectorySample& sample, sessions::LoggedSample logged) {
         const double device_s = device_time_of(run_time_s_);
-        driver_.send_timed_setpoint(device_s, sample.lengths_m, sending_last_, device_now_s(), logged.sequence);
+        driver_.send_timed_setpoint(device_s, sample.lengths_m, sending_last_, device_now_s(),
+                                    logged.sequence);
         sending_last_ = false;
         ++next_sample_sequence_;
         last_commanded_ = sample;
@@ -572,7 +593,8 @@ class Streamer::Run {
     void log_answer(const Feedback& feedback) {
         if (!timed_) {
             log_measurement(feedback.answered.reference, feedback);
-        } else if (const std::optional<std::int64_t> executing = executing_when_sent(feedback.answered.sent_at)) {
+        } else if (const std::optional<std::int64_t> executing =
+                       executing_when_sent(feedback.answered.sent_at)) {
             log_measurement(*executing, feedback);
         }
     }
@@ -946,7 +968,8 @@ class Streamer::Run {
     }
     void event(EventKind kind, const std::string& message) {
         if (deferring()) {
-            deferred_.push_back({run_time_s_, sessions::RunEvent{run_time_s_, kind, message}, std::nullopt, {}});
+            deferred_.push_back(
+                {run_time_s_, sessions::RunEvent{run_time_s_, kind, message}, std::nullopt, {}});
             return;
         }
         log_.push(sessions::RunEvent{run_time_s_, kind, message});

@@ -37,7 +37,8 @@ TEST(FrameCodec, EveryFrameTypeRoundTrips) {
         EmergencyStopFrame{4},
         ResetFrame{4294967295u},
         CapabilitiesFrame{1, 1, 500, 165000, 265000, 50000, {215000, 215000, 215000}, "sim 1"},
-        CapabilitiesFrame{1, kVersion, 500, 165000, 265000, 50000, {215000, 215000, 215000}, "sim 2", 256, 1000},
+        CapabilitiesFrame{
+            1, kVersion, 500, 165000, 265000, 50000, {215000, 215000, 215000}, "sim 2", 256, 1000},
         TimedSetpointFrame{9, 1230000, {215000, 215001, 214999}, false},
         TimedSetpointFrame{10, 1235000, {215000, 215001, 214999}, true},
         CutFrame{11, 1232000},

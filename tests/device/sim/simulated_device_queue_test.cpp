@@ -75,8 +75,8 @@ class SimulatedDeviceQueueTest : public ::testing::Test {
     void queue_ramp(double start_s, double period_s, int count, double speed_m_s, bool last_marked) {
         for (int i = 0; i < count; ++i) {
             const double at_s = start_s + period_s * i;
-            const FeedbackFrame reply =
-                answer<FeedbackFrame>(timed(at_s, ramp_at(at_s, start_s, speed_m_s), last_marked && i == count - 1));
+            const FeedbackFrame reply = answer<FeedbackFrame>(
+                timed(at_s, ramp_at(at_s, start_s, speed_m_s), last_marked && i == count - 1));
             ASSERT_EQ(reply.state, 'M');
         }
     }
@@ -196,7 +196,8 @@ TEST_F(SimulatedDeviceQueueTest, RefusesWhatItCannotExecuteAsQueued) {
     late.advance(30.0);
     late.take_output(30.0);
     ASSERT_EQ(late.state(), DeviceState::kReady);
-    late.receive(encode(TimedSetpointFrame{3, to_microseconds(29.9), lengths_to_micrometres(config.home_lengths_m), false}),
+    late.receive(encode(TimedSetpointFrame{3, to_microseconds(29.9),
+                                           lengths_to_micrometres(config.home_lengths_m), false}),
                  30.0);
     LineFramer framer(kMaxFrameBytes);
     const auto lines = framer.feed(late.take_output(30.0));
@@ -211,8 +212,9 @@ TEST_F(SimulatedDeviceQueueTest, RefusesWhatItCannotExecuteAsQueued) {
     shallow.take_output(30.0);
     std::string frames;
     for (std::uint32_t i = 0; i < 4; ++i) {
-        frames += encode(TimedSetpointFrame{3 + i, to_microseconds(30.1 + 0.005 * i),
-                                            lengths_to_micrometres(shallow.actuators().positions_m()), false});
+        frames +=
+            encode(TimedSetpointFrame{3 + i, to_microseconds(30.1 + 0.005 * i),
+                                      lengths_to_micrometres(shallow.actuators().positions_m()), false});
     }
     shallow.receive(frames, 30.0);
     const auto shallow_lines = framer.feed(shallow.take_output(30.0));

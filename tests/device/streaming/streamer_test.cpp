@@ -379,7 +379,8 @@ TEST_F(StreamerTest, ADeviceLeftMovingAfterARunIsResetAndHomedForTheNext) {
 }
 
 TEST_F(StreamerTest, AVersionTwoDeviceHoldsAfterARunAndIsNotHomedAgainForTheNext) {
-    ASSERT_EQ(play(*sim.driver, trajectory(), options, "held").outcome.outcome, sessions::RunOutcome::kCompleted);
+    ASSERT_EQ(play(*sim.driver, trajectory(), options, "held").outcome.outcome,
+              sessions::RunOutcome::kCompleted);
     std::this_thread::sleep_for(std::chrono::milliseconds(700));  // longer than the device's host timeout
     const Played played = play(*sim.driver, trajectory(), options, "after-held");
     ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;

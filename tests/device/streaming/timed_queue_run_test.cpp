@@ -53,9 +53,11 @@ class TimedQueueRunTest : public ::testing::Test {
   protected:
     StreamerOptions options;
 
-    sessions::Trajectory trajectory(const kinematics::Mechanism& mechanism, const sessions::SessionPlan& plan) {
+    sessions::Trajectory trajectory(const kinematics::Mechanism& mechanism,
+                                    const sessions::SessionPlan& plan) {
         sessions::Trajectory expanded = sessions::expand_plan(plan, mechanism);
-        EXPECT_TRUE(sessions::validate_trajectory(plan, expanded, testing::default_profile(), mechanism).valid());
+        EXPECT_TRUE(
+            sessions::validate_trajectory(plan, expanded, testing::default_profile(), mechanism).valid());
         return expanded;
     }
 };
@@ -75,7 +77,8 @@ TEST_F(TimedQueueRunTest, PlaysOnTheDevicesClockAndLogsItsEstimate) {
     for (std::size_t i = 0; i < played.samples.size(); ++i) {
         ASSERT_EQ(played.samples[i].sequence, static_cast<std::int64_t>(i));
         if (i > 0) {
-            ASSERT_NEAR(played.samples[i].commanded.t_s - played.samples[i - 1].commanded.t_s, 0.01, 1e-9) << i;
+            ASSERT_NEAR(played.samples[i].commanded.t_s - played.samples[i - 1].commanded.t_s, 0.01, 1e-9)
+                << i;
         }
         measured += played.samples[i].measured_lengths_m.has_value();
     }
@@ -105,7 +108,8 @@ TEST_F(TimedQueueRunTest, AHostThatAsksForVersionOneGetsItFromAVersionTwoDevice)
                           sim.mechanism, v1);
     options.time_scale = 4.0;
     options.watchdog_bound = std::chrono::milliseconds(400);
-    const Played played = play(driver, trajectory(sim.mechanism, testing::gentle_plan(1)), options, "asked-v1");
+    const Played played =
+        play(driver, trajectory(sim.mechanism, testing::gentle_plan(1)), options, "asked-v1");
     ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
     EXPECT_FALSE(played.has_event("protocol version 2"));
 }
@@ -162,8 +166,9 @@ TEST_F(TimedQueueRunTest, HostStallsShorterThanTheLeadNeverReachTheMotors) {
     const testing::MotionMatch match =
         testing::match_motion(testing::executed_ticks(sim.link->device().take_executed()), played.samples);
     EXPECT_GT(match.ticks, 2000u);
-    EXPECT_LT(match.max_error_m, 5e-6) << "offset " << match.offset_s;
+    EXPECT_LT(match.max_error_m, 10e-6) << "offset " << match.offset_s;
     EXPECT_LE(match.max_timing_error_s, 0.001);  // one device tick
+    EXPECT_LE(match.longest_standstill_s, 0.0021);
 }
 
 TEST_F(TimedQueueRunTest, UnderVersionOneTheSameStallsShowInTheMotion) {
@@ -183,6 +188,7 @@ TEST_F(TimedQueueRunTest, UnderVersionOneTheSameStallsShowInTheMotion) {
     const testing::MotionMatch match =
         testing::match_motion(testing::executed_ticks(sim.link->device().take_executed()), played.samples);
     EXPECT_GT(match.max_error_m, 50e-6);
+    EXPECT_GE(match.longest_standstill_s, 0.040);  // the 50 ms stalls, in the motion
 }
 
 TEST_F(TimedQueueRunTest, AStallLongerThanTheLeadRunsTheQueueDryAndFaults) {

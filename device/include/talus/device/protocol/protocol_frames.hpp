@@ -77,8 +77,8 @@ struct ErrorFrame {  // X
     std::string text;  // no ',' '*' '$' or control characters
 };
 
-using Frame = std::variant<QueryFrame, HomeFrame, SetpointFrame, HeartbeatFrame, EmergencyStopFrame,
-                           ResetFrame, CapabilitiesFrame, FeedbackFrame, ErrorFrame, TimedSetpointFrame,
-                           CutFrame>;
+using Frame =
+    std::variant<QueryFrame, HomeFrame, SetpointFrame, HeartbeatFrame, EmergencyStopFrame, ResetFrame,
+                 CapabilitiesFrame, FeedbackFrame, ErrorFrame, TimedSetpointFrame, CutFrame>;
 
 }  // namespace talus::device::protocol
