@@ -62,8 +62,10 @@ constexpr double kMaxOffsetSlew = 200e-6;
 /// The schedule's offset is left alone while the estimate stays this close to it (or within twice its
 /// uncertainty): the estimate's noise would otherwise show as a wobble in the motion's timing.
 constexpr double kOffsetDeadband_s = 0.002;
-/// What the queue invariants allow beyond the lead: the clock estimate's slack.
-constexpr double kLeadSlack_s = 0.01;
+constexpr double kMaxOffsetDeadband_s = 0.025;
+/// What the queue invariants allow beyond the lead: the schedule's dead band (at most kMaxOffsetDeadband_s)
+/// and the clock estimate's slack.
+constexpr double kLeadSlack_s = 0.05;
 /// How long a setpoint executed stays in the host's mirror of the queue (answers are matched to it).
 constexpr double kScheduleHistory_s = 1.0;
 /// How often the clock estimate is written to the run's events.
@@ -269,7 +271,9 @@ class Streamer::Run {
     /// Run times are whole ticks, so that comparing them is exact.
     double playhead_s() const { return static_cast<double>(playhead_tick_) * period_s_; }
 
-    double offset_deadband_s() const { return std::max(kOffsetDeadband_s, 2.0 * clock_.uncertainty_s()); }
+    double offset_deadband_s() const {
+        return std::clamp(2.0 * clock_.uncertainty_s(), kOffsetDeadband_s, kMaxOffsetDeadband_s);
+    }
 
     /// The device time run time run_s is executed at: the estimate's offset, slewed smoothly.
     double device_time_of(double run_s) {
