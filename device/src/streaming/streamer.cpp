@@ -221,8 +221,10 @@ class Streamer::Run {
                 RunOutcome::kDeviceFault,
                 format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s)};
         }
-        // One entry is being executed and one may be due early by the clock estimate's error.
-        const double queue_holds_s = static_cast<double>(capabilities.queue_depth - 2) * period_s_;
+        // One entry is being executed, one more may be due early, and the host counts what is ahead by its
+        // estimate of the device's clock, which the schedule may be off by its dead band either way.
+        const double queue_holds_s =
+            static_cast<double>(capabilities.queue_depth - 2) * period_s_ - 2.0 * kMaxOffsetDeadband_s;
         lead_s_ = std::min(options_.queue_lead_s, queue_holds_s);
         lead_ticks_ = static_cast<std::int64_t>(std::floor(lead_s_ / period_s_ + 1e-9));
         lead_s_ = static_cast<double>(lead_ticks_) * period_s_;
