@@ -28,7 +28,9 @@ StalledRun run_stalled_on_devsim(int protocol_version, const sessions::SessionPl
     options.watchdog_bound = std::chrono::milliseconds(300);  // above the stalls: they are not faults
     StalledRun run;
     {
-        device::Streamer streamer(driver, sessions::expand_plan(plan, mechanism), scratch.log(), options);
+        device::Streamer streamer(driver,
+                                  sessions::expand_plan(plan, mechanism, kinematics::FootSide::kRight),
+                                  scratch.log(), options);
         std::optional<HostStaller> staller;
         if (stall.count() > 0) {
             staller.emplace(stall, interval);

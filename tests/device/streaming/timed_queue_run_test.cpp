@@ -55,7 +55,7 @@ class TimedQueueRunTest : public ::testing::Test {
 
     sessions::Trajectory trajectory(const kinematics::Mechanism& mechanism,
                                     const sessions::SessionPlan& plan) {
-        sessions::Trajectory expanded = sessions::expand_plan(plan, mechanism);
+        sessions::Trajectory expanded = sessions::expand_plan(plan, mechanism, kinematics::FootSide::kRight);
         EXPECT_TRUE(
             sessions::validate_trajectory(plan, expanded, testing::default_profile(), mechanism).valid());
         return expanded;
