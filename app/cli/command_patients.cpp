@@ -53,7 +53,7 @@ int add(const ArgumentList& arguments, CommandContext& context) {
         }
     }
     patient.notes = arguments.option_or("notes", "");
-    sessions::SessionStore store = open_database(arguments, context.err);
+    sessions::SessionStore store = open_database(arguments, context.err, MissingDatabase::kCreate);
     context.out << to_json(store.add_patient(patient)).dump(2) << "\n";
     return kAnswered;
 }

@@ -166,7 +166,7 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
     if (const QString problem = runs.use_device(device); !problem.isEmpty()) {
         throw UsageError(problem.toStdString());
     }
-    sessions::SessionStore store(database_path_from_option(arguments));
+    sessions::SessionStore store = open_database(arguments);
     const sessions::Patient patient = find_patient(store, *patient_code);
 
     std::optional<clinic::RunEnding> ending;

@@ -21,12 +21,33 @@ std::filesystem::path database_path_from_option(const ArgumentList& arguments) {
     return std::filesystem::path(directory.toStdString()) / "talus.sqlite";
 }
 
-sessions::SessionStore open_database(const ArgumentList& arguments) {
-    return sessions::SessionStore(database_path_from_option(arguments));
+void refuse_missing_database(const std::filesystem::path& file) {
+    std::error_code error;
+    if (!std::filesystem::exists(file, error)) {
+        throw sessions::StoreError("there is no clinic database at " + file.string() +
+                                   " (is the path right?); `talus-cli patients add --code CODE --db " +
+                                   file.string() + "` starts a new one there with its first patient");
+    }
 }
 
-sessions::SessionStore open_database(const ArgumentList& arguments, std::ostream& notes) {
-    sessions::SessionStore store(database_path_from_option(arguments));
+sessions::SessionStore open_database(const ArgumentList& arguments) {
+    const std::filesystem::path file = database_path_from_option(arguments);
+    refuse_missing_database(file);
+    return sessions::SessionStore(file);
+}
+
+sessions::SessionStore open_database(const ArgumentList& arguments, std::ostream& notes,
+                                     MissingDatabase missing) {
+    const std::filesystem::path file = database_path_from_option(arguments);
+    std::error_code error;
+    const bool existed = std::filesystem::exists(file, error);
+    if (missing == MissingDatabase::kRefuse) {
+        refuse_missing_database(file);
+    }
+    sessions::SessionStore store(file);
+    if (!existed) {
+        notes << "talus-cli: note: made a new, empty clinic database at " << file.string() << "\n";
+    }
     for (const std::string& notice : store.notices()) {
         notes << "talus-cli: note: " << notice << "\n";
     }

@@ -10,10 +10,19 @@ namespace talus::cli {
 /// --db FILE, or the clinic's database in the user's data directory
 /// (QStandardPaths::AppDataLocation/talus.sqlite, e.g. ~/.local/share/talus/talus.sqlite).
 std::filesystem::path database_path_from_option(const ArgumentList& arguments);
-/// The store at that path; throws sessions::StoreError (exit 2) naming the file when it cannot be opened.
+/// Whether a command may start a new, empty clinic database where none is. Only `patients add` does (a
+/// clinic starts with its first patient); every other command refuses a path with no file, which is most
+/// often a mistyped one, rather than answer from an empty clinic as if every patient had gone.
+enum class MissingDatabase { kRefuse, kCreate };
+
+/// The store at that path; throws sessions::StoreError (exit 2) naming the file when it cannot be opened,
+/// or when there is none and `missing` is kRefuse.
 sessions::SessionStore open_database(const ArgumentList& arguments);
 /// The same, and what opening did that the user should hear about (permissions tightened, codes that differ
-/// only in case) as "talus-cli: note: ..." lines on `notes`.
-sessions::SessionStore open_database(const ArgumentList& arguments, std::ostream& notes);
+/// only in case, a new database made) as "talus-cli: note: ..." lines on `notes`.
+sessions::SessionStore open_database(const ArgumentList& arguments, std::ostream& notes,
+                                     MissingDatabase missing = MissingDatabase::kRefuse);
+/// Throws sessions::StoreError naming the path when there is no file there, and saying how to start one.
+void refuse_missing_database(const std::filesystem::path& file);
 
 }  // namespace talus::cli

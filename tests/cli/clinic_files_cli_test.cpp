@@ -64,6 +64,30 @@ TEST(ClinicFilesCli, TheDatabaseAndItsDirectoriesAreOwnerOnlyWhateverTheUmask) {
     EXPECT_EQ(mode_of(home), 0700u);
 }
 
+TEST(ClinicFilesCli, APathWithNoDatabaseIsRefusedUntilAPatientAddStartsOne) {
+    const std::string db = fresh_path("mistyped.sqlite");
+    const std::string plan = write_temp_file("missing-db-plan.json", kPlan);
+    const std::string refused = "there is no clinic database at " + db;
+    for (const std::vector<std::string>& words : std::vector<std::vector<std::string>>{
+             {"patients", "list", "--db", db},
+             {"patients", "assess", "--code", "M-1", "--rom", "-5,5,-10,12,-3,10", "--db", db},
+             {"patients", "progress", "--code", "M-1", "--db", db},
+             {"runs", "list", "--db", db},
+             {"replay", "--run", "1", "--db", db},
+             {"db", "recover", plan, "--db", db},
+             {"run", plan, "--patient", "M-1", "--db", db}}) {
+        expect_exit(run_cli(words), 2, {refused, "patients add"});
+        EXPECT_FALSE(std::filesystem::exists(db)) << words.front() << " made " << db;
+    }
+    const CliResult added = run_cli({"patients", "add", "--code", "M-1", "--db", db});
+    ASSERT_EQ(added.exit_status, 0) << added.err;
+    EXPECT_NE(added.err.find("new, empty clinic database at " + db), std::string::npos) << added.err;
+    const CliResult listed = run_cli({"patients", "list", "--db", db});
+    ASSERT_EQ(listed.exit_status, 0) << listed.err;
+    EXPECT_EQ(json::parse(listed.out).size(), 1u);
+    EXPECT_EQ(listed.err.find("new, empty"), std::string::npos) << listed.err;
+}
+
 TEST(ClinicFilesCli, AnExistingFileOpenToOthersIsMadePrivateWithANote) {
     const std::string db = fresh_path("open.sqlite");
     ASSERT_EQ(run_cli({"patients", "add", "--code", "O-1", "--db", db}).exit_status, 0);

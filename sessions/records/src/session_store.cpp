@@ -507,6 +507,18 @@ StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::i
     for (std::size_t i = 0; i < plan.exercises.size(); ++i) {
         detail::check_utf8("plan exercises[" + std::to_string(i) + "].notes", plan.exercises[i].notes);
     }
+    if (patient_id) {
+        // Saved again under the same name: the patient's list keeps one entry per plan, the newest.
+        Statement same_name(db_, "SELECT id FROM plans WHERE patient_id = ?1 AND name = ?2 ORDER BY id DESC");
+        same_name.bind(1, *patient_id).bind(2, plan.name);
+        if (same_name.step()) {
+            const std::int64_t id = same_name.integer(0);
+            Statement update(db_, "UPDATE plans SET plan_json = ?2, created_at = ?3 WHERE id = ?1");
+            update.bind(1, id).bind(2, plan_to_json(plan)).bind(3, utc_now_iso8601());
+            update.run();
+            return *this->plan(id);
+        }
+    }
     Statement insert(db_,
                      "INSERT INTO plans (patient_id, name, plan_json, created_at) VALUES (?1, ?2, ?3, ?4)");
     insert.bind(1, patient_id).bind(2, plan.name).bind(3, plan_to_json(plan)).bind(4, utc_now_iso8601());

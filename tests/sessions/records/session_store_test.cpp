@@ -233,6 +233,28 @@ TEST(SessionStore, PlansForPatientsAndTemplates) {
     EXPECT_THROW(store.save_plan(broken), PlanError);
 }
 
+TEST(SessionStore, APlanSavedAgainUnderItsNameReplacesThePatientsEntry) {
+    SessionStore store(temp_path("plans-again.sqlite"));
+    const Patient patient = store.add_patient(NewPatient{"P-1", "", std::nullopt, "", std::nullopt, ""});
+    const Patient other = store.add_patient(NewPatient{"P-2", "", std::nullopt, "", std::nullopt, ""});
+    SessionPlan plan = testing::single_exercise_plan(Movement::kEversion, 0, 8, 5);
+    const StoredPlan first = store.save_plan(plan, patient.id);
+    plan.exercises[0].to_deg = 6;
+    const StoredPlan again = store.save_plan(plan, patient.id);
+    EXPECT_EQ(again.id, first.id);
+    ASSERT_EQ(store.plans(patient.id).size(), 1u);
+    EXPECT_EQ(plan_to_json(parse_plan(store.plans(patient.id)[0].plan_json)), plan_to_json(plan));
+    // Another name, another patient or a template is another entry.
+    plan.name = "Week 2";
+    EXPECT_NE(store.save_plan(plan, patient.id).id, first.id);
+    EXPECT_EQ(store.plans(patient.id).size(), 2u);
+    store.save_plan(plan, other.id);
+    store.save_plan(plan);
+    store.save_plan(plan);
+    EXPECT_EQ(store.plans(other.id).size(), 1u);
+    EXPECT_EQ(store.plans().size(), 2u);
+}
+
 TEST(SessionStore, RunsFreezeThePlanAndProfileAndRecordTheOutcome) {
     auto fixture = testing::store_with_run(temp_path("runs.sqlite"));
     SessionStore& store = fixture.store;

@@ -107,7 +107,9 @@ class SessionStore {
     std::vector<RomAssessment> assessments(std::int64_t patient_id) const;  // oldest first
     std::optional<RomAssessment> latest_assessment(std::int64_t patient_id) const;
 
-    // Plans (the JSON of plan_to_json), for a patient or as templates.
+    // Plans (the JSON of plan_to_json), for a patient or as templates. A plan saved for a patient under a
+    // name that patient already has replaces it (same id, this plan, created_at now): saving again is not a
+    // second entry. Runs keep their own frozen copy, so what an earlier run played is not changed.
     StoredPlan save_plan(const SessionPlan& plan, std::optional<std::int64_t> patient_id = std::nullopt);
     std::vector<StoredPlan> plans(std::optional<std::int64_t> patient_id = std::nullopt) const;
     std::optional<StoredPlan> plan(std::int64_t id) const;
