@@ -189,7 +189,12 @@ QString PlanDocument::open_file(const QString& path) {
     return {};
 }
 
-QString PlanDocument::save_file(const QString& path) {
+QString PlanDocument::save_file(const QString& chosen_path) {
+    // Open lists plan files by their extension: a file saved without it would be hidden there.
+    const QString path =
+        QFileInfo(chosen_path).suffix().compare(QStringLiteral("json"), Qt::CaseInsensitive) == 0
+            ? chosen_path
+            : chosen_path + QStringLiteral(".json");
     try {
         sessions::check_plan(plan_);
     } catch (const std::exception& error) {
@@ -243,6 +248,7 @@ QString PlanDocument::open_stored(const sessions::SessionStore& store, std::int6
     }
     replace_plan(std::move(plan), tr("Open %1").arg(name));
     file_path_.clear();
+    mark_clean();  // as it is in the database
     return {};
 }
 
@@ -252,7 +258,9 @@ std::variant<sessions::StoredPlan, QString> PlanDocument::save_to_store(sessions
     plan.patient_code = patient.code;
     try {
         sessions::check_plan(plan);
-        return store.save_plan(plan, patient.id);
+        sessions::StoredPlan saved = store.save_plan(plan, patient.id);
+        mark_clean();  // what is on screen is what the patient's entry holds
+        return saved;
     } catch (const std::exception& error) {
         return tr("The plan was not saved: %1").arg(QString::fromStdString(error.what()));
     }

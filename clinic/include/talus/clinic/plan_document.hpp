@@ -73,13 +73,15 @@ class PlanDocument : public QObject {
     /// Opens a plan file as one undoable step; the document is then clean, with that file.
     QString open_file(const QString& path);
     /// Writes the plan (checked first) through a QSaveFile: the old file stays whole until the new one is.
+    /// A path that does not end in ".json" gets it (file_path() then says where the plan went).
     QString save_file(const QString& path);
     /// The template's plan, for `patient_code` when one is given, as one undoable step with no file.
     QString start_from_template(const PlanTemplate& chosen, const std::optional<std::string>& patient_code);
-    /// A plan saved in the store, as one undoable step with no file.
+    /// A plan saved in the store, as one undoable step with no file; the document is then clean.
     QString open_stored(const sessions::SessionStore& store, std::int64_t plan_id);
-    /// Saves the plan in the store for `patient` (with the patient's code in it); the plan on screen keeps
-    /// its file and its undo history. The stored plan, or why it was not saved.
+    /// Saves the plan in the store for `patient` (with the patient's code in it), replacing the patient's
+    /// plan of the same name; the plan on screen keeps its file and its undo history, and is then clean.
+    /// The stored plan, or why it was not saved.
     std::variant<sessions::StoredPlan, QString> save_to_store(sessions::SessionStore& store,
                                                               const sessions::Patient& patient);
 
