@@ -20,6 +20,7 @@ add_library(talus_clinic STATIC
   include/talus/clinic/stop_latch.hpp
   include/talus/clinic/store_run_log.hpp
   include/talus/clinic/streamer_options_for.hpp
+  include/talus/clinic/violation_stretch.hpp
   include/talus/clinic/wording.hpp
   src/clinic.cpp
   src/homing_watch.cpp
@@ -32,6 +33,7 @@ add_library(talus_clinic STATIC
   src/profile_loosening.cpp
   src/run_service.cpp
   src/streamer_options_for.cpp
+  src/violation_stretch.cpp
 )
 target_include_directories(talus_clinic PUBLIC include)
 target_link_libraries(talus_clinic

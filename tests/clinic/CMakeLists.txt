@@ -12,6 +12,7 @@ add_executable(talus_clinic_tests
   clinic_test.cpp
   cli_run_test.cpp
   plan_document_test.cpp
+  violation_stretch_test.cpp
 )
 target_link_libraries(talus_clinic_tests PRIVATE talus_clinic talus_test_support talus_resources Qt6::Test GTest::gtest)
 # talus-devsim plays a device that stalls, for the latch a fault leaves.
