@@ -16,6 +16,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -26,6 +27,7 @@
 #include "charts/leg_length_chart.hpp"
 #include "common/exercise_wording.hpp"
 #include "common/flow_layout.hpp"
+#include "common/key_bindings.hpp"
 #include "common/split_on_first_show.hpp"
 #include "composer/exercise_editor.hpp"
 #include "composer/exercise_list_model.hpp"
@@ -33,6 +35,7 @@
 #include "composer/session_timeline.hpp"
 #include "talus/clinic/clinic.hpp"
 #include "talus/clinic/plan_document.hpp"
+#include "talus/clinic/violation_stretch.hpp"
 #include "talus/sessions/apply_suggestion.hpp"
 #include "talus/sessions/plan_limits.hpp"
 #include "view3d/platform_view.hpp"
@@ -196,15 +199,15 @@ void ComposerScreen::changeEvent(QEvent* event) {
 
 void ComposerScreen::retranslate() {
     templates_->setToolTip(tr("Protocol templates shipped with the console"));
-    start_from_template_->setText(tr("Start from template"));
-    new_empty_plan_->setText(tr("New empty plan"));
-    open_file_->setText(tr("Open file…"));
-    save_file_->setText(tr("Save file…"));
+    start_from_template_->setText(tr("Start from &template"));
+    new_empty_plan_->setText(tr("&New empty plan"));
+    open_file_->setText(tr("&Open file…"));
+    save_file_->setText(tr("&Save file…"));
     stored_plans_->setToolTip(tr("Plans saved for this patient"));
-    open_stored_->setText(tr("Open"));
-    save_stored_->setText(tr("Save for patient"));
-    undo_button_->setText(tr("Undo"));
-    redo_button_->setText(tr("Redo"));
+    open_stored_->setText(tr("Op&en"));
+    save_stored_->setText(tr("Save for &patient"));
+    undo_button_->setText(tr("Un&do"));
+    redo_button_->setText(tr("&Redo"));
     plan_name_label_->setText(tr("Plan name"));
     rate_label_->setText(tr("Rate"));
     glide_label_->setText(tr("Glide speed between exercises"));
@@ -212,15 +215,15 @@ void ComposerScreen::retranslate() {
     warm_up_repetitions_->setSuffix(tr(" reps"));
     warm_up_fraction_->setSuffix(tr(" % of range"));
     exercises_group_->setTitle(tr("Exercises"));
-    add_->setText(tr("Add"));
-    duplicate_->setText(tr("Duplicate"));
-    remove_->setText(tr("Remove"));
-    up_->setText(tr("Up"));
-    down_->setText(tr("Down"));
+    add_->setText(tr("&Add"));
+    duplicate_->setText(tr("Dup&licate"));
+    remove_->setText(tr("Re&move"));
+    up_->setText(tr("&Up"));
+    down_->setText(tr("Do&wn"));
     editor_group_->setTitle(tr("Exercise"));
     validation_group_->setTitle(tr("Whole session"));
-    apply_fix_->setText(tr("Apply suggested fix"));
-    use_for_run_->setText(tr("Use this plan for the run"));
+    apply_fix_->setText(tr("Apply suggested &fix"));
+    use_for_run_->setText(tr("Use t&his plan for the run"));
     // A template that cannot be read says so in the new language; the choice in the box stays.
     const int chosen_template = templates_->currentIndex();
     find_templates();
@@ -258,8 +261,14 @@ QWidget* ComposerScreen::build_file_bar() {
     auto* save_stored = save_stored_;
     auto* undo = undo_button_;
     auto* redo = redo_button_;
-    undo->setShortcut(QKeySequence::Undo);
-    redo->setShortcut(QKeySequence::Redo);
+    bind_keys(*start, KeyAction::kStartFromTemplate);
+    bind_keys(*blank, KeyAction::kNewEmptyPlan);
+    bind_keys(*open, KeyAction::kOpenPlanFile);
+    bind_keys(*save, KeyAction::kSavePlanFile);
+    bind_keys(*open_stored, KeyAction::kOpenPatientPlan);
+    bind_keys(*save_stored, KeyAction::kSavePlanForPatient);
+    bind_keys(*undo, KeyAction::kUndo);
+    bind_keys(*redo, KeyAction::kRedo);
 
     // The buttons wrap onto a second line rather than widen the window past 1280 px (in Spanish they do).
     // Each group wraps as a whole: templates and files, the patient's plans, undo and redo.
@@ -294,29 +303,37 @@ QWidget* ComposerScreen::build_file_bar() {
             status_words_.show(fixed_wording(problem));  // worded by the step that failed
         }
     };
-    connect(start, &QPushButton::clicked, this,
-            [this, report] { report(start_from_template(templates_->currentIndex())); });
+    // Each way to another plan first settles the edits of this one (saved, discarded, or kept by Cancel).
+    connect(start, &QPushButton::clicked, this, [this, report] {
+        if (unsaved_edits_settled()) {
+            report(start_from_template(templates_->currentIndex()));
+        }
+    });
     connect(blank, &QPushButton::clicked, this, [this] {
-        document_.start_empty(tr("New empty plan"));
-        select_row(-1);
+        if (unsaved_edits_settled()) {
+            document_.start_empty(tr("New empty plan"));
+            select_row(-1);
+        }
     });
     connect(open, &QPushButton::clicked, this, [this, report] {
+        if (!unsaved_edits_settled()) {
+            return;
+        }
         const QString path =
             QFileDialog::getOpenFileName(this, tr("Open plan"), QString(), tr("Plans (*.json)"));
         if (!path.isEmpty()) {
             report(open_plan_file(path));
         }
     });
-    connect(save, &QPushButton::clicked, this, [this, report] {
-        const QString path =
-            QFileDialog::getSaveFileName(this, tr("Save plan"), document_.file_path(), tr("Plans (*.json)"));
-        if (!path.isEmpty()) {
-            report(save_plan_file(path));
-        }
-    });
+    connect(save, &QPushButton::clicked, this, [this, report] { report(choose_file_and_save()); });
     connect(open_stored, &QPushButton::clicked, this, [this, report] {
-        if (stored_plans_->currentIndex() >= 0) {
-            report(open_stored_plan(stored_plans_->currentData().toLongLong()));
+        if (stored_plans_->currentIndex() < 0) {
+            return;
+        }
+        // Chosen before the question: saving for the patient reloads the list.
+        const std::int64_t chosen = stored_plans_->currentData().toLongLong();
+        if (unsaved_edits_settled()) {
+            report(open_stored_plan(chosen));
         }
     });
     connect(save_stored, &QPushButton::clicked, this, [this, report] { report(save_to_database()); });
@@ -392,6 +409,11 @@ QWidget* ComposerScreen::build_exercise_list() {
     for (QPushButton* button : {add_, duplicate_, remove_, up_, down_}) {
         flow->addWidget(button);
     }
+    bind_keys(*add_, KeyAction::kAddExercise);
+    bind_keys(*duplicate_, KeyAction::kDuplicateExercise);
+    bind_keys(*remove_, KeyAction::kRemoveExercise);
+    bind_keys(*up_, KeyAction::kMoveExerciseUp);
+    bind_keys(*down_, KeyAction::kMoveExerciseDown);
     auto* layout = new QVBoxLayout(group);
     layout->addWidget(list_, 1);
     layout->addWidget(buttons);
@@ -423,6 +445,8 @@ QWidget* ComposerScreen::build_validation_panel() {
     apply_fix_->setEnabled(false);
     use_for_run_ = new QPushButton(group);
     use_for_run_->setEnabled(false);
+    bind_keys(*apply_fix_, KeyAction::kApplySuggestedFix);
+    bind_keys(*use_for_run_, KeyAction::kUsePlanForRun);
     auto* buttons = new QHBoxLayout();
     buttons->addWidget(apply_fix_);
     buttons->addStretch();
@@ -542,7 +566,7 @@ QString ComposerScreen::save_plan_file(const QString& path) {
     const QString problem = document_.save_file(path);
     if (problem.isEmpty()) {
         update_title();
-        status_words_.show([path] { return tr("Saved to %1.").arg(path); });
+        status_words_.show([saved = document_.file_path()] { return tr("Saved to %1.").arg(saved); });
     }
     return problem;
 }
@@ -563,6 +587,52 @@ QString ComposerScreen::save_to_database() {
     status_words_.show(
         [code = QString::fromStdString(patient->code)] { return tr("Saved for %1.").arg(code); });
     return {};
+}
+
+QString ComposerScreen::choose_file_and_save() {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save plan"), document_.file_path(), tr("Plans (*.json)"));
+    if (path.isEmpty()) {
+        return tr("The plan was not saved.");
+    }
+    return save_plan_file(path);
+}
+
+QString ComposerScreen::save_where_it_belongs() {
+    if (!document_.file_path().isEmpty()) {
+        return save_plan_file(document_.file_path());
+    }
+    if (clinic_.patient() && clinic_.store() != nullptr) {
+        return save_to_database();
+    }
+    return choose_file_and_save();
+}
+
+bool ComposerScreen::unsaved_edits_settled() {
+    if (document_.is_clean()) {
+        return true;
+    }
+    QMessageBox question(
+        QMessageBox::Warning, tr("Unsaved changes"),
+        tr("The plan “%1” has changes that are not saved.").arg(QString::fromStdString(model_->plan().name)),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    question.setInformativeText(tr("Save them before the plan is replaced?"));
+    question.setDefaultButton(QMessageBox::Save);
+    question.setEscapeButton(QMessageBox::Cancel);
+    question.setObjectName(QStringLiteral("unsaved_changes_question"));
+    switch (question.exec()) {
+        case QMessageBox::Save: {
+            const QString problem = save_where_it_belongs();
+            if (!problem.isEmpty()) {
+                status_words_.show(fixed_wording(problem));
+            }
+            return problem.isEmpty();  // a save that did not happen keeps the plan on screen
+        }
+        case QMessageBox::Discard:
+            return true;
+        default:
+            return false;
+    }
 }
 
 QString ComposerScreen::open_stored_plan(std::int64_t plan_id) {
@@ -669,8 +739,11 @@ void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
     if (!check->expanded()) {
         status_words_.show(fixed_wording(
             QStringLiteral("<span style='color:#b00020'>%1</span>").arg(check->error.toHtmlEscaped())));
+        stretches_.clear();
         timeline_->set_session(0.0, {}, {});
         chart_->clear_traces();
+        // Nothing to preview: the old plan's poses would be shown as this one's, and Play would play them.
+        playback_->set_samples({});
         update_buttons();
         emit plan_checked(false);
         return;
@@ -686,7 +759,7 @@ void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
             return tr("The 3D view cannot play this plan: %1").arg(why);
         });
     }
-    status_words_.show([check] {
+    status_words_.show([check, stretch_count = static_cast<int>(stretches_.size())] {
         const QString summary = tr("%1 long, %2 poses checked in %3 ms.")
                                     .arg(clock_text(check->duration_s))
                                     .arg(check->report.samples_checked)
@@ -696,14 +769,13 @@ void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
                 .arg(tr("Every pose is valid.").toHtmlEscaped(), summary.toHtmlEscaped());
         }
         return QStringLiteral("<span style='color:#b00020'><b>%1</b></span> %2")
-            .arg(tr("%n invalid stretch(es): click a red band to see why.", "",
-                    static_cast<int>(check->report.violations.size()))
-                     .toHtmlEscaped(),
-                 summary.toHtmlEscaped());
+            .arg(
+                tr("%n invalid stretch(es): click a red band to see why.", "", stretch_count).toHtmlEscaped(),
+                summary.toHtmlEscaped());
     });
-    if (!check->report.valid()) {
-        select_violation(0);
-    }
+    // The findings change under the user, the selection does not: the exercise being edited stays the one
+    // edited, and a violation is gone to only when it is clicked.
+    timeline_->set_selected_violation(-1);
     update_buttons();
     emit plan_checked(check->report.valid());
 }
@@ -718,48 +790,72 @@ void ComposerScreen::show_check_on_timeline(const PlanCheck& check) {
         exercises.append(
             {QStringLiteral("%1. %2").arg(span.exercise_index + 1).arg(label), span.start_s, span.end_s});
     }
+    // One band per stretch of the plan, whatever number of limits it breaks; its tooltip names them all.
+    stretches_ = clinic::violation_stretches(check.report.violations);
     QVector<TimelineViolation> violations;
-    for (const sessions::Violation& violation : check.report.violations) {
-        violations.append(
-            {violation.start_s, violation.end_s,
-             QStringLiteral("%1: %2").arg(limit_label(violation.limit), violation_sentence(violation))});
+    for (const clinic::ViolationStretch& stretch : stretches_) {
+        QStringList causes;
+        for (const std::size_t cause : stretch.causes) {
+            const sessions::Violation& violation = check.report.violations[cause];
+            causes << QStringLiteral("%1: %2").arg(limit_label(violation.limit),
+                                                   violation_sentence(violation));
+        }
+        violations.append({stretch.start_s, stretch.end_s, causes.join(QLatin1Char('\n'))});
     }
     // The same duration and bands: the selected band and the playback cursor stay where they are.
     timeline_->set_session(check.duration_s, exercises, violations);
 }
 
+const sessions::Violation* ComposerScreen::cause_to_fix() const {
+    const std::shared_ptr<const PlanCheck>& check = checker_->latest();
+    if (!check || selected_violation_ < 0 || selected_violation_ >= static_cast<int>(stretches_.size())) {
+        return nullptr;
+    }
+    // The first cause that one setting removes: the others may go with it, and are checked again anyway.
+    for (const std::size_t cause : stretches_[static_cast<std::size_t>(selected_violation_)].causes) {
+        if (check->report.violations[cause].suggestion) {
+            return &check->report.violations[cause];
+        }
+    }
+    return nullptr;
+}
+
 void ComposerScreen::select_violation(int index) {
     const std::shared_ptr<const PlanCheck>& check = checker_->latest();
-    if (!check || index < 0 || index >= static_cast<int>(check->report.violations.size())) {
+    if (!check || index < 0 || index >= static_cast<int>(stretches_.size())) {
         return;
     }
     selected_violation_ = index;
     timeline_->set_selected_violation(index);
-    const sessions::Violation& violation = check->report.violations[static_cast<std::size_t>(index)];
-    details_words_.show([check, index] {
-        return talus::ui::violation_details(check->report.violations[static_cast<std::size_t>(index)]);
+    const clinic::ViolationStretch& stretch = stretches_[static_cast<std::size_t>(index)];
+    details_words_.show([check, causes = stretch.causes] {
+        QStringList paragraphs;
+        for (const std::size_t cause : causes) {
+            paragraphs << talus::ui::violation_details(check->report.violations[cause]);
+        }
+        QString heading;
+        if (causes.size() > 1) {
+            heading = QStringLiteral("<b>%1</b><br><br>")
+                          .arg(tr("%n limit(s) broken at once here:", "", static_cast<int>(causes.size()))
+                                   .toHtmlEscaped());
+        }
+        return heading + paragraphs.join(QStringLiteral("<br><br>"));
     });
-    apply_fix_->setEnabled(violation.suggestion.has_value() &&
-                           check->generation == checker_->newest_generation());
-    playback_->seek(violation.start_s);
-    select_row(violation.exercise_index);
+    apply_fix_->setEnabled(cause_to_fix() != nullptr && check->generation == checker_->newest_generation());
+    playback_->seek(stretch.start_s);
+    select_row(check->report.violations[stretch.causes.front()].exercise_index);
 }
 
 void ComposerScreen::apply_selected_suggestion() {
-    const std::shared_ptr<const PlanCheck>& check = checker_->latest();
-    if (!check || selected_violation_ < 0 ||
-        selected_violation_ >= static_cast<int>(check->report.violations.size())) {
+    const sessions::Violation* fixable = cause_to_fix();
+    if (fixable == nullptr) {
         return;
     }
-    const sessions::Violation& violation =
-        check->report.violations[static_cast<std::size_t>(selected_violation_)];
-    if (!violation.suggestion) {
-        return;
-    }
+    const sessions::Suggestion suggestion = *fixable->suggestion;  // a copy: the edit starts a new check
     try {
         const int row = current_row();
-        const sessions::SessionPlan fixed = sessions::apply_suggestion(model_->plan(), *violation.suggestion);
-        document_.replace_plan(fixed, tr("Apply fix: %1").arg(suggestion_in_words(*violation.suggestion)));
+        const sessions::SessionPlan fixed = sessions::apply_suggestion(model_->plan(), suggestion);
+        document_.replace_plan(fixed, tr("Apply fix: %1").arg(suggestion_in_words(suggestion)));
         select_row(row);
     } catch (const std::exception& error) {
         details_words_.show([why = QString::fromStdString(error.what())] {

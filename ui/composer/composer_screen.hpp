@@ -13,6 +13,7 @@
 
 #include "common/wording.hpp"
 #include "talus/clinic/plan_template.hpp"
+#include "talus/clinic/violation_stretch.hpp"
 #include "talus/sessions/session_plan.hpp"
 
 class QCheckBox;
@@ -71,6 +72,14 @@ class ComposerScreen : public QWidget {
     QPushButton* undo_button() const { return undo_button_; }
     QPushButton* redo_button() const { return redo_button_; }
     QLabel* title() const { return title_; }
+    PlaybackBar* playback_bar() const { return playback_bar_; }
+    QPushButton* start_from_template_button() const { return start_from_template_; }
+    QPushButton* new_empty_plan_button() const { return new_empty_plan_; }
+    QPushButton* open_file_button() const { return open_file_; }
+    QPushButton* save_file_button() const { return save_file_; }
+    QPushButton* save_for_patient_button() const { return save_stored_; }
+    QPushButton* open_stored_button() const { return open_stored_; }
+    QComboBox* stored_plans_box() const { return stored_plans_; }
 
     int current_row() const;
     void select_row(int row);
@@ -83,6 +92,8 @@ class ComposerScreen : public QWidget {
     QString save_plan_file(const QString& path);
     QString save_to_database();
     QString open_stored_plan(std::int64_t plan_id);
+    /// Asks for a file (the plan's own first), and saves there; a cancelled choice is "not saved".
+    QString choose_file_and_save();
 
     /// Template files found (compiled-in ones under ":/protocols"), in the template box's order.
     QStringList template_files() const;
@@ -103,6 +114,11 @@ class ComposerScreen : public QWidget {
     QWidget* build_plan_settings();
     QWidget* build_exercise_list();
     QWidget* build_validation_panel();
+    /// Before the plan on screen is replaced: unsaved edits are saved, discarded, or kept by Cancel, as the
+    /// user answers. True when the plan may be replaced (clean, saved or discarded).
+    bool unsaved_edits_settled();
+    /// Saves to the plan's file, else for the patient, else to a file the user chooses.
+    QString save_where_it_belongs();
     void find_templates();
     void reload_stored_plans();
     void show_undo_state();
@@ -115,7 +131,10 @@ class ComposerScreen : public QWidget {
     void show_current_exercise();
     void request_check();
     void show_check(const std::shared_ptr<const PlanCheck>& check);
+    /// Shows the stretch at `index` of the timeline with every limit it breaks, and goes to it.
     void select_violation(int index);
+    /// Of the selected stretch's causes, the first a suggested setting removes; null when none does.
+    const sessions::Violation* cause_to_fix() const;
     void apply_selected_suggestion();
     void update_buttons();
     void update_title();
@@ -126,6 +145,8 @@ class ComposerScreen : public QWidget {
     PlanChecker* checker_;
     bool loading_settings_ = false;
     std::vector<clinic::PlanTemplate> templates_found_;
+    /// The newest check's stretches, as the timeline shows them; selected_violation_ is one of them.
+    std::vector<clinic::ViolationStretch> stretches_;
     int selected_violation_ = -1;
     int row_before_reset_ = -1;
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <QHelpEvent>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QToolTip>
@@ -22,6 +23,7 @@ constexpr int kMarginPx = 4;
 
 SessionTimeline::SessionTimeline(QWidget* parent) : QWidget(parent) {
     setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);  // Left and Right go from one invalid stretch to the next
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setMinimumHeight(minimumSizeHint().height());
     retranslate();
@@ -125,6 +127,10 @@ void SessionTimeline::paintEvent(QPaintEvent*) {
         painter.setPen(QPen(Qt::black, 2));
         painter.drawRect(violation_rect(selected_violation_).adjusted(0, 0, -1, -1));
     }
+    if (hasFocus()) {
+        painter.setPen(QPen(palette().color(QPalette::Highlight), 1, Qt::DashLine));
+        painter.drawRect(rect().adjusted(0, 0, -1, -1));
+    }
     const int cursor_x = x_of(playback_time_s_);
     painter.setPen(QPen(QColor(0x10, 0x10, 0x10), 2));
     painter.drawLine(cursor_x, strip.top() - 2, cursor_x, strip.bottom() + 2);
@@ -143,6 +149,36 @@ void SessionTimeline::changeEvent(QEvent* event) {
         retranslate();
     }
     QWidget::changeEvent(event);
+}
+
+void SessionTimeline::keyPressEvent(QKeyEvent* event) {
+    if (violations_.isEmpty()) {
+        QWidget::keyPressEvent(event);
+        return;
+    }
+    const int last = static_cast<int>(violations_.size()) - 1;
+    int wanted = -1;
+    switch (event->key()) {
+        case Qt::Key_Right:
+        case Qt::Key_Down:
+            wanted = selected_violation_ < 0 ? 0 : std::min(selected_violation_ + 1, last);
+            break;
+        case Qt::Key_Left:
+        case Qt::Key_Up:
+            wanted = selected_violation_ < 0 ? last : std::max(selected_violation_ - 1, 0);
+            break;
+        case Qt::Key_Home:
+            wanted = 0;
+            break;
+        case Qt::Key_End:
+            wanted = last;
+            break;
+        default:
+            QWidget::keyPressEvent(event);
+            return;
+    }
+    set_selected_violation(wanted);
+    emit violation_clicked(wanted);
 }
 
 void SessionTimeline::mousePressEvent(QMouseEvent* event) {

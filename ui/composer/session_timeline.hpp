@@ -1,7 +1,8 @@
 #pragma once
 // The whole session on one strip: each exercise a block, each invalid stretch a red band over it, and the
 // playback position as a line. A click on a red band selects that violation (the composer then says which
-// limit, by how much and what to change); a click elsewhere asks to move the playback there.
+// limit, by how much and what to change); a click elsewhere asks to move the playback there. With the focus,
+// the arrow keys go from one band to the next.
 #include <QString>
 #include <QVector>
 #include <QWidget>
@@ -50,6 +51,8 @@ class SessionTimeline : public QWidget {
   protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
+    /// Left and Right (Up, Down, Home, End) choose an invalid stretch, as a click on its band does.
+    void keyPressEvent(QKeyEvent* event) override;
     bool event(QEvent* event) override;
     void changeEvent(QEvent* event) override;
 

@@ -8,11 +8,13 @@
 #include <QFile>
 #include <QLabel>
 #include <QListView>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QtTest>
 
 #include "charts/leg_length_chart.hpp"
+#include "common/exercise_wording.hpp"
 #include "composer/exercise_editor.hpp"
 #include "composer/exercise_list_model.hpp"
 #include "composer/plan_checker.hpp"
@@ -22,6 +24,7 @@
 #include "support/ui_test_support.hpp"
 #include "talus/clinic/plan_document.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "view3d/playback_bar.hpp"
 #include "view3d/pose_playback.hpp"
 
 using talus::ui::ComposerScreen;
@@ -31,6 +34,11 @@ namespace {
 void settle(ComposerScreen& composer) {
     composer.checker()->wait_until_idle();
     QCoreApplication::processEvents();
+}
+
+void click_band(ComposerScreen& composer, int index) {
+    QTest::mouseClick(composer.timeline(), Qt::LeftButton, {},
+                      composer.timeline()->violation_rect(index).center());
 }
 }  // namespace
 
@@ -101,6 +109,8 @@ class ComposerScreenTest : public QObject {
         settle(composer);
         QVERIFY(!composer.plan_is_valid());
         for (int attempt = 0; attempt < 6 && !composer.plan_is_valid(); ++attempt) {
+            QVERIFY(!composer.apply_fix_button()->isEnabled());  // until a violation is chosen
+            click_band(composer, 0);
             QVERIFY2(composer.apply_fix_button()->isEnabled(),
                      qPrintable(composer.violation_details()->text()));
             QTest::mouseClick(composer.apply_fix_button(), Qt::LeftButton);
@@ -109,6 +119,149 @@ class ComposerScreenTest : public QObject {
         QVERIFY2(composer.plan_is_valid(), qPrintable(composer.validation_status()->text()));
         QVERIFY(composer.plan().exercises[0].to_deg < 70.0);
         talus::ui::test::save_screenshot(composer, QStringLiteral("composer-valid"));
+    }
+
+    void a_check_keeps_the_exercise_being_edited_and_a_click_goes_to_a_violation() {
+        ClinicFixture fixture;
+        ComposerScreen composer(fixture.clinic, fixture.document);
+        composer.resize(1280, 800);
+        composer.show();
+        QTest::mouseClick(composer.add_button(), Qt::LeftButton);
+        composer.editor()->to_box()->setValue(70.0);  // exercise 1 breaks the limits
+        settle(composer);
+        QVERIFY(!composer.plan_is_valid());
+        QTest::mouseClick(composer.add_button(), Qt::LeftButton);
+        settle(composer);
+        QVERIFY(!composer.plan_is_valid());
+        QCOMPARE(composer.current_row(),
+                 1);  // the check found exercise 1 invalid, and left the new one chosen
+        composer.editor()->movement_box()->setCurrentIndex(1);  // eversion / inversion
+        settle(composer);
+        QVERIFY(composer.plan().exercises[1].movement == talus::sessions::Movement::kEversion);
+        QVERIFY(composer.plan().exercises[0].movement == talus::sessions::Movement::kDorsiflexion);
+        QCOMPARE(composer.current_row(), 1);
+        QCOMPARE(composer.timeline()->selected_violation(), -1);
+
+        // Only a click on a violation goes there.
+        click_band(composer, 0);
+        QCOMPARE(composer.timeline()->selected_violation(), 0);
+        QCOMPARE(composer.current_row(), 0);
+    }
+
+    void a_stretch_that_breaks_several_limits_is_one_band_with_every_cause() {
+        ClinicFixture fixture;
+        ComposerScreen composer(fixture.clinic, fixture.document);
+        composer.resize(1280, 800);
+        composer.show();
+        QTest::mouseClick(composer.add_button(), Qt::LeftButton);
+        composer.editor()->to_box()->setValue(70.0);  // beyond the clinical range, a joint and the stroke
+        settle(composer);
+        const auto& report = composer.checker()->latest()->report;
+        QVERIFY(!report.valid());
+        QVERIFY2(composer.timeline()->violation_count() < static_cast<int>(report.violations.size()),
+                 qPrintable(QStringLiteral("%1 bands for %2 violations")
+                                .arg(composer.timeline()->violation_count())
+                                .arg(report.violations.size())));
+        QVERIFY(composer.timeline()->violation_count() >= 2);  // the repetitions go too far, each once
+
+        // Chosen by keys: the timeline takes the focus, and the arrows go from band to band.
+        composer.timeline()->setFocus();
+        QTest::keyClick(composer.timeline(), Qt::Key_Right);
+        QCOMPARE(composer.timeline()->selected_violation(), 0);
+        const QString details = composer.violation_details()->text();
+        QVERIFY2(details.contains(QStringLiteral("broken at once")), qPrintable(details));
+        QVERIFY2(details.contains(talus::ui::limit_label(talus::sessions::Limit::kClinicalRange)),
+                 qPrintable(details));
+        int causes_named = 0;
+        for (const auto& violation : report.violations) {
+            causes_named += violation.start_s < composer.timeline()->duration_s() / 5 &&
+                            details.contains(talus::ui::limit_label(violation.limit));
+        }
+        QVERIFY2(causes_named >= 2, qPrintable(details));
+        QVERIFY(composer.apply_fix_button()->isEnabled());
+        QTest::keyClick(composer.timeline(), Qt::Key_Right);
+        QCOMPARE(composer.timeline()->selected_violation(), 1);
+        QTest::keyClick(composer.timeline(), Qt::Key_Home);
+        QCOMPARE(composer.timeline()->selected_violation(), 0);
+        talus::ui::test::save_screenshot(composer, QStringLiteral("composer-stretch-causes"));
+    }
+
+    void asks_before_discarding_edits_and_saves_one_entry_per_name() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("SV-0001");
+        ComposerScreen composer(fixture.clinic, fixture.document);
+        composer.show();
+        QTest::mouseClick(composer.add_button(), Qt::LeftButton);
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan *"));
+        QCOMPARE(composer.save_to_database(), QString());
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan"));  // saved: no marker
+        composer.editor()->repetitions_box()->setValue(3);
+        QTest::mouseClick(composer.save_for_patient_button(), Qt::LeftButton);
+        QCOMPARE(fixture.clinic.store()->plans(patient.id).size(), std::size_t{1});  // replaced, not added
+        QCOMPARE(composer.stored_plans_box()->count(), 1);
+        QCOMPARE(talus::sessions::parse_plan(fixture.clinic.store()->plans(patient.id)[0].plan_json)
+                     .exercises[0]
+                     .repetitions,
+                 3);
+
+        // Edits are not dropped without asking: Cancel keeps them.
+        composer.editor()->repetitions_box()->setValue(4);
+        int asked = 0;
+        talus::ui::test::answer_next_question(QMessageBox::Cancel, asked);
+        QTest::mouseClick(composer.new_empty_plan_button(), Qt::LeftButton);
+        QCOMPARE(asked, 1);
+        QCOMPARE(composer.plan().exercises.size(), std::size_t{1});
+        QCOMPARE(composer.plan().exercises[0].repetitions, 4);
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan *"));
+
+        // Discard drops them; the plan just opened from the database carries no marker.
+        talus::ui::test::answer_next_question(QMessageBox::Discard, asked);
+        QTest::mouseClick(composer.open_stored_button(), Qt::LeftButton);
+        QCOMPARE(asked, 2);
+        QCOMPARE(composer.plan().exercises[0].repetitions, 3);
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan"));
+
+        // Save keeps them (for the patient: the plan has no file), then the new empty plan has no preview.
+        composer.editor()->repetitions_box()->setValue(6);
+        talus::ui::test::answer_next_question(QMessageBox::Save, asked);
+        QTest::mouseClick(composer.start_from_template_button(), Qt::LeftButton);
+        QCOMPARE(asked, 3);
+        QCOMPARE(talus::sessions::parse_plan(fixture.clinic.store()->plans(patient.id)[0].plan_json)
+                     .exercises[0]
+                     .repetitions,
+                 6);
+        QVERIFY(composer.plan().name != "New plan");  // the template's
+        settle(composer);
+        QVERIFY(!composer.playback()->empty());
+        QVERIFY(composer.playback_bar()->play_button()->isEnabled());
+        talus::ui::test::answer_next_question(QMessageBox::Discard, asked);
+        QTest::mouseClick(composer.new_empty_plan_button(), Qt::LeftButton);
+        QCOMPARE(asked, 4);
+        settle(composer);
+        QCOMPARE(composer.model()->exercise_count(), 0);
+        QVERIFY(composer.playback()->empty());
+        QVERIFY(!composer.playback_bar()->play_button()->isEnabled());
+        QCOMPARE(composer.timeline()->duration_s(), 0.0);
+    }
+
+    void save_file_adds_the_plan_extension_and_an_opened_file_is_unchanged() {
+        ClinicFixture fixture;
+        ComposerScreen composer(fixture.clinic, fixture.document);
+        QTest::mouseClick(composer.add_button(), Qt::LeftButton);
+        QCOMPARE(composer.save_plan_file(fixture.path(QStringLiteral("week 1"))), QString());
+        const QString saved = fixture.path(QStringLiteral("week 1.json"));
+        QVERIFY(QFile::exists(saved));
+        QVERIFY(!QFile::exists(fixture.path(QStringLiteral("week 1"))));
+        QCOMPARE(composer.title()->toolTip(), saved);
+        QVERIFY2(composer.validation_status()->text().contains(saved),
+                 qPrintable(composer.validation_status()->text()));
+        QCOMPARE(composer.save_plan_file(saved), QString());  // already named so: kept as it is
+        QVERIFY(!QFile::exists(saved + QStringLiteral(".json")));
+
+        fixture.document.start_empty(QStringLiteral("blank"));
+        QCOMPARE(composer.open_plan_file(saved), QString());
+        QCOMPARE(composer.model()->exercise_count(), 1);
+        QCOMPARE(composer.title()->text(), QStringLiteral("New plan"));
     }
 
     void reorders_duplicates_and_removes_with_undo_and_redo() {

@@ -6,9 +6,28 @@
 #include <stdexcept>
 #include <tuple>
 
+#include <QAbstractButton>
+#include <QApplication>
+#include <QMessageBox>
+#include <QTimer>
+
 #include "settings/profile_source.hpp"
 
 namespace talus::ui::test {
+
+void answer_next_question(int button, int& asked) {
+    auto* poll = new QTimer(qApp);
+    poll->setInterval(5);
+    QObject::connect(poll, &QTimer::timeout, [poll, button, &asked] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+            poll->stop();
+            poll->deleteLater();
+            ++asked;
+            box->button(static_cast<QMessageBox::StandardButton>(button))->click();
+        }
+    });
+    poll->start();
+}
 
 bool expect_3d() {
     const char* value = std::getenv("TALUS_EXPECT_3D");

@@ -18,6 +18,10 @@ int differing_pixels(const QImage& a, const QImage& b);
 /// Pixels that are clearly red (the colour of an unreachable platform).
 int red_pixels(const QImage& image);
 
+/// Answers the next question a screen asks (a modal QMessageBox) by clicking `button` once it is on screen,
+/// and counts it in `asked` (which must outlive the question). Call it before the click that asks.
+void answer_next_question(int button, int& asked);
+
 /// One suite per QObject test class; each file registers its own, under its tests/ui folder.
 using SuiteRunner = std::function<int(int argc, char** argv)>;
 struct Suite {
