@@ -24,10 +24,12 @@ endfunction()
 
 # Wording, layouts and labels every screen uses, and the table of runs two screens share.
 talus_ui_folder(common
-  PUBLIC clinical_labels.hpp elided_label.hpp exercise_wording.hpp flow_layout.hpp run_table.hpp
-         run_table_model.hpp run_wording.hpp split_on_first_show.hpp translations.hpp wording.hpp
-  SOURCES clinical_labels.cpp elided_label.cpp exercise_wording.cpp flow_layout.cpp run_table.cpp
-          run_table_model.cpp run_wording.cpp split_on_first_show.cpp translations.cpp)
+  PUBLIC clinical_labels.hpp elided_label.hpp enter_submits.hpp exercise_wording.hpp flow_layout.hpp
+         key_bindings.hpp run_table.hpp run_table_model.hpp run_wording.hpp split_on_first_show.hpp
+         translations.hpp wording.hpp
+  SOURCES clinical_labels.cpp elided_label.cpp enter_submits.cpp exercise_wording.cpp flow_layout.cpp
+          key_bindings.cpp run_table.cpp run_table_model.cpp run_wording.cpp split_on_first_show.cpp
+          translations.cpp)
 # The 3D view: the VTK scene, the offscreen VTK widget, the platform view, playback, and the 3D view screen.
 talus_ui_folder(view3d
   PUBLIC camera_preset.hpp display_probe.hpp offscreen_vtk_widget.hpp platform_frame.hpp platform_view.hpp
@@ -64,8 +66,10 @@ talus_ui_folder(settings
   SOURCES console_settings.cpp profile_source.cpp settings_screen.cpp)
 # The main window, which owns the clinic, the run service, the plan document and the emergency-stop keys.
 talus_ui_folder(shell
-  PUBLIC device_activity_indicator.hpp emergency_stop_keys.hpp main_window.hpp
-  SOURCES device_activity_indicator.cpp emergency_stop_keys.cpp main_window.cpp)
+  PUBLIC device_activity_indicator.hpp emergency_stop_keys.hpp keyboard_help.hpp main_window.hpp
+  PRIVATE key_binding_table_model.hpp
+  SOURCES device_activity_indicator.cpp emergency_stop_keys.cpp key_binding_table_model.cpp keyboard_help.cpp
+          main_window.cpp)
 
 target_link_libraries(talus_ui
   PUBLIC talus_clinic talus_device talus_records talus_kinematics talus_resources

@@ -21,6 +21,7 @@ add_executable(talus_ui_tests
   shell/main_window_test.cpp
   shell/window_size_test.cpp
   shell/live_language_test.cpp
+  shell/keyboard_test.cpp
 )
 target_include_directories(talus_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talus_ui_tests PRIVATE talus_ui talus_test_support Qt6::Test)

@@ -12,6 +12,7 @@ RunTable::RunTable(std::initializer_list<RunTableModel::Column> hidden, QWidget*
     setSelectionBehavior(QAbstractItemView::SelectRows);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setWordWrap(false);
+    setTabKeyNavigation(false);  // arrows move in the table; Tab goes on to the next control
     horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     horizontalHeader()->setSectionResizeMode(RunTableModel::kPlan, QHeaderView::Stretch);
     for (const RunTableModel::Column column : hidden) {
@@ -23,7 +24,8 @@ RunTable::RunTable(std::initializer_list<RunTableModel::Column> hidden, QWidget*
                     emit run_chosen(model_->run(current.row()).id);
                 }
             });
-    connect(this, &QTableView::doubleClicked, this,
+    // A double click, or Enter on the chosen run.
+    connect(this, &QTableView::activated, this,
             [this](const QModelIndex& index) { emit run_activated(model_->run(index.row()).id); });
 }
 

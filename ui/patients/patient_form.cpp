@@ -11,6 +11,9 @@
 #include <QRegularExpressionValidator>
 #include <QSpinBox>
 
+#include "common/enter_submits.hpp"
+#include "common/key_bindings.hpp"
+
 namespace talus::ui {
 
 namespace {
@@ -46,6 +49,10 @@ PatientForm::PatientForm(QWidget* parent) : QWidget(parent) {
     layout_->addRow(problem_);
     layout_->addRow(save_);
     connect(save_, &QPushButton::clicked, this, &PatientForm::save_requested);
+    bind_keys(*save_, KeyAction::kSavePatient);
+    // Tab leaves the notes as it leaves every other field; Enter there is a new line, Ctrl+S saves.
+    notes_->setTabChangesFocus(true);
+    new EnterSubmits(this, {code_, name_, birth_year_, sport_, side_}, [this] { emit save_requested(); });
     set_patient(std::nullopt);
     retranslate();
 }
@@ -72,7 +79,7 @@ void PatientForm::retranslate() {
     side_->setItemText(0, tr("not recorded"));
     side_->setItemText(side_->findData(QStringLiteral("left")), tr("left"));
     side_->setItemText(side_->findData(QStringLiteral("right")), tr("right"));
-    save_->setText(patient_ ? tr("Save changes") : tr("Add patient"));
+    save_->setText(patient_ ? tr("&Save changes") : tr("&Add patient"));
     show_problem_words();
 }
 
@@ -88,7 +95,7 @@ void PatientForm::set_patient(const std::optional<sessions::Patient>& patient) {
     }
     side_->setCurrentIndex(side_index);
     notes_->setPlainText(patient ? QString::fromStdString(patient->notes) : QString());
-    save_->setText(patient ? tr("Save changes") : tr("Add patient"));
+    save_->setText(patient ? tr("&Save changes") : tr("&Add patient"));
     show_problem(Wording());
 }
 

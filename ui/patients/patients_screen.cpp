@@ -12,11 +12,13 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QShortcut>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
 
+#include "common/key_bindings.hpp"
 #include "common/run_table.hpp"
 #include "common/run_wording.hpp"
 #include "common/split_on_first_show.hpp"
@@ -46,7 +48,14 @@ PatientsScreen::PatientsScreen(clinic::Clinic& clinic, QWidget* parent) : QWidge
     list_->sortByColumn(PatientTableModel::kCode, Qt::AscendingOrder);
     list_->verticalHeader()->hide();
     list_->horizontalHeader()->setStretchLastSection(true);
+    list_->setTabKeyNavigation(false);  // arrows move in the list; Tab goes on to the next control
     new_patient_ = new QPushButton(this);
+    bind_keys(*new_patient_, KeyAction::kNewPatient);
+    auto* find = new QShortcut(key_binding(KeyAction::kFindPatient).keys, search_);
+    connect(find, &QShortcut::activated, this, [this] {
+        search_->setFocus(Qt::ShortcutFocusReason);
+        search_->selectAll();
+    });
 
     auto* left = new QWidget(this);
     auto* left_layout = new QVBoxLayout(left);
@@ -127,7 +136,7 @@ void PatientsScreen::changeEvent(QEvent* event) {
 
 void PatientsScreen::retranslate() {
     search_->setPlaceholderText(tr("Search by code, name or sport"));
-    new_patient_->setText(tr("New patient"));
+    new_patient_->setText(tr("&New patient"));
     model_->retranslate();
     runs_->runs()->retranslate();
     runs_->setToolTip(tr("Double-click a run to replay it"));

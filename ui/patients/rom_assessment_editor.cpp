@@ -12,6 +12,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "common/enter_submits.hpp"
+#include "common/key_bindings.hpp"
 #include "common/run_wording.hpp"
 
 namespace talus::ui {
@@ -63,6 +65,10 @@ RomAssessmentEditor::RomAssessmentEditor(QWidget* parent) : QWidget(parent) {
     layout->addWidget(record_);
     layout->addWidget(history_);
     connect(record_, &QPushButton::clicked, this, &RomAssessmentEditor::record_requested);
+    bind_keys(*record_, KeyAction::kRecordAssessment);
+    new EnterSubmits(this, {boxes_[0], boxes_[1], boxes_[2], boxes_[3], boxes_[4], boxes_[5], notes_},
+                     [this] { emit record_requested(); });
+    history_->setTabKeyNavigation(false);  // Tab leaves the history for the next control
     retranslate();
 }
 
@@ -82,7 +88,7 @@ void RomAssessmentEditor::retranslate() {
     }
     intro_->setText(tr("Pain-free range, in degrees from neutral:"));
     notes_->setPlaceholderText(tr("How it was measured, pain reported, ..."));
-    record_->setText(tr("Record assessment"));
+    record_->setText(tr("&Record assessment"));
     history_->setHorizontalHeaderLabels(
         {tr("Assessed"), tr("Dorsi / plantar"), tr("Ever / inver"), tr("Abd / add"), tr("Note")});
 }

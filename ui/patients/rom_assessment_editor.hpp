@@ -47,6 +47,7 @@ class RomAssessmentEditor : public QWidget {
 
     QDoubleSpinBox* direction_box(Direction direction) const { return boxes_[direction]; }
     QPushButton* record_button() const { return record_; }
+    QLineEdit* notes_edit() const { return notes_; }
     QTableWidget* history() const { return history_; }
 
   signals:

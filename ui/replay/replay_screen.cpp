@@ -18,6 +18,7 @@
 #include "charts/range_progress_chart.hpp"
 #include "common/clinical_labels.hpp"
 #include "common/exercise_wording.hpp"
+#include "common/key_bindings.hpp"
 #include "common/run_table.hpp"
 #include "common/run_wording.hpp"
 #include "common/split_on_first_show.hpp"
@@ -131,8 +132,8 @@ void ReplayScreen::retranslate() {
     runs_group_->setTitle(tr("Runs"));
     runs_->runs()->retranslate();
     events_label_->setText(tr("Events"));
-    export_csv_->setText(tr("Export run to CSV…"));
-    export_pdf_->setText(tr("Session report (PDF)…"));
+    export_csv_->setText(tr("&Export run to CSV…"));
+    export_pdf_->setText(tr("Session &report (PDF)…"));
     show_events();
     title_words_.reword();
     status_words_.reword();
@@ -149,6 +150,8 @@ QWidget* ReplayScreen::build_run_column() {
     export_pdf_ = new QPushButton(group);
     export_csv_->setEnabled(false);
     export_pdf_->setEnabled(false);
+    bind_keys(*export_csv_, KeyAction::kExportCsv);
+    bind_keys(*export_pdf_, KeyAction::kSessionReport);
     auto* buttons = new QHBoxLayout();
     buttons->addWidget(export_csv_);
     buttons->addWidget(export_pdf_);

@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "common/exercise_wording.hpp"
+#include "common/key_bindings.hpp"
 
 namespace talus::ui {
 
@@ -29,7 +30,7 @@ AcknowledgePanel::AcknowledgePanel(QWidget* parent) : QFrame(parent) {
     acknowledge_ = new QPushButton(this);
     acknowledge_->setObjectName(QStringLiteral("acknowledge"));
     acknowledge_->setMinimumHeight(44);
-    acknowledge_->setFocusPolicy(Qt::StrongFocus);
+    bind_keys(*acknowledge_, KeyAction::kAcknowledge);
     acknowledge_->setAutoDefault(true);  // Enter presses it when it has the focus
     acknowledge_->installEventFilter(this);
 

@@ -19,6 +19,7 @@
 #include "charts/leg_length_chart.hpp"
 #include "common/elided_label.hpp"
 #include "common/exercise_wording.hpp"
+#include "common/key_bindings.hpp"
 #include "common/run_wording.hpp"
 #include "run/acknowledge_panel.hpp"
 #include "run/fault_banner.hpp"
@@ -155,12 +156,12 @@ void RunScreen::retranslate() {
     device_->setToolTip(tr("sim: the simulated platform; serial:PATH: a controller on a serial port"));
     device_->setItemData(0, tr("The simulated platform"), Qt::ToolTipRole);
     device_label_->setText(tr("Device"));
-    find_ports_->setText(tr("Find ports"));
-    home_->setText(tr("Home"));
-    start_->setText(tr("Start"));
-    pause_->setText(tr("Pause"));
-    resume_->setText(tr("Resume"));
-    stop_->setText(tr("Stop"));
+    find_ports_->setText(tr("&Find ports"));
+    home_->setText(tr("&Home"));
+    start_->setText(tr("&Start"));
+    pause_->setText(tr("&Pause"));
+    resume_->setText(tr("&Resume"));
+    stop_->setText(tr("S&top"));
     emergency_stop_->setText(tr("EMERGENCY STOP\n(Space or Esc)"));
     size_emergency_stop();
     // Words only: the session, the live timer and the plot go on as they were.
@@ -197,9 +198,14 @@ QWidget* RunScreen::build_controls() {
     stop_ = new QPushButton(box);
     for (QPushButton* button : {home_, start_, pause_, resume_, stop_}) {
         button->setMinimumHeight(44);
-        // Space must reach the emergency stop, never "click" whichever button has the focus.
-        button->setFocusPolicy(Qt::NoFocus);
     }
+    // Each has its key and takes the focus. While the device can move, Space and Esc never reach a button:
+    // EmergencyStopKeys takes them first, so a focused Pause cannot swallow the emergency stop.
+    bind_keys(*home_, KeyAction::kHome);
+    bind_keys(*start_, KeyAction::kStart);
+    bind_keys(*pause_, KeyAction::kPause);
+    bind_keys(*resume_, KeyAction::kResume);
+    bind_keys(*stop_, KeyAction::kStop);
     emergency_stop_ = new QPushButton(box);
     emergency_stop_->setObjectName(QStringLiteral("emergencyStop"));
     emergency_stop_->setFocusPolicy(Qt::NoFocus);

@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "common/key_bindings.hpp"
 #include "common/translations.hpp"
 #include "settings/profile_source.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
@@ -94,6 +95,7 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
     auto* buttons = new QHBoxLayout;
     buttons->addStretch(1);
     apply_->setObjectName(QStringLiteral("apply_settings"));
+    bind_keys(*apply_, KeyAction::kApplySettings);
     connect(apply_, &QPushButton::clicked, this, &SettingsScreen::apply);
     buttons->addWidget(apply_);
     layout->addLayout(buttons);
@@ -126,7 +128,7 @@ void SettingsScreen::retranslate() {
     profile_->setItemText(profile_->findData(kBuiltinPaperProfile), tr("Built-in: the paper's geometry"));
     profile_->setItemText(profile_->findData(kFileChoice), tr("From a file"));
     profile_file_->setPlaceholderText(tr("Device profile file (.json)"));
-    apply_->setText(tr("Apply"));
+    apply_->setText(tr("&Apply"));
     message_words_.reword();
 }
 

@@ -1,23 +1,33 @@
 #include "shell/main_window.hpp"
 
+#include <QAction>
 #include <QEvent>
+#include <QFileInfo>
 #include <QGuiApplication>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
+#include <QShortcut>
 #include <QStatusBar>
 #include <QStringList>
 #include <QTabWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "common/clinical_labels.hpp"
 #include "common/elided_label.hpp"
+#include "common/key_bindings.hpp"
 #include "composer/composer_screen.hpp"
 #include "patients/patients_screen.hpp"
 #include "replay/replay_screen.hpp"
 #include "run/run_screen.hpp"
 #include "settings/settings_screen.hpp"
 #include "shell/device_activity_indicator.hpp"
+#include "shell/keyboard_help.hpp"
 #include "talus/clinic/profile_loosening.hpp"
 #include "talus/sessions/trajectory.hpp"
 #include "view3d/view_screen.hpp"
@@ -109,8 +119,25 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
         screens_->addTab(screen, QString());
     }
 
-    device_activity_ = new DeviceActivityIndicator(run_service_, screens_);
-    screens_->setCornerWidget(device_activity_, Qt::TopRightCorner);
+    auto* corner = new QWidget(screens_);
+    auto* corner_layout = new QHBoxLayout(corner);
+    corner_layout->setContentsMargins(0, 0, 0, 0);
+    help_button_ = new QToolButton(corner);
+    help_button_->setObjectName(QStringLiteral("help"));
+    help_button_->setPopupMode(QToolButton::InstantPopup);
+    keyboard_help_action_ = new QAction(this);
+    keyboard_help_action_->setShortcut(key_binding(KeyAction::kKeyboardHelp).keys);
+    keyboard_help_action_->setShortcutContext(Qt::WindowShortcut);
+    addAction(keyboard_help_action_);  // F1 from any screen, the menu closed
+    auto* help_menu = new QMenu(help_button_);
+    help_menu->addAction(keyboard_help_action_);
+    help_button_->setMenu(help_menu);
+    connect(keyboard_help_action_, &QAction::triggered, this, &MainWindow::show_keyboard_help);
+    device_activity_ = new DeviceActivityIndicator(run_service_, corner);
+    corner_layout->addWidget(help_button_);
+    corner_layout->addWidget(device_activity_);
+    screens_->setCornerWidget(corner, Qt::TopRightCorner);
+    add_screen_keys();
     connect(device_activity_, &QPushButton::clicked, this,
             [this] { screens_->setCurrentWidget(run_screen_); });
     statusBar()->addPermanentWidget(profile_status_, 1);
@@ -119,6 +146,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
             [this] { screens_->setCurrentWidget(replay_screen_); });
     connect(&clinic_, &clinic::Clinic::run_plan_changed, this, &MainWindow::show_run_plan_in_3d);
     connect(&clinic_, &clinic::Clinic::profile_changed, this, &MainWindow::show_profile);
+    connect(&clinic_, &clinic::Clinic::database_changed, this, &MainWindow::show_profile_in_status_bar);
 
     show_profile();
     retranslate();
@@ -168,10 +196,49 @@ void MainWindow::retranslate() {
     screens_->setTabText(screens_->indexOf(replay_screen_), tr("Replay and progress"));
     screens_->setTabText(screens_->indexOf(workspace_screen_), tr("Workspace"));
     screens_->setTabText(screens_->indexOf(settings_screen_), tr("Settings"));
+    help_button_->setText(tr("Help"));
+    keyboard_help_action_->setText(tr("Keyboard…"));
     show_profile_in_status_bar();
     if (banner_wording_) {
         banner_->setText(banner_wording_());
     }
+}
+
+void MainWindow::add_screen_keys() {
+    const std::pair<KeyAction, QWidget*> screens[] = {
+        {KeyAction::kShowPatients, patients_screen_}, {KeyAction::kShowComposer, composer_screen_},
+        {KeyAction::kShow3dView, view_screen_},       {KeyAction::kShowRun, run_screen_},
+        {KeyAction::kShowReplay, replay_screen_},     {KeyAction::kShowWorkspace, workspace_screen_},
+        {KeyAction::kShowSettings, settings_screen_},
+    };
+    for (const auto& [action, screen] : screens) {
+        auto* shortcut = new QShortcut(key_binding(action).keys, this);
+        connect(shortcut, &QShortcut::activated, this, [this, screen = screen] { show_screen(screen); });
+    }
+}
+
+void MainWindow::show_screen(QWidget* screen) {
+    screens_->setCurrentWidget(screen);
+    // The focus goes to the screen's first control, so that the next key is that screen's.
+    QWidget* candidate = screen->nextInFocusChain();
+    for (int steps = 0; candidate != nullptr && candidate != screen && steps < 2000; ++steps) {
+        if (screen->isAncestorOf(candidate) && candidate->isVisible() && candidate->isEnabled() &&
+            (candidate->focusPolicy() & Qt::TabFocus) != 0) {
+            candidate->setFocus(Qt::TabFocusReason);
+            return;
+        }
+        candidate = candidate->nextInFocusChain();
+    }
+    screen->setFocus(Qt::TabFocusReason);
+}
+
+void MainWindow::show_keyboard_help() {
+    if (keyboard_help_ == nullptr) {
+        keyboard_help_ = new KeyboardHelp(this);
+    }
+    keyboard_help_->show();
+    keyboard_help_->raise();
+    keyboard_help_->activateWindow();
 }
 
 void MainWindow::show_banner(const QString& text, bool problem) {
@@ -221,6 +288,13 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
         return;  // nothing changes until the same choice is applied again
     }
     if (settings.database_path != clinic_.database_path()) {
+        if (!new_database_confirmed(settings.database_path)) {
+            settings_screen_->refuse(
+                tr("there is no database at %1, and no new one was made. The database %2 stays open.")
+                    .arg(settings.database_path, clinic_.database_path()),
+                settings_);
+            return;
+        }
         if (const QString problem = clinic_.open_database(settings.database_path); !problem.isEmpty()) {
             // The database that was open stays open, and the settings stay as they were.
             settings_screen_->refuse(problem, settings_);
@@ -256,6 +330,27 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     show_banner(QString(), false);
 }
 
+bool MainWindow::new_database_confirmed(const QString& path) {
+    // Only a change that can happen is asked about: while a run plays the clinic refuses it anyway.
+    if (QFileInfo::exists(path) || !clinic_.why_settings_must_wait().isEmpty()) {
+        return true;
+    }
+    // A mistyped path would otherwise open an empty clinic, as if every patient had gone.
+    QMessageBox question(QMessageBox::Question, tr("New clinic database?"),
+                         tr("There is no clinic database at %1.").arg(path),
+                         QMessageBox::Yes | QMessageBox::No, this);
+    question.setInformativeText(
+        tr("Create a new, empty database there? The patients, plans and runs of %1 will not be in it. To "
+           "correct the path, choose “Do not create”.")
+            .arg(clinic_.database_path()));
+    question.button(QMessageBox::Yes)->setText(tr("Create new database"));
+    question.button(QMessageBox::No)->setText(tr("Do not create"));
+    question.setDefaultButton(QMessageBox::No);
+    question.setEscapeButton(QMessageBox::No);
+    question.setObjectName(QStringLiteral("new_database_question"));
+    return question.exec() == QMessageBox::Yes;
+}
+
 bool MainWindow::looser_profile_confirmed(const kinematics::DeviceProfile& profile) {
     const std::vector<clinic::Loosening> looser = clinic::looser_limits(clinic_.profile(), profile);
     if (looser.empty() || looser_shown_ == profile) {
@@ -276,9 +371,11 @@ bool MainWindow::looser_profile_confirmed(const kinematics::DeviceProfile& profi
 }
 
 void MainWindow::show_profile_in_status_bar() {
-    profile_status_->set_full_text(
-        tr("Device profile: %1 · Database: %2")
-            .arg(QString::fromStdString(clinic_.profile().name), settings_.database_path));
+    // The database actually open, which is not the one in the settings when that one could not be opened.
+    const QString database =
+        clinic_.store() != nullptr ? clinic_.database_path() : tr("none open (see Settings)");
+    profile_status_->set_full_text(tr("Device profile: %1 · Database: %2")
+                                       .arg(QString::fromStdString(clinic_.profile().name), database));
 }
 
 }  // namespace talus::ui

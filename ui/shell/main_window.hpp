@@ -16,14 +16,17 @@
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile.hpp"
 
+class QAction;
 class QLabel;
 class QTabWidget;
+class QToolButton;
 
 namespace talus::ui {
 
 class ComposerScreen;
 class DeviceActivityIndicator;
 class ElidedLabel;
+class KeyboardHelp;
 class PatientsScreen;
 class ReplayScreen;
 class RunScreen;
@@ -57,10 +60,18 @@ class MainWindow : public QMainWindow {
     const kinematics::DeviceProfile& profile() const { return clinic_.profile(); }
     const ConsoleSettings& settings() const { return settings_; }
     QLabel* banner() const { return banner_; }
+    /// The status bar's line: the profile and the database in use.
+    ElidedLabel* status_line() const { return profile_status_; }
     /// Beside the tabs: whether the device can move now, on every screen.
     DeviceActivityIndicator* device_activity() const { return device_activity_; }
     /// The language the console speaks now ("en", "es"); Settings change it in the open window.
     QString language() const { return translations_.language(); }
+    /// Help -> Keyboard (F1): null until first shown.
+    KeyboardHelp* keyboard_help() const { return keyboard_help_; }
+    QToolButton* help_button() const { return help_button_; }
+    /// Shows a screen and gives the focus to its first control (what Ctrl+1 ... Ctrl+7 do).
+    void show_screen(QWidget* screen);
+    void show_keyboard_help();
 
     /// Shows a problem (red) or a notice across the top of every screen; an empty text hides it.
     void show_banner(const QString& text, bool problem);
@@ -77,9 +88,14 @@ class MainWindow : public QMainWindow {
     void show_run_plan_in_3d();
     void apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile);
     void show_profile_in_status_bar();
+    /// Ctrl+1 ... Ctrl+7 show the screens, from the key table.
+    void add_screen_keys();
     /// A profile that allows more than the one in use (clinic::looser_limits) is applied only when the same
     /// choice is applied twice: the first Apply says what gets looser. Returns whether to go on.
     bool looser_profile_confirmed(const kinematics::DeviceProfile& profile);
+    /// A database path where no file is asks before a new, empty database is made there. Returns whether
+    /// to go on (the file exists, or the user chose to create it).
+    bool new_database_confirmed(const QString& path);
 
     ConsoleSettings settings_;
     // Before every widget, so that each is worded in the saved language from its constructor on.
@@ -94,6 +110,9 @@ class MainWindow : public QMainWindow {
     Wording banner_wording_;
     ElidedLabel* profile_status_;
     DeviceActivityIndicator* device_activity_;
+    QToolButton* help_button_ = nullptr;
+    QAction* keyboard_help_action_ = nullptr;
+    KeyboardHelp* keyboard_help_ = nullptr;
     PatientsScreen* patients_screen_;
     ComposerScreen* composer_screen_;
     RunScreen* run_screen_;

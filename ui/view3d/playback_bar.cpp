@@ -11,6 +11,7 @@
 #include <QSlider>
 #include <QStyle>
 
+#include "common/key_bindings.hpp"
 #include "view3d/pose_playback.hpp"
 
 namespace talus::ui {
@@ -35,6 +36,7 @@ PlaybackBar::PlaybackBar(PosePlayback* playback, QWidget* parent)
     auto* row = new QHBoxLayout(this);
     row->setContentsMargins(0, 0, 0, 0);
     play_->setObjectName(QStringLiteral("play_button"));
+    bind_keys(*play_, KeyAction::kPlayPause);
     scrubber_->setObjectName(QStringLiteral("scrubber"));
     for (double speed : kSpeeds) {
         speed_->addItem(QString(), speed);  // worded in retranslate()

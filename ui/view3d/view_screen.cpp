@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "common/clinical_labels.hpp"
+#include "common/key_bindings.hpp"
 #include "talus/sessions/plan_json.hpp"
 #include "talus/sessions/trajectory.hpp"
 #include "view3d/platform_view.hpp"
@@ -36,6 +37,7 @@ ViewScreen::ViewScreen(QWidget* parent)
     title_->setWordWrap(true);
     title_words_.show(
         [] { return tr("No plan loaded: set the pose by hand, or open a plan to play it back."); });
+    bind_keys(*open_, KeyAction::kOpenPlanIn3d);
     connect(open_, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open a session plan"), QString(),
                                                           tr("Session plans (*.json);;All files (*)"));
@@ -65,7 +67,7 @@ void ViewScreen::changeEvent(QEvent* event) {
 
 void ViewScreen::retranslate() {
     title_words_.reword();
-    open_->setText(tr("Open plan…"));
+    open_->setText(tr("&Open plan…"));
     pose_group_->setTitle(tr("Pose"));
     for (int axis : {kinematics::kTheta, kinematics::kPhi, kinematics::kPsi}) {
         const auto a = static_cast<kinematics::Axis>(axis);
@@ -75,7 +77,7 @@ void ViewScreen::retranslate() {
             label->setText(movement_name(a));
         }
     }
-    neutral_->setText(tr("Neutral"));
+    neutral_->setText(tr("&Neutral"));
     hint_->setText(tr("Positive values: dorsiflexion, eversion, abduction."));
 }
 
@@ -97,6 +99,7 @@ QWidget* ViewScreen::build_pose_controls() {
         form->addRow(movement_name(a), box);
     }
     neutral_ = new QPushButton(group);
+    bind_keys(*neutral_, KeyAction::kNeutralPose);
     connect(neutral_, &QPushButton::clicked, this, [this] {
         for (auto* box : angle_boxes_) {
             box->setValue(0.0);

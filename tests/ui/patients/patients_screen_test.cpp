@@ -2,6 +2,7 @@
 // message, find them by search, edit them, record a pain-free range and see it become the patient's range.
 #include "patients/patients_screen.hpp"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
@@ -46,6 +47,56 @@ void add_through_form(PatientsScreen& screen, const QString& code, const QString
 class PatientsScreenTest : public QObject {
     Q_OBJECT
   private slots:
+    void the_forms_take_enter_and_tab_and_the_list_lets_tab_go() {
+        ClinicFixture fixture;
+        PatientsScreen screen(fixture.clinic);
+        screen.show();
+        QApplication::setActiveWindow(&screen);
+        QVERIFY(QTest::qWaitForWindowActive(&screen));
+
+        // Enter in a field of the patient form saves the patient.
+        QTest::keyClick(&screen, Qt::Key_N, Qt::ControlModifier);  // New patient
+        QCOMPARE(QApplication::focusWidget(), screen.form()->code_edit());
+        QTest::keyClicks(screen.form()->code_edit(), QStringLiteral("ENT-0001"));
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Tab);
+        QCOMPARE(QApplication::focusWidget(), screen.form()->name_edit());
+        QTest::keyClicks(screen.form()->name_edit(), QStringLiteral("Ana"));
+        QTest::keyClick(screen.form()->name_edit(), Qt::Key_Return);
+        QVERIFY2(fixture.clinic.patient().has_value(), qPrintable(screen.form()->problem_label()->text()));
+        QCOMPARE(fixture.clinic.patient()->code, std::string("ENT-0001"));
+        QCOMPARE(fixture.clinic.patient()->name, std::string("Ana"));
+
+        // Tab in the notes moves on, and types no tab; Enter there is a new line, not a save.
+        screen.form()->notes_edit()->setFocus();
+        QTest::keyClicks(screen.form()->notes_edit(), QStringLiteral("grade II"));
+        QTest::keyClick(screen.form()->notes_edit(), Qt::Key_Tab);
+        QVERIFY(QApplication::focusWidget() != screen.form()->notes_edit());
+        QCOMPARE(screen.form()->notes_edit()->toPlainText(), QStringLiteral("grade II"));
+
+        // Enter in an assessment field records the assessment, with what was typed in that field.
+        RomAssessmentEditor* rom = screen.assessment_editor();
+        const double typed[] = {15, 20, 10, 8, 9, 7};
+        for (int direction = 0; direction < RomAssessmentEditor::kDirections; ++direction) {
+            QDoubleSpinBox* box = rom->direction_box(static_cast<RomAssessmentEditor::Direction>(direction));
+            box->setFocus();
+            box->selectAll();
+            QTest::keyClicks(box, QString::number(typed[direction]));
+        }
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Enter, Qt::KeypadModifier);
+        const auto latest = fixture.clinic.store()->latest_assessment(fixture.clinic.patient()->id);
+        QVERIFY2(latest.has_value(),
+                 qPrintable(screen.findChild<QLabel*>(QStringLiteral("patients_status"))->text() +
+                            QLatin1Char('|') + rom->unmeasured().join(QLatin1Char(','))));
+        QCOMPARE(latest->pain_free.dorsiflexion.max_deg, 15.0);
+        QCOMPARE(latest->pain_free.abduction.min_deg, -7.0);  // the last field, typed but not left
+
+        // The list is left by Tab like any control, not walked cell by cell.
+        screen.patient_list()->setFocus();
+        QTest::keyClick(screen.patient_list(), Qt::Key_Tab);
+        QVERIFY(QApplication::focusWidget() != screen.patient_list());
+        QVERIFY(!screen.patient_list()->tabKeyNavigation());
+    }
+
     void adds_a_patient_through_the_form_and_chooses_them() {
         ClinicFixture fixture;
         PatientsScreen screen(fixture.clinic);

@@ -233,8 +233,10 @@ class LiveLanguageTest : public QObject {
         composer->checker()->wait_until_idle();
         QCoreApplication::processEvents();
         QVERIFY(composer->timeline()->violation_count() > 0);
-        composer->timeline()->set_selected_violation(0);
-        composer->select_row(0);  // not the row of the violation: a re-check would move the selection there
+        // The violation chosen as a clinician would (a click on its band), then the first row.
+        QTest::mouseClick(composer->timeline(), Qt::LeftButton, {},
+                          composer->timeline()->violation_rect(0).center());
+        composer->select_row(0);  // not the row of the violation
         window.patients_screen()->search_edit()->setText(QStringLiteral("LIVE"));
 
         const std::string plan_before = talus::sessions::plan_to_json(composer->plan());
@@ -261,14 +263,14 @@ class LiveLanguageTest : public QObject {
         QCOMPARE(tab_text(window, window.replay_screen()),
                  SPANISH("talus::ui::MainWindow", "Replay and progress"));
         QCOMPARE(tab_text(window, window.settings_screen()), SPANISH("talus::ui::MainWindow", "Settings"));
-        QCOMPARE(composer->add_button()->text(), SPANISH("talus::ui::ComposerScreen", "Add"));
+        QCOMPARE(composer->add_button()->text(), SPANISH("talus::ui::ComposerScreen", "&Add"));
         QCOMPARE(composer->use_for_run_button()->text(),
-                 SPANISH("talus::ui::ComposerScreen", "Use this plan for the run"));
-        QCOMPARE(window.run_screen()->start_button()->text(), SPANISH("talus::ui::RunScreen", "Start"));
+                 SPANISH("talus::ui::ComposerScreen", "Use t&his plan for the run"));
+        QCOMPARE(window.run_screen()->start_button()->text(), SPANISH("talus::ui::RunScreen", "&Start"));
         QCOMPARE(window.settings_screen()->apply_button()->text(),
-                 SPANISH("talus::ui::SettingsScreen", "Apply"));
+                 SPANISH("talus::ui::SettingsScreen", "&Apply"));
         QCOMPARE(window.patients_screen()->new_patient_button()->text(),
-                 SPANISH("talus::ui::PatientsScreen", "New patient"));
+                 SPANISH("talus::ui::PatientsScreen", "&New patient"));
         QCOMPARE(window.patients_screen()->patient_list()->model()->headerData(0, Qt::Horizontal).toString(),
                  SPANISH("talus::ui::PatientTableModel", "Code"));
         QCOMPARE(window.replay_screen()->run_list()->model()->headerData(0, Qt::Horizontal).toString(),
@@ -320,8 +322,8 @@ class LiveLanguageTest : public QObject {
         QCOMPARE(window.language(), QStringLiteral("en"));
         QCOMPARE(tab_text(window, composer), QStringLiteral("Composer"));
         QCOMPARE(tab_text(window, window.patients_screen()), QStringLiteral("Patients"));
-        QCOMPARE(composer->add_button()->text(), QStringLiteral("Add"));
-        QCOMPARE(window.run_screen()->start_button()->text(), QStringLiteral("Start"));
+        QCOMPARE(composer->add_button()->text(), QStringLiteral("&Add"));
+        QCOMPARE(window.run_screen()->start_button()->text(), QStringLiteral("&Start"));
         QCOMPARE(window.patients_screen()->patient_list()->model()->headerData(0, Qt::Horizontal).toString(),
                  QStringLiteral("Code"));
         QCOMPARE(time_axis_title(composer->length_chart()), QStringLiteral("time (s)"));
@@ -359,7 +361,7 @@ class LiveLanguageTest : public QObject {
         QVERIFY(window.run_service().running());
         QCOMPARE(window.run_service().latest_run()->run_id, run_id);
         QVERIFY(finished.isEmpty());
-        QCOMPARE(run->start_button()->text(), SPANISH("talus::ui::RunScreen", "Start"));
+        QCOMPARE(run->start_button()->text(), SPANISH("talus::ui::RunScreen", "&Start"));
         const QString time_left =
             SPANISH("talus::ui::RunScreen", "Time left: %1").section(QStringLiteral("%1"), 0, 0);
         QVERIFY(!time_left.isEmpty());

@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSignalSpy>
@@ -15,6 +16,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "common/elided_label.hpp"
 #include "composer/composer_screen.hpp"
 #include "run/fault_banner.hpp"
 #include "run/run_screen.hpp"
@@ -250,6 +252,55 @@ class MainWindowTest : public QObject {
         QCOMPARE(window.clinic().notes_for_next_run().size(), std::size_t{1});
         const std::string& note = window.clinic().notes_for_next_run().front();
         QVERIFY2(note.find("actuator speed 0.05 -> 0.5 m/s") != std::string::npos, note.c_str());
+    }
+
+    void a_database_path_with_no_file_asks_before_an_empty_database_is_made() {
+        QTemporaryDir dir;
+        MainWindow window(settings_in(dir), talus::testing::default_profile());
+        window.show();
+        const QString database = window.clinic().database_path();
+        talus::sessions::NewPatient kept;
+        kept.code = "KEPT-01";
+        window.clinic().store()->add_patient(kept);
+        QVERIFY(window.status_line()->full_text().contains(database));
+
+        auto* settings = window.settings_screen();
+        const QString mistyped = dir.filePath(QStringLiteral("talsu.sqlite"));
+        settings->database_edit()->setText(mistyped);
+        int asked = 0;
+        talus::ui::test::answer_next_question(QMessageBox::No, asked);
+        settings->apply();
+        QCOMPARE(asked, 1);
+        QVERIFY(!QFile::exists(mistyped));
+        QCOMPARE(window.clinic().database_path(), database);
+        QCOMPARE(window.settings().database_path, database);
+        QCOMPARE(window.clinic().store()->patients().size(), std::size_t{1});
+        QVERIFY2(settings->message()->text().contains(QStringLiteral("Not applied")) &&
+                     settings->message()->text().contains(mistyped),
+                 qPrintable(settings->message()->text()));
+        QVERIFY2(window.status_line()->full_text().contains(database) &&
+                     !window.status_line()->full_text().contains(mistyped),
+                 qPrintable(window.status_line()->full_text()));
+
+        // Asked to, it makes the new one, and the status bar names the database now open.
+        talus::ui::test::answer_next_question(QMessageBox::Yes, asked);
+        settings->apply();
+        QCOMPARE(asked, 2);
+        QVERIFY(QFile::exists(mistyped));
+        QCOMPARE(window.clinic().database_path(), mistyped);
+        QVERIFY(window.clinic().store()->patients().empty());
+        QVERIFY2(window.status_line()->full_text().contains(mistyped),
+                 qPrintable(window.status_line()->full_text()));
+
+        // Back to the one that exists: no question, and the status bar follows.
+        settings->database_edit()->setText(database);
+        QVERIFY(settings->apply());
+        QCOMPARE(asked, 2);
+        QCOMPARE(window.clinic().database_path(), database);
+        QCOMPARE(window.clinic().store()->patients().size(), std::size_t{1});
+        QVERIFY2(window.status_line()->full_text().contains(database) &&
+                     !window.status_line()->full_text().contains(mistyped),
+                 qPrintable(window.status_line()->full_text()));
     }
 
     void settings_refuse_another_database_or_profile_while_a_run_plays() {
