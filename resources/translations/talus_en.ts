@@ -491,18 +491,6 @@
         <translation>in progress</translation>
     </message>
     <message>
-        <source>abduction / adduction</source>
-        <translation>abduction / adduction</translation>
-    </message>
-    <message>
-        <source>dorsiflexion / plantarflexion</source>
-        <translation>dorsiflexion / plantarflexion</translation>
-    </message>
-    <message>
-        <source>eversion / inversion</source>
-        <translation>eversion / inversion</translation>
-    </message>
-    <message>
         <source>angle</source>
         <translation>angle</translation>
     </message>
@@ -682,40 +670,12 @@ the patient is checked</translation>
         <translation>Protocol templates shipped with the console</translation>
     </message>
     <message>
-        <source>Start from template</source>
-        <translation>Start from template</translation>
-    </message>
-    <message>
         <source>New empty plan</source>
         <translation>New empty plan</translation>
     </message>
     <message>
-        <source>Open file…</source>
-        <translation>Open file…</translation>
-    </message>
-    <message>
-        <source>Save file…</source>
-        <translation>Save file…</translation>
-    </message>
-    <message>
         <source>Plans saved for this patient</source>
         <translation>Plans saved for this patient</translation>
-    </message>
-    <message>
-        <source>Open</source>
-        <translation>Open</translation>
-    </message>
-    <message>
-        <source>Save for patient</source>
-        <translation>Save for patient</translation>
-    </message>
-    <message>
-        <source>Undo</source>
-        <translation>Undo</translation>
-    </message>
-    <message>
-        <source>Redo</source>
-        <translation>Redo</translation>
     </message>
     <message>
         <source>Open plan</source>
@@ -758,36 +718,8 @@ the patient is checked</translation>
         <translation>Exercises</translation>
     </message>
     <message>
-        <source>Add</source>
-        <translation>Add</translation>
-    </message>
-    <message>
-        <source>Duplicate</source>
-        <translation>Duplicate</translation>
-    </message>
-    <message>
-        <source>Remove</source>
-        <translation>Remove</translation>
-    </message>
-    <message>
-        <source>Up</source>
-        <translation>Up</translation>
-    </message>
-    <message>
-        <source>Down</source>
-        <translation>Down</translation>
-    </message>
-    <message>
         <source>Whole session</source>
         <translation>Whole session</translation>
-    </message>
-    <message>
-        <source>Apply suggested fix</source>
-        <translation>Apply suggested fix</translation>
-    </message>
-    <message>
-        <source>Use this plan for the run</source>
-        <translation>Use this plan for the run</translation>
     </message>
     <message>
         <source>This plan is now the one the Run screen will play.</source>
@@ -871,6 +803,89 @@ the patient is checked</translation>
     <message>
         <source>Change %1 of exercise %2</source>
         <translation>Change %1 of exercise %2</translation>
+    </message>
+    <message>
+        <source>Start from &amp;template</source>
+        <translation>Start from &amp;template</translation>
+    </message>
+    <message>
+        <source>&amp;New empty plan</source>
+        <translation>&amp;New empty plan</translation>
+    </message>
+    <message>
+        <source>&amp;Open file…</source>
+        <translation>&amp;Open file…</translation>
+    </message>
+    <message>
+        <source>&amp;Save file…</source>
+        <translation>&amp;Save file…</translation>
+    </message>
+    <message>
+        <source>Op&amp;en</source>
+        <translation>Op&amp;en</translation>
+    </message>
+    <message>
+        <source>Save for &amp;patient</source>
+        <translation>Save for &amp;patient</translation>
+    </message>
+    <message>
+        <source>Un&amp;do</source>
+        <translation>Un&amp;do</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Redo</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Add</translation>
+    </message>
+    <message>
+        <source>Dup&amp;licate</source>
+        <translation>Dup&amp;licate</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;move</translation>
+    </message>
+    <message>
+        <source>&amp;Up</source>
+        <translation>&amp;Up</translation>
+    </message>
+    <message>
+        <source>Do&amp;wn</source>
+        <translation>Do&amp;wn</translation>
+    </message>
+    <message>
+        <source>Apply suggested &amp;fix</source>
+        <translation>Apply suggested &amp;fix</translation>
+    </message>
+    <message>
+        <source>Use t&amp;his plan for the run</source>
+        <translation>Use t&amp;his plan for the run</translation>
+    </message>
+    <message>
+        <source>The plan was not saved.</source>
+        <translation>The plan was not saved.</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Unsaved changes</translation>
+    </message>
+    <message>
+        <source>The plan “%1” has changes that are not saved.</source>
+        <translation>The plan “%1” has changes that are not saved.</translation>
+    </message>
+    <message>
+        <source>Save them before the plan is replaced?</source>
+        <translation>Save them before the plan is replaced?</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n limit(s) broken at once here:</source>
+        <translation>
+            <numerusform>%n limit broken at once here:</numerusform>
+            <numerusform>%n limits broken at once here:</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -987,6 +1002,227 @@ the patient is checked</translation>
     </message>
 </context>
 <context>
+    <name>talus::ui::KeyBindingTableModel</name>
+    <message>
+        <source>Where</source>
+        <translation>Where</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Keys</translation>
+    </message>
+    <message>
+        <source>What it does</source>
+        <translation>What it does</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::KeyBindings</name>
+    <message>
+        <source>Every screen</source>
+        <translation>Every screen</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Patients</translation>
+    </message>
+    <message>
+        <source>Composer</source>
+        <translation>Composer</translation>
+    </message>
+    <message>
+        <source>Composer, 3D view, Replay and progress</source>
+        <translation>Composer, 3D view, Replay and progress</translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation>3D view</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <source>Replay and progress</source>
+        <translation>Replay and progress</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Settings</translation>
+    </message>
+    <message>
+        <source>Emergency stop (while the device can move)</source>
+        <translation>Emergency stop (while the device can move)</translation>
+    </message>
+    <message>
+        <source>Show Patients</source>
+        <translation>Show Patients</translation>
+    </message>
+    <message>
+        <source>Show Composer</source>
+        <translation>Show Composer</translation>
+    </message>
+    <message>
+        <source>Show 3D view</source>
+        <translation>Show 3D view</translation>
+    </message>
+    <message>
+        <source>Show Run</source>
+        <translation>Show Run</translation>
+    </message>
+    <message>
+        <source>Show Replay and progress</source>
+        <translation>Show Replay and progress</translation>
+    </message>
+    <message>
+        <source>Show Workspace</source>
+        <translation>Show Workspace</translation>
+    </message>
+    <message>
+        <source>Show Settings</source>
+        <translation>Show Settings</translation>
+    </message>
+    <message>
+        <source>This list of keys</source>
+        <translation>This list of keys</translation>
+    </message>
+    <message>
+        <source>Search the patients</source>
+        <translation>Search the patients</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>New patient</translation>
+    </message>
+    <message>
+        <source>Save the patient (Enter in the patient&apos;s fields)</source>
+        <translation>Save the patient (Enter in the patient&apos;s fields)</translation>
+    </message>
+    <message>
+        <source>Record the assessment (Enter in its fields)</source>
+        <translation>Record the assessment (Enter in its fields)</translation>
+    </message>
+    <message>
+        <source>Start from the chosen template</source>
+        <translation>Start from the chosen template</translation>
+    </message>
+    <message>
+        <source>New empty plan</source>
+        <translation>New empty plan</translation>
+    </message>
+    <message>
+        <source>Open a plan file</source>
+        <translation>Open a plan file</translation>
+    </message>
+    <message>
+        <source>Save the plan to a file</source>
+        <translation>Save the plan to a file</translation>
+    </message>
+    <message>
+        <source>Open the chosen plan of the patient</source>
+        <translation>Open the chosen plan of the patient</translation>
+    </message>
+    <message>
+        <source>Save the plan for the patient</source>
+        <translation>Save the plan for the patient</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Undo</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Redo</translation>
+    </message>
+    <message>
+        <source>Add an exercise after the chosen one</source>
+        <translation>Add an exercise after the chosen one</translation>
+    </message>
+    <message>
+        <source>Duplicate the chosen exercise</source>
+        <translation>Duplicate the chosen exercise</translation>
+    </message>
+    <message>
+        <source>Remove the chosen exercise</source>
+        <translation>Remove the chosen exercise</translation>
+    </message>
+    <message>
+        <source>Move the chosen exercise up</source>
+        <translation>Move the chosen exercise up</translation>
+    </message>
+    <message>
+        <source>Move the chosen exercise down</source>
+        <translation>Move the chosen exercise down</translation>
+    </message>
+    <message>
+        <source>Apply the suggested fix of the chosen violation</source>
+        <translation>Apply the suggested fix of the chosen violation</translation>
+    </message>
+    <message>
+        <source>Use this plan for the run</source>
+        <translation>Use this plan for the run</translation>
+    </message>
+    <message>
+        <source>Play or pause the preview</source>
+        <translation>Play or pause the preview</translation>
+    </message>
+    <message>
+        <source>Open a plan file to play</source>
+        <translation>Open a plan file to play</translation>
+    </message>
+    <message>
+        <source>Back to neutral</source>
+        <translation>Back to neutral</translation>
+    </message>
+    <message>
+        <source>Home the device</source>
+        <translation>Home the device</translation>
+    </message>
+    <message>
+        <source>Start the run</source>
+        <translation>Start the run</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Resume</translation>
+    </message>
+    <message>
+        <source>Stop (slow down, back to neutral)</source>
+        <translation>Stop (slow down, back to neutral)</translation>
+    </message>
+    <message>
+        <source>Acknowledge a stop, once the patient is checked</source>
+        <translation>Acknowledge a stop, once the patient is checked</translation>
+    </message>
+    <message>
+        <source>Export the run to CSV</source>
+        <translation>Export the run to CSV</translation>
+    </message>
+    <message>
+        <source>Session report (PDF)</source>
+        <translation>Session report (PDF)</translation>
+    </message>
+    <message>
+        <source>Apply the settings</source>
+        <translation>Apply the settings</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::KeyboardHelp</name>
+    <message>
+        <source>Keyboard</source>
+        <translation>Keyboard</translation>
+    </message>
+    <message>
+        <source>Every action has a key. A screen&apos;s keys work while that screen is shown; Tab and Shift+Tab move between fields and buttons, Space or Enter presses the button that has the focus, and an underlined letter with Alt presses that button.</source>
+        <translation>Every action has a key. A screen&apos;s keys work while that screen is shown; Tab and Shift+Tab move between fields and buttons, Space or Enter presses the button that has the focus, and an underlined letter with Alt presses that button.</translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::LegLengthChart</name>
     <message>
         <source>leg %1</source>
@@ -1075,6 +1311,42 @@ the patient is checked</translation>
         <source>the device profile “%1” allows more than “%2”, the one in use: %3. Make sure the device and the patients it treats can take that, then press Apply again to use it.</source>
         <translation>the device profile “%1” allows more than “%2”, the one in use: %3. Make sure the device and the patients it treats can take that, then press Apply again to use it.</translation>
     </message>
+    <message>
+        <source>Help</source>
+        <translation>Help</translation>
+    </message>
+    <message>
+        <source>Keyboard…</source>
+        <translation>Keyboard…</translation>
+    </message>
+    <message>
+        <source>there is no database at %1, and no new one was made. The database %2 stays open.</source>
+        <translation>there is no database at %1, and no new one was made. The database %2 stays open.</translation>
+    </message>
+    <message>
+        <source>New clinic database?</source>
+        <translation>New clinic database?</translation>
+    </message>
+    <message>
+        <source>There is no clinic database at %1.</source>
+        <translation>There is no clinic database at %1.</translation>
+    </message>
+    <message>
+        <source>Create a new, empty database there? The patients, plans and runs of %1 will not be in it. To correct the path, choose “Do not create”.</source>
+        <translation>Create a new, empty database there? The patients, plans and runs of %1 will not be in it. To correct the path, choose “Do not create”.</translation>
+    </message>
+    <message>
+        <source>Create new database</source>
+        <translation>Create new database</translation>
+    </message>
+    <message>
+        <source>Do not create</source>
+        <translation>Do not create</translation>
+    </message>
+    <message>
+        <source>none open (see Settings)</source>
+        <translation>none open (see Settings)</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PatientForm</name>
@@ -1123,16 +1395,16 @@ the patient is checked</translation>
         <translation>Notes</translation>
     </message>
     <message>
-        <source>Save changes</source>
-        <translation>Save changes</translation>
-    </message>
-    <message>
-        <source>Add patient</source>
-        <translation>Add patient</translation>
-    </message>
-    <message>
         <source>The code is required: a pseudonymous code that identifies the patient.</source>
         <translation>The code is required: a pseudonymous code that identifies the patient.</translation>
+    </message>
+    <message>
+        <source>&amp;Save changes</source>
+        <translation>&amp;Save changes</translation>
+    </message>
+    <message>
+        <source>&amp;Add patient</source>
+        <translation>&amp;Add patient</translation>
     </message>
 </context>
 <context>
@@ -1235,6 +1507,10 @@ the patient is checked</translation>
     <message>
         <source>New patient: %1 stays the patient of the Run screen until the new one is added.</source>
         <translation>New patient: %1 stays the patient of the Run screen until the new one is added.</translation>
+    </message>
+    <message>
+        <source>&amp;New patient</source>
+        <translation>&amp;New patient</translation>
     </message>
 </context>
 <context>
@@ -1392,14 +1668,6 @@ the patient is checked</translation>
         <translation>Runs</translation>
     </message>
     <message>
-        <source>Export run to CSV…</source>
-        <translation>Export run to CSV…</translation>
-    </message>
-    <message>
-        <source>Session report (PDF)…</source>
-        <translation>Session report (PDF)…</translation>
-    </message>
-    <message>
         <source>Events</source>
         <translation>Events</translation>
     </message>
@@ -1459,6 +1727,14 @@ the patient is checked</translation>
         <source>The run was not exported: %1</source>
         <translation>The run was not exported: %1</translation>
     </message>
+    <message>
+        <source>&amp;Export run to CSV…</source>
+        <translation>&amp;Export run to CSV…</translation>
+    </message>
+    <message>
+        <source>Session &amp;report (PDF)…</source>
+        <translation>Session &amp;report (PDF)…</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RomAssessmentEditor</name>
@@ -1491,10 +1767,6 @@ the patient is checked</translation>
         <translation>How it was measured, pain reported, ...</translation>
     </message>
     <message>
-        <source>Record assessment</source>
-        <translation>Record assessment</translation>
-    </message>
-    <message>
         <source>Assessed</source>
         <translation>Assessed</translation>
     </message>
@@ -1517,6 +1789,10 @@ the patient is checked</translation>
     <message>
         <source>Note</source>
         <translation>Note</translation>
+    </message>
+    <message>
+        <source>&amp;Record assessment</source>
+        <translation>&amp;Record assessment</translation>
     </message>
 </context>
 <context>
@@ -1580,30 +1856,6 @@ the patient is checked</translation>
     <message>
         <source>sim: the simulated platform; serial:PATH: a controller on a serial port</source>
         <translation>sim: the simulated platform; serial:PATH: a controller on a serial port</translation>
-    </message>
-    <message>
-        <source>Find ports</source>
-        <translation>Find ports</translation>
-    </message>
-    <message>
-        <source>Home</source>
-        <translation>Home</translation>
-    </message>
-    <message>
-        <source>Start</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>Resume</source>
-        <translation>Resume</translation>
-    </message>
-    <message>
-        <source>Stop</source>
-        <translation>Stop</translation>
     </message>
     <message>
         <source>EMERGENCY STOP
@@ -1747,6 +1999,30 @@ the patient is checked</translation>
         <source>%1 The first: %2</source>
         <translation>%1 The first: %2</translation>
     </message>
+    <message>
+        <source>&amp;Find ports</source>
+        <translation>&amp;Find ports</translation>
+    </message>
+    <message>
+        <source>&amp;Home</source>
+        <translation>&amp;Home</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Start</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>&amp;Resume</source>
+        <translation>&amp;Resume</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>S&amp;top</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunTableModel</name>
@@ -1795,10 +2071,6 @@ the patient is checked</translation>
 </context>
 <context>
     <name>talus::ui::SettingsScreen</name>
-    <message>
-        <source>Apply</source>
-        <translation>Apply</translation>
-    </message>
     <message>
         <source>Choose…</source>
         <translation>Choose…</translation>
@@ -1875,16 +2147,16 @@ the patient is checked</translation>
         <source>The language was changed.</source>
         <translation>The language was changed.</translation>
     </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation>&amp;Apply</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ViewScreen</name>
     <message>
         <source>No plan loaded: set the pose by hand, or open a plan to play it back.</source>
         <translation>No plan loaded: set the pose by hand, or open a plan to play it back.</translation>
-    </message>
-    <message>
-        <source>Open plan…</source>
-        <translation>Open plan…</translation>
     </message>
     <message>
         <source>Open a session plan</source>
@@ -1903,10 +2175,6 @@ the patient is checked</translation>
         <translation>Positive: %1. Negative: %2.</translation>
     </message>
     <message>
-        <source>Neutral</source>
-        <translation>Neutral</translation>
-    </message>
-    <message>
         <source>Positive values: dorsiflexion, eversion, abduction.</source>
         <translation>Positive values: dorsiflexion, eversion, abduction.</translation>
     </message>
@@ -1917,6 +2185,14 @@ the patient is checked</translation>
     <message>
         <source>Could not open %1: %2</source>
         <translation>Could not open %1: %2</translation>
+    </message>
+    <message>
+        <source>&amp;Open plan…</source>
+        <translation>&amp;Open plan…</translation>
+    </message>
+    <message>
+        <source>&amp;Neutral</source>
+        <translation>&amp;Neutral</translation>
     </message>
 </context>
 <context>

@@ -204,7 +204,7 @@
     </message>
     <message>
         <source>Minimum jerk (smoothest)</source>
-        <translation>Sacudida mínima (la más suave)</translation>
+        <translation>Suave (mínimo tirón)</translation>
     </message>
     <message>
         <source>Cosine</source>
@@ -232,11 +232,11 @@
     </message>
     <message>
         <source>Leg too short (stroke minimum)</source>
-        <translation>Pata demasiado corta (carrera mínima)</translation>
+        <translation>Actuador demasiado corto (carrera mínima)</translation>
     </message>
     <message>
         <source>Leg too long (stroke maximum)</source>
-        <translation>Pata demasiado larga (carrera máxima)</translation>
+        <translation>Actuador demasiado largo (carrera máxima)</translation>
     </message>
     <message>
         <source>Base joint bent too far</source>
@@ -348,7 +348,7 @@
     </message>
     <message>
         <source>Leg lengths, commanded (solid) and measured (dotted)</source>
-        <translation>Longitudes de las patas, ordenadas (continua) y medidas (punteada)</translation>
+        <translation>Longitudes de los actuadores, ordenadas (continua) y medidas (punteada)</translation>
     </message>
     <message>
         <source>Range of motion over time</source>
@@ -404,23 +404,23 @@
     </message>
     <message>
         <source>Leg %1 would be %2 mm long; its stroke starts at %3 mm.</source>
-        <translation>La pata %1 mediría %2 mm; su carrera empieza en %3 mm.</translation>
+        <translation>El actuador %1 mediría %2 mm; su carrera empieza en %3 mm.</translation>
     </message>
     <message>
         <source>Leg %1 would be %2 mm long; its stroke ends at %3 mm.</source>
-        <translation>La pata %1 mediría %2 mm; su carrera termina en %3 mm.</translation>
+        <translation>El actuador %1 mediría %2 mm; su carrera termina en %3 mm.</translation>
     </message>
     <message>
         <source>The base joint of leg %1 would bend %2°; it allows %3°.</source>
-        <translation>La articulación de la base de la pata %1 se doblaría %2°; admite %3°.</translation>
+        <translation>La articulación de la base del actuador %1 se doblaría %2°; admite %3°.</translation>
     </message>
     <message>
         <source>The platform joint of leg %1 would bend %2°; it allows %3°.</source>
-        <translation>La articulación de la plataforma de la pata %1 se doblaría %2°; admite %3°.</translation>
+        <translation>La articulación de la plataforma del actuador %1 se doblaría %2°; admite %3°.</translation>
     </message>
     <message>
         <source>Leg %1 would move at %2 mm/s; the actuators allow %3 mm/s.</source>
-        <translation>La pata %1 se movería a %2 mm/s; los actuadores admiten %3 mm/s.</translation>
+        <translation>El actuador %1 se movería a %2 mm/s; los actuadores admiten %3 mm/s.</translation>
     </message>
     <message>
         <source>The platform would come close to a singular pose (conditioning %1; the bound is %2).</source>
@@ -489,18 +489,6 @@
     <message>
         <source>in progress</source>
         <translation>en curso</translation>
-    </message>
-    <message>
-        <source>abduction / adduction</source>
-        <translation>abducción / aducción</translation>
-    </message>
-    <message>
-        <source>dorsiflexion / plantarflexion</source>
-        <translation>dorsiflexión / flexión plantar</translation>
-    </message>
-    <message>
-        <source>eversion / inversion</source>
-        <translation>eversión / inversión</translation>
     </message>
     <message>
         <source>angle</source>
@@ -652,19 +640,19 @@ paciente revisado</translation>
     </message>
     <message>
         <source>Leg %1 would be %2 mm long, %3 mm shorter than its shortest stroke (%4 mm).</source>
-        <translation>La pata %1 mediría %2 mm, %3 mm menos que su carrera mínima (%4 mm).</translation>
+        <translation>El actuador %1 mediría %2 mm, %3 mm menos que su carrera mínima (%4 mm).</translation>
     </message>
     <message>
         <source>Leg %1 would be %2 mm long, %3 mm beyond its longest stroke (%4 mm).</source>
-        <translation>La pata %1 mediría %2 mm, %3 mm más que su carrera máxima (%4 mm).</translation>
+        <translation>El actuador %1 mediría %2 mm, %3 mm más que su carrera máxima (%4 mm).</translation>
     </message>
     <message>
         <source>The base joint of leg %1 would bend %2°, beyond its limit of %3°.</source>
-        <translation>La articulación de la base de la pata %1 se doblaría %2°, más que su límite de %3°.</translation>
+        <translation>La articulación de la base del actuador %1 se doblaría %2°, más que su límite de %3°.</translation>
     </message>
     <message>
         <source>The platform joint of leg %1 would bend %2°, beyond its limit of %3°.</source>
-        <translation>La articulación de la plataforma de la pata %1 se doblaría %2°, más que su límite de %3°.</translation>
+        <translation>La articulación de la plataforma del actuador %1 se doblaría %2°, más que su límite de %3°.</translation>
     </message>
 </context>
 <context>
@@ -682,40 +670,12 @@ paciente revisado</translation>
         <translation>Plantillas de protocolo incluidas con la consola</translation>
     </message>
     <message>
-        <source>Start from template</source>
-        <translation>Empezar desde plantilla</translation>
-    </message>
-    <message>
         <source>New empty plan</source>
         <translation>Nuevo plan vacío</translation>
     </message>
     <message>
-        <source>Open file…</source>
-        <translation>Abrir archivo…</translation>
-    </message>
-    <message>
-        <source>Save file…</source>
-        <translation>Guardar archivo…</translation>
-    </message>
-    <message>
         <source>Plans saved for this patient</source>
         <translation>Planes guardados para este paciente</translation>
-    </message>
-    <message>
-        <source>Open</source>
-        <translation>Abrir</translation>
-    </message>
-    <message>
-        <source>Save for patient</source>
-        <translation>Guardar para el paciente</translation>
-    </message>
-    <message>
-        <source>Undo</source>
-        <translation>Deshacer</translation>
-    </message>
-    <message>
-        <source>Redo</source>
-        <translation>Rehacer</translation>
     </message>
     <message>
         <source>Open plan</source>
@@ -758,36 +718,8 @@ paciente revisado</translation>
         <translation>Ejercicios</translation>
     </message>
     <message>
-        <source>Add</source>
-        <translation>Añadir</translation>
-    </message>
-    <message>
-        <source>Duplicate</source>
-        <translation>Duplicar</translation>
-    </message>
-    <message>
-        <source>Remove</source>
-        <translation>Quitar</translation>
-    </message>
-    <message>
-        <source>Up</source>
-        <translation>Subir</translation>
-    </message>
-    <message>
-        <source>Down</source>
-        <translation>Bajar</translation>
-    </message>
-    <message>
         <source>Whole session</source>
         <translation>Sesión completa</translation>
-    </message>
-    <message>
-        <source>Apply suggested fix</source>
-        <translation>Aplicar la corrección sugerida</translation>
-    </message>
-    <message>
-        <source>Use this plan for the run</source>
-        <translation>Usar este plan para la ejecución</translation>
     </message>
     <message>
         <source>This plan is now the one the Run screen will play.</source>
@@ -871,6 +803,89 @@ paciente revisado</translation>
     <message>
         <source>Change %1 of exercise %2</source>
         <translation>Cambiar %1 del ejercicio %2</translation>
+    </message>
+    <message>
+        <source>Start from &amp;template</source>
+        <translation>Empezar desde &amp;plantilla</translation>
+    </message>
+    <message>
+        <source>&amp;New empty plan</source>
+        <translation>&amp;Nuevo plan vacío</translation>
+    </message>
+    <message>
+        <source>&amp;Open file…</source>
+        <translation>&amp;Abrir archivo…</translation>
+    </message>
+    <message>
+        <source>&amp;Save file…</source>
+        <translation>&amp;Guardar archivo…</translation>
+    </message>
+    <message>
+        <source>Op&amp;en</source>
+        <translation>Abri&amp;r</translation>
+    </message>
+    <message>
+        <source>Save for &amp;patient</source>
+        <translation>Guardar para el pa&amp;ciente</translation>
+    </message>
+    <message>
+        <source>Un&amp;do</source>
+        <translation>&amp;Deshacer</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>R&amp;ehacer</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>Añad&amp;ir</translation>
+    </message>
+    <message>
+        <source>Dup&amp;licate</source>
+        <translation>D&amp;uplicar</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>&amp;Quitar</translation>
+    </message>
+    <message>
+        <source>&amp;Up</source>
+        <translation>&amp;Subir</translation>
+    </message>
+    <message>
+        <source>Do&amp;wn</source>
+        <translation>&amp;Bajar</translation>
+    </message>
+    <message>
+        <source>Apply suggested &amp;fix</source>
+        <translation>Ap&amp;licar la corrección sugerida</translation>
+    </message>
+    <message>
+        <source>Use t&amp;his plan for the run</source>
+        <translation>Usar es&amp;te plan para la ejecución</translation>
+    </message>
+    <message>
+        <source>The plan was not saved.</source>
+        <translation>El plan no se ha guardado.</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Cambios sin guardar</translation>
+    </message>
+    <message>
+        <source>The plan “%1” has changes that are not saved.</source>
+        <translation>El plan «%1» tiene cambios sin guardar.</translation>
+    </message>
+    <message>
+        <source>Save them before the plan is replaced?</source>
+        <translation>¿Guardarlos antes de sustituir el plan?</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n limit(s) broken at once here:</source>
+        <translation>
+            <numerusform>Aquí se supera %n límite a la vez:</numerusform>
+            <numerusform>Aquí se superan %n límites a la vez:</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -987,10 +1002,231 @@ paciente revisado</translation>
     </message>
 </context>
 <context>
+    <name>talus::ui::KeyBindingTableModel</name>
+    <message>
+        <source>Where</source>
+        <translation>Dónde</translation>
+    </message>
+    <message>
+        <source>Keys</source>
+        <translation>Teclas</translation>
+    </message>
+    <message>
+        <source>What it does</source>
+        <translation>Qué hace</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::KeyBindings</name>
+    <message>
+        <source>Every screen</source>
+        <translation>Todas las pantallas</translation>
+    </message>
+    <message>
+        <source>Patients</source>
+        <translation>Pacientes</translation>
+    </message>
+    <message>
+        <source>Composer</source>
+        <translation>Compositor</translation>
+    </message>
+    <message>
+        <source>Composer, 3D view, Replay and progress</source>
+        <translation>Compositor, Vista 3D, Repetición y progreso</translation>
+    </message>
+    <message>
+        <source>3D view</source>
+        <translation>Vista 3D</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Ejecución</translation>
+    </message>
+    <message>
+        <source>Replay and progress</source>
+        <translation>Repetición y progreso</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>Configuración</translation>
+    </message>
+    <message>
+        <source>Emergency stop (while the device can move)</source>
+        <translation>Parada de emergencia (mientras el dispositivo puede moverse)</translation>
+    </message>
+    <message>
+        <source>Show Patients</source>
+        <translation>Mostrar Pacientes</translation>
+    </message>
+    <message>
+        <source>Show Composer</source>
+        <translation>Mostrar Compositor</translation>
+    </message>
+    <message>
+        <source>Show 3D view</source>
+        <translation>Mostrar Vista 3D</translation>
+    </message>
+    <message>
+        <source>Show Run</source>
+        <translation>Mostrar Ejecución</translation>
+    </message>
+    <message>
+        <source>Show Replay and progress</source>
+        <translation>Mostrar Repetición y progreso</translation>
+    </message>
+    <message>
+        <source>Show Workspace</source>
+        <translation>Mostrar Espacio de trabajo</translation>
+    </message>
+    <message>
+        <source>Show Settings</source>
+        <translation>Mostrar Configuración</translation>
+    </message>
+    <message>
+        <source>This list of keys</source>
+        <translation>Esta lista de teclas</translation>
+    </message>
+    <message>
+        <source>Search the patients</source>
+        <translation>Buscar pacientes</translation>
+    </message>
+    <message>
+        <source>New patient</source>
+        <translation>Nuevo paciente</translation>
+    </message>
+    <message>
+        <source>Save the patient (Enter in the patient&apos;s fields)</source>
+        <translation>Guardar el paciente (Intro en sus campos)</translation>
+    </message>
+    <message>
+        <source>Record the assessment (Enter in its fields)</source>
+        <translation>Registrar la evaluación (Intro en sus campos)</translation>
+    </message>
+    <message>
+        <source>Start from the chosen template</source>
+        <translation>Empezar desde la plantilla elegida</translation>
+    </message>
+    <message>
+        <source>New empty plan</source>
+        <translation>Nuevo plan vacío</translation>
+    </message>
+    <message>
+        <source>Open a plan file</source>
+        <translation>Abrir un archivo de plan</translation>
+    </message>
+    <message>
+        <source>Save the plan to a file</source>
+        <translation>Guardar el plan en un archivo</translation>
+    </message>
+    <message>
+        <source>Open the chosen plan of the patient</source>
+        <translation>Abrir el plan elegido del paciente</translation>
+    </message>
+    <message>
+        <source>Save the plan for the patient</source>
+        <translation>Guardar el plan para el paciente</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Deshacer</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Rehacer</translation>
+    </message>
+    <message>
+        <source>Add an exercise after the chosen one</source>
+        <translation>Añadir un ejercicio tras el elegido</translation>
+    </message>
+    <message>
+        <source>Duplicate the chosen exercise</source>
+        <translation>Duplicar el ejercicio elegido</translation>
+    </message>
+    <message>
+        <source>Remove the chosen exercise</source>
+        <translation>Quitar el ejercicio elegido</translation>
+    </message>
+    <message>
+        <source>Move the chosen exercise up</source>
+        <translation>Subir el ejercicio elegido</translation>
+    </message>
+    <message>
+        <source>Move the chosen exercise down</source>
+        <translation>Bajar el ejercicio elegido</translation>
+    </message>
+    <message>
+        <source>Apply the suggested fix of the chosen violation</source>
+        <translation>Aplicar la corrección sugerida del tramo elegido</translation>
+    </message>
+    <message>
+        <source>Use this plan for the run</source>
+        <translation>Usar este plan para la ejecución</translation>
+    </message>
+    <message>
+        <source>Play or pause the preview</source>
+        <translation>Reproducir o pausar la vista previa</translation>
+    </message>
+    <message>
+        <source>Open a plan file to play</source>
+        <translation>Abrir un archivo de plan para reproducirlo</translation>
+    </message>
+    <message>
+        <source>Back to neutral</source>
+        <translation>Volver a la posición neutra</translation>
+    </message>
+    <message>
+        <source>Home the device</source>
+        <translation>Llevar el dispositivo al origen</translation>
+    </message>
+    <message>
+        <source>Start the run</source>
+        <translation>Iniciar la ejecución</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausa</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Reanudar</translation>
+    </message>
+    <message>
+        <source>Stop (slow down, back to neutral)</source>
+        <translation>Detener (frenar y volver a la posición neutra)</translation>
+    </message>
+    <message>
+        <source>Acknowledge a stop, once the patient is checked</source>
+        <translation>Confirmar una parada, una vez revisado el paciente</translation>
+    </message>
+    <message>
+        <source>Export the run to CSV</source>
+        <translation>Exportar la ejecución a CSV</translation>
+    </message>
+    <message>
+        <source>Session report (PDF)</source>
+        <translation>Informe de la sesión (PDF)</translation>
+    </message>
+    <message>
+        <source>Apply the settings</source>
+        <translation>Aplicar la configuración</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::KeyboardHelp</name>
+    <message>
+        <source>Keyboard</source>
+        <translation>Teclado</translation>
+    </message>
+    <message>
+        <source>Every action has a key. A screen&apos;s keys work while that screen is shown; Tab and Shift+Tab move between fields and buttons, Space or Enter presses the button that has the focus, and an underlined letter with Alt presses that button.</source>
+        <translation>Cada acción tiene una tecla. Las teclas de una pantalla funcionan mientras esa pantalla está a la vista; Tab y Mayús+Tab pasan de un campo o botón al siguiente, Espacio o Intro pulsa el botón que tiene el foco, y Alt con la letra subrayada pulsa ese botón.</translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::LegLengthChart</name>
     <message>
         <source>leg %1</source>
-        <translation>pata %1</translation>
+        <translation>actuador %1</translation>
     </message>
     <message>
         <source>measured (dotted)</source>
@@ -1075,6 +1311,42 @@ paciente revisado</translation>
         <source>the device profile “%1” allows more than “%2”, the one in use: %3. Make sure the device and the patients it treats can take that, then press Apply again to use it.</source>
         <translation>el perfil de dispositivo «%1» permite más que «%2», el que está en uso: %3. Asegúrese de que el dispositivo y los pacientes que trata lo admiten y luego pulse Aplicar otra vez para usarlo.</translation>
     </message>
+    <message>
+        <source>Help</source>
+        <translation>Ayuda</translation>
+    </message>
+    <message>
+        <source>Keyboard…</source>
+        <translation>Teclado…</translation>
+    </message>
+    <message>
+        <source>there is no database at %1, and no new one was made. The database %2 stays open.</source>
+        <translation>no hay ninguna base de datos en %1 y no se ha creado ninguna nueva. La base de datos %2 sigue abierta.</translation>
+    </message>
+    <message>
+        <source>New clinic database?</source>
+        <translation>¿Nueva base de datos de la clínica?</translation>
+    </message>
+    <message>
+        <source>There is no clinic database at %1.</source>
+        <translation>No hay ninguna base de datos de la clínica en %1.</translation>
+    </message>
+    <message>
+        <source>Create a new, empty database there? The patients, plans and runs of %1 will not be in it. To correct the path, choose “Do not create”.</source>
+        <translation>¿Crear allí una base de datos nueva y vacía? Los pacientes, planes y ejecuciones de %1 no estarán en ella. Para corregir la ruta, elija «No crear».</translation>
+    </message>
+    <message>
+        <source>Create new database</source>
+        <translation>Crear base de datos nueva</translation>
+    </message>
+    <message>
+        <source>Do not create</source>
+        <translation>No crear</translation>
+    </message>
+    <message>
+        <source>none open (see Settings)</source>
+        <translation>ninguna abierta (véase Configuración)</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PatientForm</name>
@@ -1123,16 +1395,16 @@ paciente revisado</translation>
         <translation>Notas</translation>
     </message>
     <message>
-        <source>Save changes</source>
-        <translation>Guardar cambios</translation>
-    </message>
-    <message>
-        <source>Add patient</source>
-        <translation>Añadir paciente</translation>
-    </message>
-    <message>
         <source>The code is required: a pseudonymous code that identifies the patient.</source>
         <translation>El código es obligatorio: un código seudónimo que identifica al paciente.</translation>
+    </message>
+    <message>
+        <source>&amp;Save changes</source>
+        <translation>&amp;Guardar cambios</translation>
+    </message>
+    <message>
+        <source>&amp;Add patient</source>
+        <translation>&amp;Añadir paciente</translation>
     </message>
 </context>
 <context>
@@ -1236,6 +1508,10 @@ paciente revisado</translation>
         <source>New patient: %1 stays the patient of the Run screen until the new one is added.</source>
         <translation>Paciente nuevo: %1 sigue siendo el paciente de la pantalla Ejecución hasta que se añada el nuevo.</translation>
     </message>
+    <message>
+        <source>&amp;New patient</source>
+        <translation>&amp;Nuevo paciente</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PlanChecker</name>
@@ -1280,7 +1556,7 @@ paciente revisado</translation>
     </message>
     <message>
         <source>leg %1 at %2 % of its stroke</source>
-        <translation>pata %1 al %2 % de su carrera</translation>
+        <translation>actuador %1 al %2 % de su carrera</translation>
     </message>
     <message>
         <source>Reachable: %1.</source>
@@ -1392,14 +1668,6 @@ paciente revisado</translation>
         <translation>Ejecuciones</translation>
     </message>
     <message>
-        <source>Export run to CSV…</source>
-        <translation>Exportar la ejecución a CSV…</translation>
-    </message>
-    <message>
-        <source>Session report (PDF)…</source>
-        <translation>Informe de la sesión (PDF)…</translation>
-    </message>
-    <message>
         <source>Events</source>
         <translation>Eventos</translation>
     </message>
@@ -1459,6 +1727,14 @@ paciente revisado</translation>
         <source>The run was not exported: %1</source>
         <translation>La ejecución no se exportó: %1</translation>
     </message>
+    <message>
+        <source>&amp;Export run to CSV…</source>
+        <translation>&amp;Exportar la ejecución a CSV…</translation>
+    </message>
+    <message>
+        <source>Session &amp;report (PDF)…</source>
+        <translation>&amp;Informe de la sesión (PDF)…</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RomAssessmentEditor</name>
@@ -1491,10 +1767,6 @@ paciente revisado</translation>
         <translation>Cómo se midió, dolor referido, ...</translation>
     </message>
     <message>
-        <source>Record assessment</source>
-        <translation>Registrar evaluación</translation>
-    </message>
-    <message>
         <source>Assessed</source>
         <translation>Evaluado</translation>
     </message>
@@ -1517,6 +1789,10 @@ paciente revisado</translation>
     <message>
         <source>Note</source>
         <translation>Nota</translation>
+    </message>
+    <message>
+        <source>&amp;Record assessment</source>
+        <translation>&amp;Registrar evaluación</translation>
     </message>
 </context>
 <context>
@@ -1580,30 +1856,6 @@ paciente revisado</translation>
     <message>
         <source>sim: the simulated platform; serial:PATH: a controller on a serial port</source>
         <translation>sim: la plataforma simulada; serial:RUTA: un controlador en un puerto serie</translation>
-    </message>
-    <message>
-        <source>Find ports</source>
-        <translation>Buscar puertos</translation>
-    </message>
-    <message>
-        <source>Home</source>
-        <translation>Origen</translation>
-    </message>
-    <message>
-        <source>Start</source>
-        <translation>Iniciar</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pausa</translation>
-    </message>
-    <message>
-        <source>Resume</source>
-        <translation>Reanudar</translation>
-    </message>
-    <message>
-        <source>Stop</source>
-        <translation>Detener</translation>
     </message>
     <message>
         <source>EMERGENCY STOP
@@ -1747,6 +1999,30 @@ paciente revisado</translation>
         <source>%1 The first: %2</source>
         <translation>%1 La primera: %2</translation>
     </message>
+    <message>
+        <source>&amp;Find ports</source>
+        <translation>&amp;Buscar puertos</translation>
+    </message>
+    <message>
+        <source>&amp;Home</source>
+        <translation>&amp;Origen</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Iniciar</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pausa</translation>
+    </message>
+    <message>
+        <source>&amp;Resume</source>
+        <translation>&amp;Reanudar</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>&amp;Detener</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunTableModel</name>
@@ -1795,10 +2071,6 @@ paciente revisado</translation>
 </context>
 <context>
     <name>talus::ui::SettingsScreen</name>
-    <message>
-        <source>Apply</source>
-        <translation>Aplicar</translation>
-    </message>
     <message>
         <source>Choose…</source>
         <translation>Elegir…</translation>
@@ -1875,16 +2147,16 @@ paciente revisado</translation>
         <source>The language was changed.</source>
         <translation>Se ha cambiado el idioma.</translation>
     </message>
+    <message>
+        <source>&amp;Apply</source>
+        <translation>&amp;Aplicar</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ViewScreen</name>
     <message>
         <source>No plan loaded: set the pose by hand, or open a plan to play it back.</source>
         <translation>Ningún plan cargado: ajuste la postura a mano o abra un plan para reproducirlo.</translation>
-    </message>
-    <message>
-        <source>Open plan…</source>
-        <translation>Abrir plan…</translation>
     </message>
     <message>
         <source>Open a session plan</source>
@@ -1903,10 +2175,6 @@ paciente revisado</translation>
         <translation>Positivo: %1. Negativo: %2.</translation>
     </message>
     <message>
-        <source>Neutral</source>
-        <translation>Neutra</translation>
-    </message>
-    <message>
         <source>Positive values: dorsiflexion, eversion, abduction.</source>
         <translation>Valores positivos: dorsiflexión, eversión, abducción.</translation>
     </message>
@@ -1917,6 +2185,14 @@ paciente revisado</translation>
     <message>
         <source>Could not open %1: %2</source>
         <translation>No se pudo abrir %1: %2</translation>
+    </message>
+    <message>
+        <source>&amp;Open plan…</source>
+        <translation>&amp;Abrir plan…</translation>
+    </message>
+    <message>
+        <source>&amp;Neutral</source>
+        <translation>&amp;Neutra</translation>
     </message>
 </context>
 <context>
@@ -1962,7 +2238,7 @@ paciente revisado</translation>
     </message>
     <message>
         <source>&lt;b&gt;The device reaches the whole clinical range&lt;/b&gt; (%1 combined poses checked at %2° steps); the tightest leg keeps %3 mm of stroke, at %4.</source>
-        <translation>&lt;b&gt;El dispositivo alcanza todo el rango clínico&lt;/b&gt; (%1 posturas combinadas comprobadas en pasos de %2°); a la pata más justa le quedan %3 mm de carrera, en %4.</translation>
+        <translation>&lt;b&gt;El dispositivo alcanza todo el rango clínico&lt;/b&gt; (%1 posturas combinadas comprobadas en pasos de %2°); al actuador más justo le quedan %3 mm de carrera, en %4.</translation>
     </message>
     <message>
         <source>&lt;b style=&apos;color:#b3261e&apos;&gt;The device does not reach the whole clinical range&lt;/b&gt;: %1 of %2 combined poses are out of reach.</source>
@@ -1978,7 +2254,7 @@ paciente revisado</translation>
     </message>
     <message>
         <source>From neutral, 1° of abduction changes a leg by %1 mm%2.</source>
-        <translation>Desde la posición neutra, 1° de abducción cambia una pata en %1 mm%2.</translation>
+        <translation>Desde la posición neutra, 1° de abducción cambia un actuador en %1 mm%2.</translation>
     </message>
     <message>
         <source>: the device can hardly drive or sense abduction there</source>
