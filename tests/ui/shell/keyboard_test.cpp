@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include <QAbstractButton>
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
@@ -141,6 +142,39 @@ class KeyboardTest : public QObject {
         }
         QVERIFY(!window.patients_screen()->patient_list()->tabKeyNavigation());
         QVERIFY(!window.replay_screen()->run_list()->tabKeyNavigation());
+    }
+
+    void no_underlined_letter_repeats_on_a_screen_data() {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("English") << QStringLiteral("en");
+        QTest::newRow("Spanish") << QStringLiteral("es");
+    }
+
+    void no_underlined_letter_repeats_on_a_screen() {
+        QFETCH(QString, language);
+        QTemporaryDir dir;
+        talus::ui::ConsoleSettings settings = settings_in(dir);
+        settings.language = language;
+        MainWindow window(settings, talus::testing::default_profile());
+        int underlined = 0;
+        for (int tab = 0; tab < window.screens()->count(); ++tab) {
+            QWidget* screen = window.screens()->widget(tab);
+            std::map<QChar, QString> letters;
+            for (const QAbstractButton* button : screen->findChildren<QAbstractButton*>()) {
+                const QString text = button->text();
+                const qsizetype at = text.indexOf(QLatin1Char('&'));
+                if (at < 0 || at + 1 >= text.size()) {
+                    continue;
+                }
+                ++underlined;
+                const QChar letter = text.at(at + 1).toLower();
+                QVERIFY2(!letters.contains(letter),
+                         qPrintable(screen->objectName() + QStringLiteral(": ") + letters[letter] +
+                                    QStringLiteral(", ") + text));
+                letters[letter] = text;
+            }
+        }
+        QVERIFY(underlined >= 25);
     }
 
     void help_lists_the_key_table_and_no_key_means_two_things_on_a_screen() {
