@@ -50,9 +50,7 @@ class PatientsScreenTest : public QObject {
     void the_forms_take_enter_and_tab_and_the_list_lets_tab_go() {
         ClinicFixture fixture;
         PatientsScreen screen(fixture.clinic);
-        screen.show();
-        QApplication::setActiveWindow(&screen);
-        QVERIFY(QTest::qWaitForWindowActive(&screen));
+        QVERIFY(talus::ui::test::show_active(screen));
 
         // Enter in a field of the patient form saves the patient.
         QTest::keyClick(&screen, Qt::Key_N, Qt::ControlModifier);  // New patient

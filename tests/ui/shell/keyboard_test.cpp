@@ -77,9 +77,7 @@ class KeyboardTest : public QObject {
     void a_whole_session_by_keys_alone() {
         QTemporaryDir dir;
         MainWindow window(settings_in(dir), talus::testing::default_profile());
-        window.show();
-        QApplication::setActiveWindow(&window);
-        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QVERIFY(talus::ui::test::show_active(window));
         window.run_screen()->set_time_scale(talus::testing::kTimeScale);  // the test's clock, not a key
 
         // Patients: a new patient, typed and saved with Enter.
@@ -180,9 +178,7 @@ class KeyboardTest : public QObject {
     void help_lists_the_key_table_and_no_key_means_two_things_on_a_screen() {
         QTemporaryDir dir;
         MainWindow window(settings_in(dir), talus::testing::default_profile());
-        window.show();
-        QApplication::setActiveWindow(&window);
-        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QVERIFY(talus::ui::test::show_active(window));
         press(window, KeyAction::kKeyboardHelp);
         QVERIFY(window.keyboard_help() != nullptr);
         QVERIFY(window.keyboard_help()->isVisible());

@@ -10,10 +10,21 @@
 #include <QApplication>
 #include <QMessageBox>
 #include <QTimer>
+#include <QtTest>
 
 #include "settings/profile_source.hpp"
 
 namespace talus::ui::test {
+
+bool show_active(QWidget& window) {
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) {
+        return false;
+    }
+    window.activateWindow();
+    window.raise();
+    return QTest::qWaitForWindowActive(&window);
+}
 
 void answer_next_question(int button, int& asked) {
     auto* poll = new QTimer(qApp);

@@ -8,6 +8,8 @@
 #include <QImage>
 #include <QString>
 
+class QWidget;
+
 namespace talus::ui::test {
 
 /// TALUS_EXPECT_3D=1 under Xvfb, 0 headless: the suites check the 3D view renders, or shows its
@@ -17,6 +19,10 @@ bool expect_3d();
 int differing_pixels(const QImage& a, const QImage& b);
 /// Pixels that are clearly red (the colour of an unreachable platform).
 int red_pixels(const QImage& image);
+
+/// Shows the window and makes it the active one, as a click on it would: keys and shortcuts go to the active
+/// window. Under Xvfb there is no window manager to do it. False when it never became active.
+bool show_active(QWidget& window);
 
 /// Answers the next question a screen asks (a modal QMessageBox) by clicking `button` once it is on screen,
 /// and counts it in `asked` (which must outlive the question). Call it before the click that asks.
