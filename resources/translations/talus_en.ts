@@ -887,6 +887,18 @@ the patient is checked</translation>
             <numerusform>%n limits broken at once here:</numerusform>
         </translation>
     </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Save</translation>
+    </message>
+    <message>
+        <source>&amp;Discard</source>
+        <translation>&amp;Discard</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancel</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::DeviceActivityIndicator</name>
@@ -1220,6 +1232,10 @@ the patient is checked</translation>
     <message>
         <source>Every action has a key. A screen&apos;s keys work while that screen is shown; Tab and Shift+Tab move between fields and buttons, Space or Enter presses the button that has the focus, and an underlined letter with Alt presses that button.</source>
         <translation>Every action has a key. A screen&apos;s keys work while that screen is shown; Tab and Shift+Tab move between fields and buttons, Space or Enter presses the button that has the focus, and an underlined letter with Alt presses that button.</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Close</translation>
     </message>
 </context>
 <context>

@@ -887,6 +887,18 @@ paciente revisado</translation>
             <numerusform>Aquí se superan %n límites a la vez:</numerusform>
         </translation>
     </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Guardar</translation>
+    </message>
+    <message>
+        <source>&amp;Discard</source>
+        <translation>&amp;Descartar</translation>
+    </message>
+    <message>
+        <source>&amp;Cancel</source>
+        <translation>&amp;Cancelar</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::DeviceActivityIndicator</name>
@@ -1220,6 +1232,10 @@ paciente revisado</translation>
     <message>
         <source>Every action has a key. A screen&apos;s keys work while that screen is shown; Tab and Shift+Tab move between fields and buttons, Space or Enter presses the button that has the focus, and an underlined letter with Alt presses that button.</source>
         <translation>Cada acción tiene una tecla. Las teclas de una pantalla funcionan mientras esa pantalla está a la vista; Tab y Mayús+Tab pasan de un campo o botón al siguiente, Espacio o Intro pulsa el botón que tiene el foco, y Alt con la letra subrayada pulsa ese botón.</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Cerrar</translation>
     </message>
 </context>
 <context>

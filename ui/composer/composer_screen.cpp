@@ -617,6 +617,10 @@ bool ComposerScreen::unsaved_edits_settled() {
         tr("The plan “%1” has changes that are not saved.").arg(QString::fromStdString(model_->plan().name)),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
     question.setInformativeText(tr("Save them before the plan is replaced?"));
+    // Worded here: Qt's own words for these buttons come with translations the console does not ship.
+    question.button(QMessageBox::Save)->setText(tr("&Save"));
+    question.button(QMessageBox::Discard)->setText(tr("&Discard"));
+    question.button(QMessageBox::Cancel)->setText(tr("&Cancel"));
     question.setDefaultButton(QMessageBox::Save);
     question.setEscapeButton(QMessageBox::Cancel);
     question.setObjectName(QStringLiteral("unsaved_changes_question"));

@@ -4,6 +4,7 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
+#include <QPushButton>
 #include <QTableView>
 #include <QVBoxLayout>
 
@@ -29,12 +30,12 @@ KeyboardHelp::KeyboardHelp(QWidget* parent)
                                                      QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->setWordWrap(true);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
-    connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+    buttons_ = new QDialogButtonBox(QDialogButtonBox::Close, this);
+    connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(intro_);
     layout->addWidget(table_, 1);
-    layout->addWidget(buttons);
+    layout->addWidget(buttons_);
     resize(760, 620);
     retranslate();
 }
@@ -52,6 +53,8 @@ void KeyboardHelp::retranslate() {
         "Every action has a key. A screen's keys work while that screen is shown; Tab and Shift+Tab move "
         "between fields and buttons, Space or Enter presses the button that has the focus, and an underlined "
         "letter with Alt presses that button."));
+    // Qt's own word for Close comes with translations the console does not ship.
+    buttons_->button(QDialogButtonBox::Close)->setText(tr("Close"));
     model_->retranslate();
 }
 

@@ -2,6 +2,7 @@
 // Help -> Keyboard: every key of the console, from the table the buttons take their keys from.
 #include <QDialog>
 
+class QDialogButtonBox;
 class QLabel;
 class QTableView;
 
@@ -26,6 +27,7 @@ class KeyboardHelp : public QDialog {
     KeyBindingTableModel* model_;
     QLabel* intro_;
     QTableView* table_;
+    QDialogButtonBox* buttons_ = nullptr;
 };
 
 }  // namespace talus::ui
