@@ -423,10 +423,6 @@
         <translation>Leg %1 would move at %2 mm/s; the actuators allow %3 mm/s.</translation>
     </message>
     <message>
-        <source>The platform would come close to a singular pose (conditioning %1; the bound is %2).</source>
-        <translation>The platform would come close to a singular pose (conditioning %1; the bound is %2).</translation>
-    </message>
-    <message>
         <source>The plan reaches %1; the device&apos;s clinical range stops at %2.</source>
         <translation>The plan reaches %1; the device&apos;s clinical range stops at %2.</translation>
     </message>
@@ -529,6 +525,18 @@
     <message>
         <source>Actuator %1 would have to push or pull %2 N to move and hold the foot here; it is rated for %3 N.</source>
         <translation>Actuator %1 would have to push or pull %2 N to move and hold the foot here; it is rated for %3 N.</translation>
+    </message>
+    <message>
+        <source>The platform would come too close to a position where the actuators lose control of its movement, and could not hold the foot steadily there.</source>
+        <translation>The platform would come too close to a position where the actuators lose control of its movement, and could not hold the foot steadily there.</translation>
+    </message>
+    <message>
+        <source>Condition number of the orientation Jacobian: %1 (the bound is %2).</source>
+        <translation>Condition number of the orientation Jacobian: %1 (the bound is %2).</translation>
+    </message>
+    <message>
+        <source>Worst value %1 %3, bound %2 %3.</source>
+        <translation>Worst value %1 %3, bound %2 %3.</translation>
     </message>
 </context>
 <context>
@@ -898,6 +906,14 @@ the patient is checked</translation>
     <message>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancel</translation>
+    </message>
+    <message>
+        <source>Hide details</source>
+        <translation>Hide details</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>Details</translation>
     </message>
 </context>
 <context>

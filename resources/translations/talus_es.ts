@@ -423,10 +423,6 @@
         <translation>El actuador %1 se movería a %2 mm/s; los actuadores admiten %3 mm/s.</translation>
     </message>
     <message>
-        <source>The platform would come close to a singular pose (conditioning %1; the bound is %2).</source>
-        <translation>La plataforma se acercaría a una pose singular (condicionamiento %1; el límite es %2).</translation>
-    </message>
-    <message>
         <source>The plan reaches %1; the device&apos;s clinical range stops at %2.</source>
         <translation>El plan llega a %1; el rango clínico del dispositivo termina en %2.</translation>
     </message>
@@ -529,6 +525,18 @@
     <message>
         <source>Actuator %1 would have to push or pull %2 N to move and hold the foot here; it is rated for %3 N.</source>
         <translation>El actuador %1 tendría que empujar o tirar con %2 N para mover y sostener el pie aquí; admite %3 N.</translation>
+    </message>
+    <message>
+        <source>The platform would come too close to a position where the actuators lose control of its movement, and could not hold the foot steadily there.</source>
+        <translation>La plataforma se acercaría demasiado a una posición en la que los actuadores pierden el control de su movimiento, y no podría sostener el pie con firmeza.</translation>
+    </message>
+    <message>
+        <source>Condition number of the orientation Jacobian: %1 (the bound is %2).</source>
+        <translation>Número de condición del jacobiano de orientación: %1 (el límite es %2).</translation>
+    </message>
+    <message>
+        <source>Worst value %1 %3, bound %2 %3.</source>
+        <translation>Peor valor %1 %3, límite %2 %3.</translation>
     </message>
 </context>
 <context>
@@ -898,6 +906,14 @@ paciente revisado</translation>
     <message>
         <source>&amp;Cancel</source>
         <translation>&amp;Cancelar</translation>
+    </message>
+    <message>
+        <source>Hide details</source>
+        <translation>Ocultar detalles</translation>
+    </message>
+    <message>
+        <source>Details</source>
+        <translation>Detalles</translation>
     </message>
 </context>
 <context>

@@ -175,8 +175,10 @@ QString violation_sentence(const sessions::Violation& violation) {
                 .arg(leg)
                 .arg(QString::number(violation.value, 'f', 0), QString::number(violation.bound, 'f', 0));
         case sessions::Limit::kConditionNumber:
-            return tr("The platform would come close to a singular pose (conditioning %1; the bound is %2).")
-                .arg(QString::number(violation.value, 'f', 1), QString::number(violation.bound, 'f', 0));
+            // The number itself is the engineer's (violation_engineering): it says nothing to a clinician.
+            return tr(
+                "The platform would come too close to a position where the actuators lose control of "
+                "its movement, and could not hold the foot steadily there.");
         case sessions::Limit::kClinicalRange:
             return tr("The plan reaches %1; the device's clinical range stops at %2.")
                 .arg(angle_in_words(violation.axis, violation.value),
@@ -257,15 +259,31 @@ QString suggestion_in_words(const sessions::Suggestion& suggestion) {
         .arg(what, number(suggestion.current) + unit, number(suggestion.suggested) + unit);
 }
 
-QString violation_details(const sessions::Violation& violation) {
+QString violation_engineering(const sessions::Violation& violation) {
+    if (violation.limit == sessions::Limit::kConditionNumber) {
+        return tr("Condition number of the orientation Jacobian: %1 (the bound is %2).")
+            .arg(QString::number(violation.value, 'g', 3), QString::number(violation.bound, 'g', 3));
+    }
+    return tr("Worst value %1 %3, bound %2 %3.")
+        .arg(QString::number(violation.value, 'g', 6), QString::number(violation.bound, 'g', 6),
+             QString::fromStdString(violation.unit))
+        .trimmed();
+}
+
+QString violation_details(const sessions::Violation& violation, bool engineering) {
     QString where = tr("exercise %1").arg(violation.exercise_index + 1);
     if (violation.repetition >= 0) {
         where += tr(", repetition %1").arg(violation.repetition + 1);
     }
     where += tr(", %1 to %2").arg(clock_text(violation.start_s), clock_text(violation.end_s));
-    QString text = QStringLiteral("<b>%1</b> (%2)<br>%3<br>%4")
-                       .arg(limit_label(violation.limit).toHtmlEscaped(), where.toHtmlEscaped(),
-                            tr("Beyond the limit by %1.").arg(violation_excess(violation)).toHtmlEscaped(),
+    // How far, where a clinician reads it (millimetres, degrees, newtons); a plain number is not said here.
+    const QString excess =
+        violation.unit.empty()
+            ? QString()
+            : tr("Beyond the limit by %1.").arg(violation_excess(violation)).toHtmlEscaped() +
+                  QStringLiteral("<br>");
+    QString text = QStringLiteral("<b>%1</b> (%2)<br>%3%4")
+                       .arg(limit_label(violation.limit).toHtmlEscaped(), where.toHtmlEscaped(), excess,
                             violation_sentence(violation).toHtmlEscaped());
     if (violation.suggestion) {
         text += QStringLiteral("<br><b>%1</b> %2")
@@ -274,6 +292,10 @@ QString violation_details(const sessions::Violation& violation) {
     } else {
         text += QStringLiteral("<br>%1").arg(
             tr("No single setting fixes this one: change the exercise by hand.").toHtmlEscaped());
+    }
+    if (engineering) {
+        text += QStringLiteral("<br><span style='color:#555555'>%1</span>")
+                    .arg(violation_engineering(violation).toHtmlEscaped());
     }
     return text;
 }

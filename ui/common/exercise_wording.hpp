@@ -21,8 +21,12 @@ QString exercise_summary(const sessions::Exercise& exercise);
 QString limit_label(sessions::Limit limit);
 /// How far a violation goes past its bound, in the unit a clinician reads ("6.2 mm", "3.5°", "12 mm/s").
 QString violation_excess(const sessions::Violation& violation);
-/// Which limit, where, by how much and the suggested fix, as a short paragraph (rich text).
-QString violation_details(const sessions::Violation& violation);
+/// Which limit, where, by how much and the suggested fix, as a short paragraph (rich text), in clinical
+/// words; with `engineering`, the worst value and the bound as the checker has them too (the Details link).
+QString violation_details(const sessions::Violation& violation, bool engineering = false);
+/// The numbers behind a violation for an engineer: "Condition number of the orientation Jacobian: 3.25e+29
+/// (the bound is 50)."
+QString violation_engineering(const sessions::Violation& violation);
 /// What a violation is, in one sentence in the console's language (sessions' own message is English).
 QString violation_sentence(const sessions::Violation& violation);
 /// The suggested fix in the words of the composer's form: "Set “To” of exercise 2 from 25° to 20°."

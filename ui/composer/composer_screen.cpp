@@ -441,6 +441,11 @@ QWidget* ComposerScreen::build_validation_panel() {
     details_->setWordWrap(true);
     details_->setTextFormat(Qt::RichText);
     details_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+    details_->setTextInteractionFlags(Qt::LinksAccessibleByMouse | Qt::LinksAccessibleByKeyboard);
+    connect(details_, &QLabel::linkActivated, this, [this] {
+        engineering_shown_ = !engineering_shown_;
+        details_words_.reword();
+    });
     apply_fix_ = new QPushButton(group);
     apply_fix_->setEnabled(false);
     use_for_run_ = new QPushButton(group);
@@ -832,11 +837,14 @@ void ComposerScreen::select_violation(int index) {
     selected_violation_ = index;
     timeline_->set_selected_violation(index);
     const clinic::ViolationStretch& stretch = stretches_[static_cast<std::size_t>(index)];
-    details_words_.show([check, causes = stretch.causes] {
+    details_words_.show([this, check, causes = stretch.causes] {
         QStringList paragraphs;
         for (const std::size_t cause : causes) {
-            paragraphs << talus::ui::violation_details(check->report.violations[cause]);
+            paragraphs << talus::ui::violation_details(check->report.violations[cause], engineering_shown_);
         }
+        // The engineer's numbers stay behind a link: the clinician reads the words above.
+        paragraphs << QStringLiteral("<a href=\"details\">%1</a>")
+                          .arg((engineering_shown_ ? tr("Hide details") : tr("Details")).toHtmlEscaped());
         QString heading;
         if (causes.size() > 1) {
             heading = QStringLiteral("<b>%1</b><br><br>")

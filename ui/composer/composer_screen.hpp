@@ -148,6 +148,8 @@ class ComposerScreen : public QWidget {
     /// The newest check's stretches, as the timeline shows them; selected_violation_ is one of them.
     std::vector<clinic::ViolationStretch> stretches_;
     int selected_violation_ = -1;
+    /// Whether the findings show the checker's numbers too (the Details link), for every stretch chosen.
+    bool engineering_shown_ = false;
     int row_before_reset_ = -1;
 
     QLabel* title_;

@@ -3,6 +3,8 @@
 // template, save and reopen as a file and in the database, and stay responsive on a 30-minute plan.
 #include "composer/composer_screen.hpp"
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -21,8 +23,10 @@
 #include "composer/session_timeline.hpp"
 #include "support/clinic_fixture.hpp"
 #include "support/plans.hpp"
+#include "support/profiles.hpp"
 #include "support/ui_test_support.hpp"
 #include "talus/clinic/plan_document.hpp"
+#include "talus/clinic/violation_stretch.hpp"
 #include "talus/sessions/plan_json.hpp"
 #include "view3d/playback_bar.hpp"
 #include "view3d/pose_playback.hpp"
@@ -184,6 +188,45 @@ class ComposerScreenTest : public QObject {
         QTest::keyClick(composer.timeline(), Qt::Key_Home);
         QCOMPARE(composer.timeline()->selected_violation(), 0);
         talus::ui::test::save_screenshot(composer, QStringLiteral("composer-stretch-causes"));
+    }
+
+    void a_singular_pose_is_said_in_clinical_words_and_its_numbers_are_behind_details() {
+        ClinicFixture fixture;
+        // The paper's geometry is singular at every pure dorsiflexion pose.
+        QCOMPARE(fixture.clinic.set_profile(talus::testing::paper_profile()), QString());
+        ComposerScreen composer(fixture.clinic, fixture.document);
+        composer.resize(1280, 800);
+        composer.show();
+        QTest::mouseClick(composer.add_button(), Qt::LeftButton);
+        settle(composer);
+        const auto& report = composer.checker()->latest()->report;
+        int singular_band = -1;
+        for (const auto& stretch : talus::clinic::violation_stretches(report.violations)) {
+            ++singular_band;
+            if (std::any_of(stretch.causes.begin(), stretch.causes.end(), [&](std::size_t cause) {
+                    return report.violations[cause].limit == talus::sessions::Limit::kConditionNumber;
+                })) {
+                break;
+            }
+        }
+        QVERIFY(singular_band >= 0 && singular_band < composer.timeline()->violation_count());
+        click_band(composer, singular_band);
+        const QString clinical = composer.violation_details()->text();
+        QVERIFY2(clinical.contains(QStringLiteral("lose control of its movement")), qPrintable(clinical));
+        QVERIFY2(!clinical.contains(QStringLiteral("Condition number")) &&
+                     !clinical.contains(QStringLiteral("e+")),
+                 qPrintable(clinical));
+
+        // The Details link shows the checker's numbers, and hides them again.
+        QVERIFY(clinical.contains(QStringLiteral("href=\"details\"")));
+        QMetaObject::invokeMethod(composer.violation_details(), "linkActivated",
+                                  Q_ARG(QString, QStringLiteral("details")));
+        const QString engineering = composer.violation_details()->text();
+        QVERIFY2(engineering.contains(QStringLiteral("Condition number of the orientation Jacobian")),
+                 qPrintable(engineering));
+        QMetaObject::invokeMethod(composer.violation_details(), "linkActivated",
+                                  Q_ARG(QString, QStringLiteral("details")));
+        QVERIFY(!composer.violation_details()->text().contains(QStringLiteral("Condition number")));
     }
 
     void asks_before_discarding_edits_and_saves_one_entry_per_name() {
