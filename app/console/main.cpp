@@ -40,6 +40,10 @@ int main(int argc, char** argv) {
     QApplication app(argc, argv);
     name_the_application();
     const talus::console::ConsoleStart start = talus::console::prepare_console_start(app, kDescription);
+    // A mistyped --database (or a saved one that is gone) would otherwise open an empty clinic.
+    if (!talus::ui::MainWindow::database_at_start_confirmed(start.settings)) {
+        return 1;
+    }
     talus::ui::MainWindow window(start.settings, start.profile, start.problem, start.run_block);
     window.show();
     return QApplication::exec();

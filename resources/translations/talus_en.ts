@@ -1379,6 +1379,14 @@ the patient is checked</translation>
         <source>none open (see Settings)</source>
         <translation>none open (see Settings)</translation>
     </message>
+    <message>
+        <source>Create a new, empty database there? If the path is mistyped (--database) or the drive that holds the clinic&apos;s database is not mounted, choose “Quit”, put that right and start again.</source>
+        <translation>Create a new, empty database there? If the path is mistyped (--database) or the drive that holds the clinic&apos;s database is not mounted, choose “Quit”, put that right and start again.</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Quit</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PatientForm</name>

@@ -1379,6 +1379,14 @@ paciente revisado</translation>
         <source>none open (see Settings)</source>
         <translation>ninguna abierta (véase Configuración)</translation>
     </message>
+    <message>
+        <source>Create a new, empty database there? If the path is mistyped (--database) or the drive that holds the clinic&apos;s database is not mounted, choose “Quit”, put that right and start again.</source>
+        <translation>¿Crear allí una base de datos nueva y vacía? Si la ruta está mal escrita (--database) o la unidad que guarda la base de datos de la clínica no está montada, elija «Salir», corríjalo y vuelva a empezar.</translation>
+    </message>
+    <message>
+        <source>Quit</source>
+        <translation>Salir</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PatientForm</name>

@@ -330,6 +330,26 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     show_banner(QString(), false);
 }
 
+bool MainWindow::database_at_start_confirmed(const ConsoleSettings& settings) {
+    const QString& path = settings.database_path;
+    if (path.isEmpty() || QFileInfo::exists(path) || path == default_console_settings().database_path) {
+        return true;  // what is there, or the clinic's first start
+    }
+    const InstalledTranslations words(settings.language);  // asked before the window installs its own
+    QMessageBox question(QMessageBox::Question, tr("New clinic database?"),
+                         tr("There is no clinic database at %1.").arg(path),
+                         QMessageBox::Yes | QMessageBox::No);
+    question.setInformativeText(
+        tr("Create a new, empty database there? If the path is mistyped (--database) or the drive that holds "
+           "the clinic's database is not mounted, choose “Quit”, put that right and start again."));
+    question.button(QMessageBox::Yes)->setText(tr("Create new database"));
+    question.button(QMessageBox::No)->setText(tr("Quit"));
+    question.setDefaultButton(QMessageBox::No);
+    question.setEscapeButton(QMessageBox::No);
+    question.setObjectName(QStringLiteral("new_database_question"));
+    return question.exec() == QMessageBox::Yes;
+}
+
 bool MainWindow::new_database_confirmed(const QString& path) {
     // Only a change that can happen is asked about: while a run plays the clinic refuses it anyway.
     if (QFileInfo::exists(path) || !clinic_.why_settings_must_wait().isEmpty()) {

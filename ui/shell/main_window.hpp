@@ -73,6 +73,11 @@ class MainWindow : public QMainWindow {
     void show_screen(QWidget* screen);
     void show_keyboard_help();
 
+    /// Before the window opens the database of `settings`: where there is no file and it is not the
+    /// console's own default (a first start makes that one), asks whether to make a new, empty database
+    /// there. False when the user would rather correct the path (--database or the saved settings).
+    static bool database_at_start_confirmed(const ConsoleSettings& settings);
+
     /// Shows a problem (red) or a notice across the top of every screen; an empty text hides it.
     void show_banner(const QString& text, bool problem);
 

@@ -303,6 +303,23 @@ class MainWindowTest : public QObject {
                  qPrintable(window.status_line()->full_text()));
     }
 
+    void a_start_on_a_database_path_with_no_file_asks_first() {
+        QTemporaryDir dir;
+        talus::ui::ConsoleSettings settings = settings_in(dir);
+        int asked = 0;
+        talus::ui::test::answer_next_question(QMessageBox::No, asked);
+        QVERIFY(!MainWindow::database_at_start_confirmed(settings));
+        QCOMPARE(asked, 1);
+        talus::ui::test::answer_next_question(QMessageBox::Yes, asked);
+        QVERIFY(MainWindow::database_at_start_confirmed(settings));
+        QCOMPARE(asked, 2);
+        QVERIFY(!QFile::exists(settings.database_path));  // the window makes it, once it opens
+        { MainWindow window(settings, talus::testing::default_profile()); }
+        QVERIFY(QFile::exists(settings.database_path));
+        QVERIFY(MainWindow::database_at_start_confirmed(settings));  // there now: no question
+        QCOMPARE(asked, 2);
+    }
+
     void settings_refuse_another_database_or_profile_while_a_run_plays() {
         QTemporaryDir dir;
         MainWindow window(settings_in(dir), talus::testing::default_profile());
