@@ -75,8 +75,11 @@ void expect_nothing_lost(const Logged& logged, const StreamOutcome& outcome) {
     for (const auto& sample : logged.samples) {
         measured += sample.measured_lengths_m.has_value();
     }
-    // Every answered setpoint has its measurement; only the last few in flight may lack one.
-    EXPECT_GE(measured + 5, logged.samples.size());
+    // Every answered setpoint has its measurement; only those still in flight at the end may lack one: with
+    // a version 2 device that is the queue's lead (0.1 s, kTimeScale session seconds per second, at the
+    // trajectories' 100 Hz) besides the few a version 1 device leaves unanswered.
+    const std::size_t in_flight = 5 + static_cast<std::size_t>(0.1 * kTimeScale * 100.0);
+    EXPECT_GE(measured + in_flight, logged.samples.size());
 }
 
 /// One whole run of `plan` in a scratch database of its own, and what it left there.
