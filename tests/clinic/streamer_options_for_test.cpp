@@ -26,5 +26,14 @@ TEST(StreamerOptionsFor, RunsTheClockAtTheTimeScaleAndLeavesTheRestAsTheStreamer
     EXPECT_EQ(options.glide_speed_fraction, defaults.glide_speed_fraction);
 }
 
+TEST(StreamerOptionsFor, TheQueueLeadRidesOutTheSameWallTimeAtAnyTimeScale) {
+    const device::StreamerOptions defaults;
+    EXPECT_EQ(streamer_options_for(testing::gentle_plan(1), 1.0).queue_lead_s, defaults.queue_lead_s);
+    EXPECT_DOUBLE_EQ(streamer_options_for(testing::gentle_plan(1), 10.0).queue_lead_s,
+                     10.0 * defaults.queue_lead_s);
+    // A clock run slower than the wall's keeps the lead a patient's run has.
+    EXPECT_EQ(streamer_options_for(testing::gentle_plan(1), 0.5).queue_lead_s, defaults.queue_lead_s);
+}
+
 }  // namespace
 }  // namespace talus::clinic

@@ -6,9 +6,9 @@
 
 #include <Eigen/Geometry>
 #include <vtkActor.h>
-#include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCoordinate.h>
 #include <vtkCylinderSource.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -129,7 +129,8 @@ struct PlatformScene::Parts {
     vtkSmartPointer<vtkActor> envelope;
     vtkNew<vtkTextActor> verdict;
     vtkNew<vtkTextActor> foot_name;
-    vtkNew<vtkBillboardTextActor3D> medial_label, lateral_label;
+    // 2D text at a projected world point: drawn over the scene, never hidden behind the foot.
+    vtkNew<vtkTextActor> medial_label, lateral_label;
     kinematics::FootSide side = kinematics::FootSide::kRight;
     kinematics::Mechanism mechanism;
     double housing_length_m = 0.1;
@@ -191,10 +192,15 @@ PlatformScene::PlatformScene(vtkRenderer* renderer) : parts_(std::make_unique<Pa
     p.foot_name->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     p.foot_name->GetPositionCoordinate()->SetValue(0.02, 0.93);
     renderer->AddViewProp(p.foot_name);
-    for (vtkBillboardTextActor3D* label : {p.medial_label.Get(), p.lateral_label.Get()}) {
+    for (vtkTextActor* label : {p.medial_label.Get(), p.lateral_label.Get()}) {
         label->GetTextProperty()->SetFontSize(14);
-        label->GetTextProperty()->SetColor(0.30, 0.30, 0.36);
+        label->GetTextProperty()->SetColor(0.15, 0.15, 0.20);
+        // On a light patch: the label may fall on the dark platform or on the foot.
+        label->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
+        label->GetTextProperty()->SetBackgroundOpacity(0.8);
         label->GetTextProperty()->SetJustificationToCentered();
+        label->GetTextProperty()->SetVerticalJustificationToCentered();
+        label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
         renderer->AddViewProp(label);
     }
 
@@ -241,14 +247,15 @@ void PlatformScene::show_pose(const PlatformFrame& frame, const std::string& ver
                                      {half_length, kFootHalfWidth, kFootSoleHalfThickness}));
     place(p.ankle, on_platform * ball({0, 0, sole_z + 0.04}, {0.045, 0.04, 0.045}));
     place(p.shin, on_platform * segment({0, 0, sole_z + 0.05}, {0, 0, sole_z + 0.15}, 0.035));
-    // The big toe on the medial side says which foot this is; the labels ride beside the forefoot.
+    // The big toe on the medial side says which foot this is; the labels float beside the forefoot, above
+    // the plate so that neither the foot nor the platform hides them.
     const double medial_y = p.side == kinematics::FootSide::kRight ? -1.0 : 1.0;
     place(p.big_toe,
-          on_platform * ball({kFootToeX + 0.025, medial_y * 0.022, sole_z + 0.014}, {0.026, 0.018, 0.016}));
-    const Eigen::Vector3d medial_at = on_platform * Eigen::Vector3d(-0.08, medial_y * 0.085, sole_z);
-    const Eigen::Vector3d lateral_at = on_platform * Eigen::Vector3d(-0.08, -medial_y * 0.085, sole_z);
-    p.medial_label->SetPosition(medial_at.x(), medial_at.y(), medial_at.z());
-    p.lateral_label->SetPosition(lateral_at.x(), lateral_at.y(), lateral_at.z());
+          on_platform * ball({kFootToeX + 0.03, medial_y * 0.028, sole_z + 0.016}, {0.032, 0.022, 0.02}));
+    const Eigen::Vector3d medial_at = on_platform * Eigen::Vector3d(-0.12, medial_y * 0.15, sole_z + 0.02);
+    const Eigen::Vector3d lateral_at = on_platform * Eigen::Vector3d(-0.12, -medial_y * 0.15, sole_z + 0.02);
+    p.medial_label->GetPositionCoordinate()->SetValue(medial_at.x(), medial_at.y(), medial_at.z());
+    p.lateral_label->GetPositionCoordinate()->SetValue(lateral_at.x(), lateral_at.y(), lateral_at.z());
     for (std::size_t i = 0; i < 3; ++i) {
         const LegFrame& leg = frame.legs[i];
         LegActors& actors = p.legs[i];

@@ -8,7 +8,8 @@
 namespace talus::clinic {
 
 /// The options for streaming `plan`: glides at the plan's transition speed, the clock `time_scale` times
-/// faster than the wall's (1 for a patient). Everything else is the streamer's default.
+/// faster than the wall's (1 for a patient), and a version 2 queue as many wall seconds ahead as at time
+/// scale 1. Everything else is the streamer's default.
 device::StreamerOptions streamer_options_for(const sessions::SessionPlan& plan, double time_scale);
 
 }  // namespace talus::clinic
