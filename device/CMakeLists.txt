@@ -33,7 +33,7 @@ add_library(talus_device STATIC
   src/streaming/streamer_state.cpp
   src/streaming/streamer.cpp
 )
-target_include_directories(talus_device PUBLIC include)
+target_include_directories(talus_device PUBLIC include PRIVATE src)
 target_link_libraries(talus_device
   PUBLIC talus_plans talus_kinematics Qt6::Core
   PRIVATE Qt6::SerialPort Threads::Threads)

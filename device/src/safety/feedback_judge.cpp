@@ -4,16 +4,13 @@
 #include <cstdio>
 
 #include "talus/device/protocol/sequence_numbers.hpp"
+#include "text_format.hpp"
 
 namespace talus::device {
 
 namespace {
 
-std::string format(const char* pattern, auto... values) {
-    char buffer[320];
-    std::snprintf(buffer, sizeof buffer, pattern, values...);
-    return buffer;
-}
+using detail::format;
 
 std::string hex(std::uint32_t bits) {
     return format("0x%X", static_cast<unsigned>(bits));

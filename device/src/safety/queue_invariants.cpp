@@ -3,17 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "text_format.hpp"
+
 namespace talus::device {
 
-namespace {
-
-std::string format(const char* pattern, auto... values) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, pattern, values...);
-    return buffer;
-}
-
-}  // namespace
+using detail::format;
 
 std::size_t QueueInvariants::ahead_of(double device_now_s) const {
     return static_cast<std::size_t>(

@@ -7,18 +7,11 @@
 #include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/kinematics/pose_check.hpp"
 #include "talus/kinematics/session_leg_force.hpp"
+#include "text_format.hpp"
 
 namespace talus::device {
 
-namespace {
-
-std::string format(const char* pattern, auto... values) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, pattern, values...);
-    return buffer;
-}
-
-}  // namespace
+using detail::format;
 
 SafetyLimiter::SafetyLimiter(SafetyLimits limits, std::optional<kinematics::Mechanism> mechanism)
     : limits_(limits), mechanism_(std::move(mechanism)) {}

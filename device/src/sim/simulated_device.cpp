@@ -8,6 +8,7 @@
 #include "talus/device/protocol/frame_codec.hpp"
 #include "talus/device/protocol/micrometres.hpp"
 #include "talus/device/protocol/sequence_numbers.hpp"
+#include "text_format.hpp"
 
 namespace talus::device {
 
@@ -29,11 +30,7 @@ constexpr int kMaxConsecutiveBadFrames = 5;
 /// The queue the simulator really allocates, whatever depth it is told to announce.
 constexpr std::int64_t kMaxRealQueueDepth = 1 << 16;
 
-std::string format(const char* pattern, auto... values) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, pattern, values...);
-    return buffer;
-}
+using detail::format;
 
 }  // namespace
 

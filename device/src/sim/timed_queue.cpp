@@ -2,17 +2,11 @@
 
 #include <cstdio>
 
+#include "text_format.hpp"
+
 namespace talus::device {
 
-namespace {
-
-std::string format(const char* pattern, auto... values) {
-    char buffer[256];
-    std::snprintf(buffer, sizeof buffer, pattern, values...);
-    return buffer;
-}
-
-}  // namespace
+using detail::format;
 
 const QueuedSetpoint* TimedQueue::latest() const {
     if (!entries_.empty()) {

@@ -21,6 +21,7 @@
 #include "talus/device/streaming/rate_ramp.hpp"
 #include "talus/device/streaming/trajectory_cursor.hpp"
 #include "talus/kinematics/forward_kinematics.hpp"
+#include "text_format.hpp"
 
 namespace talus::device {
 
@@ -30,11 +31,7 @@ using Clock = std::chrono::steady_clock;
 using sessions::EventKind;
 using sessions::RunOutcome;
 
-std::string format(const char* pattern, auto... values) {
-    char buffer[320];
-    std::snprintf(buffer, sizeof buffer, pattern, values...);
-    return buffer;
-}
+using detail::format;
 
 double milliseconds(Clock::duration duration) {
     return std::chrono::duration<double, std::milli>(duration).count();
