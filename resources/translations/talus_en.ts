@@ -2111,6 +2111,18 @@ the patient is checked</translation>
         <source>Confirm which foot is on the platform first.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Not started</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run ended before the plan&apos;s end; the bar shows how far it got.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not connected: Home or Start connects to the device first.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunTableModel</name>

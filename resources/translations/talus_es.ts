@@ -2111,6 +2111,18 @@ paciente revisado</translation>
         <source>Confirm which foot is on the platform first.</source>
         <translation>Confirme primero qué pie está en la plataforma.</translation>
     </message>
+    <message>
+        <source>Not started</source>
+        <translation>No iniciada</translation>
+    </message>
+    <message>
+        <source>The run ended before the plan&apos;s end; the bar shows how far it got.</source>
+        <translation>La sesión terminó antes del final del plan; la barra muestra hasta dónde llegó.</translation>
+    </message>
+    <message>
+        <source>Not connected: Home or Start connects to the device first.</source>
+        <translation>Sin conexión: Origen o Iniciar conectan primero con el dispositivo.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunTableModel</name>

@@ -235,7 +235,7 @@ QWidget* RunScreen::build_controls() {
                        "#emergencyStop:pressed { background: #8e0000; }"));
     state_ = new QLabel(box);
     state_words_ = WordedLabel(state_, true);
-    state_words_.show([] { return tr("Ready"); });
+    state_words_.show([] { return not_connected_text(); });
     state_->setStyleSheet(QStringLiteral("font-size: 14pt; font-weight: bold;"));
     exercise_ = new QLabel(box);
     repetition_ = new QLabel(box);
@@ -387,7 +387,7 @@ void RunScreen::show_run_block() {
         state_words_.show([] { return tr("Blocked"); });  // not "Ready": nothing can move
     } else if (showing_run_block_) {
         banner_->hide();
-        state_words_.show([] { return tr("Ready"); });
+        state_words_.show([] { return not_connected_text(); });
     }
     showing_run_block_ = clinic_.run_blocked();
     update_buttons();
@@ -437,9 +437,13 @@ void RunScreen::start_run() {
             banner_->show_fault(fixed_wording(refused->message),
                                 [] { return tr("Nothing moved and nothing was recorded."); });
         }
+        // Not the state of an earlier run (an "EMERGENCY STOP" of minutes ago) but this answer.
+        state_words_.show([] { return tr("Not started"); });
+        showing_refusal_ = true;
         update_buttons();
         return;
     }
+    showing_refusal_ = false;
     clinic_.clear_notes_for_next_run();  // in this run's events now
     chart_->clear_traces();
     live_timer_->start();
@@ -472,9 +476,19 @@ void RunScreen::show_ending(const clinic::RunEnding& ending) {
     if (outcome == sessions::RunOutcome::kCompleted) {
         progress_->setValue(progress_->maximum());
         time_left_words_.show([] { return tr("Time left: 0:00"); });
+    } else {
+        // The exercise and the time left were the run's while it played; nothing is left of them now.
+        exercise_words_.show(
+            [] { return tr("The run ended before the plan's end; the bar shows how far it got."); });
+        repetition_words_.show([] { return QString(); });
+        time_left_words_.show([] { return QString(); });
     }
     clinic_.notify_runs_changed();
     update_buttons();
+}
+
+QString RunScreen::not_connected_text() {
+    return tr("Not connected: Home or Start connects to the device first.");
 }
 
 QString RunScreen::outcome_state_text(sessions::RunOutcome outcome) {
@@ -521,6 +535,10 @@ void RunScreen::show_latch() {
 
 void RunScreen::show_profile_change() {
     const QString name = QString::fromStdString(clinic_.profile().name);
+    if (showing_refusal_) {
+        banner_->hide();  // a refusal under the old profile says nothing of the new one
+        showing_refusal_ = false;
+    }
     const clinic::PoseVerdict neutral = clinic::judge_neutral(clinic_.mechanism(), clinic_.pose_limits());
     if (!neutral.allowed()) {
         const bool reachable = neutral.reachable();

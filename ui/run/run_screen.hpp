@@ -101,6 +101,8 @@ class RunScreen : public QWidget {
     void refresh_ports();
     void update_buttons();
     static QString outcome_state_text(sessions::RunOutcome outcome);
+    /// The state before any device answered: nothing is connected yet, so nothing is "Ready".
+    static QString not_connected_text();
     /// "Exercise 2 of 5: ..." for the plan being run.
     QString exercise_text(int exercise) const;
 
@@ -135,6 +137,8 @@ class RunScreen : public QWidget {
     PlatformView* view_;
     LegLengthChart* chart_;
     bool showing_run_block_ = false;
+    /// The banner shows why the last Start was refused (cleared by a start, hidden by a profile change).
+    bool showing_refusal_ = false;
 };
 
 }  // namespace talus::ui

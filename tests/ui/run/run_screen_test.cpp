@@ -257,6 +257,44 @@ class RunScreenTest : public QObject {
         QVERIFY(mismatch_noted);
     }
 
+    void the_state_lines_say_what_is_true_now_not_what_was_once() {
+        ReadyToRun run("RUN-LEFT", talus::testing::gentle_plan(20));
+        RunScreen& screen = run.screen;
+        // Nothing is connected before Home or Start: not "Ready".
+        QVERIFY2(screen.state_label()->text().startsWith(QStringLiteral("Not connected")),
+                 qPrintable(screen.state_label()->text()));
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(wait_until_playing(run.fixture.runs));
+        QTRY_VERIFY(screen.exercise_label()->text().startsWith(QStringLiteral("Exercise 1 of")));
+        QTRY_VERIFY(screen.stop_button()->isEnabled());
+        QTest::mouseClick(screen.stop_button(), Qt::LeftButton);
+        QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kStopped);
+        // After the stop the run's exercise and time left are gone.
+        QVERIFY2(!screen.exercise_label()->text().contains(QStringLiteral("Exercise 1 of")),
+                 qPrintable(screen.exercise_label()->text()));
+        QVERIFY2(screen.time_left_label()->text().isEmpty(), qPrintable(screen.time_left_label()->text()));
+
+        // An emergency stop, acknowledged, then a Start refused: the state is the refusal, not the stop.
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(wait_until_playing(run.fixture.runs));
+        QTest::mouseClick(screen.emergency_stop_button(), Qt::LeftButton);
+        QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kEmergencyStop);
+        QTest::mouseClick(screen.acknowledge_panel()->acknowledge_button(), Qt::LeftButton);
+        auto too_far = talus::testing::gentle_plan(1);
+        too_far.exercises[0].to_deg = 70.0;
+        run.fixture.clinic.set_run_plan(too_far, std::nullopt);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(!run.fixture.runs.running());
+        QVERIFY(!screen.banner()->isHidden());
+        QCOMPARE(screen.state_label()->text(), QStringLiteral("Not started"));
+        // The refusal was made under the old profile: a new one takes it away.
+        QCOMPARE(run.fixture.clinic.set_profile(talus::ui::load_profile(talus::ui::kBuiltinPaperProfile)),
+                 QString());
+        QVERIFY2(
+            screen.banner()->isHidden() || !screen.banner()->text().contains(QStringLiteral("not valid")),
+            qPrintable(screen.banner()->text()));
+    }
+
     void an_invalid_plan_never_moves_and_says_why() {
         ClinicFixture fixture;
         const auto patient = fixture.add_patient("RUN-0005");

@@ -151,7 +151,8 @@ class MainWindowTest : public QObject {
         QVERIFY(run->home_button()->isEnabled());
         QVERIFY(run->start_button()->isEnabled());
         QVERIFY(run->banner()->isHidden());
-        QCOMPARE(run->state_label()->text(), QStringLiteral("Ready"));
+        QVERIFY2(run->state_label()->text().startsWith(QStringLiteral("Not connected")),
+                 qPrintable(run->state_label()->text()));
     }
 
     void the_start_up_problem_is_said_in_the_saved_language() {
