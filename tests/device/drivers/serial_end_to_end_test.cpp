@@ -121,8 +121,9 @@ TEST_P(SerialFaultTest, EndsInAFaultWithNothingLost) {
 INSTANTIATE_TEST_SUITE_P(Faults, SerialFaultTest,
                          ::testing::Values(SerialFault{"disconnect", "disconnect@1", "disconnected"},
                                            SerialFault{"garbled_checksum", "garble@1", "corrupted frames"},
-                                           SerialFault{"late_feedback", "delay:0.5@1",
-                                                       "feedback|no answer to setpoint"},
+                                           SerialFault{
+                                               "late_feedback", "delay:0.5@1",
+                                               "feedback|no answer to setpoint|no answer to timed setpoint"},
                                            SerialFault{"stalled_actuator", "stall:2@1", "stalled actuator"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
