@@ -102,7 +102,6 @@ PoseLimits Clinic::pose_limits() const {
     PoseLimits limits;
     limits.clinical_range = profile_.clinical_range();
     limits.pain_free = patient_range();
-    limits.side = planning_side();
     return limits;
 }
 

@@ -10,7 +10,7 @@
 namespace talus::clinic {
 
 PoseVerdict judge_pose(const kinematics::Mechanism& mechanism, const PoseLimits& limits,
-                       const kinematics::Angles& angles_rad) {
+                       kinematics::FootSide side, const kinematics::Angles& angles_rad) {
     PoseVerdict verdict;
     verdict.condition_bound = limits.condition_bound;
     const kinematics::Pose pose = kinematics::device_pose(mechanism, angles_rad);
@@ -24,7 +24,7 @@ PoseVerdict judge_pose(const kinematics::Mechanism& mechanism, const PoseLimits&
         verdict.condition_number = condition;
     }
     // The ranges are the foot's: the platform's angles mirrored back.
-    const kinematics::Angles clinical_rad = kinematics::clinical_angles(angles_rad, limits.side);
+    const kinematics::Angles clinical_rad = kinematics::clinical_angles(angles_rad, side);
     for (int axis = 0; axis < 3; ++axis) {
         const double value_deg = clinical_rad[axis] * 180.0 / std::numbers::pi;
         const sessions::AxisBounds bounds =
@@ -39,7 +39,8 @@ PoseVerdict judge_pose(const kinematics::Mechanism& mechanism, const PoseLimits&
 }
 
 PoseVerdict judge_neutral(const kinematics::Mechanism& mechanism, const PoseLimits& limits) {
-    return judge_pose(mechanism, limits, kinematics::Angles::Zero());
+    // Neutral is neutral for either foot.
+    return judge_pose(mechanism, limits, kinematics::FootSide::kRight, kinematics::Angles::Zero());
 }
 
 }  // namespace talus::clinic

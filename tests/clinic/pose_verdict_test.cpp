@@ -12,6 +12,9 @@
 namespace talus::clinic {
 namespace {
 
+// Dorsiflexion is +theta for either foot.
+constexpr kinematics::FootSide kRight = kinematics::FootSide::kRight;
+
 PoseLimits within(const kinematics::RangeOfMotion& clinical_range) {
     PoseLimits limits;
     limits.clinical_range = clinical_range;
@@ -24,8 +27,8 @@ kinematics::Angles dorsiflexed(double theta_deg) {
 
 TEST(PoseVerdict, NeutralOnTheDefaultDeviceIsAllowed) {
     const kinematics::DeviceProfile profile = testing::default_profile();
-    const PoseVerdict verdict =
-        judge_pose(kinematics::make_mechanism(profile), within(profile.clinical_range()), dorsiflexed(0.0));
+    const PoseVerdict verdict = judge_pose(kinematics::make_mechanism(profile),
+                                           within(profile.clinical_range()), kRight, dorsiflexed(0.0));
     EXPECT_TRUE(verdict.allowed());
     EXPECT_TRUE(verdict.ranges.empty());
     EXPECT_FALSE(verdict.condition_number);
@@ -36,7 +39,8 @@ TEST(PoseVerdict, DorsiflexionBeyondThePatientsPainFreeRangeIsNotAllowedThoughRe
     PoseLimits limits = within(profile.clinical_range());
     limits.pain_free = profile.clinical_range();
     limits.pain_free->dorsiflexion.max_deg = 15.0;
-    const PoseVerdict verdict = judge_pose(kinematics::make_mechanism(profile), limits, dorsiflexed(20.0));
+    const PoseVerdict verdict =
+        judge_pose(kinematics::make_mechanism(profile), limits, kRight, dorsiflexed(20.0));
     EXPECT_TRUE(verdict.reachable());
     EXPECT_FALSE(verdict.allowed());
     ASSERT_EQ(verdict.ranges.size(), 1u);
@@ -45,14 +49,14 @@ TEST(PoseVerdict, DorsiflexionBeyondThePatientsPainFreeRangeIsNotAllowedThoughRe
     EXPECT_DOUBLE_EQ(verdict.ranges[0].range.max_deg, 15.0);
     EXPECT_NEAR(verdict.ranges[0].value_deg, 20.0, 1e-9);
     // On the bound itself it is inside, as validation has it.
-    EXPECT_TRUE(judge_pose(kinematics::make_mechanism(profile), limits, dorsiflexed(15.0)).allowed());
+    EXPECT_TRUE(judge_pose(kinematics::make_mechanism(profile), limits, kRight, dorsiflexed(15.0)).allowed());
 }
 
 TEST(PoseVerdict, BeyondTheClinicalRangeIsNamedAsTheClinicalRange) {
     const kinematics::DeviceProfile profile = testing::default_profile();
     PoseLimits limits = within(profile.clinical_range());
     limits.pain_free = profile.clinical_range();  // no tighter
-    const PoseVerdict verdict = judge_pose(kinematics::make_mechanism(profile), limits,
+    const PoseVerdict verdict = judge_pose(kinematics::make_mechanism(profile), limits, kRight,
                                            dorsiflexed(profile.clinical_range().dorsiflexion.min_deg - 2.0));
     ASSERT_EQ(verdict.ranges.size(), 1u);
     EXPECT_FALSE(verdict.ranges[0].pain_free);
@@ -61,8 +65,8 @@ TEST(PoseVerdict, BeyondTheClinicalRangeIsNamedAsTheClinicalRange) {
 TEST(PoseVerdict, ThePapersGeometryAtNeutralIsTooCloseToASingularPose) {
     const kinematics::DeviceProfile paper =
         kinematics::parse_device_profile(resources::paper_device_profile_json());
-    const PoseVerdict verdict =
-        judge_pose(kinematics::make_mechanism(paper), within(paper.clinical_range()), dorsiflexed(0.0));
+    const PoseVerdict verdict = judge_pose(kinematics::make_mechanism(paper), within(paper.clinical_range()),
+                                           kRight, dorsiflexed(0.0));
     EXPECT_TRUE(verdict.reachable());  // the legs get there; validation refuses it all the same
     ASSERT_TRUE(verdict.condition_number);
     EXPECT_GT(*verdict.condition_number, verdict.condition_bound);

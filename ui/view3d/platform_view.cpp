@@ -260,10 +260,9 @@ QStringList PlatformView::beyond_limits_lines() const {
         return {};
     }
     const Eigen::Vector3d& angles_deg = commanded_.angles_deg;
-    clinic::PoseLimits limits = *limits_;
-    limits.side = foot_;  // the foot this view draws, whatever the limits were made for
-    const clinic::PoseVerdict judged = clinic::judge_pose(
-        mechanism_, limits, kinematics::angles_from_degrees(angles_deg.x(), angles_deg.y(), angles_deg.z()));
+    const clinic::PoseVerdict judged =
+        clinic::judge_pose(mechanism_, *limits_, foot_,
+                           kinematics::angles_from_degrees(angles_deg.x(), angles_deg.y(), angles_deg.z()));
     QStringList lines;
     for (const clinic::RangeBreach& breach : judged.ranges) {
         const auto axis = static_cast<kinematics::Axis>(breach.axis);

@@ -22,9 +22,6 @@ struct PoseLimits {
     /// The patient's latest pain-free range; none when no patient or no assessment.
     std::optional<kinematics::RangeOfMotion> pain_free;
     double condition_bound = sessions::kDefaultConditionBound;
-    /// The foot on the platform, which the ranges are mirrored by: the patient's injured side, right when
-    /// no patient is chosen (as talus-cli).
-    kinematics::FootSide side = kinematics::FootSide::kRight;
     bool operator==(const PoseLimits&) const = default;
 };
 
@@ -50,9 +47,10 @@ struct PoseVerdict {
     bool allowed() const { return mechanism.valid() && !condition_number && ranges.empty(); }
 };
 
-/// angles_rad: the platform's (the pose as drawn), not the foot's.
+/// angles_rad: the platform's (the pose as drawn), not the foot's; `side` is the foot on the platform,
+/// whose clinical angles the ranges are judged in.
 PoseVerdict judge_pose(const kinematics::Mechanism& mechanism, const PoseLimits& limits,
-                       const kinematics::Angles& angles_rad);
+                       kinematics::FootSide side, const kinematics::Angles& angles_rad);
 
 /// Every plan starts and ends at neutral (its glides join neutral, the exercises and neutral again): when
 /// neutral is not allowed, no plan can run under these limits, whatever is composed (the paper's layout,
