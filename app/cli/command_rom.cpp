@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "profile_option.hpp"
+#include "side_option.hpp"
 #include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/kinematics/range_of_motion_check.hpp"
@@ -24,13 +25,9 @@ int run_rom(const std::vector<std::string>& words, CommandContext& context) {
     // The clinical range is the foot's; on the platform it is mirrored for each foot (foot_side.hpp), and
     // the layout is not mirror-symmetric. Without --side both feet are checked and the one with less to
     // spare is reported.
-    std::vector<kinematics::FootSide> feet{kinematics::FootSide::kRight, kinematics::FootSide::kLeft};
-    if (const auto side = arguments.option("side")) {
-        const auto chosen = kinematics::kFootSideNames.from_name(*side);
-        if (!chosen) {
-            throw UsageError("--side must be left or right, got '" + *side + "'");
-        }
-        feet = {*chosen};
+    std::vector<kinematics::FootSide> feet(kinematics::kBothFeet.begin(), kinematics::kBothFeet.end());
+    if (const auto side = side_option(arguments)) {
+        feet = {*side};
     }
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile);
     kinematics::RangeOfMotionReport report;

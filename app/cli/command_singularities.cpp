@@ -81,7 +81,7 @@ int run_singularities(const std::vector<std::string>& words, CommandContext& con
     // foot whose range comes closer to a singular pose is reported; poses are the platform's angles.
     kinematics::SingularityMargin margin;
     kinematics::FootSide reported = kinematics::FootSide::kRight;
-    for (const kinematics::FootSide side : {kinematics::FootSide::kRight, kinematics::FootSide::kLeft}) {
+    for (const kinematics::FootSide side : kinematics::kBothFeet) {
         const kinematics::SingularityMargin foot = kinematics::singularity_margin(
             mechanism, kinematics::platform_range(profile.clinical_range(), side), bound, step);
         if (side == kinematics::FootSide::kRight ||

@@ -6,12 +6,20 @@
 
 namespace talus::cli {
 
+std::optional<kinematics::FootSide> side_option(const ArgumentList& arguments) {
+    const auto text = arguments.option("side");
+    if (!text) {
+        return std::nullopt;
+    }
+    const auto side = kinematics::kFootSideNames.from_name(*text);
+    if (!side) {
+        throw UsageError("--side must be left or right, got '" + *text + "'");
+    }
+    return side;
+}
+
 ChosenSide side_from_option(const ArgumentList& arguments, const std::optional<sessions::Patient>& patient) {
-    if (const auto text = arguments.option("side")) {
-        const auto side = kinematics::kFootSideNames.from_name(*text);
-        if (!side) {
-            throw UsageError("--side must be left or right, got '" + *text + "'");
-        }
+    if (const auto side = side_option(arguments)) {
         return {*side, "option"};
     }
     if (patient && patient->injured_side) {

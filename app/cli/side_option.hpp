@@ -18,8 +18,10 @@ struct ChosenSide {
     std::string source;
 };
 
-/// --side when given (UsageError for anything but left or right); else the patient's injured side when
-/// recorded; else the right foot.
+/// --side when given (UsageError for anything but left or right), nothing when not.
+std::optional<kinematics::FootSide> side_option(const ArgumentList& arguments);
+
+/// --side when given; else the patient's injured side when recorded; else the right foot.
 ChosenSide side_from_option(const ArgumentList& arguments, const std::optional<sessions::Patient>& patient);
 
 /// The plan's patient, for its side: looked up by the plan's patient code in --db, or in the default

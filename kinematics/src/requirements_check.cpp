@@ -28,12 +28,11 @@ constexpr std::array<Direction, 6> kDirections{{{"dorsiflexion", 1, +1},
                                                 {"adduction", 0, -1},
                                                 {"eversion", 2, +1},
                                                 {"inversion", 2, -1}}};
-/// The paper's requirements are the foot's, and a device serves either foot: every row is judged for both
-/// feet mirrored onto the platform (foot_side.hpp), and the worse of the two counts.
-constexpr std::array<FootSide, 2> kBothFeet{FootSide::kRight, FootSide::kLeft};
+// The paper's requirements are the foot's, and a device serves either foot: every row is judged for both
+// feet mirrored onto the platform (foot_side.hpp, kBothFeet), and the worse of the two counts.
 
-const char* foot_name(FootSide side) {
-    return side == FootSide::kRight ? "right foot" : "left foot";
+std::string foot_name(FootSide side) {
+    return std::string(kFootSideNames.name(side)) + " foot";
 }
 
 /// The same clinical direction on the platform for this foot (eversion is +phi for a right foot, -phi for a
@@ -92,7 +91,7 @@ RequirementRow direction_row(const Mechanism& mechanism, const RangeOfMotion& ra
         if (f == 0 || std::abs(foot_reach) < std::abs(reached)) {
             reached = foot_reach;
         }
-        per_foot += std::string(f == 0 ? "" : ", ") + foot_name(kBothFeet[f]) + " " + number(foot_reach);
+        per_foot += (f == 0 ? "" : ", ") + foot_name(kBothFeet[f]) + " " + number(foot_reach);
     }
     RequirementRow row;
     row.name = std::string("range_") + direction.name;
@@ -121,16 +120,15 @@ RequirementRow combined_range_row(const Mechanism& mechanism, const RangeOfMotio
         unreachable += report.poses_unreachable;
         checked += report.poses_checked;
         if (report.first_unreachable_deg && first_unreachable.empty()) {
-            first_unreachable = std::string(foot_name(kBothFeet[f])) + ", platform " +
-                                pose_text(*report.first_unreachable_deg);
+            first_unreachable =
+                foot_name(kBothFeet[f]) + ", platform " + pose_text(*report.first_unreachable_deg);
             if (!report.first_unreachable_violations.empty()) {
                 first_unreachable += " (" + describe(report.first_unreachable_violations.front()) + ")";
             }
         }
         if (f == 0 || report.min_stroke_spare_m < least_spare_m) {
             least_spare_m = report.min_stroke_spare_m;
-            tightest =
-                std::string(foot_name(kBothFeet[f])) + ", platform " + pose_text(report.tightest_pose_deg);
+            tightest = foot_name(kBothFeet[f]) + ", platform " + pose_text(report.tightest_pose_deg);
         }
     }
     RequirementRow row;

@@ -26,6 +26,9 @@ namespace talus::kinematics {
 
 enum class FootSide { kLeft, kRight };
 
+/// Both feet, for what a device must do whichever foot it carries.
+inline constexpr std::array<FootSide, 2> kBothFeet{FootSide::kRight, FootSide::kLeft};
+
 inline constexpr EnumNames<FootSide, 2> kFootSideNames{
     {{{FootSide::kLeft, "left"}, {FootSide::kRight, "right"}}}};
 
