@@ -370,15 +370,19 @@ void SimulatedDevice::handle_setpoint(const protocol::SetpointFrame& frame, doub
         return;
     }
     previous_setpoint_ = frame;
+    actuators_.set_targets(target_m);
+    accept_setpoint(frame.sequence, now_s, "following setpoints");
+}
+
+void SimulatedDevice::accept_setpoint(std::uint32_t sequence, double now_s, const char* moving_because) {
     ++setpoints_received_;
     if (!motion_started_s_) {
         motion_started_s_ = now_s;
     }
-    actuators_.set_targets(target_m);
     if (state_ != DeviceState::kMoving) {
-        set_state(DeviceState::kMoving, "following setpoints");
+        set_state(DeviceState::kMoving, moving_because);
     }
-    reply_feedback(frame.sequence, now_s, true);
+    reply_feedback(sequence, now_s, true);
 }
 
 void SimulatedDevice::handle_timed_setpoint(const protocol::TimedSetpointFrame& frame, double now_s) {
@@ -409,14 +413,7 @@ void SimulatedDevice::handle_timed_setpoint(const protocol::TimedSetpointFrame& 
         return;
     }
     queue_.push(setpoint);
-    ++setpoints_received_;
-    if (!motion_started_s_) {
-        motion_started_s_ = now_s;
-    }
-    if (state_ != DeviceState::kMoving) {
-        set_state(DeviceState::kMoving, "executing queued setpoints");
-    }
-    reply_feedback(frame.sequence, now_s, true);
+    accept_setpoint(frame.sequence, now_s, "executing queued setpoints");
 }
 
 void SimulatedDevice::handle_cut(const protocol::CutFrame& frame, double now_s) {

@@ -118,7 +118,7 @@ RunRecord read_run(const Statement& row) {
     }
     run.sample_count = row.integer(11);
     if (const auto side = row.optional_text(12)) {
-        run.side = kinematics::kFootSideNames.from_name(*side);
+        run.side = side_from_name(*side);
     }
     return run;
 }
@@ -573,7 +573,7 @@ RunRecord SessionStore::begin_run(const NewRun& run) {
         .bind(3, plan_name_of(run.plan_json))
         .bind(4, run.plan_json);
     insert.bind(5, run.profile_json).bind(6, run.device).bind(7, utc_now_iso8601());
-    insert.bind(8, kinematics::kFootSideNames.name(run.side));
+    insert.bind(8, side_name(run.side));
     try {
         insert.run();
     } catch (const StoreError&) {
@@ -774,8 +774,8 @@ std::vector<AchievedRange> SessionStore::achieved_ranges(std::int64_t patient_id
         achieved.range.dorsiflexion = {select.real(first + 2) * to_deg, select.real(first + 3) * to_deg};
         achieved.range.eversion = {select.real(first + 4) * to_deg, select.real(first + 5) * to_deg};
         // Samples hold the platform's angles; runs from before the foot was recorded hold the plan's.
-        if (const auto side_name = select.optional_text(17)) {
-            if (const auto side = kinematics::kFootSideNames.from_name(*side_name)) {
+        if (const auto stored_side = select.optional_text(17)) {
+            if (const auto side = side_from_name(*stored_side)) {
                 achieved.range = kinematics::clinical_range(achieved.range, *side);
             }
         }

@@ -95,6 +95,8 @@ class SimulatedDevice {
     void handle_frame(const protocol::Frame& frame, double now_s);
     void handle_setpoint(const protocol::SetpointFrame& frame, double now_s);
     void handle_timed_setpoint(const protocol::TimedSetpointFrame& frame, double now_s);
+    /// A setpoint of either kind taken: counted, the device moving, and answered with feedback.
+    void accept_setpoint(std::uint32_t sequence, double now_s, const char* moving_because);
     void handle_cut(const protocol::CutFrame& frame, double now_s);
     /// Refuses (halting, with the fault latched, and an X LIMIT answer) lengths outside the stroke or a
     /// step from from_m faster than the firmware allows over dt_s; true when they may be executed.
