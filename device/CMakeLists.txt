@@ -30,6 +30,7 @@ add_library(talus_device STATIC
   src/streaming/clock_sync.cpp
   src/streaming/glide.cpp
   src/streaming/trajectory_cursor.cpp
+  src/streaming/jog.cpp
   src/streaming/streamer_state.cpp
   src/streaming/streamer.cpp
 )

@@ -2,10 +2,11 @@
 // backed by the simulated actuators, so the serial driver can be run end to end without hardware.
 //
 //   talus-devsim [--profile FILE] [--time-scale K] [--fault KIND[:ARG]@SECONDS]... [--link PATH]
-//                [--seed N] [--status-interval S] [--trace] [--protocol 1|2] [--queue-depth N]
+//                [--seed N] [--status-interval S] [--trace] [--protocol 1|2|3] [--queue-depth N]
 //                [--control-rate HZ] [--lag-ms MS] [--record FILE]
 //
-// --protocol 1 is a device without the timed queue (version 1); --queue-depth is announced as given, so a
+// --protocol 1 is a device without the timed queue (version 1), 2 one that cannot release an emergency stop
+// in place (version 2); 3, the default, does both. --queue-depth is announced as given, so a
 // host can be shown an absurd one. --record FILE writes what the actuators executed at every control tick:
 // "device_time_us,l1_um,l2_um,l3_um", one line a tick. --lag-ms 0 makes the drives ideal (no lag), so the
 // record shows the commanded motion itself.
@@ -55,7 +56,7 @@ struct Options {
     unsigned seed = 1;
     double status_interval_s = 1.0;
     bool trace = false;
-    int protocol_version = 2;
+    int protocol_version = 3;
     std::optional<std::int64_t> queue_depth;
     std::optional<double> control_rate_hz;
     std::optional<double> lag_ms;
@@ -65,7 +66,7 @@ struct Options {
 std::string usage() {
     return "usage: talus-devsim [--profile FILE] [--time-scale K] [--fault KIND[:ARG]@SECONDS]... [--link "
            "PATH]\n"
-           "                    [--seed N] [--status-interval S] [--trace] [--protocol 1|2] [--queue-depth "
+           "                    [--seed N] [--status-interval S] [--trace] [--protocol 1|2|3] [--queue-depth "
            "N]\n"
            "                    [--control-rate HZ] [--lag-ms MS] [--record FILE]\n"
            "  faults: " +
@@ -133,10 +134,10 @@ Options parse_options(int argc, char** argv) {
             options.trace = true;
         } else if (word == "--protocol") {
             const std::string version = value();
-            if (version != "1" && version != "2") {
-                throw std::invalid_argument("--protocol '" + version + "' is neither 1 nor 2");
+            if (version != "1" && version != "2" && version != "3") {
+                throw std::invalid_argument("--protocol '" + version + "' is not 1, 2 or 3");
             }
-            options.protocol_version = version == "1" ? 1 : 2;
+            options.protocol_version = version[0] - '0';
         } else if (word == "--queue-depth") {
             options.queue_depth = parse_integer(value(), "--queue-depth");
         } else if (word == "--control-rate") {

@@ -63,6 +63,11 @@ Setpoint Driver::send_setpoint(double time_s, const kinematics::LegLengths& leng
     return setpoint;
 }
 
+std::optional<std::string> Driver::preview_setpoint(double time_s,
+                                                    const kinematics::LegLengths& lengths_m) const {
+    return limiter_.preview(Setpoint{0, time_s, lengths_m});
+}
+
 Setpoint Driver::send_timed_setpoint(double device_time_s, const kinematics::LegLengths& lengths_m, bool last,
                                      double device_now_s, std::int64_t reference) {
     require_connected("queue a timed setpoint");
@@ -123,6 +128,21 @@ std::uint32_t Driver::reset_faults() {
     queue_.forget();
     const std::uint32_t sequence = do_reset_faults();
     sent(sequence, FrameKind::kReset);
+    return sequence;
+}
+
+std::uint32_t Driver::hold_in_place() {
+    require_connected("tell the device to hold");
+    if (!capabilities_.can_hold_in_place()) {
+        throw DeviceError(name() + " speaks protocol version " +
+                          std::to_string(capabilities_.protocol_version) +
+                          ", which cannot hold in place: an emergency stop is cleared only by a reset "
+                          "and a homing move");
+    }
+    limiter_.forget_previous_setpoint();  // the next setpoint starts from the measured lengths
+    queue_.forget();
+    const std::uint32_t sequence = do_hold_in_place();
+    sent(sequence, FrameKind::kHold);
     return sequence;
 }
 

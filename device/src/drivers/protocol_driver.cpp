@@ -181,6 +181,12 @@ std::uint32_t ProtocolDriver::do_reset_faults() {
     return sequence;
 }
 
+std::uint32_t ProtocolDriver::do_hold_in_place() {
+    const std::uint32_t sequence = next_sequence();
+    send(protocol::encode(protocol::HoldFrame{sequence}));
+    return sequence;
+}
+
 FeedbackBatch ProtocolDriver::do_poll_feedback() {
     FeedbackBatch batch;
     std::string bytes;

@@ -51,6 +51,7 @@ std::string payload_of(const Frame& frame) {
             [&](const HeartbeatFrame& f) { return "B," + seq(f.sequence); },
             [&](const EmergencyStopFrame& f) { return "E," + seq(f.sequence); },
             [&](const ResetFrame& f) { return "R," + seq(f.sequence); },
+            [&](const HoldFrame& f) { return "A," + seq(f.sequence); },
             [&](const CapabilitiesFrame& f) {
                 return "C," + seq(f.acknowledged) + "," + std::to_string(f.version) + "," +
                        std::to_string(f.max_rate_hz) + "," + std::to_string(f.stroke_min_um) + "," +
@@ -164,6 +165,8 @@ std::optional<Frame> read_frame(char type, FieldReader& in) {
             return EmergencyStopFrame{in.integer<std::uint32_t>("sequence")};
         case 'R':
             return ResetFrame{in.integer<std::uint32_t>("sequence")};
+        case 'A':
+            return HoldFrame{in.integer<std::uint32_t>("sequence")};
         case 'S': {
             SetpointFrame f;
             f.sequence = in.integer<std::uint32_t>("sequence");

@@ -37,6 +37,11 @@ std::optional<std::string> SafetyLimiter::check(const Setpoint& setpoint) {
     return std::nullopt;
 }
 
+std::optional<std::string> SafetyLimiter::preview(const Setpoint& setpoint) const {
+    SafetyLimiter scratch = *this;  // the very same checks, on a copy of what they remember
+    return scratch.check(setpoint);
+}
+
 std::optional<std::string> SafetyLimiter::check_stroke(const Setpoint& setpoint) const {
     for (int leg = 0; leg < 3; ++leg) {
         const double length_m = setpoint.lengths_m[leg];

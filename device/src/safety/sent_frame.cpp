@@ -18,6 +18,8 @@ std::string frame_kind_name(FrameKind kind) {
             return "timed setpoint";
         case FrameKind::kCut:
             return "queue cut";
+        case FrameKind::kHold:
+            return "hold";
     }
     return "frame";
 }

@@ -301,11 +301,18 @@ void SimulatedDevice::handle_frame(const protocol::Frame& frame, double now_s) {
             [&](const protocol::CutFrame& f) { handle_cut(f, now_s); },
             [&](const protocol::HeartbeatFrame&) { reply_feedback(sequence, now_s); },
             [&](const protocol::EmergencyStopFrame&) {
+                // A homed platform stopped where it stood still knows where its legs are: it may be released
+                // there. One stopped while homing (or before) may not.
+                if (state_ != DeviceState::kEmergencyStopped) {
+                    homed_when_stopped_ = state_ == DeviceState::kReady || state_ == DeviceState::kMoving;
+                }
                 halt_motion();  // the queue too: nothing queued may move the legs after an emergency stop
                 set_state(DeviceState::kEmergencyStopped, "emergency stop from the host");
                 reply_feedback(sequence, now_s);
             },
+            [&](const protocol::HoldFrame&) { handle_hold(sequence, now_s); },
             [&](const protocol::ResetFrame&) {
+                homed_when_stopped_ = false;
                 fault_bits_ = 0;
                 halt_motion();
                 set_state(DeviceState::kIdle, "reset: faults cleared, home needed");
@@ -314,6 +321,46 @@ void SimulatedDevice::handle_frame(const protocol::Frame& frame, double now_s) {
             [&](const auto&) { reply_error(sequence, "TYPE", "a device frame sent to the device", now_s); },
         },
         frame);
+}
+
+void SimulatedDevice::handle_hold(std::uint32_t sequence, double now_s) {
+    if (config_.protocol_version < protocol::kHoldInPlaceVersion) {
+        reply_error(sequence, "TYPE", "hold needs protocol version 3", now_s);
+        return;
+    }
+    switch (state_) {
+        case DeviceState::kReady:
+            break;
+        case DeviceState::kMoving:
+            if (queue_.active()) {
+                reply_error(sequence, "STATE", "a timed motion is queued: it ends at its last setpoint",
+                            now_s);
+                return;
+            }
+            // The legs finish the way to the last setpoint and hold there; no host timeout from here.
+            set_state(DeviceState::kReady, "the host ended the motion: holding at the last setpoint");
+            break;
+        case DeviceState::kEmergencyStopped:
+            if (fault_bits_ != 0 || !homed_when_stopped_) {
+                reply_error(sequence, "STATE",
+                            fault_bits_ != 0 ? "faults latched: send R (reset) and H (home)"
+                                             : "stopped before it was homed: send R (reset) and H (home)",
+                            now_s);
+                return;
+            }
+            homed_when_stopped_ = false;
+            set_state(DeviceState::kReady, "emergency stop released: holding where the legs are");
+            break;
+        default:
+            reply_error(sequence, "STATE",
+                        state_ == DeviceState::kIdle     ? "not homed: send H (home) first"
+                        : state_ == DeviceState::kHoming ? "still homing"
+                                                         : "faults latched: send R (reset) and H (home)",
+                        now_s);
+            return;
+    }
+    previous_setpoint_.reset();
+    reply_feedback(sequence, now_s);
 }
 
 bool SimulatedDevice::accepts_setpoints(std::uint32_t sequence, double now_s) {

@@ -20,7 +20,10 @@
 #include "talus/device/streaming/pacer.hpp"
 #include "talus/device/streaming/rate_ramp.hpp"
 #include "talus/device/streaming/trajectory_cursor.hpp"
+#include "talus/kinematics/angles.hpp"
+#include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/forward_kinematics.hpp"
+#include "talus/kinematics/inverse_kinematics_geometric.hpp"
 #include "text_format.hpp"
 
 namespace talus::device {
@@ -72,10 +75,11 @@ constexpr double kClockNoteInterval_s = 10.0;
 
 class Streamer::Run {
   public:
-    Run(Driver& driver, const sessions::Trajectory& trajectory, RunLog& log, const StreamerOptions& options,
-        const StreamerCallbacks& callbacks)
+    Run(Driver& driver, const sessions::Trajectory& trajectory, const JogSettings* jog, RunLog& log,
+        const StreamerOptions& options, const StreamerCallbacks& callbacks)
         : driver_(driver),
           trajectory_(trajectory),
+          jog_(jog),
           log_(log),
           options_(options),
           callbacks_(callbacks),
@@ -95,6 +99,16 @@ class Streamer::Run {
     void request_speed(double fraction) {
         requested_speed_.store(fraction);
         request(kSpeed);
+    }
+
+    void hold_jog(const JogMove& move) {
+        std::lock_guard lock(jog_mutex_);
+        held_move_ = move;
+        held_until_ = Clock::now() + jog_->hold_timeout;
+    }
+    void release_jog() {
+        std::lock_guard lock(jog_mutex_);
+        held_move_.reset();
     }
 
     void request(Command command) {
@@ -120,7 +134,15 @@ class Streamer::Run {
             outcome.progress = progress();
             return outcome;
         }
-        if (speed_ != 1.0) {
+        if (jog_) {
+            if (const std::optional<std::string> refused = refuse_jog_settings()) {
+                outcome.outcome = RunOutcome::kStopped;
+                outcome.reason = *refused;
+                set_state(StreamerState::kFinished, outcome.reason, false);
+                outcome.progress = progress();
+                return outcome;
+            }
+        } else if (speed_ != 1.0) {
             event(EventKind::kSpeed, format("speed %.0f %% of the plan's from the start", speed_ * 100.0));
         }
         try {
@@ -158,7 +180,7 @@ class Streamer::Run {
 
     void connect() {
         set_state(StreamerState::kConnecting, "connecting to " + driver_.name());
-        if (trajectory_.samples.empty()) {
+        if (!jog_ && trajectory_.samples.empty()) {
             throw RunEnded{RunOutcome::kDeviceFault, "the trajectory has no samples"};
         }
         const Capabilities capabilities = driver_.connect();
@@ -173,7 +195,7 @@ class Streamer::Run {
                                   trajectory_.rate_hz, max_rate_hz)};
         }
         judge_.emplace(judge_settings(capabilities, limits));
-        if (capabilities.has_timed_queue()) {
+        if (capabilities.has_timed_queue() && !jog_) {
             setup_timed_queue(capabilities);
         }
         pacer_.start();
@@ -696,6 +718,12 @@ class Streamer::Run {
     // ---- commands ----------------------------------------------------------------------------------------
     void apply_commands() {
         const unsigned commands = commands_.exchange(0);
+        if (jog_) {
+            if ((commands & kStop) && !jog_ending_) {
+                end_jog(stop_reason_);
+            }
+            return;  // a jog has no plan to pause or to play slower
+        }
         if (commands & kSpeed) {
             change_speed(requested_speed_.load());
         }
@@ -787,6 +815,8 @@ class Streamer::Run {
                 return step_playing();
             case StreamerState::kStopping:
                 return glide_ ? step_glide(StreamerState::kStopping) : step_playing();
+            case StreamerState::kJogging:
+                return step_jogging();
             default:
                 return;
         }
@@ -799,6 +829,9 @@ class Streamer::Run {
         }
         // From here on latched faults are this run's: the answers to every later frame must have none.
         // Before the reset is answered they are the old run's, and the reset clears them.
+        if (jog_ && prepare_jog()) {
+            return;
+        }
         judge_->judge_faults_after(*driver_.last_sequence_sent());
         if (is_halted(last_feedback_->state) || last_feedback_->fault_bits != 0) {
             note("the device reported " + state_name(last_feedback_->state) +
@@ -828,6 +861,10 @@ class Streamer::Run {
         }
         note(format("homed: legs at %.6f, %.6f, %.6f m", last_feedback_->measured_m[0],
                     last_feedback_->measured_m[1], last_feedback_->measured_m[2]));
+        if (jog_) {
+            begin_jog();
+            return;
+        }
         begin_lead_in();
     }
 
@@ -962,6 +999,229 @@ class Streamer::Run {
         progress_.repetition = sample.repetition;
     }
 
+    // ---- jogging ------------------------------------------------------------------------------------------
+    std::optional<std::string> refuse_jog_settings() const {
+        const auto bad = [](double value, double most) {
+            return !std::isfinite(value) || value <= 0.0 || value > most;
+        };
+        if (bad(jog_->angular_speed_deg_s, kMaxJogAngularSpeed_deg_s)) {
+            return format("the jog speed %g deg/s is not above 0 and at most %g deg/s",
+                          jog_->angular_speed_deg_s, kMaxJogAngularSpeed_deg_s);
+        }
+        if (bad(jog_->leg_speed_m_s, kMaxJogLegSpeed_m_s)) {
+            return format("the actuator jog speed %g m/s is not above 0 and at most %g m/s",
+                          jog_->leg_speed_m_s, kMaxJogLegSpeed_m_s);
+        }
+        if (jog_->hold_timeout <= std::chrono::milliseconds::zero()) {
+            return std::string("the jog's hold timeout is not above 0 ms");
+        }
+        return std::nullopt;
+    }
+
+    /// Connecting for a jog, with the device's first report: jog from where the platform stands when the
+    /// device is ready, or emergency-stopped with no fault and able to hold in place; home first only when
+    /// the settings allow it. Returns true when it took the tick (false: reset and home as for a plan).
+    bool prepare_jog() {
+        const Feedback& report = *last_feedback_;
+        if (hold_sequence_) {
+            const bool held = sequence_after(report.answered.sequence, *hold_sequence_) &&
+                              report.state == DeviceState::kReady;
+            if (held) {
+                begin_jog();
+            } else {
+                driver_.heartbeat();  // the answer is due within the watchdog bound, or the jog faults
+            }
+            return true;
+        }
+        judge_->judge_faults_after(*driver_.last_sequence_sent());
+        if (report.state == DeviceState::kReady && report.fault_bits == 0) {
+            begin_jog();
+            return true;
+        }
+        const bool releasable = report.state == DeviceState::kEmergencyStopped && report.fault_bits == 0 &&
+                                driver_.capabilities().can_hold_in_place();
+        if (releasable) {
+            hold_sequence_ = driver_.hold_in_place();
+            note("the device was emergency-stopped with no fault: told to hold where the legs are");
+            return true;
+        }
+        if (jog_->home_when_needed) {
+            return false;
+        }
+        throw RunEnded{RunOutcome::kStopped, why_jog_needs_homing(report)};
+    }
+
+    std::string why_jog_needs_homing(const Feedback& report) const {
+        std::string state = state_name(report.state);
+        if (report.fault_bits != 0) {
+            state += " with faults " + describe_fault_bits(report.fault_bits);
+        }
+        const std::string why =
+            report.state == DeviceState::kEmergencyStopped && report.fault_bits == 0
+                ? format("it speaks protocol version %d, which cannot release an emergency stop in place",
+                         driver_.capabilities().protocol_version)
+                : "it is not homed and holding";
+        return "the device reported " + state + " and " + why +
+               ": it needs a reset and a homing move before it can jog (take the foot off the platform "
+               "first)";
+    }
+
+    /// From where the legs are measured: the first setpoint holds there.
+    void begin_jog() {
+        const kinematics::ForwardKinematicsResult pose =
+            kinematics::forward_kinematics(driver_.mechanism(), last_feedback_->measured_m);
+        if (!pose.converged) {
+            throw_fault("cannot tell the platform's pose from its measured lengths before jogging (" +
+                        pose.failure + ")");
+        }
+        poses_.start_from(pose.angles_rad);
+        jog_sample_ = sessions::TrajectorySample{};
+        jog_sample_.angles_rad = pose.angles_rad;
+        jog_sample_.lengths_m = last_feedback_->measured_m;
+        set_state(StreamerState::kJogging, "jogging from " + describe_angles(pose.angles_rad));
+        send(jog_sample_);
+    }
+
+    void step_jogging() {
+        if (jog_ending_) {
+            step_jog_ending();
+            return;
+        }
+        const std::optional<JogMove> move = held_move();
+        sessions::TrajectorySample sample = jog_sample_;
+        sample.angular_velocity_rad_s.setZero();
+        sample.leg_speeds_m_s.setZero();
+        if (move) {
+            if (std::optional<sessions::TrajectorySample> next = jog_step(*move)) {
+                sample = *next;
+            }
+        }
+        jog_sample_ = sample;
+        send(sample);
+    }
+
+    /// The control held now; one not said again within hold_timeout is let go (and said so).
+    std::optional<JogMove> held_move() {
+        std::optional<JogMove> move;
+        bool expired = false;
+        {
+            std::lock_guard lock(jog_mutex_);
+            if (held_move_ && Clock::now() > held_until_) {
+                held_move_.reset();
+                expired = true;
+            }
+            move = held_move_;
+        }
+        if (move != moving_) {
+            if (moving_) {
+                note("jog " + describe_jog_move(*moving_) + " ended at " +
+                     describe_angles(jog_sample_.angles_rad) +
+                     (expired ? format(": the control was not held again within %lld ms",
+                                       static_cast<long long>(jog_->hold_timeout.count()))
+                              : std::string()));
+            }
+            if (move) {
+                note("jog " + describe_jog_move(*move) + " from " + describe_angles(jog_sample_.angles_rad));
+            }
+            moving_ = move;
+            held_because_.reset();
+            std::lock_guard lock(progress_mutex_);
+            progress_.jog_move = move;
+            progress_.jog_held_because.reset();
+        }
+        return move;
+    }
+
+    /// One tick's step of `move` from the last setpoint, or nothing (the pose held) when the caller's check
+    /// or the limiter's would refuse it.
+    std::optional<sessions::TrajectorySample> jog_step(const JogMove& move) {
+        const kinematics::Mechanism& mechanism = driver_.mechanism();
+        sessions::TrajectorySample next = jog_sample_;
+        if (move.target == JogMove::Target::kAngle) {
+            next.angles_rad[move.index] +=
+                move.direction * kinematics::radians(jog_->angular_speed_deg_s) * period_s_;
+            next.lengths_m = kinematics::inverse_kinematics_geometric(
+                mechanism, kinematics::device_pose(mechanism, next.angles_rad));
+        } else {
+            next.lengths_m[move.index] += move.direction * jog_->leg_speed_m_s * period_s_;
+            kinematics::ForwardKinematicsOptions options;
+            options.initial_angles_rad = jog_sample_.angles_rad;
+            const kinematics::ForwardKinematicsResult pose =
+                kinematics::forward_kinematics(mechanism, next.lengths_m, options);
+            if (!pose.converged) {
+                return hold_jog_because("no platform pose has those leg lengths (" + pose.failure + ")");
+            }
+            next.angles_rad = pose.angles_rad;
+        }
+        if (jog_->check_step) {
+            if (std::optional<std::string> refused =
+                    jog_->check_step(jog_sample_.angles_rad, next.angles_rad)) {
+                return hold_jog_because(*refused);
+            }
+        }
+        if (std::optional<std::string> refused = driver_.preview_setpoint(run_time_s_, next.lengths_m)) {
+            return hold_jog_because(*refused);
+        }
+        next.angular_velocity_rad_s = (next.angles_rad - jog_sample_.angles_rad) / period_s_;
+        next.leg_speeds_m_s = (next.lengths_m - jog_sample_.lengths_m) / period_s_;
+        return next;
+    }
+
+    std::optional<sessions::TrajectorySample> hold_jog_because(const std::string& why) {
+        if (held_because_ != why) {
+            held_because_ = why;
+            note("jog " + describe_jog_move(*moving_) + " held at " +
+                 describe_angles(jog_sample_.angles_rad) + ": " + why);
+            std::lock_guard lock(progress_mutex_);
+            progress_.jog_held_because = why;
+        }
+        return std::nullopt;
+    }
+
+    /// stop() during a jog: hold where the platform is and end. A version 3 device is told to hold there,
+    /// so that it does not time out once the host has gone.
+    void end_jog(const std::string& why) {
+        jog_ending_ = true;
+        jog_end_reason_ = why;
+        if (state_ != StreamerState::kJogging) {
+            event(EventKind::kStop, "jog ended before it started");
+            halt_device();
+            throw RunEnded{RunOutcome::kStopped, why.empty() ? "stopped by the user" : why};
+        }
+        if (driver_.capabilities().can_hold_in_place()) {
+            hold_sequence_ = driver_.hold_in_place();
+            return;
+        }
+        note(
+            format("the device (protocol version %d) cannot be told to hold: it halts on its host timeout "
+                   "once the host has gone, and needs a reset and a homing move before it moves again",
+                   driver_.capabilities().protocol_version));
+        finish_jog();
+    }
+
+    void step_jog_ending() {
+        const bool held = last_feedback_ &&
+                          sequence_after(last_feedback_->answered.sequence, *hold_sequence_) &&
+                          last_feedback_->state == DeviceState::kReady;
+        if (held) {
+            finish_jog();
+        }
+        driver_.heartbeat();
+    }
+
+    [[noreturn]] void finish_jog() {
+        event(EventKind::kNote, "jog ended at " + describe_angles(jog_sample_.angles_rad));
+        if (!jog_end_reason_.empty()) {
+            throw RunEnded{RunOutcome::kStopped, jog_end_reason_};
+        }
+        throw RunEnded{RunOutcome::kCompleted, {}};
+    }
+
+    static std::string describe_angles(const kinematics::Angles& angles_rad) {
+        return format("psi %.1f, theta %.1f, phi %.1f deg", kinematics::degrees(angles_rad[0]),
+                      kinematics::degrees(angles_rad[1]), kinematics::degrees(angles_rad[2]));
+    }
+
     // ---- states, events, progress ------------------------------------------------------------------------
     void set_state(StreamerState state, const std::string& why, bool log = true) {
         state_ = state;
@@ -1045,6 +1305,7 @@ class Streamer::Run {
 
     Driver& driver_;
     const sessions::Trajectory& trajectory_;
+    const JogSettings* jog_;  // a jog's settings; null for a plan
     RunLog& log_;
     const StreamerOptions& options_;
     const StreamerCallbacks& callbacks_;
@@ -1082,6 +1343,17 @@ class Streamer::Run {
     std::string stop_reason_;
     Clock::time_point last_progress_{};
 
+    // A jog.
+    std::mutex jog_mutex_;
+    std::optional<JogMove> held_move_;  // what the controls hold, set from another thread
+    Clock::time_point held_until_{};
+    std::optional<JogMove> moving_;  // what this thread moves
+    std::optional<std::string> held_because_;
+    sessions::TrajectorySample jog_sample_;
+    std::optional<std::uint32_t> hold_sequence_;  // the hold frame sent, until its answer
+    bool jog_ending_ = false;
+    std::string jog_end_reason_;
+
     // Protocol version 2.
     bool timed_ = false;
     double lead_s_ = 0.0;
@@ -1106,7 +1378,25 @@ Streamer::Streamer(Driver& driver, sessions::Trajectory trajectory, RunLog& log,
       log_(log),
       options_(options),
       callbacks_(std::move(callbacks)),
-      run_(std::make_unique<Run>(driver_, trajectory_, log_, options_, callbacks_)) {}
+      run_(std::make_unique<Run>(driver_, trajectory_, nullptr, log_, options_, callbacks_)) {}
+
+namespace {
+sessions::Trajectory jog_ticks(double rate_hz) {
+    sessions::Trajectory ticks;  // no samples: only the rate the jog is paced at
+    ticks.rate_hz = rate_hz;
+    return ticks;
+}
+}  // namespace
+
+Streamer::Streamer(Driver& driver, JogSettings jog, RunLog& log, StreamerOptions options,
+                   StreamerCallbacks callbacks)
+    : driver_(driver),
+      trajectory_(jog_ticks(jog.rate_hz)),
+      jog_(std::move(jog)),
+      log_(log),
+      options_(options),
+      callbacks_(std::move(callbacks)),
+      run_(std::make_unique<Run>(driver_, trajectory_, &*jog_, log_, options_, callbacks_)) {}
 
 Streamer::~Streamer() {
     if (thread_) {
@@ -1156,6 +1446,20 @@ bool Streamer::set_speed(double fraction) {
     }
     run_->request_speed(fraction);
     return true;
+}
+
+bool Streamer::jog(const JogMove& move) {
+    if (!jog_ || !is_valid_jog_move(move)) {
+        return false;
+    }
+    run_->hold_jog(move);
+    return true;
+}
+
+void Streamer::end_jog_move() {
+    if (jog_) {
+        run_->release_jog();
+    }
 }
 
 bool is_valid_speed_fraction(double fraction) {

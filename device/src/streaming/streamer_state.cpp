@@ -5,7 +5,7 @@
 namespace talus::device {
 namespace {
 
-constexpr EnumNames<StreamerState, 10> kStateNames{{{
+constexpr EnumNames<StreamerState, 11> kStateNames{{{
     {StreamerState::kIdle, "idle"},
     {StreamerState::kConnecting, "connecting"},
     {StreamerState::kHoming, "homing"},
@@ -15,6 +15,7 @@ constexpr EnumNames<StreamerState, 10> kStateNames{{{
     {StreamerState::kPaused, "paused"},
     {StreamerState::kResuming, "resuming"},
     {StreamerState::kStopping, "stopping"},
+    {StreamerState::kJogging, "jogging"},
     {StreamerState::kFinished, "finished"},
 }}};
 

@@ -42,6 +42,7 @@ TEST(FrameCodec, EveryFrameTypeRoundTrips) {
         TimedSetpointFrame{9, 1230000, {215000, 215001, 214999}, false},
         TimedSetpointFrame{10, 1235000, {215000, 215001, 214999}, true},
         CutFrame{11, 1232000},
+        HoldFrame{12},
         FeedbackFrame{7, 99, {1, -2, 3}, 'M', 0x8000001F},
         ErrorFrame{8, "LIMIT", "leg 1 too long"},
     };
@@ -149,6 +150,14 @@ TEST(Micrometres, RoundToNearest) {
     EXPECT_EQ(to_micrometres(0.2150006), 215001);
     EXPECT_EQ(to_micrometres(-0.0000006), -1);
     EXPECT_DOUBLE_EQ(from_micrometres(215000), 0.215);
+}
+
+TEST(FrameCodec, VersionThreeAddsTheHoldFrame) {
+    EXPECT_EQ(encode(HoldFrame{77}).substr(0, 6), "$A,77*");
+    const DecodeResult decoded = decode(framed("A,77"));
+    ASSERT_TRUE(decoded.frame) << decoded.message;
+    EXPECT_EQ(std::get<HoldFrame>(*decoded.frame).sequence, 77u);
+    EXPECT_EQ(decode(framed("A,77,1")).error, DecodeError::kFormat);  // one field only
 }
 
 }  // namespace

@@ -82,9 +82,9 @@ class SimulatedDeviceQueueTest : public ::testing::Test {
     }
 };
 
-TEST_F(SimulatedDeviceQueueTest, AnnouncesVersionTwoWithItsQueueAndAVersionOneDeviceKnowsNoTimedFrames) {
+TEST_F(SimulatedDeviceQueueTest, AnnouncesItsVersionWithItsQueueAndAVersionOneDeviceKnowsNoTimedFrames) {
     const auto capabilities = answer<CapabilitiesFrame>(QueryFrame{++sequence});
-    EXPECT_EQ(capabilities.version, 2);
+    EXPECT_EQ(capabilities.version, kVersion);
     EXPECT_EQ(capabilities.queue_depth, config.queue_depth);
     EXPECT_EQ(capabilities.control_rate_hz, 1000);
 

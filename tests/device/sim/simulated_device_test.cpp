@@ -264,5 +264,57 @@ TEST(ScheduledFault, ParsesAndNamesWhatIsWrong) {
     }
 }
 
+
+// Version 3's hold in place.
+TEST_F(SimulatedDeviceTest, AHoldReleasesAnEmergencyStopMadeWhileHomedWhereTheLegsAre) {
+    home();
+    const kinematics::LegLengths start = device.actuators().positions_m();
+    kinematics::LegLengths target = start;
+    for (int i = 1; i <= 20; ++i) {
+        target[1] = start[1] + 0.0002 * i;
+        feedback(setpoint(target));
+    }
+    EXPECT_EQ(feedback(EmergencyStopFrame{++sequence}).state, 'E');
+    const kinematics::LegLengths halted = device.actuators().positions_m();
+    const FeedbackFrame held = feedback(HoldFrame{++sequence});
+    EXPECT_EQ(held.state, 'R');
+    EXPECT_EQ(held.faults, 0u);
+    // Still homed, where it stopped: it takes a setpoint from there, and a quiet host is no timeout.
+    EXPECT_EQ(feedback(setpoint(halted)).state, 'M');
+    EXPECT_EQ(feedback(HoldFrame{++sequence}).state, 'R');
+    device.advance(now_s + 2.0 * config.host_timeout_s);
+    EXPECT_EQ(device.state(), DeviceState::kReady);
+    EXPECT_EQ(device.fault_bits(), 0u);
+    EXPECT_GT((device.actuators().positions_m() - config.home_lengths_m).cwiseAbs().maxCoeff(), 0.003);
+}
+
+TEST_F(SimulatedDeviceTest, AHoldIsRefusedWithALatchedFaultOrAStopBeforeHoming) {
+    exchange(QueryFrame{++sequence});
+    feedback(HomeFrame{++sequence});
+    feedback(EmergencyStopFrame{++sequence});  // while homing: where the legs are is not known to be home
+    EXPECT_EQ(error(HoldFrame{++sequence}).code, "STATE");
+    EXPECT_EQ(device.state(), DeviceState::kEmergencyStopped);
+    feedback(ResetFrame{++sequence});
+    EXPECT_EQ(error(HoldFrame{++sequence}).code, "STATE");  // idle: not homed
+    home();
+    const kinematics::LegLengths start = device.actuators().positions_m();
+    feedback(setpoint(start));
+    error(setpoint(start + kinematics::LegLengths(0.01, 0, 0)));  // too fast: speed_limit latched
+    ASSERT_EQ(device.state(), DeviceState::kFaulted);
+    const ErrorFrame refused = error(HoldFrame{++sequence});
+    EXPECT_EQ(refused.code, "STATE");
+    EXPECT_NE(refused.text.find("faults latched"), std::string::npos) << refused.text;
+    EXPECT_EQ(device.state(), DeviceState::kFaulted);
+}
+
+TEST_F(SimulatedDeviceTest, AVersion2DeviceDoesNotKnowTheHold) {
+    config.protocol_version = 2;
+    device = SimulatedDevice(config, 0.0);
+    home();
+    feedback(EmergencyStopFrame{++sequence});
+    EXPECT_EQ(error(HoldFrame{++sequence}).code, "TYPE");
+    EXPECT_EQ(device.state(), DeviceState::kEmergencyStopped);
+}
+
 }  // namespace
 }  // namespace talus::device

@@ -49,7 +49,7 @@ TEST_F(TimedQueueRunTest, PlaysOnTheDevicesClockAndLogsItsEstimate) {
     const sessions::Trajectory plan = trajectory(sim.mechanism, testing::dorsiflexion_sweep_plan(1));
     const Played played = play(*sim.driver, plan, options, "timed");
     ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
-    EXPECT_TRUE(played.has_event("protocol version 2: setpoints queued 100 ms ahead")) << "no queue note";
+    EXPECT_TRUE(played.has_event("setpoints queued 100 ms ahead")) << "no queue note";
     EXPECT_TRUE(played.has_event("device clock: offset")) << "no clock estimate";
     // Logged when due: one sample a period, in order, each measured once the device executes it.
     ASSERT_EQ(static_cast<std::int64_t>(played.samples.size()), played.outcome.progress.setpoints_sent);
@@ -74,7 +74,7 @@ TEST_F(TimedQueueRunTest, AVersionOneDeviceStillPlaysSetpointsAsTheyArrive) {
     const sessions::Trajectory plan = trajectory(sim.mechanism, testing::dorsiflexion_sweep_plan(1));
     const Played played = play(*sim.driver, plan, options, "v1");
     ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
-    EXPECT_FALSE(played.has_event("protocol version 2"));
+    EXPECT_FALSE(played.has_event("setpoints queued"));
     EXPECT_FALSE(played.has_event("device clock"));
     EXPECT_EQ(sim.driver->capabilities().protocol_version, 1);
     EXPECT_GE(played.samples.size(), plan.samples.size());
@@ -91,7 +91,7 @@ TEST_F(TimedQueueRunTest, AHostThatAsksForVersionOneGetsItFromAVersionTwoDevice)
     const Played played =
         play(driver, trajectory(sim.mechanism, testing::gentle_plan(1)), options, "asked-v1");
     ASSERT_EQ(played.outcome.outcome, sessions::RunOutcome::kCompleted) << played.outcome.reason;
-    EXPECT_FALSE(played.has_event("protocol version 2"));
+    EXPECT_FALSE(played.has_event("setpoints queued"));
 }
 
 TEST_F(TimedQueueRunTest, APauseReplacesTheQueuedFutureWithTheRampToAHold) {

@@ -20,6 +20,10 @@ struct Capabilities {
     std::int64_t queue_depth = 0;
     double control_rate_hz = 0.0;
     bool has_timed_queue() const { return protocol_version >= 2; }
+    /// Version 3: the device can be told to hold where the legs are, still homed: at the end of a motion of
+    /// setpoints (no host timeout once the host goes), and out of an emergency stop with no latched fault (so
+    /// a foot held at the end of its range can be jogged back without a reset and a homing move).
+    bool can_hold_in_place() const { return protocol_version >= 3; }
 };
 
 }  // namespace talus::device

@@ -50,6 +50,8 @@ class Driver {
     /// caller calls it, handed back with its answer (Feedback::answered).
     Setpoint send_setpoint(double time_s, const kinematics::LegLengths& lengths_m,
                            std::int64_t reference = -1);
+    /// What send_setpoint's check would say about this setpoint now, sending nothing (nullopt: it would pass).
+    std::optional<std::string> preview_setpoint(double time_s, const kinematics::LegLengths& lengths_m) const;
     /// Protocol version 2: checks the setpoint as send_setpoint does, and the queue's invariants with the
     /// caller's estimate of the device's clock now (device_now_s), then queues it on the device for
     /// device_time_s. last: the end of a motion (the device holds there once it has executed it).
@@ -67,6 +69,12 @@ class Driver {
     /// Clears the device's latched faults and emergency stop; it then needs a new home before it moves.
     /// Returns the frame's sequence number.
     std::uint32_t reset_faults();
+    /// Protocol version 3: the device ends a motion of setpoints, or releases an emergency stop with no
+    /// latched fault, and holds where the legs are (ready, still homed; it takes setpoints from there, and
+    /// does not time out when the host goes). Throws DeviceError (nothing sent) for a device that cannot
+    /// (Capabilities::can_hold_in_place). Returns the frame's sequence number; the device refuses it (an
+    /// error frame) with a fault latched.
+    std::uint32_t hold_in_place();
     /// What arrived since the last poll, without waiting: only answers to frames sent and not yet answered.
     FeedbackBatch poll_feedback();
     /// The oldest frame sent that has no answer yet (nullptr when every frame has its answer). Valid until
@@ -89,6 +97,7 @@ class Driver {
     virtual std::uint32_t do_heartbeat() = 0;
     virtual std::uint32_t do_emergency_stop() = 0;
     virtual std::uint32_t do_reset_faults() = 0;
+    virtual std::uint32_t do_hold_in_place() = 0;
     virtual FeedbackBatch do_poll_feedback() = 0;
 
   private:

@@ -45,6 +45,7 @@ class ProtocolDriver : public Driver {
     std::uint32_t do_heartbeat() override;
     std::uint32_t do_emergency_stop() override;
     std::uint32_t do_reset_faults() override;
+    std::uint32_t do_hold_in_place() override;
     FeedbackBatch do_poll_feedback() override;
 
   private:

@@ -9,10 +9,12 @@
 namespace talus::device::protocol {
 
 /// The newest version this program speaks, and the oldest it still accepts. A device announces its own
-/// version in its capabilities frame; version 2 adds the timed queue (TimedSetpointFrame, CutFrame).
-constexpr int kVersion = 2;
+/// version in its capabilities frame; version 2 adds the timed queue (TimedSetpointFrame, CutFrame), version
+/// 3 the hold in place (HoldFrame: end a motion of setpoints, or release an emergency stop, and hold there).
+constexpr int kVersion = 3;
 constexpr int kOldestVersion = 1;
 constexpr int kTimedQueueVersion = 2;
+constexpr int kHoldInPlaceVersion = 3;
 /// A frame longer than this is garbage by definition: the receiver drops it and reports a format error.
 constexpr std::size_t kMaxFrameBytes = 160;
 
@@ -49,6 +51,10 @@ struct EmergencyStopFrame {  // E: halt now
 struct ResetFrame {  // R: clear latched faults and the emergency stop; a new home is needed
     std::uint32_t sequence = 0;
 };
+struct HoldFrame {  // A (version 3): end a motion of setpoints, or release an emergency stop with no latched
+                   // fault, and hold where the legs are (ready)
+    std::uint32_t sequence = 0;
+};
 
 // Device to host. Each names the host frame it answers.
 struct CapabilitiesFrame {  // C
@@ -79,6 +85,6 @@ struct ErrorFrame {  // X
 
 using Frame =
     std::variant<QueryFrame, HomeFrame, SetpointFrame, HeartbeatFrame, EmergencyStopFrame, ResetFrame,
-                 CapabilitiesFrame, FeedbackFrame, ErrorFrame, TimedSetpointFrame, CutFrame>;
+                 CapabilitiesFrame, FeedbackFrame, ErrorFrame, TimedSetpointFrame, CutFrame, HoldFrame>;
 
 }  // namespace talus::device::protocol

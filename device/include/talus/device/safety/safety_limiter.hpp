@@ -28,6 +28,9 @@ class SafetyLimiter {
     /// nullopt when the setpoint may leave (and it becomes the one the next is compared with), otherwise
     /// one sentence saying which limit it breaks and by how much.
     std::optional<std::string> check(const Setpoint& setpoint);
+    /// What check would say, changing nothing: for a caller that makes up its setpoints as it goes (a jog)
+    /// and holds rather than send one that would be refused.
+    std::optional<std::string> preview(const Setpoint& setpoint) const;
     /// Where the legs were last measured; the next setpoint is checked against it when no setpoint preceded.
     void note_measured(const kinematics::LegLengths& lengths_m);
     /// After homing, a reset or an emergency stop: motion starts again from the measured lengths.

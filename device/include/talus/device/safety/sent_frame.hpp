@@ -16,6 +16,7 @@ enum class FrameKind : char {
     kReset = 'R',
     kTimedSetpoint = 'T',  // version 2: queued for a device time
     kCut = 'K',            // version 2: the queue's future discarded
+    kHold = 'A',           // version 3: hold where the legs are (a motion ended, an emergency stop released)
 };
 
 /// A setpoint of either kind: its answer is checked against what was asked.

@@ -33,9 +33,9 @@ struct SimulatedDeviceConfig {
     /// Halts and latches kHostTimeout when no valid frame arrives for this long while homing or moving.
     double host_timeout_s = 0.5;
     std::string firmware = "talus-devsim 2";
-    /// The protocol version announced in the capabilities frame: 2 executes timed setpoints from a queue,
-    /// 1 is a device that only knows setpoints to reach at once.
-    int protocol_version = 2;
+    /// The protocol version announced in the capabilities frame: 3 also releases an emergency stop in place,
+    /// 2 executes timed setpoints from a queue, 1 is a device that only knows setpoints to reach at once.
+    int protocol_version = 3;
     /// Version 2: timed setpoints the queue holds (announced as is, so a test can make the device announce
     /// an absurd depth), and how often the device interpolates it.
     std::int64_t queue_depth = 256;
@@ -109,6 +109,9 @@ class SimulatedDevice {
     void halt_motion();
     void halt_with_fault(std::uint32_t bit, const std::string& why);
     void set_state(DeviceState state, const std::string& why);
+    /// Version 3: hold where the legs are, out of a motion of setpoints or of an emergency stop made while
+    /// homed with no latched fault.
+    void handle_hold(std::uint32_t sequence, double now_s);
     void reply_feedback(std::uint32_t acknowledged, double now_s, bool answers_setpoint = false);
     void flood(double now_s);
     void reply_error(std::uint32_t acknowledged, const std::string& code, const std::string& text,
@@ -126,6 +129,8 @@ class SimulatedDevice {
     LineFramer framer_;
     DeviceState state_ = DeviceState::kIdle;
     std::uint32_t fault_bits_ = 0;
+    /// The emergency stop in force came while the platform was homed (ready or moving): releasable.
+    bool homed_when_stopped_ = false;
     std::uint32_t last_sequence_ = 0;
     bool session_open_ = false;
     double now_s_ = 0.0;

@@ -10,6 +10,14 @@
 //   stop: slow to a hold, then glide to neutral; emergency_stop: halt at once, from any state
 //   fault: the device halts (emergency stop) and the run ends; nothing is retried and nothing resumes
 //
+// A jog (jog.hpp) plays no trajectory: connect -> (hold a device emergency-stopped with no fault where it is,
+// with protocol version 3; or reset and home when JogSettings allow it) -> jogging: every tick the setpoint
+// is the held pose, or one step of the held jog control (check_step and the limiter's own checks asked
+// first: a step either would refuse is not made, and the pose held, saying why); a control not said again
+// within hold_timeout stops, as releasing it does. stop() ends the jog where the platform is (a version 3
+// device is told to hold there); pause, resume and set_speed do nothing. Setpoints are untimed (S frames)
+// whatever the version: a jog's next step is not known a lead ahead.
+//
 // With a version 2 device (device/PROTOCOL.md) the motion is queued on the device's clock queue_lead_s
 // ahead: each tick computes the setpoints up to that far ahead (after a late tick, all it missed), stamped
 // with the host's estimate of the device's time (ClockSync); a pause or a stop discards the queued future
@@ -50,6 +58,7 @@
 
 #include "talus/device/drivers/driver.hpp"
 #include "talus/device/safety/watchdog.hpp"
+#include "talus/device/streaming/jog.hpp"
 #include "talus/device/streaming/run_log.hpp"
 #include "talus/device/streaming/streamer_state.hpp"
 #include "talus/sessions/run_outcome.hpp"
@@ -132,6 +141,9 @@ struct StreamProgress {
     std::int64_t unposed_measurements = 0;  // forward kinematics found no pose (logged without one)
     /// The live speed override in force (what the playback runs at, or ramps to): a fraction of the plan's.
     double speed_fraction = 1.0;
+    /// A jog: the control held now, and why the last step asked for was not made (empty once one is).
+    std::optional<JogMove> jog_move;
+    std::optional<std::string> jog_held_because;
 };
 
 struct StreamOutcome {
@@ -152,6 +164,9 @@ class Streamer {
     /// and the log must outlive the streamer.
     Streamer(Driver& driver, sessions::Trajectory trajectory, RunLog& log, StreamerOptions options = {},
              StreamerCallbacks callbacks = {});
+    /// A jog (see above): no trajectory; options apply as to a plan (watchdog, tracking, homing timeout).
+    Streamer(Driver& driver, JogSettings jog, RunLog& log, StreamerOptions options = {},
+             StreamerCallbacks callbacks = {});
     /// A streamer destroyed while running halts the device (emergency stop) and waits for its thread.
     ~Streamer();
     Streamer(const Streamer&) = delete;
@@ -167,6 +182,12 @@ class Streamer {
     /// to it after a pause). Returns false, changing nothing, when the fraction is not valid
     /// (is_valid_speed_fraction). Takes effect from just ahead of where the device is, even with a queue.
     bool set_speed(double fraction);
+    /// A jog: the control `move` is held (again); it moves until end_jog_move, another move, or
+    /// hold_timeout without this being said again. Returns false, changing nothing, for an invalid move or a
+    /// streamer that plays a plan.
+    bool jog(const JogMove& move);
+    /// A jog: the control is released; the platform holds where it is.
+    void end_jog_move();
 
     StreamProgress progress() const;
     bool finished() const { return finished_.load(); }
@@ -179,6 +200,7 @@ class Streamer {
 
     Driver& driver_;
     sessions::Trajectory trajectory_;
+    std::optional<JogSettings> jog_;
     RunLog& log_;
     StreamerOptions options_;
     StreamerCallbacks callbacks_;

@@ -13,6 +13,7 @@ enum class StreamerState {
     kPaused,    // holding
     kResuming,  // speeding back up
     kStopping,  // slowing to a hold, then gliding to neutral
+    kJogging,   // a jog: holding, or moving one axis while a control is held
     kFinished,  // see the outcome
 };
 
