@@ -12,6 +12,9 @@ add_library(talus_clinic STATIC
   include/talus/clinic/clinic.hpp
   include/talus/clinic/device_setup.hpp
   include/talus/clinic/homing_watch.hpp
+  include/talus/clinic/jog_direction.hpp
+  include/talus/clinic/jog_request.hpp
+  include/talus/clinic/jog_step_check.hpp
   include/talus/clinic/measured_pose.hpp
   include/talus/clinic/measurement_watch.hpp
   include/talus/clinic/plan_change.hpp
@@ -23,6 +26,7 @@ add_library(talus_clinic STATIC
   include/talus/clinic/run_ending.hpp
   include/talus/clinic/run_refusal.hpp
   include/talus/clinic/run_request.hpp
+  include/talus/clinic/range_measurement.hpp
   include/talus/clinic/run_service.hpp
   include/talus/clinic/stop_latch.hpp
   include/talus/clinic/store_run_log.hpp
@@ -31,6 +35,8 @@ add_library(talus_clinic STATIC
   include/talus/clinic/wording.hpp
   src/clinic.cpp
   src/homing_watch.cpp
+  src/jog_direction.cpp
+  src/jog_step_check.cpp
   src/measurement_watch.cpp
   src/plan_document.cpp
   src/plan_file.cpp
@@ -39,7 +45,9 @@ add_library(talus_clinic STATIC
   src/pose_verdict.cpp
   src/pre_session_checklist.cpp
   src/profile_loosening.cpp
+  src/range_measurement.cpp
   src/run_service.cpp
+  src/run_service_jog.cpp
   src/streamer_options_for.cpp
   src/violation_stretch.cpp
 )

@@ -31,6 +31,8 @@ target_link_libraries(talus_plans
 
 add_library(talus_records STATIC
   records/src/patient.cpp
+  records/src/run_record.cpp
+  records/src/rom_assessment.cpp
   records/src/user_account.cpp
   records/src/utf8_text.cpp
   records/src/case_folding.cpp

@@ -40,14 +40,6 @@ QString speed_out_of_range_words(int percent) {
         .arg(std::lround(device::kMaxSpeedFraction * 100.0));
 }
 
-RunRefusal refusal(RunRefusal::Reason reason, QString message, std::string detail = {}) {
-    RunRefusal refused;
-    refused.reason = reason;
-    refused.message = std::move(message);
-    refused.detail = std::move(detail);
-    return refused;
-}
-
 /// The patient's latest pain-free range narrows what the plan may do.
 sessions::ValidationOptions validation_for(const sessions::SessionStore& store,
                                            const sessions::Patient& patient) {
@@ -135,13 +127,8 @@ void RunService::drop_driver() {
 std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const RunRequest& request,
                                             const std::vector<std::string>& notes) {
     using Reason = RunRefusal::Reason;
-    if (device_active()) {
-        return refusal(Reason::kDeviceBusy,
-                       tr("The device is busy: wait for it or press the emergency stop."));
-    }
-    if (latch_) {
-        return refusal(Reason::kAwaitingAcknowledge,
-                       tr("The run does not start: %1 Nothing moved.").arg(latched_words()));
+    if (std::optional<RunRefusal> refused = refuse_while_busy_or_latched()) {
+        return refused;
     }
     if (!device::is_valid_speed_fraction(request.speed_percent / 100.0)) {
         return refusal(Reason::kSpeedOutOfRange, speed_out_of_range_words(request.speed_percent));
@@ -212,19 +199,37 @@ std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const
             " (the plan is mirrored onto the platform for it)."});
     latest_run_ =
         RunInfo{recorder_->run().id, plan, driver_->name(), trajectory.duration_s(), trajectory.rate_hz};
+    jog_request_.reset();
     run_log_ = std::make_unique<StoreRunLog>(recorder_->writer());
     device::StreamerOptions options = streamer_options_for(plan, request.device.time_scale);
     options.speed_fraction = request.speed_percent / 100.0;
     latest_speed_percent_ = request.speed_percent;
-    streamer_ =
-        std::make_unique<device::Streamer>(*driver_, std::move(trajectory), *run_log_, options, callbacks());
+    begin_streaming(
+        std::make_unique<device::Streamer>(*driver_, std::move(trajectory), *run_log_, options, callbacks()));
+    return std::nullopt;
+}
+
+std::optional<RunRefusal> RunService::refuse_while_busy_or_latched() const {
+    using Reason = RunRefusal::Reason;
+    if (device_active()) {
+        return refusal(Reason::kDeviceBusy,
+                       tr("The device is busy: wait for it or press the emergency stop."));
+    }
+    if (latch_) {
+        return refusal(Reason::kAwaitingAcknowledge,
+                       tr("The run does not start: %1 Nothing moved.").arg(latched_words()));
+    }
+    return std::nullopt;
+}
+
+void RunService::begin_streaming(std::unique_ptr<device::Streamer> streamer) {
+    streamer_ = std::move(streamer);
     state_ = device::StreamerState::kConnecting;
     measurement_.forget();  // the platform moves now; only this run's reports say where it is
     feedback_seen_ = 0;
     measurement_timer_.start();
     streamer_->start();
     emit state_changed(state_, {});
-    return std::nullopt;
 }
 
 device::StreamerCallbacks RunService::callbacks() {
@@ -259,10 +264,18 @@ void RunService::on_finished(const device::StreamOutcome& outcome) {
     run_store_ = nullptr;
     const sessions::RecordedRun recorded = recorder_->finish(outcome.outcome);
     recorder_.reset();
-    // Not kept: a device left silent after its last setpoint latches a host timeout, so the next run resets
-    // and homes it anyway, whatever driver it gets.
-    drop_driver();
+    // Kept only where the device itself holds where the run left it, so that a jog can start from there:
+    // after an emergency stop, or a jog, on a device that holds in place. Otherwise a device left silent
+    // after its last setpoint latches a host timeout, and the next run resets and homes it anyway.
+    const bool was_jog = latest_run_ && latest_run_->jog;
+    const bool holds_in_place = driver_ && driver_->capabilities().can_hold_in_place() &&
+                                (outcome.outcome == sessions::RunOutcome::kEmergencyStop ||
+                                 (was_jog && outcome.outcome != sessions::RunOutcome::kDeviceFault));
+    if (!holds_in_place) {
+        drop_driver();
+    }
     RunEnding ending;
+    ending.jog = was_jog;
     ending.run_id = recorded.run_id;
     ending.outcome = outcome.outcome;
     ending.reason = outcome.reason;

@@ -9,6 +9,7 @@ add_executable(talus_clinic_tests
   pose_verdict_test.cpp
   profile_loosening_test.cpp
   run_service_test.cpp
+  jog_test.cpp
   pain_during_run_test.cpp
   clinic_test.cpp
   cli_run_test.cpp

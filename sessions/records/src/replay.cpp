@@ -32,7 +32,11 @@ RunReplay RunReplay::load(const SessionStore& store, std::int64_t run_id) {
         throw StoreError(store.file().string() + ": no run with id " + std::to_string(run_id));
     }
     replay.run_ = *run;
-    replay.plan_ = parse_plan(run->plan_json);
+    if (run->kind == RunKind::kJog) {
+        replay.plan_.name = run->plan_name;  // a jog played no plan: its frozen settings are not one
+    } else {
+        replay.plan_ = parse_plan(run->plan_json);
+    }
     replay.profile_ = kinematics::parse_device_profile(run->profile_json);
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(replay.profile_);
     kinematics::ForwardKinematicsOptions fk;

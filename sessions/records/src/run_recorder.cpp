@@ -12,15 +12,23 @@ namespace talus::sessions {
 namespace {
 
 /// The samples the run will log; throws StoreError when its disk cannot hold them. Nothing is written.
-std::int64_t check_log_space(const SessionStore& store, const NewRun& run) {
-    SessionPlan plan;
+/// A jog has no length of its own: its log is sized for this long at a jog's rate.
+constexpr std::int64_t kJogLogBudgetSamples = 30 * 60 * 100;
+
+std::int64_t samples_to_log(const NewRun& run) {
+    if (run.kind == RunKind::kJog) {
+        return kJogLogBudgetSamples;
+    }
     try {
-        plan = parse_plan(run.plan_json);
+        return samples_to_log(parse_plan(run.plan_json));
     } catch (const std::exception& error) {
         throw StoreError(std::string("not started: the run's frozen plan cannot be read to size its log (") +
                          error.what() + ")");
     }
-    const std::int64_t samples = samples_to_log(plan);
+}
+
+std::int64_t check_log_space(const SessionStore& store, const NewRun& run) {
+    const std::int64_t samples = samples_to_log(run);
     const LogSpace space = log_space_for(store.file(), samples);
     if (!space.enough()) {
         throw StoreError(

@@ -21,7 +21,7 @@ struct Migration {
     void (*program_step)(sqlite3* db, std::vector<std::string>& notes) = nullptr;
 };
 
-inline constexpr std::array<Migration, 7> kMigrations{
+inline constexpr std::array<Migration, 8> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -186,6 +186,16 @@ CREATE TABLE cait_assessments (
     notes TEXT NOT NULL DEFAULT ''
 );
 CREATE INDEX cait_assessments_by_patient ON cait_assessments(patient_id, assessed_at);
+)sql"},
+    // 8: jogs are runs of their own kind; an assessment says where its numbers came from (a goniometer, or
+    // the platform's measured pose during a jog, at what speed, in which jog run). Everything before is a
+    // plan's run and a manual assessment.
+    {R"sql(
+ALTER TABLE runs ADD COLUMN kind TEXT NOT NULL DEFAULT 'plan' CHECK (kind IN ('plan', 'jog'));
+ALTER TABLE rom_assessments ADD COLUMN source TEXT NOT NULL DEFAULT 'manual'
+    CHECK (source IN ('manual', 'device'));
+ALTER TABLE rom_assessments ADD COLUMN jog_speed_deg_s REAL;
+ALTER TABLE rom_assessments ADD COLUMN jog_run_id INTEGER REFERENCES runs(id);
 )sql"},
 };
 

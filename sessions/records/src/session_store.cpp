@@ -88,7 +88,7 @@ void check_patient_text(const std::string& name, const std::string& sport, const
 constexpr const char* kAssessmentColumns =
     "id, patient_id, assessed_at, abduction_min_deg, abduction_max_deg, dorsiflexion_min_deg, "
     "dorsiflexion_max_deg, eversion_min_deg, eversion_max_deg, notes, "
-    "(SELECT u.name FROM users u WHERE u.id = rom_assessments.user_id)";
+    "(SELECT u.name FROM users u WHERE u.id = rom_assessments.user_id), source, jog_speed_deg_s, jog_run_id";
 
 RomAssessment read_assessment(const Statement& row) {
     RomAssessment assessment;
@@ -100,13 +100,16 @@ RomAssessment read_assessment(const Statement& row) {
     assessment.pain_free.eversion = {row.real(7), row.real(8)};
     assessment.notes = row.text(9);
     assessment.assessed_by = row.optional_text(10);
+    assessment.origin.source = assessment_source_from_name(row.text(11)).value_or(AssessmentSource::kManual);
+    assessment.origin.jog_speed_deg_s = row.optional_real(12);
+    assessment.origin.jog_run_id = row.optional_integer(13);
     return assessment;
 }
 
 constexpr const char* kRunSelect =
     "SELECT r.id, r.patient_id, p.code, r.plan_id, r.plan_name, r.plan_json, r.profile_json, r.device, "
     "r.started_at, r.ended_at, r.outcome, (SELECT count(*) FROM samples s WHERE s.run_id = r.id), "
-    "r.foot_side, (SELECT u.name FROM users u WHERE u.id = r.user_id) "
+    "r.foot_side, (SELECT u.name FROM users u WHERE u.id = r.user_id), r.kind "
     "FROM runs r JOIN patients p ON p.id = r.patient_id ";
 
 RunRecord read_run(const Statement& row) {
@@ -129,6 +132,7 @@ RunRecord read_run(const Statement& row) {
         run.side = side_from_name(*side);
     }
     run.user_name = row.optional_text(13);
+    run.kind = run_kind_from_name(row.text(14)).value_or(RunKind::kPlan);
     return run;
 }
 
@@ -512,13 +516,41 @@ std::optional<Patient> SessionStore::patient_by_code(const std::string& code) co
     return std::nullopt;
 }
 
+namespace {
+
+/// A manual assessment has no jog; a device one has its speed, and its jog run is this patient's jog.
+void check_origin(const SessionStore& store, std::int64_t patient_id, const AssessmentOrigin& origin) {
+    if (origin.source == AssessmentSource::kManual) {
+        if (origin.jog_speed_deg_s || origin.jog_run_id) {
+            throw StoreError("a manual assessment has no jog speed and no jog run");
+        }
+        return;
+    }
+    const std::optional<double> speed = origin.jog_speed_deg_s;
+    if (!speed || !std::isfinite(*speed) || *speed <= 0.0) {
+        throw StoreError(
+            "an assessment measured on the device needs the jog speed it was measured at (finite, above 0 "
+            "deg/s)");
+    }
+    if (origin.jog_run_id) {
+        const std::optional<RunRecord> run = store.run(*origin.jog_run_id);
+        if (!run || run->patient_id != patient_id || run->kind != RunKind::kJog) {
+            throw StoreError("run " + std::to_string(*origin.jog_run_id) + " is not a jog of this patient's");
+        }
+    }
+}
+
+}  // namespace
+
 RomAssessment SessionStore::add_assessment(std::int64_t patient_id,
                                            const kinematics::RangeOfMotion& pain_free,
                                            const std::string& notes,
-                                           const std::optional<std::string>& assessed_at) {
+                                           const std::optional<std::string>& assessed_at,
+                                           const AssessmentOrigin& origin) {
     if (!patient(patient_id)) {
         throw StoreError("no patient with id " + std::to_string(patient_id));
     }
+    check_origin(*this, patient_id, origin);
     for (int axis = 0; axis < 3; ++axis) {
         const auto& range = pain_free.axis(axis);
         if (!std::isfinite(range.min_deg) || !std::isfinite(range.max_deg) || range.min_deg > range.max_deg) {
@@ -533,13 +565,17 @@ RomAssessment SessionStore::add_assessment(std::int64_t patient_id,
     Statement insert(
         db_,
         "INSERT INTO rom_assessments (patient_id, assessed_at, abduction_min_deg, abduction_max_deg, "
-        "dorsiflexion_min_deg, dorsiflexion_max_deg, eversion_min_deg, eversion_max_deg, notes, user_id) "
-        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
+        "dorsiflexion_min_deg, dorsiflexion_max_deg, eversion_min_deg, eversion_max_deg, notes, user_id, "
+        "source, jog_speed_deg_s, jog_run_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, "
+        "?13)");
     insert.bind(1, patient_id).bind(2, assessed_at.value_or(utc_now_iso8601()));
     insert.bind(3, pain_free.abduction.min_deg).bind(4, pain_free.abduction.max_deg);
     insert.bind(5, pain_free.dorsiflexion.min_deg).bind(6, pain_free.dorsiflexion.max_deg);
     insert.bind(7, pain_free.eversion.min_deg).bind(8, pain_free.eversion.max_deg).bind(9, notes);
     insert.bind(10, acting_user_id());
+    insert.bind(11, std::string(assessment_source_name(origin.source)))
+        .bind(12, origin.jog_speed_deg_s)
+        .bind(13, origin.jog_run_id);
     detail::Transaction transaction(db_);
     insert.run();
     const std::int64_t id = sqlite3_last_insert_rowid(db_);
@@ -650,13 +686,14 @@ RunRecord SessionStore::begin_run(const NewRun& run) {
     Statement insert(
         db_,
         "INSERT INTO runs (patient_id, plan_id, plan_name, plan_json, profile_json, device, started_at, "
-        "foot_side, user_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+        "foot_side, user_id, kind) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
     insert.bind(1, run.patient_id)
         .bind(2, run.plan_id)
         .bind(3, plan_name_of(run.plan_json))
         .bind(4, run.plan_json);
     insert.bind(5, run.profile_json).bind(6, run.device).bind(7, utc_now_iso8601());
     insert.bind(8, side_name(run.side)).bind(9, acting_user_id());
+    insert.bind(10, std::string(run_kind_name(run.kind)));
     detail::Transaction transaction(db_);
     try {
         insert.run();
@@ -852,7 +889,7 @@ std::vector<AchievedRange> SessionStore::achieved_ranges(std::int64_t patient_id
         "min(s.measured_theta_rad), max(s.measured_theta_rad), min(s.measured_phi_rad), "
         "max(s.measured_phi_rad), r.foot_side, (SELECT u.name FROM users u WHERE u.id = r.user_id) "
         "FROM runs r LEFT JOIN samples s ON s.run_id = r.id "
-        "WHERE r.patient_id = ?1 GROUP BY r.id ORDER BY r.started_at, r.id");
+        "WHERE r.patient_id = ?1 AND r.kind = 'plan' GROUP BY r.id ORDER BY r.started_at, r.id");
     select.bind(1, patient_id);
     std::vector<AchievedRange> result;
     const double to_deg = 180.0 / std::numbers::pi;

@@ -23,6 +23,8 @@ struct RunEnding {
     std::int64_t samples_kept = 0;
     /// Why the log is incomplete; empty when everything was written.
     std::optional<std::string> log_problem;
+    /// A jog ended (no pain after is asked for a jog).
+    bool jog = false;
 };
 
 }  // namespace talus::clinic

@@ -31,4 +31,12 @@ struct RunRefusal {
     sessions::ValidationReport report;
 };
 
+inline RunRefusal refusal(RunRefusal::Reason reason, QString message, std::string detail = {}) {
+    RunRefusal refused;
+    refused.reason = reason;
+    refused.message = std::move(message);
+    refused.detail = std::move(detail);
+    return refused;
+}
+
 }  // namespace talus::clinic

@@ -19,6 +19,14 @@
 // then asks for, and stops the run when it reaches the patient's stop rule, saying so in the run's events.
 // The checklist's pain before is the run's, and the console asks the pain after when the run ends.
 //
+// Jogging (run_service_jog.cpp): start_jog() plays a jog (device/streaming/jog.hpp) on the same driver, with
+// the same latch, emergency stop and log as a run (a run of kind jog in the store); jog() is a held control,
+// said again while it is held; every step keeps to jog_step_check.hpp. After an emergency stop, once it is
+// acknowledged, a jog brings the foot back from where it stopped (a version 3 device holds in place; older
+// ones need a reset and a homing move, which a jog makes only when asked to, the foot off). mark_range()
+// takes the measured pose where the patient says stop; save_range_measurement() records the marks as the
+// patient's assessment, source device.
+//
 // Everything the streamer reports arrives here on the thread the service lives on, as signals; that thread
 // needs an event loop (the console's, or QCoreApplication::processEvents() in talus-cli's wait).
 #include <cstdint>
@@ -33,8 +41,11 @@
 
 #include "talus/clinic/device_setup.hpp"
 #include "talus/clinic/homing_watch.hpp"
+#include "talus/clinic/jog_direction.hpp"
+#include "talus/clinic/jog_request.hpp"
 #include "talus/clinic/measured_pose.hpp"
 #include "talus/clinic/measurement_watch.hpp"
+#include "talus/clinic/range_measurement.hpp"
 #include "talus/clinic/run_ending.hpp"
 #include "talus/clinic/run_refusal.hpp"
 #include "talus/clinic/run_request.hpp"
@@ -68,6 +79,8 @@ struct RunInfo {
     std::string device;
     double duration_s = 0.0;
     double rate_hz = 0.0;
+    /// A jog, not a plan (plan is then empty but for its name).
+    bool jog = false;
 };
 
 class RunService : public QObject {
@@ -111,6 +124,34 @@ class RunService : public QObject {
     /// Halts at once, whatever is going on; safe to call at any time. A run or a homing move it halts
     /// leaves a latch.
     void emergency_stop();
+
+    /// Starts a jog for this patient on this device, logged in `store` as a run of kind jog. Refused, with
+    /// nothing moved or recorded, like start() (busy, latched, device, log) and for a speed out of range.
+    std::optional<RunRefusal> start_jog(sessions::SessionStore& store, const JogRequest& request);
+    /// A jog is playing (connecting to it included).
+    bool jogging() const { return running() && jog_request_ && latest_run_ && latest_run_->jog; }
+    /// The jog playing or last played.
+    const std::optional<JogRequest>& jog_request() const { return jog_request_; }
+    /// Holds a jog control: the foot turns that way until end_jog_move() or another control, or until it is
+    /// not said again within the hold timeout (300 ms: the console says it every 100 ms while held). False
+    /// when no jog plays.
+    bool jog(JogDirection direction);
+    /// Service: one actuator longer (+1) or shorter (-1), at the jog's actuator speed.
+    bool jog_actuator(int leg, int direction);
+    void end_jog_move();
+    /// Why the jog holds where it is although a control is held, in the clinician's words; empty otherwise.
+    QString jog_held_words() const;
+    /// Marks the foot's measured angle as where the patient said stop in `direction`: during a jog, with a
+    /// fresh measurement. Returns why not, or an empty string.
+    QString mark_range(JogDirection direction);
+    const RangeMeasurement& range_measurement() const { return range_; }
+    void clear_range_measurement() { range_.clear(); }
+    /// Records the marks as `patient`'s assessment in `store` (source device, the jog's speed and run, axes
+    /// not measured kept from the latest assessment and said so in the notes), and clears them. Returns it,
+    /// or nothing with why in *problem (marks missing or crossed, the store's words).
+    std::optional<sessions::RomAssessment> save_range_measurement(sessions::SessionStore& store,
+                                                                  const sessions::Patient& patient,
+                                                                  const std::string& notes, QString* problem);
 
     /// What the last emergency stop or fault left, until acknowledged; nullopt when nothing is latched.
     const std::optional<StopLatch>& latch() const { return latch_; }
@@ -161,6 +202,10 @@ class RunService : public QObject {
     QString legs_short_of_home_words() const;
     /// Forgets the driver (the device is then homed again by the next run's streamer).
     void drop_driver();
+    /// Opens the run in the store and starts the streamer on it (start() and start_jog() alike).
+    void begin_streaming(std::unique_ptr<device::Streamer> streamer);
+    /// The refusals start() and start_jog() share: busy, latched.
+    std::optional<RunRefusal> refuse_while_busy_or_latched() const;
     device::StreamerCallbacks callbacks();
 
     std::unique_ptr<device::Driver> driver_;
@@ -189,6 +234,10 @@ class RunService : public QObject {
     double homing_time_scale_ = 1.0;
     /// The speed override last asked for (at start or since), in percent of the plan's.
     int latest_speed_percent_ = 100;
+    std::optional<JogRequest> jog_request_;
+    RangeMeasurement range_;
+    /// The jog the marks were taken in.
+    std::optional<std::int64_t> range_jog_run_id_;
 };
 
 }  // namespace talus::clinic

@@ -10,6 +10,13 @@
 
 namespace talus::sessions {
 
+/// What a run played: a plan, or a jog (the platform moved by hand, one axis at a time; its frozen "plan" is
+/// the jog's settings, {"name": "Jog", "jog": {...}}, not a plan file).
+enum class RunKind { kPlan, kJog };
+/// "plan", "jog".
+std::string_view run_kind_name(RunKind kind);
+std::optional<RunKind> run_kind_from_name(std::string_view name);
+
 /// What begin_run needs.
 struct NewRun {
     std::int64_t patient_id = 0;
@@ -18,6 +25,7 @@ struct NewRun {
     std::string profile_json;                                  // kinematics::device_profile_to_json(profile)
     std::string device;                                        // "sim", "serial:/dev/ttyUSB0", ...
     kinematics::FootSide side = kinematics::FootSide::kRight;  // the foot the plan was mirrored onto
+    RunKind kind = RunKind::kPlan;
 };
 
 struct RunRecord {
@@ -39,6 +47,7 @@ struct RunRecord {
     std::int64_t sample_count = 0;
     /// The user who started it; none for runs before accounts, or on a database without them.
     std::optional<std::string> user_name;
+    RunKind kind = RunKind::kPlan;
 };
 
 /// A logged angle triple (the platform's) as the foot's clinical angles: mirrored back by the run's foot, or

@@ -42,7 +42,7 @@ struct sqlite3;
 namespace talus::sessions {
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
-inline constexpr int kSchemaVersion = 7;
+inline constexpr int kSchemaVersion = 8;
 
 struct StoredPlan {
     std::int64_t id = 0;
@@ -106,10 +106,12 @@ class SessionStore {
     std::optional<Patient> patient(std::int64_t id) const;
     std::optional<Patient> patient_by_code(const std::string& code) const;
 
-    // Range-of-motion assessments; assessed_at defaults to now.
+    // Range-of-motion assessments; assessed_at defaults to now. A device measurement names its jog speed
+    // (finite, above 0) and may name its jog run (this patient's, a jog).
     RomAssessment add_assessment(std::int64_t patient_id, const kinematics::RangeOfMotion& pain_free,
                                  const std::string& notes = {},
-                                 const std::optional<std::string>& assessed_at = std::nullopt);
+                                 const std::optional<std::string>& assessed_at = std::nullopt,
+                                 const AssessmentOrigin& origin = {});
     std::vector<RomAssessment> assessments(std::int64_t patient_id) const;  // oldest first
     std::optional<RomAssessment> latest_assessment(std::int64_t patient_id) const;
 
@@ -136,7 +138,8 @@ class SessionStore {
     std::vector<StoredEvent> events(std::int64_t run_id) const;  // by time
     void add_event(std::int64_t run_id, const RunEvent& event);
 
-    /// Per run of the patient, oldest first: the extremes reached on each axis.
+    /// Per run of a plan of the patient's (jogs are not sessions), oldest first: the extremes reached on each
+    /// axis.
     std::vector<AchievedRange> achieved_ranges(std::int64_t patient_id) const;
 
     // Accounts (user_account.hpp). The store keeps them; who may add whom, the hashing and the slowdown
