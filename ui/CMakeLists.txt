@@ -55,9 +55,10 @@ talus_ui_folder(composer
           session_timeline.cpp)
 talus_ui_folder(run
   PUBLIC run_screen.hpp
-  PRIVATE acknowledge_panel.hpp fault_banner.hpp pain_panel.hpp pre_session_checklist.hpp speed_control.hpp
-  SOURCES acknowledge_panel.cpp fault_banner.cpp pain_panel.cpp pre_session_checklist.cpp run_screen.cpp
-          speed_control.cpp)
+  PRIVATE acknowledge_panel.hpp fault_banner.hpp jog_panel.hpp pain_panel.hpp pre_session_checklist.hpp
+          speed_control.hpp
+  SOURCES acknowledge_panel.cpp fault_banner.cpp jog_panel.cpp pain_panel.cpp pre_session_checklist.cpp
+          run_screen.cpp speed_control.cpp)
 # Who uses the console: the login, the first admin, the lock after idle time (with its own emergency stop).
 talus_ui_folder(login
   PUBLIC console_session.hpp first_admin_dialog.hpp idle_watch.hpp lock_screen.hpp login_panel.hpp

@@ -35,7 +35,10 @@ nlohmann::json to_json(const sessions::RomAssessment& assessment) {
             {"dorsiflexion_deg", range_json(assessment.pain_free.dorsiflexion)},
             {"eversion_deg", range_json(assessment.pain_free.eversion)},
             {"notes", assessment.notes},
-            {"assessed_by", or_null(assessment.assessed_by)}};
+            {"assessed_by", or_null(assessment.assessed_by)},
+            {"source", std::string(sessions::assessment_source_name(assessment.origin.source))},
+            {"jog_speed_deg_s", or_null(assessment.origin.jog_speed_deg_s)},
+            {"jog_run_id", or_null(assessment.origin.jog_run_id)}};
 }
 
 nlohmann::json to_json(const sessions::RunRecord& run) {
@@ -49,7 +52,8 @@ nlohmann::json to_json(const sessions::RunRecord& run) {
             {"ended_at", or_null(run.ended_at)},
             {"outcome", run.outcome ? std::string(outcome_name(*run.outcome)) : std::string("interrupted")},
             {"samples", run.sample_count},
-            {"user", or_null(run.user_name)}};
+            {"user", or_null(run.user_name)},
+            {"kind", std::string(sessions::run_kind_name(run.kind))}};
 }
 
 nlohmann::json to_json(const sessions::StoredEvent& event) {

@@ -31,6 +31,42 @@
         <source>The pain before the run (%1/10) already reaches this patient&apos;s stop rule (%2): the session does not start.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>dorsiflexion</source>
+        <translation type="unfinished">dorsiflexion</translation>
+    </message>
+    <message>
+        <source>plantarflexion</source>
+        <translation type="unfinished">plantarflexion</translation>
+    </message>
+    <message>
+        <source>eversion</source>
+        <translation type="unfinished">eversion</translation>
+    </message>
+    <message>
+        <source>inversion</source>
+        <translation type="unfinished">inversion</translation>
+    </message>
+    <message>
+        <source>abduction</source>
+        <translation type="unfinished">abduction</translation>
+    </message>
+    <message>
+        <source>adduction</source>
+        <translation type="unfinished">adduction</translation>
+    </message>
+    <message>
+        <source>Held at the end of the clinical range: %1 %2°.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Held: further this way the platform comes too close to a position where it loses control of the motion.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Held: the platform&apos;s actuators or joints go no further this way.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::clinic::Clinic</name>
@@ -178,6 +214,66 @@
     <message>
         <source>No run is playing: the speed is set for the next one when it starts.</source>
         <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>dorsiflexion</source>
+        <translation type="unfinished">dorsiflexion</translation>
+    </message>
+    <message>
+        <source>plantarflexion</source>
+        <translation type="unfinished">plantarflexion</translation>
+    </message>
+    <message>
+        <source>eversion</source>
+        <translation type="unfinished">eversion</translation>
+    </message>
+    <message>
+        <source>inversion</source>
+        <translation type="unfinished">inversion</translation>
+    </message>
+    <message>
+        <source>abduction</source>
+        <translation type="unfinished">abduction</translation>
+    </message>
+    <message>
+        <source>adduction</source>
+        <translation type="unfinished">adduction</translation>
+    </message>
+    <message>
+        <source>The jog speed %1°/s is not possible: it is above 0 and at most %2°/s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The jog could not be opened in the database, so it does not start: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Held: the platform&apos;s actuators or joints go no further this way.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A range is marked during a jog, where the patient says stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No current measurement of the platform&apos;s pose: nothing was marked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing is marked: jog each direction and mark where the patient says stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mark both directions of an axis, or neither to keep its last assessment. Not marked: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The marks of one axis are the wrong way round (each direction&apos;s mark must lie on its own side): mark them again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The assessment was not recorded: %1</source>
+        <translation type="unfinished">The assessment was not recorded: %1</translation>
     </message>
 </context>
 <context>
@@ -599,6 +695,22 @@
     </message>
     <message>
         <source>What the device layer noted during the run, for the engineer who looks after the platform.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The jog ended; the platform holds where it was left.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The jog did not start: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Emergency stop during the jog: the platform halted where it was.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device fault during the jog: %1. The platform was halted.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1378,6 +1490,105 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
 </context>
 <context>
+    <name>talus::ui::JogPanel</name>
+    <message>
+        <source>▲ Dorsiflexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>▼ Plantarflexion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>▶ Eversion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>◀ Inversion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>⇞ Abduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>⇟ Adduction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog and measure the range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to move (%1 while the jog runs); let go to stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mark</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save as assessment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Record the marks as the patient&apos;s range of motion, measured on the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Actuator %1 longer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Actuator %1 shorter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>End &amp;jog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Jog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: marked at %2° (measured).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Recorded as the patient&apos;s range of motion, measured on the device at %1°/s. Plans for this patient are now checked against it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog speed: how fast a held direction turns the foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Home first if needed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only with the foot off the platform: a device that is not homed and holding is reset and homed before the jog. Leave this off with the foot strapped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the patient says stop: the measured angle becomes the limit of the direction being jogged (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Service</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>One actuator at a time, for service, in place of the foot&apos;s directions</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::KeyBindingTableModel</name>
     <message>
         <source>Where</source>
@@ -1628,6 +1839,38 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>Choose a device profile file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start or end a jog</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog toward dorsiflexion (while a jog runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog toward plantarflexion (while a jog runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog toward eversion (while a jog runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog toward inversion (while a jog runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog toward abduction (while a jog runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hold to jog toward adduction (while a jog runs)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Mark the range where the patient says stop, in the direction last jogged</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -2518,6 +2761,18 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>&amp;Record assessment</source>
         <translation>&amp;Record assessment</translation>
     </message>
+    <message>
+        <source>Source</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Goniometer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device, jogged at %1°/s</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunScreen</name>
@@ -2793,6 +3048,26 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>The composer&apos;s &quot;%1&quot; has changes this run does not include. To run them, press &quot;Use this plan for the run&quot; in the composer (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jogging: hold a direction to move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a patient first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog at %1°/s: hold a direction to move the foot, let go to hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Holding</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

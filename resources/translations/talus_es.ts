@@ -31,6 +31,42 @@
         <source>The pain before the run (%1/10) already reaches this patient&apos;s stop rule (%2): the session does not start.</source>
         <translation>El dolor antes de la ejecución (%1/10) ya alcanza la regla de parada de este paciente (%2): la sesión no empieza.</translation>
     </message>
+    <message>
+        <source>dorsiflexion</source>
+        <translation>flexión dorsal</translation>
+    </message>
+    <message>
+        <source>plantarflexion</source>
+        <translation>flexión plantar</translation>
+    </message>
+    <message>
+        <source>eversion</source>
+        <translation>eversión</translation>
+    </message>
+    <message>
+        <source>inversion</source>
+        <translation>inversión</translation>
+    </message>
+    <message>
+        <source>abduction</source>
+        <translation>abducción</translation>
+    </message>
+    <message>
+        <source>adduction</source>
+        <translation>aducción</translation>
+    </message>
+    <message>
+        <source>Held at the end of the clinical range: %1 %2°.</source>
+        <translation>Detenido al final del rango clínico: %1 %2°.</translation>
+    </message>
+    <message>
+        <source>Held: further this way the platform comes too close to a position where it loses control of the motion.</source>
+        <translation>Detenido: más allá en este sentido la plataforma se acerca demasiado a una posición en la que pierde el control del movimiento.</translation>
+    </message>
+    <message>
+        <source>Held: the platform&apos;s actuators or joints go no further this way.</source>
+        <translation>Detenido: los actuadores o las articulaciones de la plataforma no van más allá en este sentido.</translation>
+    </message>
 </context>
 <context>
     <name>talus::clinic::Clinic</name>
@@ -178,6 +214,66 @@
     <message>
         <source>No run is playing: the speed is set for the next one when it starts.</source>
         <translation>No hay ninguna ejecución en curso: la velocidad queda elegida para la próxima, al empezar.</translation>
+    </message>
+    <message>
+        <source>dorsiflexion</source>
+        <translation>flexión dorsal</translation>
+    </message>
+    <message>
+        <source>plantarflexion</source>
+        <translation>flexión plantar</translation>
+    </message>
+    <message>
+        <source>eversion</source>
+        <translation>eversión</translation>
+    </message>
+    <message>
+        <source>inversion</source>
+        <translation>inversión</translation>
+    </message>
+    <message>
+        <source>abduction</source>
+        <translation>abducción</translation>
+    </message>
+    <message>
+        <source>adduction</source>
+        <translation>aducción</translation>
+    </message>
+    <message>
+        <source>The jog speed %1°/s is not possible: it is above 0 and at most %2°/s.</source>
+        <translation>La velocidad de movimiento manual %1°/s no es posible: es mayor que 0 y como mucho %2°/s.</translation>
+    </message>
+    <message>
+        <source>The jog could not be opened in the database, so it does not start: %1</source>
+        <translation>El movimiento manual no se pudo abrir en la base de datos, así que no empieza: %1</translation>
+    </message>
+    <message>
+        <source>Held: the platform&apos;s actuators or joints go no further this way.</source>
+        <translation>Detenido: los actuadores o las articulaciones de la plataforma no van más allá en este sentido.</translation>
+    </message>
+    <message>
+        <source>A range is marked during a jog, where the patient says stop.</source>
+        <translation>El rango se marca durante un movimiento manual, donde el paciente dice basta.</translation>
+    </message>
+    <message>
+        <source>No current measurement of the platform&apos;s pose: nothing was marked.</source>
+        <translation>No hay una medida actual de la posición de la plataforma: no se marcó nada.</translation>
+    </message>
+    <message>
+        <source>Nothing is marked: jog each direction and mark where the patient says stop.</source>
+        <translation>No hay nada marcado: mueva a mano cada sentido y marque donde el paciente dice basta.</translation>
+    </message>
+    <message>
+        <source>Mark both directions of an axis, or neither to keep its last assessment. Not marked: %1.</source>
+        <translation>Marque los dos sentidos de un eje, o ninguno para conservar su última valoración. Sin marcar: %1.</translation>
+    </message>
+    <message>
+        <source>The marks of one axis are the wrong way round (each direction&apos;s mark must lie on its own side): mark them again.</source>
+        <translation>Las marcas de un eje están al revés (la marca de cada sentido debe quedar de su lado): márquelas de nuevo.</translation>
+    </message>
+    <message>
+        <source>The assessment was not recorded: %1</source>
+        <translation>La valoración no se registró: %1</translation>
     </message>
 </context>
 <context>
@@ -600,6 +696,22 @@
     <message>
         <source>What the device layer noted during the run, for the engineer who looks after the platform.</source>
         <translation>Lo que anotó la capa del dispositivo durante la ejecución, para el ingeniero que mantiene la plataforma.</translation>
+    </message>
+    <message>
+        <source>The jog ended; the platform holds where it was left.</source>
+        <translation>El movimiento manual terminó; la plataforma se mantiene donde quedó.</translation>
+    </message>
+    <message>
+        <source>The jog did not start: %1.</source>
+        <translation>El movimiento manual no empezó: %1.</translation>
+    </message>
+    <message>
+        <source>Emergency stop during the jog: the platform halted where it was.</source>
+        <translation>Parada de emergencia durante el movimiento manual: la plataforma se detuvo donde estaba.</translation>
+    </message>
+    <message>
+        <source>Device fault during the jog: %1. The platform was halted.</source>
+        <translation>Fallo del dispositivo durante el movimiento manual: %1. La plataforma se detuvo.</translation>
     </message>
 </context>
 <context>
@@ -1379,6 +1491,105 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     </message>
 </context>
 <context>
+    <name>talus::ui::JogPanel</name>
+    <message>
+        <source>▲ Dorsiflexion</source>
+        <translation>▲ Flexión dorsal</translation>
+    </message>
+    <message>
+        <source>▼ Plantarflexion</source>
+        <translation>▼ Flexión plantar</translation>
+    </message>
+    <message>
+        <source>▶ Eversion</source>
+        <translation>▶ Eversión</translation>
+    </message>
+    <message>
+        <source>◀ Inversion</source>
+        <translation>◀ Inversión</translation>
+    </message>
+    <message>
+        <source>⇞ Abduction</source>
+        <translation>⇞ Abducción</translation>
+    </message>
+    <message>
+        <source>⇟ Adduction</source>
+        <translation>⇟ Aducción</translation>
+    </message>
+    <message>
+        <source>Jog and measure the range</source>
+        <translation>Movimiento manual y medida del rango</translation>
+    </message>
+    <message>
+        <source>Jog speed</source>
+        <translation>Velocidad manual</translation>
+    </message>
+    <message>
+        <source>Hold to move (%1 while the jog runs); let go to stop.</source>
+        <translation>Mantener pulsado para mover (%1 durante el movimiento manual); soltar para parar.</translation>
+    </message>
+    <message>
+        <source>Mark</source>
+        <translation>Marcar</translation>
+    </message>
+    <message>
+        <source>Save as assessment</source>
+        <translation>Guardar valoración</translation>
+    </message>
+    <message>
+        <source>Record the marks as the patient&apos;s range of motion, measured on the device</source>
+        <translation>Registrar las marcas como el rango de movimiento del paciente, medido en el dispositivo</translation>
+    </message>
+    <message>
+        <source>Actuator %1 longer</source>
+        <translation>Actuador %1 más largo</translation>
+    </message>
+    <message>
+        <source>Actuator %1 shorter</source>
+        <translation>Actuador %1 más corto</translation>
+    </message>
+    <message>
+        <source>End &amp;jog</source>
+        <translation>Termi&amp;nar</translation>
+    </message>
+    <message>
+        <source>&amp;Jog</source>
+        <translation>Mo&amp;ver a mano</translation>
+    </message>
+    <message>
+        <source>%1: marked at %2° (measured).</source>
+        <translation>%1: marcado en %2° (medido).</translation>
+    </message>
+    <message>
+        <source>Recorded as the patient&apos;s range of motion, measured on the device at %1°/s. Plans for this patient are now checked against it.</source>
+        <translation>Registrado como el rango de movimiento del paciente, medido en el dispositivo a %1°/s. Los planes de este paciente se comprueban ahora con él.</translation>
+    </message>
+    <message>
+        <source>Jog speed: how fast a held direction turns the foot</source>
+        <translation>Velocidad manual: lo rápido que un sentido pulsado gira el pie</translation>
+    </message>
+    <message>
+        <source>Home first if needed</source>
+        <translation>Ir al inicio si falta</translation>
+    </message>
+    <message>
+        <source>Only with the foot off the platform: a device that is not homed and holding is reset and homed before the jog. Leave this off with the foot strapped.</source>
+        <translation>Solo sin el pie en la plataforma: un dispositivo que no está en su posición inicial y sujeto se reinicia y va a la posición inicial antes del movimiento. Déjelo desmarcado con el pie sujeto.</translation>
+    </message>
+    <message>
+        <source>Where the patient says stop: the measured angle becomes the limit of the direction being jogged (%1)</source>
+        <translation>Donde el paciente dice basta: el ángulo medido pasa a ser el límite del sentido que se mueve (%1)</translation>
+    </message>
+    <message>
+        <source>Service</source>
+        <translation>Servicio</translation>
+    </message>
+    <message>
+        <source>One actuator at a time, for service, in place of the foot&apos;s directions</source>
+        <translation>Un actuador cada vez, para mantenimiento, en lugar de los sentidos del pie</translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::KeyBindingTableModel</name>
     <message>
         <source>Where</source>
@@ -1630,6 +1841,38 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>Choose a device profile file</source>
         <translation>Elegir un archivo de perfil del dispositivo</translation>
+    </message>
+    <message>
+        <source>Start or end a jog</source>
+        <translation>Empezar o terminar un movimiento manual</translation>
+    </message>
+    <message>
+        <source>Hold to jog toward dorsiflexion (while a jog runs)</source>
+        <translation>Mantener pulsado para mover hacia flexión dorsal (durante un movimiento manual)</translation>
+    </message>
+    <message>
+        <source>Hold to jog toward plantarflexion (while a jog runs)</source>
+        <translation>Mantener pulsado para mover hacia flexión plantar (durante un movimiento manual)</translation>
+    </message>
+    <message>
+        <source>Hold to jog toward eversion (while a jog runs)</source>
+        <translation>Mantener pulsado para mover hacia eversión (durante un movimiento manual)</translation>
+    </message>
+    <message>
+        <source>Hold to jog toward inversion (while a jog runs)</source>
+        <translation>Mantener pulsado para mover hacia inversión (durante un movimiento manual)</translation>
+    </message>
+    <message>
+        <source>Hold to jog toward abduction (while a jog runs)</source>
+        <translation>Mantener pulsado para mover hacia abducción (durante un movimiento manual)</translation>
+    </message>
+    <message>
+        <source>Hold to jog toward adduction (while a jog runs)</source>
+        <translation>Mantener pulsado para mover hacia aducción (durante un movimiento manual)</translation>
+    </message>
+    <message>
+        <source>Mark the range where the patient says stop, in the direction last jogged</source>
+        <translation>Marcar el rango donde el paciente dice basta, en el último sentido movido</translation>
     </message>
 </context>
 <context>
@@ -2519,6 +2762,18 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>&amp;Record assessment</source>
         <translation>&amp;Registrar evaluación</translation>
     </message>
+    <message>
+        <source>Source</source>
+        <translation>Origen</translation>
+    </message>
+    <message>
+        <source>Goniometer</source>
+        <translation>Goniómetro</translation>
+    </message>
+    <message>
+        <source>Device, jogged at %1°/s</source>
+        <translation>Dispositivo, movido a mano a %1°/s</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunScreen</name>
@@ -2795,6 +3050,26 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>The composer&apos;s &quot;%1&quot; has changes this run does not include. To run them, press &quot;Use this plan for the run&quot; in the composer (%2).</source>
         <translation>«%1» tiene en el editor cambios que esta ejecución no incluye. Para ejecutarlos, pulse «Usar este plan para la ejecución» en el editor (%2).</translation>
+    </message>
+    <message>
+        <source>Jogging: hold a direction to move</source>
+        <translation>Movimiento manual: mantenga pulsado un sentido para mover</translation>
+    </message>
+    <message>
+        <source>Choose a patient first.</source>
+        <translation>Elija primero un paciente.</translation>
+    </message>
+    <message>
+        <source>Jog at %1°/s: hold a direction to move the foot, let go to hold.</source>
+        <translation>Movimiento manual a %1°/s: mantenga pulsado un sentido para mover el pie, suéltelo para detenerlo.</translation>
+    </message>
+    <message>
+        <source>Moving</source>
+        <translation>En movimiento</translation>
+    </message>
+    <message>
+        <source>Holding</source>
+        <translation>Detenido</translation>
     </message>
 </context>
 <context>

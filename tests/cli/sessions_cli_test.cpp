@@ -227,9 +227,25 @@ TEST(SessionsCli, PatientsAddListAssessAndProgress) {
         run_cli({"patients", "assess", "--code", "P-001", "--rom", "-5,5,-10,12,-3,10", "--db", db});
     ASSERT_EQ(assessed.exit_status, 0) << assessed.err;
     EXPECT_EQ(json::parse(assessed.out)["dorsiflexion_deg"][1], 12.0);
+    EXPECT_EQ(json::parse(assessed.out)["source"], "manual");
+    {
+        // One measured on the device, as the console's jog records it.
+        sessions::SessionStore store(db);
+        const std::int64_t patient_id = store.patient_by_code("P-001")->id;
+        sessions::AssessmentOrigin origin;
+        origin.source = sessions::AssessmentSource::kDevice;
+        origin.jog_speed_deg_s = 5.0;
+        store.add_assessment(patient_id, store.latest_assessment(patient_id)->pain_free, {}, std::nullopt,
+                             origin);
+    }
     const CliResult progress = run_cli({"patients", "progress", "--code", "P-001", "--db", db});
     ASSERT_EQ(progress.exit_status, 0) << progress.err;
-    EXPECT_EQ(json::parse(progress.out)["assessments"].size(), 1u);
+    const json assessments = json::parse(progress.out)["assessments"];
+    ASSERT_EQ(assessments.size(), 2u);
+    EXPECT_EQ(assessments[0]["source"], "manual");
+    EXPECT_TRUE(assessments[0]["jog_speed_deg_s"].is_null());
+    EXPECT_EQ(assessments[1]["source"], "device");
+    EXPECT_EQ(assessments[1]["jog_speed_deg_s"], 5.0);
 }
 
 TEST(SessionsCli, PatientsBadInput) {

@@ -16,6 +16,7 @@ add_executable(talus_ui_tests
   composer/composer_screen_test.cpp
   run/run_screen_test.cpp
   run/pain_and_checklist_test.cpp
+  run/jog_panel_test.cpp
   patients/pain_and_outcomes_test.cpp
   replay/replay_screen_test.cpp
   workspace/workspace_screen_test.cpp

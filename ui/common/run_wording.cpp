@@ -61,6 +61,9 @@ QString event_label(sessions::EventKind kind) {
 }
 
 QString ending_what_happened(const clinic::RunEnding& ending) {
+    if (ending.jog) {
+        return jog_ending_what_happened(ending);
+    }
     const QString at = clock_text(ending.progress.plan_time_s);
     switch (ending.outcome) {
         case sessions::RunOutcome::kCompleted:
@@ -72,6 +75,21 @@ QString ending_what_happened(const clinic::RunEnding& ending) {
         case sessions::RunOutcome::kDeviceFault:
             return tr("Device fault at %1 of the plan: %2. The platform was halted.")
                 .arg(at, QString::fromStdString(ending.reason));
+    }
+    return {};
+}
+
+QString jog_ending_what_happened(const clinic::RunEnding& ending) {
+    switch (ending.outcome) {
+        case sessions::RunOutcome::kCompleted:
+            return tr("The jog ended; the platform holds where it was left.");
+        case sessions::RunOutcome::kStopped:
+            return tr("The jog did not start: %1.").arg(QString::fromStdString(ending.reason));
+        case sessions::RunOutcome::kEmergencyStop:
+            return tr("Emergency stop during the jog: the platform halted where it was.");
+        case sessions::RunOutcome::kDeviceFault:
+            return tr("Device fault during the jog: %1. The platform was halted.")
+                .arg(QString::fromStdString(ending.reason));
     }
     return {};
 }

@@ -20,6 +20,8 @@ QString event_label(sessions::EventKind kind);
 QString iso_to_local_text(const std::string& iso8601);
 /// How the run ended, from the ending's facts: "Stopped at 1:05 of the plan; ...".
 QString ending_what_happened(const clinic::RunEnding& ending);
+/// The same for a jog (ending.jog), whose time is no plan's.
+QString jog_ending_what_happened(const clinic::RunEnding& ending);
 /// What the log kept of the run, or why it is incomplete.
 QString ending_what_was_kept(const clinic::RunEnding& ending);
 

@@ -50,7 +50,7 @@ RomAssessmentEditor::RomAssessmentEditor(QWidget* parent) : QWidget(parent) {
     }
     notes_ = new QLineEdit(this);
     record_ = new QPushButton(this);
-    history_ = new QTableWidget(0, 5, this);
+    history_ = new QTableWidget(0, 6, this);
     history_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     history_->verticalHeader()->hide();
     history_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -89,8 +89,15 @@ void RomAssessmentEditor::retranslate() {
     intro_->setText(tr("Pain-free range, in degrees from neutral:"));
     notes_->setPlaceholderText(tr("How it was measured, pain reported, ..."));
     record_->setText(tr("&Record assessment"));
-    history_->setHorizontalHeaderLabels(
-        {tr("Assessed"), tr("Dorsi / plantar"), tr("Ever / inver"), tr("Abd / add"), tr("Note")});
+    history_->setHorizontalHeaderLabels({tr("Assessed"), tr("Dorsi / plantar"), tr("Ever / inver"),
+                                         tr("Abd / add"), tr("Note"), tr("Source")});
+}
+
+QString RomAssessmentEditor::source_text(const sessions::AssessmentOrigin& origin) {
+    if (origin.source == sessions::AssessmentSource::kManual) {
+        return tr("Goniometer");
+    }
+    return tr("Device, jogged at %1°/s").arg(origin.jog_speed_deg_s.value_or(0.0), 0, 'f', 0);
 }
 
 void RomAssessmentEditor::set_assessments(const std::vector<sessions::RomAssessment>& assessments) {
@@ -104,7 +111,8 @@ void RomAssessmentEditor::set_assessments(const std::vector<sessions::RomAssessm
         history_->setItem(row, 2, new QTableWidgetItem(range_text(assessment.pain_free.eversion)));
         history_->setItem(row, 3, new QTableWidgetItem(range_text(assessment.pain_free.abduction)));
         history_->setItem(row, 4, new QTableWidgetItem(QString::fromStdString(assessment.notes)));
-        for (int column = 0; column < 5; ++column) {
+        history_->setItem(row, 5, new QTableWidgetItem(source_text(assessment.origin)));
+        for (int column = 0; column < 6; ++column) {
             history_->item(row, column)->setToolTip(QString::fromStdString(assessment.notes));
         }
     }

@@ -39,6 +39,8 @@ class RomAssessmentEditor : public QWidget {
 
     /// The earlier assessments, oldest first, listed newest on top; the fields and the note are emptied.
     void set_assessments(const std::vector<sessions::RomAssessment>& assessments);
+    /// "Goniometer", or "Device, jogged at 5°/s": where an assessment's numbers came from.
+    static QString source_text(const sessions::AssessmentOrigin& origin);
     /// The directions not entered yet, by name in the current language (empty when all are).
     QStringList unmeasured() const;
     /// The fields as a signed range per axis (pose.hpp's convention); nothing while one is not entered.

@@ -24,6 +24,7 @@
 #include "common/split_on_first_show.hpp"
 #include "run/acknowledge_panel.hpp"
 #include "run/fault_banner.hpp"
+#include "run/jog_panel.hpp"
 #include "run/pain_panel.hpp"
 #include "run/pre_session_checklist.hpp"
 #include "run/speed_control.hpp"
@@ -77,6 +78,8 @@ QString state_text(device::StreamerState state) {
             return RunScreen::tr("Resuming…");
         case StreamerState::kStopping:
             return RunScreen::tr("Stopping: returning to neutral…");
+        case StreamerState::kJogging:
+            return RunScreen::tr("Jogging: hold a direction to move");
         case StreamerState::kFinished:
             return RunScreen::tr("Finished");
     }
@@ -97,6 +100,7 @@ RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* 
     acknowledge_ = new AcknowledgePanel(this);
     checklist_ = new PreSessionChecklistPanel(this);
     pain_panel_ = new PainPanel(clinic_, runs_, this);
+    jog_panel_ = new JogPanel(clinic_, runs_, this);
     view_ = new PlatformView(this);
     view_->set_mechanism(clinic_.mechanism());
     chart_ = new LegLengthChart(this);
@@ -116,7 +120,9 @@ RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* 
     auto* before_and_during = new QHBoxLayout();
     before_and_during->addWidget(checklist_, 1);
     before_and_during->addWidget(pain_panel_, 1);
+    before_and_during->addWidget(jog_panel_, 2);
     layout->addLayout(before_and_during);
+    connect(jog_panel_, &JogPanel::jog_requested, this, &RunScreen::start_jog);
     layout->addWidget(live, 1);
     connect(checklist_, &PreSessionChecklistPanel::changed, this, &RunScreen::update_buttons);
     connect(&clinic_, &clinic::Clinic::patients_changed, this, &RunScreen::update_buttons);
@@ -453,31 +459,66 @@ void RunScreen::show_run_block() {
     update_buttons();
 }
 
-void RunScreen::start_run() {
+bool RunScreen::refuse_before_asking(bool needs_plan) {
     if (clinic_.run_blocked()) {
-        return;  // the button is off; a stray signal must not move the device either
+        return true;  // the button is off; a stray signal must not move the device either
     }
     banner_->hide();
-    const std::optional<sessions::Patient>& patient = clinic_.patient();
-    const std::optional<sessions::SessionPlan>& plan = clinic_.run_plan();
-    if (!patient || !plan) {
-        banner_->show_notice([] { return tr("Choose a patient and a plan first."); });
-        return;
+    if (!clinic_.patient() || (needs_plan && !clinic_.run_plan())) {
+        banner_->show_notice([needs_plan] {
+            return needs_plan ? tr("Choose a patient and a plan first.") : tr("Choose a patient first.");
+        });
+        return true;
     }
     if (clinic_.store() == nullptr) {
         banner_->show_fault(
             [] { return tr("No database is open: the run could not be logged, so it does not start."); },
             [] { return tr("Nothing moved and nothing was recorded."); });
         update_buttons();
-        return;
+        return true;
     }
-    const std::optional<kinematics::FootSide> foot = chosen_foot();
-    if (!foot) {
+    if (!chosen_foot()) {
         banner_->show_notice([] { return tr("Confirm which foot is on the platform first."); });
+        return true;
+    }
+    return false;
+}
+
+void RunScreen::start_jog(double speed_deg_s, bool home_when_needed) {
+    if (refuse_before_asking(false)) {
         return;
     }
-    const clinic::RunRequest request{*patient,       *plan, clinic_.run_plan_id(),
-                                     device_setup(), *foot, checklist_->checklist(true), speed_->percent()};
+    clinic::JogRequest request;
+    request.patient = *clinic_.patient();
+    request.device = device_setup();
+    request.side = *chosen_foot();
+    request.speed_deg_s = speed_deg_s;
+    request.home_when_needed = home_when_needed;
+    if (const std::optional<clinic::RunRefusal> refused = runs_.start_jog(*clinic_.store(), request)) {
+        banner_->show_fault(fixed_wording(refused->message),
+                            [] { return tr("Nothing moved and nothing was recorded."); });
+        state_words_.show([] { return tr("Not started"); });
+        showing_refusal_ = true;
+        update_buttons();
+        return;
+    }
+    showing_refusal_ = false;
+    chart_->clear_traces();
+    live_timer_->start();
+    clinic_.notify_runs_changed();
+    update_buttons();
+}
+
+void RunScreen::start_run() {
+    if (refuse_before_asking(true)) {
+        return;
+    }
+    const std::optional<sessions::Patient>& patient = clinic_.patient();
+    const std::optional<sessions::SessionPlan>& plan = clinic_.run_plan();
+    const std::optional<kinematics::FootSide> foot = chosen_foot();
+    const clinic::RunRequest request{*patient,         *plan, clinic_.run_plan_id(),
+                                     device_setup(),   *foot, checklist_->checklist(true),
+                                     speed_->percent()};
     std::vector<std::string> notes = clinic_.notes_for_next_run();
     if (patient->injured_side && *patient->injured_side != *foot) {
         notes.push_back("The foot on the platform (" + std::string(kinematics::kFootSideNames.name(*foot)) +
@@ -515,6 +556,12 @@ void RunScreen::start_run() {
 }
 
 void RunScreen::show_state(device::StreamerState state, const QString& why) {
+    if (state == device::StreamerState::kJogging) {
+        // The streamer's why is the pose in the platform's angles: the 3D view and "Measured:" say it better.
+        state_words_.show([state] { return state_text(state); });
+        update_buttons();
+        return;
+    }
     state_words_.show([state, why] {
         return why.isEmpty() ? state_text(state) : tr("%1 (%2)").arg(state_text(state), why);
     });
@@ -523,7 +570,11 @@ void RunScreen::show_state(device::StreamerState state, const QString& why) {
 
 void RunScreen::show_ending(const clinic::RunEnding& ending) {
     live_timer_->stop();
-    pain_panel_->run_ended(ending);
+    if (ending.jog) {
+        jog_panel_->jog_ended();
+    } else {
+        pain_panel_->run_ended(ending);
+    }
     show_live();
     show_measurement();  // the device no longer reports: its last pose is stale now
     const sessions::RunOutcome outcome = ending.outcome;
@@ -671,6 +722,10 @@ void RunScreen::show_live() {
     const sessions::TrajectorySample& commanded = *progress->commanded;
     view_->set_commanded(degrees_of(commanded.angles_rad));
     chart_->append_live(progress->run_time_s, commanded.lengths_m, progress->measured_m);
+    if (runs_.latest_run()->jog) {
+        show_jog_live(*progress);
+        return;
+    }
 
     const sessions::SessionPlan& plan = runs_.latest_run()->plan;
     const int exercise = commanded.exercise_index;
@@ -689,6 +744,19 @@ void RunScreen::show_live() {
                                     std::max(progress->speed_fraction, device::kMinSpeedFraction));
     time_left_words_.show([left] { return tr("Time left: %1").arg(left); });
     progress_->setValue(static_cast<int>(std::lround(progress->fraction() * progress_->maximum())));
+}
+
+void RunScreen::show_jog_live(const device::StreamProgress& progress) {
+    // A jog has no exercises, repetitions or end: what it moves, and how fast, instead.
+    const double speed_deg_s = runs_.jog_request() ? runs_.jog_request()->speed_deg_s : 0.0;
+    exercise_words_.show([speed_deg_s] {
+        return tr("Jog at %1°/s: hold a direction to move the foot, let go to hold.")
+            .arg(speed_deg_s, 0, 'f', 0);
+    });
+    const bool moving = progress.jog_move.has_value() && !progress.jog_held_because;
+    repetition_words_.show([moving] { return moving ? tr("Moving") : tr("Holding"); });
+    time_left_words_.show([] { return QString(); });
+    progress_->setValue(0);
 }
 
 QString RunScreen::exercise_text(int exercise) const {
@@ -729,6 +797,7 @@ void RunScreen::update_buttons() {
     stop_->setEnabled(running && state != StreamerState::kStopping);
     checklist_->setEnabled(!runs_.device_active());
     pain_panel_->update_buttons();
+    jog_panel_->update_buttons();
 }
 
 }  // namespace talus::ui

@@ -29,6 +29,9 @@ class QProgressBar;
 class QPushButton;
 class QTimer;
 
+namespace talus::device {
+struct StreamProgress;
+}  // namespace talus::device
 namespace talus::clinic {
 class Clinic;
 class PlanDocument;
@@ -40,6 +43,7 @@ namespace talus::ui {
 class AcknowledgePanel;
 class ElidedLabel;
 class FaultBanner;
+class JogPanel;
 class PainPanel;
 class PreSessionChecklistPanel;
 class LegLengthChart;
@@ -57,6 +61,8 @@ class RunScreen : public QWidget {
     PreSessionChecklistPanel* checklist_panel() const { return checklist_; }
     /// The Pain button, the rating it asks, and the pain after the run.
     PainPanel* pain_panel() const { return pain_panel_; }
+    /// Jogging and the range measured on the device.
+    JogPanel* jog_panel() const { return jog_panel_; }
     QComboBox* device_box() const { return device_; }
     /// The foot on the platform, confirmed before Start: "Choose…", left, right.
     QComboBox* foot_box() const { return foot_; }
@@ -99,6 +105,11 @@ class RunScreen : public QWidget {
     void retranslate();
     QWidget* build_controls();
     void start_run();
+    /// Jog pressed: a jog for the patient and the foot confirmed, on the chosen device.
+    void start_jog(double speed_deg_s, bool home_when_needed);
+    /// Why a run or a jog cannot start before anything is asked of the run service (no patient, no
+    /// database, no foot confirmed); false when it can.
+    bool refuse_before_asking(bool needs_plan);
     void show_plan();
     void show_composer_difference();
     /// The patient's injured side preselected in foot_box(), or "Choose…" when none is recorded.
@@ -109,6 +120,8 @@ class RunScreen : public QWidget {
     void show_state(device::StreamerState state, const QString& why);
     void show_ending(const clinic::RunEnding& ending);
     void show_live();
+    /// show_live() for a jog: no exercise, repetition or time left, but what the jog does.
+    void show_jog_live(const device::StreamProgress& progress);
     /// Another profile is in use: a home made with the old one is not kept, and one under which no plan
     /// can run says so.
     void show_profile_change();
@@ -136,6 +149,7 @@ class RunScreen : public QWidget {
     AcknowledgePanel* acknowledge_;
     PreSessionChecklistPanel* checklist_;
     PainPanel* pain_panel_;
+    JogPanel* jog_panel_;
     QComboBox* device_;
     QLabel* device_label_;
     QComboBox* foot_;

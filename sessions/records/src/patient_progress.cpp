@@ -5,8 +5,9 @@
 namespace talus::sessions {
 namespace {
 
-nlohmann::json or_null(const std::optional<std::string>& text) {
-    return text ? nlohmann::json(*text) : nlohmann::json();
+template <typename T>
+nlohmann::json or_null(const std::optional<T>& value) {
+    return value ? nlohmann::json(*value) : nlohmann::json();
 }
 
 nlohmann::json range_json(const kinematics::RangeOfMotion& range) {
@@ -67,11 +68,15 @@ std::string patient_progress_to_json(const PatientProgress& progress) {
     out["patient"] = {{"id", progress.patient.id}, {"code", progress.patient.code}};
     out["assessments"] = nlohmann::json::array();
     for (const RomAssessment& assessment : progress.assessments) {
-        out["assessments"].push_back({{"id", assessment.id},
-                                      {"assessed_at", assessment.assessed_at},
-                                      {"pain_free", range_json(assessment.pain_free)},
-                                      {"notes", assessment.notes},
-                                      {"assessed_by", or_null(assessment.assessed_by)}});
+        out["assessments"].push_back(
+            {{"id", assessment.id},
+             {"assessed_at", assessment.assessed_at},
+             {"pain_free", range_json(assessment.pain_free)},
+             {"notes", assessment.notes},
+             {"assessed_by", or_null(assessment.assessed_by)},
+             {"source", std::string(assessment_source_name(assessment.origin.source))},
+             {"jog_speed_deg_s", or_null(assessment.origin.jog_speed_deg_s)},
+             {"jog_run_id", or_null(assessment.origin.jog_run_id)}});
     }
     out["runs"] = nlohmann::json::array();
     for (std::size_t i = 0; i < progress.runs.size(); ++i) {
