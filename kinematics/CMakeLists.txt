@@ -21,6 +21,7 @@ add_library(talus_kinematics STATIC
   src/range_of_motion_check.cpp
   src/statics.cpp
   src/session_leg_force.cpp
+  src/ankle_axis_shift.cpp
   src/load_case_forces.cpp
   src/requirements_check.cpp
 )

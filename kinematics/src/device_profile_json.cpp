@@ -31,6 +31,8 @@ const std::set<std::string> kKnownFields{"name",
                                          "rom",
                                          "load_cases",
                                          "component_masses_kg",
+                                         "ankle_axis_height_m",
+                                         "ankle_shift_max_m",
                                          "notes"};
 const std::array<const char*, 3> kRomFields{"abduction_deg", "dorsiflexion_deg", "eversion_deg"};
 /// Per-axis objects in load_cases name the movements as rom does, without the unit (kAxisNames).
@@ -78,6 +80,8 @@ constexpr NumberRange kPlatformCoordinate_m{-kMaxLoadPointDistance_m, kMaxLoadPo
 constexpr NumberRange kWeight_n{0.0, kMaxWeight_n, false, "N"};
 constexpr NumberRange kLeverArm_m{0.0, kMaxLoadPointDistance_m, true, "m"};
 constexpr NumberRange kStiffness_n_m_per_rad{0.0, kMaxStiffness_n_m_per_rad, false, "N m/rad"};
+constexpr NumberRange kAnkleAxisHeight_m{0.0, kMaxAnkleAxisHeight_m, true, "m"};
+constexpr NumberRange kAnkleShift_m{0.0, kMaxAnkleShift_m, true, "m"};
 constexpr NumberRange kComponentMass_kg{0.0, kMaxComponentMass_kg, true, "kg"};
 
 std::string format_number(double value) {
@@ -368,6 +372,8 @@ DeviceProfile profile_from_json(const json& document) {
     if (document.contains("component_masses_kg")) {
         profile.component_masses_kg = parse_component_masses(document.at("component_masses_kg"));
     }
+    profile.ankle_axis_height_m = optional_number(document, "ankle_axis_height_m");
+    profile.ankle_shift_max_m = optional_number(document, "ankle_shift_max_m");
     validate_device_profile(profile);
     // Last, so that a value out of range is named first: without a speed limit neither a plan nor a
     // setpoint could be checked for speed, and no default speed is safe for every device.
@@ -444,6 +450,12 @@ void validate_device_profile(const DeviceProfile& profile) {
     if (profile.component_masses_kg) {
         require_component_masses(*profile.component_masses_kg);
     }
+    if (profile.ankle_axis_height_m) {
+        require_in(*profile.ankle_axis_height_m, kAnkleAxisHeight_m, "ankle_axis_height_m");
+    }
+    if (profile.ankle_shift_max_m) {
+        require_in(*profile.ankle_shift_max_m, kAnkleShift_m, "ankle_shift_max_m");
+    }
 }
 
 DeviceProfile parse_device_profile(std::string_view json_text) {
@@ -510,6 +522,8 @@ std::string device_profile_to_json(const DeviceProfile& profile) {
     put("max_actuator_force_n", profile.max_actuator_force_n);
     put("universal_joint_max_deg", profile.universal_joint_max_deg);
     put("spherical_joint_max_deg", profile.spherical_joint_max_deg);
+    put("ankle_axis_height_m", profile.ankle_axis_height_m);
+    put("ankle_shift_max_m", profile.ankle_shift_max_m);
     if (profile.rom) {
         for (int axis = 0; axis < 3; ++axis) {
             const AngleRange& range = profile.rom->axis(axis);

@@ -73,6 +73,21 @@ WorstLegForce worst_support_leg_force(const Mechanism& mechanism, const RangeOfM
     return worst;
 }
 
+std::vector<AxisSliceForce> support_leg_force_along_axis(const Mechanism& mechanism,
+                                                         const RangeOfMotion& range, const LoadCases& cases,
+                                                         int axis, double step_deg) {
+    std::vector<AxisSliceForce> slices;
+    for (const double angle_deg : range.axis(axis).samples(step_deg)) {
+        RangeOfMotion slice = range;
+        AngleRange& held = axis == kPsi     ? slice.abduction
+                           : axis == kTheta ? slice.dorsiflexion
+                                            : slice.eversion;
+        held = {angle_deg, angle_deg};
+        slices.push_back({angle_deg, worst_support_leg_force(mechanism, slice, cases, step_deg)});
+    }
+    return slices;
+}
+
 WorstLegForce worst_mobilisation_leg_force(const Mechanism& mechanism, const RangeOfMotion& range,
                                            const LoadCases& cases, int axis, int direction, double step_deg) {
     WorstLegForce worst;

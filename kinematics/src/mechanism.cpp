@@ -38,6 +38,8 @@ Mechanism make_mechanism(const DeviceProfile& profile) {
     mechanism.max_actuator_speed_m_s = profile.max_actuator_speed_m_s;
     mechanism.max_actuator_force_n = profile.max_actuator_force_n;
     mechanism.load_cases = profile.effective_load_cases();
+    mechanism.ankle_axis_height_m = profile.effective_ankle_axis_height_m();
+    mechanism.ankle_shift_max_m = profile.ankle_shift_max_m;
     return mechanism;
 }
 

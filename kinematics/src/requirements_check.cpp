@@ -6,11 +6,13 @@
 #include <numeric>
 #include <sstream>
 
+#include "talus/kinematics/ankle_axis_shift.hpp"
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/foot_side.hpp"
 #include "talus/kinematics/load_case_forces.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/kinematics/pose_check.hpp"
+#include "talus/kinematics/range_grid.hpp"
 #include "talus/kinematics/range_of_motion_check.hpp"
 
 namespace talus::kinematics {
@@ -265,6 +267,52 @@ RequirementRow mass_row(const DeviceProfile& profile) {
     return row;
 }
 
+/// Not one of the paper's: the platform turns about a pivot below the foot, the ankle about its own axis
+/// above the plate, and the strapped foot is carried off the ankle's axis by the difference
+/// (ankle_axis_shift.hpp). Judged against the profile's clinical bound over the whole range.
+RequirementRow ankle_shift_row(const Mechanism& mechanism, const DeviceProfile& profile, double step_deg) {
+    const RangeOfMotion range = profile.clinical_range();
+    double worst_m = 0.0;
+    Eigen::Vector3d worst_pose_deg = Eigen::Vector3d::Zero();
+    std::string worst_foot;
+    std::int64_t checked = 0;
+    for (const FootSide side : kBothFeet) {
+        for_each_pose_in(platform_range(range, side), step_deg, [&](const Eigen::Vector3d& pose_deg) {
+            ++checked;
+            const double shift_m =
+                ankle_axis_shift(mechanism, angles_from_degrees(pose_deg[0], pose_deg[1], pose_deg[2]),
+                                 mechanism.ankle_axis_height_m)
+                    .shift_norm_m();
+            if (shift_m > worst_m) {
+                worst_m = shift_m;
+                worst_pose_deg = pose_deg;
+                worst_foot = foot_name(side);
+            }
+        });
+    }
+    const double radius_m = mechanism.load_cases.foot_plate.surface_height_m + mechanism.ankle_axis_height_m;
+    RequirementRow row;
+    row.name = "ankle_shift";
+    row.requirement =
+        "keep the ankle's axis within the profile's ankle_shift_max_m of its neutral place over "
+        "the range (not the paper's: the pivot is below the foot, the ankle above the plate)";
+    row.unit = "cm";
+    row.measured = worst_m * 100.0;
+    if (mechanism.ankle_shift_max_m) {
+        row.bound = *mechanism.ankle_shift_max_m * 100.0;
+        row.met = worst_m <= *mechanism.ankle_shift_max_m;
+    }
+    row.how = "|(R - I) a_P| with a_P " + number(radius_m * 100.0) + " cm above the pivot (the plate's top " +
+              number(mechanism.load_cases.foot_plate.surface_height_m * 100.0) + " cm + the ankle axis " +
+              number(mechanism.ankle_axis_height_m * 100.0) +
+              " cm, the profile's ankle_axis_height_m or its default; a patient may have their own) at every "
+              "pose of the range on a " +
+              number(step_deg) + " deg grid, for each foot (" + std::to_string(checked) + " poses)" +
+              (mechanism.ankle_shift_max_m ? "" : "; unknown: the profile gives no ankle_shift_max_m");
+    row.where = worst_foot + ", " + pose_text(worst_pose_deg);
+    return row;
+}
+
 }  // namespace
 
 bool RequirementsReport::all_met() const {
@@ -289,6 +337,7 @@ RequirementsReport check_requirements(const DeviceProfile& profile, const Requir
         report.rows.push_back(
             mobilisation_row(mechanism, profile, cases, direction, options.direction_step_deg));
     }
+    report.rows.push_back(ankle_shift_row(mechanism, profile, options.range_grid_step_deg));
     return report;
 }
 

@@ -34,6 +34,8 @@ class ProfileDifference {
         optional("max_actuator_force_n", a.max_actuator_force_n, b.max_actuator_force_n);
         optional("universal_joint_max_deg", a.universal_joint_max_deg, b.universal_joint_max_deg);
         optional("spherical_joint_max_deg", a.spherical_joint_max_deg, b.spherical_joint_max_deg);
+        optional("ankle_axis_height_m", a.ankle_axis_height_m, b.ankle_axis_height_m);
+        optional("ankle_shift_max_m", a.ankle_shift_max_m, b.ankle_shift_max_m);
         number("rom present", a.rom.has_value(), b.rom.has_value());
         if (a.rom && b.rom) {
             const char* axes[] = {"rom.abduction_deg", "rom.dorsiflexion_deg", "rom.eversion_deg"};

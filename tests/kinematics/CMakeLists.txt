@@ -7,6 +7,7 @@ add_executable(talus_kinematics_tests
   jacobian_test.cpp
   statics_test.cpp
   session_leg_force_test.cpp
+  ankle_axis_shift_test.cpp
   load_case_forces_test.cpp
   requirements_check_test.cpp
   forward_kinematics_test.cpp

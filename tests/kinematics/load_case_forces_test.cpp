@@ -125,3 +125,36 @@ TEST(LoadCaseForces, SingularPosesAreCountedNotSolved) {
 
 }  // namespace
 }  // namespace talus::kinematics
+
+namespace talus::kinematics {
+namespace {
+
+TEST(LoadCaseForces, TheSupportForceAlongAnAxisHoldsEachValueAndPeaksAtTheWholeRangesWorst) {
+    const DeviceProfile profile = testing::shipped_profile("default");
+    const Mechanism mechanism = make_mechanism(profile);
+    const LoadCases cases = profile.effective_load_cases();
+    const RangeOfMotion range = profile.clinical_range();
+    const double step_deg = 5.0;
+    const WorstLegForce whole = worst_support_leg_force(mechanism, range, cases, step_deg);
+    for (int axis = 0; axis < 3; ++axis) {
+        const std::vector<AxisSliceForce> slices =
+            support_leg_force_along_axis(mechanism, range, cases, axis, step_deg);
+        ASSERT_EQ(slices.size(), range.axis(axis).samples(step_deg).size()) << axis;
+        EXPECT_DOUBLE_EQ(slices.front().angle_deg, range.axis(axis).min_deg) << axis;
+        EXPECT_DOUBLE_EQ(slices.back().angle_deg, range.axis(axis).max_deg) << axis;
+        double peak = 0.0;
+        std::int64_t poses = 0;
+        for (const AxisSliceForce& slice : slices) {
+            // The worst of each slice is found with the axis held at the slice's value.
+            EXPECT_DOUBLE_EQ(slice.worst.pose_deg[axis], slice.angle_deg) << axis;
+            peak = std::max(peak, slice.worst.max_abs_leg_force_n);
+            poses += slice.worst.poses_checked;
+        }
+        // The slices together are the whole grid, once each.
+        EXPECT_EQ(poses, whole.poses_checked) << axis;
+        EXPECT_DOUBLE_EQ(peak, whole.max_abs_leg_force_n) << axis;
+    }
+}
+
+}  // namespace
+}  // namespace talus::kinematics

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "random_mechanisms.hpp"
+#include "talus/kinematics/ankle_axis_shift.hpp"
+#include "talus/kinematics/mechanism.hpp"
 
 namespace talus::kinematics {
 namespace {
@@ -40,7 +42,8 @@ TEST(RequirementsCheck, EveryRequirementOfThePaperHasItsRows) {
                          "range_dorsiflexion", "range_plantarflexion", "range_abduction", "range_adduction",
                          "range_eversion", "range_inversion", "range_all_combinations", "mass", "support",
                          "mobilisation_dorsiflexion", "mobilisation_plantarflexion", "mobilisation_abduction",
-                         "mobilisation_adduction", "mobilisation_eversion", "mobilisation_inversion"}));
+                         "mobilisation_adduction", "mobilisation_eversion", "mobilisation_inversion",
+                         "ankle_shift"}));
     EXPECT_FALSE(report.default_load_cases);
 }
 
@@ -126,6 +129,36 @@ TEST(RequirementsCheck, AProfileWithoutLoadCasesSaysItUsedTheDefaults) {
     EXPECT_TRUE(defaults.default_load_cases);
     // The shipped file holds the defaults, so the numbers agree.
     EXPECT_EQ(row(defaults, "support").measured, row(own, "support").measured);
+}
+
+TEST(RequirementsCheck, TheAnklesShiftIsTheChordAtTheRangesMostTiltedCorner) {
+    DeviceProfile profile = testing::shipped_profile("default");
+    const RequirementsReport report = check_requirements(profile, coarse());
+    const RequirementRow& shift = row(report, "ankle_shift");
+    EXPECT_EQ(shift.unit, "cm");
+    // 8.5 cm above the pivot; the tilt is acos(cos theta cos phi), whatever psi: the corner theta 30, phi 20
+    // tilts the plate most.
+    const Mechanism mechanism = make_mechanism(profile);
+    double corner_cm = 0.0;
+    for (const double psi : {-10.0, 10.0}) {
+        for (const double phi : {-10.0, 20.0}) {
+            corner_cm = std::max(
+                corner_cm,
+                100.0 * ankle_axis_shift(mechanism, angles_from_degrees(psi, 30, phi), 0.08).shift_norm_m());
+        }
+    }
+    ASSERT_TRUE(shift.measured.has_value());
+    EXPECT_NEAR(*shift.measured, corner_cm, 1e-9);
+    EXPECT_GT(*shift.measured, 4.4);  // more than dorsiflexion alone
+    EXPECT_EQ(shift.bound, 6.0);
+    EXPECT_EQ(shift.met, true);
+    // A tighter bound fails it; none leaves it unknown (and not met).
+    profile.ankle_shift_max_m = 0.03;
+    EXPECT_EQ(row(check_requirements(profile, coarse()), "ankle_shift").met, false);
+    profile.ankle_shift_max_m.reset();
+    const RequirementRow unknown = row(check_requirements(profile, coarse()), "ankle_shift");
+    EXPECT_FALSE(unknown.met.has_value());
+    EXPECT_NE(unknown.how.find("unknown"), std::string::npos) << unknown.how;
 }
 
 }  // namespace

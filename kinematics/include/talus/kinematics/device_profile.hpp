@@ -29,6 +29,10 @@ struct RangeOfMotion {
     bool operator==(const RangeOfMotion&) const = default;
 };
 
+/// The height of the ankle's axis above the foot plate's top when neither the profile nor the patient says:
+/// an adult's lateral malleolus stands about 7-9 cm above the sole (docs/statics.md, "The ankle's own axis").
+inline constexpr double kDefaultAnkleAxisHeight_m = 0.08;
+
 /// The ranges the paper requires (section IV.A): theta -20..30, phi -10..20, psi -10..10 degrees.
 RangeOfMotion paper_clinical_range();
 
@@ -50,11 +54,20 @@ struct DeviceProfile {
     /// Each component's mass in kg, by name, when the maker gives them: the portability requirement (at
     /// most 2.5 kg) is only judged from these, never from an estimate.
     std::optional<std::map<std::string, double>> component_masses_kg;
+    /// The ankle's axis above the foot plate's top (ankle_axis_shift.hpp); a patient's own value overrides
+    /// it. Absent: kDefaultAnkleAxisHeight_m.
+    std::optional<double> ankle_axis_height_m;
+    /// The most the ankle's axis may move from its neutral place (the strap and the tissue absorb it): a
+    /// clinical limit every sample of a plan is checked against. Absent: not checked.
+    std::optional<double> ankle_shift_max_m;
 
     /// The profile's own clinical range, or the paper's when the profile sets none.
     RangeOfMotion clinical_range() const { return rom.value_or(paper_clinical_range()); }
     /// The profile's own load cases, or the documented defaults when it gives none.
     LoadCases effective_load_cases() const { return load_cases.value_or(default_load_cases()); }
+    double effective_ankle_axis_height_m() const {
+        return ankle_axis_height_m.value_or(kDefaultAnkleAxisHeight_m);
+    }
     /// Field by field: two profiles are the same device when every number and the name agree.
     bool operator==(const DeviceProfile&) const = default;
 };

@@ -30,7 +30,9 @@ inline constexpr double kMaxProfileAngle_deg = 90.0;     // the clinical range's
 inline constexpr double kMaxLoadPointDistance_m = 1.0;  // plate, centres of mass: [-1, 1] m per coordinate
 inline constexpr double kMaxWeight_n = 10000.0;         // platform and foot weight: [0, 1e4] N
 inline constexpr double kMaxStiffness_n_m_per_rad = 10000.0;  // passive stiffness: [0, 1e4] N m/rad
-inline constexpr double kMaxComponentMass_kg = 1000.0;        // component_masses_kg: (0, 1000] kg each
+inline constexpr double kMaxAnkleAxisHeight_m = 0.3;    // ankle_axis_height_m: (0, 0.3] m above the plate
+inline constexpr double kMaxAnkleShift_m = 0.5;         // ankle_shift_max_m: (0, 0.5] m
+inline constexpr double kMaxComponentMass_kg = 1000.0;  // component_masses_kg: (0, 1000] kg each
 /// The joint limit a profile file that states none gets: a leg bent further would pass through the base
 /// (universal joint) or the platform (spherical joint).
 inline constexpr double kDefaultJointMaxDeg = 90.0;

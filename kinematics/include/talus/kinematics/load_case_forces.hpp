@@ -5,6 +5,7 @@
 // docs/statics.md.
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -37,6 +38,18 @@ struct WorstLegForce {
 /// (docs/statics.md).
 WorstLegForce worst_support_leg_force(const Mechanism& mechanism, const RangeOfMotion& range,
                                       const LoadCases& cases, double step_deg);
+
+/// The support load's worst leg force along one axis (0 psi, 1 theta, 2 phi): at each value of that axis
+/// on the range's step_deg grid, worst_support_leg_force over the rest of the range with the axis held
+/// there. The largest of them is worst_support_leg_force over the whole range (the Workspace screen plots
+/// them per axis).
+struct AxisSliceForce {
+    double angle_deg = 0.0;  // the platform's angle on the axis
+    WorstLegForce worst;
+};
+std::vector<AxisSliceForce> support_leg_force_along_axis(const Mechanism& mechanism,
+                                                         const RangeOfMotion& range, const LoadCases& cases,
+                                                         int axis, double step_deg);
 
 /// Turning the ankle along one direction of motion (axis 0 psi, 1 theta, 2 phi; direction +1 or -1) from
 /// neutral to the end of the range, the other angles at zero, every step_deg: the ankle resists with a

@@ -22,6 +22,10 @@ struct Mechanism {
     /// what validation and the driver-side limiter hold every pose to.
     std::optional<double> max_actuator_force_n;
     LoadCases load_cases{};
+    /// The ankle's axis above the foot plate (the profile's, or the default), and the most it may move from
+    /// its neutral place (ankle_axis_shift.hpp): a clinical limit, which plan validation holds every pose to.
+    double ankle_axis_height_m = kDefaultAnkleAxisHeight_m;
+    std::optional<double> ankle_shift_max_m;
 };
 
 Mechanism make_mechanism(const DeviceProfile& profile);
