@@ -1,5 +1,5 @@
-// talus-cli patients: add a patient, list them, rename one, record a pain-free range, record pain ratings
-// for a run, set the pain stop rule, record a CAIT questionnaire, show progress.
+// talus-cli patients: add a patient, list them, rename one, edit their ankle axis height, record a pain-free
+// range, record pain ratings for a run, set the pain stop rule, record a CAIT questionnaire, show progress.
 #include <array>
 #include <limits>
 #include <optional>
@@ -38,8 +38,26 @@ sessions::Patient existing_patient(const sessions::SessionStore& store, const Ar
     return *patient;
 }
 
+/// --ankle-axis-height-cm CM: the patient's ankle axis above the foot plate, in centimetres as the console
+/// shows it; "profile" clears it (the device profile's is used). Absent: nothing said.
+std::optional<std::optional<double>> ankle_axis_height_option(const ArgumentList& arguments) {
+    const auto text = arguments.option("ankle-axis-height-cm");
+    if (!text) {
+        return std::nullopt;
+    }
+    if (*text == "profile") {
+        return std::optional<double>();
+    }
+    const double height_m = parse_number(*text, "--ankle-axis-height-cm") / 100.0;
+    if (const auto problem = sessions::ankle_axis_height_problem(height_m)) {
+        throw UsageError("--ankle-axis-height-cm " + *problem + " (or 'profile' for the device's)");
+    }
+    return std::optional<double>(height_m);
+}
+
 int add(const ArgumentList& arguments, CommandContext& context) {
-    arguments.allow_only({"db", "user", "code", "name", "birth-year", "sport", "side", "notes"});
+    arguments.allow_only(
+        {"db", "user", "code", "name", "birth-year", "sport", "side", "notes", "ankle-axis-height-cm"});
     sessions::NewPatient patient;
     patient.code = arguments.option_or("code", "");
     if (patient.code.empty()) {
@@ -58,6 +76,9 @@ int add(const ArgumentList& arguments, CommandContext& context) {
         }
     }
     patient.notes = arguments.option_or("notes", "");
+    if (const auto height = ankle_axis_height_option(arguments)) {
+        patient.ankle_axis_height_m = *height;
+    }
     sessions::SessionStore store = open_database_as_user(arguments, context.err, MissingDatabase::kCreate);
     context.out << to_json(store.add_patient(patient)).dump(2) << "\n";
     return kAnswered;
@@ -102,6 +123,21 @@ int rename(const ArgumentList& arguments, CommandContext& context) {
     sessions::SessionStore store = open_database_as_user(arguments, context.err);
     sessions::Patient patient = existing_patient(store, arguments);
     patient.code = *to;
+    store.update_patient(patient);
+    context.out << patient_json(*store.patient(patient.id)).dump(2) << "\n";
+    return kAnswered;
+}
+
+/// patients edit --code C --ankle-axis-height-cm CM|profile: what a patient has besides their code.
+int edit(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db", "user", "code", "ankle-axis-height-cm"});
+    const auto height = ankle_axis_height_option(arguments);
+    if (!height) {
+        throw UsageError("--ankle-axis-height-cm CM|profile is required: what to change");
+    }
+    sessions::SessionStore store = open_database_as_user(arguments, context.err);
+    sessions::Patient patient = existing_patient(store, arguments);
+    patient.ankle_axis_height_m = *height;
     store.update_patient(patient);
     context.out << patient_json(*store.patient(patient.id)).dump(2) << "\n";
     return kAnswered;
@@ -257,7 +293,7 @@ int run_patients(const std::vector<std::string>& words, CommandContext& context)
     const ArgumentList arguments(words);
     const std::vector<std::string> action = after_action(arguments);
     if (action.empty()) {
-        throw UsageError("which action? add, list, rename, assess, pain, pain-rule, cait or progress");
+        throw UsageError("which action? add, list, rename, edit, assess, pain, pain-rule, cait or progress");
     }
     if (action.front() == "add") {
         return add(arguments, context);
@@ -267,6 +303,9 @@ int run_patients(const std::vector<std::string>& words, CommandContext& context)
     }
     if (action.front() == "rename") {
         return rename(arguments, context);
+    }
+    if (action.front() == "edit") {
+        return edit(arguments, context);
     }
     if (action.front() == "assess") {
         return assess(arguments, context);
@@ -284,7 +323,7 @@ int run_patients(const std::vector<std::string>& words, CommandContext& context)
         return progress(arguments, context);
     }
     throw UsageError("unknown action '" + action.front() +
-                     "' (add, list, rename, assess, pain, pain-rule, cait or progress)");
+                     "' (add, list, rename, edit, assess, pain, pain-rule, cait or progress)");
 }
 
 }  // namespace talus::cli

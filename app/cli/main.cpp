@@ -31,8 +31,10 @@ constexpr std::array kCommands{
     Command{"expand", "expand PLAN [--side left|right] [--rate HZ] [--db FILE]", talus::cli::run_expand},
     Command{
         "patients",
-        "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] | patients list"
-        " | patients rename --code CODE --to NEW | patients assess --code CODE --rom "
+        "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] "
+        "[--ankle-axis-height-cm CM]"
+        " | patients list | patients rename --code CODE --to NEW"
+        " | patients edit --code CODE --ankle-axis-height-cm CM|profile | patients assess --code CODE --rom "
         "psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi"
         " | patients pain --code CODE --run ID [--before 0-10] [--after 0-10]"
         " | patients pain-rule --code CODE --stop-at 1-10|none"

@@ -24,6 +24,7 @@ nlohmann::json to_json(const sessions::Patient& patient) {
                                  ? nlohmann::json(std::string(sessions::side_name(*patient.injured_side)))
                                  : nlohmann::json()},
             {"notes", patient.notes},
+            {"ankle_axis_height_m", or_null(patient.ankle_axis_height_m)},
             {"created_at", patient.created_at}};
 }
 

@@ -104,6 +104,14 @@ std::optional<kinematics::RangeOfMotion> Clinic::patient_range() const {
     return latest->pain_free;
 }
 
+std::optional<double> Clinic::patient_ankle_axis_height_m() const {
+    return patient_ ? patient_->ankle_axis_height_m : std::nullopt;
+}
+
+double Clinic::ankle_axis_height_m() const {
+    return patient_ankle_axis_height_m().value_or(profile_.effective_ankle_axis_height_m());
+}
+
 kinematics::FootSide Clinic::planning_side() const {
     return patient_ && patient_->injured_side ? *patient_->injured_side : kinematics::FootSide::kRight;
 }

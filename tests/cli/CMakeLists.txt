@@ -12,7 +12,7 @@ add_dependencies(talus_cli_tests talus-cli)
 gtest_discover_tests(talus_cli_tests DISCOVERY_TIMEOUT 60)
 
 # sessions/: validate, expand, patients, runs, replay (the store is filled through the library for replay).
-target_sources(talus_cli_tests PRIVATE sessions_cli_test.cpp)
+target_sources(talus_cli_tests PRIVATE sessions_cli_test.cpp patient_ankle_axis_cli_test.cpp)
 target_link_libraries(talus_cli_tests PRIVATE talus_records talus_test_support)
 
 # The strict number parser behind every numeric option.

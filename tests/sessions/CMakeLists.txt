@@ -8,6 +8,7 @@ add_executable(talus_sessions_tests
   plans/protocol_templates_test.cpp
   plans/apply_suggestion_test.cpp
   plans/foot_side_validation_test.cpp
+  plans/ankle_shift_validation_test.cpp
   records/session_store_test.cpp
   records/run_foot_side_test.cpp
   records/sample_writer_test.cpp
@@ -19,6 +20,7 @@ add_executable(talus_sessions_tests
   records/full_disk_test.cpp
   records/pain_records_test.cpp
   records/cait_test.cpp
+  records/patient_ankle_axis_test.cpp
 )
 # The records tests build broken and old databases with the store's own private schema code.
 target_include_directories(talus_sessions_tests PRIVATE ${PROJECT_SOURCE_DIR}/sessions/records/src)

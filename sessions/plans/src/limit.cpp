@@ -5,7 +5,7 @@
 namespace talus::sessions {
 namespace {
 
-constexpr EnumNames<Limit, 10> kLimitNames{{{
+constexpr EnumNames<Limit, 11> kLimitNames{{{
     {Limit::kNotFinite, "not_finite"},
     {Limit::kStrokeMin, "stroke_min"},
     {Limit::kStrokeMax, "stroke_max"},
@@ -13,6 +13,7 @@ constexpr EnumNames<Limit, 10> kLimitNames{{{
     {Limit::kSphericalJoint, "spherical_joint"},
     {Limit::kActuatorSpeed, "actuator_speed"},
     {Limit::kActuatorForce, "actuator_force"},
+    {Limit::kAnkleShift, "ankle_shift"},
     {Limit::kConditionNumber, "condition_number"},
     {Limit::kClinicalRange, "clinical_range"},
     {Limit::kPatientRange, "patient_range"},

@@ -125,7 +125,8 @@ ValidationReport check_samples(const SessionPlan& plan, const Trajectory& trajec
     }
     const RangeOfMotion clinical = profile.clinical_range();
     const detail::PoseLimits pose_limits(mechanism,
-                                         detail::effective_condition_bound(options.condition_bound));
+                                         detail::effective_condition_bound(options.condition_bound),
+                                         options.ankle_axis_height_m.value_or(mechanism.ankle_axis_height_m));
     const double max_speed = *mechanism.max_actuator_speed_m_s;
     const std::size_t count = trajectory.samples.size();
     // Every sample is checked on its own (in parallel); merging into runs of samples is done in order after.

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "talus/kinematics/angles.hpp"
+#include "talus/kinematics/ankle_axis_shift.hpp"
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/kinematics/jacobian.hpp"
@@ -67,10 +68,12 @@ double effective_condition_bound(double asked) {
     return std::min(asked, kinematics::ForwardKinematicsOptions{}.max_condition_number / 3.0);
 }
 
-PoseLimits::PoseLimits(const kinematics::Mechanism& mechanism, double condition_bound)
+PoseLimits::PoseLimits(const kinematics::Mechanism& mechanism, double condition_bound,
+                       double ankle_axis_height_m)
     : mechanism_(mechanism),
       checked_(inside_the_limiters_view(mechanism)),
-      condition_bound_(condition_bound) {}
+      condition_bound_(condition_bound),
+      ankle_axis_height_m_(ankle_axis_height_m) {}
 
 void PoseLimits::collect(const kinematics::Angles& angles_rad, std::vector<Breach>& breaches) const {
     const kinematics::Pose pose = kinematics::device_pose(mechanism_, angles_rad);
@@ -89,6 +92,7 @@ void PoseLimits::collect(const kinematics::Angles& angles_rad, std::vector<Breac
         }
     }
     collect_force(angles_rad, breaches);
+    collect_ankle_shift(angles_rad, breaches);
     const Eigen::Matrix3d jacobian = kinematics::orientation_jacobian(mechanism_, pose);
     if (clearly_within_condition_bound(jacobian)) {
         return;
@@ -111,6 +115,20 @@ void PoseLimits::collect_force(const kinematics::Angles& angles_rad, std::vector
             breaches.push_back(
                 {Limit::kActuatorForce, force->leg, -1, force->max_abs_leg_force_n, rating_n, "N"});
         }
+    }
+}
+
+void PoseLimits::collect_ankle_shift(const kinematics::Angles& angles_rad,
+                                     std::vector<Breach>& breaches) const {
+    // A clinical limit (what the strapped foot tolerates), not the device's: the driver-side limiter does
+    // not check it, and need not, since it can only make validation stricter than the limiter, never looser.
+    if (!mechanism_.ankle_shift_max_m) {
+        return;
+    }
+    const double shift_m =
+        kinematics::ankle_axis_shift(mechanism_, angles_rad, ankle_axis_height_m_).shift_norm_m();
+    if (!(shift_m <= *mechanism_.ankle_shift_max_m)) {
+        breaches.push_back({Limit::kAnkleShift, -1, -1, shift_m, *mechanism_.ankle_shift_max_m, "m"});
     }
 }
 

@@ -125,6 +125,11 @@ std::string describe_violation(const Violation& violation, const SessionPlan& pl
                  << " N under the session's loads, above the actuators' rating " << number(violation.bound)
                  << " N";
             break;
+        case Limit::kAnkleShift:
+            text << "the ankle's axis would move " << number(violation.value * 1000.0)
+                 << " mm from where it is at neutral, above the profile's bound "
+                 << number(violation.bound * 1000.0) << " mm (ankle_shift_max_m)";
+            break;
         case Limit::kConditionNumber:
             text << "orientation Jacobian condition number "
                  << (violation.value >= 1e300 ? std::string("infinite (a singular pose)")

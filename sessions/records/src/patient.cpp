@@ -110,4 +110,15 @@ std::string patient_code_key(std::string_view code) {
     return detail::fold_case(trimmed_patient_code(code));
 }
 
+std::optional<std::string> ankle_axis_height_problem(double height_m) {
+    if (!(height_m > 0.0 && height_m <= kAnkleAxisHeightMax_m)) {
+        char text[120];
+        std::snprintf(text, sizeof text,
+                      "must be more than 0 cm and at most %.0f cm above the foot plate, got %g cm",
+                      kAnkleAxisHeightMax_m * 100.0, height_m * 100.0);
+        return std::string(text);
+    }
+    return std::nullopt;
+}
+
 }  // namespace talus::sessions

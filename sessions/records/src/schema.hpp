@@ -21,7 +21,7 @@ struct Migration {
     void (*program_step)(sqlite3* db, std::vector<std::string>& notes) = nullptr;
 };
 
-inline constexpr std::array<Migration, 7> kMigrations{
+inline constexpr std::array<Migration, 8> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -186,6 +186,12 @@ CREATE TABLE cait_assessments (
     notes TEXT NOT NULL DEFAULT ''
 );
 CREATE INDEX cait_assessments_by_patient ON cait_assessments(patient_id, assessed_at);
+)sql"},
+    // 8: the patient's own height of the ankle's axis above the foot plate, metres (NULL: the device
+    // profile's). Plans are checked for how far the ankle's axis moves with it.
+    Migration{R"sql(
+ALTER TABLE patients ADD COLUMN ankle_axis_height_m REAL
+    CHECK (ankle_axis_height_m IS NULL OR (ankle_axis_height_m > 0 AND ankle_axis_height_m <= 0.3));
 )sql"},
 };
 

@@ -39,7 +39,8 @@ void bind_device_report(Statement& statement, int first, const std::optional<Dev
 
 constexpr int kBusyTimeoutMs = 5000;
 
-constexpr const char* kPatientColumns = "id, code, name, birth_year, sport, injured_side, notes, created_at";
+constexpr const char* kPatientColumns =
+    "id, code, name, birth_year, sport, injured_side, notes, created_at, ankle_axis_height_m";
 
 /// A text column of a patient, noting in repaired_fields when it was not UTF-8 in the file.
 std::string patient_text(const Statement& row, int column, const char* field, Patient& patient) {
@@ -63,6 +64,7 @@ Patient read_patient(const Statement& row) {
     }
     patient.notes = patient_text(row, 6, "notes", patient);
     patient.created_at = row.text(7);
+    patient.ankle_axis_height_m = row.optional_real(8);
     return patient;
 }
 
@@ -77,6 +79,14 @@ std::string checked_patient_code(std::string_view code) {
                          "; nothing was written");
     }
     return trimmed;
+}
+
+void check_ankle_axis_height(const std::optional<double>& height_m) {
+    if (height_m) {
+        if (const auto problem = ankle_axis_height_problem(*height_m)) {
+            throw StoreError("the ankle axis height " + *problem + "; nothing was written");
+        }
+    }
 }
 
 void check_patient_text(const std::string& name, const std::string& sport, const std::string& notes) {
@@ -414,9 +424,10 @@ std::string SessionStore::integrity_check() const {
 Patient SessionStore::add_patient(const NewPatient& patient) {
     const std::string code = checked_patient_code(patient.code);
     check_patient_text(patient.name, patient.sport, patient.notes);
+    check_ankle_axis_height(patient.ankle_axis_height_m);
     Statement insert(db_,
                      "INSERT INTO patients (code, code_key, name, birth_year, sport, injured_side, notes, "
-                     "created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+                     "created_at, ankle_axis_height_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
     insert.bind(1, code).bind(2, patient_code_key(code)).bind(3, patient.name).bind(4, patient.birth_year);
     insert.bind(5, patient.sport);
     if (patient.injured_side) {
@@ -424,7 +435,7 @@ Patient SessionStore::add_patient(const NewPatient& patient) {
     } else {
         insert.bind_null(6);
     }
-    insert.bind(7, patient.notes).bind(8, utc_now_iso8601());
+    insert.bind(7, patient.notes).bind(8, utc_now_iso8601()).bind(9, patient.ankle_axis_height_m);
     detail::Transaction transaction(db_);
     try {
         insert.run();
@@ -443,12 +454,13 @@ Patient SessionStore::add_patient(const NewPatient& patient) {
 void SessionStore::update_patient(const Patient& patient) {
     const std::string code = checked_patient_code(patient.code);
     check_patient_text(patient.name, patient.sport, patient.notes);
+    check_ankle_axis_height(patient.ankle_axis_height_m);
     // A code kept as it was keeps its key: two old codes that differ only in case (see schema.hpp) stay
     // editable.
     Statement update(
         db_,
         "UPDATE patients SET code = ?2, code_key = CASE WHEN code = ?2 THEN code_key ELSE ?8 END, name = ?3, "
-        "birth_year = ?4, sport = ?5, injured_side = ?6, notes = ?7 WHERE id = ?1");
+        "birth_year = ?4, sport = ?5, injured_side = ?6, notes = ?7, ankle_axis_height_m = ?9 WHERE id = ?1");
     update.bind(1, patient.id).bind(2, code).bind(3, patient.name).bind(4, patient.birth_year);
     update.bind(5, patient.sport);
     if (patient.injured_side) {
@@ -456,7 +468,7 @@ void SessionStore::update_patient(const Patient& patient) {
     } else {
         update.bind_null(6);
     }
-    update.bind(7, patient.notes).bind(8, patient_code_key(code));
+    update.bind(7, patient.notes).bind(8, patient_code_key(code)).bind(9, patient.ankle_axis_height_m);
     detail::Transaction transaction(db_);
     const std::optional<Patient> before = this->patient(patient.id);
     try {

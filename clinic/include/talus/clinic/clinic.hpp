@@ -71,6 +71,11 @@ class Clinic : public QObject {
     kinematics::FootSide planning_side() const;
     /// The chosen patient's latest pain-free range, which narrows every plan's allowed range.
     std::optional<kinematics::RangeOfMotion> patient_range() const;
+    /// The chosen patient's own height of the ankle's axis above the foot plate, when they have one
+    /// (sessions::ValidationOptions::ankle_axis_height_m).
+    std::optional<double> patient_ankle_axis_height_m() const;
+    /// The height the ankle's axis is drawn and checked at: the patient's, else the profile's.
+    double ankle_axis_height_m() const;
     /// The limits a previewed pose is judged against: the profile's clinical range and the patient's
     /// pain-free range (judge_pose).
     PoseLimits pose_limits() const;

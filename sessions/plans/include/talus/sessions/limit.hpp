@@ -13,12 +13,14 @@ enum class Limit {
     kSphericalJoint,
     kActuatorSpeed,
     kActuatorForce,  // the worst leg force of a session at the pose above the rating (session_leg_force)
+    kAnkleShift,     // the ankle's axis moved farther from its neutral place than the profile allows
     kConditionNumber,
     kClinicalRange,
     kPatientRange,
 };
 /// "not_finite", "stroke_min", "stroke_max", "universal_joint", "spherical_joint", "actuator_speed",
-/// "actuator_force", "condition_number", "clinical_range", "patient_range" (stable names used in JSON).
+/// "actuator_force", "ankle_shift", "condition_number", "clinical_range", "patient_range" (stable names
+/// used in JSON).
 std::string_view limit_name(Limit limit);
 std::optional<Limit> limit_from_name(std::string_view name);
 

@@ -3,10 +3,11 @@
 // Limits: the stroke and the joint limits (kinematics::check_pose), the actuator speed
 // (profile.max_actuator_speed_m_s) both at each sample (J(q) q') and from each sample to the next (what the
 // device's safety limiter checks between setpoints, with its allowance), a margin from singular poses
-// (condition number of the orientation Jacobian), the profile's clinical range and the patient's pain-free
-// range (which narrows the others). Wherever the limiter could be stricter (the pose it solves by forward
-// kinematics, the run clock's rounding), the validator is a hair stricter still: a plan called valid is
-// never refused by the limiter (docs/plan-limits.md).
+// (condition number of the orientation Jacobian), the actuators' force rating under a session's loads, the
+// ankle's axis moving from its neutral place (a clinical limit, ankle_axis_shift.hpp), the profile's clinical
+// range and the patient's pain-free range (which narrows the others). Wherever the limiter could be stricter
+// (the pose it solves by forward kinematics, the run clock's rounding), the validator is a hair stricter
+// still: a plan called valid is never refused by the limiter (docs/plan-limits.md).
 //
 // The checker is here (src/plan_validation.cpp, with the pose limits of src/pose_limits); what it finds is
 // violation.hpp, the suggested fixes src/plan_suggestions, their English violation_wording.hpp and the
@@ -26,6 +27,9 @@ inline constexpr double kDefaultConditionBound = 50.0;
 struct ValidationOptions {
     /// The patient's pain-free range (their latest assessment); narrows the profile's clinical range.
     std::optional<kinematics::RangeOfMotion> patient_range;
+    /// The patient's own height of the ankle's axis above the foot plate, metres; overrides the profile's
+    /// (kinematics::Mechanism::ankle_axis_height_m) for the ankle shift limit.
+    std::optional<double> ankle_axis_height_m;
     /// Poses whose orientation-Jacobian condition number exceeds this are too close to a singular pose.
     /// Never looser than the limiter's forward kinematics accepts (1e6 in the 1-norm, 1e6 / 3 here).
     double condition_bound = kDefaultConditionBound;

@@ -27,6 +27,10 @@ inline constexpr std::size_t kPatientCodeMaxCharacters = 32;
 inline constexpr std::size_t kPatientNameMaxCharacters = 200;
 inline constexpr std::size_t kPatientSportMaxCharacters = 100;
 inline constexpr std::size_t kNotesMaxCharacters = 10000;
+/// A patient's ankle axis height above the foot plate: (0, 0.3] m, as a device profile's.
+inline constexpr double kAnkleAxisHeightMax_m = 0.3;
+/// Why an ankle axis height cannot be stored ("must be more than 0 cm ..."), or nothing.
+std::optional<std::string> ankle_axis_height_problem(double height_m);
 
 /// The code without surrounding white space (ASCII and Unicode spaces), as the store keeps and looks it up.
 std::string trimmed_patient_code(std::string_view code);
@@ -43,6 +47,8 @@ struct NewPatient {
     std::string sport;
     std::optional<Side> injured_side;
     std::string notes;
+    /// The height of the ankle's axis above the foot plate, metres; none: the device profile's.
+    std::optional<double> ankle_axis_height_m = std::nullopt;
 };
 
 struct Patient {
@@ -53,6 +59,8 @@ struct Patient {
     std::string sport;
     std::optional<Side> injured_side;
     std::string notes;
+    /// The height of the ankle's axis above the foot plate, metres; none: the device profile's.
+    std::optional<double> ankle_axis_height_m = std::nullopt;
     std::string created_at;  // ISO 8601 UTC, "2026-12-14T00:45:42Z"
     /// Fields that were not valid UTF-8 in the file (written by an older talus) and are shown with U+FFFD
     /// replacement characters: "code", "name", "sport", "notes". Empty for every patient written now.

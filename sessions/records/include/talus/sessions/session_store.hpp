@@ -42,7 +42,7 @@ struct sqlite3;
 namespace talus::sessions {
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
-inline constexpr int kSchemaVersion = 7;
+inline constexpr int kSchemaVersion = 8;
 
 struct StoredPlan {
     std::int64_t id = 0;
