@@ -38,9 +38,10 @@ talus_ui_folder(view3d
   SOURCES display_probe.cpp offscreen_vtk_widget.cpp platform_frame.cpp platform_scene.cpp platform_view.cpp
           playback_bar.cpp pose_playback.cpp timed_pose.cpp view_screen.cpp)
 talus_ui_folder(charts
-  PUBLIC leg_length_chart.hpp outcome_progress_chart.hpp range_progress_chart.hpp violin_chart.hpp
+  PUBLIC axis_force_chart.hpp bounded_trace_chart.hpp leg_length_chart.hpp outcome_progress_chart.hpp range_progress_chart.hpp
+         violin_chart.hpp
   PRIVATE legend_fit.hpp round_ticks.hpp
-  SOURCES leg_length_chart.cpp legend_fit.cpp outcome_progress_chart.cpp range_progress_chart.cpp
+  SOURCES axis_force_chart.cpp bounded_trace_chart.cpp leg_length_chart.cpp legend_fit.cpp outcome_progress_chart.cpp range_progress_chart.cpp
           round_ticks.cpp violin_chart.cpp)
 talus_ui_folder(patients
   PUBLIC patients_screen.hpp
@@ -70,7 +71,8 @@ talus_ui_folder(replay
   SOURCES replay_screen.cpp run_report.cpp)
 talus_ui_folder(workspace
   PUBLIC workspace_analysis.hpp workspace_screen.hpp
-  SOURCES workspace_analysis.cpp workspace_screen.cpp)
+  PRIVATE requirements_table_model.hpp
+  SOURCES requirements_table_model.cpp workspace_analysis.cpp workspace_screen.cpp)
 talus_ui_folder(settings
   PUBLIC console_settings.hpp profile_source.hpp settings_screen.hpp
   SOURCES console_settings.cpp profile_source.cpp settings_screen.cpp)

@@ -601,6 +601,14 @@
         <source>What the device layer noted during the run, for the engineer who looks after the platform.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Ankle pulled off its axis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The foot would be carried %1 cm away from where the ankle&apos;s axis is at rest; the strap and the shank can take %2 cm.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>
@@ -653,6 +661,13 @@ the patient is checked</translation>
     <message>
         <source>Then press Acknowledge. Home and Start stay off until you do.</source>
         <translation>Then press Acknowledge. Home and Start stay off until you do.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::BoundedTraceChart</name>
+    <message>
+        <source>time (s)</source>
+        <translation type="unfinished">time (s)</translation>
     </message>
 </context>
 <context>
@@ -1191,6 +1206,58 @@ the patient is checked</translation>
     <message>
         <source>Details</source>
         <translation>Details</translation>
+    </message>
+    <message>
+        <source>Leg lengths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Actuator force</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ankle shift</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hardest-working actuator</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>actuators&apos; rating</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>over the rating</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The force the most loaded actuator needs to move and hold the foot at each moment of the session (the foot&apos;s and the platform&apos;s weight, and the ankle resisting the movement), against what the actuators are rated for.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ankle carried off its axis</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>most the strap and shank take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>beyond it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shift (cm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The platform turns about a point below the foot, the ankle about its own axis above the plate: the strapped foot is carried this far from where the ankle&apos;s axis is at rest.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2027,6 +2094,22 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>&amp;Add patient</source>
         <translation>&amp;Add patient</translation>
     </message>
+    <message>
+        <source>Ankle axis height</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device&apos;s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The ankle&apos;s axis (the tip of the outer ankle bone) above the foot plate. The platform turns below the foot, so the higher the ankle, the farther each pose pulls it off its axis; plans are checked for it.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PatientTableModel</name>
@@ -2279,6 +2362,10 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>lateral</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>ankle axis %1 cm off</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PlaybackBar</name>
@@ -2457,6 +2544,108 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>%1, run by %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RequirementsTableModel</name>
+    <message>
+        <source>Requirement</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Bound</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Met</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>How it was computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation type="unfinished">unknown</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pose(s) out of reach</source>
+        <translation>
+            <numerusform>%n pose out of reach</numerusform>
+            <numerusform>%n poses out of reach</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reach %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reach the end of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reach every combination of the clinical range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Weigh at most %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Carry the foot&apos;s load anywhere on the plate, at every pose</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move the ankle into %1 against its resistance</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep the ankle near its own axis (not the paper&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>That movement alone, from neutral in %1° steps, for either foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every combination on a %1° grid, for either foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The sum of the profile&apos;s component masses</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unknown: the profile gives no component masses, and a mass is never estimated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Statics at every pose on a %1° grid, the load straight down at each corner of the plate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Statics from neutral to the end of the range every %1°, the ankle resisting with the paper&apos;s 20 N or its passive stiffness, whichever is larger</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where the platform carries the ankle&apos;s axis at every pose on a %1° grid</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>none given</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3145,6 +3334,30 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>&amp;Foot:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>actuators&apos; rating</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle of the movement (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (N)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hardest-working actuator, %1 N on the foot plate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hardest-working actuator under the foot&apos;s load</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>For each movement held at an angle, the largest force any actuator needs over the rest of the clinical range with the paper&apos;s support load straight down anywhere on the foot plate.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

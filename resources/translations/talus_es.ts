@@ -601,6 +601,14 @@
         <source>What the device layer noted during the run, for the engineer who looks after the platform.</source>
         <translation>Lo que anotó la capa del dispositivo durante la ejecución, para el ingeniero que mantiene la plataforma.</translation>
     </message>
+    <message>
+        <source>Ankle pulled off its axis</source>
+        <translation>Tobillo desplazado de su eje</translation>
+    </message>
+    <message>
+        <source>The foot would be carried %1 cm away from where the ankle&apos;s axis is at rest; the strap and the shank can take %2 cm.</source>
+        <translation>El pie se desplazaría %1 cm del lugar donde está el eje del tobillo en reposo; la correa y la pierna admiten %2 cm.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>
@@ -653,6 +661,13 @@ paciente revisado</translation>
     <message>
         <source>Then press Acknowledge. Home and Start stay off until you do.</source>
         <translation>Luego pulse Confirmar. Origen e Iniciar siguen desactivados hasta que lo haga.</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::BoundedTraceChart</name>
+    <message>
+        <source>time (s)</source>
+        <translation>tiempo (s)</translation>
     </message>
 </context>
 <context>
@@ -1191,6 +1206,58 @@ paciente revisado</translation>
     <message>
         <source>Details</source>
         <translation>Detalles</translation>
+    </message>
+    <message>
+        <source>Leg lengths</source>
+        <translation>Longitud de los actuadores</translation>
+    </message>
+    <message>
+        <source>Actuator force</source>
+        <translation>Fuerza de los actuadores</translation>
+    </message>
+    <message>
+        <source>Ankle shift</source>
+        <translation>Desplazamiento del tobillo</translation>
+    </message>
+    <message>
+        <source>hardest-working actuator</source>
+        <translation>actuador más cargado</translation>
+    </message>
+    <message>
+        <source>actuators&apos; rating</source>
+        <translation>fuerza nominal de los actuadores</translation>
+    </message>
+    <message>
+        <source>over the rating</source>
+        <translation>por encima de la nominal</translation>
+    </message>
+    <message>
+        <source>force (N)</source>
+        <translation>fuerza (N)</translation>
+    </message>
+    <message>
+        <source>The force the most loaded actuator needs to move and hold the foot at each moment of the session (the foot&apos;s and the platform&apos;s weight, and the ankle resisting the movement), against what the actuators are rated for.</source>
+        <translation>La fuerza que necesita el actuador más cargado para mover y sostener el pie en cada momento de la sesión (el peso del pie y de la plataforma, y la resistencia del tobillo al movimiento), frente a la fuerza nominal de los actuadores.</translation>
+    </message>
+    <message>
+        <source>ankle carried off its axis</source>
+        <translation>tobillo desplazado de su eje</translation>
+    </message>
+    <message>
+        <source>most the strap and shank take</source>
+        <translation>máximo que admiten la correa y la pierna</translation>
+    </message>
+    <message>
+        <source>beyond it</source>
+        <translation>por encima del máximo</translation>
+    </message>
+    <message>
+        <source>shift (cm)</source>
+        <translation>desplazamiento (cm)</translation>
+    </message>
+    <message>
+        <source>The platform turns about a point below the foot, the ankle about its own axis above the plate: the strapped foot is carried this far from where the ankle&apos;s axis is at rest.</source>
+        <translation>La plataforma gira alrededor de un punto bajo el pie y el tobillo alrededor de su propio eje, sobre la placa: el pie sujeto se desplaza esta distancia desde donde está el eje del tobillo en reposo.</translation>
     </message>
 </context>
 <context>
@@ -2028,6 +2095,22 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>&amp;Add patient</source>
         <translation>&amp;Añadir paciente</translation>
     </message>
+    <message>
+        <source>Ankle axis height</source>
+        <translation>Altura del eje del tobillo</translation>
+    </message>
+    <message>
+        <source>the device&apos;s</source>
+        <translation>la del dispositivo</translation>
+    </message>
+    <message>
+        <source> cm</source>
+        <translation> cm</translation>
+    </message>
+    <message>
+        <source>The ankle&apos;s axis (the tip of the outer ankle bone) above the foot plate. The platform turns below the foot, so the higher the ankle, the farther each pose pulls it off its axis; plans are checked for it.</source>
+        <translation>El eje del tobillo (la punta del maléolo externo) sobre la placa del pie. La plataforma gira por debajo del pie: cuanto más alto está el tobillo, más lo aparta cada postura de su eje; los planes se comprueban para ello.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PatientTableModel</name>
@@ -2280,6 +2363,10 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>lateral</source>
         <translation>lateral</translation>
     </message>
+    <message>
+        <source>ankle axis %1 cm off</source>
+        <translation>eje del tobillo desplazado %1 cm</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PlaybackBar</name>
@@ -2459,6 +2546,108 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>%1, run by %2</source>
         <translation>%1, realizada por %2</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RequirementsTableModel</name>
+    <message>
+        <source>Requirement</source>
+        <translation>Requisito</translation>
+    </message>
+    <message>
+        <source>Measured</source>
+        <translation>Medido</translation>
+    </message>
+    <message>
+        <source>Bound</source>
+        <translation>Límite</translation>
+    </message>
+    <message>
+        <source>Met</source>
+        <translation>Cumple</translation>
+    </message>
+    <message>
+        <source>How it was computed</source>
+        <translation>Cómo se calculó</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>desconocido</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n pose(s) out of reach</source>
+        <translation>
+            <numerusform>%n postura fuera de alcance</numerusform>
+            <numerusform>%n posturas fuera de alcance</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Reach %1</source>
+        <translation>Alcanzar %1</translation>
+    </message>
+    <message>
+        <source>Reach the end of %1</source>
+        <translation>Alcanzar el final de %1</translation>
+    </message>
+    <message>
+        <source>Reach every combination of the clinical range</source>
+        <translation>Alcanzar todas las combinaciones del rango clínico</translation>
+    </message>
+    <message>
+        <source>Weigh at most %1</source>
+        <translation>Pesar como máximo %1</translation>
+    </message>
+    <message>
+        <source>Carry the foot&apos;s load anywhere on the plate, at every pose</source>
+        <translation>Soportar la carga del pie en cualquier punto de la placa, en cada postura</translation>
+    </message>
+    <message>
+        <source>Move the ankle into %1 against its resistance</source>
+        <translation>Llevar el tobillo a %1 venciendo su resistencia</translation>
+    </message>
+    <message>
+        <source>Keep the ankle near its own axis (not the paper&apos;s)</source>
+        <translation>Mantener el tobillo cerca de su propio eje (no es del artículo)</translation>
+    </message>
+    <message>
+        <source>That movement alone, from neutral in %1° steps, for either foot</source>
+        <translation>Ese movimiento solo, desde neutro en pasos de %1°, para cualquiera de los pies</translation>
+    </message>
+    <message>
+        <source>Every combination on a %1° grid, for either foot</source>
+        <translation>Cada combinación en una rejilla de %1°, para cualquiera de los pies</translation>
+    </message>
+    <message>
+        <source>The sum of the profile&apos;s component masses</source>
+        <translation>La suma de las masas de los componentes del perfil</translation>
+    </message>
+    <message>
+        <source>Unknown: the profile gives no component masses, and a mass is never estimated</source>
+        <translation>Desconocido: el perfil no da las masas de los componentes, y una masa nunca se estima</translation>
+    </message>
+    <message>
+        <source>Statics at every pose on a %1° grid, the load straight down at each corner of the plate</source>
+        <translation>Estática en cada postura de una rejilla de %1°, con la carga en vertical en cada esquina de la placa</translation>
+    </message>
+    <message>
+        <source>Statics from neutral to the end of the range every %1°, the ankle resisting with the paper&apos;s 20 N or its passive stiffness, whichever is larger</source>
+        <translation>Estática desde neutro hasta el final del rango cada %1°, con el tobillo resistiendo con los 20 N del artículo o con su rigidez pasiva, lo que sea mayor</translation>
+    </message>
+    <message>
+        <source>Where the platform carries the ankle&apos;s axis at every pose on a %1° grid</source>
+        <translation>Adónde lleva la plataforma el eje del tobillo en cada postura de una rejilla de %1°</translation>
+    </message>
+    <message>
+        <source>none given</source>
+        <translation>no indicado</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
     </message>
 </context>
 <context>
@@ -3147,6 +3336,30 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>&amp;Foot:</source>
         <translation>&amp;Pie:</translation>
+    </message>
+    <message>
+        <source>actuators&apos; rating</source>
+        <translation>fuerza nominal de los actuadores</translation>
+    </message>
+    <message>
+        <source>angle of the movement (°)</source>
+        <translation>ángulo del movimiento (°)</translation>
+    </message>
+    <message>
+        <source>force (N)</source>
+        <translation>fuerza (N)</translation>
+    </message>
+    <message>
+        <source>Hardest-working actuator, %1 N on the foot plate</source>
+        <translation>Actuador más cargado, %1 N sobre la placa del pie</translation>
+    </message>
+    <message>
+        <source>Hardest-working actuator under the foot&apos;s load</source>
+        <translation>Actuador más cargado bajo la carga del pie</translation>
+    </message>
+    <message>
+        <source>For each movement held at an angle, the largest force any actuator needs over the rest of the clinical range with the paper&apos;s support load straight down anywhere on the foot plate.</source>
+        <translation>Para cada movimiento fijado en un ángulo, la mayor fuerza que necesita cualquier actuador en el resto del rango clínico, con la carga de apoyo del artículo en vertical en cualquier punto de la placa del pie.</translation>
     </message>
 </context>
 </TS>

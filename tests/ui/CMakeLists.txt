@@ -12,13 +12,17 @@ add_executable(talus_ui_tests
   common/translations_test.cpp
   view3d/platform_view_test.cpp
   view3d/pose_playback_test.cpp
+  view3d/ankle_axis_view_test.cpp
   patients/patients_screen_test.cpp
+  patients/patient_ankle_axis_form_test.cpp
   composer/composer_screen_test.cpp
+  composer/session_margins_test.cpp
   run/run_screen_test.cpp
   run/pain_and_checklist_test.cpp
   patients/pain_and_outcomes_test.cpp
   replay/replay_screen_test.cpp
   workspace/workspace_screen_test.cpp
+  workspace/workspace_forces_test.cpp
   settings/settings_screen_test.cpp
   shell/main_window_test.cpp
   shell/window_size_test.cpp

@@ -114,6 +114,8 @@ QString limit_label(sessions::Limit limit) {
             return tr("Actuator too fast");
         case sessions::Limit::kActuatorForce:
             return tr("Actuator overloaded");
+        case sessions::Limit::kAnkleShift:
+            return tr("Ankle pulled off its axis");
         case sessions::Limit::kConditionNumber:
             return tr("Too close to a singular pose");
         case sessions::Limit::kClinicalRange:
@@ -174,6 +176,11 @@ QString violation_sentence(const sessions::Violation& violation) {
                       "%3 N.")
                 .arg(leg)
                 .arg(QString::number(violation.value, 'f', 0), QString::number(violation.bound, 'f', 0));
+        case sessions::Limit::kAnkleShift:
+            return tr("The foot would be carried %1 cm away from where the ankle's axis is at rest; the "
+                      "strap and the shank can take %2 cm.")
+                .arg(QString::number(violation.value * 100.0, 'f', 1),
+                     QString::number(violation.bound * 100.0, 'f', 1));
         case sessions::Limit::kConditionNumber:
             // The number itself is the engineer's (violation_engineering): it says nothing to a clinician.
             return tr(

@@ -22,8 +22,10 @@
 #include <QScrollBar>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "charts/bounded_trace_chart.hpp"
 #include "charts/leg_length_chart.hpp"
 #include "common/exercise_wording.hpp"
 #include "common/flow_layout.hpp"
@@ -92,6 +94,13 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, clinic::PlanDocument& doc
     view_->set_mechanism(clinic_.mechanism());
     playback_bar_ = new PlaybackBar(playback_, this);
     chart_ = new LegLengthChart(this);
+    force_chart_ = new BoundedTraceChart(this);
+    ankle_shift_chart_ = new BoundedTraceChart(this);
+    // One plot at a time beside the findings: three would squeeze each below readable at 1280x800.
+    chart_tabs_ = new QTabWidget(this);
+    chart_tabs_->addTab(chart_, QString());
+    chart_tabs_->addTab(force_chart_, QString());
+    chart_tabs_->addTab(ankle_shift_chart_, QString());
 
     auto* view_column = new QWidget(this);
     auto* view_layout = new QVBoxLayout(view_column);
@@ -118,7 +127,7 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, clinic::PlanDocument& doc
 
     auto* bottom = new QSplitter(Qt::Horizontal, this);
     bottom->addWidget(build_validation_panel());
-    bottom->addWidget(chart_);
+    bottom->addWidget(chart_tabs_);
     split_on_first_show(*bottom, {1, 1});
 
     auto* body = new QSplitter(Qt::Vertical, this);
@@ -170,16 +179,24 @@ ComposerScreen::ComposerScreen(clinic::Clinic& clinic, clinic::PlanDocument& doc
     // The preview's "Reachable" means what validation would accept: the profile's and the patient's ranges.
     view_->set_pose_limits(clinic_.pose_limits());
     view_->set_foot(clinic_.planning_side());
+    view_->set_ankle_axis_height(clinic_.ankle_axis_height_m());
     connect(&clinic_, &clinic::Clinic::profile_changed, this, [this] {
         view_->set_mechanism(clinic_.mechanism());
         view_->set_pose_limits(clinic_.pose_limits());
+        view_->set_ankle_axis_height(clinic_.ankle_axis_height_m());
         request_check();
     });
     connect(&clinic_, &clinic::Clinic::patient_changed, this, [this] {
         reload_stored_plans();
         view_->set_pose_limits(clinic_.pose_limits());
         view_->set_foot(clinic_.planning_side());
+        view_->set_ankle_axis_height(clinic_.ankle_axis_height_m());
         request_check();  // the patient's own range narrows what is allowed, their foot mirrors the plan
+    });
+    // An edited patient may have another ankle axis height: the plan is checked again for it.
+    connect(&clinic_, &clinic::Clinic::patients_changed, this, [this] {
+        view_->set_ankle_axis_height(clinic_.ankle_axis_height_m());
+        request_check();
     });
     connect(&clinic_, &clinic::Clinic::assessments_changed, this, [this] {
         view_->set_pose_limits(clinic_.pose_limits());
@@ -232,6 +249,7 @@ void ComposerScreen::retranslate() {
     find_templates();
     templates_->setCurrentIndex(chosen_template);
     model_->retranslate();
+    retranslate_margins();
     const std::shared_ptr<const PlanCheck>& check = checker_->latest();
     if (check && check->expanded()) {
         show_check_on_timeline(*check);
@@ -740,6 +758,7 @@ void ComposerScreen::show_current_exercise() {
 void ComposerScreen::request_check() {
     sessions::ValidationOptions options;
     options.patient_range = clinic_.patient_range();
+    options.ankle_axis_height_m = clinic_.patient_ankle_axis_height_m();
     checker_->check(model_->plan(), clinic_.profile(), clinic_.planning_side(), options);
 }
 
@@ -754,6 +773,8 @@ void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
         stretches_.clear();
         timeline_->set_session(0.0, {}, {});
         chart_->clear_traces();
+        force_chart_->clear_trace();
+        ankle_shift_chart_->clear_trace();
         // Nothing to preview: the old plan's poses would be shown as this one's, and Play would play them.
         playback_->set_samples({});
         update_buttons();
@@ -762,6 +783,7 @@ void ComposerScreen::show_check(const std::shared_ptr<const PlanCheck>& check) {
     }
     show_check_on_timeline(*check);
     chart_->set_commanded(check->time_s, check->lengths_m);
+    show_margins(*check);
     const double position = playback_->position_s();
     try {
         playback_->set_samples(check->poses);
@@ -816,6 +838,46 @@ void ComposerScreen::show_check_on_timeline(const PlanCheck& check) {
     }
     // The same duration and bands: the selected band and the playback cursor stay where they are.
     timeline_->set_session(check.duration_s, exercises, violations);
+}
+
+void ComposerScreen::retranslate_margins() {
+    chart_tabs_->setTabText(chart_tabs_->indexOf(chart_), tr("Leg lengths"));
+    chart_tabs_->setTabText(chart_tabs_->indexOf(force_chart_), tr("Actuator force"));
+    chart_tabs_->setTabText(chart_tabs_->indexOf(ankle_shift_chart_), tr("Ankle shift"));
+    force_chart_->set_names(tr("hardest-working actuator"), tr("actuators' rating"), tr("over the rating"),
+                            tr("force (N)"));
+    force_chart_->setToolTip(
+        tr("The force the most loaded actuator needs to move and hold the foot at each moment of the session "
+           "(the foot's and the platform's weight, and the ankle resisting the movement), against what the "
+           "actuators are rated for."));
+    ankle_shift_chart_->set_names(tr("ankle carried off its axis"), tr("most the strap and shank take"),
+                                  tr("beyond it"), tr("shift (cm)"));
+    ankle_shift_chart_->setToolTip(
+        tr("The platform turns about a point below the foot, the ankle about its own axis above the plate: "
+           "the strapped foot is carried this far from where the ankle's axis is at rest."));
+}
+
+void ComposerScreen::show_margins(const PlanCheck& check) {
+    const auto stretches_of = [&check](sessions::Limit limit) {
+        std::vector<std::pair<double, double>> stretches;
+        for (const sessions::Violation& violation : check.report.violations) {
+            if (violation.limit == limit) {
+                stretches.emplace_back(violation.start_s, violation.end_s);
+            }
+        }
+        return stretches;
+    };
+    const kinematics::Mechanism& mechanism = clinic_.mechanism();
+    force_chart_->set_bound(mechanism.max_actuator_force_n);
+    force_chart_->set_trace(check.time_s, check.worst_leg_force_n);
+    force_chart_->set_over_bound_stretches(stretches_of(sessions::Limit::kActuatorForce));
+    std::vector<double> shift_cm(check.ankle_shift_m.size());
+    std::transform(check.ankle_shift_m.begin(), check.ankle_shift_m.end(), shift_cm.begin(),
+                   [](double metres) { return metres * 100.0; });
+    const std::optional<double> bound_m = mechanism.ankle_shift_max_m;
+    ankle_shift_chart_->set_bound(bound_m ? std::optional<double>(*bound_m * 100.0) : std::nullopt);
+    ankle_shift_chart_->set_trace(check.time_s, shift_cm);
+    ankle_shift_chart_->set_over_bound_stretches(stretches_of(sessions::Limit::kAnkleShift));
 }
 
 const sessions::Violation* ComposerScreen::cause_to_fix() const {

@@ -2,7 +2,9 @@
 // The session composer: start from a protocol template or from nothing, list the exercises (add, remove,
 // reorder, duplicate, all undoable), edit each in clinical words, and see at once whether the plan can be
 // run: a timeline marks every invalid stretch (a click says which limit, by how much and the suggested fix),
-// a plot shows the three leg lengths against the stroke limits, and the 3D view plays the plan back.
+// plots show the three leg lengths against the stroke limits, the hardest-working actuator's force against
+// its rating and how far the ankle's axis is carried off its place against the profile's bound, and the 3D
+// view plays the plan back (with the ankle's axis marked).
 // Plans are saved as files and in the database for the patient. The plan, its undo steps and its file are
 // the clinic::PlanDocument the main window owns; this screen shows it and edits it.
 #include <memory>
@@ -26,6 +28,7 @@ class QListView;
 class QPushButton;
 class QSpinBox;
 class QSplitter;
+class QTabWidget;
 
 namespace talus::clinic {
 class Clinic;
@@ -34,6 +37,7 @@ class PlanDocument;
 
 namespace talus::ui {
 
+class BoundedTraceChart;
 class ExerciseEditor;
 class ExerciseListModel;
 class LegLengthChart;
@@ -56,6 +60,12 @@ class ComposerScreen : public QWidget {
     ExerciseEditor* editor() const { return editor_; }
     SessionTimeline* timeline() const { return timeline_; }
     LegLengthChart* length_chart() const { return chart_; }
+    /// The worst leg force along the session against the actuators' rating (newtons).
+    BoundedTraceChart* force_chart() const { return force_chart_; }
+    /// The ankle axis' shift along the session against the profile's bound (centimetres).
+    BoundedTraceChart* ankle_shift_chart() const { return ankle_shift_chart_; }
+    /// The three plots, one a tab: leg lengths, actuator force, ankle shift.
+    QTabWidget* chart_tabs() const { return chart_tabs_; }
     PlanChecker* checker() const { return checker_; }
     PlatformView* view() const { return view_; }
     PosePlayback* playback() const { return playback_; }
@@ -110,6 +120,10 @@ class ComposerScreen : public QWidget {
     void retranslate();
     /// The exercises and invalid stretches of a check, named for the timeline in the current language.
     void show_check_on_timeline(const PlanCheck& check);
+    /// The force and the ankle shift along the session, with their bounds and the stretches over them.
+    void show_margins(const PlanCheck& check);
+    /// The margin plots' and their tabs' names in the current language.
+    void retranslate_margins();
     QWidget* build_file_bar();
     QWidget* build_plan_settings();
     QWidget* build_exercise_list();
@@ -190,6 +204,9 @@ class ComposerScreen : public QWidget {
     QPushButton* apply_fix_;
     QPushButton* use_for_run_;
     LegLengthChart* chart_;
+    BoundedTraceChart* force_chart_;
+    BoundedTraceChart* ankle_shift_chart_;
+    QTabWidget* chart_tabs_;
     PlatformView* view_;
     PosePlayback* playback_;
     PlaybackBar* playback_bar_;

@@ -2,10 +2,14 @@
 
 #include <chrono>
 #include <exception>
+#include <limits>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QtConcurrent/QtConcurrentRun>
+
+#include "talus/kinematics/ankle_axis_shift.hpp"
+#include "talus/kinematics/session_leg_force.hpp"
 
 namespace talus::ui {
 
@@ -84,9 +88,26 @@ PlanCheck PlanChecker::check_now(const sessions::SessionPlan& plan, const kinema
         const std::size_t count = trajectory.samples.size();
         result.time_s.reserve(count);
         result.lengths_m.reserve(count);
+        result.worst_leg_force_n.reserve(count);
+        result.ankle_shift_m.reserve(count);
+        result.ankle_axis_height_m = options.ankle_axis_height_m.value_or(mechanism.ankle_axis_height_m);
+        const kinematics::Angles* previous = nullptr;
         for (const sessions::TrajectorySample& sample : trajectory.samples) {
             result.time_s.push_back(sample.t_s);
             result.lengths_m.push_back(sample.lengths_m);
+            // Holds and rests repeat one pose for many samples: its force and shift are the same.
+            if (previous != nullptr && *previous == sample.angles_rad) {
+                result.worst_leg_force_n.push_back(result.worst_leg_force_n.back());
+                result.ankle_shift_m.push_back(result.ankle_shift_m.back());
+                continue;
+            }
+            previous = &sample.angles_rad;
+            const auto force = kinematics::session_leg_force(mechanism, sample.angles_rad);
+            result.worst_leg_force_n.push_back(force ? force->max_abs_leg_force_n
+                                                     : std::numeric_limits<double>::quiet_NaN());
+            result.ankle_shift_m.push_back(
+                kinematics::ankle_axis_shift(mechanism, sample.angles_rad, result.ankle_axis_height_m)
+                    .shift_norm_m());
         }
         result.poses = timed_poses(trajectory);
     } catch (const std::exception& error) {

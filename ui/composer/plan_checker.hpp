@@ -28,6 +28,13 @@ struct PlanCheck {
     std::vector<sessions::ExerciseSpan> exercise_spans;
     std::vector<double> time_s;
     std::vector<kinematics::LegLengths> lengths_m;
+    /// Per sample, the worst leg force a session asks at its pose (kinematics::session_leg_force, the
+    /// function validation holds every pose to the rating with); NaN at a pose the statics refuse.
+    std::vector<double> worst_leg_force_n;
+    /// Per sample, how far the ankle's axis is from its neutral place (kinematics::ankle_axis_shift, at the
+    /// patient's height, else the profile's: what validation checks against ankle_shift_max_m).
+    std::vector<double> ankle_shift_m;
+    double ankle_axis_height_m = 0.0;
     std::vector<TimedPose> poses;
     double duration_s = 0.0;
     double elapsed_ms = 0.0;

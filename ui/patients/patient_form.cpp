@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QDate>
+#include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
 #include <QLabel>
@@ -34,6 +35,11 @@ PatientForm::PatientForm(QWidget* parent) : QWidget(parent) {
     side_->addItem(QString());
     side_->addItem(QString(), QStringLiteral("left"));
     side_->addItem(QString(), QStringLiteral("right"));
+    ankle_axis_height_ = new QDoubleSpinBox(this);
+    // Whole millimetres in centimetres, up to the store's bound; the minimum means "the profile's".
+    ankle_axis_height_->setRange(0.0, sessions::kAnkleAxisHeightMax_m * 100.0);
+    ankle_axis_height_->setDecimals(1);
+    ankle_axis_height_->setSingleStep(0.5);
     notes_ = new QPlainTextEdit(this);
     notes_->setMaximumHeight(70);
     save_ = new QPushButton(this);
@@ -43,7 +49,8 @@ PatientForm::PatientForm(QWidget* parent) : QWidget(parent) {
     problem_->hide();
 
     layout_ = new QFormLayout(this);
-    for (QWidget* field : std::initializer_list<QWidget*>{code_, name_, birth_year_, sport_, side_, notes_}) {
+    for (QWidget* field : std::initializer_list<QWidget*>{code_, name_, birth_year_, sport_, side_,
+                                                          ankle_axis_height_, notes_}) {
         layout_->addRow(new QLabel(this), field);  // worded in retranslate()
     }
     layout_->addRow(problem_);
@@ -52,7 +59,8 @@ PatientForm::PatientForm(QWidget* parent) : QWidget(parent) {
     bind_keys(*save_, KeyAction::kSavePatient);
     // Tab leaves the notes as it leaves every other field; Enter there is a new line, Ctrl+S saves.
     notes_->setTabChangesFocus(true);
-    new EnterSubmits(this, {code_, name_, birth_year_, sport_, side_}, [this] { emit save_requested(); });
+    new EnterSubmits(this, {code_, name_, birth_year_, sport_, side_, ankle_axis_height_},
+                     [this] { emit save_requested(); });
     set_patient(std::nullopt);
     retranslate();
 }
@@ -67,7 +75,8 @@ void PatientForm::changeEvent(QEvent* event) {
 void PatientForm::retranslate() {
     const std::pair<QWidget*, QString> rows[] = {
         {code_, tr("Code")},   {name_, tr("Name")},         {birth_year_, tr("Year of birth")},
-        {sport_, tr("Sport")}, {side_, tr("Injured side")}, {notes_, tr("Notes")},
+        {sport_, tr("Sport")}, {side_, tr("Injured side")}, {ankle_axis_height_, tr("Ankle axis height")},
+        {notes_, tr("Notes")},
     };
     for (const auto& [field, text] : rows) {
         if (auto* label = qobject_cast<QLabel*>(layout_->labelForField(field))) {
@@ -76,6 +85,12 @@ void PatientForm::retranslate() {
     }
     code_->setPlaceholderText(tr("e.g. LIM-0042 (no real names here)"));
     birth_year_->setSpecialValueText(tr("unknown"));
+    ankle_axis_height_->setSpecialValueText(tr("the device's"));
+    ankle_axis_height_->setSuffix(tr(" cm"));
+    ankle_axis_height_->setToolTip(tr(
+        "The ankle's axis (the tip of the outer ankle bone) above the foot plate. The platform turns below "
+        "the foot, so the higher the ankle, the farther each pose pulls it off its axis; plans are checked "
+        "for it."));
     side_->setItemText(0, tr("not recorded"));
     side_->setItemText(side_->findData(QStringLiteral("left")), tr("left"));
     side_->setItemText(side_->findData(QStringLiteral("right")), tr("right"));
@@ -94,6 +109,8 @@ void PatientForm::set_patient(const std::optional<sessions::Patient>& patient) {
         side_index = *patient->injured_side == sessions::Side::kLeft ? 1 : 2;
     }
     side_->setCurrentIndex(side_index);
+    ankle_axis_height_->setValue(
+        patient && patient->ankle_axis_height_m ? *patient->ankle_axis_height_m * 100.0 : 0.0);
     notes_->setPlainText(patient ? QString::fromStdString(patient->notes) : QString());
     save_->setText(patient ? tr("&Save changes") : tr("&Add patient"));
     show_problem(Wording());
@@ -112,6 +129,9 @@ PatientForm::Entry PatientForm::entry() const {
         result.fields.injured_side = sessions::side_from_name(side.toStdString());
     }
     result.fields.notes = notes_->toPlainText().toStdString();
+    if (ankle_axis_height_->value() > ankle_axis_height_->minimum()) {
+        result.fields.ankle_axis_height_m = ankle_axis_height_->value() / 100.0;
+    }
     if (result.fields.code.empty()) {
         result.problem = tr("The code is required: a pseudonymous code that identifies the patient.");
     }

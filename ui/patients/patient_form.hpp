@@ -1,5 +1,6 @@
 #pragma once
-// The fields of one patient: pseudonymous code, name, year of birth, sport, injured side and notes. Says
+// The fields of one patient: pseudonymous code, name, year of birth, sport, injured side, the height of the
+// ankle's axis above the foot plate (in cm; none: the device profile's) and notes. Says
 // what is wrong with what was typed before anything reaches the database.
 #include <optional>
 
@@ -9,6 +10,7 @@
 #include "talus/sessions/patient.hpp"
 
 class QComboBox;
+class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
 class QLineEdit;
@@ -41,6 +43,8 @@ class PatientForm : public QWidget {
     QSpinBox* birth_year_box() const { return birth_year_; }
     QLineEdit* sport_edit() const { return sport_; }
     QComboBox* side_box() const { return side_; }
+    /// Centimetres; its minimum (0) reads "the device's": the profile's height is used.
+    QDoubleSpinBox* ankle_axis_height_box() const { return ankle_axis_height_; }
     QPlainTextEdit* notes_edit() const { return notes_; }
     QPushButton* save_button() const { return save_; }
     QLabel* problem_label() const { return problem_; }
@@ -64,6 +68,7 @@ class PatientForm : public QWidget {
     QSpinBox* birth_year_;
     QLineEdit* sport_;
     QComboBox* side_;
+    QDoubleSpinBox* ankle_axis_height_;
     QPlainTextEdit* notes_;
     QPushButton* save_;
     QLabel* problem_;

@@ -360,6 +360,7 @@ void PatientsScreen::save_patient() {
             changed.sport = entry.fields.sport;
             changed.injured_side = entry.fields.injured_side;
             changed.notes = entry.fields.notes;
+            changed.ankle_axis_height_m = entry.fields.ankle_axis_height_m;
             clinic_.store()->update_patient(changed);
             clinic_.notify_patients_changed();
             show_current_patient();

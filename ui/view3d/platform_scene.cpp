@@ -37,6 +37,8 @@ constexpr Rgb kInvalidColour{0.86, 0.12, 0.12};
 constexpr Rgb kFootColour{0.93, 0.78, 0.66};
 constexpr Rgb kGhostColour{0.20, 0.85, 0.85};
 constexpr Rgb kEnvelopeColour{0.55, 0.70, 1.00};
+// The ankle's axis: a colour no other part has, so that the marker and its neutral place read as a pair.
+constexpr Rgb kAnkleAxisColour{0.80, 0.20, 0.70};
 
 // Sizes of the parts that the profile does not give, in metres: a stylised adult foot and joints. The toes
 // point along -x: then a positive rotation about y (dorsiflexion in pose.hpp) lifts them, as it must.
@@ -125,6 +127,8 @@ struct PlatformScene::Parts {
     vtkSmartPointer<vtkActor> base, strut, pivot, platform, sole, ankle, shin, big_toe;
     vtkSmartPointer<vtkActor> ghost_platform, ghost_sole;
     std::array<LegActors, 3> legs;
+    vtkSmartPointer<vtkActor> ankle_axis, ankle_axis_neutral, ankle_shift_line;
+    vtkNew<vtkTextActor> ankle_shift_label;
     vtkNew<vtkPolyData> envelope_points;
     vtkSmartPointer<vtkActor> envelope;
     vtkNew<vtkTextActor> verdict;
@@ -161,6 +165,20 @@ PlatformScene::PlatformScene(vtkRenderer* renderer) : parts_(std::make_unique<Pa
         leg.base_joint = make_actor(p.sphere, kJointColour, renderer);
         leg.platform_joint = make_actor(p.sphere, kJointColour, renderer);
     }
+    p.ankle_axis = make_actor(p.sphere, kAnkleAxisColour, renderer);
+    p.ankle_axis_neutral = make_actor(p.sphere, kAnkleAxisColour, renderer);
+    p.ankle_axis_neutral->GetProperty()->SetOpacity(0.45);
+    p.ankle_shift_line = make_actor(p.cylinder, kAnkleAxisColour, renderer);
+    for (vtkActor* marker : {p.ankle_axis.Get(), p.ankle_axis_neutral.Get(), p.ankle_shift_line.Get()}) {
+        marker->VisibilityOff();  // until there is a pose to mark it for
+    }
+    p.ankle_shift_label->GetTextProperty()->SetFontSize(14);
+    p.ankle_shift_label->GetTextProperty()->SetColor(kAnkleAxisColour[0] * 0.7, kAnkleAxisColour[1] * 0.7,
+                                                     kAnkleAxisColour[2] * 0.7);
+    p.ankle_shift_label->GetTextProperty()->SetBackgroundColor(1.0, 1.0, 1.0);
+    p.ankle_shift_label->GetTextProperty()->SetBackgroundOpacity(0.8);
+    p.ankle_shift_label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    renderer->AddViewProp(p.ankle_shift_label);
     p.ghost_platform = make_actor(p.cylinder, kGhostColour, renderer);
     p.ghost_sole = make_actor(p.sphere, kGhostColour, renderer);
     for (vtkActor* ghost : {p.ghost_platform.Get(), p.ghost_sole.Get()}) {
@@ -277,6 +295,28 @@ void PlatformScene::set_foot(kinematics::FootSide side, const std::string& foot_
     p.foot_name->SetInput(foot_name.c_str());
     p.medial_label->SetInput(medial.c_str());
     p.lateral_label->SetInput(lateral.c_str());
+}
+
+void PlatformScene::show_ankle_axis(const Eigen::Vector3d& neutral_m, const Eigen::Vector3d& displaced_m,
+                                    const std::string& label) {
+    auto& p = *parts_;
+    const bool finite = neutral_m.allFinite() && displaced_m.allFinite();
+    for (vtkActor* marker : {p.ankle_axis.Get(), p.ankle_axis_neutral.Get()}) {
+        marker->SetVisibility(finite);
+    }
+    // Drawn over the foot's ankle ball, which would hide a marker inside it: a little larger than a joint.
+    place(p.ankle_axis, ball(displaced_m, Eigen::Vector3d::Constant(0.011)));
+    place(p.ankle_axis_neutral, ball(neutral_m, Eigen::Vector3d::Constant(0.011)));
+    const bool apart = finite && (displaced_m - neutral_m).norm() > 1e-4;
+    p.ankle_shift_line->SetVisibility(apart);
+    if (apart) {
+        place(p.ankle_shift_line, segment(neutral_m, displaced_m, 0.003));
+    }
+    p.ankle_shift_label->SetInput(label.c_str());
+    p.ankle_shift_label->SetVisibility(finite && !label.empty());
+    // Beside the marker, toward the viewer's side of the foot (-y), where neither the shin nor the legs are.
+    const Eigen::Vector3d at = displaced_m + Eigen::Vector3d(0.0, -0.07, 0.02);
+    p.ankle_shift_label->GetPositionCoordinate()->SetValue(at.x(), at.y(), at.z());
 }
 
 void PlatformScene::show_ghost(const std::optional<PlatformFrame>& frame) {

@@ -1,7 +1,8 @@
 #pragma once
 // The whole 3D scene of the platform, assembled in one place: base, central strut and pivot, the three
 // actuators as housing and rod, their joints, the platform with a foot on it, an optional ghost of a second
-// pose, the reachable envelope and the verdict text. Knows VTK; knows nothing of Qt.
+// pose, the ankle's axis against its neutral place, the reachable envelope and the verdict text. Knows VTK;
+// knows nothing of Qt.
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,6 +32,10 @@ class PlatformScene {
     /// `verdict_good`: the verdict is drawn in green, otherwise in red (the platform is red when it cannot
     /// reach the pose).
     void show_pose(const PlatformFrame& frame, const std::string& verdict, bool verdict_good);
+    /// The ankle's axis where the pose carries it and where it is at neutral (base frame, metres), joined by
+    /// a line, with `label` (the shift in words) beside it.
+    void show_ankle_axis(const Eigen::Vector3d& neutral_m, const Eigen::Vector3d& displaced_m,
+                         const std::string& label);
     /// A translucent second platform (the commanded pose while the solid one shows the measured one).
     void show_ghost(const std::optional<PlatformFrame>& frame);
     /// Points the toe of the foot reaches over the profile's reachable orientations, metres.

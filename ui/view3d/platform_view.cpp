@@ -13,6 +13,7 @@
 #include "common/clinical_labels.hpp"
 #include "common/flow_layout.hpp"
 #include "common/key_bindings.hpp"
+#include "talus/kinematics/ankle_axis_shift.hpp"
 #include "talus/kinematics/rotation.hpp"
 #include "talus/kinematics/workspace.hpp"
 #include "view3d/display_probe.hpp"
@@ -191,6 +192,25 @@ void PlatformView::set_mechanism(const kinematics::Mechanism& mechanism) {
         start_envelope_sweep();
     }
     set_commanded(commanded_.angles_deg);
+}
+
+void PlatformView::set_ankle_axis_height(double height_m) {
+    if (height_m == ankle_axis_height_m_) {
+        return;
+    }
+    ankle_axis_height_m_ = height_m;
+    if (has_mechanism_) {
+        show_poses();
+    }
+}
+
+double PlatformView::ankle_axis_shift_m() const {
+    if (!has_mechanism_ || !commanded_.finite) {
+        return 0.0;
+    }
+    return kinematics::ankle_axis_shift(mechanism_, kinematics::radians(1.0) * commanded_.angles_deg,
+                                        ankle_axis_height_m())
+        .shift_norm_m();
 }
 
 void PlatformView::set_commanded(const Eigen::Vector3d& angles_deg) {
@@ -396,6 +416,15 @@ void PlatformView::show_poses() {
         // The solid platform is where the device is; the ghost where it was asked to be.
         scene_->show_pose(measured_ ? *measured_ : commanded_, picture_verdict().toStdString(), good);
         scene_->show_ghost(measured_ ? std::optional<PlatformFrame>(commanded_) : std::nullopt);
+        // The ankle's axis of the solid platform, where the foot is.
+        const PlatformFrame& shown = measured_ ? *measured_ : commanded_;
+        if (shown.finite) {
+            const kinematics::AnkleAxisShift ankle = kinematics::ankle_axis_shift(
+                mechanism_, kinematics::radians(1.0) * shown.angles_deg, ankle_axis_height_m());
+            scene_->show_ankle_axis(
+                ankle.neutral_m, ankle.displaced_m,
+                tr("ankle axis %1 cm off").arg(ankle.shift_norm_m() * 100.0, 0, 'f', 1).toStdString());
+        }
         vtk_widget_->request_render();
     }
 }

@@ -57,6 +57,15 @@ class PlatformView : public QWidget {
     void set_device_halted(const QString& why);
     void set_camera(CameraPreset preset);
     void set_envelope_visible(bool visible);
+    /// The height of the ankle's axis above the foot plate (the patient's, else the profile's): the picture
+    /// marks where the pose carries the axis and where it is at neutral (kinematics/ankle_axis_shift.hpp).
+    /// Until it is set, the mechanism's (the profile's) is used.
+    void set_ankle_axis_height(double height_m);
+    double ankle_axis_height_m() const {
+        return ankle_axis_height_m_.value_or(mechanism_.ankle_axis_height_m);
+    }
+    /// How far the commanded pose carries the ankle's axis from its neutral place, metres.
+    double ankle_axis_shift_m() const;
 
     /// False when there is no X display and the placeholder is shown instead of the scene.
     bool renders_3d() const { return vtk_widget_ != nullptr; }
@@ -99,6 +108,7 @@ class PlatformView : public QWidget {
 
     kinematics::Mechanism mechanism_;
     bool has_mechanism_ = false;
+    std::optional<double> ankle_axis_height_m_;
     kinematics::FootSide foot_ = kinematics::FootSide::kRight;
     PlatformFrame commanded_;
     std::optional<PlatformFrame> measured_;

@@ -31,6 +31,22 @@ WorkspaceAnalysis analyse_workspace(const kinematics::DeviceProfile& profile, in
     const kinematics::RangeOfMotion on_platform = kinematics::platform_range(analysis.clinical_range, side);
     analysis.coverage = kinematics::check_range_of_motion(mechanism, on_platform);
     analysis.margin = kinematics::singularity_margin(mechanism, on_platform);
+    const kinematics::LoadCases cases = profile.effective_load_cases();
+    analysis.requirements = kinematics::check_requirements(profile);
+    analysis.support_grid_step_deg = analysis.requirements.options.range_grid_step_deg;
+    analysis.support_load_n = cases.support_load_n;
+    analysis.force_rating_n = profile.max_actuator_force_n;
+    for (int axis = 0; axis < 3; ++axis) {
+        std::vector<kinematics::AxisSliceForce> slices = kinematics::support_leg_force_along_axis(
+            mechanism, on_platform, cases, axis, analysis.support_grid_step_deg);
+        for (kinematics::AxisSliceForce& slice : slices) {
+            slice.angle_deg *= signs[axis];
+            slice.worst.pose_deg = slice.worst.pose_deg.cwiseProduct(signs);
+        }
+        std::sort(slices.begin(), slices.end(),
+                  [](const auto& a, const auto& b) { return a.angle_deg < b.angle_deg; });
+        analysis.support_force_by_axis[static_cast<std::size_t>(axis)] = std::move(slices);
+    }
     return analysis;
 }
 

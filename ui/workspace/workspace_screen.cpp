@@ -5,13 +5,19 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QSplitter>
+#include <QTableView>
 #include <QVBoxLayout>
 #include <QtConcurrent>
 
+#include "charts/axis_force_chart.hpp"
 #include "charts/violin_chart.hpp"
 #include "common/clinical_labels.hpp"
+#include "common/split_on_first_show.hpp"
+#include "workspace/requirements_table_model.hpp"
 
 namespace talus::ui {
 
@@ -109,6 +115,9 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
       foot_label_(new QLabel(this)),
       foot_(new QComboBox(this)),
       chart_(new ViolinChart(this)),
+      force_chart_(new AxisForceChart(this)),
+      requirements_model_(new RequirementsTableModel(this)),
+      requirements_view_(new QTableView(this)),
       summary_(new QLabel(this)),
       summary_words_(summary_) {
     auto* layout = new QVBoxLayout(this);
@@ -128,15 +137,31 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
     layout->addLayout(top);
     // The findings beside the chart, not under it: a wrapped label below a stretching chart inside a tab
     // gets one line's height.
-    auto* body = new QHBoxLayout;
+    auto* plots = new QWidget(this);
+    auto* body = new QHBoxLayout(plots);
+    body->setContentsMargins(0, 0, 0, 0);
     body->addWidget(chart_, 1);
+    body->addWidget(force_chart_, 1);
     summary_->setObjectName(QStringLiteral("workspace_summary"));
     summary_->setWordWrap(true);
     summary_->setTextFormat(Qt::RichText);
     summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     summary_->setFixedWidth(400);
     body->addWidget(summary_);
-    layout->addLayout(body, 1);
+    requirements_view_->setModel(requirements_model_);
+    requirements_view_->setObjectName(QStringLiteral("requirements_table"));
+    requirements_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    requirements_view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    requirements_view_->setWordWrap(false);
+    requirements_view_->verticalHeader()->hide();
+    requirements_view_->horizontalHeader()->setStretchLastSection(true);
+    requirements_view_->setTabKeyNavigation(false);
+    // The plots above, the table below; the table scrolls rather than push the plots off a 800 px screen.
+    auto* split = new QSplitter(Qt::Vertical, this);
+    split->addWidget(plots);
+    split->addWidget(requirements_view_);
+    split_on_first_show(*split, {3, 2});
+    layout->addWidget(split, 1);
 
     for (QComboBox* choice : {resolution_, foot_}) {
         connect(choice, &QComboBox::currentIndexChanged, this, [this] {
@@ -164,6 +189,16 @@ void WorkspaceScreen::retranslate() {
     foot_->setItemText(foot_->findData(static_cast<int>(kinematics::FootSide::kRight)), tr("Right foot"));
     foot_->setItemText(foot_->findData(static_cast<int>(kinematics::FootSide::kLeft)), tr("Left foot"));
     summary_words_.reword();
+    force_chart_->set_names(
+        {movement_name(kinematics::kPsi), movement_name(kinematics::kTheta), movement_name(kinematics::kPhi)},
+        tr("actuators' rating"), tr("angle of the movement (°)"), tr("force (N)"),
+        analysis_
+            ? tr("Hardest-working actuator, %1 N on the foot plate").arg(analysis_->support_load_n, 0, 'f', 0)
+            : tr("Hardest-working actuator under the foot's load"));
+    force_chart_->setToolTip(
+        tr("For each movement held at an angle, the largest force any actuator needs over the rest of the "
+           "clinical range with the paper's support load straight down anywhere on the foot plate."));
+    requirements_model_->retranslate();
 }
 
 void WorkspaceScreen::set_profile(const kinematics::DeviceProfile& profile) {
@@ -219,6 +254,20 @@ void WorkspaceScreen::show_analysis() {
     analysis_ = std::move(outcome.analysis);
     const WorkspaceAnalysis& a = *analysis_;
     chart_->show_distributions(a.workspace.axes, a.clinical_range);
+    std::array<QList<QPointF>, 3> forces;
+    for (std::size_t axis = 0; axis < forces.size(); ++axis) {
+        for (const kinematics::AxisSliceForce& slice : a.support_force_by_axis[axis]) {
+            // A slice with a singular pose has no finite force to plot: it is a gap, and the table says so.
+            if (slice.worst.all_solved()) {
+                forces[axis].append({slice.angle_deg, slice.worst.max_abs_leg_force_n});
+            }
+        }
+    }
+    force_chart_->set_forces(forces);
+    force_chart_->set_rating(a.force_rating_n);
+    requirements_model_->set_report(a.requirements);
+    requirements_view_->resizeColumnsToContents();
+    retranslate();
     summary_words_.show([this] { return findings_text(); });
     emit analysis_shown();
 }

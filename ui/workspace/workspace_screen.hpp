@@ -1,7 +1,9 @@
 #pragma once
 // The workspace screen: the profile's orientational workspace as violin plots against the clinical range,
-// whether the range is covered, and how far it stays from singular poses. Computed off the UI thread, the
-// first time the screen is shown and whenever the profile, the resolution or the foot changes.
+// beside them the support load's worst leg force along each movement against the actuators' rating, whether
+// the range is covered, how far it stays from singular poses, and the paper's requirements as a table.
+// Computed off the UI thread, the first time the screen is shown and whenever the profile, the resolution or
+// the foot changes.
 #include <optional>
 
 #include <QFutureWatcher>
@@ -13,9 +15,12 @@
 
 class QComboBox;
 class QLabel;
+class QTableView;
 
 namespace talus::ui {
 
+class AxisForceChart;
+class RequirementsTableModel;
 class ViolinChart;
 
 class WorkspaceScreen : public QWidget {
@@ -34,6 +39,9 @@ class WorkspaceScreen : public QWidget {
     /// The analysis on screen, once one has finished.
     const std::optional<WorkspaceAnalysis>& analysis() const { return analysis_; }
     ViolinChart* chart() const { return chart_; }
+    AxisForceChart* force_chart() const { return force_chart_; }
+    QTableView* requirements_view() const { return requirements_view_; }
+    RequirementsTableModel* requirements_model() const { return requirements_model_; }
     QLabel* summary() const { return summary_; }
     QComboBox* resolution_box() const { return resolution_; }
     /// Which foot the clinical range and the movements are of (the platform is not mirror-symmetric).
@@ -66,6 +74,9 @@ class WorkspaceScreen : public QWidget {
     QLabel* foot_label_;
     QComboBox* foot_;
     ViolinChart* chart_;
+    AxisForceChart* force_chart_;
+    RequirementsTableModel* requirements_model_;
+    QTableView* requirements_view_;
     QLabel* summary_;
     WordedLabel summary_words_;
 };
