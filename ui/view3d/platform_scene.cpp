@@ -165,6 +165,10 @@ PlatformScene::PlatformScene(vtkRenderer* renderer) : parts_(std::make_unique<Pa
         leg.base_joint = make_actor(p.sphere, kJointColour, renderer);
         leg.platform_joint = make_actor(p.sphere, kJointColour, renderer);
     }
+    // The ankle's axis lies inside the drawn ankle, which moves with the platform: the ankle and the shin are
+    // translucent so that the marker shows through them.
+    p.ankle->GetProperty()->SetOpacity(0.55);
+    p.shin->GetProperty()->SetOpacity(0.55);
     p.ankle_axis = make_actor(p.sphere, kAnkleAxisColour, renderer);
     p.ankle_axis_neutral = make_actor(p.sphere, kAnkleAxisColour, renderer);
     p.ankle_axis_neutral->GetProperty()->SetOpacity(0.45);
@@ -304,7 +308,7 @@ void PlatformScene::show_ankle_axis(const Eigen::Vector3d& neutral_m, const Eige
     for (vtkActor* marker : {p.ankle_axis.Get(), p.ankle_axis_neutral.Get()}) {
         marker->SetVisibility(finite);
     }
-    // Drawn over the foot's ankle ball, which would hide a marker inside it: a little larger than a joint.
+    // A little larger than a joint, so that it reads through the translucent ankle.
     place(p.ankle_axis, ball(displaced_m, Eigen::Vector3d::Constant(0.011)));
     place(p.ankle_axis_neutral, ball(neutral_m, Eigen::Vector3d::Constant(0.011)));
     const bool apart = finite && (displaced_m - neutral_m).norm() > 1e-4;

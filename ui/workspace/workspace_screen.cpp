@@ -135,19 +135,21 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
     resolution_label_->setBuddy(resolution_);
     top->addWidget(foot_);
     layout->addLayout(top);
-    // The findings beside the chart, not under it: a wrapped label below a stretching chart inside a tab
-    // gets one line's height.
+    // The violins and the forces side by side; below them the requirements and, beside the table, the
+    // findings (not under it: a wrapped label below a stretching widget inside a tab gets one line's height).
     auto* plots = new QWidget(this);
     auto* body = new QHBoxLayout(plots);
     body->setContentsMargins(0, 0, 0, 0);
     body->addWidget(chart_, 1);
     body->addWidget(force_chart_, 1);
+    auto* findings = new QWidget(this);
+    auto* below = new QHBoxLayout(findings);
+    below->setContentsMargins(0, 0, 0, 0);
     summary_->setObjectName(QStringLiteral("workspace_summary"));
     summary_->setWordWrap(true);
     summary_->setTextFormat(Qt::RichText);
     summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
     summary_->setFixedWidth(400);
-    body->addWidget(summary_);
     requirements_view_->setModel(requirements_model_);
     requirements_view_->setObjectName(QStringLiteral("requirements_table"));
     requirements_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -158,9 +160,11 @@ WorkspaceScreen::WorkspaceScreen(QWidget* parent)
     requirements_view_->setTabKeyNavigation(false);
     // The plots above, the table below; the table scrolls rather than push the plots off a 800 px screen.
     auto* split = new QSplitter(Qt::Vertical, this);
+    below->addWidget(requirements_view_, 1);
+    below->addWidget(summary_);
     split->addWidget(plots);
-    split->addWidget(requirements_view_);
-    split_on_first_show(*split, {3, 2});
+    split->addWidget(findings);
+    split_on_first_show(*split, {1, 1});
     layout->addWidget(split, 1);
 
     for (QComboBox* choice : {resolution_, foot_}) {
