@@ -1,5 +1,6 @@
 // IK per pose, batch IK, FK per solve, the paper's 150^3 orientational sweep, one statics solve and the
-// whole-range requirements check, on the shipped profiles.
+// whole-range requirements check, the per-sample ankle shift and session leg force, and the Workspace
+// screen's per-axis support force, on the shipped profiles.
 // bench/kinematics/compare_with_numpy runs the sweep here and in NumPy side by side.
 #include <random>
 #include <string>
@@ -128,6 +129,46 @@ void BM_RequirementsCheckWholeRange(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_RequirementsCheckWholeRange)->Unit(benchmark::kMillisecond);
+
+// What plan validation and the composer's margins do at every sample besides the rest: the ankle axis'
+// shift (one rotation matrix, a product) and the worst leg force of a session (one statics map, eight
+// couple senses).
+void BM_AnkleAxisShift(benchmark::State& state) {
+    const Mechanism mechanism = shipped("default");
+    const std::vector<Pose> poses = clinical_poses(mechanism, 1024);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(
+            ankle_axis_shift(mechanism, poses[i++ & 1023].angles_rad, 0.08).shift_norm_m());
+    }
+}
+BENCHMARK(BM_AnkleAxisShift);
+
+void BM_SessionLegForce(benchmark::State& state) {
+    const Mechanism mechanism = shipped("default");
+    const std::vector<Pose> poses = clinical_poses(mechanism, 1024);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(session_leg_force(mechanism, poses[i++ & 1023].angles_rad));
+    }
+}
+BENCHMARK(BM_SessionLegForce);
+
+// The Workspace screen's per-axis plot: the support load at the plate's corners over the whole range once
+// per axis, one axis held at each degree (3 x 33 201 poses x 4 corners); one thread.
+void BM_SupportForceAlongEachAxis(benchmark::State& state) {
+    const DeviceProfile profile =
+        load_device_profile(std::string(TALUS_RESOURCE_DIR) + "/devices/default.json");
+    const Mechanism mechanism = make_mechanism(profile);
+    const LoadCases cases = profile.effective_load_cases();
+    for (auto _ : state) {
+        for (int axis = 0; axis < 3; ++axis) {
+            benchmark::DoNotOptimize(
+                support_leg_force_along_axis(mechanism, profile.clinical_range(), cases, axis, 1.0).size());
+        }
+    }
+}
+BENCHMARK(BM_SupportForceAlongEachAxis)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

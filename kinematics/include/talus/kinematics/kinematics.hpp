@@ -1,6 +1,7 @@
 #pragma once
 // Everything in the kinematics core, for callers that want it all.
 #include "talus/kinematics/angles.hpp"
+#include "talus/kinematics/ankle_axis_shift.hpp"
 #include "talus/kinematics/axis_distribution.hpp"
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/device_profile.hpp"
@@ -21,6 +22,7 @@
 #include "talus/kinematics/range_of_motion_check.hpp"
 #include "talus/kinematics/requirements_check.hpp"
 #include "talus/kinematics/rotation.hpp"
+#include "talus/kinematics/session_leg_force.hpp"
 #include "talus/kinematics/singularities.hpp"
 #include "talus/kinematics/statics.hpp"
 #include "talus/kinematics/workspace.hpp"
