@@ -2574,10 +2574,11 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation type="unfinished">unknown</translation>
     </message>
     <message numerus="yes">
-        <source>%n pose(s) out of reach</source>
+        <source>%n out of reach</source>
+        <comment>poses of the range</comment>
         <translation>
-            <numerusform>%n pose out of reach</numerusform>
-            <numerusform>%n poses out of reach</numerusform>
+            <numerusform>%n out of reach</numerusform>
+            <numerusform>%n out of reach</numerusform>
         </translation>
     </message>
     <message>

@@ -2575,10 +2575,11 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <translation>desconocido</translation>
     </message>
     <message numerus="yes">
-        <source>%n pose(s) out of reach</source>
+        <source>%n out of reach</source>
+        <comment>poses of the range</comment>
         <translation>
-            <numerusform>%n postura fuera de alcance</numerusform>
-            <numerusform>%n posturas fuera de alcance</numerusform>
+            <numerusform>%n fuera de alcance</numerusform>
+            <numerusform>%n fuera de alcance</numerusform>
         </translation>
     </message>
     <message>

@@ -70,6 +70,7 @@ void AxisForceChart::set_forces(const std::array<QList<QPointF>, 3>& angle_force
 void AxisForceChart::set_rating(std::optional<double> rating_n) {
     rating_n_ = rating_n;
     chart()->legend()->markers(rating_line_).first()->setVisible(rating_n.has_value());
+    relayout_legend(*chart());
     fit_legend(*chart(), legend_entries(), width());
     rescale();
 }

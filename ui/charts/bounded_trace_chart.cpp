@@ -129,6 +129,7 @@ void BoundedTraceChart::set_trace(std::span<const double> time_s, std::span<cons
 void BoundedTraceChart::set_bound(std::optional<double> bound) {
     bound_ = bound;
     chart()->legend()->markers(bound_line_).first()->setVisible(bound.has_value());
+    relayout_legend(*chart());
     fit_legend(*chart(), legend_entries(), width());
     rescale();
 }
@@ -137,6 +138,7 @@ void BoundedTraceChart::set_over_bound_stretches(std::vector<std::pair<double, d
     stretches_s_ = std::move(stretches_s);
     std::sort(stretches_s_.begin(), stretches_s_.end());
     chart()->legend()->markers(bands_).first()->setVisible(!stretches_s_.empty());
+    relayout_legend(*chart());
     fit_legend(*chart(), legend_entries(), width());
     rescale();
 }

@@ -27,4 +27,11 @@ void fit_legend(QChart& chart, const QStringList& entries, int width_px) {
     }
 }
 
+void relayout_legend(QChart& chart) {
+    QLegend* legend = chart.legend();
+    const Qt::Alignment alignment = legend->alignment();
+    legend->setAlignment(alignment == Qt::AlignBottom ? Qt::AlignRight : Qt::AlignBottom);
+    legend->setAlignment(alignment);
+}
+
 }  // namespace talus::ui

@@ -14,4 +14,8 @@ namespace talus::ui {
 /// resized and when its entries change.
 void fit_legend(QChart& chart, const QStringList& entries, int width_px);
 
+/// Lays the legend out again after a marker was shown or hidden: Qt 6.4 keeps the old positions until the
+/// legend's alignment changes, and draws a marker shown again over its neighbour's label.
+void relayout_legend(QChart& chart);
+
 }  // namespace talus::ui

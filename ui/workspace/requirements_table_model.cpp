@@ -102,7 +102,7 @@ QString RequirementsTableModel::value_text(const std::optional<double>& value, c
         return QStringLiteral("%1 cm").arg(*value, 0, 'f', 1);
     }
     if (unit == "poses unreachable") {
-        return tr("%n pose(s) out of reach", "", static_cast<int>(*value));
+        return tr("%n out of reach", "poses of the range", static_cast<int>(*value));
     }
     return QString::number(*value, 'g', 4);
 }
