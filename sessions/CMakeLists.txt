@@ -3,7 +3,8 @@
 #   plans/    talus_plans: exercises and plans, their JSON and field ranges, their expansion into a trajectory,
 #             per-sample validation, and the values a run produces (samples, measurements, events, outcome).
 #             Plain C++20, no Qt.
-#   records/  talus_records: patients, assessments and runs in SQLite, the background sample writer, replay,
+#   records/  talus_records: patients, assessments and runs in SQLite or PostgreSQL (libpq), the background
+#             sample writer, replay,
 #             progress, database checks and recovery files. Plain C++20, no Qt.
 add_library(talus_plans STATIC
   plans/src/exercise.cpp
@@ -36,7 +37,10 @@ add_library(talus_records STATIC
   records/src/case_folding.cpp
   records/src/stored_text.cpp
   records/src/private_files.cpp
+  records/src/store_location.cpp
   records/src/statement.cpp
+  records/src/sqlite_connection.cpp
+  records/src/postgres_connection.cpp
   records/src/schema.cpp
   records/src/session_store.cpp
   records/src/database_check.cpp
@@ -55,4 +59,4 @@ add_library(talus_records STATIC
 target_include_directories(talus_records PUBLIC records/include)
 target_link_libraries(talus_records
   PUBLIC talus_plans talus_kinematics Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3)
+  PRIVATE nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::LIBPQ)

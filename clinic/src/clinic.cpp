@@ -33,14 +33,17 @@ QString Clinic::open_database(const QString& path) {
     if (const QString why = why_settings_must_wait(); !why.isEmpty()) {
         return tr("The database cannot change now: %1.").arg(why);
     }
-    // The store makes the folders it needs itself, owner-only (0700), as health data's folders must be.
+    // The store makes the folders it needs itself, owner-only (0700), as health data's folders must be. A
+    // postgresql:// URI is a server (store_location.hpp); its password is never shown.
     try {
-        auto opened = std::make_unique<sessions::SessionStore>(path.toStdString());
+        auto opened =
+            std::make_unique<sessions::SessionStore>(sessions::StoreLocation::parse(path.toStdString()));
         seal_audit_trail(*opened);
         store_ = std::move(opened);
         database_path_ = path;
     } catch (const std::exception& error) {
-        return tr("The database %1 cannot be opened: %2").arg(path, QString::fromStdString(error.what()));
+        const QString shown = QString::fromStdString(sessions::uri_without_password(path.toStdString()));
+        return tr("The database %1 cannot be opened: %2").arg(shown, QString::fromStdString(error.what()));
     }
     patient_.reset();
     emit database_changed();

@@ -9,6 +9,7 @@ add_library(talus_test_support STATIC
   scratch_run.cpp
   clinic_scratch.cpp
   store_fixtures.cpp
+  store_backends.cpp
   loopback_host.cpp
   file_modes.cpp
   host_staller.cpp
@@ -21,6 +22,6 @@ target_include_directories(talus_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_include_directories(talus_test_support PRIVATE ${PROJECT_SOURCE_DIR}/sessions/records/src)
 target_link_libraries(talus_test_support
   PUBLIC talus_clinic talus_device talus_records talus_plans talus_kinematics Qt6::Core GTest::gtest
-  PRIVATE talus_resources SQLite::SQLite3)
+  PRIVATE talus_resources SQLite::SQLite3 PkgConfig::LIBPQ)
 # start_devsim starts the built simulator; the suites that call it depend on talus-devsim themselves.
 target_compile_definitions(talus_test_support PRIVATE TALUS_DEVSIM_PATH="$<TARGET_FILE:talus-devsim>")

@@ -19,7 +19,8 @@ sessions::SessionStore open_store(const QTemporaryDir& dir) {
     if (!dir.isValid()) {
         throw std::runtime_error("no temporary folder for the test database");
     }
-    return sessions::SessionStore(dir.filePath(QStringLiteral("clinic.sqlite")).toStdString());
+    return sessions::SessionStore(
+        std::filesystem::path(dir.filePath(QStringLiteral("clinic.sqlite")).toStdString()));
 }
 
 sessions::Patient add_patient(sessions::SessionStore& store, const std::string& code) {

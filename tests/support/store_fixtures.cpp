@@ -18,8 +18,8 @@
 
 namespace talus::testing {
 
-StoreWithRun store_with_run(const std::filesystem::path& file, const std::string& patient_code) {
-    sessions::SessionStore store(file);
+StoreWithRun store_with_run(const sessions::StoreLocation& location, const std::string& patient_code) {
+    sessions::SessionStore store(location);
     sessions::NewPatient new_patient;
     new_patient.code = patient_code;
     const sessions::Patient patient = store.add_patient(new_patient);
@@ -54,9 +54,9 @@ std::vector<sessions::LoggedSample> logged_samples(std::size_t count, bool with_
     return samples;
 }
 
-std::int64_t database_with_finished_run(const std::filesystem::path& file, const std::string& patient_code,
-                                        std::size_t sample_count) {
-    StoreWithRun fixture = store_with_run(file, patient_code);
+std::int64_t database_with_finished_run(const sessions::StoreLocation& location,
+                                        const std::string& patient_code, std::size_t sample_count) {
+    StoreWithRun fixture = store_with_run(location, patient_code);
     std::vector<sessions::LoggedSample> samples = logged_samples(sample_count);
     for (sessions::LoggedSample& sample : samples) {
         sample.measured_angles_rad.reset();

@@ -17,12 +17,13 @@ struct StoreWithRun {
     sessions::RunRecord run;
 };
 
-StoreWithRun store_with_run(const std::filesystem::path& file, const std::string& patient_code = "P-001");
+StoreWithRun store_with_run(const sessions::StoreLocation& location,
+                            const std::string& patient_code = "P-001");
 /// A database with patient `patient_code` and one completed run of `sample_count` samples of a real
 /// trajectory, every other one measured exactly where it was commanded, and one note event at 1 s (what
 /// the CLI's runs, replay and db commands read); returns the run's id. The store is closed on return.
-std::int64_t database_with_finished_run(const std::filesystem::path& file, const std::string& patient_code,
-                                        std::size_t sample_count);
+std::int64_t database_with_finished_run(const sessions::StoreLocation& location,
+                                        const std::string& patient_code, std::size_t sample_count);
 /// Runs SQL on the file through a connection of its own (to build what an older or broken talus left).
 void execute_sql(const std::filesystem::path& file, const std::string& sql);
 /// The file's bytes, to show that something left it unchanged.

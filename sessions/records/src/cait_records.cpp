@@ -1,6 +1,4 @@
 // SessionStore's CAIT questionnaires (cait.hpp, cait_record.hpp), in a table of their own (migration 6).
-#include <sqlite3.h>
-
 #include "statement.hpp"
 #include "stored_text.hpp"
 #include "talus/sessions/session_store.hpp"
@@ -41,10 +39,10 @@ CaitRecord SessionStore::add_cait(std::int64_t patient_id, const NewCaitRecord& 
         throw StoreError("no patient with id " + std::to_string(patient_id));
     }
     Statement insert(
-        db_,
+        *db_,
         "INSERT INTO cait_assessments (patient_id, assessed_at, side, item1, item2, item3, item4, "
         "item5, item6, item7, item8, item9, score, notes) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, "
-        "?9, ?10, ?11, ?12, ?13, ?14)");
+        "?9, ?10, ?11, ?12, ?13, ?14) RETURNING id");
     insert.bind(1, patient_id)
         .bind(2, record.assessed_at.empty() ? utc_now_iso8601() : record.assessed_at)
         .bind(3, side_name(record.side));
@@ -52,16 +50,18 @@ CaitRecord SessionStore::add_cait(std::int64_t patient_id, const NewCaitRecord& 
         insert.bind(4 + static_cast<int>(i), record.answers.option_index[i]);
     }
     insert.bind(13, cait_score(record.answers)).bind(14, record.notes);
-    insert.run();
-    Statement select(db_, std::string("SELECT ") + kCaitColumns + " FROM cait_assessments WHERE id = ?1");
-    select.bind(1, static_cast<std::int64_t>(sqlite3_last_insert_rowid(db_)));
+    insert.step();
+    const std::int64_t id = insert.integer(0);
+    insert.reset();
+    Statement select(*db_, std::string("SELECT ") + kCaitColumns + " FROM cait_assessments WHERE id = ?1");
+    select.bind(1, id);
     select.step();
     return read_cait(select);
 }
 
 std::vector<CaitRecord> SessionStore::cait_records(std::int64_t patient_id) const {
-    Statement select(db_, std::string("SELECT ") + kCaitColumns +
-                              " FROM cait_assessments WHERE patient_id = ?1 ORDER BY assessed_at, id");
+    Statement select(*db_, std::string("SELECT ") + kCaitColumns +
+                               " FROM cait_assessments WHERE patient_id = ?1 ORDER BY assessed_at, id");
     select.bind(1, patient_id);
     std::vector<CaitRecord> records;
     while (select.step()) {

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <memory>
 
 #include "case_folding.hpp"
+#include "sqlite_connection.hpp"
 #include "statement.hpp"
 #include "talus/sessions/patient.hpp"
 #include "talus/sessions/session_store.hpp"
@@ -19,32 +21,23 @@ using detail::Statement;
 
 constexpr int kIntegrityFindingsShown = 100;
 
-/// Owns the connection; closed however the check ends.
-class Connection {
-  public:
-    explicit Connection(const std::filesystem::path& file) {
-        // Read-write without create: a WAL database needs its -shm, which a read-only connection cannot make.
-        // Nothing is written.
-        int status = sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr);
-        if (status != SQLITE_OK) {
-            sqlite3_close(db_);
-            db_ = nullptr;
-            status = sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr);
-        }
-        if (status != SQLITE_OK) {
-            const std::string reason = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
-            sqlite3_close(db_);
-            throw StoreError(file.string() + ": cannot be opened: " + reason);
-        }
+/// Opens the file for the check: read-write without create (a WAL database needs its -shm, which a read-only
+/// connection cannot make; nothing is written), else read-only.
+std::unique_ptr<detail::SqliteConnection> open_for_check(const std::filesystem::path& file) {
+    sqlite3* db = nullptr;
+    int status = sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr);
+    if (status != SQLITE_OK) {
+        sqlite3_close(db);
+        db = nullptr;
+        status = sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READONLY, nullptr);
     }
-    ~Connection() { sqlite3_close(db_); }
-    Connection(const Connection&) = delete;
-    Connection& operator=(const Connection&) = delete;
-    sqlite3* get() const { return db_; }
-
-  private:
-    sqlite3* db_ = nullptr;
-};
+    if (status != SQLITE_OK) {
+        const std::string reason = db != nullptr ? sqlite3_errmsg(db) : "out of memory";
+        sqlite3_close(db);
+        throw StoreError(file.string() + ": cannot be opened: " + reason);
+    }
+    return std::make_unique<detail::SqliteConnection>(db);
+}
 
 void check_permissions(const std::filesystem::path& file, DatabaseCheck& check) {
     struct stat status {};
@@ -85,7 +78,7 @@ std::vector<std::string> findings_of(sqlite3* db, const std::string& pragma) {
     return findings;
 }
 
-void check_foreign_keys(sqlite3* db, DatabaseCheck& check) {
+void check_foreign_keys(detail::SqliteConnection& db, DatabaseCheck& check) {
     try {
         Statement statement(db, "PRAGMA foreign_key_check");
         while (statement.step()) {
@@ -101,7 +94,7 @@ void check_foreign_keys(sqlite3* db, DatabaseCheck& check) {
 
 /// Codes of different patients that differ only in case (kept apart by migration 4), and text that is not
 /// UTF-8 (written by a talus that did not check it).
-void check_patients(sqlite3* db, DatabaseCheck& check) {
+void check_patients(detail::SqliteConnection& db, DatabaseCheck& check) {
     try {
         Statement select(db, "SELECT id, code, name, sport, notes FROM patients ORDER BY id");
         std::map<std::string, std::string> first_with_key;
@@ -129,7 +122,7 @@ void check_patients(sqlite3* db, DatabaseCheck& check) {
     }
 }
 
-bool has_tables(sqlite3* db) {
+bool has_tables(detail::SqliteConnection& db) {
     try {
         Statement tables(db, "SELECT count(*) FROM sqlite_schema WHERE type = 'table'");
         return tables.step() && tables.integer(0) > 0;
@@ -148,9 +141,9 @@ DatabaseCheck check_database(const std::filesystem::path& file) {
     DatabaseCheck check;
     check.file = file;
     check_permissions(file, check);
-    const Connection connection(file);
-    sqlite3* db = connection.get();
-    sqlite3_busy_timeout(db, 5000);
+    const auto connection = open_for_check(file);
+    detail::SqliteConnection& db = *connection;
+    sqlite3_busy_timeout(db.handle(), 5000);
     try {
         Statement version(db, "PRAGMA user_version");
         check.schema_version = version.step() ? static_cast<int>(version.integer(0)) : 0;
@@ -173,7 +166,7 @@ DatabaseCheck check_database(const std::filesystem::path& file) {
                                  ": the next talus that opens it migrates it");
     }
     check.integrity_problems =
-        findings_of(db, "PRAGMA integrity_check(" + std::to_string(kIntegrityFindingsShown) + ")");
+        findings_of(db.handle(), "PRAGMA integrity_check(" + std::to_string(kIntegrityFindingsShown) + ")");
     check_foreign_keys(db, check);
     if (version == 0 && has_tables(db)) {
         check.schema_problems.push_back(

@@ -1,7 +1,5 @@
 // SessionStore's pain records (pain_rating.hpp): each run's ratings, the Pain button's events and each
 // patient's stop rule. Kept apart from session_store.cpp, in tables of their own (migration 6).
-#include <sqlite3.h>
-
 #include "statement.hpp"
 #include "talus/sessions/session_store.hpp"
 
@@ -66,16 +64,16 @@ void SessionStore::record_pain(std::int64_t patient_id, std::int64_t run_id, con
                          (asked ? asked->code : "patient id " + std::to_string(patient_id)) +
                          "'s; nothing was written");
     }
-    Statement upsert(db_,
+    Statement upsert(*db_,
                      "INSERT INTO run_pain (run_id, pain_before, pain_after) VALUES (?1, ?2, ?3) "
-                     "ON CONFLICT (run_id) DO UPDATE SET pain_before = coalesce(?2, pain_before), "
-                     "pain_after = coalesce(?3, pain_after)");
+                     "ON CONFLICT (run_id) DO UPDATE SET pain_before = coalesce(?2, run_pain.pain_before), "
+                     "pain_after = coalesce(?3, run_pain.pain_after)");
     upsert.bind(1, run_id).bind(2, ratings.before).bind(3, ratings.after);
     upsert.run();
 }
 
 PainRatings SessionStore::pain_ratings(std::int64_t run_id) const {
-    Statement select(db_, "SELECT pain_before, pain_after FROM run_pain WHERE run_id = ?1");
+    Statement select(*db_, "SELECT pain_before, pain_after FROM run_pain WHERE run_id = ?1");
     select.bind(1, run_id);
     if (!select.step()) {
         return {};
@@ -88,39 +86,40 @@ PainEvent SessionStore::add_pain_event(std::int64_t run_id, const NewPainEvent& 
         throw StoreError("no run with id " + std::to_string(run_id) + "; the pain event was not written");
     }
     Statement insert(
-        db_,
+        *db_,
         "INSERT INTO pain_events (run_id, t_s, commanded_abduction_deg, commanded_dorsiflexion_deg, "
         "commanded_eversion_deg, measured_abduction_deg, measured_dorsiflexion_deg, "
-        "measured_eversion_deg) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+        "measured_eversion_deg) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) RETURNING id");
     insert.bind(1, run_id).bind(2, event.t_s);
     for (int i = 0; i < 3; ++i) {
         insert.bind(3 + i, event.commanded_deg[i]);
         if (event.measured_deg) {
             insert.bind(6 + i, (*event.measured_deg)[i]);
         } else {
-            insert.bind_null(6 + i);
+            insert.bind_null(6 + i, detail::ValueType::kReal);
         }
     }
-    insert.run();
-    Statement select(db_, std::string("SELECT ") + kPainEventColumns + " FROM pain_events WHERE id = ?1");
-    select.bind(1, static_cast<std::int64_t>(sqlite3_last_insert_rowid(db_)));
+    insert.step();
+    const std::int64_t id = insert.integer(0);
+    insert.reset();
+    Statement select(*db_, std::string("SELECT ") + kPainEventColumns + " FROM pain_events WHERE id = ?1");
+    select.bind(1, id);
     select.step();
     return read_pain_event(select);
 }
 
 void SessionStore::rate_pain_event(std::int64_t pain_event_id, int rating) {
     check_rating(rating, "the pain rating");
-    Statement update(db_, "UPDATE pain_events SET rating = ?2 WHERE id = ?1");
+    Statement update(*db_, "UPDATE pain_events SET rating = ?2 WHERE id = ?1");
     update.bind(1, pain_event_id).bind(2, rating);
-    update.run();
-    if (sqlite3_changes(db_) == 0) {
+    if (update.run() == 0) {
         throw StoreError("no pain event with id " + std::to_string(pain_event_id));
     }
 }
 
 std::vector<PainEvent> SessionStore::pain_events(std::int64_t run_id) const {
-    Statement select(db_, std::string("SELECT ") + kPainEventColumns +
-                              " FROM pain_events WHERE run_id = ?1 ORDER BY t_s, id");
+    Statement select(*db_, std::string("SELECT ") + kPainEventColumns +
+                               " FROM pain_events WHERE run_id = ?1 ORDER BY t_s, id");
     select.bind(1, run_id);
     std::vector<PainEvent> events;
     while (select.step()) {
@@ -139,12 +138,12 @@ void SessionStore::set_pain_stop_rule(std::int64_t patient_id, std::optional<int
         throw StoreError("no patient with id " + std::to_string(patient_id));
     }
     if (!stop_at) {
-        Statement remove(db_, "DELETE FROM pain_stop_rules WHERE patient_id = ?1");
+        Statement remove(*db_, "DELETE FROM pain_stop_rules WHERE patient_id = ?1");
         remove.bind(1, patient_id);
         remove.run();
         return;
     }
-    Statement upsert(db_,
+    Statement upsert(*db_,
                      "INSERT INTO pain_stop_rules (patient_id, stop_at) VALUES (?1, ?2) "
                      "ON CONFLICT (patient_id) DO UPDATE SET stop_at = ?2");
     upsert.bind(1, patient_id).bind(2, *stop_at);
@@ -152,7 +151,7 @@ void SessionStore::set_pain_stop_rule(std::int64_t patient_id, std::optional<int
 }
 
 std::optional<int> SessionStore::pain_stop_rule(std::int64_t patient_id) const {
-    Statement select(db_, "SELECT stop_at FROM pain_stop_rules WHERE patient_id = ?1");
+    Statement select(*db_, "SELECT stop_at FROM pain_stop_rules WHERE patient_id = ?1");
     select.bind(1, patient_id);
     return select.step() ? optional_rating(select, 0) : std::nullopt;
 }

@@ -21,6 +21,9 @@ std::int64_t check_log_space(const SessionStore& store, const NewRun& run) {
                          error.what() + ")");
     }
     const std::int64_t samples = samples_to_log(plan);
+    if (!store.location().is_file()) {
+        return samples;  // a server's disk is the server's to watch
+    }
     const LogSpace space = log_space_for(store.file(), samples);
     if (!space.enough()) {
         throw StoreError(
@@ -68,7 +71,7 @@ RunRecorder::RunRecorder(SessionStore& store, const NewRun& run, SampleWriterOpt
     writer_options.max_kept_rows =
         std::min(writer_options.max_kept_rows, static_cast<std::size_t>(2 * expected_samples + 1000));
     try {
-        writer_ = std::make_unique<SampleWriter>(store.file(), run_.id, writer_options);
+        writer_ = std::make_unique<SampleWriter>(store.location(), run_.id, writer_options);
     } catch (const std::exception& error) {
         // The run was opened but nothing can be logged for it, so it never starts: say why in the run
         // itself and close it, rather than leave it looking like a run the program died in.
@@ -114,7 +117,9 @@ RecordedRun RunRecorder::finish(RunOutcome outcome) {
                      detail::append_to_recovery_file(result.recovery_files.back(), line);
         if (!saved) {
             std::string why_not;
-            if (auto file = detail::RecoveryFile::create(store_.file(), run_.id, 0, why_not);
+            if (auto file = detail::RecoveryFile::create(
+                    store_.location().is_file() ? store_.file() : std::filesystem::path(), run_.id, 0,
+                    why_not);
                 file && file->append(line)) {
                 result.recovery_files.push_back(file->path());
                 saved = true;

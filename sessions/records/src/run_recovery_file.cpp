@@ -106,7 +106,9 @@ std::vector<std::filesystem::path> recovery_directories(const std::filesystem::p
         }
         places.push_back(absolute);
     };
-    add(database.has_parent_path() ? database.parent_path() : std::filesystem::path("."));
+    if (!database.empty()) {  // none for a database on a server
+        add(database.has_parent_path() ? database.parent_path() : std::filesystem::path("."));
+    }
     for (const char* variable : {"XDG_RUNTIME_DIR", "TMPDIR"}) {
         if (const char* value = std::getenv(variable); value != nullptr && *value != '\0') {
             add(value);

@@ -14,15 +14,18 @@ void append_all(std::vector<T>& into, std::vector<T>& from) {
     from.clear();
 }
 
+/// SQLite's "UNIQUE constraint failed: ..." or PostgreSQL's "... violates unique constraint ...".
 bool is_constraint_failure(const std::exception& error) {
-    return std::string_view(error.what()).find("constraint failed") != std::string_view::npos;
+    const std::string_view what = error.what();
+    return what.find("constraint failed") != std::string_view::npos ||
+           what.find("violates") != std::string_view::npos;
 }
 
 }  // namespace
 
-SampleWriter::SampleWriter(const std::filesystem::path& database, std::int64_t run_id,
-                           SampleWriterOptions options)
-    : database_(database),
+SampleWriter::SampleWriter(const StoreLocation& database, std::int64_t run_id, SampleWriterOptions options)
+    : location_(database),
+      database_(database.is_file() ? database.file() : std::filesystem::path()),
       run_id_(run_id),
       options_(options),
       // The run's recorder opened (and checked) the file a moment ago.
@@ -31,7 +34,7 @@ SampleWriter::SampleWriter(const std::filesystem::path& database, std::int64_t r
         store_->set_max_page_count(options_.max_page_count);
     }
     if (!store_->run(run_id)) {
-        throw StoreError(database.string() + ": no run with id " + std::to_string(run_id) +
+        throw StoreError(database.display() + ": no run with id " + std::to_string(run_id) +
                          " to log samples into");
     }
     thread_ = std::thread([this] { run(); });

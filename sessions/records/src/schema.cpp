@@ -8,7 +8,7 @@
 
 namespace talus::sessions::detail {
 
-void fill_patient_code_keys(sqlite3* db, std::vector<std::string>& notes) {
+void fill_patient_code_keys(Connection& db, std::vector<std::string>& notes) {
     struct Row {
         std::int64_t id;
         std::string code;

@@ -1,12 +1,13 @@
 #pragma once
-// Internal: the database schema as forward migrations; migration i takes user_version i to i + 1, in one
-// transaction with its program step (work SQL cannot do) when it has one.
-#include <sqlite3.h>
-
+// Internal: the SQLite schema as forward migrations; migration i takes user_version i to i + 1, in one
+// transaction with its program step (work SQL cannot do) when it has one. PostgreSQL's twin of each is in
+// schema_postgres.hpp, under the same number: a new migration goes at the end of both lists.
 #include <array>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "connection.hpp"
 
 namespace talus::sessions::detail {
 
@@ -14,11 +15,11 @@ namespace talus::sessions::detail {
 /// beyond ASCII), then the unique index on it. Codes that already differ only in case are all kept: the
 /// first (lowest id) gets the plain key, each later one a key no new code can take, and a note says which
 /// to rename.
-void fill_patient_code_keys(sqlite3* db, std::vector<std::string>& notes);
+void fill_patient_code_keys(Connection& db, std::vector<std::string>& notes);
 
 struct Migration {
     std::string_view sql;
-    void (*program_step)(sqlite3* db, std::vector<std::string>& notes) = nullptr;
+    void (*program_step)(Connection& db, std::vector<std::string>& notes) = nullptr;
 };
 
 inline constexpr std::array<Migration, 7> kMigrations{

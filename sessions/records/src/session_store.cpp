@@ -12,8 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "case_folding.hpp"
+#include "postgres_connection.hpp"
 #include "private_files.hpp"
 #include "schema.hpp"
+#include "schema_postgres.hpp"
+#include "sqlite_connection.hpp"
 #include "statement.hpp"
 #include "stored_text.hpp"
 #include "talus/sessions/plan_json.hpp"
@@ -38,6 +41,9 @@ void bind_device_report(Statement& statement, int first, const std::optional<Dev
 }
 
 constexpr int kBusyTimeoutMs = 5000;
+
+/// The advisory lock one PostgreSQL store holds while it reads the schema version and migrates.
+constexpr std::int64_t kMigrationLockKey = 0x74616c76;
 
 constexpr const char* kPatientColumns = "id, code, name, birth_year, sport, injured_side, notes, created_at";
 
@@ -190,12 +196,12 @@ std::string plan_name_of(const std::string& plan_json) {
     throw StoreError("the run's plan is not a plan file (no name): a run must freeze a copy of its plan");
 }
 
-bool is_unique_violation(sqlite3* db) {
-    return sqlite3_extended_errcode(db) == SQLITE_CONSTRAINT_UNIQUE;
+bool is_unique_violation(const detail::Connection& db) {
+    return db.last_failure() == detail::FailureKind::kUniqueViolation;
 }
 
 /// Which patient already holds a code (exactly, or but for case), for the message that refuses it.
-std::string code_taken_message(sqlite3* db, const std::string& code) {
+std::string code_taken_message(detail::Connection& db, const std::string& code) {
     Statement select(db,
                      "SELECT code FROM patients WHERE code = ?1 OR code_key = ?2 ORDER BY code = ?1 DESC");
     select.bind(1, code).bind(2, patient_code_key(code));
@@ -215,7 +221,7 @@ constexpr std::int64_t kFullOpenCheckPages = 16384;
 
 /// A check pragma's findings, one per line, without "ok" and the "*** in database main ***" heading; an error
 /// that stops the check (SQLITE_CORRUPT) is a finding too.
-std::vector<std::string> pragma_findings(sqlite3* db, const std::string& pragma) {
+std::vector<std::string> pragma_findings(detail::SqliteConnection& db, const std::string& pragma) {
     std::vector<std::string> findings;
     try {
         Statement check(db, pragma);
@@ -232,13 +238,13 @@ std::vector<std::string> pragma_findings(sqlite3* db, const std::string& pragma)
             }
         }
     } catch (const DamagedDatabaseError&) {
-        findings.push_back(std::string(sqlite3_errmsg(db)));
+        findings.push_back(std::string(sqlite3_errmsg(db.handle())));
     }
     return findings;
 }
 
 /// PRAGMA quick_check, bounded as kFullOpenCheckPages says.
-std::vector<std::string> open_check_findings(sqlite3* db) {
+std::vector<std::string> open_check_findings(detail::SqliteConnection& db) {
     Statement pages(db, "PRAGMA page_count");
     const std::int64_t page_count = pages.step() ? pages.integer(0) : 0;
     if (page_count <= kFullOpenCheckPages) {
@@ -276,7 +282,23 @@ std::string utc_now_iso8601() {
     return text;
 }
 
-SessionStore::SessionStore(const std::filesystem::path& file, OpenCheck check) : file_(file) {
+SessionStore::SessionStore(const StoreLocation& location, OpenCheck check) : location_(location) {
+    if (location_.is_file()) {
+        open_sqlite(check);
+    } else {
+        open_postgres();
+    }
+}
+
+detail::SqliteConnection& SessionStore::sqlite() const {
+    if (backend() != StoreBackend::kSqlite) {
+        throw StoreError(location_.display() + ": this is SQLite's alone, and the database is PostgreSQL");
+    }
+    return static_cast<detail::SqliteConnection&>(*db_);
+}
+
+void SessionStore::open_sqlite(OpenCheck check) {
+    const std::filesystem::path& file = location_.file();
     try {
         if (file.has_parent_path()) {
             detail::create_private_directories(file.parent_path());
@@ -287,39 +309,60 @@ SessionStore::SessionStore(const std::filesystem::path& file, OpenCheck check) :
     }
     // No SQLITE_OPEN_CREATE: the file exists now, made private above, and SQLite's -wal and -shm copy its
     // permissions.
-    if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-        const std::string reason = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
-        sqlite3_close(db_);
-        db_ = nullptr;
+    sqlite3* handle = nullptr;
+    if (sqlite3_open_v2(file.c_str(), &handle, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+        const std::string reason = handle != nullptr ? sqlite3_errmsg(handle) : "out of memory";
+        sqlite3_close(handle);
         throw StoreError(file.string() + ": cannot be opened: " + reason);
     }
+    db_ = std::make_unique<detail::SqliteConnection>(handle);
     try {
-        sqlite3_busy_timeout(db_, kBusyTimeoutMs);
-        detail::execute(db_, "PRAGMA foreign_keys = ON");
+        sqlite3_busy_timeout(handle, kBusyTimeoutMs);
+        detail::execute(*db_, "PRAGMA foreign_keys = ON");
         // Everything up to the migrations only reads: a file that is refused is left exactly as it was.
         const int version = read_known_version();
         if (check == OpenCheck::kQuick) {
-            if (const auto findings = open_check_findings(db_); !findings.empty()) {
+            if (const auto findings = open_check_findings(sqlite()); !findings.empty()) {
                 throw DamagedDatabaseError(
                     detail::damaged_message(file.string(), "PRAGMA quick_check: " + joined(findings, 3)));
             }
         }
         {
-            Statement journal(db_, "PRAGMA journal_mode = WAL");
+            Statement journal(*db_, "PRAGMA journal_mode = WAL");
             journal.step();
         }
         // WAL with synchronous NORMAL survives a killed process intact; only a power cut can lose the last
         // commits.
-        detail::execute(db_, "PRAGMA synchronous = NORMAL");
+        detail::execute(*db_, "PRAGMA synchronous = NORMAL");
         migrate(version);
     } catch (const DamagedDatabaseError&) {
-        sqlite3_close(db_);
-        db_ = nullptr;
+        db_.reset();
         throw;
     } catch (const StoreError& error) {
-        sqlite3_close(db_);
-        db_ = nullptr;
+        db_.reset();
         throw StoreError(file.string() + ": " + error.what());
+    }
+}
+
+void SessionStore::open_postgres() {
+    const std::string shown = location_.display();
+    db_ = std::make_unique<detail::PostgresConnection>(location_.connection_uri(), shown);
+    try {
+        // One store migrates at a time: a second console opening the same new database waits, then finds it
+        // migrated. A session-level advisory lock, since the migrations take transactions of their own.
+        detail::execute(*db_, "SELECT pg_advisory_lock(" + std::to_string(kMigrationLockKey) + ")");
+        try {
+            detail::execute(*db_, "CREATE TABLE IF NOT EXISTS talus_schema (version INTEGER NOT NULL)");
+            migrate(read_known_version());
+        } catch (...) {
+            db_->rollback();
+            detail::execute(*db_, "SELECT pg_advisory_unlock(" + std::to_string(kMigrationLockKey) + ")");
+            throw;
+        }
+        detail::execute(*db_, "SELECT pg_advisory_unlock(" + std::to_string(kMigrationLockKey) + ")");
+    } catch (const StoreError& error) {
+        db_.reset();
+        throw StoreError(shown + ": " + error.what());
     }
 }
 
@@ -328,10 +371,10 @@ int SessionStore::read_known_version() const {
     try {
         version = schema_version();  // the first read of the file: junk fails here
     } catch (const DamagedDatabaseError&) {
-        throw DamagedDatabaseError(file_.string() +
+        throw DamagedDatabaseError(file().string() +
                                    " is not a talus database: it is not an SQLite file, or its first page is "
                                    "damaged; nothing was changed. Check it with: talus-cli db check --db " +
-                                   file_.string());
+                                   file().string());
     }
     if (version < 0 || version > kSchemaVersion) {
         throw StoreError(
@@ -342,68 +385,68 @@ int SessionStore::read_known_version() const {
             "; nothing was changed");
     }
     if (version == 0) {
-        Statement tables(db_, "SELECT count(*) FROM sqlite_schema");
+        Statement tables(*db_, backend() == StoreBackend::kSqlite
+                                   ? "SELECT count(*) FROM sqlite_schema"
+                                   : "SELECT count(*) FROM pg_tables WHERE schemaname = current_schema() "
+                                     "AND tablename <> 'talus_schema'");
         if (tables.step() && tables.integer(0) > 0) {
-            throw StoreError(
-                "is an SQLite database but not a talus one (it has tables and no talus schema version); "
-                "nothing was changed");
+            throw StoreError(backend() == StoreBackend::kSqlite
+                                 ? "is an SQLite database but not a talus one (it has tables and no talus "
+                                   "schema version); nothing was changed"
+                                 : "is a PostgreSQL database (schema) with tables but not a talus one (no "
+                                   "talus schema version); nothing was changed");
         }
     }
     return version;
 }
 
-SessionStore::~SessionStore() {
-    sqlite3_close(db_);
-}
-
-SessionStore::SessionStore(SessionStore&& other) noexcept
-    : file_(std::move(other.file_)),
-      notices_(std::move(other.notices_)),
-      db_(other.db_),
-      acting_user_(std::move(other.acting_user_)),
-      seal_(std::move(other.seal_)) {
-    other.db_ = nullptr;
-}
-
-SessionStore& SessionStore::operator=(SessionStore&& other) noexcept {
-    if (this != &other) {
-        sqlite3_close(db_);
-        file_ = std::move(other.file_);
-        notices_ = std::move(other.notices_);
-        db_ = other.db_;
-        acting_user_ = std::move(other.acting_user_);
-        seal_ = std::move(other.seal_);
-        other.db_ = nullptr;
-    }
-    return *this;
-}
+SessionStore::~SessionStore() = default;
+SessionStore::SessionStore(SessionStore&&) noexcept = default;
+SessionStore& SessionStore::operator=(SessionStore&&) noexcept = default;
 
 void SessionStore::migrate(int version) {
     // read_known_version() made sure that 0 <= version <= kSchemaVersion.
+    const auto& migrations =
+        backend() == StoreBackend::kSqlite ? detail::kMigrations : detail::kPostgresMigrations;
     for (int next = version; next < kSchemaVersion; ++next) {
-        const detail::Migration& migration = detail::kMigrations[static_cast<std::size_t>(next)];
-        detail::Transaction transaction(db_);
-        detail::execute(db_, std::string(migration.sql));
+        const detail::Migration& migration = migrations[static_cast<std::size_t>(next)];
+        detail::Transaction transaction(*db_);
+        detail::execute(*db_, std::string(migration.sql));
         if (migration.program_step != nullptr) {
-            migration.program_step(db_, notices_);
+            migration.program_step(*db_, notices_);
         }
-        detail::execute(db_, "PRAGMA user_version = " + std::to_string(next + 1));
+        write_schema_version(next + 1);
         transaction.commit();
     }
 }
 
+void SessionStore::write_schema_version(int version) {
+    if (backend() == StoreBackend::kSqlite) {
+        detail::execute(*db_, "PRAGMA user_version = " + std::to_string(version));
+        return;
+    }
+    detail::execute(*db_, "DELETE FROM talus_schema");
+    Statement insert(*db_, "INSERT INTO talus_schema (version) VALUES (?1)");
+    insert.bind(1, version);
+    insert.run();
+}
+
 void SessionStore::set_max_page_count(std::int64_t pages) {
-    Statement limit(db_, "PRAGMA max_page_count = " + std::to_string(pages));
+    Statement limit(sqlite(), "PRAGMA max_page_count = " + std::to_string(pages));
     limit.step();
 }
 
 int SessionStore::schema_version() const {
-    Statement statement(db_, "PRAGMA user_version");
+    Statement statement(*db_, backend() == StoreBackend::kSqlite ? "PRAGMA user_version"
+                                                                 : "SELECT max(version) FROM talus_schema");
     return statement.step() ? static_cast<int>(statement.integer(0)) : 0;
 }
 
 std::string SessionStore::integrity_check() const {
-    Statement statement(db_, "PRAGMA integrity_check");
+    if (backend() != StoreBackend::kSqlite) {
+        return "ok";
+    }
+    Statement statement(*db_, "PRAGMA integrity_check");
     std::string result;
     while (statement.step()) {
         result += (result.empty() ? "" : "\n") + statement.text(0);
@@ -414,9 +457,9 @@ std::string SessionStore::integrity_check() const {
 Patient SessionStore::add_patient(const NewPatient& patient) {
     const std::string code = checked_patient_code(patient.code);
     check_patient_text(patient.name, patient.sport, patient.notes);
-    Statement insert(db_,
+    Statement insert(*db_,
                      "INSERT INTO patients (code, code_key, name, birth_year, sport, injured_side, notes, "
-                     "created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+                     "created_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8) RETURNING id");
     insert.bind(1, code).bind(2, patient_code_key(code)).bind(3, patient.name).bind(4, patient.birth_year);
     insert.bind(5, patient.sport);
     if (patient.injured_side) {
@@ -425,16 +468,19 @@ Patient SessionStore::add_patient(const NewPatient& patient) {
         insert.bind_null(6);
     }
     insert.bind(7, patient.notes).bind(8, utc_now_iso8601());
-    detail::Transaction transaction(db_);
+    detail::Transaction transaction(*db_);
+    std::int64_t id = 0;
     try {
-        insert.run();
+        insert.step();
+        id = insert.integer(0);
+        insert.reset();
     } catch (const StoreError&) {
-        if (is_unique_violation(db_)) {
-            throw StoreError(code_taken_message(db_, code));
+        if (is_unique_violation(*db_)) {
+            transaction.rollback();
+            throw StoreError(code_taken_message(*db_, code));
         }
         throw;
     }
-    const std::int64_t id = sqlite3_last_insert_rowid(db_);
     audit_change({"patient_added", code, ""});
     transaction.commit();
     return *this->patient(id);
@@ -446,7 +492,7 @@ void SessionStore::update_patient(const Patient& patient) {
     // A code kept as it was keeps its key: two old codes that differ only in case (see schema.hpp) stay
     // editable.
     Statement update(
-        db_,
+        *db_,
         "UPDATE patients SET code = ?2, code_key = CASE WHEN code = ?2 THEN code_key ELSE ?8 END, name = ?3, "
         "birth_year = ?4, sport = ?5, injured_side = ?6, notes = ?7 WHERE id = ?1");
     update.bind(1, patient.id).bind(2, code).bind(3, patient.name).bind(4, patient.birth_year);
@@ -457,17 +503,19 @@ void SessionStore::update_patient(const Patient& patient) {
         update.bind_null(6);
     }
     update.bind(7, patient.notes).bind(8, patient_code_key(code));
-    detail::Transaction transaction(db_);
+    detail::Transaction transaction(*db_);
     const std::optional<Patient> before = this->patient(patient.id);
+    std::int64_t changed = 0;
     try {
-        update.run();
+        changed = update.run();
     } catch (const StoreError&) {
-        if (is_unique_violation(db_)) {
-            throw StoreError(code_taken_message(db_, code));
+        if (is_unique_violation(*db_)) {
+            transaction.rollback();
+            throw StoreError(code_taken_message(*db_, code));
         }
         throw;
     }
-    if (sqlite3_changes(db_) == 0) {
+    if (changed == 0) {
         throw StoreError("no patient with id " + std::to_string(patient.id));
     }
     audit_change({"patient_changed", code,
@@ -476,7 +524,7 @@ void SessionStore::update_patient(const Patient& patient) {
 }
 
 std::vector<Patient> SessionStore::patients() const {
-    Statement select(db_, std::string("SELECT ") + kPatientColumns + " FROM patients ORDER BY code");
+    Statement select(*db_, std::string("SELECT ") + kPatientColumns + " FROM patients ORDER BY code");
     std::vector<Patient> result;
     while (select.step()) {
         result.push_back(read_patient(select));
@@ -485,7 +533,7 @@ std::vector<Patient> SessionStore::patients() const {
 }
 
 std::optional<Patient> SessionStore::patient(std::int64_t id) const {
-    Statement select(db_, std::string("SELECT ") + kPatientColumns + " FROM patients WHERE id = ?1");
+    Statement select(*db_, std::string("SELECT ") + kPatientColumns + " FROM patients WHERE id = ?1");
     select.bind(1, id);
     return select.step() ? std::optional(read_patient(select)) : std::nullopt;
 }
@@ -493,8 +541,8 @@ std::optional<Patient> SessionStore::patient(std::int64_t id) const {
 std::optional<Patient> SessionStore::patient_by_code(const std::string& code) const {
     // The exact code first (two old codes may differ only in case), then the same code in any case.
     Statement select(
-        db_, std::string("SELECT ") + kPatientColumns +
-                 " FROM patients WHERE code = ?1 OR code_key = ?2 ORDER BY code = ?1 DESC, id LIMIT 1");
+        *db_, std::string("SELECT ") + kPatientColumns +
+                  " FROM patients WHERE code = ?1 OR code_key = ?2 ORDER BY code = ?1 DESC, id LIMIT 1");
     const std::string trimmed = trimmed_patient_code(code);
     select.bind(1, trimmed).bind(2, patient_code_key(trimmed));
     if (select.step()) {
@@ -531,22 +579,23 @@ RomAssessment SessionStore::add_assessment(std::int64_t patient_id,
         detail::check_stored_text("assessment time", *assessed_at, detail::TextKind::kLine, 64);
     }
     Statement insert(
-        db_,
+        *db_,
         "INSERT INTO rom_assessments (patient_id, assessed_at, abduction_min_deg, abduction_max_deg, "
         "dorsiflexion_min_deg, dorsiflexion_max_deg, eversion_min_deg, eversion_max_deg, notes, user_id) "
-        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10)");
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10) RETURNING id");
     insert.bind(1, patient_id).bind(2, assessed_at.value_or(utc_now_iso8601()));
     insert.bind(3, pain_free.abduction.min_deg).bind(4, pain_free.abduction.max_deg);
     insert.bind(5, pain_free.dorsiflexion.min_deg).bind(6, pain_free.dorsiflexion.max_deg);
     insert.bind(7, pain_free.eversion.min_deg).bind(8, pain_free.eversion.max_deg).bind(9, notes);
     insert.bind(10, acting_user_id());
-    detail::Transaction transaction(db_);
-    insert.run();
-    const std::int64_t id = sqlite3_last_insert_rowid(db_);
+    detail::Transaction transaction(*db_);
+    insert.step();
+    const std::int64_t id = insert.integer(0);
+    insert.reset();
     audit_change({"assessment_added", patient(patient_id)->code,
                   "assessment " + std::to_string(id) + ": " + range_text(pain_free)});
     transaction.commit();
-    Statement select(db_,
+    Statement select(*db_,
                      std::string("SELECT ") + kAssessmentColumns + " FROM rom_assessments WHERE id = ?1");
     select.bind(1, id);
     select.step();
@@ -554,8 +603,8 @@ RomAssessment SessionStore::add_assessment(std::int64_t patient_id,
 }
 
 std::vector<RomAssessment> SessionStore::assessments(std::int64_t patient_id) const {
-    Statement select(db_, std::string("SELECT ") + kAssessmentColumns +
-                              " FROM rom_assessments WHERE patient_id = ?1 ORDER BY assessed_at, id");
+    Statement select(*db_, std::string("SELECT ") + kAssessmentColumns +
+                               " FROM rom_assessments WHERE patient_id = ?1 ORDER BY assessed_at, id");
     select.bind(1, patient_id);
     std::vector<RomAssessment> result;
     while (select.step()) {
@@ -566,8 +615,8 @@ std::vector<RomAssessment> SessionStore::assessments(std::int64_t patient_id) co
 
 std::optional<RomAssessment> SessionStore::latest_assessment(std::int64_t patient_id) const {
     Statement select(
-        db_, std::string("SELECT ") + kAssessmentColumns +
-                 " FROM rom_assessments WHERE patient_id = ?1 ORDER BY assessed_at DESC, id DESC LIMIT 1");
+        *db_, std::string("SELECT ") + kAssessmentColumns +
+                  " FROM rom_assessments WHERE patient_id = ?1 ORDER BY assessed_at DESC, id DESC LIMIT 1");
     select.bind(1, patient_id);
     return select.step() ? std::optional(read_assessment(select)) : std::nullopt;
 }
@@ -581,7 +630,7 @@ StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::i
     for (std::size_t i = 0; i < plan.exercises.size(); ++i) {
         detail::check_utf8("plan exercises[" + std::to_string(i) + "].notes", plan.exercises[i].notes);
     }
-    detail::Transaction transaction(db_);
+    detail::Transaction transaction(*db_);
     std::optional<std::string> patient_code;
     if (patient_id) {
         const auto patient = this->patient(*patient_id);
@@ -593,11 +642,12 @@ StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::i
     std::optional<std::int64_t> id;
     if (patient_id) {
         // Saved again under the same name: the patient's list keeps one entry per plan, the newest.
-        Statement same_name(db_, "SELECT id FROM plans WHERE patient_id = ?1 AND name = ?2 ORDER BY id DESC");
+        Statement same_name(*db_,
+                            "SELECT id FROM plans WHERE patient_id = ?1 AND name = ?2 ORDER BY id DESC");
         same_name.bind(1, *patient_id).bind(2, plan.name);
         if (same_name.step()) {
             id = same_name.integer(0);
-            Statement update(db_,
+            Statement update(*db_,
                              "UPDATE plans SET plan_json = ?2, created_at = ?3, user_id = ?4 WHERE id = ?1");
             update.bind(1, *id).bind(2, plan_to_json(plan)).bind(3, utc_now_iso8601());
             update.bind(4, acting_user_id());
@@ -605,13 +655,14 @@ StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::i
         }
     }
     if (!id) {
-        Statement insert(db_,
+        Statement insert(*db_,
                          "INSERT INTO plans (patient_id, name, plan_json, created_at, user_id) "
-                         "VALUES (?1, ?2, ?3, ?4, ?5)");
+                         "VALUES (?1, ?2, ?3, ?4, ?5) RETURNING id");
         insert.bind(1, patient_id).bind(2, plan.name).bind(3, plan_to_json(plan)).bind(4, utc_now_iso8601());
         insert.bind(5, acting_user_id());
-        insert.run();
-        id = sqlite3_last_insert_rowid(db_);
+        insert.step();
+        id = insert.integer(0);
+        insert.reset();
     }
     audit_change({"plan_saved", patient_code,
                   "plan " + std::to_string(*id) + " " + detail::printable_quote(plan.name)});
@@ -620,9 +671,9 @@ StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::i
 }
 
 std::vector<StoredPlan> SessionStore::plans(std::optional<std::int64_t> patient_id) const {
-    Statement select(db_, std::string("SELECT ") + kPlanColumns +
-                              " FROM plans WHERE (?1 IS NULL AND patient_id IS NULL) OR patient_id = ?1 "
-                              "ORDER BY created_at, id");
+    Statement select(*db_, std::string("SELECT ") + kPlanColumns +
+                               " FROM plans WHERE (?1 IS NULL AND patient_id IS NULL) OR patient_id = ?1 "
+                               "ORDER BY created_at, id");
     select.bind(1, patient_id);
     std::vector<StoredPlan> result;
     while (select.step()) {
@@ -632,7 +683,7 @@ std::vector<StoredPlan> SessionStore::plans(std::optional<std::int64_t> patient_
 }
 
 std::optional<StoredPlan> SessionStore::plan(std::int64_t id) const {
-    Statement select(db_, std::string("SELECT ") + kPlanColumns + " FROM plans WHERE id = ?1");
+    Statement select(*db_, std::string("SELECT ") + kPlanColumns + " FROM plans WHERE id = ?1");
     select.bind(1, id);
     return select.step() ? std::optional(read_plan(select)) : std::nullopt;
 }
@@ -648,25 +699,28 @@ RunRecord SessionStore::begin_run(const NewRun& run) {
     detail::check_utf8("the run's device profile", run.profile_json);
     detail::check_utf8("the run's device name", run.device);
     Statement insert(
-        db_,
+        *db_,
         "INSERT INTO runs (patient_id, plan_id, plan_name, plan_json, profile_json, device, started_at, "
-        "foot_side, user_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+        "foot_side, user_id) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) RETURNING id");
     insert.bind(1, run.patient_id)
         .bind(2, run.plan_id)
         .bind(3, plan_name_of(run.plan_json))
         .bind(4, run.plan_json);
     insert.bind(5, run.profile_json).bind(6, run.device).bind(7, utc_now_iso8601());
     insert.bind(8, side_name(run.side)).bind(9, acting_user_id());
-    detail::Transaction transaction(db_);
+    detail::Transaction transaction(*db_);
+    std::int64_t id = 0;
     try {
-        insert.run();
+        insert.step();
+        id = insert.integer(0);
+        insert.reset();
     } catch (const StoreError&) {
-        if (sqlite3_extended_errcode(db_) == SQLITE_CONSTRAINT_FOREIGNKEY) {
+        if (db_->last_failure() == detail::FailureKind::kForeignKeyViolation) {
             throw StoreError("no plan with id " + std::to_string(run.plan_id.value_or(0)));
         }
         throw;
     }
-    const RunRecord started = *this->run(sqlite3_last_insert_rowid(db_));
+    const RunRecord started = *this->run(id);
     audit_change({"run_started", started.patient_code,
                   "run " + std::to_string(started.id) + ": plan " +
                       detail::printable_quote(started.plan_name) + " on " +
@@ -681,11 +735,10 @@ void SessionStore::finish_run(std::int64_t run_id, RunOutcome outcome,
     if (ended_at) {
         detail::check_stored_text("the run's end time", *ended_at, detail::TextKind::kLine, 64);
     }
-    Statement update(db_, "UPDATE runs SET ended_at = ?2, outcome = ?3 WHERE id = ?1");
+    Statement update(*db_, "UPDATE runs SET ended_at = ?2, outcome = ?3 WHERE id = ?1");
     update.bind(1, run_id).bind(2, ended_at.value_or(utc_now_iso8601())).bind(3, outcome_name(outcome));
-    detail::Transaction transaction(db_);
-    update.run();
-    if (sqlite3_changes(db_) == 0) {
+    detail::Transaction transaction(*db_);
+    if (update.run() == 0) {
         throw StoreError("no run with id " + std::to_string(run_id));
     }
     audit_change({"run_finished", this->run(run_id)->patient_code,
@@ -694,8 +747,8 @@ void SessionStore::finish_run(std::int64_t run_id, RunOutcome outcome,
 }
 
 std::vector<RunRecord> SessionStore::runs(std::optional<std::int64_t> patient_id) const {
-    Statement select(db_, std::string(kRunSelect) +
-                              "WHERE ?1 IS NULL OR r.patient_id = ?1 ORDER BY r.started_at DESC, r.id DESC");
+    Statement select(*db_, std::string(kRunSelect) +
+                               "WHERE ?1 IS NULL OR r.patient_id = ?1 ORDER BY r.started_at DESC, r.id DESC");
     select.bind(1, patient_id);
     std::vector<RunRecord> result;
     while (select.step()) {
@@ -705,17 +758,17 @@ std::vector<RunRecord> SessionStore::runs(std::optional<std::int64_t> patient_id
 }
 
 std::optional<RunRecord> SessionStore::run(std::int64_t run_id) const {
-    Statement select(db_, std::string(kRunSelect) + "WHERE r.id = ?1");
+    Statement select(*db_, std::string(kRunSelect) + "WHERE r.id = ?1");
     select.bind(1, run_id);
     return select.step() ? std::optional(read_run(select)) : std::nullopt;
 }
 
 void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> samples,
                           std::span<const Measurement> measurements, std::span<const RunEvent> events) {
-    detail::Transaction transaction(db_);
+    detail::Transaction transaction(*db_);
     if (!samples.empty()) {
         Statement insert(
-            db_,
+            *db_,
             "INSERT INTO samples (run_id, sequence, t_s, exercise, repetition, phase, psi_rad, "
             "theta_rad, phi_rad, psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, "
             "v1_m_s, v2_m_s, v3_m_s, measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, "
@@ -742,7 +795,7 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
     }
     if (!measurements.empty()) {
         Statement update(
-            db_,
+            *db_,
             "UPDATE samples SET measured_l1_m = ?3, measured_l2_m = ?4, measured_l3_m = ?5, "
             "measured_psi_rad = coalesce(?6, measured_psi_rad), "
             "measured_theta_rad = coalesce(?7, measured_theta_rad), "
@@ -762,7 +815,7 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
         }
     }
     if (!events.empty()) {
-        Statement insert(db_, "INSERT INTO events (run_id, t_s, kind, message) VALUES (?1, ?2, ?3, ?4)");
+        Statement insert(*db_, "INSERT INTO events (run_id, t_s, kind, message) VALUES (?1, ?2, ?3, ?4)");
         for (const RunEvent& event : events) {
             insert.bind(1, run_id)
                 .bind(2, event.t_s)
@@ -776,7 +829,7 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
 
 std::vector<LoggedSample> SessionStore::samples(std::int64_t run_id) const {
     Statement select(
-        db_,
+        *db_,
         "SELECT sequence, t_s, exercise, repetition, phase, psi_rad, theta_rad, phi_rad, "
         "psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, v1_m_s, v2_m_s, v3_m_s, "
         "measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, measured_theta_rad, "
@@ -816,14 +869,14 @@ std::vector<LoggedSample> SessionStore::samples(std::int64_t run_id) const {
 }
 
 std::int64_t SessionStore::sample_count(std::int64_t run_id) const {
-    Statement select(db_, "SELECT count(*) FROM samples WHERE run_id = ?1");
+    Statement select(*db_, "SELECT count(*) FROM samples WHERE run_id = ?1");
     select.bind(1, run_id);
     select.step();
     return select.integer(0);
 }
 
 std::vector<StoredEvent> SessionStore::events(std::int64_t run_id) const {
-    Statement select(db_,
+    Statement select(*db_,
                      "SELECT id, run_id, t_s, kind, message FROM events WHERE run_id = ?1 ORDER BY t_s, id");
     select.bind(1, run_id);
     std::vector<StoredEvent> result;
@@ -845,7 +898,7 @@ void SessionStore::add_event(std::int64_t run_id, const RunEvent& event) {
 
 std::vector<AchievedRange> SessionStore::achieved_ranges(std::int64_t patient_id) const {
     Statement select(
-        db_,
+        *db_,
         "SELECT r.id, r.started_at, r.outcome, count(s.sequence), "
         "min(s.psi_rad), max(s.psi_rad), min(s.theta_rad), max(s.theta_rad), min(s.phi_rad), "
         "max(s.phi_rad), count(s.measured_psi_rad), min(s.measured_psi_rad), max(s.measured_psi_rad), "
@@ -886,7 +939,7 @@ std::optional<std::int64_t> SessionStore::acting_user_id() const {
 }
 
 std::int64_t SessionStore::user_count() const {
-    Statement select(db_, "SELECT count(*) FROM users");
+    Statement select(*db_, "SELECT count(*) FROM users");
     select.step();
     return select.integer(0);
 }
@@ -896,16 +949,16 @@ UserAccount SessionStore::add_user(const NewUserAccount& user) {
     if (user.password_hash.empty()) {
         throw StoreError("user " + detail::printable_quote(user.name) + " needs a password hash");
     }
-    Statement insert(db_,
+    Statement insert(*db_,
                      "INSERT INTO users (name, name_key, role, password_hash, created_at) "
                      "VALUES (?1, ?2, ?3, ?4, ?5)");
     insert.bind(1, user.name).bind(2, detail::fold_case(user.name)).bind(3, role_name(user.role));
     insert.bind(4, user.password_hash).bind(5, utc_now_iso8601());
-    detail::Transaction transaction(db_);
+    detail::Transaction transaction(*db_);
     try {
         insert.run();
     } catch (const StoreError&) {
-        if (is_unique_violation(db_)) {
+        if (is_unique_violation(*db_)) {
             throw StoreError("user " + detail::printable_quote(user.name) +
                              " already exists (names are unique regardless of case); nothing was written");
         }
@@ -917,7 +970,7 @@ UserAccount SessionStore::add_user(const NewUserAccount& user) {
 }
 
 std::vector<UserAccount> SessionStore::users() const {
-    Statement select(db_, std::string("SELECT ") + kUserColumns + " FROM users ORDER BY name_key");
+    Statement select(*db_, std::string("SELECT ") + kUserColumns + " FROM users ORDER BY name_key");
     std::vector<UserAccount> result;
     while (select.step()) {
         result.push_back(read_user(select));
@@ -926,7 +979,7 @@ std::vector<UserAccount> SessionStore::users() const {
 }
 
 std::optional<UserAccount> SessionStore::user_by_name(const std::string& name) const {
-    Statement select(db_, std::string("SELECT ") + kUserColumns + " FROM users WHERE name_key = ?1");
+    Statement select(*db_, std::string("SELECT ") + kUserColumns + " FROM users WHERE name_key = ?1");
     select.bind(1, detail::fold_case(name));
     return select.step() ? std::optional(read_user(select)) : std::nullopt;
 }
@@ -935,16 +988,15 @@ void SessionStore::set_password_hash(std::int64_t user_id, const std::string& pa
     if (password_hash.empty()) {
         throw StoreError("a password hash cannot be empty");
     }
-    Statement update(db_,
+    Statement update(*db_,
                      "UPDATE users SET password_hash = ?2, failed_logins = 0, last_failure_at = NULL "
                      "WHERE id = ?1");
     update.bind(1, user_id).bind(2, password_hash);
-    detail::Transaction transaction(db_);
-    update.run();
-    if (sqlite3_changes(db_) == 0) {
+    detail::Transaction transaction(*db_);
+    if (update.run() == 0) {
         throw StoreError("no user with id " + std::to_string(user_id));
     }
-    Statement name(db_, "SELECT name FROM users WHERE id = ?1");
+    Statement name(*db_, "SELECT name FROM users WHERE id = ?1");
     name.bind(1, user_id);
     name.step();
     audit_change({"password_changed", std::nullopt, "password of " + name.text(0)});
@@ -953,13 +1005,13 @@ void SessionStore::set_password_hash(std::int64_t user_id, const std::string& pa
 
 void SessionStore::record_failed_login(std::int64_t user_id, const std::string& at) {
     Statement update(
-        db_, "UPDATE users SET failed_logins = failed_logins + 1, last_failure_at = ?2 WHERE id = ?1");
+        *db_, "UPDATE users SET failed_logins = failed_logins + 1, last_failure_at = ?2 WHERE id = ?1");
     update.bind(1, user_id).bind(2, at);
     update.run();
 }
 
 void SessionStore::clear_failed_logins(std::int64_t user_id) {
-    Statement update(db_, "UPDATE users SET failed_logins = 0, last_failure_at = NULL WHERE id = ?1");
+    Statement update(*db_, "UPDATE users SET failed_logins = 0, last_failure_at = NULL WHERE id = ?1");
     update.bind(1, user_id);
     update.run();
 }
@@ -982,18 +1034,20 @@ AuditEntry SessionStore::record_audit(const NewAuditEntry& entry) {
     if (!seal_) {
         throw StoreError("this connection has no audit seal: nothing can be added to the audit trail");
     }
-    detail::Transaction transaction(db_);
+    detail::Transaction transaction(*db_);
     AuditEntry appended = append_audit_entry(entry);
     transaction.commit();
     return appended;
 }
 
 AuditEntry SessionStore::append_audit_entry(const NewAuditEntry& entry) {
+    // Two consoles on one server append in turn, each after the other's last entry.
+    db_->lock_audit_chain();
     AuditEntry appended;
     appended.id = 1;
     appended.previous_hash = kAuditGenesisHash;
     {
-        Statement last(db_, "SELECT id, hash FROM audit ORDER BY id DESC LIMIT 1");
+        Statement last(*db_, "SELECT id, hash FROM audit ORDER BY id DESC LIMIT 1");
         if (last.step()) {
             appended.id = last.integer(0) + 1;
             appended.previous_hash = last.raw_text(1);
@@ -1010,7 +1064,7 @@ AuditEntry SessionStore::append_audit_entry(const NewAuditEntry& entry) {
     appended.detail = detail::with_replacement_characters(entry.detail);
     appended.hash = seal_(appended);
     Statement insert(
-        db_,
+        *db_,
         "INSERT INTO audit (id, at, user_name, action, patient_code, detail, previous_hash, hash) "
         "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
     insert.bind(1, appended.id).bind(2, appended.at).bind(3, appended.user_name).bind(4, appended.action);
@@ -1023,7 +1077,7 @@ AuditEntry SessionStore::append_audit_entry(const NewAuditEntry& entry) {
 std::vector<AuditEntry> SessionStore::audit_entries(const AuditFilter& filter) const {
     // Patient codes and user names are matched as they are kept (exactly).
     Statement select(
-        db_,
+        *db_,
         "SELECT id, at, user_name, action, patient_code, detail, previous_hash, hash FROM audit "
         "WHERE (?1 IS NULL OR patient_code = ?1) AND (?2 IS NULL OR user_name = ?2) ORDER BY id");
     select.bind(1, filter.patient_code).bind(2, filter.user_name);

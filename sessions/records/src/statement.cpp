@@ -1,90 +1,57 @@
 #include "statement.hpp"
 
-#include "talus/sessions/store_error.hpp"
+#include <type_traits>
+
 #include "utf8_text.hpp"
 
 namespace talus::sessions::detail {
 
-bool is_damage(int sqlite_code) {
-    const int primary = sqlite_code & 0xff;
-    return primary == SQLITE_CORRUPT || primary == SQLITE_NOTADB;
-}
-
-std::string damaged_message(const std::string& file, const std::string& found) {
-    return file + " is damaged (" + found +
-           "); nothing was changed. Check it with: talus-cli db check --db " + file;
-}
-
-void throw_sqlite_error(sqlite3* db, const std::string& doing) {
-    const std::string reason = sqlite3_errmsg(db);
-    if (is_damage(sqlite3_extended_errcode(db))) {
-        const char* file = sqlite3_db_filename(db, "main");
-        throw DamagedDatabaseError(
-            damaged_message(file != nullptr ? file : "the database", doing + ": " + reason));
-    }
-    throw StoreError(doing + ": " + reason);
-}
-
-Statement::Statement(sqlite3* db, std::string_view sql) : db_(db) {
-    if (sqlite3_prepare_v2(db, sql.data(), static_cast<int>(sql.size()), &statement_, nullptr) != SQLITE_OK) {
-        throw_sqlite_error(db, "preparing '" + std::string(sql.substr(0, 60)) + "'");
-    }
-}
-
-Statement::~Statement() {
-    sqlite3_finalize(statement_);
-}
+Statement::Statement(Connection& db, std::string_view sql) : statement_(db.prepare(sql)) {}
 
 Statement& Statement::bind(int index, std::int64_t value) {
-    sqlite3_bind_int64(statement_, index, value);
+    statement_->bind_integer(index, value);
     return *this;
 }
 
 Statement& Statement::bind(int index, double value) {
-    sqlite3_bind_double(statement_, index, value);
+    statement_->bind_real(index, value);
     return *this;
 }
 
 Statement& Statement::bind(int index, std::string_view value) {
-    sqlite3_bind_text(statement_, index, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT);
+    statement_->bind_text(index, value);
     return *this;
 }
 
-Statement& Statement::bind_null(int index) {
-    sqlite3_bind_null(statement_, index);
+Statement& Statement::bind_null(int index, ValueType type) {
+    statement_->bind_null(index, type);
     return *this;
 }
 
 bool Statement::step() {
-    const int status = sqlite3_step(statement_);
-    if (status == SQLITE_ROW) {
-        return true;
-    }
-    if (status == SQLITE_DONE) {
-        return false;
-    }
-    throw_sqlite_error(db_, "running '" + std::string(sqlite3_sql(statement_)).substr(0, 60) + "'");
+    return statement_->step();
 }
 
-void Statement::run() {
+std::int64_t Statement::run() {
     while (step()) {
     }
+    const std::int64_t changed = statement_->changes();
     reset();
+    return changed;
 }
 
 void Statement::reset() {
-    sqlite3_reset(statement_);
-    sqlite3_clear_bindings(statement_);
+    statement_->reset();
 }
 
 bool Statement::is_null(int column) const {
-    return sqlite3_column_type(statement_, column) == SQLITE_NULL;
+    return statement_->is_null(column);
 }
 std::int64_t Statement::integer(int column) const {
-    return sqlite3_column_int64(statement_, column);
+    return statement_->integer(column);
 }
 double Statement::real(int column) const {
-    return sqlite3_column_double(statement_, column);
+    return statement_->real(column);
 }
 
 std::string Statement::text(int column) const {
@@ -96,10 +63,7 @@ bool Statement::text_was_repaired(int column) const {
 }
 
 std::string Statement::raw_text(int column) const {
-    const auto* bytes = sqlite3_column_text(statement_, column);
-    return bytes == nullptr ? std::string()
-                            : std::string(reinterpret_cast<const char*>(bytes),
-                                          static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)));
+    return statement_->raw_text(column);
 }
 
 std::optional<std::int64_t> Statement::optional_integer(int column) const {
@@ -112,34 +76,30 @@ std::optional<std::string> Statement::optional_text(int column) const {
     return is_null(column) ? std::nullopt : std::optional(text(column));
 }
 
-void execute(sqlite3* db, const std::string& sql) {
-    char* message = nullptr;
-    if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
-        const std::string reason = message != nullptr ? message : sqlite3_errmsg(db);
-        sqlite3_free(message);
-        const std::string doing = "running '" + sql.substr(0, 60) + "'";
-        if (is_damage(sqlite3_extended_errcode(db))) {
-            const char* file = sqlite3_db_filename(db, "main");
-            throw DamagedDatabaseError(
-                damaged_message(file != nullptr ? file : "the database", doing + ": " + reason));
-        }
-        throw StoreError(doing + ": " + reason);
-    }
+void execute(Connection& db, const std::string& sql) {
+    db.execute(sql);
 }
 
-Transaction::Transaction(sqlite3* db) : db_(db) {
-    execute(db, "BEGIN IMMEDIATE");
+Transaction::Transaction(Connection& db) : db_(db) {
+    db_.begin();
 }
 
 Transaction::~Transaction() {
     if (!done_) {
-        sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+        db_.rollback();
     }
 }
 
 void Transaction::commit() {
-    execute(db_, "COMMIT");
+    db_.commit();
     done_ = true;
+}
+
+void Transaction::rollback() {
+    if (!done_) {
+        db_.rollback();
+        done_ = true;
+    }
 }
 
 }  // namespace talus::sessions::detail

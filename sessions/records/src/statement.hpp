@@ -1,38 +1,39 @@
 #pragma once
-// Internal: a prepared SQLite statement with bound parameters, finalised on destruction.
-#include <sqlite3.h>
-
+// Internal: a prepared statement with bound parameters on either backend (connection.hpp), released on
+// destruction, and the transaction that rolls back unless committed.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "connection.hpp"
 
 namespace talus::sessions::detail {
 
 class Statement {
   public:
-    Statement(sqlite3* db, std::string_view sql);
-    ~Statement();
+    Statement(Connection& db, std::string_view sql);
     Statement(const Statement&) = delete;
     Statement& operator=(const Statement&) = delete;
 
-    // Parameters are 1-based, as in SQLite.
+    // Parameters are 1-based, as in SQLite (?1 is $1 on PostgreSQL).
     Statement& bind(int index, std::int64_t value);
     Statement& bind(int index, int value) { return bind(index, static_cast<std::int64_t>(value)); }
     Statement& bind(int index, double value);
     Statement& bind(int index, std::string_view value);
     Statement& bind(int index, const std::string& value) { return bind(index, std::string_view(value)); }
     Statement& bind(int index, const char* value) { return bind(index, std::string_view(value)); }
-    Statement& bind_null(int index);
+    Statement& bind_null(int index, ValueType type = ValueType::kText);
     template <typename T>
     Statement& bind(int index, const std::optional<T>& value) {
-        return value ? bind(index, *value) : bind_null(index);
+        return value ? bind(index, *value) : bind_null(index, type_of<T>());
     }
 
     /// True while there is a row to read.
     bool step();
-    /// Runs a statement that returns no rows.
-    void run();
+    /// Runs a statement that returns no rows; the number of rows it changed.
+    std::int64_t run();
     void reset();
 
     // Columns are 0-based, as in SQLite.
@@ -51,31 +52,36 @@ class Statement {
     std::optional<std::string> optional_text(int column) const;
 
   private:
-    sqlite3* db_;
-    sqlite3_stmt* statement_ = nullptr;
+    template <typename T>
+    static constexpr ValueType type_of() {
+        if constexpr (std::is_floating_point_v<T>) {
+            return ValueType::kReal;
+        } else if constexpr (std::is_integral_v<T>) {
+            return ValueType::kInteger;
+        } else {
+            return ValueType::kText;
+        }
+    }
+    std::unique_ptr<PreparedStatement> statement_;
 };
 
-/// Runs SQL without parameters (schema and pragmas); throws StoreError with SQLite's message.
-void execute(sqlite3* db, const std::string& sql);
-/// Throws StoreError with SQLite's message; a damaged file (SQLITE_CORRUPT, SQLITE_NOTADB) is named as such,
-/// with how to check it.
-[[noreturn]] void throw_sqlite_error(sqlite3* db, const std::string& doing);
-/// SQLITE_CORRUPT or SQLITE_NOTADB, extended or not.
-bool is_damage(int sqlite_code);
-/// "FILE is damaged (what was found); nothing was changed. Check it with: talus-cli db check --db FILE"
-std::string damaged_message(const std::string& file, const std::string& found);
+/// Runs SQL without parameters (schema and pragmas); throws StoreError with the database's message.
+void execute(Connection& db, const std::string& sql);
 
-/// BEGIN IMMEDIATE ... COMMIT, rolled back when not committed (an exception left the scope).
+/// A write transaction (Connection::begin), rolled back when not committed (an exception left the scope).
 class Transaction {
   public:
-    explicit Transaction(sqlite3* db);
+    explicit Transaction(Connection& db);
     ~Transaction();
     Transaction(const Transaction&) = delete;
     Transaction& operator=(const Transaction&) = delete;
     void commit();
+    /// Ends it now, changing nothing: on PostgreSQL a failed statement spoils the rest of its transaction,
+    /// so a message that needs another query asks it after this.
+    void rollback();
 
   private:
-    sqlite3* db_;
+    Connection& db_;
     bool done_ = false;
 };
 

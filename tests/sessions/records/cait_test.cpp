@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/patient_progress.hpp"
@@ -20,6 +21,8 @@ CaitAnswers answers(std::array<int, kCaitItemCount> positions) {
     chosen.option_index = positions;
     return chosen;
 }
+
+class CaitOnBothBackends : public testing::StoreBackendTest {};
 
 TEST(Cait, TheFirstStatementOfEveryItemScoresThirtyAndTheLastOfTheGradedOnesZero) {
     EXPECT_EQ(cait_score(answers({0, 0, 0, 0, 0, 0, 0, 0, 0})), kCaitMaxScore);
@@ -66,8 +69,8 @@ TEST(Cait, ScoresGiveTheFirstStatementWithThatScoreAndRefuseOthers) {
         << problem;
 }
 
-TEST(Cait, RecordsKeepTheVisitTheAnkleTheAnswersAndTheScore) {
-    auto [store, patient, run] = testing::store_with_run(testing::temp_path("cait.sqlite"));
+TEST_P(CaitOnBothBackends, RecordsKeepTheVisitTheAnkleTheAnswersAndTheScore) {
+    auto [store, patient, run] = testing::store_with_run(fresh_location("cait.sqlite"));
     NewCaitRecord first;
     first.side = Side::kLeft;
     first.answers = answers({1, 1, 1, 2, 1, 1, 2, 2, 4});
@@ -97,6 +100,8 @@ TEST(Cait, RecordsKeepTheVisitTheAnkleTheAnswersAndTheScore) {
     EXPECT_EQ(json["cait"][0]["score"], 19);
     EXPECT_EQ(json["cait"][0]["answers"], nlohmann::json({4, 3, 2, 1, 1, 2, 2, 1, 3}));
 }
+
+TALUS_ON_BOTH_BACKENDS(CaitOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "schema.hpp"
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/patient_progress.hpp"
@@ -24,8 +25,10 @@ void expect_refused(const std::function<void()>& write, const std::string& words
     }
 }
 
-TEST(PainRecords, ARunKeepsItsPainBeforeAndAfterEachRecordedWhenKnown) {
-    auto [store, patient, run] = testing::store_with_run(testing::temp_path("pain.sqlite"));
+class PainRecordsOnBothBackends : public testing::StoreBackendTest {};
+
+TEST_P(PainRecordsOnBothBackends, ARunKeepsItsPainBeforeAndAfterEachRecordedWhenKnown) {
+    auto [store, patient, run] = testing::store_with_run(fresh_location("pain.sqlite"));
     EXPECT_FALSE(store.pain_ratings(run.id).before);
     store.record_pain(patient.id, run.id, {3, std::nullopt});
     store.record_pain(patient.id, run.id, {std::nullopt, 5});  // later: the before stays
@@ -36,8 +39,8 @@ TEST(PainRecords, ARunKeepsItsPainBeforeAndAfterEachRecordedWhenKnown) {
     EXPECT_EQ(store.pain_ratings(run.id).after, 5);
 }
 
-TEST(PainRecords, RatingsOutsideTheScaleAndOtherPatientsRunsAreRefusedNamingWhy) {
-    auto [store, patient, run] = testing::store_with_run(testing::temp_path("pain-refused.sqlite"));
+TEST_P(PainRecordsOnBothBackends, RatingsOutsideTheScaleAndOtherPatientsRunsAreRefusedNamingWhy) {
+    auto [store, patient, run] = testing::store_with_run(fresh_location("pain-refused.sqlite"));
     NewPatient other_fields;
     other_fields.code = "P-OTHER";
     const Patient other = store.add_patient(other_fields);
@@ -54,8 +57,8 @@ TEST(PainRecords, RatingsOutsideTheScaleAndOtherPatientsRunsAreRefusedNamingWhy)
     EXPECT_FALSE(store.pain_ratings(run.id).after);
 }
 
-TEST(PainRecords, PainEventsKeepTheFootsPoseAndTheRatingRecordedForThem) {
-    auto [store, patient, run] = testing::store_with_run(testing::temp_path("pain-events.sqlite"));
+TEST_P(PainRecordsOnBothBackends, PainEventsKeepTheFootsPoseAndTheRatingRecordedForThem) {
+    auto [store, patient, run] = testing::store_with_run(fresh_location("pain-events.sqlite"));
     NewPainEvent pressed;
     pressed.t_s = 12.5;
     pressed.commanded_deg = kinematics::Angles(1.0, 14.0, -3.0);
@@ -80,8 +83,8 @@ TEST(PainRecords, PainEventsKeepTheFootsPoseAndTheRatingRecordedForThem) {
     EXPECT_FALSE(events[1].rating);
 }
 
-TEST(PainRecords, TheStopRuleIsPerPatientNoneByDefaultAndOneToTen) {
-    auto [store, patient, run] = testing::store_with_run(testing::temp_path("pain-rule.sqlite"));
+TEST_P(PainRecordsOnBothBackends, TheStopRuleIsPerPatientNoneByDefaultAndOneToTen) {
+    auto [store, patient, run] = testing::store_with_run(fresh_location("pain-rule.sqlite"));
     EXPECT_FALSE(store.pain_stop_rule(patient.id));
     store.set_pain_stop_rule(patient.id, 7);
     EXPECT_EQ(store.pain_stop_rule(patient.id), 7);
@@ -95,8 +98,8 @@ TEST(PainRecords, TheStopRuleIsPerPatientNoneByDefaultAndOneToTen) {
     EXPECT_FALSE(pain_reaches_stop_rule(10, std::nullopt));
 }
 
-TEST(PainRecords, ProgressJsonListsEachRunsPainAndItsEvents) {
-    auto [store, patient, run] = testing::store_with_run(testing::temp_path("pain-progress.sqlite"));
+TEST_P(PainRecordsOnBothBackends, ProgressJsonListsEachRunsPainAndItsEvents) {
+    auto [store, patient, run] = testing::store_with_run(fresh_location("pain-progress.sqlite"));
     const RunRecord unrated = store.begin_run(NewRun{patient.id, std::nullopt, run.plan_json,
                                                      run.profile_json, "sim", kinematics::FootSide::kLeft});
     store.record_pain(patient.id, run.id, {2, 4});
@@ -155,6 +158,8 @@ TEST(PainRecords, ADatabaseFromBeforePainRecordsMigratesWithNoneAndTakesThem) {
     EXPECT_EQ(store.pain_ratings(1).after, 3);
     EXPECT_EQ(store.integrity_check(), "ok");
 }
+
+TALUS_ON_BOTH_BACKENDS(PainRecordsOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

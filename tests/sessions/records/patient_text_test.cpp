@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "support/plans.hpp"
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/database_check.hpp"
@@ -28,8 +29,10 @@ void expect_refused(SessionStore& store, const NewPatient& patient, const std::s
     }
 }
 
-TEST(PatientText, TextThatIsNotUtf8IsRefusedNamingTheFieldAndNothingIsWritten) {
-    SessionStore store(testing::temp_path("utf8.sqlite"));
+class PatientTextOnBothBackends : public testing::StoreBackendTest {};
+
+TEST_P(PatientTextOnBothBackends, TextThatIsNotUtf8IsRefusedNamingTheFieldAndNothingIsWritten) {
+    SessionStore store(fresh_location("utf8.sqlite"));
     NewPatient patient = with_code("P-1");
     patient.name = "Ana \xff";
     expect_refused(store, patient, "patient name is not valid UTF-8 (byte 0xFF at offset 4)");
@@ -55,8 +58,8 @@ TEST(PatientText, TextThatIsNotUtf8IsRefusedNamingTheFieldAndNothingIsWritten) {
     EXPECT_EQ(store.patient(ana.id)->notes, "");
 }
 
-TEST(PatientText, NotesMayHoldLineBreaksAndEveryScript) {
-    SessionStore store(testing::temp_path("scripts.sqlite"));
+TEST_P(PatientTextOnBothBackends, NotesMayHoldLineBreaksAndEveryScript) {
+    SessionStore store(fresh_location("scripts.sqlite"));
     NewPatient patient = with_code("Ñandú-7");
     patient.name = "José Ñúñez 山田 Σοφία";
     patient.notes = "grade II\n\tATFL partial tear\r\nno pain at rest 🙂";
@@ -66,8 +69,8 @@ TEST(PatientText, NotesMayHoldLineBreaksAndEveryScript) {
     EXPECT_TRUE(added.repaired_fields.empty());
 }
 
-TEST(PatientText, CodesArePrintableTrimmedAndBounded) {
-    SessionStore store(testing::temp_path("codes.sqlite"));
+TEST_P(PatientTextOnBothBackends, CodesArePrintableTrimmedAndBounded) {
+    SessionStore store(fresh_location("codes.sqlite"));
     EXPECT_EQ(store.add_patient(with_code("  P-7\t ")).code, "P-7");
     EXPECT_EQ(store.add_patient(with_code("\xc2\xa0P-8\xe3\x80\x80")).code, "P-8");  // no-break, ideographic
     expect_refused(store, with_code(" \t "), "needs a code");
@@ -104,8 +107,8 @@ TEST(PatientText, CodesArePrintableTrimmedAndBounded) {
     EXPECT_EQ(store.patient_by_code(" P-7 ")->code, "P-7");
 }
 
-TEST(PatientText, CodesAreUniqueRegardlessOfCaseInEveryScript) {
-    SessionStore store(testing::temp_path("case.sqlite"));
+TEST_P(PatientTextOnBothBackends, CodesAreUniqueRegardlessOfCaseInEveryScript) {
+    SessionStore store(fresh_location("case.sqlite"));
     for (const char* code : {"P-1", "\xc3\x91u-2", "\xce\xa3-3", "\xd0\x96-4", "\xc7\x85-5"}) {  // Ñ Σ Ж ǅ
         store.add_patient(with_code(code));
     }
@@ -199,8 +202,8 @@ TEST(PatientText, OldRowsWithOtherBytesAreReadRepairedAndSaySo) {
     EXPECT_EQ(store.patient_by_code("old-2")->id, 2);
 }
 
-TEST(PatientText, WhatADeviceSaysIsLoggedWhateverItsBytes) {
-    auto fixture = testing::store_with_run(testing::temp_path("device-bytes.sqlite"));
+TEST_P(PatientTextOnBothBackends, WhatADeviceSaysIsLoggedWhateverItsBytes) {
+    auto fixture = testing::store_with_run(fresh_location("device-bytes.sqlite"));
     std::vector<LoggedSample> samples = testing::logged_samples(2);
     samples[1].device = DeviceReport{1.0, "mov\xffing", 0};
     fixture.store.append(fixture.run.id, samples);
@@ -209,8 +212,8 @@ TEST(PatientText, WhatADeviceSaysIsLoggedWhateverItsBytes) {
     EXPECT_EQ(fixture.store.events(fixture.run.id)[0].event.message, "frame \x01\xef\xbf\xbd garbled");
 }
 
-TEST(PatientText, APlanWithTextThatIsNotUtf8IsRefusedBeforeItIsSaved) {
-    SessionStore store(testing::temp_path("plan-bytes.sqlite"));
+TEST_P(PatientTextOnBothBackends, APlanWithTextThatIsNotUtf8IsRefusedBeforeItIsSaved) {
+    SessionStore store(fresh_location("plan-bytes.sqlite"));
     SessionPlan plan = testing::single_exercise_plan(Movement::kEversion, 0, 8, 5);
     plan.notes = "week \xff";
     try {
@@ -222,6 +225,8 @@ TEST(PatientText, APlanWithTextThatIsNotUtf8IsRefusedBeforeItIsSaved) {
     }
     EXPECT_TRUE(store.plans().empty());
 }
+
+TALUS_ON_BOTH_BACKENDS(PatientTextOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

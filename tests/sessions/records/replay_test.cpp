@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "support/profiles.hpp"
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/sample_writer.hpp"
@@ -13,8 +14,10 @@
 namespace talus::sessions {
 namespace {
 
-TEST(Replay, EqualsWhatTheWriterWrote) {
-    const auto file = testing::temp_path("replay.sqlite");
+class ReplayOnBothBackends : public testing::StoreBackendTest {};
+
+TEST_P(ReplayOnBothBackends, EqualsWhatTheWriterWrote) {
+    const auto file = fresh_location("replay.sqlite");
     auto fixture = testing::store_with_run(file);
     const auto written = testing::logged_samples(800);
     {
@@ -48,8 +51,8 @@ TEST(Replay, EqualsWhatTheWriterWrote) {
     EXPECT_EQ(replay.events()[0].event.kind, EventKind::kStop);
 }
 
-TEST(Replay, ScrubsToTheSampleAtATime) {
-    auto fixture = testing::store_with_run(testing::temp_path("scrub.sqlite"));
+TEST_P(ReplayOnBothBackends, ScrubsToTheSampleAtATime) {
+    auto fixture = testing::store_with_run(fresh_location("scrub.sqlite"));
     fixture.store.append(fixture.run.id, testing::logged_samples(300));
     const RunReplay replay = RunReplay::load(fixture.store, fixture.run.id);
     EXPECT_EQ(replay.index_at(-1.0), 0u);
@@ -79,10 +82,12 @@ TEST(Replay, ExportsCsvWithEmptyCellsForMissingMeasurements) {
     EXPECT_THROW(export_replay_csv(replay, "/nonexistent-dir/run.csv"), StoreError);
 }
 
-TEST(Replay, UnknownRunIsAStoreError) {
-    auto fixture = testing::store_with_run(testing::temp_path("unknown.sqlite"));
+TEST_P(ReplayOnBothBackends, UnknownRunIsAStoreError) {
+    auto fixture = testing::store_with_run(fresh_location("unknown.sqlite"));
     EXPECT_THROW(RunReplay::load(fixture.store, 12345), StoreError);
 }
+
+TALUS_ON_BOTH_BACKENDS(ReplayOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

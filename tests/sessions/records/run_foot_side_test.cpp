@@ -4,6 +4,7 @@
 
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
@@ -42,8 +43,10 @@ RunRecord log_run(SessionStore& store, const Patient& patient, FootSide side) {
     return *store.run(record.id);
 }
 
-TEST(RunFootSide, EachRunKeepsItsFootAndProgressIsInTheFootsAngles) {
-    SessionStore store(testing::temp_path("feet.sqlite"));
+class RunFootSideOnBothBackends : public testing::StoreBackendTest {};
+
+TEST_P(RunFootSideOnBothBackends, EachRunKeepsItsFootAndProgressIsInTheFootsAngles) {
+    SessionStore store(fresh_location("feet.sqlite"));
     NewPatient fields;
     fields.code = "P-1";
     const Patient patient = store.add_patient(fields);
@@ -87,6 +90,8 @@ TEST(RunFootSide, ARunFromBeforeFeetWereRecordedHasNoneAndKeepsItsAnglesAsLogged
     EXPECT_EQ(clinical_angles_of(runs.front(), kinematics::Angles(0.1, 0.2, 0.3)),
               kinematics::Angles(0.1, 0.2, 0.3));
 }
+
+TALUS_ON_BOTH_BACKENDS(RunFootSideOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

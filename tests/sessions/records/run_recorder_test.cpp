@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/plan_json.hpp"
@@ -20,8 +21,10 @@ NewRun another_run(const testing::StoreWithRun& fixture) {
     return {fixture.patient.id, std::nullopt, fixture.run.plan_json, fixture.run.profile_json, "sim"};
 }
 
-TEST(RunRecorder, FinishClosesTheRunWithItsOutcomeAfterEverySampleIsCommitted) {
-    const auto file = testing::temp_path("recorder.sqlite");
+class RunRecorderOnBothBackends : public testing::StoreBackendTest {};
+
+TEST_P(RunRecorderOnBothBackends, FinishClosesTheRunWithItsOutcomeAfterEverySampleIsCommitted) {
+    const auto file = fresh_location("recorder.sqlite");
     auto fixture = testing::store_with_run(file);
     RunRecorder recorder(fixture.store, another_run(fixture), {std::chrono::milliseconds(5000)});
     EXPECT_NE(recorder.run().id, fixture.run.id);
@@ -42,8 +45,8 @@ TEST(RunRecorder, FinishClosesTheRunWithItsOutcomeAfterEverySampleIsCommitted) {
     EXPECT_TRUE(recorder.finished());
 }
 
-TEST(RunRecorder, ASecondFinishChangesNothing) {
-    const auto file = testing::temp_path("recorder-twice.sqlite");
+TEST_P(RunRecorderOnBothBackends, ASecondFinishChangesNothing) {
+    const auto file = fresh_location("recorder-twice.sqlite");
     auto fixture = testing::store_with_run(file);
     RunRecorder recorder(fixture.store, another_run(fixture));
     recorder.writer().push(testing::logged_samples(1)[0]);
@@ -54,8 +57,8 @@ TEST(RunRecorder, ASecondFinishChangesNothing) {
     EXPECT_EQ(fixture.store.run(recorder.run().id)->outcome, RunOutcome::kCompleted);
 }
 
-TEST(RunRecorder, DestroyedWithoutFinishKeepsTheSamplesAndLeavesTheRunInterrupted) {
-    const auto file = testing::temp_path("recorder-abandoned.sqlite");
+TEST_P(RunRecorderOnBothBackends, DestroyedWithoutFinishKeepsTheSamplesAndLeavesTheRunInterrupted) {
+    const auto file = fresh_location("recorder-abandoned.sqlite");
     auto fixture = testing::store_with_run(file);
     std::int64_t run_id = 0;
     {
@@ -71,8 +74,8 @@ TEST(RunRecorder, DestroyedWithoutFinishKeepsTheSamplesAndLeavesTheRunInterrupte
     EXPECT_FALSE(stored->outcome) << "a run nobody closed must not claim an outcome";
 }
 
-TEST(RunRecorder, ARefusedRowIsALogProblemAndTheRestIsKept) {
-    const auto file = testing::temp_path("recorder-refused.sqlite");
+TEST_P(RunRecorderOnBothBackends, ARefusedRowIsALogProblemAndTheRestIsKept) {
+    const auto file = fresh_location("recorder-refused.sqlite");
     auto fixture = testing::store_with_run(file);
     RunRecorder recorder(fixture.store, another_run(fixture), {std::chrono::milliseconds(5000)});
     const auto samples = testing::logged_samples(3);
@@ -81,7 +84,9 @@ TEST(RunRecorder, ARefusedRowIsALogProblemAndTheRestIsKept) {
     recorder.writer().push(samples[1]);  // the same sequence twice
     const RecordedRun recorded = recorder.finish(RunOutcome::kStopped);
     ASSERT_TRUE(recorded.log_problem);
-    EXPECT_NE(recorded.log_problem->find("UNIQUE"), std::string::npos) << *recorded.log_problem;
+    EXPECT_TRUE(recorded.log_problem->find("UNIQUE") != std::string::npos ||
+                recorded.log_problem->find("unique") != std::string::npos)
+        << *recorded.log_problem;
     EXPECT_EQ(recorded.samples_kept, 2);
     EXPECT_EQ(fixture.store.run(recorder.run().id)->outcome, RunOutcome::kStopped);
 }
@@ -129,14 +134,16 @@ TEST(RunRecorder, TheSpaceALogNeedsIsComparedWithTheDisk) {
     EXPECT_THROW(log_space_for("/nonexistent-dir/x/talus.sqlite", 10), StoreError);
 }
 
-TEST(RunRecorder, ARunForAPatientWhoDoesNotExistIsRefused) {
-    const auto file = testing::temp_path("recorder-nopatient.sqlite");
+TEST_P(RunRecorderOnBothBackends, ARunForAPatientWhoDoesNotExistIsRefused) {
+    const auto file = fresh_location("recorder-nopatient.sqlite");
     auto fixture = testing::store_with_run(file);
     NewRun run = another_run(fixture);
     run.patient_id += 99;
     EXPECT_THROW(RunRecorder(fixture.store, run), StoreError);
     EXPECT_EQ(fixture.store.runs().size(), 1u);
 }
+
+TALUS_ON_BOTH_BACKENDS(RunRecorderOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

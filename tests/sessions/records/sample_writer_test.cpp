@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/run_recovery.hpp"
@@ -24,8 +25,10 @@ namespace {
 
 using namespace std::chrono_literals;
 
-TEST(SampleWriter, CommitsWithinTheFlushIntervalWithoutBeingAsked) {
-    const auto file = testing::temp_path("writer.sqlite");
+class SampleWriterOnBothBackends : public testing::StoreBackendTest {};
+
+TEST_P(SampleWriterOnBothBackends, CommitsWithinTheFlushIntervalWithoutBeingAsked) {
+    const auto file = fresh_location("writer.sqlite");
     auto fixture = testing::store_with_run(file);
     SampleWriter writer(file, fixture.run.id);
     for (const LoggedSample& sample : testing::logged_samples(300)) {
@@ -41,8 +44,8 @@ TEST(SampleWriter, CommitsWithinTheFlushIntervalWithoutBeingAsked) {
     EXPECT_FALSE(writer.error());
 }
 
-TEST(SampleWriter, FlushWaitsForTheCommitAndLateFeedbackFillsItsSample) {
-    const auto file = testing::temp_path("flush.sqlite");
+TEST_P(SampleWriterOnBothBackends, FlushWaitsForTheCommitAndLateFeedbackFillsItsSample) {
+    const auto file = fresh_location("flush.sqlite");
     auto fixture = testing::store_with_run(file);
     SampleWriter writer(file, fixture.run.id, {std::chrono::milliseconds(1000)});
     const auto samples = testing::logged_samples(10);
@@ -58,8 +61,8 @@ TEST(SampleWriter, FlushWaitsForTheCommitAndLateFeedbackFillsItsSample) {
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 10);
 }
 
-TEST(SampleWriter, AFailedCommitIsReportedNotHidden) {
-    const auto file = testing::temp_path("fail.sqlite");
+TEST_P(SampleWriterOnBothBackends, AFailedCommitIsReportedNotHidden) {
+    const auto file = fresh_location("fail.sqlite");
     auto fixture = testing::store_with_run(file);
     SampleWriter writer(file, fixture.run.id);
     const auto samples = testing::logged_samples(2);
@@ -67,7 +70,10 @@ TEST(SampleWriter, AFailedCommitIsReportedNotHidden) {
     writer.push(samples[0]);  // the same sequence twice: the database refuses the batch
     EXPECT_FALSE(writer.flush());
     ASSERT_TRUE(writer.error());
-    EXPECT_NE(writer.error()->find("UNIQUE"), std::string::npos) << *writer.error();
+    // SQLite says "UNIQUE constraint failed", PostgreSQL "violates unique constraint".
+    EXPECT_TRUE(writer.error()->find("UNIQUE") != std::string::npos ||
+                writer.error()->find("unique") != std::string::npos)
+        << *writer.error();
     // Only the refused row is dropped: the first copy is in, and later samples still get through.
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 1);
     writer.push(samples[1]);
@@ -227,14 +233,14 @@ TEST(SampleWriter, ARecoveryFileThatIsNotOneIsRefusedNamingTheLine) {
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
 }
 
-TEST(SampleWriter, RefusesARunThatDoesNotExist) {
-    const auto file = testing::temp_path("norun.sqlite");
+TEST_P(SampleWriterOnBothBackends, RefusesARunThatDoesNotExist) {
+    const auto file = fresh_location("norun.sqlite");
     auto fixture = testing::store_with_run(file);
     EXPECT_THROW(SampleWriter(file, fixture.run.id + 7), StoreError);
 }
 
-TEST(SampleWriter, AReaderReadsWhileTheWriterWrites) {
-    const auto file = testing::temp_path("concurrent.sqlite");
+TEST_P(SampleWriterOnBothBackends, AReaderReadsWhileTheWriterWrites) {
+    const auto file = fresh_location("concurrent.sqlite");
     auto fixture = testing::store_with_run(file);
     const auto samples = testing::logged_samples(1000);
     std::atomic<bool> done = false;
@@ -314,6 +320,8 @@ TEST(SampleWriter, SigkillLosesAtMost200MsAndNeverCorruptsTheFile) {
         ASSERT_EQ(read[i].commanded.lengths_m, samples[i].commanded.lengths_m);
     }
 }
+
+TALUS_ON_BOTH_BACKENDS(SampleWriterOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

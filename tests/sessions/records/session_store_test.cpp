@@ -8,6 +8,7 @@
 
 #include "schema.hpp"
 #include "support/plans.hpp"
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/patient_progress.hpp"
@@ -17,6 +18,8 @@ namespace talus::sessions {
 namespace {
 
 using testing::temp_path;
+
+class SessionStoreOnBothBackends : public testing::StoreBackendTest {};
 
 TEST(SessionStore, NewFileIsAtTheCurrentSchemaInWalMode) {
     const auto file = temp_path("new.sqlite");
@@ -59,8 +62,8 @@ TEST(SessionStore, MigratesAVersionOneFileForwardKeepingItsRows) {
     EXPECT_EQ(store.samples(record.id)[1].device, samples[1].device);
 }
 
-TEST(SessionStore, ADeviceReportArrivesWithItsMeasurementAndIsKeptAsSaid) {
-    auto fixture = testing::store_with_run(temp_path("device-report.sqlite"));
+TEST_P(SessionStoreOnBothBackends, ADeviceReportArrivesWithItsMeasurementAndIsKeptAsSaid) {
+    auto fixture = testing::store_with_run(fresh_location("device-report.sqlite"));
     std::vector<LoggedSample> samples = testing::logged_samples(3);
     for (LoggedSample& sample : samples) {
         sample.measured_lengths_m.reset();
@@ -175,8 +178,8 @@ TEST(SessionStore, RefusesAFileThatIsNotADatabase) {
     EXPECT_THROW(SessionStore("/proc/talus-cannot-exist/x.sqlite"), StoreError);
 }
 
-TEST(SessionStore, PatientsHaveUniqueCodes) {
-    SessionStore store(temp_path("patients.sqlite"));
+TEST_P(SessionStoreOnBothBackends, PatientsHaveUniqueCodes) {
+    SessionStore store(fresh_location("patients.sqlite"));
     NewPatient patient{"P-1", "Ana", 1999, "football", Side::kLeft, "grade II"};
     const Patient added = store.add_patient(patient);
     EXPECT_GT(added.id, 0);
@@ -204,8 +207,8 @@ TEST(SessionStore, PatientsHaveUniqueCodes) {
     EXPECT_FALSE(store.patient_by_code("nobody"));
 }
 
-TEST(SessionStore, AssessmentsOverTimeAndTheLatest) {
-    SessionStore store(temp_path("assessments.sqlite"));
+TEST_P(SessionStoreOnBothBackends, AssessmentsOverTimeAndTheLatest) {
+    SessionStore store(fresh_location("assessments.sqlite"));
     const Patient patient = store.add_patient(NewPatient{"P-1", "", std::nullopt, "", std::nullopt, ""});
     EXPECT_FALSE(store.latest_assessment(patient.id));
     store.add_assessment(patient.id, {{-5, 5}, {-10, 10}, {-2, 8}}, "week 1", "2026-01-01T10:00:00Z");
@@ -218,8 +221,8 @@ TEST(SessionStore, AssessmentsOverTimeAndTheLatest) {
     EXPECT_THROW(store.add_assessment(patient.id, {{5, -5}, {0, 1}, {0, 1}}), StoreError);
 }
 
-TEST(SessionStore, PlansForPatientsAndTemplates) {
-    SessionStore store(temp_path("plans.sqlite"));
+TEST_P(SessionStoreOnBothBackends, PlansForPatientsAndTemplates) {
+    SessionStore store(fresh_location("plans.sqlite"));
     const Patient patient = store.add_patient(NewPatient{"P-1", "", std::nullopt, "", std::nullopt, ""});
     const SessionPlan plan = testing::single_exercise_plan(Movement::kEversion, 0, 8, 5);
     const StoredPlan saved = store.save_plan(plan, patient.id);
@@ -233,8 +236,8 @@ TEST(SessionStore, PlansForPatientsAndTemplates) {
     EXPECT_THROW(store.save_plan(broken), PlanError);
 }
 
-TEST(SessionStore, APlanSavedAgainUnderItsNameReplacesThePatientsEntry) {
-    SessionStore store(temp_path("plans-again.sqlite"));
+TEST_P(SessionStoreOnBothBackends, APlanSavedAgainUnderItsNameReplacesThePatientsEntry) {
+    SessionStore store(fresh_location("plans-again.sqlite"));
     const Patient patient = store.add_patient(NewPatient{"P-1", "", std::nullopt, "", std::nullopt, ""});
     const Patient other = store.add_patient(NewPatient{"P-2", "", std::nullopt, "", std::nullopt, ""});
     SessionPlan plan = testing::single_exercise_plan(Movement::kEversion, 0, 8, 5);
@@ -255,8 +258,8 @@ TEST(SessionStore, APlanSavedAgainUnderItsNameReplacesThePatientsEntry) {
     EXPECT_EQ(store.plans().size(), 2u);
 }
 
-TEST(SessionStore, RunsFreezeThePlanAndProfileAndRecordTheOutcome) {
-    auto fixture = testing::store_with_run(temp_path("runs.sqlite"));
+TEST_P(SessionStoreOnBothBackends, RunsFreezeThePlanAndProfileAndRecordTheOutcome) {
+    auto fixture = testing::store_with_run(fresh_location("runs.sqlite"));
     SessionStore& store = fixture.store;
     EXPECT_FALSE(fixture.run.outcome);
     EXPECT_EQ(fixture.run.patient_code, "P-001");
@@ -279,8 +282,8 @@ TEST(SessionStore, RunsFreezeThePlanAndProfileAndRecordTheOutcome) {
     EXPECT_THROW(store.begin_run(unfrozen), StoreError);
 }
 
-TEST(SessionStore, SamplesRoundTripExactly) {
-    auto fixture = testing::store_with_run(temp_path("samples.sqlite"));
+TEST_P(SessionStoreOnBothBackends, SamplesRoundTripExactly) {
+    auto fixture = testing::store_with_run(fresh_location("samples.sqlite"));
     const auto written = testing::logged_samples(500, true);
     fixture.store.append(fixture.run.id, written);
     const auto read = fixture.store.samples(fixture.run.id);
@@ -302,8 +305,8 @@ TEST(SessionStore, SamplesRoundTripExactly) {
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 500);
 }
 
-TEST(SessionStore, ProgressShowsAssessmentsAndAchievedRanges) {
-    auto fixture = testing::store_with_run(temp_path("progress.sqlite"));
+TEST_P(SessionStoreOnBothBackends, ProgressShowsAssessmentsAndAchievedRanges) {
+    auto fixture = testing::store_with_run(fresh_location("progress.sqlite"));
     fixture.store.add_assessment(fixture.patient.id, {{-5, 5}, {-10, 15}, {-2, 8}});
     fixture.store.append(fixture.run.id, testing::logged_samples(3000));
     fixture.store.finish_run(fixture.run.id, RunOutcome::kCompleted);
@@ -316,6 +319,8 @@ TEST(SessionStore, ProgressShowsAssessmentsAndAchievedRanges) {
     EXPECT_NE(patient_progress_to_json(progress).find("\"completed\""), std::string::npos);
     EXPECT_THROW(patient_progress(fixture.store, 4242), StoreError);
 }
+
+TALUS_ON_BOTH_BACKENDS(SessionStoreOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions

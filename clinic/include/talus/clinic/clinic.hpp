@@ -33,7 +33,8 @@ class Clinic : public QObject {
     explicit Clinic(const RunService& runs, QObject* parent = nullptr);
     ~Clinic() override;
 
-    /// Opens or creates the database file (and its folder), its audit trail sealed (audit_trail.hpp): every
+    /// Opens or creates the database file (and its folder), or connects to the PostgreSQL server a
+    /// postgresql:// URI names (sessions::StoreLocation::parse), its audit trail sealed (audit_trail.hpp): every
     /// change, patient selection, replay and profile change is recorded. On failure the message names the
     /// file and why, and the database that was open stays open (nothing already recorded is lost); an empty
     /// string means success. Refused while the device can move.

@@ -29,6 +29,7 @@
 
 #include "talus/sessions/logged_sample.hpp"
 #include "talus/sessions/run_event.hpp"
+#include "talus/sessions/store_location.hpp"
 
 namespace talus::sessions {
 
@@ -59,9 +60,9 @@ struct RecoveryReport {
 
 class SampleWriter {
   public:
-    /// Opens its own connection to the database file for its thread; throws StoreError when it cannot.
-    SampleWriter(const std::filesystem::path& database, std::int64_t run_id,
-                 SampleWriterOptions options = {});
+    /// Opens its own connection to the database (file or server) for its thread; throws StoreError when it
+    /// cannot.
+    SampleWriter(const StoreLocation& database, std::int64_t run_id, SampleWriterOptions options = {});
     /// close()
     ~SampleWriter();
     SampleWriter(const SampleWriter&) = delete;
@@ -108,6 +109,8 @@ class SampleWriter {
     /// On close: the last try, then the recovery file for what is left.
     void finish(Queue& batch);
 
+    StoreLocation location_;
+    /// Where recovery files go first: beside the database file; none for a server (recovery_directories).
     std::filesystem::path database_;
     std::int64_t run_id_;
     SampleWriterOptions options_;

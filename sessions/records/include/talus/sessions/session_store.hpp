@@ -1,8 +1,9 @@
 #pragma once
-// The clinic's database (SQLite): patients, their range-of-motion assessments, plans, runs with frozen plan
-// and profile, every streamed sample and every event. Schema versioned with PRAGMA user_version and
-// migrated forward on open; WAL journal, foreign keys on, a busy timeout so that a reader and the sample
-// writer can work on the same file at once; every statement prepared with bound parameters.
+// The clinic's database, an SQLite file or a PostgreSQL server (store_location.hpp): patients, their
+// range-of-motion assessments, plans, runs with frozen plan and profile, every streamed sample and every
+// event. Schema versioned with PRAGMA user_version and migrated forward on open; WAL journal, foreign keys
+// on, a busy timeout so that a reader and the sample writer can work on the same file at once; every
+// statement prepared with bound parameters.
 //
 // The file holds health data: it is created 0600 (and any directory made for it 0700) whatever the umask,
 // and an existing file open to its group or to others is tightened to 0600 with a note in notices(). On
@@ -14,8 +15,12 @@
 // Text is valid UTF-8 everywhere: what does not follow the rules of patient.hpp is refused before any write;
 // a row an older talus wrote with other bytes is read with U+FFFD in their place (Patient::repaired_fields).
 //
-// Threads: one SessionStore is one SQLite connection and belongs to one thread at a time. Open another
-// SessionStore on the same file for another thread (the SampleWriter does that for its own thread).
+// On PostgreSQL (docs/clinic-database.md) the schema is the same, migration for migration, with its version
+// in the table talus_schema; the file's checks and permissions are the server's business there, and
+// set_max_page_count and integrity_check are SQLite's alone.
+//
+// Threads: one SessionStore is one connection and belongs to one thread at a time. Open another
+// SessionStore on the same location for another thread (the SampleWriter does that for its own thread).
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -35,11 +40,15 @@
 #include "talus/sessions/run_record.hpp"
 #include "talus/sessions/session_plan.hpp"
 #include "talus/sessions/store_error.hpp"
+#include "talus/sessions/store_location.hpp"
 #include "talus/sessions/user_account.hpp"
 
-struct sqlite3;
-
 namespace talus::sessions {
+
+namespace detail {
+class Connection;
+class SqliteConnection;
+}  // namespace detail
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
 inline constexpr int kSchemaVersion = 7;
@@ -76,26 +85,30 @@ enum class OpenCheck { kQuick, kNone };
 
 class SessionStore {
   public:
-    /// Opens or creates the file (and its parent directories) and migrates it to kSchemaVersion.
-    /// Throws StoreError naming the file when it cannot be opened, is not a talus database or has a schema
-    /// version this program does not know, and DamagedDatabaseError when the check finds it damaged.
-    explicit SessionStore(const std::filesystem::path& file, OpenCheck check = OpenCheck::kQuick);
+    /// Opens or creates the file (and its parent directories), or connects to the server, and migrates the
+    /// database to kSchemaVersion. Throws StoreError naming the file (or the URI without its password) when
+    /// it cannot be opened, is not a talus database or has a schema version this program does not know, and
+    /// DamagedDatabaseError when the check finds a file damaged.
+    explicit SessionStore(const StoreLocation& location, OpenCheck check = OpenCheck::kQuick);
     ~SessionStore();
     SessionStore(const SessionStore&) = delete;
     SessionStore& operator=(const SessionStore&) = delete;
     SessionStore(SessionStore&&) noexcept;
     SessionStore& operator=(SessionStore&&) noexcept;
 
-    const std::filesystem::path& file() const { return file_; }
+    const StoreLocation& location() const { return location_; }
+    StoreBackend backend() const { return location_.backend(); }
+    /// The file; for a server, its URI without the password (location().display()), for messages.
+    const std::filesystem::path& file() const { return location_.file(); }
     /// What opening did or found that the user should hear about: permissions tightened, codes of old
     /// patients that differ only in case. Empty when there was nothing to say.
     const std::vector<std::string>& notices() const { return notices_; }
     int schema_version() const;
-    /// "ok", or what PRAGMA integrity_check reports.
+    /// "ok", or what PRAGMA integrity_check reports (PostgreSQL checks its own pages: always "ok").
     std::string integrity_check() const;
     /// A ceiling on the file's size, in pages, for this connection (PRAGMA max_page_count): a write past it
     /// fails with SQLITE_FULL exactly as on a full disk. For a writer that must stay within a quota, and for
-    /// tests of what a full disk does.
+    /// tests of what a full disk does. SQLite only: a StoreError on PostgreSQL.
     void set_max_page_count(std::int64_t pages);
 
     // Patients (text rules in patient.hpp). The code is unique regardless of case: adding it twice is a
@@ -181,15 +194,20 @@ class SessionStore {
     std::vector<CaitRecord> cait_records(std::int64_t patient_id) const;  // oldest first
 
   private:
+    void open_sqlite(OpenCheck check);
+    void open_postgres();
+    /// The SQLite connection, for what only SQLite has; a StoreError on PostgreSQL.
+    detail::SqliteConnection& sqlite() const;
     int read_known_version() const;
     void migrate(int version);
+    void write_schema_version(int version);
     /// Appends the entry when there is a seal; the caller holds a transaction.
     void audit_change(const NewAuditEntry& entry);
     AuditEntry append_audit_entry(const NewAuditEntry& entry);
     std::optional<std::int64_t> acting_user_id() const;
-    std::filesystem::path file_;
+    StoreLocation location_;
     std::vector<std::string> notices_;
-    sqlite3* db_ = nullptr;
+    std::unique_ptr<detail::Connection> db_;
     std::optional<UserAccount> acting_user_;
     AuditSeal seal_;
 };

@@ -1,0 +1,51 @@
+#pragma once
+// Internal: the PostgreSQL backend of connection.hpp over libpq. Every statement is a server-side prepared
+// statement, prepared once per connection and text (the SQL with ?N as $N, and the types of the first
+// parameters bound) and reused after; values travel in libpq's text format, doubles with the digits that
+// give the same double back.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <libpq-fe.h>
+
+#include "connection.hpp"
+
+namespace talus::sessions::detail {
+
+class PostgresConnection final : public Connection {
+  public:
+    /// Connects; throws StoreError naming `shown` (the URI without its password) and the server's reason.
+    PostgresConnection(const std::string& uri, const std::string& shown);
+    ~PostgresConnection() override;
+    PostgresConnection(const PostgresConnection&) = delete;
+    PostgresConnection& operator=(const PostgresConnection&) = delete;
+
+    PGconn* handle() const { return connection_; }
+    /// The name of the prepared statement for this SQL and these parameter types, preparing it the first
+    /// time.
+    std::string prepared_name(const std::string& sql, const std::vector<Oid>& types);
+    /// Throws StoreError for a result that is not `expected`, noting its SQLSTATE for last_failure().
+    void check(PGresult* result, ExecStatusType expected, const std::string& doing);
+
+    StoreBackend backend() const override { return StoreBackend::kPostgres; }
+    std::unique_ptr<PreparedStatement> prepare(std::string_view sql) override;
+    void execute(const std::string& sql) override;
+    void begin() override;
+    void commit() override;
+    void rollback() noexcept override;
+    void lock_audit_chain() override;
+    FailureKind last_failure() const override { return last_failure_; }
+
+  private:
+    PGconn* connection_ = nullptr;
+    std::map<std::string, std::string> prepared_;  // SQL and types -> statement name
+    FailureKind last_failure_ = FailureKind::kNone;
+};
+
+/// SQL with SQLite's ?N parameters as PostgreSQL's $N (outside quoted text).
+std::string postgres_parameters(std::string_view sql);
+/// The double as PostgreSQL's float8 reads it back exactly (NaN and the infinities by name).
+std::string float8_text(double value);
+
+}  // namespace talus::sessions::detail
