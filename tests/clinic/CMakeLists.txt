@@ -24,5 +24,6 @@ target_compile_definitions(talus_clinic_tests PRIVATE TALUS_CLI_PATH="$<TARGET_F
                                                       TALUS_DEVSIM_PATH="$<TARGET_FILE:talus-devsim>")
 add_dependencies(talus_clinic_tests talus-cli talus-devsim)
 # The runs share the machine with the rest of the suites: one at a time, like the device's end-to-end tests.
-gtest_discover_tests(talus_clinic_tests DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE TIMEOUT 240
-                     LABELS clinic)
+gtest_discover_tests(talus_clinic_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*/Postgres:*Postgres*.*"
+                     PROPERTIES RUN_SERIAL TRUE TIMEOUT 240 LABELS clinic)
+talus_add_postgres_tests(talus_clinic_tests RUN_SERIAL TRUE)

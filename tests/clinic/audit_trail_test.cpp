@@ -3,12 +3,11 @@
 // Who did it: plans, assessments and runs carry the user logged in on the connection.
 #include "talus/clinic/audit_trail.hpp"
 
-#include <sqlite3.h>
-
 #include <gtest/gtest.h>
 
 #include "support/clinic_scratch.hpp"
 #include "support/plans.hpp"
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/clinic/accounts.hpp"
@@ -49,21 +48,20 @@ std::vector<std::string> actions_of(const std::vector<AuditEntry>& entries) {
     return actions;
 }
 
-/// SQL on the file through SQLite's C API; SQLite's message, or "" when it ran.
-std::string sql_error(const std::filesystem::path& file, const std::string& sql) {
-    sqlite3* db = nullptr;
-    sqlite3_open(file.c_str(), &db);
-    char* message = nullptr;
-    const int status = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message);
-    std::string error = status == SQLITE_OK ? "" : (message != nullptr ? message : "failed");
-    sqlite3_free(message);
-    sqlite3_close(db);
-    return error;
-}
+using testing::sql_error;
+
+class AuditTrailOnBothBackends : public testing::StoreBackendTest {
+  protected:
+    /// SQLite drops a trigger by name, PostgreSQL by name on its table.
+    std::string drop_trigger(const std::string& name) const {
+        return "DROP TRIGGER " + name +
+               (backend() == sessions::StoreBackend::kPostgres ? " ON audit; " : "; ");
+    }
+};
+class WhoDidItOnBothBackends : public testing::StoreBackendTest {};
 
 /// A clinic with an admin logged in who added a patient, assessed them, saved a plan and ran it.
-std::filesystem::path audited_clinic(const std::string& name) {
-    const auto file = testing::temp_path(name);
+sessions::StoreLocation audited_clinic(const sessions::StoreLocation& file) {
     SessionStore store(file);
     seal_audit_trail(store);
     Accounts accounts(store);
@@ -79,8 +77,8 @@ std::filesystem::path audited_clinic(const std::string& name) {
     return file;
 }
 
-TEST(AuditTrail, EveryChangeAndLoginLeavesAChainedEntry) {
-    const auto file = audited_clinic("chain.sqlite");
+TEST_P(AuditTrailOnBothBackends, EveryChangeAndLoginLeavesAChainedEntry) {
+    const auto file = audited_clinic(fresh_location("chain.sqlite"));
     const SessionStore store(file);
     const auto entries = store.audit_entries();
     EXPECT_EQ(actions_of(entries),
@@ -112,21 +110,23 @@ TEST(AuditTrail, TheCanonicalFormIsLengthPrefixedAndHoldsThePreviousHash) {
     EXPECT_NE(audit_hash(entry), hash);
 }
 
-TEST(AuditTrail, TheTableRefusesUpdateAndDelete) {
-    const auto file = audited_clinic("append-only.sqlite");
+TEST_P(AuditTrailOnBothBackends, TheTableRefusesUpdateAndDelete) {
+    const auto file = audited_clinic(fresh_location("append-only.sqlite"));
     EXPECT_NE(
         sql_error(file, "UPDATE audit SET detail = 'nothing happened' WHERE id = 3").find("append-only"),
         std::string::npos);
     EXPECT_NE(sql_error(file, "DELETE FROM audit WHERE id = 3").find("append-only"), std::string::npos);
+    if (backend() == sessions::StoreBackend::kPostgres) {
+        EXPECT_NE(sql_error(file, "TRUNCATE audit").find("append-only"), std::string::npos);
+    }
     const SessionStore store(file);
     EXPECT_TRUE(verify_audit_trail(store.audit_entries()).intact());
 }
 
-TEST(AuditTrail, AnEntryEditedWithTheTriggersDroppedIsNamed) {
-    const auto file = audited_clinic("edited.sqlite");
-    ASSERT_EQ(sql_error(file,
-                        "DROP TRIGGER audit_refuses_update; "
-                        "UPDATE audit SET patient_code = 'P-8' WHERE id = 4"),
+TEST_P(AuditTrailOnBothBackends, AnEntryEditedWithTheTriggersDroppedIsNamed) {
+    const auto file = audited_clinic(fresh_location("edited.sqlite"));
+    ASSERT_EQ(sql_error(file, drop_trigger("audit_refuses_update") +
+                                  "UPDATE audit SET patient_code = 'P-8' WHERE id = 4"),
               "");
     const SessionStore store(file);
     const AuditVerdict verdict = verify_audit_trail(store.audit_entries());
@@ -135,27 +135,28 @@ TEST(AuditTrail, AnEntryEditedWithTheTriggersDroppedIsNamed) {
     EXPECT_NE(verdict.reason.find("hash does not match"), std::string::npos) << verdict.reason;
 }
 
-TEST(AuditTrail, AnEntryDeletedOrReSealedIsNamed) {
-    const auto deleted = audited_clinic("deleted.sqlite");
-    ASSERT_EQ(sql_error(deleted, "DROP TRIGGER audit_refuses_delete; DELETE FROM audit WHERE id = 5"), "");
+TEST_P(AuditTrailOnBothBackends, AnEntryDeletedOrReSealedIsNamed) {
+    const auto deleted = audited_clinic(fresh_location("deleted.sqlite"));
+    ASSERT_EQ(sql_error(deleted, drop_trigger("audit_refuses_delete") + "DELETE FROM audit WHERE id = 5"),
+              "");
     EXPECT_EQ(verify_audit_trail(SessionStore(deleted).audit_entries()).first_broken_id,
               std::optional<std::int64_t>(6));
     // An attacker who re-hashes the entry they changed still breaks the link of the one after it.
-    const auto resealed = audited_clinic("resealed.sqlite");
+    const auto resealed = audited_clinic(fresh_location("resealed.sqlite"));
     AuditEntry changed = SessionStore(resealed).audit_entries()[3];
     changed.detail = "nothing";
     const std::string new_hash = audit_hash(changed);
-    ASSERT_EQ(sql_error(resealed,
-                        "DROP TRIGGER audit_refuses_update; UPDATE audit SET detail = 'nothing', hash = '" +
-                            new_hash + "' WHERE id = 4"),
+    ASSERT_EQ(sql_error(resealed, drop_trigger("audit_refuses_update") +
+                                      "UPDATE audit SET detail = 'nothing', hash = '" + new_hash +
+                                      "' WHERE id = 4"),
               "");
     const AuditVerdict verdict = verify_audit_trail(SessionStore(resealed).audit_entries());
     EXPECT_EQ(verdict.first_broken_id, std::optional<std::int64_t>(5));
     EXPECT_NE(verdict.reason.find("does not hold the hash"), std::string::npos) << verdict.reason;
 }
 
-TEST(WhoDidIt, PlansAssessmentsAndRunsCarryTheLoggedInUser) {
-    const auto file = audited_clinic("who.sqlite");
+TEST_P(WhoDidItOnBothBackends, PlansAssessmentsAndRunsCarryTheLoggedInUser) {
+    const auto file = audited_clinic(fresh_location("who.sqlite"));
     const SessionStore store(file);
     const auto patient = *store.patient_by_code("P-7");
     EXPECT_EQ(store.latest_assessment(patient.id)->assessed_by, std::optional<std::string>("Ana"));
@@ -164,8 +165,8 @@ TEST(WhoDidIt, PlansAssessmentsAndRunsCarryTheLoggedInUser) {
     EXPECT_EQ(store.achieved_ranges(patient.id).front().user_name, std::optional<std::string>("Ana"));
 }
 
-TEST(WhoDidIt, NoUserOnADatabaseWithoutAccounts) {
-    const auto file = testing::temp_path("nobody.sqlite");
+TEST_P(WhoDidItOnBothBackends, NoUserOnADatabaseWithoutAccounts) {
+    const auto file = fresh_location("nobody.sqlite");
     SessionStore store(file);
     const auto patient = store.add_patient(patient_coded("P-1"));
     const auto assessment = store.add_assessment(patient.id, {{-10, 10}, {-10, 15}, {-5, 5}});
@@ -195,6 +196,28 @@ TEST(AuditTrail, TheConsoleRecordsAPatientSelectedAndAProfileChanged) {
     EXPECT_NE(all.back().detail.find("looser"), std::string::npos);
     EXPECT_TRUE(verify_audit_trail(all).intact());
 }
+
+// The program's own role (not the superuser the tests otherwise connect as) may only insert into the audit
+// trail: with the triggers gone it still cannot change, delete or truncate an entry.
+TEST(AuditTrailOnPostgres, TheProgramsRoleMayOnlyInsertEvenWithTheTriggersDropped) {
+    const auto location = audited_clinic(testing::fresh_postgres_location_as("talus_clinic", "clinic-pw"));
+    ASSERT_EQ(
+        sql_error(location,
+                  "DROP TRIGGER audit_refuses_update ON audit; DROP TRIGGER audit_refuses_delete ON audit; "
+                  "DROP TRIGGER audit_refuses_truncate ON audit"),
+        "");
+    for (const char* change : {"UPDATE audit SET detail = 'nothing happened' WHERE id = 3",
+                               "DELETE FROM audit WHERE id = 3", "TRUNCATE audit"}) {
+        const std::string error = sql_error(location, change);
+        EXPECT_NE(error.find("permission denied"), std::string::npos) << change << ": " << error;
+    }
+    const SessionStore store(location);
+    EXPECT_EQ(store.audit_entries().size(), 8u);
+    EXPECT_TRUE(verify_audit_trail(store.audit_entries()).intact());
+}
+
+TALUS_ON_BOTH_BACKENDS(AuditTrailOnBothBackends);
+TALUS_ON_BOTH_BACKENDS(WhoDidItOnBothBackends);
 
 }  // namespace
 }  // namespace talus::clinic

@@ -19,11 +19,14 @@ add_executable(talus_sessions_tests
   records/full_disk_test.cpp
   records/pain_records_test.cpp
   records/cait_test.cpp
+  records/store_location_test.cpp
+  records/schema_twins_test.cpp
 )
 # The records tests build broken and old databases with the store's own private schema code.
 target_include_directories(talus_sessions_tests PRIVATE ${PROJECT_SOURCE_DIR}/sessions/records/src)
 target_compile_definitions(talus_sessions_tests PRIVATE TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")
 target_link_libraries(talus_sessions_tests PRIVATE
-  talus_records talus_test_support talus_resources GTest::gtest_main SQLite::SQLite3
+  talus_records talus_test_support talus_resources GTest::gtest_main SQLite::SQLite3 PkgConfig::LIBPQ
   nlohmann_json::nlohmann_json)
-gtest_discover_tests(talus_sessions_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(talus_sessions_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*/Postgres:*Postgres*.*")
+talus_add_postgres_tests(talus_sessions_tests)

@@ -1,5 +1,6 @@
 #include "support/store_backends.hpp"
 
+#include <sqlite3.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -48,15 +49,67 @@ std::string missing_postgres_server() {
     return {};
 }
 
+namespace {
+
+/// A new schema's name, unique on the server (the cluster, and every schema in it, goes after the program).
+std::string new_schema_name() {
+    static int made = 0;
+    return "talus_test_" + std::to_string(::getpid()) + "_" + std::to_string(++made);
+}
+
+std::string search_path_option(const std::string& schema) {
+    return "?options=-c%20search_path%3D" + schema;
+}
+
+}  // namespace
+
 sessions::StoreLocation fresh_postgres_location() {
     if (const std::string missing = missing_postgres_server(); !missing.empty()) {
         throw std::runtime_error(missing);
     }
-    static int made = 0;  // schemas made by this program; the cluster goes with them
-    const std::string schema = "talus_test_" + std::to_string(::getpid()) + "_" + std::to_string(++made);
+    const std::string schema = new_schema_name();
     run_on_server("CREATE SCHEMA " + schema);
     return sessions::StoreLocation::postgres_uri("postgresql:///" + environment("PGDATABASE", "postgres") +
-                                                 "?options=-c%20search_path%3D" + schema);
+                                                 search_path_option(schema));
+}
+
+sessions::StoreLocation fresh_postgres_location_as(const std::string& role, const std::string& password) {
+    if (const std::string missing = missing_postgres_server(); !missing.empty()) {
+        throw std::runtime_error(missing);
+    }
+    const std::string schema = new_schema_name();
+    run_on_server("DO $$ BEGIN CREATE ROLE " + role + " LOGIN PASSWORD '" + password +
+                  "'; EXCEPTION WHEN duplicate_object THEN NULL; END $$");
+    run_on_server("CREATE SCHEMA " + schema + " AUTHORIZATION " + role);
+    return sessions::StoreLocation::postgres_uri("postgresql://" + role + ":" + password + "@/" +
+                                                 environment("PGDATABASE", "postgres") +
+                                                 search_path_option(schema));
+}
+
+std::string sql_error(const sessions::StoreLocation& location, const std::string& sql) {
+    if (location.is_file()) {
+        sqlite3* db = nullptr;
+        sqlite3_open(location.file().c_str(), &db);
+        char* message = nullptr;
+        const int status = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message);
+        std::string error = status == SQLITE_OK ? "" : (message != nullptr ? message : "failed");
+        sqlite3_free(message);
+        sqlite3_close(db);
+        return error;
+    }
+    PGconn* connection = PQconnectdb(location.connection_uri().c_str());
+    if (PQstatus(connection) != CONNECTION_OK) {
+        std::string error = PQerrorMessage(connection);
+        PQfinish(connection);
+        return "cannot connect: " + error;
+    }
+    PGresult* result = PQexec(connection, sql.c_str());
+    const ExecStatusType status = PQresultStatus(result);
+    std::string error =
+        status == PGRES_COMMAND_OK || status == PGRES_TUPLES_OK ? "" : PQresultErrorMessage(result);
+    PQclear(result);
+    PQfinish(connection);
+    return error;
 }
 
 void StoreBackendTest::SetUp() {

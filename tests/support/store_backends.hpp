@@ -19,6 +19,12 @@ namespace talus::testing {
 /// environment: creating one costs a millisecond, a database a second). Throws std::runtime_error saying
 /// how to get a server when there is none.
 sessions::StoreLocation fresh_postgres_location();
+/// The same, in a schema that `role` (made now, a login role with `password` and no other privilege) owns,
+/// connected as that role: what a clinic's program role is, as against the superuser pg_virtualenv gives.
+sessions::StoreLocation fresh_postgres_location_as(const std::string& role, const std::string& password);
+/// Runs SQL on the database through the backend's own client, as the store's own connection would (the
+/// superuser's on the test server); the database's message, or "" when it ran.
+std::string sql_error(const sessions::StoreLocation& location, const std::string& sql);
 /// "no PostgreSQL server ..." when PGHOST and PGPORT are both unset, else empty.
 std::string missing_postgres_server();
 
