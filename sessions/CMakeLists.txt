@@ -55,6 +55,7 @@ add_library(talus_records STATIC
   records/src/pain_records.cpp
   records/src/cait.cpp
   records/src/cait_records.cpp
+  records/src/clinic_copy.cpp
 )
 target_include_directories(talus_records PUBLIC records/include)
 target_link_libraries(talus_records

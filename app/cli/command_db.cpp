@@ -4,6 +4,10 @@
 //     JSON), 2 bad input (no such file, cannot be opened).
 //   db recover RECOVERY-FILE [--db FILE]: adds what a run saved outside the database (disk full) to its
 //     run. Exit 0 imported, 2 bad input (not a recovery file, not this database's run, imported before).
+//   db copy --from FILE --to URI [--user ADMIN]: moves the clinic in FILE to an empty PostgreSQL database
+//     (sessions/clinic_copy.hpp), every table's rows counted on both sides; a file with users needs its
+//     admin logged in, and its audit trail records the copy before it is copied. Exit 0 copied, 2 refused
+//     (not empty, counts that differ, no server), with nothing committed.
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +15,10 @@
 #include "argument_list.hpp"
 #include "commands.hpp"
 #include "database_option.hpp"
+#include "password_prompt.hpp"
+#include "talus/clinic/accounts.hpp"
+#include "talus/clinic/audit_trail.hpp"
+#include "talus/sessions/clinic_copy.hpp"
 #include "talus/sessions/database_check.hpp"
 #include "talus/sessions/run_recovery.hpp"
 
@@ -79,13 +87,76 @@ int recover(const ArgumentList& arguments, CommandContext& context) {
     return kAnswered;
 }
 
+sessions::StoreLocation location_option(const ArgumentList& arguments, const std::string& name) {
+    const auto text = arguments.option(name);
+    if (!text || text->empty()) {
+        throw UsageError("db copy needs --" + name + (name == "from" ? " FILE" : " postgresql://..."));
+    }
+    try {
+        return sessions::StoreLocation::parse(*text);
+    } catch (const sessions::StoreError& error) {
+        throw UsageError("--" + name + ": " + error.what());
+    }
+}
+
+/// A file with accounts is copied by its admin only, and says so in its own trail first.
+void authorise_copy(const sessions::StoreLocation& from, const sessions::StoreLocation& to,
+                    const ArgumentList& arguments) {
+    sessions::SessionStore store(from);
+    clinic::seal_audit_trail(store);
+    clinic::Accounts accounts(store);
+    if (!accounts.required()) {
+        return;
+    }
+    const auto name = arguments.option("user");
+    if (!name || name->empty()) {
+        throw UsageError(from.display() +
+                         " has user accounts: give --user ADMIN (the password comes from TALUS_PASSWORD or a "
+                         "prompt); nothing was copied");
+    }
+    const sessions::UserAccount user =
+        accounts.log_in(*name, read_password(kPasswordVariable, "password for " + *name));
+    if (user.role != sessions::UserRole::kAdmin) {
+        throw UsageError(*name + " is not an admin: only an admin copies a clinic; nothing was copied");
+    }
+    store.record_audit({"clinic_copied", std::nullopt, "every record copied to " + to.display()});
+}
+
+int copy(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"from", "to", "user"});
+    if (arguments.positionals().size() > 1) {
+        throw UsageError("unexpected argument '" + arguments.positionals()[1] + "'");
+    }
+    const sessions::StoreLocation from = location_option(arguments, "from");
+    const sessions::StoreLocation to = location_option(arguments, "to");
+    if (!from.is_file() || to.is_file()) {
+        throw UsageError(
+            "db copy copies a database file (--from FILE) to a PostgreSQL server (--to "
+            "postgresql://...)");
+    }
+    refuse_missing_database(from);
+    authorise_copy(from, to, arguments);
+    const sessions::ClinicCopy copied = sessions::copy_clinic(from, to);
+    nlohmann::json tables = nlohmann::json::object();
+    std::int64_t total = 0;
+    for (const sessions::CopiedTable& table : copied.tables) {
+        tables[table.table] = table.rows;
+        total += table.rows;
+    }
+    context.out << nlohmann::json{{"from", from.display()}, {"to", to.display()}, {"rows", tables}}.dump(2)
+                << "\n";
+    context.err << "talus-cli db copy: copied " << total << " rows from " << from.display() << " to "
+                << to.display() << "; every table's count matches\n";
+    return kAnswered;
+}
+
 }  // namespace
 
 int run_db(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
     const auto& action = arguments.positionals();
     if (action.empty()) {
-        throw UsageError("which action? check or recover");
+        throw UsageError("which action? check, recover or copy");
     }
     if (action.front() == "check") {
         if (action.size() > 1) {
@@ -96,7 +167,10 @@ int run_db(const std::vector<std::string>& words, CommandContext& context) {
     if (action.front() == "recover") {
         return recover(arguments, context);
     }
-    throw UsageError("unknown action '" + action.front() + "' (check or recover)");
+    if (action.front() == "copy") {
+        return copy(arguments, context);
+    }
+    throw UsageError("unknown action '" + action.front() + "' (check, recover or copy)");
 }
 
 }  // namespace talus::cli

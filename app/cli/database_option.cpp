@@ -11,13 +11,9 @@
 
 namespace talus::cli {
 
-std::filesystem::path database_path_from_option(const ArgumentList& arguments) {
-    if (const auto file = arguments.option("db")) {
-        if (file->empty()) {
-            throw UsageError("--db needs a file name");
-        }
-        return *file;
-    }
+namespace {
+
+std::filesystem::path default_database_file() {
     const QString directory = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
     if (directory.isEmpty()) {
         throw UsageError("no user data directory is known on this system; give --db FILE");
@@ -25,7 +21,36 @@ std::filesystem::path database_path_from_option(const ArgumentList& arguments) {
     return std::filesystem::path(directory.toStdString()) / "talus.sqlite";
 }
 
-void refuse_missing_database(const std::filesystem::path& file) {
+}  // namespace
+
+sessions::StoreLocation database_location_from_option(const ArgumentList& arguments) {
+    if (const auto text = arguments.option("db")) {
+        if (text->empty()) {
+            throw UsageError("--db needs a file name or a postgresql:// URI");
+        }
+        try {
+            return sessions::StoreLocation::parse(*text);
+        } catch (const sessions::StoreError& error) {
+            throw UsageError(std::string("--db: ") + error.what());
+        }
+    }
+    return default_database_file();
+}
+
+std::filesystem::path database_path_from_option(const ArgumentList& arguments) {
+    const sessions::StoreLocation location = database_location_from_option(arguments);
+    if (!location.is_file()) {
+        throw UsageError("--db " + location.display() +
+                         ": this command reads a database file; a PostgreSQL server checks its own");
+    }
+    return location.file();
+}
+
+void refuse_missing_database(const sessions::StoreLocation& location) {
+    if (!location.is_file()) {
+        return;
+    }
+    const std::filesystem::path& file = location.file();
     std::error_code error;
     if (!std::filesystem::exists(file, error)) {
         throw sessions::StoreError("there is no clinic database at " + file.string() +
@@ -35,9 +60,9 @@ void refuse_missing_database(const std::filesystem::path& file) {
 }
 
 sessions::SessionStore open_database(const ArgumentList& arguments) {
-    const std::filesystem::path file = database_path_from_option(arguments);
-    refuse_missing_database(file);
-    return sessions::SessionStore(file);
+    const sessions::StoreLocation location = database_location_from_option(arguments);
+    refuse_missing_database(location);
+    return sessions::SessionStore(location);
 }
 
 namespace {
@@ -79,15 +104,15 @@ void audit_read(sessions::SessionStore& store, const std::optional<std::string>&
 
 sessions::SessionStore open_database(const ArgumentList& arguments, std::ostream& notes,
                                      MissingDatabase missing) {
-    const std::filesystem::path file = database_path_from_option(arguments);
+    const sessions::StoreLocation location = database_location_from_option(arguments);
     std::error_code error;
-    const bool existed = std::filesystem::exists(file, error);
+    const bool existed = !location.is_file() || std::filesystem::exists(location.file(), error);
     if (missing == MissingDatabase::kRefuse) {
-        refuse_missing_database(file);
+        refuse_missing_database(location);
     }
-    sessions::SessionStore store(file);
+    sessions::SessionStore store(location);
     if (!existed) {
-        notes << "talus-cli: note: made a new, empty clinic database at " << file.string() << "\n";
+        notes << "talus-cli: note: made a new, empty clinic database at " << location.display() << "\n";
     }
     for (const std::string& notice : store.notices()) {
         notes << "talus-cli: note: " << notice << "\n";

@@ -9,8 +9,10 @@
 
 namespace talus::cli {
 
-/// --db FILE, or the clinic's database in the user's data directory
+/// --db FILE or --db postgresql://..., or the clinic's database in the user's data directory
 /// (QStandardPaths::AppDataLocation/talus.sqlite, e.g. ~/.local/share/talus/talus.sqlite).
+sessions::StoreLocation database_location_from_option(const ArgumentList& arguments);
+/// The same for the commands that read the file itself (db check): a URI is a usage error naming why.
 std::filesystem::path database_path_from_option(const ArgumentList& arguments);
 /// Whether a command may start a new, empty clinic database where none is. Only `patients add` does (a
 /// clinic starts with its first patient); every other command refuses a path with no file, which is most
@@ -40,6 +42,7 @@ void audit_read(sessions::SessionStore& store, const std::optional<std::string>&
                 const std::string& detail);
 
 /// Throws sessions::StoreError naming the path when there is no file there, and saying how to start one.
-void refuse_missing_database(const std::filesystem::path& file);
+/// A server is never missing: connecting says whether it is there.
+void refuse_missing_database(const sessions::StoreLocation& location);
 
 }  // namespace talus::cli

@@ -28,7 +28,7 @@ constexpr std::array kCommands{
             "validate PLAN [--side left|right] [--patient-rom psi_lo,psi_hi,theta_lo,theta_hi,phi_lo,phi_hi] "
             "[--condition-bound K]",
             talus::cli::run_validate},
-    Command{"expand", "expand PLAN [--side left|right] [--rate HZ] [--db FILE]", talus::cli::run_expand},
+    Command{"expand", "expand PLAN [--side left|right] [--rate HZ] [--db FILE|URI]", talus::cli::run_expand},
     Command{
         "patients",
         "patients add --code CODE [--name N] [--birth-year Y] [--sport S] [--side left|right] | patients list"
@@ -37,19 +37,22 @@ constexpr std::array kCommands{
         " | patients pain --code CODE --run ID [--before 0-10] [--after 0-10]"
         " | patients pain-rule --code CODE --stop-at 1-10|none"
         " | patients cait --code CODE --side left|right --answers s1,...,s9 (each item's score) [--notes T]"
-        " | patients progress --code CODE  [--db FILE]",
+        " | patients progress --code CODE  [--db FILE|URI]",
         talus::cli::run_patients},
-    Command{"runs", "runs list [--patient CODE] [--db FILE]", talus::cli::run_runs},
-    Command{"replay", "replay --run ID [--csv OUT] [--db FILE]", talus::cli::run_replay},
-    Command{"db", "db check [--db FILE] | db recover RECOVERY-FILE [--db FILE]", talus::cli::run_db},
+    Command{"runs", "runs list [--patient CODE] [--db FILE|URI]", talus::cli::run_runs},
+    Command{"replay", "replay --run ID [--csv OUT] [--db FILE|URI]", talus::cli::run_replay},
+    Command{"db",
+            "db check [--db FILE] | db recover RECOVERY-FILE [--db FILE|URI]"
+            " | db copy --from FILE --to URI [--user ADMIN]",
+            talus::cli::run_db},
     Command{"users",
-            "users add --name N --role therapist|admin | users list | users passwd --name N  [--db FILE]",
+            "users add --name N --role therapist|admin | users list | users passwd --name N  [--db FILE|URI]",
             talus::cli::run_users},
-    Command{"audit", "audit list [--patient CODE] [--user NAME] | audit verify  [--as ADMIN] [--db FILE]",
+    Command{"audit", "audit list [--patient CODE] [--user NAME] | audit verify  [--as ADMIN] [--db FILE|URI]",
             talus::cli::run_audit},
     Command{"run",
             "run PLAN --patient ID [--side left|right] --strapped --limits-confirmed --pain-before 0-10 "
-            "[--device sim|serial:PATH] [--db FILE] [--user NAME] [--time-scale K] [--speed PERCENT]",
+            "[--device sim|serial:PATH] [--db FILE|URI] [--user NAME] [--time-scale K] [--speed PERCENT]",
             talus::cli::run_run},
 };
 

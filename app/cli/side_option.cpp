@@ -34,9 +34,10 @@ std::optional<sessions::Patient> plan_patient(const ArgumentList& arguments,
     if (!plan.patient_code || arguments.option("side")) {
         return std::nullopt;
     }
-    const std::filesystem::path file = database_path_from_option(arguments);
+    const sessions::StoreLocation location = database_location_from_option(arguments);
+    const std::filesystem::path& file = location.file();
     std::error_code error;
-    if (!std::filesystem::exists(file, error)) {
+    if (location.is_file() && !std::filesystem::exists(file, error)) {
         if (arguments.option("db")) {
             throw UsageError("--db: there is no database at " + file.string());
         }

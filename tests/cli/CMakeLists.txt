@@ -9,7 +9,8 @@ target_compile_definitions(talus_cli_tests PRIVATE
   TALUS_RESOURCE_DIR="${TALUS_RESOURCE_DIR}")
 target_link_libraries(talus_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 add_dependencies(talus_cli_tests talus-cli)
-gtest_discover_tests(talus_cli_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(talus_cli_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-*/Postgres:*Postgres*.*")
+talus_add_postgres_tests(talus_cli_tests)
 
 # sessions/: validate, expand, patients, runs, replay (the store is filled through the library for replay).
 target_sources(talus_cli_tests PRIVATE sessions_cli_test.cpp)
@@ -39,3 +40,6 @@ target_sources(talus_cli_tests PRIVATE statics_cli_test.cpp)
 target_sources(talus_cli_tests PRIVATE accounts_cli_test.cpp)
 # Pain ratings, the pain stop rule and the CAIT questionnaire: talus-cli patients pain, pain-rule, cait.
 target_sources(talus_cli_tests PRIVATE pain_cli_test.cpp)
+
+# A clinic on a PostgreSQL server: --db URIs and db copy, against the server ctest starts.
+target_sources(talus_cli_tests PRIVATE clinic_database_cli_test.cpp)

@@ -199,7 +199,7 @@ TEST(AccountsCli, AuditListAndVerifyFindAnEditedEntry) {
 TEST(AccountsCli, RunsListAndProgressNameWhoDidIt) {
     const std::string db = write_temp_file("who.sqlite", "");
     std::filesystem::remove(db);
-    database_with_finished_run(db, "P-9", 20);
+    database_with_finished_run(std::filesystem::path(db), "P-9", 20);
     const CliResult before = run_cli(with_db({"runs", "list"}, db));
     ASSERT_EQ(before.exit_status, 0) << before.err;
     EXPECT_TRUE(json::parse(before.out)[0]["user"].is_null());

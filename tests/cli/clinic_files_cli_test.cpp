@@ -178,7 +178,7 @@ TEST(ClinicFilesCli, RowsAnOlderTalusWroteWithOtherBytesDoNotBreakTheListForEver
 
 TEST(ClinicFilesCli, ADamagedFileIsNamedAsDamagedAndDbCheckSaysWhat) {
     const std::string db = fresh_path("damaged.sqlite");
-    database_with_finished_run(db, "D-1", 20000);
+    database_with_finished_run(std::filesystem::path(db), "D-1", 20000);
     const CliResult intact = run_cli({"db", "check", "--db", db});
     ASSERT_EQ(intact.exit_status, 0) << intact.err << intact.out;
     const json fine = json::parse(intact.out);
@@ -219,7 +219,7 @@ TEST(ClinicFilesCli, DbCheckBadInputAndFilesThatAreNotDatabases) {
 
 TEST(ClinicFilesCli, DbRecoverImportsWhatAFullDatabaseCouldNotTakeOnce) {
     const std::string db = fresh_path("recover.sqlite");
-    database_with_finished_run(db, "D-1", 10);
+    database_with_finished_run(std::filesystem::path(db), "D-1", 10);
     sessions::RecordedRun recorded;
     {
         sessions::SessionStore store(db);

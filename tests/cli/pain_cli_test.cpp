@@ -23,7 +23,7 @@ std::string fresh_db(const std::string& name) {
 
 TEST(PainCli, PainBeforeAndAfterAreRecordedForARunAndListedInProgress) {
     const std::string db = fresh_db("pain.sqlite");
-    const std::int64_t run_id = database_with_finished_run(db, "P-9", 50);
+    const std::int64_t run_id = database_with_finished_run(std::filesystem::path(db), "P-9", 50);
     const std::string run = std::to_string(run_id);
     const CliResult before =
         run_cli({"patients", "pain", "--code", "P-9", "--run", run, "--before", "3", "--db", db});
@@ -49,7 +49,7 @@ TEST(PainCli, PainBeforeAndAfterAreRecordedForARunAndListedInProgress) {
 
 TEST(PainCli, PainIsRefusedOutsideTheScaleWithoutARatingAndForAnotherPatientsRun) {
     const std::string db = fresh_db("pain-refused.sqlite");
-    const std::int64_t run_id = database_with_finished_run(db, "P-9", 50);
+    const std::int64_t run_id = database_with_finished_run(std::filesystem::path(db), "P-9", 50);
     const std::string run = std::to_string(run_id);
     ASSERT_EQ(run_cli({"patients", "add", "--code", "P-10", "--db", db}).exit_status, 0);
     expect_bad_input({"patients", "pain", "--code", "P-9", "--run", run, "--before", "11", "--db", db},
@@ -72,7 +72,7 @@ TEST(PainCli, PainIsRefusedOutsideTheScaleWithoutARatingAndForAnotherPatientsRun
 
 TEST(PainCli, TheStopRuleIsSetClearedAndRangeChecked) {
     const std::string db = fresh_db("pain-rule.sqlite");
-    database_with_finished_run(db, "P-9", 10);
+    database_with_finished_run(std::filesystem::path(db), "P-9", 10);
     const CliResult set = run_cli({"patients", "pain-rule", "--code", "P-9", "--stop-at", "7", "--db", db});
     ASSERT_EQ(set.exit_status, 0) << set.err;
     EXPECT_EQ(json::parse(set.out)["pain_stop_rule"], 7);
@@ -89,7 +89,7 @@ TEST(PainCli, TheStopRuleIsSetClearedAndRangeChecked) {
 
 TEST(PainCli, CaitTakesEachItemsScoreAndProgressListsItsDateSideScoreAndAnswers) {
     const std::string db = fresh_db("cait.sqlite");
-    database_with_finished_run(db, "P-9", 10);
+    database_with_finished_run(std::filesystem::path(db), "P-9", 10);
     const CliResult recorded = run_cli({"patients", "cait", "--code", "P-9", "--side", "left", "--answers",
                                         "4,3,2,1,1,2,2,1,3", "--db", db});
     ASSERT_EQ(recorded.exit_status, 0) << recorded.err;
@@ -108,7 +108,7 @@ TEST(PainCli, CaitTakesEachItemsScoreAndProgressListsItsDateSideScoreAndAnswers)
 
 TEST(PainCli, CaitRefusesAScoreAnItemDoesNotHaveTooFewAnswersAndNoSide) {
     const std::string db = fresh_db("cait-refused.sqlite");
-    database_with_finished_run(db, "P-9", 10);
+    database_with_finished_run(std::filesystem::path(db), "P-9", 10);
     expect_bad_input(
         {"patients", "cait", "--code", "P-9", "--side", "left", "--answers", "5,4,3,3,3,3,4,3,3", "--db", db},
         "item 5 (standing on one leg) scores 0 to 2; got 3");

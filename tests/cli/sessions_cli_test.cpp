@@ -276,7 +276,7 @@ TEST(SessionsCli, DefaultDatabaseIsInTheUsersDataDirectory) {
 
 TEST(SessionsCli, RunsListAndReplayToCsv) {
     const std::string db = fresh_db("runs.sqlite");
-    const std::int64_t run_id = database_with_finished_run(db, "P-9", 200);
+    const std::int64_t run_id = database_with_finished_run(std::filesystem::path(db), "P-9", 200);
     const CliResult listed = run_cli({"runs", "list", "--patient", "P-9", "--db", db});
     ASSERT_EQ(listed.exit_status, 0) << listed.err;
     const json runs = json::parse(listed.out);
@@ -300,7 +300,7 @@ TEST(SessionsCli, RunsListAndReplayToCsv) {
 
 TEST(SessionsCli, RunsAndReplayBadInput) {
     const std::string db = fresh_db("runs-bad.sqlite");
-    const std::int64_t run_id = database_with_finished_run(db, "P-9", 200);
+    const std::int64_t run_id = database_with_finished_run(std::filesystem::path(db), "P-9", 200);
     expect_bad_input({"runs", "--db", db}, "which action");
     expect_bad_input({"runs", "show", "--db", db}, "unknown action 'show'");
     expect_bad_input({"runs", "list", "--patient", "NOBODY", "--db", db}, "no patient with code 'NOBODY'");

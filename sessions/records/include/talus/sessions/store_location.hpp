@@ -14,7 +14,10 @@ class StoreLocation {
   public:
     /// A file (implicit, so that every caller that opened a path still does).
     StoreLocation(const std::filesystem::path& file);  // NOLINT(google-explicit-constructor)
-    StoreLocation(const char* file) : StoreLocation(std::filesystem::path(file)) {}
+    /// Text, as parse() reads it: a path, or a URI (implicit, so that text from an option or a setting
+    /// opens either).
+    StoreLocation(const std::string& text) : StoreLocation(parse(text)) {}  // NOLINT
+    StoreLocation(const char* text) : StoreLocation(parse(text)) {}         // NOLINT
 
     /// A file path, or a URI with the scheme postgresql:// or postgres://. Throws StoreError naming what is
     /// wrong with a malformed URI, another scheme ("mysql://...") or an empty text.
