@@ -3,10 +3,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <thread>
 
 #include <benchmark/benchmark.h>
+#include <libpq-fe.h>
 
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/kinematics/mechanism.hpp"
@@ -87,10 +89,64 @@ BENCHMARK(BM_ExpandThirtyMinutePlan)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-/// A new database file with one patient and one open run of the thirty-minute plan; returns the run's id.
-std::int64_t fresh_run(const std::filesystem::path& file) {
-    std::filesystem::remove(file);
-    sessions::SessionStore store(file);
+/// Where each logging benchmark writes: range(0) 0 is an SQLite file in the temporary directory, 1 a
+/// PostgreSQL server (the one of PGHOST, PGPORT, ...: run the program under `pg_virtualenv -v 15`, whose
+/// server listens on localhost, so the samples go over loopback TCP), in a schema made afresh for each run.
+struct BenchDatabase {
+    sessions::StoreLocation location;
+    std::string missing;  // why there is none (no server), else empty
+};
+
+/// Runs SQL on the server of the environment; the server's message, or "" when it ran.
+std::string on_server(const std::string& sql) {
+    PGconn* connection = PQconnectdb("");
+    std::string error = PQstatus(connection) == CONNECTION_OK ? "" : PQerrorMessage(connection);
+    if (error.empty()) {
+        PGresult* result = PQexec(connection, sql.c_str());
+        if (PQresultStatus(result) != PGRES_COMMAND_OK) {
+            error = PQresultErrorMessage(result);
+        }
+        PQclear(result);
+    }
+    PQfinish(connection);
+    return error;
+}
+
+BenchDatabase bench_database(std::int64_t backend, const std::string& name) {
+    if (backend == 0) {
+        return {std::filesystem::temp_directory_path() /
+                    ("talus-bench-" + name + "-" + std::to_string(::getpid()) + ".sqlite"),
+                {}};
+    }
+    if (std::getenv("PGHOST") == nullptr && std::getenv("PGPORT") == nullptr) {
+        return {std::filesystem::path("none"), "no PostgreSQL server: run under pg_virtualenv -v 15"};
+    }
+    const char* database = std::getenv("PGDATABASE");
+    const std::string schema = "talus_bench_" + name;
+    return {sessions::StoreLocation::postgres_uri(std::string("postgresql:///") +
+                                                  (database != nullptr ? database : "postgres") +
+                                                  "?options=-c%20search_path%3D" + schema),
+            {}};
+}
+
+/// Empties the database: the file removed, or the server's schema dropped and made again.
+void remove_database(const sessions::StoreLocation& location) {
+    if (location.is_file()) {
+        const std::filesystem::path& file = location.file();
+        std::filesystem::remove(file);
+        std::filesystem::remove(file.string() + "-wal");
+        std::filesystem::remove(file.string() + "-shm");
+        return;
+    }
+    const std::string uri = location.connection_uri();
+    const std::string schema = uri.substr(uri.rfind("%3D") + 3);
+    on_server("DROP SCHEMA IF EXISTS " + schema + " CASCADE; CREATE SCHEMA " + schema);
+}
+
+/// A new database with one patient and one open run of the thirty-minute plan; returns the run's id.
+std::int64_t fresh_run(const sessions::StoreLocation& location) {
+    remove_database(location);
+    sessions::SessionStore store(location);
     sessions::NewPatient patient;
     patient.code = "BENCH";
     return store
@@ -99,17 +155,14 @@ std::int64_t fresh_run(const std::filesystem::path& file) {
         .id;
 }
 
-void remove_database(const std::filesystem::path& file) {
-    std::filesystem::remove(file);
-    std::filesystem::remove(file.string() + "-wal");
-    std::filesystem::remove(file.string() + "-shm");
-}
-
 /// One second of 1 kHz setpoints with feedback, pushed in real time; reports the worst push latency
 /// (what the streamer waits) and how long after the last push everything is committed.
 void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
-    const std::filesystem::path file =
-        std::filesystem::temp_directory_path() / ("talus-bench-" + std::to_string(::getpid()) + ".sqlite");
+    const BenchDatabase database = bench_database(state.range(0), "1khz");
+    if (!database.missing.empty()) {
+        state.SkipWithError(database.missing.c_str());
+        return;
+    }
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
     const sessions::Trajectory trajectory =
         sessions::expand_plan(thirty_minute_plan(), mechanism, talus::kinematics::FootSide::kRight);
@@ -117,7 +170,7 @@ void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
     double drain_ms = 0.0;
     std::int64_t sequence = 0;
     for (auto _ : state) {
-        sessions::SampleWriter writer(file, fresh_run(file));
+        sessions::SampleWriter writer(database.location, fresh_run(database.location));
         const auto start = std::chrono::steady_clock::now();
         for (int i = 0; i < 1000; ++i) {
             sessions::LoggedSample sample;
@@ -140,23 +193,33 @@ void BM_SustainedLoggingAt1kHz(benchmark::State& state) {
         }
         sequence = 0;
     }
-    remove_database(file);
+    remove_database(database.location);
     state.counters["worst_push_us"] = worst_push_us;
     state.counters["drain_after_last_push_ms"] = drain_ms;
 }
-BENCHMARK(BM_SustainedLoggingAt1kHz)->Unit(benchmark::kMillisecond)->Iterations(5)->UseRealTime();
+BENCHMARK(BM_SustainedLoggingAt1kHz)
+    ->ArgName("postgres")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5)
+    ->UseRealTime();
 
-/// How many samples per second the writer's thread commits when pushed as fast as possible.
+/// How many samples per second the writer's thread commits when pushed as fast as possible: for a server,
+/// the upload throughput over loopback.
 void BM_WriterThroughput(benchmark::State& state) {
-    const std::filesystem::path file =
-        std::filesystem::temp_directory_path() / ("talus-bench-tp-" + std::to_string(::getpid()) + ".sqlite");
+    const BenchDatabase database = bench_database(state.range(0), "throughput");
+    if (!database.missing.empty()) {
+        state.SkipWithError(database.missing.c_str());
+        return;
+    }
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(profile());
     const sessions::Trajectory trajectory =
         sessions::expand_plan(thirty_minute_plan(), mechanism, talus::kinematics::FootSide::kRight);
     constexpr int kSamples = 20000;
     for (auto _ : state) {
         state.PauseTiming();
-        sessions::SampleWriter writer(file, fresh_run(file));
+        sessions::SampleWriter writer(database.location, fresh_run(database.location));
         state.ResumeTiming();
         for (int i = 0; i < kSamples; ++i) {
             sessions::LoggedSample sample;
@@ -167,9 +230,14 @@ void BM_WriterThroughput(benchmark::State& state) {
         writer.flush();
     }
     state.SetItemsProcessed(state.iterations() * kSamples);
-    remove_database(file);
+    remove_database(database.location);
 }
-BENCHMARK(BM_WriterThroughput)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WriterThroughput)
+    ->ArgName("postgres")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

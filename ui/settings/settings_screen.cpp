@@ -19,6 +19,8 @@
 #include "common/translations.hpp"
 #include "settings/profile_source.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
+#include "talus/sessions/store_error.hpp"
+#include "talus/sessions/store_location.hpp"
 
 namespace talus::ui {
 
@@ -45,6 +47,7 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
 
     auto* database_row = new QHBoxLayout;
     database_->setObjectName(QStringLiteral("database_path"));
+    database_->setClearButtonEnabled(true);
     connect(browse_database_, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Where the database is"), database_->text(), tr("SQLite databases (*.sqlite *.db)"),
@@ -135,6 +138,8 @@ void SettingsScreen::retranslate() {
         }
     }
     browse_database_->setText(tr("&Choose…"));
+    database_->setToolTip(tr(
+        "An SQLite file on this computer, or a clinic's PostgreSQL server: postgresql://user@host/clinic"));
     browse_profile_->setText(tr("Ch&oose…"));
     profile_->setItemText(profile_->findData(kBuiltinDefaultProfile), tr("Built-in: default device"));
     profile_->setItemText(profile_->findData(kBuiltinPaperProfile), tr("Built-in: the paper's geometry"));
@@ -162,6 +167,9 @@ QString SettingsScreen::check_database_path(const QString& path) const {
     if (path.isEmpty()) {
         return tr("Choose where the database is.");
     }
+    if (path.contains(QStringLiteral("://"))) {
+        return check_database_uri(path);
+    }
     const QFileInfo file(path);
     if (file.exists() && !file.isFile()) {
         return tr("The database path %1 is a folder, not a file.").arg(path);
@@ -172,6 +180,25 @@ QString SettingsScreen::check_database_path(const QString& path) const {
     }
     if (folder.exists() && !folder.isWritable()) {
         return tr("The database folder %1 cannot be written to.").arg(folder.filePath());
+    }
+    return {};
+}
+
+QString SettingsScreen::check_database_uri(const QString& uri) const {
+    // Whether the server answers is for Apply to find out (the clinic connects); this is the address itself.
+    const std::string text = uri.toStdString();
+    const QString shown = QString::fromStdString(sessions::uri_without_password(text));
+    try {
+        sessions::StoreLocation::parse(text);
+    } catch (const sessions::StoreError& error) {
+        return tr("The database address %1 cannot be used: %2")
+            .arg(shown, QString::fromStdString(error.what()));
+    }
+    // The field is saved with the console's settings, in a file anyone with the account can read.
+    if (shown.toStdString() != text) {
+        return tr("The database address %1 holds a password, which would be saved in the console's settings: "
+                  "keep it in ~/.pgpass (or PGPASSWORD) instead.")
+            .arg(shown);
     }
     return {};
 }

@@ -52,6 +52,8 @@ class SettingsScreen : public QWidget {
     void retranslate();
     QString chosen_profile_source() const;
     QString check_database_path(const QString& path) const;
+    /// A postgresql:// address: well formed, and without a password (the settings file would keep it).
+    QString check_database_uri(const QString& uri) const;
 
     ConsoleSettings current_;
     QLineEdit* database_;

@@ -65,6 +65,21 @@ class SettingsScreenTest : public QObject {
         QVERIFY(screen.message()->text().contains(QStringLiteral("folder")));
     }
 
+    void a_server_address_is_checked_and_one_with_a_password_is_refused_without_showing_it() {
+        QTemporaryDir dir;
+        SettingsScreen screen(settings_in(dir));
+        screen.database_edit()->setText(QStringLiteral("mysql://db/clinic"));
+        QVERIFY(!screen.apply());
+        QVERIFY2(screen.message()->text().contains(QStringLiteral("mysql://")),
+                 qPrintable(screen.message()->text()));
+        screen.database_edit()->setText(QStringLiteral("postgresql://ana:s3cret@db/clinic"));
+        QVERIFY(!screen.apply());
+        QVERIFY2(screen.message()->text().contains(QStringLiteral("~/.pgpass")),
+                 qPrintable(screen.message()->text()));
+        QVERIFY(!screen.message()->text().contains(QStringLiteral("s3cret")));
+        QVERIFY(screen.message()->text().contains(QStringLiteral("postgresql://ana@db/clinic")));
+    }
+
     void a_good_choice_is_applied_with_its_profile() {
         QTemporaryDir dir;
         SettingsScreen screen(settings_in(dir));
