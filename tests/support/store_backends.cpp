@@ -86,6 +86,25 @@ sessions::StoreLocation fresh_postgres_location_as(const std::string& role, cons
                                                  search_path_option(schema));
 }
 
+namespace {
+
+void control_server(const std::string& action) {
+    const std::string command = "pg_ctlcluster 15 regress " + action + " >/dev/null 2>&1";
+    if (std::system(command.c_str()) != 0) {
+        throw std::runtime_error("'" + command + "' failed (is this program run under pg_virtualenv -v 15?)");
+    }
+}
+
+}  // namespace
+
+void stop_postgres_server() {
+    control_server("stop -m fast");
+}
+
+void start_postgres_server() {
+    control_server("start");
+}
+
 std::string sql_error(const sessions::StoreLocation& location, const std::string& sql) {
     if (location.is_file()) {
         sqlite3* db = nullptr;

@@ -25,6 +25,11 @@ sessions::StoreLocation fresh_postgres_location_as(const std::string& role, cons
 /// Runs SQL on the database through the backend's own client, as the store's own connection would (the
 /// superuser's on the test server); the database's message, or "" when it ran.
 std::string sql_error(const sessions::StoreLocation& location, const std::string& sql);
+/// Stops and starts again the server pg_virtualenv made (its cluster is always 15/regress), as a restart or a
+/// network outage would take it away from every connection; throws std::runtime_error when pg_ctlcluster
+/// fails.
+void stop_postgres_server();
+void start_postgres_server();
 /// "no PostgreSQL server ..." when PGHOST and PGPORT are both unset, else empty.
 std::string missing_postgres_server();
 

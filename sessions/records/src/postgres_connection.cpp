@@ -59,6 +59,11 @@ int highest_parameter(std::string_view sql) {
     return highest;
 }
 
+bool succeeded(const PGresult* result) {
+    const ExecStatusType status = PQresultStatus(result);
+    return result != nullptr && (status == PGRES_TUPLES_OK || status == PGRES_COMMAND_OK);
+}
+
 class PostgresStatement final : public PreparedStatement {
   public:
     PostgresStatement(PostgresConnection& connection, std::string_view sql)
@@ -123,14 +128,22 @@ class PostgresStatement final : public PreparedStatement {
     }
 
     void run() {
-        const std::string name = connection_.prepared_name(sql_, types_);
         std::vector<const char*> pointers;
         pointers.reserve(values_.size());
         for (const auto& value : values_) {
             pointers.push_back(value ? value->c_str() : nullptr);
         }
-        result_ = PQexecPrepared(connection_.handle(), name.c_str(), static_cast<int>(pointers.size()),
-                                 pointers.data(), nullptr, nullptr, 0);
+        auto send = [&] {
+            const std::string name = connection_.prepared_name(sql_, types_);
+            return PQexecPrepared(connection_.handle(), name.c_str(), static_cast<int>(pointers.size()),
+                                  pointers.data(), nullptr, nullptr, 0);
+        };
+        result_ = send();
+        if (!succeeded(result_) && connection_.worth_sending_again()) {
+            PQclear(result_);
+            result_ = nullptr;
+            result_ = send();  // prepared_name reconnects first
+        }
         const ExecStatusType status = PQresultStatus(result_);
         try {
             connection_.check(result_, status == PGRES_TUPLES_OK ? PGRES_TUPLES_OK : PGRES_COMMAND_OK,
@@ -180,8 +193,12 @@ std::string float8_text(double value) {
     return std::string(text, end);
 }
 
-PostgresConnection::PostgresConnection(const std::string& uri, const std::string& shown) {
-    connection_ = PQconnectdb(uri.c_str());
+PostgresConnection::PostgresConnection(const std::string& uri, const std::string& shown) : shown_(shown) {
+    // A server that does not answer is given up on after 10 s (libpq waits for TCP's own timeout otherwise),
+    // unless the URI says otherwise: its parameters come after, and win.
+    const char* keywords[] = {"connect_timeout", "dbname", nullptr};
+    const char* values[] = {"10", uri.c_str(), nullptr};
+    connection_ = PQconnectdbParams(keywords, values, 1);
     if (connection_ == nullptr || PQstatus(connection_) != CONNECTION_OK) {
         const std::string reason =
             connection_ != nullptr ? trimmed(PQerrorMessage(connection_)) : std::string("out of memory");
@@ -201,6 +218,22 @@ PostgresConnection::PostgresConnection(const std::string& uri, const std::string
 
 PostgresConnection::~PostgresConnection() {
     PQfinish(connection_);
+}
+
+void PostgresConnection::ensure_connected() {
+    if (PQstatus(connection_) == CONNECTION_OK) {
+        return;
+    }
+    if (in_transaction_) {
+        throw StoreError(
+            shown_ + ": the connection to the server was lost inside a transaction; nothing of it was kept");
+    }
+    PQreset(connection_);
+    prepared_.clear();  // they went with the server's session
+    if (PQstatus(connection_) != CONNECTION_OK) {
+        throw StoreError(shown_ + ": the server cannot be reached: " + trimmed(PQerrorMessage(connection_)));
+    }
+    PQsetClientEncoding(connection_, "UTF8");
 }
 
 void PostgresConnection::check(PGresult* result, ExecStatusType expected, const std::string& doing) {
@@ -228,12 +261,20 @@ std::string PostgresConnection::prepared_name(const std::string& sql, const std:
     for (const Oid type : types) {
         key += '\0' + std::to_string(type);
     }
+    ensure_connected();
     if (const auto found = prepared_.find(key); found != prepared_.end()) {
         return found->second;
     }
     std::string name = "talus_" + std::to_string(prepared_.size() + 1);
     PGresult* result =
         PQprepare(connection_, name.c_str(), sql.c_str(), static_cast<int>(types.size()), types.data());
+    if (PQresultStatus(result) != PGRES_COMMAND_OK && worth_sending_again()) {
+        PQclear(result);
+        ensure_connected();  // a new session: no statement is prepared on it yet
+        name = "talus_" + std::to_string(prepared_.size() + 1);
+        result =
+            PQprepare(connection_, name.c_str(), sql.c_str(), static_cast<int>(types.size()), types.data());
+    }
     try {
         check(result, PGRES_COMMAND_OK, "preparing '" + sql.substr(0, 60) + "'");
     } catch (...) {
@@ -250,7 +291,13 @@ std::unique_ptr<PreparedStatement> PostgresConnection::prepare(std::string_view 
 }
 
 void PostgresConnection::execute(const std::string& sql) {
+    ensure_connected();
     PGresult* result = PQexec(connection_, sql.c_str());
+    if (!succeeded(result) && worth_sending_again()) {
+        PQclear(result);
+        ensure_connected();
+        result = PQexec(connection_, sql.c_str());
+    }
     const bool rows = result != nullptr && PQresultStatus(result) == PGRES_TUPLES_OK;  // SELECT pg_...()
     try {
         check(result, rows ? PGRES_TUPLES_OK : PGRES_COMMAND_OK, "running '" + sql.substr(0, 60) + "'");
@@ -263,17 +310,28 @@ void PostgresConnection::execute(const std::string& sql) {
 
 void PostgresConnection::begin() {
     execute("BEGIN");
+    in_transaction_ = true;
 }
 
 void PostgresConnection::commit() {
-    execute("COMMIT");
+    try {
+        execute("COMMIT");
+    } catch (...) {
+        in_transaction_ = false;
+        throw;
+    }
+    in_transaction_ = false;
 }
 
 void PostgresConnection::rollback() noexcept {
-    PQclear(PQexec(connection_, "ROLLBACK"));
+    in_transaction_ = false;
+    if (PQstatus(connection_) == CONNECTION_OK) {
+        PQclear(PQexec(connection_, "ROLLBACK"));
+    }
 }
 
 void PostgresConnection::lock_audit_chain() {
+    ensure_connected();
     PGresult* result = PQexec(
         connection_, ("SELECT pg_advisory_xact_lock(" + std::to_string(kAuditChainLockKey) + ")").c_str());
     try {

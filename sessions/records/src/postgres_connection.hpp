@@ -22,6 +22,13 @@ class PostgresConnection final : public Connection {
     PostgresConnection& operator=(const PostgresConnection&) = delete;
 
     PGconn* handle() const { return connection_; }
+    /// A connection the server dropped (restarted, network gone) is made again before the next statement,
+    /// its prepared statements with it; throws StoreError when the server cannot be reached, or when the
+    /// connection was lost inside a transaction (which is gone with it: nothing of it was kept).
+    void ensure_connected();
+    /// After a statement failed: whether it failed because the connection is gone outside a transaction,
+    /// and so may be sent again once on a new connection (the server never ran it, or ran it alone).
+    bool worth_sending_again() const { return PQstatus(connection_) == CONNECTION_BAD && !in_transaction_; }
     /// The name of the prepared statement for this SQL and these parameter types, preparing it the first
     /// time.
     std::string prepared_name(const std::string& sql, const std::vector<Oid>& types);
@@ -39,6 +46,8 @@ class PostgresConnection final : public Connection {
 
   private:
     PGconn* connection_ = nullptr;
+    std::string shown_;
+    bool in_transaction_ = false;
     std::map<std::string, std::string> prepared_;  // SQL and types -> statement name
     FailureKind last_failure_ = FailureKind::kNone;
 };

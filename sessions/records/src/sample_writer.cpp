@@ -101,6 +101,11 @@ std::int64_t SampleWriter::samples_committed() const {
     return samples_committed_;
 }
 
+std::int64_t SampleWriter::rows_waiting() const {
+    std::lock_guard lock(mutex_);
+    return rows_kept_ + static_cast<std::int64_t>(queue_.rows());
+}
+
 RecoveryReport SampleWriter::recovery() const {
     std::lock_guard lock(mutex_);
     return recovery_;
@@ -259,6 +264,7 @@ void SampleWriter::run() {
         {
             std::lock_guard lock(mutex_);
             samples_committed_ += result.samples_committed;
+            rows_kept_ = static_cast<std::int64_t>(batch.rows());
             if (message) {
                 error_ = message;
             } else if (result.ok && result.samples_committed > 0 && !saving_to_recovery_) {

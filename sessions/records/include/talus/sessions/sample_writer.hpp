@@ -15,6 +15,11 @@
 //
 // A row the database refuses for good (a sequence pushed twice) is dropped alone, the rest of its batch
 // committed, and error() says so.
+//
+// On a PostgreSQL server the same holds for a server that goes away mid-run (restarted, network gone): the
+// run goes on, its rows wait in memory (rows_waiting()) and are retried every flush_interval on a new
+// connection, and arrive when the server is back; a longer outage than max_kept_rows covers goes to the
+// recovery file as a full disk does (docs/clinic-database.md).
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -82,6 +87,10 @@ class SampleWriter {
     /// stays, naming the file.
     std::optional<std::string> error() const;
     std::int64_t samples_committed() const;
+    /// Rows (samples, measurements, events) pushed but not yet in the database: what waits for a database
+    /// that refuses them, or for a server that is away (in memory; beyond max_kept_rows in the recovery
+    /// file).
+    std::int64_t rows_waiting() const;
     std::int64_t run_id() const { return run_id_; }
     /// What went to recovery files so far (all of it once close() returned).
     RecoveryReport recovery() const;
@@ -125,6 +134,7 @@ class SampleWriter {
     bool last_flush_ok_ = true;
     std::optional<std::string> error_;
     std::int64_t samples_committed_ = 0;
+    std::int64_t rows_kept_ = 0;  // the thread's batch that the database has not taken
     RecoveryReport recovery_;
     // Used by the thread only:
     std::unique_ptr<SessionStore> store_;
