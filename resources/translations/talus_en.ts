@@ -2951,6 +2951,18 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>With user accounts, the console locks after this long without use (0: never).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>An SQLite file on this computer, or a clinic&apos;s PostgreSQL server: postgresql://user@host/clinic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database address %1 cannot be used: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The database address %1 holds a password, which would be saved in the console&apos;s settings: keep it in ~/.pgpass (or PGPASSWORD) instead.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::SpeedControl</name>

@@ -2952,6 +2952,18 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>With user accounts, the console locks after this long without use (0: never).</source>
         <translation>Con cuentas de usuario, la consola se bloquea tras este tiempo sin uso (0: nunca).</translation>
     </message>
+    <message>
+        <source>An SQLite file on this computer, or a clinic&apos;s PostgreSQL server: postgresql://user@host/clinic</source>
+        <translation>Un archivo SQLite en este ordenador, o el servidor PostgreSQL de la clínica: postgresql://usuario@servidor/clinica</translation>
+    </message>
+    <message>
+        <source>The database address %1 cannot be used: %2</source>
+        <translation>La dirección de la base de datos %1 no se puede usar: %2</translation>
+    </message>
+    <message>
+        <source>The database address %1 holds a password, which would be saved in the console&apos;s settings: keep it in ~/.pgpass (or PGPASSWORD) instead.</source>
+        <translation>La dirección de la base de datos %1 contiene una contraseña, que se guardaría en la configuración de la consola: guárdela en ~/.pgpass (o PGPASSWORD).</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::SpeedControl</name>
