@@ -100,6 +100,7 @@ struct BenchDatabase {
 /// Runs SQL on the server of the environment; the server's message, or "" when it ran.
 std::string on_server(const std::string& sql) {
     PGconn* connection = PQconnectdb("");
+    PQsetNoticeProcessor(connection, [](void*, const char*) {}, nullptr);  // "drop cascades to ..."
     std::string error = PQstatus(connection) == CONNECTION_OK ? "" : PQerrorMessage(connection);
     if (error.empty()) {
         PGresult* result = PQexec(connection, sql.c_str());
