@@ -15,6 +15,11 @@
 //
 // A row the database refuses for good (a sequence pushed twice) is dropped alone, the rest of its batch
 // committed, and error() says so.
+//
+// On a PostgreSQL server the same holds for a server that goes away mid-run (restarted, network gone): the
+// run goes on, its rows wait in memory (rows_waiting()) and are retried every flush_interval on a new
+// connection, and arrive when the server is back; a longer outage than max_kept_rows covers goes to the
+// recovery file as a full disk does (docs/clinic-database.md).
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -29,6 +34,7 @@
 
 #include "talus/sessions/logged_sample.hpp"
 #include "talus/sessions/run_event.hpp"
+#include "talus/sessions/store_location.hpp"
 
 namespace talus::sessions {
 
@@ -59,9 +65,9 @@ struct RecoveryReport {
 
 class SampleWriter {
   public:
-    /// Opens its own connection to the database file for its thread; throws StoreError when it cannot.
-    SampleWriter(const std::filesystem::path& database, std::int64_t run_id,
-                 SampleWriterOptions options = {});
+    /// Opens its own connection to the database (file or server) for its thread; throws StoreError when it
+    /// cannot.
+    SampleWriter(const StoreLocation& database, std::int64_t run_id, SampleWriterOptions options = {});
     /// close()
     ~SampleWriter();
     SampleWriter(const SampleWriter&) = delete;
@@ -81,6 +87,10 @@ class SampleWriter {
     /// stays, naming the file.
     std::optional<std::string> error() const;
     std::int64_t samples_committed() const;
+    /// Rows (samples, measurements, events) pushed but not yet in the database: what waits for a database
+    /// that refuses them, or for a server that is away (in memory; beyond max_kept_rows in the recovery
+    /// file).
+    std::int64_t rows_waiting() const;
     std::int64_t run_id() const { return run_id_; }
     /// What went to recovery files so far (all of it once close() returned).
     RecoveryReport recovery() const;
@@ -108,6 +118,8 @@ class SampleWriter {
     /// On close: the last try, then the recovery file for what is left.
     void finish(Queue& batch);
 
+    StoreLocation location_;
+    /// Where recovery files go first: beside the database file; none for a server (recovery_directories).
     std::filesystem::path database_;
     std::int64_t run_id_;
     SampleWriterOptions options_;
@@ -122,6 +134,7 @@ class SampleWriter {
     bool last_flush_ok_ = true;
     std::optional<std::string> error_;
     std::int64_t samples_committed_ = 0;
+    std::int64_t rows_kept_ = 0;  // the thread's batch that the database has not taken
     RecoveryReport recovery_;
     // Used by the thread only:
     std::unique_ptr<SessionStore> store_;

@@ -1,0 +1,60 @@
+#pragma once
+// Internal: the PostgreSQL backend of connection.hpp over libpq. Every statement is a server-side prepared
+// statement, prepared once per connection and text (the SQL with ?N as $N, and the types of the first
+// parameters bound) and reused after; values travel in libpq's text format, doubles with the digits that
+// give the same double back.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <libpq-fe.h>
+
+#include "connection.hpp"
+
+namespace talus::sessions::detail {
+
+class PostgresConnection final : public Connection {
+  public:
+    /// Connects; throws StoreError naming `shown` (the URI without its password) and the server's reason.
+    PostgresConnection(const std::string& uri, const std::string& shown);
+    ~PostgresConnection() override;
+    PostgresConnection(const PostgresConnection&) = delete;
+    PostgresConnection& operator=(const PostgresConnection&) = delete;
+
+    PGconn* handle() const { return connection_; }
+    /// A connection the server dropped (restarted, network gone) is made again before the next statement,
+    /// its prepared statements with it; throws StoreError when the server cannot be reached, or when the
+    /// connection was lost inside a transaction (which is gone with it: nothing of it was kept).
+    void ensure_connected();
+    /// After a statement failed: whether it failed because the connection is gone outside a transaction,
+    /// and so may be sent again once on a new connection (the server never ran it, or ran it alone).
+    bool worth_sending_again() const { return PQstatus(connection_) == CONNECTION_BAD && !in_transaction_; }
+    /// The name of the prepared statement for this SQL and these parameter types, preparing it the first
+    /// time.
+    std::string prepared_name(const std::string& sql, const std::vector<Oid>& types);
+    /// Throws StoreError for a result that is not `expected`, noting its SQLSTATE for last_failure().
+    void check(PGresult* result, ExecStatusType expected, const std::string& doing);
+
+    StoreBackend backend() const override { return StoreBackend::kPostgres; }
+    std::unique_ptr<PreparedStatement> prepare(std::string_view sql) override;
+    void execute(const std::string& sql) override;
+    void begin() override;
+    void commit() override;
+    void rollback() noexcept override;
+    void lock_audit_chain() override;
+    FailureKind last_failure() const override { return last_failure_; }
+
+  private:
+    PGconn* connection_ = nullptr;
+    std::string shown_;
+    bool in_transaction_ = false;
+    std::map<std::string, std::string> prepared_;  // SQL and types -> statement name
+    FailureKind last_failure_ = FailureKind::kNone;
+};
+
+/// SQL with SQLite's ?N parameters as PostgreSQL's $N (outside quoted text).
+std::string postgres_parameters(std::string_view sql);
+/// The double as PostgreSQL's float8 reads it back exactly (NaN and the infinities by name).
+std::string float8_text(double value);
+
+}  // namespace talus::sessions::detail
