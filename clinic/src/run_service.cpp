@@ -47,6 +47,8 @@ sessions::ValidationOptions validation_for(const sessions::SessionStore& store,
     if (const std::optional<sessions::RomAssessment> latest = store.latest_assessment(patient.id)) {
         options.patient_range = latest->pain_free;
     }
+    // The composer checks the ankle's shift at the patient's own ankle height: so does Start.
+    options.ankle_axis_height_m = patient.ankle_axis_height_m;
     return options;
 }
 
