@@ -3,12 +3,14 @@
 #include <sqlite3.h>
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "schema.hpp"
+#include "sqlite_connection.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/session_store.hpp"
 
@@ -58,15 +60,17 @@ TEST(PatientAnkleAxis, OutOfRangeIsRefusedAndNothingIsWritten) {
 
 TEST(PatientAnkleAxis, APatientOfThePreviousSchemaHasNoneOfTheirOwn) {
     const auto file = temp_path("ankle_axis_previous.sqlite");
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    sqlite3* handle = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &handle), SQLITE_OK);
+    auto connection = std::make_unique<detail::SqliteConnection>(handle);  // closes the handle when reset
+    sqlite3* db = connection->handle();
     // Every migration but the last, with their program steps, as the previous program left the file.
     std::vector<std::string> notes;
     for (std::size_t i = 0; i + 1 < detail::kMigrations.size(); ++i) {
         const std::string sql(detail::kMigrations[i].sql);
         ASSERT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
         if (detail::kMigrations[i].program_step != nullptr) {
-            detail::kMigrations[i].program_step(db, notes);
+            detail::kMigrations[i].program_step(*connection, notes);
         }
     }
     const std::string patient =
@@ -74,7 +78,7 @@ TEST(PatientAnkleAxis, APatientOfThePreviousSchemaHasNoneOfTheirOwn) {
         "PRAGMA user_version = " +
         std::to_string(kSchemaVersion - 1) + ";";
     ASSERT_EQ(sqlite3_exec(db, patient.c_str(), nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
-    sqlite3_close(db);
+    connection.reset();
     SessionStore store(file);
     EXPECT_EQ(store.schema_version(), kSchemaVersion);
     const auto old = store.patient_by_code("OLD-1");
