@@ -1,5 +1,7 @@
 #include "talus/clinic/jog_direction.hpp"
 
+#include <QCoreApplication>
+
 namespace talus::clinic {
 
 int jog_axis(JogDirection direction) {
@@ -22,6 +24,17 @@ int jog_sign(JogDirection direction) {
                    direction == JogDirection::kAbduction
                ? 1
                : -1;
+}
+
+JogDirection jog_direction_for(int axis, double sign) {
+    switch (axis) {
+        case 0:
+            return sign > 0.0 ? JogDirection::kAbduction : JogDirection::kAdduction;
+        case 2:
+            return sign > 0.0 ? JogDirection::kEversion : JogDirection::kInversion;
+        default:
+            return sign > 0.0 ? JogDirection::kDorsiflexion : JogDirection::kPlantarflexion;
+    }
 }
 
 device::JogMove device_jog_move(JogDirection direction, kinematics::FootSide side) {
@@ -47,6 +60,16 @@ const char* jog_direction_name(JogDirection direction) {
             return "adduction";
     }
     return "unknown";
+}
+
+QString jog_direction_words(JogDirection direction) {
+    static const char* const kNames[] = {QT_TRANSLATE_NOOP("talus::clinic", "dorsiflexion"),
+                                         QT_TRANSLATE_NOOP("talus::clinic", "plantarflexion"),
+                                         QT_TRANSLATE_NOOP("talus::clinic", "eversion"),
+                                         QT_TRANSLATE_NOOP("talus::clinic", "inversion"),
+                                         QT_TRANSLATE_NOOP("talus::clinic", "abduction"),
+                                         QT_TRANSLATE_NOOP("talus::clinic", "adduction")};
+    return QCoreApplication::translate("talus::clinic", kNames[static_cast<int>(direction)]);
 }
 
 }  // namespace talus::clinic

@@ -30,16 +30,6 @@ const RangeBreach* breach_on(const PoseVerdict& verdict, int axis) {
     return nullptr;
 }
 
-/// The direction a bound on `axis` limits: its max limits the positive clinical direction.
-JogDirection direction_of(int axis, double bound_deg) {
-    for (const JogDirection direction : kJogDirections) {
-        if (jog_axis(direction) == axis && (jog_sign(direction) > 0) == (bound_deg > 0.0)) {
-            return direction;
-        }
-    }
-    return JogDirection::kDorsiflexion;
-}
-
 JogHold range_hold(const RangeBreach& breach) {
     JogHold hold;
     hold.cause = JogHold::Cause::kClinicalRange;
@@ -47,7 +37,7 @@ JogHold range_hold(const RangeBreach& breach) {
     hold.bound_deg = breach.value_deg > breach.range.max_deg ? breach.range.max_deg : breach.range.min_deg;
     char text[160];
     std::snprintf(text, sizeof text, "the clinical range ends at %s %.1f deg",
-                  jog_direction_name(direction_of(hold.axis, hold.bound_deg)), std::abs(hold.bound_deg));
+                  jog_direction_name(jog_direction_for(hold.axis, hold.bound_deg)), std::abs(hold.bound_deg));
     hold.english = text;
     return hold;
 }
@@ -97,15 +87,9 @@ device::JogStepCheck jog_step_check(kinematics::Mechanism mechanism, PoseLimits 
 QString jog_hold_words(const JogHold& hold) {
     switch (hold.cause) {
         case JogHold::Cause::kClinicalRange: {
-            static const char* const kNames[] = {QT_TRANSLATE_NOOP("talus::clinic", "dorsiflexion"),
-                                                 QT_TRANSLATE_NOOP("talus::clinic", "plantarflexion"),
-                                                 QT_TRANSLATE_NOOP("talus::clinic", "eversion"),
-                                                 QT_TRANSLATE_NOOP("talus::clinic", "inversion"),
-                                                 QT_TRANSLATE_NOOP("talus::clinic", "abduction"),
-                                                 QT_TRANSLATE_NOOP("talus::clinic", "adduction")};
-            const JogDirection direction = direction_of(hold.axis, hold.bound_deg);
+            const JogDirection direction = jog_direction_for(hold.axis, hold.bound_deg);
             return tr("Held at the end of the clinical range: %1 %2°.")
-                .arg(tr(kNames[static_cast<int>(direction)]))
+                .arg(jog_direction_words(direction))
                 .arg(std::abs(hold.bound_deg), 0, 'f', 0);
         }
         case JogHold::Cause::kSingularity:

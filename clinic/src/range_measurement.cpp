@@ -33,17 +33,10 @@ MeasuredRange RangeMeasurement::range(const std::optional<sessions::RomAssessmen
     MeasuredRange measured;
     kinematics::RangeOfMotion range = previous ? previous->pain_free : kinematics::RangeOfMotion{};
     for (int axis = 0; axis < 3; ++axis) {
-        std::optional<double> positive;
-        std::optional<double> negative;
-        JogDirection positive_direction = JogDirection::kDorsiflexion;
-        JogDirection negative_direction = JogDirection::kPlantarflexion;
-        for (const JogDirection direction : kJogDirections) {
-            if (jog_axis(direction) != axis) {
-                continue;
-            }
-            (jog_sign(direction) > 0 ? positive_direction : negative_direction) = direction;
-            (jog_sign(direction) > 0 ? positive : negative) = mark_deg(direction);
-        }
+        const JogDirection positive_direction = jog_direction_for(axis, +1.0);
+        const JogDirection negative_direction = jog_direction_for(axis, -1.0);
+        const std::optional<double> positive = mark_deg(positive_direction);
+        const std::optional<double> negative = mark_deg(negative_direction);
         if (!positive && !negative && previous) {
             measured.carried_note +=
                 std::string(measured.carried_note.empty() ? "" : ", ") + kAxisNames[axis];

@@ -37,16 +37,6 @@ PoseLimits jog_limits_for(const kinematics::DeviceProfile& profile) {
     return limits;  // no pain-free range: a jog is how it is measured (jog_step_check.hpp)
 }
 
-QString direction_words(JogDirection direction) {
-    static const char* const kNames[] = {QT_TRANSLATE_NOOP("talus::clinic::RunService", "dorsiflexion"),
-                                         QT_TRANSLATE_NOOP("talus::clinic::RunService", "plantarflexion"),
-                                         QT_TRANSLATE_NOOP("talus::clinic::RunService", "eversion"),
-                                         QT_TRANSLATE_NOOP("talus::clinic::RunService", "inversion"),
-                                         QT_TRANSLATE_NOOP("talus::clinic::RunService", "abduction"),
-                                         QT_TRANSLATE_NOOP("talus::clinic::RunService", "adduction")};
-    return QCoreApplication::translate("talus::clinic::RunService", kNames[static_cast<int>(direction)]);
-}
-
 }  // namespace
 
 std::optional<RunRefusal> RunService::start_jog(sessions::SessionStore& store, const JogRequest& request) {
@@ -178,7 +168,7 @@ std::optional<sessions::RomAssessment> RunService::save_range_measurement(sessio
     if (!measured.missing.empty()) {
         QStringList names;
         for (const JogDirection direction : measured.missing) {
-            names << direction_words(direction);
+            names << jog_direction_words(direction);
         }
         return fail(
             tr("Mark both directions of an axis, or neither to keep its last assessment. Not marked: %1.")

@@ -216,30 +216,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>dorsiflexion</source>
-        <translation type="unfinished">dorsiflexion</translation>
-    </message>
-    <message>
-        <source>plantarflexion</source>
-        <translation type="unfinished">plantarflexion</translation>
-    </message>
-    <message>
-        <source>eversion</source>
-        <translation type="unfinished">eversion</translation>
-    </message>
-    <message>
-        <source>inversion</source>
-        <translation type="unfinished">inversion</translation>
-    </message>
-    <message>
-        <source>abduction</source>
-        <translation type="unfinished">abduction</translation>
-    </message>
-    <message>
-        <source>adduction</source>
-        <translation type="unfinished">adduction</translation>
-    </message>
-    <message>
         <source>The jog speed %1°/s is not possible: it is above 0 and at most %2°/s.</source>
         <translation type="unfinished"></translation>
     </message>

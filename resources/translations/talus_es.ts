@@ -216,30 +216,6 @@
         <translation>No hay ninguna ejecución en curso: la velocidad queda elegida para la próxima, al empezar.</translation>
     </message>
     <message>
-        <source>dorsiflexion</source>
-        <translation>flexión dorsal</translation>
-    </message>
-    <message>
-        <source>plantarflexion</source>
-        <translation>flexión plantar</translation>
-    </message>
-    <message>
-        <source>eversion</source>
-        <translation>eversión</translation>
-    </message>
-    <message>
-        <source>inversion</source>
-        <translation>inversión</translation>
-    </message>
-    <message>
-        <source>abduction</source>
-        <translation>abducción</translation>
-    </message>
-    <message>
-        <source>adduction</source>
-        <translation>aducción</translation>
-    </message>
-    <message>
         <source>The jog speed %1°/s is not possible: it is above 0 and at most %2°/s.</source>
         <translation>La velocidad de movimiento manual %1°/s no es posible: es mayor que 0 y como mucho %2°/s.</translation>
     </message>

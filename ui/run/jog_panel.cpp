@@ -279,12 +279,7 @@ void JogPanel::mark_where_the_foot_is() {
         const int axis = clinic::jog_axis(direction);
         const double clinical_rad =
             kinematics::clinical_angles(*measured.angles_rad, runs_.jog_request()->side)[axis];
-        for (const JogDirection candidate : clinic::kJogDirections) {
-            if (clinic::jog_axis(candidate) == axis &&
-                (clinic::jog_sign(candidate) > 0) == (clinical_rad > 0.0)) {
-                direction = candidate;
-            }
-        }
+        direction = clinic::jog_direction_for(axis, clinical_rad);
     }
     mark(direction);
 }

@@ -4,6 +4,8 @@
 // foot, eversion turns the platform by +phi; for a left one, by -phi.
 #include <array>
 
+#include <QString>
+
 #include "talus/device/streaming/jog.hpp"
 #include "talus/kinematics/foot_side.hpp"
 
@@ -19,9 +21,14 @@ inline constexpr std::array<JogDirection, 6> kJogDirections{
 int jog_axis(JogDirection direction);
 /// +1 for dorsiflexion, eversion and abduction (each axis's positive clinical sign), -1 for the others.
 int jog_sign(JogDirection direction);
+/// The direction of `axis` whose sign is `sign` (> 0: dorsiflexion, eversion, abduction; otherwise the
+/// others).
+JogDirection jog_direction_for(int axis, double sign);
 /// The platform's jog move that turns this foot in this direction.
 device::JogMove device_jog_move(JogDirection direction, kinematics::FootSide side);
 /// "dorsiflexion", ..., "adduction" (stable names for events and JSON).
 const char* jog_direction_name(JogDirection direction);
+/// The same name in the language of the moment.
+QString jog_direction_words(JogDirection direction);
 
 }  // namespace talus::clinic
