@@ -67,10 +67,12 @@ TEST(DatabaseCheck, ARowWhoseReferenceLeadsNowhereIsNamed) {
 TEST(DatabaseCheck, VersionsItDoesNotKnowAreSaidAndNotMigrated) {
     const auto file = testing::temp_path("versions.sqlite");
     { SessionStore store(file); }
-    testing::execute_sql(file, "PRAGMA user_version = 9");
+    // One past what this program knows, so the test stays true as migrations are added.
+    const int newer = kSchemaVersion + 1;
+    testing::execute_sql(file, "PRAGMA user_version = " + std::to_string(newer));
     DatabaseCheck check = check_database(file);
     EXPECT_TRUE(check.intact());
-    EXPECT_EQ(check.schema_version, 9);
+    EXPECT_EQ(check.schema_version, newer);
     ASSERT_EQ(check.warnings.size(), 1u);
     EXPECT_NE(check.warnings[0].find("newer"), std::string::npos);
     testing::execute_sql(file, "PRAGMA user_version = -3");
