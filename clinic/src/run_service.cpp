@@ -76,11 +76,19 @@ RunService::RunService(QObject* parent) : QObject(parent) {
 }
 
 RunService::~RunService() {
+    shut_down();
+}
+
+void RunService::shut_down() {
     if (streamer_) {
         streamer_->emergency_stop();
         const device::StreamOutcome outcome = streamer_->wait();
-        streamer_.reset();
-        recorder_->finish(outcome.outcome);  // its queued on_finished will never run now
+        streamer_.reset();  // so that its queued on_finished does nothing
+        measurement_timer_.stop();
+        run_log_.reset();
+        run_store_ = nullptr;
+        recorder_->finish(outcome.outcome);
+        recorder_.reset();
     }
     if (homing()) {
         driver_->emergency_stop();

@@ -188,6 +188,9 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
 }
 
 MainWindow::~MainWindow() {
+    // The clinic's store is destroyed before the run service (which the clinic asks before it changes the
+    // database): a run still playing is closed in that store while it lives.
+    run_service_.shut_down();
     delete centralWidget();
 }
 

@@ -87,8 +87,13 @@ class RunService : public QObject {
     Q_OBJECT
   public:
     explicit RunService(QObject* parent = nullptr);
-    /// A service destroyed while the device moves halts it first, and closes the run with that outcome.
+    /// A service destroyed while the device moves halts it first, and closes the run with that outcome
+    /// (shut_down()).
     ~RunService() override;
+
+    /// Halts a device that moves or homes and closes the run in its store with that outcome, now. An owner
+    /// whose store dies before this service calls it first, so the run is closed while its store still lives.
+    void shut_down();
 
     /// Makes the driver for `setup`, or keeps the one it has when that was made for the same setup (a homed
     /// device stays homed). Nothing is connected yet. Returns the device layer's own words when the choice
