@@ -70,7 +70,7 @@ PlatformView::PlatformView(QWidget* parent) : QWidget(parent) {
         placeholder->setObjectName(QStringLiteral("platform_view_placeholder"));
         placeholder->setAlignment(Qt::AlignCenter);
         placeholder->setWordWrap(true);
-        placeholder->setMinimumSize(320, 240);
+        placeholder->setMinimumSize(320, 160);  // a message: its words, not a scene, need the room
         placeholder->setStyleSheet(QStringLiteral(
             "QLabel { background: #eef1f4; color: #3a4048; border: 2px dashed #9aa4ae; padding: 24px; }"));
         layout->addWidget(placeholder, 1);
