@@ -55,6 +55,17 @@ QString describe_angle(kinematics::Axis axis, double angle_deg) {
     return ClinicalLabels::tr("%1° %2").arg(std::abs(angle_deg), 0, 'f', 1).arg(movement.toLower());
 }
 
+QString direction_movement(kinematics::Axis axis, int sign) {
+    return sign > 0 ? positive_movement(axis) : negative_movement(axis);
+}
+
+QString describe_pose(const kinematics::Angles& clinical_deg) {
+    return QStringLiteral("%1 · %2 · %3")
+        .arg(describe_angle(kinematics::kTheta, clinical_deg.y()),
+             describe_angle(kinematics::kPhi, clinical_deg.z()),
+             describe_angle(kinematics::kPsi, clinical_deg.x()));
+}
+
 QString describe_range(double min_deg, double max_deg) {
     return ClinicalLabels::tr("%1° to %2°").arg(min_deg, 0, 'f', 0).arg(max_deg, 0, 'f', 0);
 }

@@ -48,11 +48,7 @@ std::vector<Eigen::Vector3d> toe_envelope(const kinematics::Mechanism& mechanism
 
 /// The platform's angles in the foot's clinical words.
 QString pose_in_words(const Eigen::Vector3d& platform_deg, kinematics::FootSide side) {
-    const Eigen::Vector3d angles_deg = kinematics::clinical_angles(platform_deg, side);
-    return QStringLiteral("%1 · %2 · %3")
-        .arg(describe_angle(kinematics::kTheta, angles_deg.y()),
-             describe_angle(kinematics::kPhi, angles_deg.z()),
-             describe_angle(kinematics::kPsi, angles_deg.x()));
+    return describe_pose(kinematics::clinical_angles(platform_deg, side));
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ std::optional<Direction> direction_of(const std::string& name) {
 }
 
 QString direction_name(const Direction& direction) {
-    return direction.sign > 0 ? positive_movement(direction.axis) : negative_movement(direction.axis);
+    return direction_movement(direction.axis, direction.sign);
 }
 
 bool starts_with(const std::string& text, const char* prefix) {

@@ -25,11 +25,7 @@ namespace {
 
 /// A platform pose of the analysis in the words of its foot.
 QString pose_in_words(const Eigen::Vector3d& platform_deg, kinematics::FootSide side) {
-    const Eigen::Vector3d angles_deg = kinematics::clinical_angles(platform_deg, side);
-    return QStringLiteral("%1, %2, %3")
-        .arg(describe_angle(kinematics::kTheta, angles_deg.y()),
-             describe_angle(kinematics::kPhi, angles_deg.z()),
-             describe_angle(kinematics::kPsi, angles_deg.x()));
+    return describe_pose(kinematics::clinical_angles(platform_deg, side));
 }
 
 QString distance_text(double distance_deg) {
