@@ -53,6 +53,7 @@ add_library(talus_records STATIC
   records/src/run_recorder.cpp
   records/src/replay.cpp
   records/src/patient_progress.cpp
+  records/src/run_summary.cpp
   records/src/pain_rating.cpp
   records/src/pain_records.cpp
   records/src/cait.cpp

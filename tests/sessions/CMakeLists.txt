@@ -19,6 +19,7 @@ add_executable(talus_sessions_tests
   records/database_check_test.cpp
   records/full_disk_test.cpp
   records/pain_records_test.cpp
+  records/run_summary_test.cpp
   records/cait_test.cpp
   records/patient_ankle_axis_test.cpp
   records/store_location_test.cpp
