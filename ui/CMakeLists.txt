@@ -68,8 +68,8 @@ talus_ui_folder(login
           login_panel.cpp)
 talus_ui_folder(replay
   PUBLIC replay_screen.hpp
-  PRIVATE run_report.hpp
-  SOURCES replay_screen.cpp run_report.cpp)
+  PRIVATE run_pain_wording.hpp run_report.hpp run_summary_model.hpp
+  SOURCES replay_screen.cpp run_pain_wording.cpp run_report.cpp run_summary_model.cpp)
 talus_ui_folder(workspace
   PUBLIC workspace_analysis.hpp workspace_screen.hpp
   PRIVATE requirements_table_model.hpp

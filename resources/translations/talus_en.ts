@@ -697,6 +697,70 @@
         <source>The foot would be carried %1 cm away from where the ankle&apos;s axis is at rest; the strap and the shank can take %2 cm.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1/10</source>
+        <translation type="unfinished">%1× {1/10?}</translation>
+    </message>
+    <message>
+        <source>%1 (measured)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (commanded)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain button at %1, at %2; no rating recorded.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain button at %1, at %2; rated %3/10, which reached the stop rule (%4/10).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain button at %1, at %2; rated %3/10.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain before the run: %1; after it: %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The Pain button was not pressed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient&apos;s stop rule: stop the session at %1/10.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No range-of-motion assessment was recorded before this run: its plan was checked against the device&apos;s clinical range only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured on the device</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>entered by hand</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain-free limits from the assessment of %1 (%2), the one in force when the run started.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned and reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The patient&apos;s records could not be read: the planned and reached ranges and the pain are left out of this report.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>
@@ -2156,6 +2220,14 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>CAIT %1: instability suggested</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Pain button during the run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pain stop (reached the stop rule)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PainPanel</name>
@@ -2674,6 +2746,10 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>degrees (+ %1)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>measured on the device</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ReplayScreen</name>
@@ -2763,6 +2839,26 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>%1, run by %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range over time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain and CAIT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a run to see what it planned, reached and hurt.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run&apos;s patient&apos;s records cannot be read: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3234,6 +3330,49 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>Holding</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunSummaryModel</name>
+    <message>
+        <source>%1°</source>
+        <translation type="unfinished">%1× {1°?}</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain-free limit at the time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (measured)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (commanded)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not assessed</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

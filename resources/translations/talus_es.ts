@@ -697,6 +697,70 @@
         <source>The foot would be carried %1 cm away from where the ankle&apos;s axis is at rest; the strap and the shank can take %2 cm.</source>
         <translation>El pie se desplazaría %1 cm del lugar donde está el eje del tobillo en reposo; la correa y la pierna admiten %2 cm.</translation>
     </message>
+    <message>
+        <source>%1/10</source>
+        <translation>%1/10</translation>
+    </message>
+    <message>
+        <source>%1 (measured)</source>
+        <translation>%1 (medida)</translation>
+    </message>
+    <message>
+        <source>%1 (commanded)</source>
+        <translation>%1 (ordenada)</translation>
+    </message>
+    <message>
+        <source>Pain button at %1, at %2; no rating recorded.</source>
+        <translation>Botón de dolor a los %1, en %2; sin valoración registrada.</translation>
+    </message>
+    <message>
+        <source>Pain button at %1, at %2; rated %3/10, which reached the stop rule (%4/10).</source>
+        <translation>Botón de dolor a los %1, en %2; valorado %3/10, lo que alcanzó la regla de parada (%4/10).</translation>
+    </message>
+    <message>
+        <source>Pain button at %1, at %2; rated %3/10.</source>
+        <translation>Botón de dolor a los %1, en %2; valorado %3/10.</translation>
+    </message>
+    <message>
+        <source>Pain before the run: %1; after it: %2.</source>
+        <translation>Dolor antes de la ejecución: %1; después: %2.</translation>
+    </message>
+    <message>
+        <source>The Pain button was not pressed.</source>
+        <translation>No se pulsó el botón de dolor.</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s stop rule: stop the session at %1/10.</source>
+        <translation>Regla de parada del paciente: detener la sesión a %1/10.</translation>
+    </message>
+    <message>
+        <source>No range-of-motion assessment was recorded before this run: its plan was checked against the device&apos;s clinical range only.</source>
+        <translation>No se registró ninguna valoración del rango de movimiento antes de esta ejecución: su plan se comprobó solo con el rango clínico del dispositivo.</translation>
+    </message>
+    <message>
+        <source>measured on the device</source>
+        <translation>medida en el dispositivo</translation>
+    </message>
+    <message>
+        <source>entered by hand</source>
+        <translation>introducida a mano</translation>
+    </message>
+    <message>
+        <source>Pain-free limits from the assessment of %1 (%2), the one in force when the run started.</source>
+        <translation>Límites sin dolor de la valoración del %1 (%2), la vigente cuando empezó la ejecución.</translation>
+    </message>
+    <message>
+        <source>Planned and reached</source>
+        <translation>Planificado y alcanzado</translation>
+    </message>
+    <message>
+        <source>Pain</source>
+        <translation>Dolor</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s records could not be read: the planned and reached ranges and the pain are left out of this report.</source>
+        <translation>No se pudieron leer los registros del paciente: los rangos planificados y alcanzados y el dolor no figuran en este informe.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>
@@ -2157,6 +2221,14 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>CAIT %1: instability suggested</source>
         <translation>CAIT %1: sugiere inestabilidad</translation>
     </message>
+    <message>
+        <source>Pain button during the run</source>
+        <translation>botón de dolor durante la ejecución</translation>
+    </message>
+    <message>
+        <source>pain stop (reached the stop rule)</source>
+        <translation>parada por dolor (alcanzó la regla de parada)</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::PainPanel</name>
@@ -2675,6 +2747,10 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>degrees (+ %1)</source>
         <translation>grados (+ %1)</translation>
     </message>
+    <message>
+        <source>measured on the device</source>
+        <translation>medido en el dispositivo</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ReplayScreen</name>
@@ -2765,6 +2841,26 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>%1, run by %2</source>
         <translation>%1, realizada por %2</translation>
+    </message>
+    <message>
+        <source>Range over time</source>
+        <translation>Rango en el tiempo</translation>
+    </message>
+    <message>
+        <source>Pain and CAIT</source>
+        <translation>Dolor y CAIT</translation>
+    </message>
+    <message>
+        <source>This session</source>
+        <translation>Esta sesión</translation>
+    </message>
+    <message>
+        <source>Choose a run to see what it planned, reached and hurt.</source>
+        <translation>Elija una ejecución para ver lo que planificó, lo que alcanzó y el dolor que hubo.</translation>
+    </message>
+    <message>
+        <source>The run&apos;s patient&apos;s records cannot be read: %1</source>
+        <translation>No se pueden leer los registros del paciente de la ejecución: %1</translation>
     </message>
 </context>
 <context>
@@ -3236,6 +3332,49 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>Holding</source>
         <translation>Detenido</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::RunSummaryModel</name>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Direction</source>
+        <translation>Sentido</translation>
+    </message>
+    <message>
+        <source>Planned</source>
+        <translation>Planificado</translation>
+    </message>
+    <message>
+        <source>Reached</source>
+        <translation>Alcanzado</translation>
+    </message>
+    <message>
+        <source>Pain-free limit at the time</source>
+        <translation>Límite sin dolor entonces</translation>
+    </message>
+    <message>
+        <source>not planned</source>
+        <translation>no planificado</translation>
+    </message>
+    <message>
+        <source>not reached</source>
+        <translation>no alcanzado</translation>
+    </message>
+    <message>
+        <source>%1 (measured)</source>
+        <translation>%1 (medida)</translation>
+    </message>
+    <message>
+        <source>%1 (commanded)</source>
+        <translation>%1 (ordenada)</translation>
+    </message>
+    <message>
+        <source>not assessed</source>
+        <translation>sin valorar</translation>
     </message>
 </context>
 <context>

@@ -41,6 +41,16 @@ OutcomeProgressChart::OutcomeProgressChart(QWidget* parent) : QChartView(parent)
     pain_before_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
     pain_before_->setMarkerSize(9);
     pain_after_->setMarkerSize(9);
+    // The Pain button's ratings during each run; those that reached the patient's stop rule (and so
+    // stopped the session) as stars, so that a pain stop stands out from a pain noted.
+    pain_pressed_ = new QScatterSeries(chart);
+    pain_pressed_->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+    pain_pressed_->setColor(QColor(0xad, 0x14, 0x57));
+    pain_pressed_->setMarkerSize(10);
+    pain_stops_ = new QScatterSeries(chart);
+    pain_stops_->setMarkerShape(QScatterSeries::MarkerShapeStar);
+    pain_stops_->setColor(QColor(0xb7, 0x1c, 0x1c));
+    pain_stops_->setMarkerSize(16);
     cait_left_ = new QLineSeries(chart);
     cait_right_ = new QLineSeries(chart);
     cait_left_->setPen(QPen(QColor(0x6a, 0x1b, 0x9a), 2));
@@ -50,7 +60,7 @@ OutcomeProgressChart::OutcomeProgressChart(QWidget* parent) : QChartView(parent)
     cait_cutoff_ = new QLineSeries(chart);
     cait_cutoff_->setPen(QPen(Qt::gray, 1, Qt::DashLine));
     for (QAbstractSeries* series : std::initializer_list<QAbstractSeries*>{
-             pain_before_, pain_after_, cait_left_, cait_right_, cait_cutoff_}) {
+             pain_before_, pain_after_, pain_pressed_, pain_stops_, cait_left_, cait_right_, cait_cutoff_}) {
         chart->addSeries(series);
     }
     time_axis_ = new QDateTimeAxis(chart);
@@ -67,7 +77,8 @@ OutcomeProgressChart::OutcomeProgressChart(QWidget* parent) : QChartView(parent)
     chart->addAxis(time_axis_, Qt::AlignBottom);
     chart->addAxis(pain_axis_, Qt::AlignLeft);
     chart->addAxis(cait_axis_, Qt::AlignRight);
-    for (QAbstractSeries* series : std::initializer_list<QAbstractSeries*>{pain_before_, pain_after_}) {
+    for (QAbstractSeries* series :
+         std::initializer_list<QAbstractSeries*>{pain_before_, pain_after_, pain_pressed_, pain_stops_}) {
         series->attachAxis(time_axis_);
         series->attachAxis(pain_axis_);
     }
@@ -98,6 +109,8 @@ void OutcomeProgressChart::retranslate() {
     cait_axis_->setTitleText(tr("CAIT (0-30)"));
     pain_before_->setName(tr("pain before the run"));
     pain_after_->setName(tr("pain after the run"));
+    pain_pressed_->setName(tr("Pain button during the run"));
+    pain_stops_->setName(tr("pain stop (reached the stop rule)"));
     cait_left_->setName(tr("CAIT, left ankle"));
     cait_right_->setName(tr("CAIT, right ankle"));
     cait_cutoff_->setName(tr("CAIT %1: instability suggested").arg(sessions::kCaitInstabilityAtMost));
@@ -105,8 +118,8 @@ void OutcomeProgressChart::retranslate() {
 }
 
 QStringList OutcomeProgressChart::legend_entries() const {
-    return {pain_before_->name(), pain_after_->name(), cait_left_->name(), cait_right_->name(),
-            cait_cutoff_->name()};
+    return {pain_before_->name(), pain_after_->name(), pain_pressed_->name(), pain_stops_->name(),
+            cait_left_->name(),   cait_right_->name(), cait_cutoff_->name()};
 }
 
 void OutcomeProgressChart::resizeEvent(QResizeEvent* event) {
@@ -115,8 +128,8 @@ void OutcomeProgressChart::resizeEvent(QResizeEvent* event) {
 }
 
 void OutcomeProgressChart::set_progress(const sessions::PatientProgress& progress) {
-    for (QXYSeries* series : std::initializer_list<QXYSeries*>{pain_before_, pain_after_, cait_left_,
-                                                               cait_right_, cait_cutoff_}) {
+    for (QXYSeries* series : std::initializer_list<QXYSeries*>{
+             pain_before_, pain_after_, pain_pressed_, pain_stops_, cait_left_, cait_right_, cait_cutoff_}) {
         series->clear();
     }
     double first_ms = std::numeric_limits<double>::max();
@@ -135,6 +148,13 @@ void OutcomeProgressChart::set_progress(const sessions::PatientProgress& progres
         if (ratings.after) {
             pain_after_->append(ms, *ratings.after);
             include(ms);
+        }
+        for (const sessions::PainEvent& event : progress.pain[i].events) {
+            if (event.rating) {
+                const bool stop = sessions::pain_reaches_stop_rule(*event.rating, progress.pain_stop_rule);
+                (stop ? pain_stops_ : pain_pressed_)->append(ms, *event.rating);
+                include(ms);
+            }
         }
     }
     for (const sessions::CaitRecord& record : progress.cait) {
@@ -160,6 +180,14 @@ int OutcomeProgressChart::pain_before_points() const {
 
 int OutcomeProgressChart::pain_after_points() const {
     return static_cast<int>(pain_after_->count());
+}
+
+int OutcomeProgressChart::pain_press_points() const {
+    return static_cast<int>(pain_pressed_->count());
+}
+
+int OutcomeProgressChart::pain_stop_points() const {
+    return static_cast<int>(pain_stops_->count());
 }
 
 int OutcomeProgressChart::cait_points() const {

@@ -8,6 +8,8 @@
 #include <QDateTime>
 #include <QDateTimeAxis>
 #include <QEvent>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QResizeEvent>
 #include <QScatterSeries>
@@ -31,9 +33,9 @@ const kinematics::AngleRange& range_on(const kinematics::RangeOfMotion& range, i
     return range.axis(axis);
 }
 
-/// A run that never went this far into a direction did not exercise it: it gets no "reached" point there,
-/// rather than one at 0° that reads as a patient who could not move at all.
-constexpr double kExercisedDeg = 0.5;
+// A run that never went sessions::kExercisedDeg into a direction did not exercise it: it gets no "reached"
+// point there, rather than one at 0° that reads as a patient who could not move at all.
+using sessions::kExercisedDeg;
 
 }  // namespace
 
@@ -46,6 +48,7 @@ RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
     assessed_min_ = new QLineSeries(chart);
     reached_max_ = new QScatterSeries(chart);
     reached_min_ = new QScatterSeries(chart);
+    measured_on_device_ = new QScatterSeries(chart);
     // One hue per direction (blue: dorsiflexion, eversion, abduction; orange: their opposites), lines for
     // the assessed pain-free limit and dots for what runs reached; told apart in grey print too.
     const QColor positive(0x15, 0x65, 0xc0);
@@ -61,8 +64,15 @@ RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
     reached_min_->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
     reached_max_->setMarkerSize(9);
     reached_min_->setMarkerSize(9);
-    for (QAbstractSeries* series :
-         std::initializer_list<QAbstractSeries*>{assessed_max_, assessed_min_, reached_max_, reached_min_}) {
+    // An assessment measured on the device (jogged to where the patient said stop) against one typed in
+    // from a goniometer: a hollow triangle around the line's point, whichever direction it is.
+    measured_on_device_->setMarkerShape(QScatterSeries::MarkerShapeTriangle);
+    measured_on_device_->setMarkerSize(14);
+    measured_on_device_->setColor(Qt::transparent);
+    measured_on_device_->setBorderColor(QColor(0x2e, 0x7d, 0x32));
+    measured_on_device_->setPen(QPen(QColor(0x2e, 0x7d, 0x32), 2));
+    for (QAbstractSeries* series : std::initializer_list<QAbstractSeries*>{
+             assessed_max_, assessed_min_, reached_max_, reached_min_, measured_on_device_}) {
         chart->addSeries(series);
     }
     time_axis_ = new QDateTimeAxis(chart);
@@ -81,7 +91,12 @@ RangeProgressChart::RangeProgressChart(QWidget* parent) : QChartView(parent) {
 }
 
 QStringList RangeProgressChart::legend_entries() const {
-    return {assessed_max_->name(), assessed_min_->name(), reached_max_->name(), reached_min_->name()};
+    QStringList entries{assessed_max_->name(), assessed_min_->name(), reached_max_->name(),
+                        reached_min_->name()};
+    if (measured_on_device_->count() > 0) {
+        entries << measured_on_device_->name();
+    }
+    return entries;
 }
 
 void RangeProgressChart::resizeEvent(QResizeEvent* event) {
@@ -106,6 +121,10 @@ void RangeProgressChart::set_progress(const sessions::PatientProgress& progress)
     redraw();
 }
 
+int RangeProgressChart::measured_on_device_point_count() const {
+    return static_cast<int>(measured_on_device_->count());
+}
+
 int RangeProgressChart::reached_point_count() const {
     return static_cast<int>(reached_max_->count() + reached_min_->count());
 }
@@ -124,7 +143,8 @@ void RangeProgressChart::redraw() {
     assessed_min_->setName(tr("pain-free %1").arg(negative_movement(axis).toLower()));
     reached_max_->setName(tr("reached %1").arg(positive_movement(axis).toLower()));
     reached_min_->setName(tr("reached %1").arg(negative_movement(axis).toLower()));
-    QList<QPointF> assessed_max, assessed_min, reached_max, reached_min;
+    measured_on_device_->setName(tr("measured on the device"));
+    QList<QPointF> assessed_max, assessed_min, reached_max, reached_min, on_device;
     double earliest = std::numeric_limits<double>::infinity();
     double latest = -earliest;
     double lowest = 0.0;
@@ -140,6 +160,10 @@ void RangeProgressChart::redraw() {
         const kinematics::AngleRange& range = range_on(assessment.pain_free, axis_);
         assessed_max.append({when, range.max_deg});
         assessed_min.append({when, range.min_deg});
+        if (assessment.origin.source == sessions::AssessmentSource::kDevice) {
+            on_device.append({when, range.max_deg});
+            on_device.append({when, range.min_deg});
+        }
         include(when, range);
     }
     for (const sessions::AchievedRange& run : progress_.runs) {
@@ -158,6 +182,11 @@ void RangeProgressChart::redraw() {
     assessed_min_->replace(assessed_min);
     reached_max_->replace(reached_max);
     reached_min_->replace(reached_min);
+    measured_on_device_->replace(on_device);
+    // Named in the legend only for a patient who has such an assessment: most are measured by hand.
+    for (QLegendMarker* marker : chart()->legend()->markers(measured_on_device_)) {
+        marker->setVisible(!on_device.isEmpty());
+    }
     if (!(latest >= earliest)) {
         const double now = static_cast<double>(QDateTime::currentMSecsSinceEpoch());
         earliest = now - 86'400'000.0;

@@ -1,9 +1,11 @@
 #pragma once
-// A patient's range over time for one movement: the pain-free range of each assessment and the range each
-// run reached (measured when the device reported it), both ends of each, against the date.
+// A patient's range over time for one movement: the pain-free range of each assessment (those measured on
+// the device marked apart from those typed in) and the range each run reached (measured when the device
+// reported it), both ends of each, against the date.
 #include <QChartView>
 
 #include "talus/sessions/patient_progress.hpp"
+#include "talus/sessions/run_summary.hpp"
 
 class QDateTimeAxis;
 class QLineSeries;
@@ -26,6 +28,8 @@ class RangeProgressChart : public QChartView {
     /// The "reached" points drawn for the movement shown: one per direction a run went into (a run that
     /// never moved into a direction has none there).
     int reached_point_count() const;
+    /// Both ends of each assessment of the source device (AssessmentSource), on the movement shown.
+    int measured_on_device_point_count() const;
 
   protected:
     void changeEvent(QEvent* event) override;
@@ -44,6 +48,7 @@ class RangeProgressChart : public QChartView {
     QLineSeries* assessed_min_;
     QScatterSeries* reached_max_;
     QScatterSeries* reached_min_;
+    QScatterSeries* measured_on_device_;
     QDateTimeAxis* time_axis_;
     QValueAxis* angle_axis_;
 };

@@ -12,10 +12,14 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
+#include <QTabWidget>
+#include <QTableView>
 #include <QVBoxLayout>
 
 #include "charts/leg_length_chart.hpp"
+#include "charts/outcome_progress_chart.hpp"
 #include "charts/range_progress_chart.hpp"
 #include "common/clinical_labels.hpp"
 #include "common/exercise_wording.hpp"
@@ -23,9 +27,12 @@
 #include "common/run_table.hpp"
 #include "common/run_wording.hpp"
 #include "common/split_on_first_show.hpp"
+#include "replay/run_pain_wording.hpp"
 #include "replay/run_report.hpp"
+#include "replay/run_summary_model.hpp"
 #include "talus/clinic/clinic.hpp"
 #include "talus/kinematics/pose.hpp"
+#include "talus/sessions/run_summary.hpp"
 #include "view3d/platform_view.hpp"
 #include "view3d/playback_bar.hpp"
 #include "view3d/pose_playback.hpp"
@@ -66,11 +73,6 @@ ReplayScreen::ReplayScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(pa
     view_layout->addWidget(view_, 1);
     view_layout->addWidget(playback_bar_);
 
-    auto* progress_column = new QWidget(this);
-    auto* progress_layout = new QVBoxLayout(progress_column);
-    progress_layout->setContentsMargins(0, 0, 0, 0);
-    progress_layout->addWidget(movement_);
-    progress_layout->addWidget(progress_chart_, 1);
 
     // The runs wide enough for their started, patient, plan and outcome; the 3D view the rest.
     auto* top = new QSplitter(Qt::Horizontal, this);
@@ -79,7 +81,7 @@ ReplayScreen::ReplayScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(pa
     split_on_first_show(*top, {2, 3});
     auto* bottom = new QSplitter(Qt::Horizontal, this);
     bottom->addWidget(chart_);
-    bottom->addWidget(progress_column);
+    bottom->addWidget(build_progress_tabs());
     split_on_first_show(*bottom, {1, 1});
     auto* body = new QSplitter(Qt::Vertical, this);
     body->addWidget(top);
@@ -104,6 +106,7 @@ ReplayScreen::ReplayScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(pa
         reload_progress();
     });
     connect(&clinic_, &clinic::Clinic::assessments_changed, this, &ReplayScreen::reload_progress);
+    connect(&clinic_, &clinic::Clinic::patients_changed, this, &ReplayScreen::reload_progress);
     connect(&clinic_, &clinic::Clinic::replay_requested, this, [this](std::int64_t run_id) {
         const QString problem = load_run(run_id);
         if (!problem.isEmpty()) {
@@ -138,6 +141,11 @@ void ReplayScreen::retranslate() {
     device_details_->setToolTip(
         tr("Also list what the device layer noted for engineers: the connection, "
            "timing, the device's clock and states."));
+    progress_tabs_->setTabText(0, tr("Range over time"));
+    progress_tabs_->setTabText(1, tr("Pain and CAIT"));
+    progress_tabs_->setTabText(2, tr("This session"));
+    summary_model_->retranslate();
+    summary_notes_words_.reword();
     export_csv_->setText(tr("&Export run to CSV…"));
     export_pdf_->setText(tr("Session &report (PDF)…"));
     show_events();
@@ -204,6 +212,76 @@ QWidget* ReplayScreen::build_run_column() {
     return group;
 }
 
+QWidget* ReplayScreen::build_progress_tabs() {
+    progress_tabs_ = new QTabWidget(this);
+    auto* range_tab = new QWidget(progress_tabs_);
+    auto* range_layout = new QVBoxLayout(range_tab);
+    range_layout->setContentsMargins(0, 0, 0, 0);
+    range_layout->addWidget(movement_);
+    range_layout->addWidget(progress_chart_, 1);
+    progress_tabs_->addTab(range_tab, QString());
+    outcome_chart_ = new OutcomeProgressChart(progress_tabs_);
+    outcome_chart_->setMinimumHeight(0);  // the tab's height is the range chart's; this one fits in it
+    progress_tabs_->addTab(outcome_chart_, QString());
+
+    auto* session_tab = new QWidget(progress_tabs_);
+    summary_model_ = new RunSummaryModel(session_tab);
+    summary_table_ = new QTableView(session_tab);
+    summary_table_->setObjectName(QStringLiteral("run_summary_table"));
+    summary_table_->setModel(summary_model_);
+    summary_table_->verticalHeader()->hide();
+    summary_table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    summary_table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    summary_notes_ = new QLabel(session_tab);
+    summary_notes_->setObjectName(QStringLiteral("run_summary_notes"));
+    summary_notes_->setWordWrap(true);
+    summary_notes_->setTextFormat(Qt::PlainText);
+    summary_notes_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    summary_notes_words_ = WordedLabel(summary_notes_);
+    // Scrolled rather than grown: many presses of the Pain button must not squeeze the 3D view above.
+    auto* notes_area = new QScrollArea(session_tab);
+    notes_area->setWidget(summary_notes_);
+    notes_area->setWidgetResizable(true);
+    notes_area->setFrameShape(QFrame::NoFrame);
+    auto* session_layout = new QVBoxLayout(session_tab);
+    session_layout->setContentsMargins(0, 0, 0, 0);
+    session_layout->addWidget(summary_table_, 3);
+    session_layout->addWidget(notes_area, 2);
+    progress_tabs_->addTab(session_tab, QString());
+    return progress_tabs_;
+}
+
+void ReplayScreen::show_summary() {
+    if (!replay_) {
+        summary_model_->set_summary(std::nullopt);
+        summary_notes_words_.show([] { return tr("Choose a run to see what it planned, reached and hurt."); });
+        return;
+    }
+    std::optional<sessions::PatientProgress> progress;
+    const std::int64_t patient_id = replay_->run().patient_id;
+    if (progress_ && progress_->patient.id == patient_id) {
+        progress = progress_;
+    } else if (clinic_.store() != nullptr) {
+        try {
+            progress = sessions::patient_progress(*clinic_.store(), patient_id);
+        } catch (const std::exception& error) {
+            summary_model_->set_summary(std::nullopt);
+            summary_notes_words_.show([why = text_of(error)] {
+                return tr("The run's patient's records cannot be read: %1").arg(why);
+            });
+            return;
+        }
+    }
+    const sessions::RunSummary summary =
+        sessions::summarize_run(replay_->plan(), replay_->run().id, replay_->run().started_at,
+                                progress.value_or(sessions::PatientProgress{}));
+    summary_model_->set_summary(summary);
+    summary_notes_words_.show([summary] {
+        return (QStringList{assessment_in_force_text(summary)} + run_pain_lines(summary))
+            .join(QLatin1Char('\n'));
+    });
+}
+
 void ReplayScreen::show_profile_until_a_run_is_chosen() {
     if (!replay_) {  // a chosen run shows the profile frozen with it
         view_->set_mechanism(clinic_.mechanism());
@@ -248,6 +326,8 @@ void ReplayScreen::reload_progress() {
         }
     }
     progress_chart_->set_progress(progress_.value_or(sessions::PatientProgress{}));
+    outcome_chart_->set_progress(progress_.value_or(sessions::PatientProgress{}));
+    show_summary();
 }
 
 QString ReplayScreen::load_run(std::int64_t run_id) {
@@ -288,6 +368,7 @@ QString ReplayScreen::load_run(std::int64_t run_id) {
 
     events_->clear();  // a new run: no event of the old one stays chosen
     show_events();
+    show_summary();
     const sessions::RunRecord run = replay_->run();
     title_words_.show([run] {
         const QString title = tr("Run %1: %2, %3, %4")

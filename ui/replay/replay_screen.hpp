@@ -18,6 +18,8 @@ class QLabel;
 class QCheckBox;
 class QListWidget;
 class QPushButton;
+class QTabWidget;
+class QTableView;
 
 namespace talus::clinic {
 class Clinic;
@@ -30,7 +32,9 @@ class LegLengthChart;
 class PlatformView;
 class PlaybackBar;
 class PosePlayback;
+class OutcomeProgressChart;
 class RangeProgressChart;
+class RunSummaryModel;
 
 class ReplayScreen : public QWidget {
     Q_OBJECT
@@ -53,6 +57,12 @@ class ReplayScreen : public QWidget {
     PlaybackBar* playback_bar() const { return playback_bar_; }
     LegLengthChart* length_chart() const { return chart_; }
     RangeProgressChart* progress_chart() const { return progress_chart_; }
+    OutcomeProgressChart* outcome_chart() const { return outcome_chart_; }
+    /// The patient's range over time, pain and CAIT over time, and the chosen run at a glance.
+    QTabWidget* progress_tabs() const { return progress_tabs_; }
+    RunSummaryModel* summary_model() const { return summary_model_; }
+    /// Beside the table: which assessment its limits are, and the pain recorded with the run.
+    QLabel* summary_notes() const { return summary_notes_; }
     QLabel* status_label() const { return status_; }
 
   protected:
@@ -66,6 +76,9 @@ class ReplayScreen : public QWidget {
     QWidget* build_run_column();
     void reload_runs();
     void reload_progress();
+    QWidget* build_progress_tabs();
+    /// The chosen run at a glance, from its patient's progress (which need not be the patient chosen now).
+    void show_summary();
     /// With no run chosen, the stroke limits and the platform are those of the profile in use.
     void show_profile_until_a_run_is_chosen();
     void report(Wording message, bool problem);
@@ -90,6 +103,12 @@ class ReplayScreen : public QWidget {
     PlaybackBar* playback_bar_;
     LegLengthChart* chart_;
     RangeProgressChart* progress_chart_;
+    OutcomeProgressChart* outcome_chart_;
+    QTabWidget* progress_tabs_;
+    RunSummaryModel* summary_model_;
+    QTableView* summary_table_;
+    QLabel* summary_notes_;
+    WordedLabel summary_notes_words_;
 };
 
 }  // namespace talus::ui

@@ -11,11 +11,15 @@
 #include <QUrl>
 
 #include "charts/leg_length_chart.hpp"
+#include "charts/outcome_progress_chart.hpp"
 #include "charts/range_progress_chart.hpp"
 #include "common/clinical_labels.hpp"
 #include "common/exercise_wording.hpp"
 #include "common/run_wording.hpp"
+#include "replay/run_pain_wording.hpp"
+#include "replay/run_summary_model.hpp"
 #include "talus/kinematics/pose.hpp"
+#include "talus/sessions/run_summary.hpp"
 
 namespace talus::ui {
 
@@ -59,6 +63,13 @@ QImage progress_chart_image(const sessions::PatientProgress& progress, int axis)
     return chart.grab().toImage();
 }
 
+QImage outcome_chart_image(const sessions::PatientProgress& progress) {
+    OutcomeProgressChart chart;
+    chart.resize(kChartImageSize);
+    chart.set_progress(progress);
+    return chart.grab().toImage();
+}
+
 /// The report's charts, in the document's units: narrow enough that a page holds two.
 constexpr int kChartWidth = 560;
 
@@ -91,8 +102,38 @@ QString events_table(const sessions::RunReplay& replay, bool device_details) {
                : QStringLiteral("<table cellpadding='3' border='1' cellspacing='0'>%1</table>").arg(rows);
 }
 
-QString report_html(const sessions::RunReplay& replay,
-                    const std::optional<sessions::PatientProgress>& progress) {
+/// Planned, reached and the pain-free limit, one row per direction (RunSummaryModel's words).
+QString reach_table(const sessions::RunSummary& summary) {
+    QString rows = QStringLiteral("<tr>");
+    for (int column = 0; column < RunSummaryModel::kColumnCount; ++column) {
+        rows += QStringLiteral("<th>%1</th>")
+                    .arg(RunSummaryModel::header_text(static_cast<RunSummaryModel::Column>(column))
+                             .toHtmlEscaped());
+    }
+    rows += QStringLiteral("</tr>");
+    for (const sessions::DirectionSummary& direction : summary.directions) {
+        rows += QStringLiteral("<tr>");
+        for (int column = 0; column < RunSummaryModel::kColumnCount; ++column) {
+            rows += cell(RunSummaryModel::cell_text(direction, static_cast<RunSummaryModel::Column>(column),
+                                                    summary.reached_from_measured));
+        }
+        rows += QStringLiteral("</tr>");
+    }
+    return QStringLiteral("<table cellpadding='3' border='1' cellspacing='0'>%1</table>").arg(rows);
+}
+
+QString paragraphs(const QStringList& lines) {
+    QString html;
+    for (const QString& line : lines) {
+        html += QStringLiteral("<p>%1</p>").arg(line.toHtmlEscaped());
+    }
+    return html;
+}
+
+}  // namespace
+
+QString run_report_html(const sessions::RunReplay& replay,
+                        const std::optional<sessions::PatientProgress>& progress) {
     const sessions::RunRecord& run = replay.run();
     QString html = QStringLiteral("<h1>%1</h1>").arg(tr("Session report").toHtmlEscaped());
     html += QStringLiteral("<table cellpadding='3'>");
@@ -128,6 +169,18 @@ QString report_html(const sessions::RunReplay& replay,
     }
     html += QStringLiteral("</ol>");
 
+    if (progress) {
+        const sessions::RunSummary summary =
+            sessions::summarize_run(replay.plan(), run.id, run.started_at, *progress);
+        html += QStringLiteral("<h2>%1</h2>").arg(tr("Planned and reached").toHtmlEscaped());
+        html += reach_table(summary) + paragraphs({assessment_in_force_text(summary)});
+        html += QStringLiteral("<h2>%1</h2>").arg(tr("Pain").toHtmlEscaped());
+        html += paragraphs(run_pain_lines(summary));
+    } else {
+        html += paragraphs({tr("The patient's records could not be read: the planned and reached ranges and "
+                               "the pain are left out of this report.")});
+    }
+
     html += QStringLiteral("<h2>%1</h2>").arg(tr("Events").toHtmlEscaped());
     const QString clinical_events = events_table(replay, false);
     html += clinical_events.isEmpty()
@@ -138,6 +191,7 @@ QString report_html(const sessions::RunReplay& replay,
         for (int axis = 0; axis < 3; ++axis) {
             html += chart_image(QStringLiteral("progress%1").arg(axis));  // each titled with its movement
         }
+        html += chart_image(QStringLiteral("outcomes"));
     }
     // The engineers' part last, in small print: what the clinician reads comes first and whole.
     if (const QString device_events = events_table(replay, true); !device_events.isEmpty()) {
@@ -151,7 +205,6 @@ QString report_html(const sessions::RunReplay& replay,
     return html;
 }
 
-}  // namespace
 
 QString write_run_report_pdf(const QString& path, const sessions::RunReplay& replay,
                              const std::optional<sessions::PatientProgress>& progress) {
@@ -164,8 +217,10 @@ QString write_run_report_pdf(const QString& path, const sessions::RunReplay& rep
                                  QUrl(QStringLiteral("chart://progress%1").arg(axis)),
                                  progress_chart_image(*progress, axis));
         }
+        document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("chart://outcomes")),
+                             outcome_chart_image(*progress));
     }
-    document.setHtml(report_html(replay, progress));
+    document.setHtml(run_report_html(replay, progress));
 
     // Written beside the target, then renamed over it: a failure never leaves half a report at `path`.
     const QString temporary = path + QStringLiteral(".writing");

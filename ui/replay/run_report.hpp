@@ -1,6 +1,8 @@
 #pragma once
-// A session report as a PDF (QPdfWriter): the patient, the run and how it ended, the plan's exercises, the
-// events, the leg lengths commanded against measured, and the patient's ranges over time.
+// A session report as a PDF (QPdfWriter): the patient, the run and how it ended, the plan's exercises, what
+// was planned and reached in each direction against the pain-free limit then in force, the pain recorded
+// with the run, the events, the leg lengths commanded against measured, and the patient's ranges, pain and
+// CAIT scores over time.
 #include <optional>
 
 #include <QString>
@@ -9,6 +11,12 @@
 #include "talus/sessions/replay.hpp"
 
 namespace talus::ui {
+
+/// The report's text as HTML; its charts are the images chart://lengths, chart://progress0..2 and
+/// chart://outcomes, which write_run_report_pdf adds. Without `progress` (the patient's records could not be
+/// read) it says what it leaves out.
+QString run_report_html(const sessions::RunReplay& replay,
+                        const std::optional<sessions::PatientProgress>& progress);
 
 /// Writes the report; returns what went wrong (nothing is left half-written at `path` then), or "".
 QString write_run_report_pdf(const QString& path, const sessions::RunReplay& replay,

@@ -8,11 +8,15 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QTabWidget>
 #include <QtTest>
 
 #include "charts/leg_length_chart.hpp"
+#include "charts/outcome_progress_chart.hpp"
 #include "charts/range_progress_chart.hpp"
 #include "common/run_table.hpp"
+#include "replay/run_report.hpp"
+#include "replay/run_summary_model.hpp"
 #include "run/run_screen.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
@@ -115,6 +119,87 @@ class ReplayScreenTest : public QObject {
         QVERIFY(!replay.export_pdf(nowhere).isEmpty());
         QVERIFY(!QFile::exists(nowhere));
         QVERIFY(!replay.export_csv(fixture.path(QStringLiteral("missing-folder/run.csv"))).isEmpty());
+    }
+
+    void the_session_tab_says_what_was_planned_reached_and_what_hurt() {
+        ClinicFixture fixture;
+        const auto patient = fixture.add_patient("REP-0002");
+        talus::sessions::SessionStore& store = *fixture.clinic.store();
+        talus::sessions::AssessmentOrigin measured_on_device;
+        measured_on_device.source = talus::sessions::AssessmentSource::kDevice;
+        measured_on_device.jog_speed_deg_s = 3.0;
+        store.add_assessment(patient.id, talus::kinematics::paper_clinical_range(), "jogged", std::nullopt,
+                             measured_on_device);
+        store.set_pain_stop_rule(patient.id, 6);
+        fixture.clinic.notify_patients_changed();
+        fixture.clinic.set_run_plan(talus::testing::gentle_plan(1), std::nullopt);
+        {
+            talus::ui::RunScreen run(fixture.clinic, fixture.runs);
+            run.set_time_scale(4.0);
+            QSignalSpy finished(&fixture.runs, &talus::clinic::RunService::finished);
+            talus::ui::test::answer_checklist(run);
+            QTest::mouseClick(run.start_button(), Qt::LeftButton);
+            QVERIFY(finished.wait(120'000));
+        }
+        const std::int64_t run_id = store.runs(patient.id).front().id;
+        store.record_pain(patient.id, run_id, {2, 3});
+        talus::sessions::NewPainEvent pressed;
+        pressed.t_s = 1.5;
+        pressed.commanded_deg = talus::kinematics::Angles(0.0, 8.0, 0.0);
+        store.rate_pain_event(store.add_pain_event(run_id, pressed).id, 4);
+        pressed.t_s = 2.5;
+        pressed.measured_deg = talus::kinematics::Angles(0.0, 12.0, 0.0);
+        store.rate_pain_event(store.add_pain_event(run_id, pressed).id, 7);  // reaches the stop rule
+        fixture.clinic.notify_runs_changed();
+
+        ReplayScreen replay(fixture.clinic);
+        replay.resize(1280, 800);
+        replay.show();
+        QCOMPARE(replay.load_run(run_id), QString());
+        const talus::ui::RunSummaryModel& table = *replay.summary_model();
+        QCOMPARE(table.rowCount(), 6);
+        auto cell = [&table](int row, int column) { return table.index(row, column).data().toString(); };
+        // gentle_plan: dorsiflexion from plantarflexion into dorsiflexion; nothing else.
+        QCOMPARE(cell(0, talus::ui::RunSummaryModel::kDirection), QStringLiteral("Dorsiflexion"));
+        QVERIFY2(cell(0, talus::ui::RunSummaryModel::kPlanned).endsWith(QStringLiteral("°")),
+                 qPrintable(cell(0, talus::ui::RunSummaryModel::kPlanned)));
+        QVERIFY2(cell(0, talus::ui::RunSummaryModel::kReached).contains(QStringLiteral("measured")),
+                 qPrintable(cell(0, talus::ui::RunSummaryModel::kReached)));
+        QCOMPARE(cell(0, talus::ui::RunSummaryModel::kPainFree), QStringLiteral("30.0°"));  // the paper's
+        QCOMPARE(cell(2, talus::ui::RunSummaryModel::kDirection), QStringLiteral("Eversion"));
+        QCOMPARE(cell(2, talus::ui::RunSummaryModel::kPlanned), QStringLiteral("not planned"));
+        QCOMPARE(cell(2, talus::ui::RunSummaryModel::kReached), QStringLiteral("not reached"));
+
+        const QString notes = replay.summary_notes()->text();
+        QVERIFY2(notes.contains(QStringLiteral("measured on the device")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("Pain before the run: 2/10; after it: 3/10.")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("rated 4/10.")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("12.0° dorsiflexion")) &&
+                     notes.contains(QStringLiteral("rated 7/10, which reached the stop rule (6/10)")),
+                 qPrintable(notes));
+
+        // Over time: the device-measured assessment marked at both ends, the presses and the pain stop.
+        replay.progress_chart()->set_axis(talus::kinematics::kTheta);
+        QCOMPARE(replay.progress_chart()->measured_on_device_point_count(), 2);
+        QCOMPARE(replay.outcome_chart()->pain_before_points(), 1);
+        QCOMPARE(replay.outcome_chart()->pain_press_points(), 1);
+        QCOMPARE(replay.outcome_chart()->pain_stop_points(), 1);
+        replay.progress_tabs()->setCurrentIndex(1);
+        talus::ui::test::save_screenshot(replay, QStringLiteral("replay-pain-and-cait"));
+        replay.progress_tabs()->setCurrentIndex(2);
+        talus::ui::test::save_screenshot(replay, QStringLiteral("replay-this-session"));
+
+        // The report says the same.
+        const auto progress = talus::sessions::patient_progress(store, patient.id);
+        const QString html = talus::ui::run_report_html(*replay.replay(), progress);
+        for (const QString& words :
+             {QStringLiteral("Planned and reached"), QStringLiteral("not planned"), QStringLiteral("30.0°"),
+              QStringLiteral("Pain before the run: 2/10; after it: 3/10."),
+              QStringLiteral("which reached the stop rule (6/10)"), QStringLiteral("chart://outcomes")}) {
+            QVERIFY2(html.contains(words), qPrintable(words));
+        }
+        QVERIFY(talus::ui::run_report_html(*replay.replay(), std::nullopt)
+                    .contains(QStringLiteral("could not be read")));
     }
 
     void a_run_that_does_not_exist_is_a_message() {
