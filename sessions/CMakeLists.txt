@@ -10,6 +10,7 @@ add_library(talus_plans STATIC
   plans/src/exercise.cpp
   plans/src/run_outcome.cpp
   plans/src/run_event.cpp
+  plans/src/run_event_code.cpp
   plans/src/plan_fields_check.cpp
   plans/src/plan_json.cpp
   plans/src/motion_timing.cpp
@@ -52,6 +53,7 @@ add_library(talus_records STATIC
   records/src/run_log_space.cpp
   records/src/run_recorder.cpp
   records/src/replay.cpp
+  records/src/event_args_json.cpp
   records/src/patient_progress.cpp
   records/src/run_summary.cpp
   records/src/pain_rating.cpp

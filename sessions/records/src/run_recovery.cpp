@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "event_args_json.hpp"
 #include "run_recovery_file.hpp"
 #include "talus/sessions/session_store.hpp"
 
@@ -113,7 +114,15 @@ class LineReader {
         if (!known) {
             fail("'kind' '" + kind + "' is not an event kind");
         }
-        return {number(object, "t_s"), *known, text(object, "message")};
+        RunEvent event{number(object, "t_s"), *known, text(object, "message")};
+        // Files written before events kept their codes have neither: the message is the event's words.
+        if (object.contains("code")) {
+            event.code = text(object, "code");
+        }
+        if (object.contains("args")) {
+            event.args = detail::event_args_from_json(object["args"]);
+        }
+        return event;
     }
 
   private:

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "event_args_json.hpp"
 #include "talus/sessions/session_store.hpp"
 
 namespace talus::sessions::detail {
@@ -191,7 +192,9 @@ std::string recovery_lines(std::span<const LoggedSample> samples, std::span<cons
         out += line({{"event",
                       {{"t_s", event.t_s},
                        {"kind", std::string(event_kind_name(event.kind))},
-                       {"message", event.message}}}});
+                       {"message", event.message},
+                       {"code", event.code},
+                       {"args", detail::event_args_to_json(event.args)}}}});
     }
     return out;
 }

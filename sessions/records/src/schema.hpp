@@ -22,7 +22,7 @@ struct Migration {
     void (*program_step)(Connection& db, std::vector<std::string>& notes) = nullptr;
 };
 
-inline constexpr std::array<Migration, 9> kMigrations{
+inline constexpr std::array<Migration, 10> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -203,6 +203,12 @@ ALTER TABLE rom_assessments ADD COLUMN jog_run_id INTEGER REFERENCES runs(id);
     Migration{R"sql(
 ALTER TABLE patients ADD COLUMN ankle_axis_height_m REAL
     CHECK (ankle_axis_height_m IS NULL OR (ankle_axis_height_m > 0 AND ankle_axis_height_m <= 0.3));
+)sql"},
+    // 10: an event as data beside its English message, so that the console words it in the clinician's
+    // language (run_event_code.hpp): its code ('' for a free note) and its args, a JSON object of strings.
+    Migration{R"sql(
+ALTER TABLE events ADD COLUMN code TEXT NOT NULL DEFAULT '';
+ALTER TABLE events ADD COLUMN args TEXT NOT NULL DEFAULT '{}';
 )sql"},
 };
 

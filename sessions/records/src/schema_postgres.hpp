@@ -14,7 +14,7 @@
 
 namespace talus::sessions::detail {
 
-inline constexpr std::array<Migration, 9> kPostgresMigrations{
+inline constexpr std::array<Migration, 10> kPostgresMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -197,6 +197,11 @@ ALTER TABLE rom_assessments ADD COLUMN jog_run_id BIGINT REFERENCES runs(id);
     Migration{R"sql(
 ALTER TABLE patients ADD COLUMN ankle_axis_height_m DOUBLE PRECISION
     CHECK (ankle_axis_height_m IS NULL OR (ankle_axis_height_m > 0 AND ankle_axis_height_m <= 0.3));
+)sql"},
+    // 10: an event's code and args (a JSON object of strings) beside its English message.
+    Migration{R"sql(
+ALTER TABLE events ADD COLUMN code TEXT NOT NULL DEFAULT '';
+ALTER TABLE events ADD COLUMN args TEXT NOT NULL DEFAULT '{}';
 )sql"},
 };
 

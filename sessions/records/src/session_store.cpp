@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "case_folding.hpp"
+#include "event_args_json.hpp"
 #include "postgres_connection.hpp"
 #include "private_files.hpp"
 #include "schema.hpp"
@@ -472,9 +473,10 @@ Patient SessionStore::add_patient(const NewPatient& patient) {
     const std::string code = checked_patient_code(patient.code);
     check_patient_text(patient.name, patient.sport, patient.notes);
     check_ankle_axis_height(patient.ankle_axis_height_m);
-    Statement insert(*db_,
-                     "INSERT INTO patients (code, code_key, name, birth_year, sport, injured_side, notes, "
-                     "created_at, ankle_axis_height_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) RETURNING id");
+    Statement insert(
+        *db_,
+        "INSERT INTO patients (code, code_key, name, birth_year, sport, injured_side, notes, "
+        "created_at, ankle_axis_height_m) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) RETURNING id");
     insert.bind(1, code).bind(2, patient_code_key(code)).bind(3, patient.name).bind(4, patient.birth_year);
     insert.bind(5, patient.sport);
     if (patient.injured_side) {
@@ -864,12 +866,16 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
         }
     }
     if (!events.empty()) {
-        Statement insert(*db_, "INSERT INTO events (run_id, t_s, kind, message) VALUES (?1, ?2, ?3, ?4)");
+        Statement insert(*db_,
+                         "INSERT INTO events (run_id, t_s, kind, message, code, args) "
+                         "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
         for (const RunEvent& event : events) {
             insert.bind(1, run_id)
                 .bind(2, event.t_s)
                 .bind(3, event_kind_name(event.kind))
-                .bind(4, detail::with_replacement_characters(event.message));
+                .bind(4, detail::with_replacement_characters(event.message))
+                .bind(5, detail::with_replacement_characters(event.code))
+                .bind(6, detail::event_args_to_text(event.args));
             insert.run();
         }
     }
@@ -926,7 +932,8 @@ std::int64_t SessionStore::sample_count(std::int64_t run_id) const {
 
 std::vector<StoredEvent> SessionStore::events(std::int64_t run_id) const {
     Statement select(*db_,
-                     "SELECT id, run_id, t_s, kind, message FROM events WHERE run_id = ?1 ORDER BY t_s, id");
+                     "SELECT id, run_id, t_s, kind, message, code, args FROM events WHERE run_id = ?1 "
+                     "ORDER BY t_s, id");
     select.bind(1, run_id);
     std::vector<StoredEvent> result;
     while (select.step()) {
@@ -936,6 +943,8 @@ std::vector<StoredEvent> SessionStore::events(std::int64_t run_id) const {
         stored.event.t_s = select.real(2);
         stored.event.kind = event_kind_from_name(select.text(3)).value_or(EventKind::kNote);
         stored.event.message = select.text(4);
+        stored.event.code = select.text(5);
+        stored.event.args = detail::event_args_from_text(select.text(6));
         result.push_back(stored);
     }
     return result;

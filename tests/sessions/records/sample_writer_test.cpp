@@ -140,7 +140,12 @@ TEST(SampleWriter, WhatTheDatabaseStillRefusesAtCloseIsSavedAndReadsBackExactly)
         writer.push(Measurement{sequence, Eigen::Vector3d(0.25, 0.26, 0.27),
                                 Eigen::Vector3d(0.01, 0.02, 0.03), DeviceReport{1.25, "moving", 4}});
     }
-    writer.push(RunEvent{4.75, EventKind::kStop, "the run log cannot be written"});
+    const RunEvent stopped{4.75,
+                           EventKind::kStop,
+                           "the run log cannot be written (disk full)",
+                           "stopped_log_failure",
+                           {{"error", "disk full"}}};
+    writer.push(stopped);
     writer.close();
     const RecoveryReport recovery = writer.recovery();
     ASSERT_EQ(recovery.files.size(), 1u);
@@ -161,6 +166,8 @@ TEST(SampleWriter, WhatTheDatabaseStillRefusesAtCloseIsSavedAndReadsBackExactly)
     EXPECT_EQ(recovered.samples, 475);
     EXPECT_EQ(recovered.measurements, 238);
     EXPECT_EQ(recovered.events, 1);
+    ASSERT_EQ(fixture.store.events(fixture.run.id).size(), 1u);
+    EXPECT_EQ(fixture.store.events(fixture.run.id)[0].event, stopped);  // its code and args too
     const std::vector<LoggedSample> read = fixture.store.samples(fixture.run.id);
     ASSERT_EQ(read.size(), samples.size());
     for (std::size_t i = 0; i < read.size(); ++i) {
@@ -179,7 +186,7 @@ TEST(SampleWriter, WhatTheDatabaseStillRefusesAtCloseIsSavedAndReadsBackExactly)
             EXPECT_EQ(read[i].device, samples[i].device);
         }
     }
-    EXPECT_EQ(fixture.store.events(fixture.run.id)[0].event.message, "the run log cannot be written");
+    EXPECT_EQ(fixture.store.events(fixture.run.id)[0].event.message, stopped.message);
     // Twice is refused, whole.
     EXPECT_THROW(import_run_recovery(fixture.store, recovery.files[0]), StoreError);
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 475);

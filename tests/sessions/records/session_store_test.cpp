@@ -62,6 +62,34 @@ TEST(SessionStore, MigratesAVersionOneFileForwardKeepingItsRows) {
     EXPECT_EQ(store.samples(record.id)[1].device, samples[1].device);
 }
 
+TEST(SessionStore, EventsFromBeforeCodesWereKeptMigrateWithTheirMessageAsTheirOnlyWords) {
+    const auto file = temp_path("v9-events.sqlite");
+    std::int64_t run_id = 0;
+    {
+        auto fixture = testing::store_with_run(file);
+        run_id = fixture.run.id;
+        fixture.store.add_event(run_id, RunEvent{1.0, EventKind::kNote, "completed"});
+    }
+    // A version 9 file: events had a message only (SQLite drops columns since 3.35).
+    testing::execute_sql(file,
+                         "ALTER TABLE events DROP COLUMN code; ALTER TABLE events DROP COLUMN args; "
+                         "PRAGMA user_version = 9;");
+    SessionStore store(file);
+    EXPECT_EQ(store.schema_version(), kSchemaVersion);
+    const auto events = store.events(run_id);
+    ASSERT_EQ(events.size(), 1u);
+    EXPECT_EQ(events[0].event.message, "completed");
+    EXPECT_TRUE(events[0].event.code.empty());
+    EXPECT_TRUE(events[0].event.args.empty());
+    // Args another program wrote wrongly lose the args, never the event.
+    testing::execute_sql(file, "UPDATE events SET code = 'completed', args = '[not json'");
+    const auto garbled = store.events(run_id);
+    ASSERT_EQ(garbled.size(), 1u);
+    EXPECT_EQ(garbled[0].event.code, "completed");
+    EXPECT_TRUE(garbled[0].event.args.empty());
+    EXPECT_EQ(garbled[0].event.message, "completed");
+}
+
 TEST_P(SessionStoreOnBothBackends, ADeviceReportArrivesWithItsMeasurementAndIsKeptAsSaid) {
     auto fixture = testing::store_with_run(fresh_location("device-report.sqlite"));
     std::vector<LoggedSample> samples = testing::logged_samples(3);
@@ -280,6 +308,24 @@ TEST_P(SessionStoreOnBothBackends, RunsFreezeThePlanAndProfileAndRecordTheOutcom
     EXPECT_THROW(store.begin_run(orphan), StoreError);
     NewRun unfrozen{fixture.patient.id, std::nullopt, "not json", finished.profile_json, "sim"};
     EXPECT_THROW(store.begin_run(unfrozen), StoreError);
+}
+
+TEST_P(SessionStoreOnBothBackends, AnEventKeepsItsCodeAndArgsBesideItsMessage) {
+    auto fixture = testing::store_with_run(fresh_location("event-codes.sqlite"));
+    const RunEvent coded{2.0,
+                         EventKind::kSpeed,
+                         "speed 80 % of the plan's (was 100 %) at plan time 1.50 s",
+                         "speed_changed",
+                         {{"percent", "80"}, {"was_percent", "100"}, {"plan_time_s", "1.5"}}};
+    const RunEvent free_note{3.0, EventKind::kNote, "patient reports no pain"};
+    fixture.store.add_event(fixture.run.id, coded);
+    fixture.store.add_event(fixture.run.id, free_note);
+    const auto events = fixture.store.events(fixture.run.id);
+    ASSERT_EQ(events.size(), 2u);
+    EXPECT_EQ(events[0].event, coded);
+    EXPECT_EQ(events[1].event, free_note);
+    EXPECT_TRUE(events[1].event.code.empty());
+    EXPECT_TRUE(events[1].event.args.empty());
 }
 
 TEST_P(SessionStoreOnBothBackends, SamplesRoundTripExactly) {

@@ -1,6 +1,7 @@
 #pragma once
 // What happened during a run besides the samples: pauses, stops, faults and the clinician's notes.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,10 +20,21 @@ enum class EventKind { kPause, kResume, kStop, kEmergencyStop, kFault, kNote, kS
 std::string_view event_kind_name(EventKind kind);
 std::optional<EventKind> event_kind_from_name(std::string_view name);
 
+/// An event's values by name, for its code's wording: numbers as text in the C locale ("12.5"), names as
+/// the plan file and the CLI spell them ("left", "dorsiflexion").
+using EventArgs = std::map<std::string, std::string, std::less<>>;
+
+/// Kept twice over: `message` in English, for the CLI, the log and events logged before codes were kept;
+/// and, for what the console words in the clinician's language, `code` (run_event_code.hpp) with `args`.
+/// A clinician's own note and the device layer's engineering notes have no code: their message is their
+/// only wording.
 struct RunEvent {
     double t_s = 0.0;  // run time, on the same clock as the samples
     EventKind kind = EventKind::kNote;
-    std::string message;  // the fault's reason, the note's text, ...
+    std::string message{};  // the fault's reason, the note's text, ...
+    std::string code{};
+    EventArgs args{};
+    bool operator==(const RunEvent&) const = default;
 };
 
 }  // namespace talus::sessions

@@ -51,7 +51,7 @@ class SqliteConnection;
 }  // namespace detail
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
-inline constexpr int kSchemaVersion = 9;
+inline constexpr int kSchemaVersion = 10;
 
 struct StoredPlan {
     std::int64_t id = 0;

@@ -1,0 +1,69 @@
+#pragma once
+// The codes of the events the console words in the clinician's language (RunEvent::code), each with the
+// args it carries. A code, once logged, keeps its meaning and its args: old runs are worded by it.
+// Angles are in degrees; a foot's angles are its clinical ones (abduction, dorsiflexion, eversion), a
+// platform's are psi, theta, phi before mirroring for the run's foot.
+#include <string>
+#include <string_view>
+
+namespace talus::sessions::event_code {
+
+// ---- The streamer's ----
+/// percent: the playback speed the run started at, in % of the plan's.
+inline constexpr std::string_view kSpeedAtStart = "speed_at_start";
+/// percent, was_percent, plan_time_s: the clinician changed the speed.
+inline constexpr std::string_view kSpeedChanged = "speed_changed";
+/// plan_time_s: a pause began, or the run resumed, at that point of the plan.
+inline constexpr std::string_view kPausedAt = "paused_at";
+inline constexpr std::string_view kResumedAt = "resumed_at";
+/// before_motion ("yes" when nothing of the plan had moved yet): the clinician pressed Stop (or the clinic
+/// stopped the run for them: a pain stop is logged first with its own code).
+inline constexpr std::string_view kStoppedByUser = "stopped_by_user";
+/// error (the store's words), before_motion: the log could not be written, so the run stopped.
+inline constexpr std::string_view kStoppedLogFailure = "stopped_log_failure";
+/// A stopped run is back at neutral.
+inline constexpr std::string_view kStoppedAtNeutral = "stopped_at_neutral";
+/// The plan played to its end.
+inline constexpr std::string_view kCompleted = "completed";
+/// The emergency stop was pressed.
+inline constexpr std::string_view kEmergencyStopByUser = "emergency_stop_by_user";
+/// reason (the device layer's words, for the engineer): a fault halted the platform.
+inline constexpr std::string_view kDeviceFault = "device_fault";
+/// A jog ended before it moved.
+inline constexpr std::string_view kJogEndedBeforeStart = "jog_ended_before_start";
+/// psi_deg, theta_deg, phi_deg: the platform's pose where a jog ended.
+inline constexpr std::string_view kJogEndedAt = "jog_ended_at";
+
+// ---- The clinic's ----
+/// side ("left", "right"): the foot on the platform, which the plan is mirrored for.
+inline constexpr std::string_view kFootOnPlatform = "foot_on_platform";
+/// side, injured_side: the foot on the platform is not the injured side recorded; confirmed.
+inline constexpr std::string_view kFootNotInjuredSide = "foot_not_injured_side";
+/// side, side_confirmed, strapped, limits_confirmed ("yes"/"no"), pain_before (0-10, absent: not rated).
+inline constexpr std::string_view kChecklist = "checklist";
+/// error: the pain before the run is in the checklist event but not in its own record.
+inline constexpr std::string_view kPainBeforeNotStored = "pain_before_not_stored";
+/// commanded_abduction_deg, commanded_dorsiflexion_deg, commanded_eversion_deg, and the measured_* three
+/// when the device had just reported the pose: the Pain button, where the foot was.
+inline constexpr std::string_view kPainPressed = "pain_pressed";
+/// rating: the rating recorded for that press.
+inline constexpr std::string_view kPainRated = "pain_rated";
+/// rating, stop_at: the rating reached the patient's stop rule; the session stops.
+inline constexpr std::string_view kPainStopRuleReached = "pain_stop_rule_reached";
+/// from, to (the profiles' names), looser (how many limits got looser): confirmed by the clinician.
+inline constexpr std::string_view kProfileLoosened = "profile_loosened";
+/// speed_deg_s, side: a jog began.
+inline constexpr std::string_view kJogStarted = "jog_started";
+/// direction (jog_direction's name: "dorsiflexion", ...), angle_deg (the foot's, measured).
+inline constexpr std::string_view kRangeMarked = "range_marked";
+/// error: the run was opened but its log could not be, so it never started.
+inline constexpr std::string_view kNotStartedLogUnavailable = "not_started_log_unavailable";
+
+/// A number as an arg: the shortest text that reads back as the same double.
+std::string number_arg(double value);
+/// "yes" or "no".
+inline std::string yes_no_arg(bool value) {
+    return value ? "yes" : "no";
+}
+
+}  // namespace talus::sessions::event_code
