@@ -61,7 +61,9 @@ nlohmann::json to_json(const sessions::StoredEvent& event) {
     return {{"id", event.id},
             {"t_s", event.event.t_s},
             {"kind", std::string(event_kind_name(event.event.kind))},
-            {"message", event.event.message}};
+            {"message", event.event.message},
+            {"code", event.event.code.empty() ? nlohmann::json(nullptr) : nlohmann::json(event.event.code)},
+            {"args", event.event.args}};
 }
 
 }  // namespace talus::cli

@@ -132,7 +132,7 @@ void Clinic::set_run_plan(const sessions::SessionPlan& plan, std::optional<std::
     emit run_plan_changed();
 }
 
-void Clinic::note_for_next_run(std::string note) {
+void Clinic::note_for_next_run(sessions::RunEvent note) {
     notes_for_next_run_.push_back(std::move(note));
 }
 

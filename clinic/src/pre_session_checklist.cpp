@@ -4,6 +4,7 @@
 #include <QStringList>
 
 #include "talus/sessions/pain_rating.hpp"
+#include "talus/sessions/run_event_code.hpp"
 
 namespace talus::clinic {
 namespace {
@@ -104,16 +105,28 @@ std::string checklist_refusal_english(const PreSessionChecklist& checklist,
     return {};
 }
 
-std::string checklist_event_text(const PreSessionChecklist& checklist, kinematics::FootSide side) {
-    const auto yes_no = [](bool answer) { return answer ? std::string("yes") : std::string("no"); };
-    return "Pre-session checklist: foot on the platform confirmed: " + yes_no(checklist.foot_side_confirmed) +
-           " (" + std::string(kinematics::kFootSideNames.name(side)) +
-           "); foot strapped: " + yes_no(checklist.foot_strapped) +
-           "; pain-free limits confirmed today: " + yes_no(checklist.limits_confirmed_today) +
-           "; pain before: " +
-           (checklist.pain_before ? std::to_string(*checklist.pain_before) + "/10"
-                                  : std::string("not rated")) +
-           ".";
+sessions::RunEvent checklist_event(const PreSessionChecklist& checklist, kinematics::FootSide side) {
+    using sessions::event_code::yes_no_arg;
+    const std::string side_name(kinematics::kFootSideNames.name(side));
+    sessions::RunEvent event;
+    event.kind = sessions::EventKind::kNote;
+    event.message =
+        "Pre-session checklist: foot on the platform confirmed: " +
+        yes_no_arg(checklist.foot_side_confirmed) + " (" + side_name +
+        "); foot strapped: " + yes_no_arg(checklist.foot_strapped) +
+        "; pain-free limits confirmed today: " + yes_no_arg(checklist.limits_confirmed_today) +
+        "; pain before: " +
+        (checklist.pain_before ? std::to_string(*checklist.pain_before) + "/10" : std::string("not rated")) +
+        ".";
+    event.code = sessions::event_code::kChecklist;
+    event.args = {{"side", side_name},
+                  {"side_confirmed", yes_no_arg(checklist.foot_side_confirmed)},
+                  {"strapped", yes_no_arg(checklist.foot_strapped)},
+                  {"limits_confirmed", yes_no_arg(checklist.limits_confirmed_today)}};
+    if (checklist.pain_before) {
+        event.args["pain_before"] = std::to_string(*checklist.pain_before);
+    }
+    return event;
 }
 
 }  // namespace talus::clinic

@@ -14,6 +14,7 @@
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/sessions/plan_json.hpp"
 #include "talus/sessions/plan_validation.hpp"
+#include "talus/sessions/run_event_code.hpp"
 #include "talus/sessions/trajectory.hpp"
 
 namespace talus::clinic {
@@ -62,6 +63,21 @@ std::string pose_words(const kinematics::Angles& clinical_deg) {
     std::snprintf(text, sizeof text, "abduction %.1f, dorsiflexion %.1f, eversion %.1f degrees",
                   clinical_deg.x(), clinical_deg.y(), clinical_deg.z());
     return text;
+}
+
+/// The pain event's pose as the pain_pressed code's args: the foot's angles, commanded and, when known,
+/// measured.
+sessions::EventArgs pain_pose_args(const sessions::NewPainEvent& pain) {
+    using sessions::event_code::number_arg;
+    sessions::EventArgs args{{"commanded_abduction_deg", number_arg(pain.commanded_deg.x())},
+                             {"commanded_dorsiflexion_deg", number_arg(pain.commanded_deg.y())},
+                             {"commanded_eversion_deg", number_arg(pain.commanded_deg.z())}};
+    if (pain.measured_deg) {
+        args["measured_abduction_deg"] = number_arg(pain.measured_deg->x());
+        args["measured_dorsiflexion_deg"] = number_arg(pain.measured_deg->y());
+        args["measured_eversion_deg"] = number_arg(pain.measured_deg->z());
+    }
+    return args;
 }
 
 }  // namespace
@@ -135,7 +151,7 @@ void RunService::drop_driver() {
 }
 
 std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const RunRequest& request,
-                                            const std::vector<std::string>& notes) {
+                                            const std::vector<sessions::RunEvent>& notes) {
     using Reason = RunRefusal::Reason;
     if (std::optional<RunRefusal> refused = refuse_while_busy_or_latched()) {
         return refused;
@@ -187,26 +203,32 @@ std::optional<RunRefusal> RunService::start(sessions::SessionStore& store, const
             tr("The run could not be opened in the database, so it does not start: %1").arg(text_of(error)),
             error.what());
     }
-    for (const std::string& note : notes) {
-        recorder_->writer().push(sessions::RunEvent{0.0, sessions::EventKind::kNote, note});
+    for (sessions::RunEvent note : notes) {
+        note.t_s = 0.0;
+        recorder_->writer().push(note);
     }
-    recorder_->writer().push(sessions::RunEvent{0.0, sessions::EventKind::kNote,
-                                                checklist_event_text(request.checklist, request.side)});
+    recorder_->writer().push(checklist_event(request.checklist, request.side));
     try {
         store.record_pain(request.patient.id, recorder_->run().id, {request.checklist.pain_before, {}});
     } catch (const std::exception& error) {
         // The run is open and its checklist event holds the rating; say in the log that the field is not.
         recorder_->writer().push(
-            sessions::RunEvent{0.0, sessions::EventKind::kNote,
-                               std::string("The pain before could not be stored: ") + error.what()});
+            sessions::RunEvent{0.0,
+                               sessions::EventKind::kNote,
+                               std::string("The pain before could not be stored: ") + error.what(),
+                               std::string(sessions::event_code::kPainBeforeNotStored),
+                               {{"error", error.what()}}});
     }
     run_store_ = &store;
     run_side_ = request.side;
     pain_stop_rule_ = pain_stop_rule;
+    const std::string side_name(kinematics::kFootSideNames.name(request.side));
     recorder_->writer().push(sessions::RunEvent{
-        0.0, sessions::EventKind::kNote,
-        "Foot on the platform: " + std::string(kinematics::kFootSideNames.name(request.side)) +
-            " (the plan is mirrored onto the platform for it)."});
+        0.0,
+        sessions::EventKind::kNote,
+        "Foot on the platform: " + side_name + " (the plan is mirrored onto the platform for it).",
+        std::string(sessions::event_code::kFootOnPlatform),
+        {{"side", side_name}}});
     latest_run_ =
         RunInfo{recorder_->run().id, plan, driver_->name(), trajectory.duration_s(), trajectory.rate_hz};
     jog_request_.reset();
@@ -494,7 +516,8 @@ std::optional<sessions::PainEvent> RunService::report_pain(QString* problem) {
     std::string words = "Pain button pressed at " + pose_words(pain.commanded_deg) + " (commanded)";
     words += pain.measured_deg ? "; measured " + pose_words(*pain.measured_deg) : "; no current measurement";
     recorder_->writer().push(
-        sessions::RunEvent{pain.t_s, sessions::EventKind::kPain, words + ". The platform slows to a hold."});
+        sessions::RunEvent{pain.t_s, sessions::EventKind::kPain, words + ". The platform slows to a hold.",
+                           std::string(sessions::event_code::kPainPressed), pain_pose_args(pain)});
     try {
         const sessions::PainEvent event = run_store_->add_pain_event(recorder_->run().id, pain);
         emit pain_reported(event);
@@ -523,13 +546,19 @@ PainRated RunService::rate_pain(sessions::SessionStore& store, std::int64_t pain
         return rated;
     }
     const double t_s = streamer_->progress().run_time_s;
-    recorder_->writer().push(
-        sessions::RunEvent{t_s, sessions::EventKind::kPain, "Pain rated " + std::to_string(rating) + "/10."});
+    recorder_->writer().push(sessions::RunEvent{t_s,
+                                                sessions::EventKind::kPain,
+                                                "Pain rated " + std::to_string(rating) + "/10.",
+                                                std::string(sessions::event_code::kPainRated),
+                                                {{"rating", std::to_string(rating)}}});
     if (sessions::pain_reaches_stop_rule(rating, pain_stop_rule_)) {
-        recorder_->writer().push(
-            sessions::RunEvent{t_s, sessions::EventKind::kPain,
-                               "Pain " + std::to_string(rating) + "/10 reaches the patient's stop rule (" +
-                                   std::to_string(*pain_stop_rule_) + "): the session is stopped."});
+        recorder_->writer().push(sessions::RunEvent{
+            t_s,
+            sessions::EventKind::kPain,
+            "Pain " + std::to_string(rating) + "/10 reaches the patient's stop rule (" +
+                std::to_string(*pain_stop_rule_) + "): the session is stopped.",
+            std::string(sessions::event_code::kPainStopRuleReached),
+            {{"rating", std::to_string(rating)}, {"stop_at", std::to_string(*pain_stop_rule_)}}});
         rated.stops_session = true;
         streamer_->stop();
     }

@@ -10,6 +10,7 @@
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/angles.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
+#include "talus/sessions/run_event_code.hpp"
 
 namespace talus::clinic {
 namespace {
@@ -70,7 +71,13 @@ std::optional<RunRefusal> RunService::start_jog(sessions::SessionStore& store, c
     char note[160];
     std::snprintf(note, sizeof note, "Jog at %.1f degrees a second; foot on the platform: %s.",
                   request.speed_deg_s, std::string(kinematics::kFootSideNames.name(request.side)).c_str());
-    recorder_->writer().push(sessions::RunEvent{0.0, sessions::EventKind::kNote, note});
+    recorder_->writer().push(
+        sessions::RunEvent{0.0,
+                           sessions::EventKind::kNote,
+                           note,
+                           std::string(sessions::event_code::kJogStarted),
+                           {{"speed_deg_s", sessions::event_code::number_arg(request.speed_deg_s)},
+                            {"side", std::string(kinematics::kFootSideNames.name(request.side))}}});
     run_store_ = &store;
     run_side_ = request.side;
     pain_stop_rule_.reset();
@@ -147,7 +154,12 @@ QString RunService::mark_range(JogDirection direction) {
     std::snprintf(note, sizeof note, "Range marked: %s stops at %.1f degrees (measured).",
                   jog_direction_name(direction), clinical_deg);
     recorder_->writer().push(
-        sessions::RunEvent{streamer_->progress().run_time_s, sessions::EventKind::kNote, note});
+        sessions::RunEvent{streamer_->progress().run_time_s,
+                           sessions::EventKind::kNote,
+                           note,
+                           std::string(sessions::event_code::kRangeMarked),
+                           {{"direction", jog_direction_name(direction)},
+                            {"angle_deg", sessions::event_code::number_arg(clinical_deg)}}});
     return {};
 }
 

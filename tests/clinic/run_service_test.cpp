@@ -376,14 +376,17 @@ TEST_F(RunServiceTest, AHomingMoveThatStallsSaysWhichActuatorAndHowFarShortWithi
 }
 
 TEST_F(RunServiceTest, TheRequestsNotesAreTheRunsFirstEvents) {
-    const std::vector<std::string> notes{
-        "device profile changed to loose; looser: actuator speed 0.05 -> 5 m/s"};
+    const std::vector<sessions::RunEvent> notes{
+        {0.0,
+         sessions::EventKind::kNote,
+         "device profile changed to loose; looser: actuator speed 0.05 -> 5 m/s",
+         "profile_loosened",
+         {{"from", "default"}, {"to", "loose"}, {"looser", "1"}}}};
     ASSERT_FALSE(runs.start(clinic.store(), request_for(testing::gentle_plan(1)), notes));
     ASSERT_TRUE(wait_for_ending());
     const auto events = clinic.store().events(ending->run_id);
     ASSERT_FALSE(events.empty());
-    EXPECT_EQ(events.front().event.kind, sessions::EventKind::kNote);
-    EXPECT_EQ(events.front().event.message, notes.front());
+    EXPECT_EQ(events.front().event, notes.front());  // its code and args too
 }
 
 TEST_F(RunServiceTest, TheMeasuredPoseIsFreshWhileARunPlaysAndStaleOnceItEnds) {

@@ -35,6 +35,7 @@
 #include "talus/device/streaming/streamer.hpp"
 #include "talus/device/streaming/streamer_state.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/run_event_code.hpp"
 #include "view3d/platform_view.hpp"
 
 namespace talus::ui {
@@ -519,12 +520,17 @@ void RunScreen::start_run() {
     const clinic::RunRequest request{*patient,         *plan, clinic_.run_plan_id(),
                                      device_setup(),   *foot, checklist_->checklist(true),
                                      speed_->percent()};
-    std::vector<std::string> notes = clinic_.notes_for_next_run();
+    std::vector<sessions::RunEvent> notes = clinic_.notes_for_next_run();
     if (patient->injured_side && *patient->injured_side != *foot) {
-        notes.push_back("The foot on the platform (" + std::string(kinematics::kFootSideNames.name(*foot)) +
-                        ") is not the patient's recorded injured side (" +
-                        std::string(kinematics::kFootSideNames.name(*patient->injured_side)) +
-                        "); confirmed by the clinician.");
+        const std::string side(kinematics::kFootSideNames.name(*foot));
+        const std::string injured(kinematics::kFootSideNames.name(*patient->injured_side));
+        notes.push_back(sessions::RunEvent{0.0,
+                                           sessions::EventKind::kNote,
+                                           "The foot on the platform (" + side +
+                                               ") is not the patient's recorded injured side (" + injured +
+                                               "); confirmed by the clinician.",
+                                           std::string(sessions::event_code::kFootNotInjuredSide),
+                                           {{"side", side}, {"injured_side", injured}}});
     }
     if (const std::optional<clinic::RunRefusal> refused = runs_.start(*clinic_.store(), request, notes)) {
         // The service words its refusal once; the screen's own sentences follow the language.
@@ -556,15 +562,11 @@ void RunScreen::start_run() {
 }
 
 void RunScreen::show_state(device::StreamerState state, const QString& why) {
-    if (state == device::StreamerState::kJogging) {
-        // The streamer's why is the pose in the platform's angles: the 3D view and "Measured:" say it better.
-        state_words_.show([state] { return state_text(state); });
-        update_buttons();
-        return;
-    }
-    state_words_.show([state, why] {
-        return why.isEmpty() ? state_text(state) : tr("%1 (%2)").arg(state_text(state), why);
-    });
+    // The streamer's why is the device layer's English ("playing the plan", the plan time, a jog's pose):
+    // the state's own words say it in the clinician's language, the live lines below say where the plan
+    // is, and how a run ended the banner says when it ends. The why is kept in the run's device details.
+    Q_UNUSED(why);
+    state_words_.show([state] { return state_text(state); });
     update_buttons();
 }
 
@@ -591,6 +593,7 @@ void RunScreen::show_ending(const clinic::RunEnding& ending) {
     if (outcome == sessions::RunOutcome::kCompleted) {
         progress_->setValue(progress_->maximum());
         time_left_words_.show([] { return tr("Time left: 0:00"); });
+        repetition_words_.show([] { return QString(); });  // no repetition plays, nor waits, now
     } else {
         // The exercise and the time left were the run's while it played; nothing is left of them now.
         exercise_words_.show(

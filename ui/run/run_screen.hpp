@@ -80,6 +80,7 @@ class RunScreen : public QWidget {
     QLabel* state_label() const { return state_; }
     QLabel* exercise_label() const { return exercise_; }
     QLabel* time_left_label() const { return time_left_; }
+    QLabel* repetition_label() const { return repetition_; }
     PlatformView* view() const { return view_; }
     LegLengthChart* live_chart() const { return chart_; }
     /// The composer's plan: when it has the run plan's name but not its content (edits not yet handed to

@@ -30,6 +30,7 @@
 #include "shell/device_activity_indicator.hpp"
 #include "shell/keyboard_help.hpp"
 #include "talus/clinic/profile_loosening.hpp"
+#include "talus/sessions/run_event_code.hpp"
 #include "talus/sessions/trajectory.hpp"
 #include "view3d/view_screen.hpp"
 #include "workspace/workspace_screen.hpp"
@@ -336,14 +337,19 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     }
     if (const std::vector<clinic::Loosening> looser = clinic::looser_limits(in_use, profile);
         !looser.empty()) {
-        // Confirmed: the next run's log says so (in English, like every event).
+        // Confirmed: the next run's log says so, each looser limit in its English message.
         std::string note = "device profile changed from " + in_use.name + " to " + profile.name +
                            ", confirmed although it allows more:";
         for (const clinic::Loosening& item : looser) {
             note += " " + item.event_text() + ";";
         }
         note.pop_back();
-        clinic_.note_for_next_run(note);
+        clinic_.note_for_next_run(sessions::RunEvent{
+            0.0,
+            sessions::EventKind::kNote,
+            note,
+            std::string(sessions::event_code::kProfileLoosened),
+            {{"from", in_use.name}, {"to", profile.name}, {"looser", std::to_string(looser.size())}}});
     }
     looser_shown_.reset();
     settings_ = settings;

@@ -24,6 +24,7 @@
 #include "talus/kinematics/device_pose.hpp"
 #include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/kinematics/inverse_kinematics_geometric.hpp"
+#include "talus/sessions/run_event_code.hpp"
 #include "text_format.hpp"
 
 namespace talus::device {
@@ -33,6 +34,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using sessions::EventKind;
 using sessions::RunOutcome;
+namespace event_code = sessions::event_code;
 
 using detail::format;
 
@@ -143,7 +145,8 @@ class Streamer::Run {
                 return outcome;
             }
         } else if (speed_ != 1.0) {
-            event(EventKind::kSpeed, format("speed %.0f %% of the plan's from the start", speed_ * 100.0));
+            event(EventKind::kSpeed, format("speed %.0f %% of the plan's from the start", speed_ * 100.0),
+                  event_code::kSpeedAtStart, {{"percent", event_code::number_arg(speed_ * 100.0)}});
         }
         try {
             connect();
@@ -231,6 +234,7 @@ class Streamer::Run {
         std::string reason;
         EventKind kind;
         std::string message;
+        std::string_view code;
         double run_s;
     };
     /// What a tick's computation of the next setpoint changes, so that a cut can go back to it.
@@ -392,7 +396,7 @@ class Streamer::Run {
         run_time_s_ = host_s;
         if (final_ && host_s >= final_->run_s && !driver_.setpoint_unanswered()) {
             log_due(host_s);
-            event(final_->kind, final_->message);
+            event(final_->kind, final_->message, final_->code);
             throw RunEnded{final_->outcome, final_->reason};
         }
         if (!sent) {
@@ -509,6 +513,8 @@ class Streamer::Run {
             if (const std::optional<std::string> error = log_.error(); error && !log_failure_noted_) {
                 log_failure_noted_ = true;
                 stop_reason_ = "the run log cannot be written (" + *error + ")";
+                stop_code_ = event_code::kStoppedLogFailure;
+                stop_args_ = {{"error", *error}};
                 commands_.fetch_or(kStop);
             }
             if (timed_ && queue_motion()) {
@@ -734,11 +740,13 @@ class Streamer::Run {
         if ((commands & kPause) &&
             (state_ == StreamerState::kPlaying || state_ == StreamerState::kResuming)) {
             ramp_ = RateRamp(rate_, 0.0, run_time_s_, options_.ramp_s * rate_);
-            set_state(StreamerState::kPausing, format("pause at plan time %.2f s", plan_time_s_));
+            set_state(StreamerState::kPausing, format("pause at plan time %.2f s", plan_time_s_), true,
+                      event_code::kPausedAt, plan_time_arg());
         }
         if ((commands & kResume) && (state_ == StreamerState::kPaused || state_ == StreamerState::kPausing)) {
             ramp_ = RateRamp(rate_, speed_, run_time_s_, options_.ramp_s * std::abs(speed_ - rate_));
-            set_state(StreamerState::kResuming, format("resume at plan time %.2f s", plan_time_s_));
+            set_state(StreamerState::kResuming, format("resume at plan time %.2f s", plan_time_s_), true,
+                      event_code::kResumedAt, plan_time_arg());
         }
     }
 
@@ -758,8 +766,13 @@ class Streamer::Run {
         if (state_ == StreamerState::kPlaying || state_ == StreamerState::kResuming) {
             ramp_ = RateRamp(rate_, speed_, run_time_s_, options_.ramp_s * std::abs(speed_ - rate_));
         }
-        event(EventKind::kSpeed, format("speed %.0f %% of the plan's (was %.0f %%) at plan time %.2f s",
-                                        speed_ * 100.0, was * 100.0, plan_time_s_));
+        sessions::EventArgs args = plan_time_arg();
+        args["percent"] = event_code::number_arg(speed_ * 100.0);
+        args["was_percent"] = event_code::number_arg(was * 100.0);
+        event(EventKind::kSpeed,
+              format("speed %.0f %% of the plan's (was %.0f %%) at plan time %.2f s", speed_ * 100.0,
+                     was * 100.0, plan_time_s_),
+              event_code::kSpeedChanged, std::move(args));
     }
 
     void begin_stop(const std::string& why) {
@@ -767,11 +780,15 @@ class Streamer::Run {
             case StreamerState::kConnecting:
             case StreamerState::kHoming:
                 // Nothing of the plan has moved yet; halt whatever the device is doing by itself.
-                event(EventKind::kStop, why + " before motion started");
+                {
+                    sessions::EventArgs args = stop_args_;
+                    args["before_motion"] = event_code::yes_no_arg(true);
+                    event(EventKind::kStop, why + " before motion started", stop_code_, std::move(args));
+                }
                 halt_device();
                 throw RunEnded{RunOutcome::kStopped, why};
             case StreamerState::kLeadIn:
-                set_state(StreamerState::kStopping, why);
+                set_state(StreamerState::kStopping, why, true, stop_code_, stop_args_);
                 start_glide_to_neutral();
                 return;
             case StreamerState::kPlaying:
@@ -779,7 +796,7 @@ class Streamer::Run {
             case StreamerState::kPaused:
             case StreamerState::kResuming:
                 ramp_ = RateRamp(rate_, 0.0, run_time_s_, options_.ramp_s * rate_);
-                set_state(StreamerState::kStopping, why);
+                set_state(StreamerState::kStopping, why, true, stop_code_, stop_args_);
                 return;
             default:
                 return;  // already stopping or finishing
@@ -788,7 +805,7 @@ class Streamer::Run {
 
     void emergency_stop() {
         halt_device();
-        event(EventKind::kEmergencyStop, "emergency stop by the user");
+        event(EventKind::kEmergencyStop, "emergency stop by the user", event_code::kEmergencyStopByUser);
         throw RunEnded{RunOutcome::kEmergencyStop, "emergency stop by the user"};
     }
 
@@ -924,11 +941,15 @@ class Streamer::Run {
             return;
         }
         if (timed_) {
-            final_ = Final{RunOutcome::kStopped, stop_reason_.empty() ? "stopped by the user" : stop_reason_,
-                           EventKind::kStop, "at neutral", run_time_s_};
+            final_ = Final{RunOutcome::kStopped,
+                           stop_reason_.empty() ? "stopped by the user" : stop_reason_,
+                           EventKind::kStop,
+                           "at neutral",
+                           event_code::kStoppedAtNeutral,
+                           run_time_s_};
             return;
         }
-        event(EventKind::kStop, "at neutral");
+        event(EventKind::kStop, "at neutral", event_code::kStoppedAtNeutral);
         throw RunEnded{RunOutcome::kStopped, stop_reason_.empty() ? "stopped by the user" : stop_reason_};
     }
 
@@ -936,7 +957,7 @@ class Streamer::Run {
         rate_ = ramp_.at(run_time_s_);
         if (plan_finished_) {
             if (!driver_.setpoint_unanswered()) {
-                event(EventKind::kNote, "completed");
+                event(EventKind::kNote, "completed", event_code::kCompleted);
                 throw RunEnded{RunOutcome::kCompleted, {}};
             }
             // The device holds the last pose; its answers are due within the watchdog bound, or the run
@@ -952,7 +973,8 @@ class Streamer::Run {
         send(sample);
         plan_finished_ = ends;
         if (timed_ && ends) {
-            final_ = Final{RunOutcome::kCompleted, {}, EventKind::kNote, "completed", run_time_s_};
+            final_ = Final{RunOutcome::kCompleted, {},         EventKind::kNote, "completed",
+                           event_code::kCompleted, run_time_s_};
         }
         plan_time_s_ = std::min(plan_time_s_ + rate_ * period_s_, cursor_.duration_s());
         if (state_ != StreamerState::kPlaying && ramp_.done(run_time_s_)) {
@@ -1184,7 +1206,7 @@ class Streamer::Run {
         jog_ending_ = true;
         jog_end_reason_ = why;
         if (state_ != StreamerState::kJogging) {
-            event(EventKind::kStop, "jog ended before it started");
+            event(EventKind::kStop, "jog ended before it started", event_code::kJogEndedBeforeStart);
             halt_device();
             throw RunEnded{RunOutcome::kStopped, why.empty() ? "stopped by the user" : why};
         }
@@ -1210,7 +1232,11 @@ class Streamer::Run {
     }
 
     [[noreturn]] void finish_jog() {
-        event(EventKind::kNote, "jog ended at " + describe_angles(jog_sample_.angles_rad));
+        event(EventKind::kNote, "jog ended at " + describe_angles(jog_sample_.angles_rad),
+              event_code::kJogEndedAt,
+              {{"psi_deg", event_code::number_arg(kinematics::degrees(jog_sample_.angles_rad[0]))},
+               {"theta_deg", event_code::number_arg(kinematics::degrees(jog_sample_.angles_rad[1]))},
+               {"phi_deg", event_code::number_arg(kinematics::degrees(jog_sample_.angles_rad[2]))}});
         if (!jog_end_reason_.empty()) {
             throw RunEnded{RunOutcome::kStopped, jog_end_reason_};
         }
@@ -1223,7 +1249,9 @@ class Streamer::Run {
     }
 
     // ---- states, events, progress ------------------------------------------------------------------------
-    void set_state(StreamerState state, const std::string& why, bool log = true) {
+    /// A state the clinician should hear of (pausing, resuming, stopping) is logged with `code` and `args`.
+    void set_state(StreamerState state, const std::string& why, bool log = true, std::string_view code = {},
+                   sessions::EventArgs args = {}) {
         state_ = state;
         if (deferring()) {
             deferred_.push_back({run_time_s_, std::nullopt, state, why});
@@ -1235,7 +1263,11 @@ class Streamer::Run {
                                    : state == StreamerState::kResuming ? EventKind::kResume
                                    : state == StreamerState::kStopping ? EventKind::kStop
                                                                        : EventKind::kDevice;
-            event(kind, kind == EventKind::kDevice ? streamer_state_name(state) + ": " + why : why);
+            if (kind == EventKind::kDevice) {
+                event(kind, streamer_state_name(state) + ": " + why);
+            } else {
+                event(kind, why, code, std::move(args));
+            }
         }
     }
 
@@ -1275,19 +1307,24 @@ class Streamer::Run {
                                                 : message);
         }
     }
-    void event(EventKind kind, const std::string& message) {
+    /// `code` and `args` word it for the clinician (run_event_code.hpp); `message` is its English.
+    void event(EventKind kind, const std::string& message, std::string_view code = {},
+               sessions::EventArgs args = {}) {
+        sessions::RunEvent logged{run_time_s_, kind, message, std::string(code), std::move(args)};
         if (deferring()) {
-            deferred_.push_back(
-                {run_time_s_, sessions::RunEvent{run_time_s_, kind, message}, std::nullopt, {}});
+            deferred_.push_back({run_time_s_, std::move(logged), std::nullopt, {}});
             return;
         }
-        log_.push(sessions::RunEvent{run_time_s_, kind, message});
+        log_.push(logged);
+    }
+    sessions::EventArgs plan_time_arg() const {
+        return {{"plan_time_s", event_code::number_arg(plan_time_s_)}};
     }
 
     StreamOutcome fault(const std::string& why) {
         run_time_s_ = host_time_s_;  // a fault is the host's news now, whatever was being queued
         halt_device();
-        event(EventKind::kFault, why);
+        event(EventKind::kFault, why, event_code::kDeviceFault, {{"reason", why}});
         return {RunOutcome::kDeviceFault, why, {}};
     }
     [[noreturn]] void throw_fault(const std::string& why) {
@@ -1341,6 +1378,9 @@ class Streamer::Run {
     bool judge_lateness_ = true;
     bool log_failure_noted_ = false;
     std::string stop_reason_;
+    // The stop reason as the clinician's words: Stop pressed, unless the log failed.
+    std::string_view stop_code_ = event_code::kStoppedByUser;
+    sessions::EventArgs stop_args_;
     Clock::time_point last_progress_{};
 
     // A jog.

@@ -5,6 +5,7 @@
 
 #include "run_recovery_file.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/run_event_code.hpp"
 #include "talus/sessions/run_log_space.hpp"
 #include "talus/sessions/session_store.hpp"
 
@@ -83,9 +84,12 @@ RunRecorder::RunRecorder(SessionStore& store, const NewRun& run, SampleWriterOpt
     } catch (const std::exception& error) {
         // The run was opened but nothing can be logged for it, so it never starts: say why in the run
         // itself and close it, rather than leave it looking like a run the program died in.
-        store_.add_event(run_.id, RunEvent{0.0, EventKind::kNote,
-                                           std::string("not started: the run log cannot be opened (") +
-                                               error.what() + ")"});
+        store_.add_event(
+            run_.id, RunEvent{0.0,
+                              EventKind::kNote,
+                              std::string("not started: the run log cannot be opened (") + error.what() + ")",
+                              std::string(event_code::kNotStartedLogUnavailable),
+                              {{"error", error.what()}}});
         store_.finish_run(run_.id, RunOutcome::kStopped);
         throw;
     }

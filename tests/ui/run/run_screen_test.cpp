@@ -158,6 +158,7 @@ class RunScreenTest : public QObject {
         QVERIFY(screen.live_chart()->commanded_point_count() > 0);
         QVERIFY2(screen.state_label()->text().contains(QStringLiteral("Completed")),
                  qPrintable(screen.state_label()->text()));
+        QVERIFY2(screen.repetition_label()->text().isEmpty(), qPrintable(screen.repetition_label()->text()));
         // The notice reads as the clinician should read it: the outcome in quotes, not "&quot;".
         const auto* banner_label = screen.banner()->findChild<QLabel*>();
         QVERIFY(banner_label != nullptr && banner_label->textFormat() == Qt::RichText);

@@ -30,6 +30,7 @@
 #include "support/ui_test_support.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/resources/embedded_resources.hpp"
+#include "talus/sessions/run_event_code.hpp"
 #include "view3d/platform_view.hpp"
 #include "view3d/view_screen.hpp"
 
@@ -256,8 +257,10 @@ class MainWindowTest : public QObject {
         settings->apply();
         QCOMPARE(window.profile().name, std::string("loose"));
         QCOMPARE(window.clinic().notes_for_next_run().size(), std::size_t{1});
-        const std::string& note = window.clinic().notes_for_next_run().front();
+        const std::string& note = window.clinic().notes_for_next_run().front().message;
         QVERIFY2(note.find("actuator speed 0.05 -> 0.5 m/s") != std::string::npos, note.c_str());
+        QCOMPARE(window.clinic().notes_for_next_run().front().code,
+                 std::string(talus::sessions::event_code::kProfileLoosened));
     }
 
     void a_database_path_with_no_file_asks_before_an_empty_database_is_made() {

@@ -34,10 +34,10 @@ class Clinic : public QObject {
     ~Clinic() override;
 
     /// Opens or creates the database file (and its folder), or connects to the PostgreSQL server a
-    /// postgresql:// URI names (sessions::StoreLocation::parse), its audit trail sealed (audit_trail.hpp): every
-    /// change, patient selection, replay and profile change is recorded. On failure the message names the
-    /// file and why, and the database that was open stays open (nothing already recorded is lost); an empty
-    /// string means success. Refused while the device can move.
+    /// postgresql:// URI names (sessions::StoreLocation::parse), its audit trail sealed (audit_trail.hpp):
+    /// every change, patient selection, replay and profile change is recorded. On failure the message names
+    /// the file and why, and the database that was open stays open (nothing already recorded is lost); an
+    /// empty string means success. Refused while the device can move.
     QString open_database(const QString& path);
     /// Null until a database is open.
     sessions::SessionStore* store() const { return store_.get(); }
@@ -88,8 +88,8 @@ class Clinic : public QObject {
     std::optional<std::int64_t> run_plan_id() const { return run_plan_id_; }
 
     /// A note for the next run's events (a looser profile confirmed); kept until a run takes them.
-    void note_for_next_run(std::string note);
-    const std::vector<std::string>& notes_for_next_run() const { return notes_for_next_run_; }
+    void note_for_next_run(sessions::RunEvent note);
+    const std::vector<sessions::RunEvent>& notes_for_next_run() const { return notes_for_next_run_; }
     /// A run started with them: they are in its events now.
     void clear_notes_for_next_run() { notes_for_next_run_.clear(); }
 
@@ -126,7 +126,7 @@ class Clinic : public QObject {
     std::optional<sessions::Patient> patient_;
     std::optional<sessions::SessionPlan> run_plan_;
     std::optional<std::int64_t> run_plan_id_;
-    std::vector<std::string> notes_for_next_run_;
+    std::vector<sessions::RunEvent> notes_for_next_run_;
 };
 
 }  // namespace talus::clinic

@@ -11,6 +11,7 @@
 #include <QString>
 
 #include "talus/kinematics/foot_side.hpp"
+#include "talus/sessions/run_event.hpp"
 
 namespace talus::clinic {
 
@@ -35,8 +36,9 @@ QString checklist_refusal(const PreSessionChecklist& checklist, const std::optio
 std::string checklist_refusal_english(const PreSessionChecklist& checklist,
                                       const std::optional<int>& pain_stop_rule);
 
-/// The run's first event: every answer, in English (the log's language), for the foot it was mirrored for.
-std::string checklist_event_text(const PreSessionChecklist& checklist, kinematics::FootSide side);
+/// The run's first event: every answer, in English and as the checklist code's args, for the foot it was
+/// mirrored for.
+sessions::RunEvent checklist_event(const PreSessionChecklist& checklist, kinematics::FootSide side);
 
 /// One item in the clinician's words ("the foot is strapped").
 QString checklist_item_words(ChecklistItem item);

@@ -105,7 +105,7 @@ class RunService : public QObject {
     /// `notes` are logged as the run's first events: what changed before it that its log should tell, such
     /// as a looser device profile confirmed since the last run.
     std::optional<RunRefusal> start(sessions::SessionStore& store, const RunRequest& request,
-                                    const std::vector<std::string>& notes = {});
+                                    const std::vector<sessions::RunEvent>& notes = {});
     /// Connects and homes the device on its own; homed() or home_failed() follows. Returns why it did not
     /// start (also while a stop is latched), or an empty string.
     QString home(const DeviceSetup& setup);
