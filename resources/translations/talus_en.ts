@@ -761,6 +761,130 @@
         <source>The patient&apos;s records could not be read: the planned and reached ranges and the pain are left out of this report.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>left foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>right foot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped before anything moved: the run&apos;s log could not be written (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopping: the run&apos;s log could not be written (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped by the clinician before anything moved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stopped by the clinician; the platform returns to neutral.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not rated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pre-session checklist: foot on the platform confirmed: %1 (%2); foot strapped: %3; pain-free limits confirmed today: %4; pain before: %5.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain button pressed at %1 (commanded; no current measurement). The platform slows to a hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain button pressed at %1 (commanded), measured %2. The platform slows to a hold.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The jog ended at %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Range marked: %1 stops at %2° (measured).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run started at %1 of the plan&apos;s speed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed set to %1 of the plan&apos;s (was %2) at %3 of the plan.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paused at %1 of the plan.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resumed at %1 of the plan.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Back at neutral after the stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Emergency stop pressed: the platform halted where it was.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device fault: the platform was halted (the device layer says: %1).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The jog ended before it moved.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Foot on the platform: %1 (the plan is mirrored onto the platform for it).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The foot on the platform (%1) is not the patient&apos;s recorded injured side (%2); confirmed by the clinician.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The pain before the run could not be stored on its own: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain rated %1/10.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pain %1/10 reaches the patient&apos;s stop rule (%2/10): the session is stopped.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device profile changed from %1 to %2, confirmed although it allows more (%3 limits looser; the Settings screen listed them).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Jog at %1°/s; %2 on the platform.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not started: the run&apos;s log could not be opened (%1).</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>
@@ -3135,10 +3259,6 @@ Without accounts the console works as before: anyone at this computer sees and c
     <message>
         <source>Nothing moved and nothing was recorded.</source>
         <translation>Nothing moved and nothing was recorded.</translation>
-    </message>
-    <message>
-        <source>%1 (%2)</source>
-        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>Time left: 0:00</source>

@@ -761,6 +761,130 @@
         <source>The patient&apos;s records could not be read: the planned and reached ranges and the pain are left out of this report.</source>
         <translation>No se pudieron leer los registros del paciente: los rangos planificados y alcanzados y el dolor no figuran en este informe.</translation>
     </message>
+    <message>
+        <source>left foot</source>
+        <translation>pie izquierdo</translation>
+    </message>
+    <message>
+        <source>right foot</source>
+        <translation>pie derecho</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sí</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>%1 %</source>
+        <translation>%1 %</translation>
+    </message>
+    <message>
+        <source>Stopped before anything moved: the run&apos;s log could not be written (%1).</source>
+        <translation>Detenida antes de que nada se moviera: no se pudo escribir el registro de la ejecución (%1).</translation>
+    </message>
+    <message>
+        <source>Stopping: the run&apos;s log could not be written (%1).</source>
+        <translation>Deteniendo: no se pudo escribir el registro de la ejecución (%1).</translation>
+    </message>
+    <message>
+        <source>Stopped by the clinician before anything moved.</source>
+        <translation>Detenida por el profesional antes de que nada se moviera.</translation>
+    </message>
+    <message>
+        <source>Stopped by the clinician; the platform returns to neutral.</source>
+        <translation>Detenida por el profesional; la plataforma vuelve a la posición neutra.</translation>
+    </message>
+    <message>
+        <source>not rated</source>
+        <translation>sin valorar</translation>
+    </message>
+    <message>
+        <source>Pre-session checklist: foot on the platform confirmed: %1 (%2); foot strapped: %3; pain-free limits confirmed today: %4; pain before: %5.</source>
+        <translation>Lista previa a la sesión: pie sobre la plataforma confirmado: %1 (%2); pie sujeto con las correas: %3; límites sin dolor confirmados hoy: %4; dolor antes: %5.</translation>
+    </message>
+    <message>
+        <source>Pain button pressed at %1 (commanded; no current measurement). The platform slows to a hold.</source>
+        <translation>Botón de dolor pulsado en %1 (ordenada; sin medida actual). La plataforma frena hasta detenerse.</translation>
+    </message>
+    <message>
+        <source>Pain button pressed at %1 (commanded), measured %2. The platform slows to a hold.</source>
+        <translation>Botón de dolor pulsado en %1 (ordenada), medida %2. La plataforma frena hasta detenerse.</translation>
+    </message>
+    <message>
+        <source>The jog ended at %1.</source>
+        <translation>El movimiento manual terminó en %1.</translation>
+    </message>
+    <message>
+        <source>Range marked: %1 stops at %2° (measured).</source>
+        <translation>Rango marcado: la %1 llega hasta %2° (medida).</translation>
+    </message>
+    <message>
+        <source>The run started at %1 of the plan&apos;s speed.</source>
+        <translation>La ejecución empezó al %1 de la velocidad del plan.</translation>
+    </message>
+    <message>
+        <source>Speed set to %1 of the plan&apos;s (was %2) at %3 of the plan.</source>
+        <translation>Velocidad fijada al %1 de la del plan (era %2) a los %3 del plan.</translation>
+    </message>
+    <message>
+        <source>Paused at %1 of the plan.</source>
+        <translation>En pausa a los %1 del plan.</translation>
+    </message>
+    <message>
+        <source>Resumed at %1 of the plan.</source>
+        <translation>Reanudada a los %1 del plan.</translation>
+    </message>
+    <message>
+        <source>Back at neutral after the stop.</source>
+        <translation>De vuelta en la posición neutra tras la detención.</translation>
+    </message>
+    <message>
+        <source>Emergency stop pressed: the platform halted where it was.</source>
+        <translation>Parada de emergencia pulsada: la plataforma se detuvo donde estaba.</translation>
+    </message>
+    <message>
+        <source>Device fault: the platform was halted (the device layer says: %1).</source>
+        <translation>Falla del dispositivo: la plataforma se detuvo (la capa del dispositivo indica: %1).</translation>
+    </message>
+    <message>
+        <source>The jog ended before it moved.</source>
+        <translation>El movimiento manual terminó antes de moverse.</translation>
+    </message>
+    <message>
+        <source>Foot on the platform: %1 (the plan is mirrored onto the platform for it).</source>
+        <translation>Pie sobre la plataforma: %1 (el plan se refleja en la plataforma para ese pie).</translation>
+    </message>
+    <message>
+        <source>The foot on the platform (%1) is not the patient&apos;s recorded injured side (%2); confirmed by the clinician.</source>
+        <translation>El pie sobre la plataforma (%1) no es el lado lesionado registrado del paciente (%2); confirmado por el profesional.</translation>
+    </message>
+    <message>
+        <source>The pain before the run could not be stored on its own: %1</source>
+        <translation>El dolor antes de la ejecución no se pudo guardar aparte: %1</translation>
+    </message>
+    <message>
+        <source>Pain rated %1/10.</source>
+        <translation>Dolor valorado en %1/10.</translation>
+    </message>
+    <message>
+        <source>Pain %1/10 reaches the patient&apos;s stop rule (%2/10): the session is stopped.</source>
+        <translation>El dolor de %1/10 alcanza la regla de parada del paciente (%2/10): la sesión se detiene.</translation>
+    </message>
+    <message>
+        <source>Device profile changed from %1 to %2, confirmed although it allows more (%3 limits looser; the Settings screen listed them).</source>
+        <translation>Perfil del dispositivo cambiado de %1 a %2, confirmado aunque permite más (%3 límites más amplios; la pantalla Configuración los enumeró).</translation>
+    </message>
+    <message>
+        <source>Jog at %1°/s; %2 on the platform.</source>
+        <translation>Movimiento manual a %1°/s; %2 sobre la plataforma.</translation>
+    </message>
+    <message>
+        <source>Not started: the run&apos;s log could not be opened (%1).</source>
+        <translation>No iniciada: no se pudo abrir el registro de la ejecución (%1).</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>
@@ -3136,10 +3260,6 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>Nothing moved and nothing was recorded.</source>
         <translation>Nada se movió y nada se registró.</translation>
-    </message>
-    <message>
-        <source>%1 (%2)</source>
-        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>Time left: 0:00</source>

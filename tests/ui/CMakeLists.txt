@@ -10,6 +10,7 @@ add_executable(talus_ui_tests
   support/ui_test_support.cpp
   support/clinic_fixture.cpp
   common/translations_test.cpp
+  common/event_wording_test.cpp
   view3d/platform_view_test.cpp
   view3d/pose_playback_test.cpp
   view3d/ankle_axis_view_test.cpp

@@ -22,6 +22,7 @@
 #include "charts/outcome_progress_chart.hpp"
 #include "charts/range_progress_chart.hpp"
 #include "common/clinical_labels.hpp"
+#include "common/event_wording.hpp"
 #include "common/exercise_wording.hpp"
 #include "common/key_bindings.hpp"
 #include "common/run_table.hpp"
@@ -72,7 +73,6 @@ ReplayScreen::ReplayScreen(clinic::Clinic& clinic, QWidget* parent) : QWidget(pa
     view_layout->addWidget(title_);
     view_layout->addWidget(view_, 1);
     view_layout->addWidget(playback_bar_);
-
 
     // The runs wide enough for their started, patient, plan and outcome; the 3D view the rest.
     auto* top = new QSplitter(Qt::Horizontal, this);
@@ -254,7 +254,8 @@ QWidget* ReplayScreen::build_progress_tabs() {
 void ReplayScreen::show_summary() {
     if (!replay_) {
         summary_model_->set_summary(std::nullopt);
-        summary_notes_words_.show([] { return tr("Choose a run to see what it planned, reached and hurt."); });
+        summary_notes_words_.show(
+            [] { return tr("Choose a run to see what it planned, reached and hurt."); });
         return;
     }
     std::optional<sessions::PatientProgress> progress;
@@ -394,13 +395,16 @@ void ReplayScreen::show_events() {
     if (!replay_) {
         return;
     }
+    // Runs logged before the foot was recorded were played as planned, as for the right foot.
+    const kinematics::FootSide side = replay_->run().side.value_or(kinematics::FootSide::kRight);
     for (const sessions::StoredEvent& stored : replay_->events()) {
         if (stored.event.kind == sessions::EventKind::kDevice && !device_details_->isChecked()) {
             continue;
         }
+        const QString words = event_words(stored.event, side);
         events_->addItem(QStringLiteral("%1  %2  %3")
-                             .arg(clock_text(stored.event.t_s), event_label(stored.event.kind),
-                                  QString::fromStdString(stored.event.message)));
+                             .arg(clock_text(stored.event.t_s), event_label(stored.event.kind), words));
+        events_->item(events_->count() - 1)->setToolTip(words);  // a long line is cut at the list's edge
     }
     events_->setCurrentRow(current);
 }

@@ -56,8 +56,9 @@ QStringList run_pain_lines(const sessions::RunSummary& summary) {
 
 QString assessment_in_force_text(const sessions::RunSummary& summary) {
     if (!summary.assessment_in_force) {
-        return tr("No range-of-motion assessment was recorded before this run: its plan was checked against "
-                  "the device's clinical range only.");
+        return tr(
+            "No range-of-motion assessment was recorded before this run: its plan was checked against "
+            "the device's clinical range only.");
     }
     const sessions::RomAssessment& assessment = *summary.assessment_in_force;
     const QString source = assessment.origin.source == sessions::AssessmentSource::kDevice

@@ -14,6 +14,7 @@
 #include "charts/outcome_progress_chart.hpp"
 #include "charts/range_progress_chart.hpp"
 #include "common/clinical_labels.hpp"
+#include "common/event_wording.hpp"
 #include "common/exercise_wording.hpp"
 #include "common/run_wording.hpp"
 #include "replay/run_pain_wording.hpp"
@@ -89,13 +90,14 @@ QString cell(const QString& text) {
 /// notes); empty when there are none.
 QString events_table(const sessions::RunReplay& replay, bool device_details) {
     QString rows;
+    const kinematics::FootSide side = replay.run().side.value_or(kinematics::FootSide::kRight);
     for (const sessions::StoredEvent& stored : replay.events()) {
         if ((stored.event.kind == sessions::EventKind::kDevice) != device_details) {
             continue;
         }
         rows += QStringLiteral("<tr>%1%2%3</tr>")
                     .arg(cell(clock_text(stored.event.t_s)), cell(event_label(stored.event.kind)),
-                         cell(QString::fromStdString(stored.event.message)));
+                         cell(event_words(stored.event, side)));
     }
     return rows.isEmpty()
                ? QString()
@@ -177,8 +179,9 @@ QString run_report_html(const sessions::RunReplay& replay,
         html += QStringLiteral("<h2>%1</h2>").arg(tr("Pain").toHtmlEscaped());
         html += paragraphs(run_pain_lines(summary));
     } else {
-        html += paragraphs({tr("The patient's records could not be read: the planned and reached ranges and "
-                               "the pain are left out of this report.")});
+        html +=
+            paragraphs({tr("The patient's records could not be read: the planned and reached ranges and "
+                           "the pain are left out of this report.")});
     }
 
     html += QStringLiteral("<h2>%1</h2>").arg(tr("Events").toHtmlEscaped());
@@ -204,7 +207,6 @@ QString run_report_html(const sessions::RunReplay& replay,
     }
     return html;
 }
-
 
 QString write_run_report_pdf(const QString& path, const sessions::RunReplay& replay,
                              const std::optional<sessions::PatientProgress>& progress) {

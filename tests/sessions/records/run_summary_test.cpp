@@ -52,8 +52,8 @@ TEST(PlannedExtent, ComesFromTheEndPointsOfEveryKindOfMovement) {
     EXPECT_DOUBLE_EQ(*planned_extent_deg(plan, kTheta, -1), 10.0);  // the first exercise's
     EXPECT_DOUBLE_EQ(*planned_extent_deg(plan, kPhi, 1), 4.0);
     EXPECT_DOUBLE_EQ(*planned_extent_deg(plan, kPhi, -1), 7.0);
-    EXPECT_DOUBLE_EQ(*planned_extent_deg(plan, kPsi, 1), 6.0);      // a keyframe's
-    EXPECT_FALSE(planned_extent_deg(plan, kPsi, -1));               // never towards adduction
+    EXPECT_DOUBLE_EQ(*planned_extent_deg(plan, kPsi, 1), 6.0);  // a keyframe's
+    EXPECT_FALSE(planned_extent_deg(plan, kPsi, -1));           // never towards adduction
 }
 
 TEST(RunSummary, SaysWhatWasPlannedReachedAndAllowedForEachDirection) {
@@ -113,9 +113,9 @@ TEST(RunSummary, CountsThePainPressesThatReachedTheStopRule) {
 TEST(RunSummary, ARunProgressDoesNotListHasNoReachedAnglesNorPain) {
     PatientProgress progress;
     progress.assessments = {assessment_at("2026-12-01T09:00:00Z", 12.0)};
-    const RunSummary summary = summarize_run(
-        plan_of({Exercise{.movement = Movement::kEversion, .from_deg = -5.0, .to_deg = 10.0}}), 99,
-        "2026-12-05T10:00:00Z", progress);
+    const RunSummary summary =
+        summarize_run(plan_of({Exercise{.movement = Movement::kEversion, .from_deg = -5.0, .to_deg = 10.0}}),
+                      99, "2026-12-05T10:00:00Z", progress);
     for (const DirectionSummary& each : summary.directions) {
         EXPECT_FALSE(each.reached_deg);
     }

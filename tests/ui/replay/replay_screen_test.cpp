@@ -79,6 +79,15 @@ class ReplayScreenTest : public QObject {
         QVERIFY(replay.length_chart()->measured_point_count() > 0);
         QCOMPARE(replay.progress_chart()->assessment_count(), 1);
         QCOMPARE(replay.progress_chart()->run_count(), 1);
+        // The events are worded from their codes, not shown as the device layer logged them.
+        QStringList events;
+        for (int i = 0; i < replay.event_list()->count(); ++i) {
+            events << replay.event_list()->item(i)->text();
+        }
+        const QString listed = events.join(QLatin1Char('\n'));
+        QVERIFY2(listed.contains(QStringLiteral("The session is complete.")), qPrintable(listed));
+        QVERIFY2(listed.contains(QStringLiteral("Foot on the platform: right foot")), qPrintable(listed));
+        QVERIFY2(!listed.contains(QStringLiteral("note  completed")), qPrintable(listed));
         // The run went both ways in dorsiflexion and never into eversion or inversion: no "reached 0°".
         const int shown_axis = replay.progress_chart()->axis();
         replay.progress_chart()->set_axis(talus::kinematics::kTheta);
@@ -172,7 +181,8 @@ class ReplayScreenTest : public QObject {
 
         const QString notes = replay.summary_notes()->text();
         QVERIFY2(notes.contains(QStringLiteral("measured on the device")), qPrintable(notes));
-        QVERIFY2(notes.contains(QStringLiteral("Pain before the run: 2/10; after it: 3/10.")), qPrintable(notes));
+        QVERIFY2(notes.contains(QStringLiteral("Pain before the run: 2/10; after it: 3/10.")),
+                 qPrintable(notes));
         QVERIFY2(notes.contains(QStringLiteral("rated 4/10.")), qPrintable(notes));
         QVERIFY2(notes.contains(QStringLiteral("12.0° dorsiflexion")) &&
                      notes.contains(QStringLiteral("rated 7/10, which reached the stop rule (6/10)")),

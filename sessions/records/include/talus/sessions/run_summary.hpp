@@ -21,8 +21,8 @@ inline constexpr double kExercisedDeg = 0.5;
 /// One direction of one axis: the positive one (dorsiflexion, eversion, abduction) or the negative one.
 /// Every angle is how far into that direction, in degrees (never negative).
 struct DirectionSummary {
-    int axis = 0;  // kinematics::Axis
-    int sign = 1;  // +1 the positive direction, -1 the negative one
+    int axis = 0;                         // kinematics::Axis
+    int sign = 1;                         // +1 the positive direction, -1 the negative one
     std::optional<double> planned_deg;    // none: the plan never goes that way
     std::optional<double> reached_deg;    // none: the run did not go that way
     std::optional<double> pain_free_deg;  // none: no assessment was in force

@@ -1,0 +1,123 @@
+// A run's events in the clinician's language: every code the streamer and the clinic log is worded from its
+// args, in English and in Spanish alike; an event without a code, with a code this console does not know or
+// with args it cannot read keeps its logged message; a jog's end, logged in the platform's angles, is said
+// for the foot on the platform.
+#include "common/event_wording.hpp"
+
+#include <QTranslator>
+#include <QtTest>
+
+#include "support/ui_test_support.hpp"
+#include "talus/sessions/run_event_code.hpp"
+
+using talus::kinematics::FootSide;
+using talus::sessions::EventKind;
+using talus::sessions::RunEvent;
+using talus::ui::event_words;
+namespace code = talus::sessions::event_code;
+
+namespace {
+
+RunEvent coded(std::string_view name, talus::sessions::EventArgs args) {
+    return RunEvent{1.0, EventKind::kNote, "the English message of " + std::string(name), std::string(name),
+                    std::move(args)};
+}
+
+/// One event of every code, with the args its producer gives it.
+std::vector<RunEvent> one_of_each_code() {
+    return {
+        coded(code::kSpeedAtStart, {{"percent", "80"}}),
+        coded(code::kSpeedChanged, {{"percent", "60"}, {"was_percent", "80"}, {"plan_time_s", "65.5"}}),
+        coded(code::kPausedAt, {{"plan_time_s", "12"}}),
+        coded(code::kResumedAt, {{"plan_time_s", "20"}}),
+        coded(code::kStoppedByUser, {}),
+        coded(code::kStoppedByUser, {{"before_motion", "yes"}}),
+        coded(code::kStoppedLogFailure, {{"error", "disk full"}}),
+        coded(code::kStoppedAtNeutral, {}),
+        coded(code::kCompleted, {}),
+        coded(code::kEmergencyStopByUser, {}),
+        coded(code::kDeviceFault, {{"reason", "actuator 2 stalled"}}),
+        coded(code::kJogEndedBeforeStart, {}),
+        coded(code::kJogEndedAt, {{"psi_deg", "0"}, {"theta_deg", "12"}, {"phi_deg", "3"}}),
+        coded(code::kFootOnPlatform, {{"side", "left"}}),
+        coded(code::kFootNotInjuredSide, {{"side", "left"}, {"injured_side", "right"}}),
+        coded(code::kChecklist, {{"side", "right"},
+                                 {"side_confirmed", "yes"},
+                                 {"strapped", "yes"},
+                                 {"limits_confirmed", "no"},
+                                 {"pain_before", "2"}}),
+        coded(code::kPainBeforeNotStored, {{"error", "locked"}}),
+        coded(code::kPainPressed, {{"commanded_abduction_deg", "0"},
+                                   {"commanded_dorsiflexion_deg", "12"},
+                                   {"commanded_eversion_deg", "0"}}),
+        coded(code::kPainRated, {{"rating", "4"}}),
+        coded(code::kPainStopRuleReached, {{"rating", "7"}, {"stop_at", "6"}}),
+        coded(code::kProfileLoosened, {{"from", "default"}, {"to", "loose"}, {"looser", "2"}}),
+        coded(code::kJogStarted, {{"speed_deg_s", "5"}, {"side", "right"}}),
+        coded(code::kRangeMarked, {{"direction", "plantarflexion"}, {"angle_deg", "-18.5"}}),
+        coded(code::kNotStartedLogUnavailable, {{"error", "read-only"}}),
+    };
+}
+
+}  // namespace
+
+class EventWordingTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void every_code_is_worded_from_its_args_in_either_language() {
+        QTranslator spanish;
+        QVERIFY(spanish.load(QStringLiteral(":/i18n/talus_es.qm")));
+        for (const RunEvent& event : one_of_each_code()) {
+            const QString english = event_words(event, FootSide::kRight);
+            QCoreApplication::installTranslator(&spanish);
+            const QString in_spanish = event_words(event, FootSide::kRight);
+            QCoreApplication::removeTranslator(&spanish);
+            const QString message = QString::fromStdString(event.message);
+            QVERIFY2(english != message && !english.isEmpty(), qPrintable(message));
+            QVERIFY2(in_spanish != english && in_spanish != message, qPrintable(english));
+        }
+    }
+
+    void the_words_say_the_args() {
+        const auto words = [](const RunEvent& event) { return event_words(event, FootSide::kRight); };
+        const std::vector<RunEvent> events = one_of_each_code();
+        QCOMPARE(words(events[1]),
+                 QStringLiteral("Speed set to 60 % of the plan's (was 80 %) at 1:06 of the plan."));
+        QVERIFY2(words(events[10]).contains(QStringLiteral("actuator 2 stalled")),
+                 qPrintable(words(events[10])));
+        QCOMPARE(words(events[19]),
+                 QStringLiteral("Pain 7/10 reaches the patient's stop rule (6/10): the session is stopped."));
+        QCOMPARE(words(events[22]),
+                 QStringLiteral("Range marked: plantarflexion stops at -18.5° (measured)."));
+    }
+
+    void a_jog_end_is_said_for_the_foot_on_the_platform() {
+        // The platform's +phi is a right foot's eversion and a left foot's inversion.
+        const RunEvent ended =
+            coded(code::kJogEndedAt, {{"psi_deg", "0"}, {"theta_deg", "0"}, {"phi_deg", "5"}});
+        QVERIFY2(event_words(ended, FootSide::kRight).contains(QStringLiteral("5.0° eversion")),
+                 qPrintable(event_words(ended, FootSide::kRight)));
+        QVERIFY2(event_words(ended, FootSide::kLeft).contains(QStringLiteral("5.0° inversion")),
+                 qPrintable(event_words(ended, FootSide::kLeft)));
+    }
+
+    void what_it_cannot_word_keeps_its_message() {
+        const QString message = QStringLiteral("the English message of speed_changed");
+        RunEvent missing = coded(code::kSpeedChanged, {{"percent", "60"}});  // no was_percent nor time
+        QCOMPARE(event_words(missing, FootSide::kRight), message);
+        RunEvent garbled =
+            coded(code::kSpeedChanged, {{"percent", "sixty"}, {"was_percent", "80"}, {"plan_time_s", "1"}});
+        QCOMPARE(event_words(garbled, FootSide::kRight), message);
+        RunEvent unknown = coded("a_code_from_a_newer_console", {});
+        QCOMPARE(event_words(unknown, FootSide::kRight),
+                 QStringLiteral("the English message of a_code_from_a_newer_console"));
+        RunEvent bad_side = coded(code::kFootOnPlatform, {{"side", "middle"}});
+        QCOMPARE(event_words(bad_side, FootSide::kRight),
+                 QStringLiteral("the English message of foot_on_platform"));
+        const RunEvent note{2.0, EventKind::kNote, "patient asked for a break"};
+        QCOMPARE(event_words(note, FootSide::kRight), QStringLiteral("patient asked for a break"));
+    }
+};
+
+TALUS_UI_SUITE(common, EventWordingTest);
+#include "event_wording_test.moc"
