@@ -311,6 +311,7 @@ void RunService::on_finished(const device::StreamOutcome& outcome) {
     ending.run_id = recorded.run_id;
     ending.outcome = outcome.outcome;
     ending.reason = outcome.reason;
+    ending.fault = outcome.fault;
     ending.progress = outcome.progress;
     ending.samples_kept = recorded.samples_kept;
     ending.log_problem = recorded.log_problem;

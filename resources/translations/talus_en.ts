@@ -885,6 +885,102 @@
         <source>Not started: the run&apos;s log could not be opened (%1).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>the device heard nothing from the console in time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a command beyond an actuator&apos;s stroke</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a command faster than the actuators may move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an actuator stalled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>too many garbled messages from the console</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the hardware stop button</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>its queue of timed commands ran dry</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a timed command its queue could not take</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>an internal fault of its controller</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device reported %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device halted itself without saying why</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device&apos;s answer could not be believed (its lengths, clock or state)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the console&apos;s safety limiter refused a command, which never reached the device, and halted it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the connection to the device failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device did not answer for %1 ms (the bound is %2 ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device stopped answering</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>actuator %1 did not follow its command: %2 mm off (the bound is %3 mm), a stalled actuator or a drifting sensor</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the console fell behind the device&apos;s queue of timed commands</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>homing did not finish within %1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the platform&apos;s pose could not be told from its measured lengths</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device&apos;s clock was not known yet, so nothing could be queued</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device cannot play this run as it is set up</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the console&apos;s own program failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device fault: %1. The platform was halted.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>

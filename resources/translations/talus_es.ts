@@ -885,6 +885,102 @@
         <source>Not started: the run&apos;s log could not be opened (%1).</source>
         <translation>No iniciada: no se pudo abrir el registro de la ejecución (%1).</translation>
     </message>
+    <message>
+        <source>the device heard nothing from the console in time</source>
+        <translation>el dispositivo no recibió nada de la consola a tiempo</translation>
+    </message>
+    <message>
+        <source>a command beyond an actuator&apos;s stroke</source>
+        <translation>una orden más allá de la carrera de un actuador</translation>
+    </message>
+    <message>
+        <source>a command faster than the actuators may move</source>
+        <translation>una orden más rápida de lo que pueden moverse los actuadores</translation>
+    </message>
+    <message>
+        <source>an actuator stalled</source>
+        <translation>un actuador bloqueado</translation>
+    </message>
+    <message>
+        <source>too many garbled messages from the console</source>
+        <translation>demasiados mensajes dañados de la consola</translation>
+    </message>
+    <message>
+        <source>the hardware stop button</source>
+        <translation>el botón de parada física</translation>
+    </message>
+    <message>
+        <source>its queue of timed commands ran dry</source>
+        <translation>su cola de órdenes temporizadas se vació</translation>
+    </message>
+    <message>
+        <source>a timed command its queue could not take</source>
+        <translation>una orden temporizada que su cola no pudo aceptar</translation>
+    </message>
+    <message>
+        <source>an internal fault of its controller</source>
+        <translation>una falla interna de su controlador</translation>
+    </message>
+    <message>
+        <source>the device reported %1</source>
+        <translation>el dispositivo informó de %1</translation>
+    </message>
+    <message>
+        <source>the device halted itself without saying why</source>
+        <translation>el dispositivo se detuvo solo sin decir por qué</translation>
+    </message>
+    <message>
+        <source>the device&apos;s answer could not be believed (its lengths, clock or state)</source>
+        <translation>no se pudo dar por buena la respuesta del dispositivo (sus longitudes, su reloj o su estado)</translation>
+    </message>
+    <message>
+        <source>the console&apos;s safety limiter refused a command, which never reached the device, and halted it</source>
+        <translation>el limitador de seguridad de la consola rechazó una orden, que nunca llegó al dispositivo, y lo detuvo</translation>
+    </message>
+    <message>
+        <source>the connection to the device failed</source>
+        <translation>falló la conexión con el dispositivo</translation>
+    </message>
+    <message>
+        <source>the device did not answer for %1 ms (the bound is %2 ms)</source>
+        <translation>el dispositivo no respondió durante %1 ms (el límite es %2 ms)</translation>
+    </message>
+    <message>
+        <source>the device stopped answering</source>
+        <translation>el dispositivo dejó de responder</translation>
+    </message>
+    <message>
+        <source>actuator %1 did not follow its command: %2 mm off (the bound is %3 mm), a stalled actuator or a drifting sensor</source>
+        <translation>el actuador %1 no siguió su orden: %2 mm de desvío (el límite es %3 mm), un actuador bloqueado o un sensor que deriva</translation>
+    </message>
+    <message>
+        <source>the console fell behind the device&apos;s queue of timed commands</source>
+        <translation>la consola se retrasó respecto de la cola de órdenes temporizadas del dispositivo</translation>
+    </message>
+    <message>
+        <source>homing did not finish within %1 s</source>
+        <translation>la búsqueda del origen no terminó en %1 s</translation>
+    </message>
+    <message>
+        <source>the platform&apos;s pose could not be told from its measured lengths</source>
+        <translation>no se pudo deducir la postura de la plataforma a partir de sus longitudes medidas</translation>
+    </message>
+    <message>
+        <source>the device&apos;s clock was not known yet, so nothing could be queued</source>
+        <translation>aún no se conocía el reloj del dispositivo, así que no se pudo encolar nada</translation>
+    </message>
+    <message>
+        <source>the device cannot play this run as it is set up</source>
+        <translation>el dispositivo no puede reproducir esta ejecución tal como está configurada</translation>
+    </message>
+    <message>
+        <source>the console&apos;s own program failed</source>
+        <translation>falló el propio programa de la consola</translation>
+    </message>
+    <message>
+        <source>Device fault: %1. The platform was halted.</source>
+        <translation>Falla del dispositivo: %1. La plataforma se detuvo.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AcknowledgePanel</name>

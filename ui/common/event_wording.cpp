@@ -3,6 +3,7 @@
 #include <optional>
 
 #include <QCoreApplication>
+#include <QStringList>
 
 #include "common/clinical_labels.hpp"
 #include "common/exercise_wording.hpp"
@@ -124,6 +125,105 @@ QString range_marked_words(Args& args) {
     return {};
 }
 
+/// A fault bit's protocol name in words; the name itself for one this console does not know.
+QString fault_bit_words(const QString& name) {
+    if (name == QLatin1String("host_timeout")) {
+        return tr("the device heard nothing from the console in time");
+    }
+    if (name == QLatin1String("stroke_limit")) {
+        return tr("a command beyond an actuator's stroke");
+    }
+    if (name == QLatin1String("speed_limit")) {
+        return tr("a command faster than the actuators may move");
+    }
+    if (name == QLatin1String("actuator_stall")) {
+        return tr("an actuator stalled");
+    }
+    if (name == QLatin1String("bad_frames")) {
+        return tr("too many garbled messages from the console");
+    }
+    if (name == QLatin1String("hardware_stop")) {
+        return tr("the hardware stop button");
+    }
+    if (name == QLatin1String("queue_underrun")) {
+        return tr("its queue of timed commands ran dry");
+    }
+    if (name == QLatin1String("queue_rejected")) {
+        return tr("a timed command its queue could not take");
+    }
+    if (name == QLatin1String("internal")) {
+        return tr("an internal fault of its controller");
+    }
+    return name;
+}
+
+/// The cause of a device_fault in words; empty when there is none this console knows (the caller then
+/// falls back to the logged words).
+QString cause_words(Args& args) {
+    if (!args.has("cause")) {
+        return {};
+    }
+    namespace cause = code::fault_cause;
+    const QString name = args.text("cause");
+    const auto is = [&name](std::string_view known) { return name == QLatin1String(known); };
+    if (is(cause::kDeviceFaults)) {
+        QStringList bits;
+        for (const QString& bit : args.text("fault_bits").split(QStringLiteral(", "), Qt::SkipEmptyParts)) {
+            bits << fault_bit_words(bit);
+        }
+        return tr("the device reported %1").arg(bits.join(QStringLiteral("; ")));
+    }
+    if (is(cause::kDeviceHalted)) {
+        return tr("the device halted itself without saying why");
+    }
+    if (is(cause::kDeviceAnswer)) {
+        return tr("the device's answer could not be believed (its lengths, clock or state)");
+    }
+    if (is(cause::kLimiter)) {
+        return tr(
+            "the console's safety limiter refused a command, which never reached the device, and halted "
+            "it");
+    }
+    if (is(cause::kLink)) {
+        return tr("the connection to the device failed");
+    }
+    if (is(cause::kNoAnswer)) {
+        if (args.has("waited_ms") && args.has("bound_ms")) {
+            return tr("the device did not answer for %1 ms (the bound is %2 ms)")
+                .arg(args.number("waited_ms"), 0, 'f', 0)
+                .arg(args.number("bound_ms"), 0, 'f', 0);
+        }
+        return tr("the device stopped answering");
+    }
+    if (is(cause::kNotFollowing)) {
+        return tr("actuator %1 did not follow its command: %2 mm off (the bound is %3 mm), a stalled "
+                  "actuator "
+                  "or a drifting sensor")
+            .arg(args.text("actuator"))
+            .arg(args.number("error_mm"), 0, 'f', 1)
+            .arg(args.number("bound_mm"), 0, 'f', 1);
+    }
+    if (is(cause::kQueueRanDry)) {
+        return tr("the console fell behind the device's queue of timed commands");
+    }
+    if (is(cause::kHomingTimeout)) {
+        return tr("homing did not finish within %1 s").arg(args.number("timeout_s"), 0, 'f', 0);
+    }
+    if (is(cause::kPoseUnknown)) {
+        return tr("the platform's pose could not be told from its measured lengths");
+    }
+    if (is(cause::kClockUnknown)) {
+        return tr("the device's clock was not known yet, so nothing could be queued");
+    }
+    if (is(cause::kSetup)) {
+        return tr("the device cannot play this run as it is set up");
+    }
+    if (is(cause::kProgram)) {
+        return tr("the console's own program failed");
+    }
+    return {};
+}
+
 /// The words for a known code; empty for an unknown one.
 QString coded_words(const QString& code_text, Args& args, kinematics::FootSide side) {
     const auto is = [&code_text](std::string_view name) { return code_text == QLatin1String(name); };
@@ -154,8 +254,10 @@ QString coded_words(const QString& code_text, Args& args, kinematics::FootSide s
         return tr("Emergency stop pressed: the platform halted where it was.");
     }
     if (is(code::kDeviceFault)) {
-        return tr("Device fault: the platform was halted (the device layer says: %1).")
-            .arg(args.text("reason"));
+        const QString cause = cause_words(args);
+        return cause.isEmpty() ? tr("Device fault: the platform was halted (the device layer says: %1).")
+                                     .arg(args.text("reason"))
+                               : tr("Device fault: %1. The platform was halted.").arg(cause);
     }
     if (is(code::kJogEndedBeforeStart)) {
         return tr("The jog ended before it moved.");
@@ -208,6 +310,12 @@ QString coded_words(const QString& code_text, Args& args, kinematics::FootSide s
 }
 
 }  // namespace
+
+QString fault_words(const sessions::EventArgs& fault) {
+    Args args(fault);
+    const QString words = cause_words(args);
+    return args.complete() ? words : QString();
+}
 
 QString event_words(const sessions::RunEvent& event, kinematics::FootSide side) {
     const QString message = QString::fromStdString(event.message);

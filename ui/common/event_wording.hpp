@@ -13,4 +13,8 @@ namespace talus::ui {
 /// `side` is the foot the run was mirrored for: a jog's end is logged in the platform's angles.
 QString event_words(const sessions::RunEvent& event, kinematics::FootSide side);
 
+/// A device fault's cause in clinical words ("actuator 2 did not follow its command: 4.0 mm off, the bound
+/// is 3.0 mm"), from a device_fault's args; empty when they name no cause this console knows.
+QString fault_words(const sessions::EventArgs& fault);
+
 }  // namespace talus::ui

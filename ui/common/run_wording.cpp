@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QDateTime>
 
+#include "common/event_wording.hpp"
 #include "common/exercise_wording.hpp"
 
 namespace talus::ui {
@@ -12,6 +13,12 @@ namespace {
 // files hold these messages in; looking them up anywhere else leaves them in English.
 QString tr(const char* text) {
     return QCoreApplication::translate("talus::ui", text);
+}
+
+/// A fault's cause in the clinician's words; the device layer's own when this console cannot word it.
+QString fault_text(const clinic::RunEnding& ending) {
+    const QString words = fault_words(ending.fault);
+    return words.isEmpty() ? QString::fromStdString(ending.reason) : words;
 }
 }  // namespace
 
@@ -74,7 +81,7 @@ QString ending_what_happened(const clinic::RunEnding& ending) {
             return tr("Emergency stop at %1 of the plan: the platform halted where it was.").arg(at);
         case sessions::RunOutcome::kDeviceFault:
             return tr("Device fault at %1 of the plan: %2. The platform was halted.")
-                .arg(at, QString::fromStdString(ending.reason));
+                .arg(at, fault_text(ending));
     }
     return {};
 }
@@ -88,8 +95,7 @@ QString jog_ending_what_happened(const clinic::RunEnding& ending) {
         case sessions::RunOutcome::kEmergencyStop:
             return tr("Emergency stop during the jog: the platform halted where it was.");
         case sessions::RunOutcome::kDeviceFault:
-            return tr("Device fault during the jog: %1. The platform was halted.")
-                .arg(QString::fromStdString(ending.reason));
+            return tr("Device fault during the jog: %1. The platform was halted.").arg(fault_text(ending));
     }
     return {};
 }

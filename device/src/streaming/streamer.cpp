@@ -11,6 +11,7 @@
 
 #include <QThread>
 
+#include "talus/device/drivers/device_error.hpp"
 #include "talus/device/protocol/sequence_numbers.hpp"
 #include "talus/device/safety/feedback_judge.hpp"
 #include "talus/device/safety/watchdog.hpp"
@@ -46,7 +47,16 @@ double milliseconds(Clock::duration duration) {
 struct RunEnded {
     RunOutcome outcome;
     std::string reason;
+    sessions::EventArgs fault{};  // a device fault's cause and numbers (StreamOutcome::fault)
 };
+
+namespace fault_cause = sessions::event_code::fault_cause;
+
+/// A fault's cause as its event's args, with the cause's own numbers.
+sessions::EventArgs fault_args(std::string_view cause, sessions::EventArgs numbers = {}) {
+    numbers["cause"] = std::string(cause);
+    return numbers;
+}
 
 enum Command : unsigned { kPause = 1, kResume = 2, kStop = 4, kEmergencyStop = 8, kSpeed = 16 };
 
@@ -154,8 +164,13 @@ class Streamer::Run {
         } catch (const RunEnded& ended) {
             outcome.outcome = ended.outcome;
             outcome.reason = ended.reason;
+            outcome.fault = ended.fault;
+        } catch (const LimitViolation& refused) {
+            outcome = fault(refused.what(), fault_args(fault_cause::kLimiter));
+        } catch (const DeviceError& error) {
+            outcome = fault(error.what(), fault_args(fault_cause::kLink));
         } catch (const std::exception& error) {
-            outcome = fault(error.what());
+            outcome = fault(error.what(), fault_args(fault_cause::kProgram));
         }
         run_time_s_ = host_time_s_;  // what was queued and never came due was never executed
         drain_feedback();
@@ -184,7 +199,8 @@ class Streamer::Run {
     void connect() {
         set_state(StreamerState::kConnecting, "connecting to " + driver_.name());
         if (!jog_ && trajectory_.samples.empty()) {
-            throw RunEnded{RunOutcome::kDeviceFault, "the trajectory has no samples"};
+            throw RunEnded{RunOutcome::kDeviceFault, "the trajectory has no samples",
+                           fault_args(fault_cause::kSetup)};
         }
         const Capabilities capabilities = driver_.connect();
         const SafetyLimits& limits = driver_.limits();
@@ -195,7 +211,8 @@ class Streamer::Run {
         if (!(trajectory_.rate_hz > 0.0) || trajectory_.rate_hz > max_rate_hz) {
             throw RunEnded{RunOutcome::kDeviceFault,
                            format("the plan's rate %.0f Hz is above what the device accepts (%.0f Hz)",
-                                  trajectory_.rate_hz, max_rate_hz)};
+                                  trajectory_.rate_hz, max_rate_hz),
+                           fault_args(fault_cause::kSetup)};
         }
         judge_.emplace(judge_settings(capabilities, limits));
         if (capabilities.has_timed_queue() && !jog_) {
@@ -263,7 +280,8 @@ class Streamer::Run {
         if (!(options_.queue_lead_s > 0.0) || !std::isfinite(options_.queue_lead_s)) {
             throw RunEnded{
                 RunOutcome::kDeviceFault,
-                format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s)};
+                format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s),
+                fault_args(fault_cause::kSetup)};
         }
         // One entry is being executed, one more may be due early, and the host counts what is ahead by its
         // estimate of the device's clock, which the schedule may be off by its dead band either way.
@@ -276,7 +294,8 @@ class Streamer::Run {
             throw RunEnded{RunOutcome::kDeviceFault,
                            format("the device's queue holds %lld setpoints: too few to queue even one period "
                                   "(%.1f ms) ahead",
-                                  static_cast<long long>(capabilities.queue_depth), period_s_ * 1e3)};
+                                  static_cast<long long>(capabilities.queue_depth), period_s_ * 1e3),
+                           fault_args(fault_cause::kSetup)};
         }
         timed_ = true;
         QueueLimits limits;
@@ -369,7 +388,8 @@ class Streamer::Run {
             throw_fault(
                 format("the host fell %.0f ms behind its queue (the lead is %.0f ms): the device's queue "
                        "ran dry and it decelerates to a hold",
-                       (host_s - schedule_.back().run_s) * 1e3, lead_s_ * 1e3));
+                       (host_s - schedule_.back().run_s) * 1e3, lead_s_ * 1e3),
+                fault_args(fault_cause::kQueueRanDry));
         }
         if (commands_.load() & (kPause | kResume | kStop | kSpeed)) {
             // From the time it is now, which may be well after the tick's deadline when reading took long.
@@ -544,14 +564,14 @@ class Streamer::Run {
         }
         if (batch.stale_alarm) {
             if (const std::optional<std::string> reported = judge_->stale(*batch.stale_alarm)) {
-                throw_fault(*reported);
+                throw_fault(*reported, judged_cause(*batch.stale_alarm));
             }
         }
         for (const std::string& warning : batch.warnings) {
             warn(warning);
         }
         if (batch.failure) {
-            throw_fault(*batch.failure);
+            throw_fault(*batch.failure, fault_args(fault_cause::kLink));
         }
         check_for_answers_overdue(now);
     }
@@ -580,7 +600,7 @@ class Streamer::Run {
             log_answer(feedback);  // with a queue, every answer measures the sample being executed
         }
         if (const std::optional<std::string> refused = judge_->answer(feedback, now)) {
-            throw_fault(*refused);
+            throw_fault(*refused, judged_cause(feedback));
         }
         if (timed_) {
             clock_.add(host_seconds(feedback.answered.sent_at), host_seconds(now), feedback.device_time_s);
@@ -597,7 +617,10 @@ class Streamer::Run {
             throw_fault(
                 format("late feedback: the answer to setpoint %lld came after %.0f ms (the bound is %.0f ms)",
                        static_cast<long long>(answered.reference), milliseconds(delay),
-                       milliseconds(watchdog_.bound())));
+                       milliseconds(watchdog_.bound())),
+                fault_args(fault_cause::kNoAnswer,
+                           {{"waited_ms", event_code::number_arg(milliseconds(delay))},
+                            {"bound_ms", event_code::number_arg(milliseconds(watchdog_.bound()))}}));
         }
         // A timed setpoint is for later: the legs are measured against where the queue had them when the
         // device stamped its answer.
@@ -612,7 +635,11 @@ class Streamer::Run {
                        "a stalled actuator or a drifting sensor",
                        leg + 1, feedback.measured_m[leg], error_m[leg],
                        timed ? "where its queue had it" : "its setpoint", expected_m[leg],
-                       options_.tracking_error_max_m));
+                       options_.tracking_error_max_m),
+                fault_args(fault_cause::kNotFollowing,
+                           {{"actuator", std::to_string(leg + 1)},
+                            {"error_mm", event_code::number_arg(error_m[leg] * 1e3)},
+                            {"bound_mm", event_code::number_arg(options_.tracking_error_max_m * 1e3)}}));
         }
     }
 
@@ -630,13 +657,20 @@ class Streamer::Run {
                     "never pending, which answer nothing",
                     static_cast<long long>(stale_since_answer_));
             }
-            throw_fault(reason);
+            throw_fault(
+                reason,
+                fault_args(fault_cause::kNoAnswer,
+                           {{"waited_ms", event_code::number_arg(milliseconds(watchdog_.silence(now)))},
+                            {"bound_ms", event_code::number_arg(milliseconds(watchdog_.bound()))}}));
         }
         const SentFrame* oldest = driver_.oldest_unanswered();
         if (oldest && now - oldest->sent_at > watchdog_.bound()) {
-            throw_fault(format("no answer to %s for %.0f ms (the bound is %.0f ms)",
-                               describe_frame(*oldest).c_str(), milliseconds(now - oldest->sent_at),
-                               milliseconds(watchdog_.bound())));
+            throw_fault(
+                format("no answer to %s for %.0f ms (the bound is %.0f ms)", describe_frame(*oldest).c_str(),
+                       milliseconds(now - oldest->sent_at), milliseconds(watchdog_.bound())),
+                fault_args(fault_cause::kNoAnswer,
+                           {{"waited_ms", event_code::number_arg(milliseconds(now - oldest->sent_at))},
+                            {"bound_ms", event_code::number_arg(milliseconds(watchdog_.bound()))}}));
         }
     }
 
@@ -871,7 +905,9 @@ class Streamer::Run {
                            last_feedback_->state == DeviceState::kReady;
         if (!homed) {
             if (run_time_s_ - homing_started_s_ > options_.homing_timeout_s) {
-                throw_fault(format("homing did not finish within %.0f s", options_.homing_timeout_s));
+                throw_fault(format("homing did not finish within %.0f s", options_.homing_timeout_s),
+                            fault_args(fault_cause::kHomingTimeout,
+                                       {{"timeout_s", event_code::number_arg(options_.homing_timeout_s)}}));
             }
             driver_.heartbeat();
             return;
@@ -891,12 +927,14 @@ class Streamer::Run {
             kinematics::forward_kinematics(driver_.mechanism(), last_feedback_->measured_m);
         if (!pose.converged) {
             throw_fault("cannot tell the platform's pose from its measured lengths before the lead-in (" +
-                        pose.failure + ")");
+                            pose.failure + ")",
+                        fault_args(fault_cause::kPoseUnknown));
         }
         poses_.start_from(pose.angles_rad);
         if (timed_) {
             if (!clock_.ready()) {
-                throw_fault("no answer from the device has told its clock yet: nothing can be queued");
+                throw_fault("no answer from the device has told its clock yet: nothing can be queued",
+                            fault_args(fault_cause::kClockUnknown));
             }
             // The motion starts a lead from now; the ticks until then fill the queue.
             playhead_tick_ = host_tick_ + lead_ticks_;
@@ -1094,7 +1132,8 @@ class Streamer::Run {
             kinematics::forward_kinematics(driver_.mechanism(), last_feedback_->measured_m);
         if (!pose.converged) {
             throw_fault("cannot tell the platform's pose from its measured lengths before jogging (" +
-                        pose.failure + ")");
+                            pose.failure + ")",
+                        fault_args(fault_cause::kPoseUnknown));
         }
         poses_.start_from(pose.angles_rad);
         jog_sample_ = sessions::TrajectorySample{};
@@ -1321,15 +1360,29 @@ class Streamer::Run {
         return {{"plan_time_s", event_code::number_arg(plan_time_s_)}};
     }
 
-    StreamOutcome fault(const std::string& why) {
+    /// `cause` is fault_args(): what the clinician reads; `why` is the engineer's account.
+    StreamOutcome fault(const std::string& why, sessions::EventArgs cause) {
         run_time_s_ = host_time_s_;  // a fault is the host's news now, whatever was being queued
         halt_device();
-        event(EventKind::kFault, why, event_code::kDeviceFault, {{"reason", why}});
-        return {RunOutcome::kDeviceFault, why, {}};
+        cause["reason"] = why;
+        event(EventKind::kFault, why, event_code::kDeviceFault, cause);
+        return {RunOutcome::kDeviceFault, why, {}, cause};
     }
-    [[noreturn]] void throw_fault(const std::string& why) {
-        fault(why);
-        throw RunEnded{RunOutcome::kDeviceFault, why};
+    [[noreturn]] void throw_fault(const std::string& why, sessions::EventArgs cause) {
+        const StreamOutcome faulted = fault(why, std::move(cause));
+        throw RunEnded{RunOutcome::kDeviceFault, why, faulted.fault};
+    }
+    /// What the judge refused in an answer, as the clinician should hear it: the device's own latched
+    /// faults when it reports some, its halt, or an answer the host cannot believe.
+    static sessions::EventArgs judged_cause(const Feedback& feedback) {
+        if (feedback.fault_bits != 0) {
+            return fault_args(fault_cause::kDeviceFaults,
+                              {{"fault_bits", describe_fault_bits(feedback.fault_bits)}});
+        }
+        if (is_halted(feedback.state)) {
+            return fault_args(fault_cause::kDeviceHalted);
+        }
+        return fault_args(fault_cause::kDeviceAnswer);
     }
 
     void publish_progress(Clock::time_point now) {
@@ -1515,7 +1568,7 @@ StreamOutcome Streamer::wait() {
         thread_->wait();
     }
     std::lock_guard lock(mutex_);
-    return outcome_.value_or(StreamOutcome{sessions::RunOutcome::kStopped, "the run was never started", {}});
+    return outcome_.value_or(StreamOutcome{sessions::RunOutcome::kStopped, "the run was never started", {}, {}});
 }
 
 }  // namespace talus::device

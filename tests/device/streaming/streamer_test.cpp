@@ -223,6 +223,7 @@ struct FaultCase {
     SimulatedFaultKind kind;
     double argument;
     const char* reason;  // in the outcome's reason
+    const char* cause;   // the fault's cause, as the clinician is told it (run_event_code.hpp)
 };
 
 class StreamerFaultTest : public StreamerTest, public ::testing::WithParamInterface<FaultCase> {};
@@ -242,16 +243,25 @@ TEST_P(StreamerFaultTest, EndsInAFaultWithEverythingLogged) {
     EXPECT_EQ(logged.integrity, "ok");
     EXPECT_EQ(static_cast<std::int64_t>(logged.samples.size()), outcome.progress.setpoints_sent);
     EXPECT_TRUE(logged.has_event(sessions::EventKind::kFault, fault.reason));
+    // The same fault as data: its cause in the outcome and in its event.
+    EXPECT_EQ(outcome.fault.at("cause"), fault.cause) << outcome.reason;
+    bool coded = false;
+    for (const sessions::StoredEvent& stored : logged.events) {
+        coded = coded || (stored.event.kind == sessions::EventKind::kFault &&
+                          stored.event.code == "device_fault" && stored.event.args == outcome.fault);
+    }
+    EXPECT_TRUE(coded);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Faults, StreamerFaultTest,
-    ::testing::Values(FaultCase{"stall", SimulatedFaultKind::kStall, 1, "stalled actuator"},
-                      FaultCase{"drift", SimulatedFaultKind::kDrift, 0.02, "drifting sensor"},
-                      FaultCase{"silence", SimulatedFaultKind::kSilence, 0, "no feedback"},
-                      FaultCase{"garble", SimulatedFaultKind::kGarble, 0, "corrupted frames"},
-                      FaultCase{"delay", SimulatedFaultKind::kDelay, 0.6, "feedback"},
-                      FaultCase{"disconnect", SimulatedFaultKind::kDisconnect, 0, "disconnected"}),
+    ::testing::Values(FaultCase{"stall", SimulatedFaultKind::kStall, 1, "stalled actuator", "not_following"},
+                      FaultCase{"drift", SimulatedFaultKind::kDrift, 0.02, "drifting sensor",
+                                "not_following"},
+                      FaultCase{"silence", SimulatedFaultKind::kSilence, 0, "no feedback", "no_answer"},
+                      FaultCase{"garble", SimulatedFaultKind::kGarble, 0, "corrupted frames", "link"},
+                      FaultCase{"delay", SimulatedFaultKind::kDelay, 0.6, "feedback", "no_answer"},
+                      FaultCase{"disconnect", SimulatedFaultKind::kDisconnect, 0, "disconnected", "link"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(StreamerTest, ASetpointTheLimiterRefusesNeverLeavesAndHalts) {
@@ -265,6 +275,7 @@ TEST_F(StreamerTest, ASetpointTheLimiterRefusesNeverLeavesAndHalts) {
     EXPECT_EQ(outcome.outcome, sessions::RunOutcome::kDeviceFault);
     EXPECT_NE(outcome.reason.find("safety limiter"), std::string::npos) << outcome.reason;
     EXPECT_NE(outcome.reason.find("leg 2"), std::string::npos) << outcome.reason;
+    EXPECT_EQ(outcome.fault.at("cause"), "limiter");
     // The device never saw it: it did not latch its own speed fault, it was halted by the host.
     EXPECT_EQ(sim.link->device().fault_bits() & fault_bit::kSpeedLimit, 0u);
     EXPECT_EQ(sim.link->device().state(), DeviceState::kEmergencyStopped);

@@ -7,6 +7,7 @@
 #include <QTranslator>
 #include <QtTest>
 
+#include "common/run_wording.hpp"
 #include "support/ui_test_support.hpp"
 #include "talus/sessions/run_event_code.hpp"
 
@@ -37,6 +38,18 @@ std::vector<RunEvent> one_of_each_code() {
         coded(code::kCompleted, {}),
         coded(code::kEmergencyStopByUser, {}),
         coded(code::kDeviceFault, {{"reason", "actuator 2 stalled"}}),
+        coded(code::kDeviceFault, {{"reason", "leg 2 measured 0.271 m, 0.004 m from its setpoint"},
+                                   {"cause", "not_following"},
+                                   {"actuator", "2"},
+                                   {"error_mm", "4"},
+                                   {"bound_mm", "3"}}),
+        coded(code::kDeviceFault, {{"reason", "latched faults"},
+                                   {"cause", "device_faults"},
+                                   {"fault_bits", "actuator_stall, hardware_stop"}}),
+        coded(code::kDeviceFault,
+              {{"reason", "no feedback"}, {"cause", "no_answer"}, {"waited_ms", "240"}, {"bound_ms", "200"}}),
+        coded(code::kDeviceFault, {{"reason", "safety limiter halted the device"}, {"cause", "limiter"}}),
+        coded(code::kDeviceFault, {{"reason", "the link closed"}, {"cause", "link"}}),
         coded(code::kJogEndedBeforeStart, {}),
         coded(code::kJogEndedAt, {{"psi_deg", "0"}, {"theta_deg", "12"}, {"phi_deg", "3"}}),
         coded(code::kFootOnPlatform, {{"side", "left"}}),
@@ -85,10 +98,41 @@ class EventWordingTest : public QObject {
                  QStringLiteral("Speed set to 60 % of the plan's (was 80 %) at 1:06 of the plan."));
         QVERIFY2(words(events[10]).contains(QStringLiteral("actuator 2 stalled")),
                  qPrintable(words(events[10])));
-        QCOMPARE(words(events[19]),
+        QCOMPARE(words(events[24]),
                  QStringLiteral("Pain 7/10 reaches the patient's stop rule (6/10): the session is stopped."));
-        QCOMPARE(words(events[22]),
+        QCOMPARE(words(events[27]),
                  QStringLiteral("Range marked: plantarflexion stops at -18.5° (measured)."));
+    }
+
+    void a_fault_is_said_by_its_cause_with_its_numbers() {
+        const auto words = [](const talus::sessions::EventArgs& fault) {
+            return talus::ui::fault_words(fault);
+        };
+        QCOMPARE(
+            words({{"cause", "not_following"}, {"actuator", "2"}, {"error_mm", "4.25"}, {"bound_mm", "3"}}),
+            QStringLiteral("actuator 2 did not follow its command: 4.3 mm off (the bound is 3.0 mm), a "
+                           "stalled actuator or a drifting sensor"));
+        QCOMPARE(words({{"cause", "device_faults"}, {"fault_bits", "actuator_stall, hardware_stop"}}),
+                 QStringLiteral("the device reported an actuator stalled; the hardware stop button"));
+        QVERIFY(words({{"cause", "a_cause_from_a_newer_console"}}).isEmpty());
+        QVERIFY(words({}).isEmpty());  // no cause: the reason is said
+        QVERIFY(words({{"cause", "not_following"}, {"actuator", "2"}}).isEmpty());  // numbers missing
+    }
+
+    void a_run_ending_in_a_fault_says_its_cause_or_else_the_device_layers_words() {
+        talus::clinic::RunEnding ending;
+        ending.outcome = talus::sessions::RunOutcome::kDeviceFault;
+        ending.reason = "leg 2 measured 0.271234 m, 0.004250 m from its setpoint 0.275484 m";
+        ending.progress.plan_time_s = 65.0;
+        ending.fault = {
+            {"cause", "not_following"}, {"actuator", "2"}, {"error_mm", "4.25"}, {"bound_mm", "3"}};
+        const QString worded = talus::ui::ending_what_happened(ending);
+        QVERIFY2(worded.contains(QStringLiteral("actuator 2 did not follow its command")),
+                 qPrintable(worded));
+        QVERIFY2(!worded.contains(QStringLiteral("0.271234")), qPrintable(worded));
+        ending.fault.clear();  // a fault this console cannot word: the device layer's words, not nothing
+        QVERIFY2(talus::ui::ending_what_happened(ending).contains(QStringLiteral("0.271234")),
+                 qPrintable(talus::ui::ending_what_happened(ending)));
     }
 
     void a_jog_end_is_said_for_the_foot_on_the_platform() {

@@ -18,6 +18,8 @@ struct RunEnding {
     /// Why it ended when it did not complete, in the device layer's words (a fault's reason); empty when it
     /// completed.
     std::string reason;
+    /// A device fault as data (device::StreamOutcome::fault): its cause and numbers, for the clinician.
+    sessions::EventArgs fault;
     /// The streamer's last progress: where in the plan it ended, what was sent and answered.
     device::StreamProgress progress;
     std::int64_t samples_kept = 0;

@@ -150,6 +150,9 @@ struct StreamOutcome {
     sessions::RunOutcome outcome = sessions::RunOutcome::kCompleted;
     std::string reason;  // why it ended when it did not complete; empty when it did
     StreamProgress progress;
+    /// A device fault as data, the args of its device_fault event (sessions/run_event_code.hpp: its cause
+    /// and the cause's numbers), so that the clinician reads it in their language; empty otherwise.
+    sessions::EventArgs fault;
 };
 
 struct StreamerCallbacks {

@@ -27,8 +27,39 @@ inline constexpr std::string_view kStoppedAtNeutral = "stopped_at_neutral";
 inline constexpr std::string_view kCompleted = "completed";
 /// The emergency stop was pressed.
 inline constexpr std::string_view kEmergencyStopByUser = "emergency_stop_by_user";
-/// reason (the device layer's words, for the engineer): a fault halted the platform.
+/// reason (the device layer's words, for the engineer) and cause, one of the fault_cause names below, with
+/// that cause's args: a fault halted the platform.
 inline constexpr std::string_view kDeviceFault = "device_fault";
+
+/// The cause of a device_fault, and the args each adds.
+namespace fault_cause {
+/// fault_bits (the device's latched bits by their protocol names, "actuator_stall, hardware_stop").
+inline constexpr std::string_view kDeviceFaults = "device_faults";
+/// The device halted itself without saying why.
+inline constexpr std::string_view kDeviceHalted = "device_halted";
+/// The device's answer could not be believed (lengths, clock or state the host cannot accept).
+inline constexpr std::string_view kDeviceAnswer = "device_answer";
+/// The safety limiter refused a command and halted the device: it never left the console.
+inline constexpr std::string_view kLimiter = "limiter";
+/// The connection to the device failed.
+inline constexpr std::string_view kLink = "link";
+/// waited_ms, bound_ms (when known): the device stopped answering in time.
+inline constexpr std::string_view kNoAnswer = "no_answer";
+/// actuator (1-3), error_mm, bound_mm: an actuator did not follow its command.
+inline constexpr std::string_view kNotFollowing = "not_following";
+/// The host fell behind the device's timed queue.
+inline constexpr std::string_view kQueueRanDry = "queue_ran_dry";
+/// timeout_s: homing did not finish in time.
+inline constexpr std::string_view kHomingTimeout = "homing_timeout";
+/// The platform's pose could not be told from its measured lengths.
+inline constexpr std::string_view kPoseUnknown = "pose_unknown";
+/// The device's clock was not known when a timed setpoint had to be queued.
+inline constexpr std::string_view kClockUnknown = "clock_unknown";
+/// The device cannot play the run as it was set up (its rate, its queue); the reason says how.
+inline constexpr std::string_view kSetup = "setup";
+/// The program itself failed (an exception); the reason says where.
+inline constexpr std::string_view kProgram = "program";
+}  // namespace fault_cause
 /// A jog ended before it moved.
 inline constexpr std::string_view kJogEndedBeforeStart = "jog_ended_before_start";
 /// psi_deg, theta_deg, phi_deg: the platform's pose where a jog ended.
