@@ -28,6 +28,20 @@
 using talus::ui::ReplayScreen;
 using talus::ui::test::ClinicFixture;
 
+namespace {
+
+/// The clinic's run plan played on the Run screen, as a clinician starts it; whether it ended in time.
+bool run_the_plan_to_its_end(ClinicFixture& fixture) {
+    talus::ui::RunScreen run(fixture.clinic, fixture.runs);
+    run.set_time_scale(4.0);
+    QSignalSpy finished(&fixture.runs, &talus::clinic::RunService::finished);
+    talus::ui::test::answer_checklist(run);
+    QTest::mouseClick(run.start_button(), Qt::LeftButton);
+    return finished.wait(120'000);
+}
+
+}  // namespace
+
 class ReplayScreenTest : public QObject {
     Q_OBJECT
   private slots:
@@ -62,14 +76,7 @@ class ReplayScreenTest : public QObject {
         replay.resize(1280, 800);
         replay.show();
         QCOMPARE(replay.run_list()->runs()->rowCount(), 0);
-        {
-            talus::ui::RunScreen run(fixture.clinic, fixture.runs);
-            run.set_time_scale(4.0);
-            QSignalSpy finished(&fixture.runs, &talus::clinic::RunService::finished);
-            talus::ui::test::answer_checklist(run);
-            QTest::mouseClick(run.start_button(), Qt::LeftButton);
-            QVERIFY(finished.wait(120'000));
-        }
+        QVERIFY(run_the_plan_to_its_end(fixture));
         // The new run is listed at once; choosing it loads it.
         QCOMPARE(replay.run_list()->runs()->rowCount(), 1);
         replay.run_list()->setCurrentIndex(replay.run_list()->runs()->index(0, 0));  // as a click does
@@ -142,14 +149,7 @@ class ReplayScreenTest : public QObject {
         store.set_pain_stop_rule(patient.id, 6);
         fixture.clinic.notify_patients_changed();
         fixture.clinic.set_run_plan(talus::testing::gentle_plan(1), std::nullopt);
-        {
-            talus::ui::RunScreen run(fixture.clinic, fixture.runs);
-            run.set_time_scale(4.0);
-            QSignalSpy finished(&fixture.runs, &talus::clinic::RunService::finished);
-            talus::ui::test::answer_checklist(run);
-            QTest::mouseClick(run.start_button(), Qt::LeftButton);
-            QVERIFY(finished.wait(120'000));
-        }
+        QVERIFY(run_the_plan_to_its_end(fixture));
         const std::int64_t run_id = store.runs(patient.id).front().id;
         store.record_pain(patient.id, run_id, {2, 3});
         talus::sessions::NewPainEvent pressed;
