@@ -111,6 +111,14 @@ void RunService::shut_down() {
     }
 }
 
+std::optional<LogBacklog> RunService::log_backlog() const {
+    if (!recorder_) {
+        return std::nullopt;
+    }
+    const sessions::SampleWriter& writer = recorder_->writer();
+    return LogBacklog{writer.rows_waiting(), writer.error()};
+}
+
 QString RunService::why_clinic_must_wait() const {
     if (running()) {
         return tr(

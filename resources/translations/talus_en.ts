@@ -3548,6 +3548,18 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>Holding</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The database does not take this run&apos;s log now: %1 rows wait. The run stops safely.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The run&apos;s log is behind: %1 rows wait for the database.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing is lost: the rows wait in memory and arrive if the database takes them again before the run is closed; what it still refuses then is saved to a recovery file, named when the run ends.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunSummaryModel</name>

@@ -3549,6 +3549,18 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>Holding</source>
         <translation>Detenido</translation>
     </message>
+    <message>
+        <source>The database does not take this run&apos;s log now: %1 rows wait. The run stops safely.</source>
+        <translation>La base de datos no acepta ahora el registro de esta ejecución: esperan %1 filas. La ejecución se detiene de forma segura.</translation>
+    </message>
+    <message>
+        <source>The run&apos;s log is behind: %1 rows wait for the database.</source>
+        <translation>El registro de la ejecución va con retraso: %1 filas esperan a la base de datos.</translation>
+    </message>
+    <message>
+        <source>Nothing is lost: the rows wait in memory and arrive if the database takes them again before the run is closed; what it still refuses then is saved to a recovery file, named when the run ends.</source>
+        <translation>No se pierde nada: las filas esperan en memoria y llegan si la base de datos vuelve a aceptarlas antes de cerrar la ejecución; lo que aún rechace entonces se guarda en un archivo de recuperación, que se indica al terminar la ejecución.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::RunSummaryModel</name>

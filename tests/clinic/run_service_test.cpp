@@ -4,6 +4,8 @@
 // acknowledged, and the device's last report is fresh only while it reports.
 #include "talus/clinic/run_service.hpp"
 
+#include <sqlite3.h>
+
 #include <QElapsedTimer>
 #include <QProcess>
 #include <QSignalSpy>
@@ -387,6 +389,34 @@ TEST_F(RunServiceTest, TheRequestsNotesAreTheRunsFirstEvents) {
     const auto events = clinic.store().events(ending->run_id);
     ASSERT_FALSE(events.empty());
     EXPECT_EQ(events.front().event, notes.front());  // its code and args too
+}
+
+TEST_F(RunServiceTest, ALogTheDatabaseRefusesIsSaidWaitingStopsTheRunAndArrivesWhenItIsTakenAgain) {
+    EXPECT_FALSE(runs.log_backlog());  // no run logs
+    start(testing::plan_away_from_neutral(10.0, 20));
+    ASSERT_TRUE(wait_until_playing_at(5.0));
+    ASSERT_TRUE(runs.log_backlog());
+    EXPECT_FALSE(runs.log_backlog()->worth_showing());  // a few rows between two commits
+    // Another program holds the database's write lock: the log's commits fail once they give up waiting.
+    sqlite3* other = nullptr;
+    ASSERT_EQ(sqlite3_open(clinic.database_path().toStdString().c_str(), &other), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+    ASSERT_TRUE(testing::wait_until([this] {
+        const std::optional<LogBacklog> backlog = runs.log_backlog();
+        return backlog && backlog->problem;
+    }));
+    const LogBacklog refused = *runs.log_backlog();
+    EXPECT_GT(refused.rows_waiting, 0);
+    EXPECT_TRUE(refused.worth_showing());
+    // The run stops safely on its own; the lock goes before it is closed, and everything arrives.
+    ASSERT_EQ(sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(other);
+    ASSERT_TRUE(wait_for_ending());
+    EXPECT_EQ(ending->outcome, RunOutcome::kStopped);
+    EXPECT_NE(ending->reason.find("run log cannot be written"), std::string::npos) << ending->reason;
+    EXPECT_EQ(ending->samples_kept, ending->progress.setpoints_sent);
+    EXPECT_EQ(clinic.store().sample_count(ending->run_id), ending->progress.setpoints_sent);
+    EXPECT_FALSE(runs.log_backlog());
 }
 
 TEST_F(RunServiceTest, TheMeasuredPoseIsFreshWhileARunPlaysAndStaleOnceItEnds) {

@@ -572,6 +572,7 @@ void RunScreen::show_state(device::StreamerState state, const QString& why) {
 
 void RunScreen::show_ending(const clinic::RunEnding& ending) {
     live_timer_->stop();
+    showing_log_backlog_ = false;  // the ending's banner says what was kept
     if (ending.jog) {
         jog_panel_->jog_ended();
     } else {
@@ -710,8 +711,36 @@ void RunScreen::show_homing() {
     progress_->setValue(static_cast<int>(std::lround(least_done * progress_->maximum())));
 }
 
+void RunScreen::show_log_backlog() {
+    const std::optional<clinic::LogBacklog> backlog = runs_.log_backlog();
+    if (!backlog || !backlog->worth_showing()) {
+        if (showing_log_backlog_) {
+            banner_->hide();  // the database took what waited
+            showing_log_backlog_ = false;
+        }
+        return;
+    }
+    showing_log_backlog_ = true;
+    const std::int64_t rows = backlog->rows_waiting;
+    const bool refused = backlog->problem.has_value();
+    banner_->show_fault(
+        [rows, refused] {
+            return refused ? tr("The database does not take this run's log now: %1 rows wait. The run stops "
+                                "safely.")
+                                 .arg(rows)
+                           : tr("The run's log is behind: %1 rows wait for the database.").arg(rows);
+        },
+        [] {
+            return tr(
+                "Nothing is lost: the rows wait in memory and arrive if the database takes them again "
+                "before the run is closed; what it still refuses then is saved to a recovery file, "
+                "named when the run ends.");
+        });
+}
+
 void RunScreen::show_live() {
     show_measurement();
+    show_log_backlog();
     if (runs_.homing()) {
         show_homing();
         return;

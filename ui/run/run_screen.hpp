@@ -119,6 +119,8 @@ class RunScreen : public QWidget {
     /// The clinic's run block in the banner, Home and Start off while it stands.
     void show_run_block();
     void show_state(device::StreamerState state, const QString& why);
+    /// While a run logs: what of its log waits for the database, when that is worth a clinician's eye.
+    void show_log_backlog();
     void show_ending(const clinic::RunEnding& ending);
     void show_live();
     /// show_live() for a jog: no exercise, repetition or time left, but what the jog does.
@@ -176,6 +178,8 @@ class RunScreen : public QWidget {
     WordedLabel repetition_words_;
     WordedLabel time_left_words_;
     QProgressBar* progress_;
+    /// The banner says what of the log waits for the database (show_log_backlog), not something else.
+    bool showing_log_backlog_ = false;
     PlatformView* view_;
     LegLengthChart* chart_;
     bool showing_run_block_ = false;

@@ -8,6 +8,8 @@
 // home) is tested in tests/clinic.
 #include "run/run_screen.hpp"
 
+#include <sqlite3.h>
+
 #include <QComboBox>
 #include <QFontMetrics>
 #include <QLabel>
@@ -211,6 +213,33 @@ class RunScreenTest : public QObject {
         QVERIFY(wait_until_playing(run.fixture.runs));
         QTest::mouseClick(screen.emergency_stop_button(), Qt::LeftButton);
         QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kEmergencyStop);
+    }
+
+    void a_log_the_database_refuses_is_shown_waiting_and_the_run_stops_safely() {
+        ReadyToRun run("RUN-0013", talus::testing::gentle_plan(20));
+        RunScreen& screen = run.screen;
+        start(screen);
+        QVERIFY(wait_until_playing(run.fixture.runs));
+        QVERIFY(screen.banner()->isHidden());
+        // Another program holds the database's write lock.
+        sqlite3* other = nullptr;
+        QCOMPARE(sqlite3_open(run.fixture.clinic.database_path().toStdString().c_str(), &other), SQLITE_OK);
+        QCOMPARE(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+        const auto banner_text = [&screen] { return screen.banner()->findChild<QLabel*>()->text(); };
+        QTRY_VERIFY_WITH_TIMEOUT(
+            screen.banner()->isVisible() && banner_text().contains(QStringLiteral("rows wait")), 20'000);
+        QVERIFY2(banner_text().contains(QStringLiteral("Nothing is lost")), qPrintable(banner_text()));
+        talus::ui::test::save_screenshot(screen, QStringLiteral("run-log-waiting"));
+        QCOMPARE(sqlite3_exec(other, "COMMIT", nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(other);
+        // The run stops once the log's commits give up waiting (a fast run may have ended first): either
+        // way, nothing it logged is lost.
+        const RunEnding ending = wait_for_ending(run.finished);
+        QVERIFY2(ending.outcome == RunOutcome::kStopped || ending.outcome == RunOutcome::kCompleted,
+                 told(ending).constData());
+        QCOMPARE(ending.samples_kept, ending.progress.setpoints_sent);
+        QVERIFY2(!banner_text().contains(QStringLiteral("rows wait")),
+                 qPrintable(banner_text()));  // the ending
     }
 
     void pause_resume_and_stop_end_the_run_as_stopped() {

@@ -43,6 +43,7 @@
 #include "talus/clinic/homing_watch.hpp"
 #include "talus/clinic/jog_direction.hpp"
 #include "talus/clinic/jog_request.hpp"
+#include "talus/clinic/log_backlog.hpp"
 #include "talus/clinic/measured_pose.hpp"
 #include "talus/clinic/measurement_watch.hpp"
 #include "talus/clinic/range_measurement.hpp"
@@ -166,6 +167,8 @@ class RunService : public QObject {
     void acknowledge();
     /// What the device last reported, and whether it is fresh now (see MeasurementWatch for the bound).
     MeasuredPose measured_pose() const;
+    /// What of the log waits for the database now; none when no run or jog logs.
+    std::optional<LogBacklog> log_backlog() const;
 
     bool running() const { return streamer_ != nullptr; }
     bool homing() const { return homing_timer_.isActive(); }

@@ -54,6 +54,7 @@ class RunRecorder {
     const RunRecord& run() const { return run_; }
     /// What the streamer pushes to; valid until finish().
     SampleWriter& writer() { return *writer_; }
+    const SampleWriter& writer() const { return *writer_; }
 
     /// Flushes and closes the writer, then closes the run with its outcome. Never throws: what could not be
     /// written is in the result's log_problem and recovery_files. Once only; a second call returns the first
