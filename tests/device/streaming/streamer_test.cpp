@@ -328,7 +328,8 @@ TEST_F(StreamerTest, TheGlideBackToNeutralIsWhatProgressReportsAsCommanded) {
     const sessions::Trajectory plan = trajectory(3);
     Streamer streamer(*sim.driver, plan, scratch.log(), options);
     streamer.start();
-    while (streamer.progress().fraction() < 0.3) {
+    // A run that ends before a third of the plan (a fault on a loaded machine) fails here, never hangs.
+    while (streamer.progress().fraction() < 0.3 && !streamer.finished()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     streamer.stop();
