@@ -41,9 +41,9 @@ talus_ui_folder(view3d
 talus_ui_folder(charts
   PUBLIC axis_force_chart.hpp bounded_trace_chart.hpp leg_length_chart.hpp outcome_progress_chart.hpp range_progress_chart.hpp
          violin_chart.hpp
-  PRIVATE legend_fit.hpp round_ticks.hpp
+  PRIVATE legend_fit.hpp round_ticks.hpp thinned_points.hpp
   SOURCES axis_force_chart.cpp bounded_trace_chart.cpp leg_length_chart.cpp legend_fit.cpp outcome_progress_chart.cpp range_progress_chart.cpp
-          round_ticks.cpp violin_chart.cpp)
+          round_ticks.cpp thinned_points.cpp violin_chart.cpp)
 talus_ui_folder(patients
   PUBLIC patients_screen.hpp
   PRIVATE cait_form.hpp pain_rule_editor.hpp patient_form.hpp patient_table_model.hpp

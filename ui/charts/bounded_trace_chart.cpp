@@ -14,52 +14,14 @@
 
 #include "charts/legend_fit.hpp"
 #include "charts/round_ticks.hpp"
+#include "charts/thinned_points.hpp"
 
 namespace talus::ui {
 
 namespace {
 
-// More points than pixels only costs time; pairs of (min, max) per bucket keep the peaks visible.
-constexpr std::size_t kMaxPoints = 2000;
 // The violation colour of the timeline and of the leg-length chart's stroke limits.
 const QColor kViolationRed(0xc6, 0x28, 0x28);
-
-QList<QPointF> thinned(std::span<const double> time_s, std::span<const double> values) {
-    QList<QPointF> points;
-    const std::size_t count = std::min(time_s.size(), values.size());
-    const auto point = [&](std::size_t i) {
-        // A gap in a line series is a NaN point: Qt Charts draws nothing to or from it.
-        return QPointF(time_s[i], std::isfinite(values[i]) ? values[i] : qQNaN());
-    };
-    if (count <= kMaxPoints) {
-        points.reserve(static_cast<qsizetype>(count));
-        for (std::size_t i = 0; i < count; ++i) {
-            points.append(point(i));
-        }
-        return points;
-    }
-    const std::size_t buckets = kMaxPoints / 2;
-    points.reserve(static_cast<qsizetype>(kMaxPoints));
-    for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
-        const std::size_t begin = bucket * count / buckets;
-        const std::size_t end = std::max(begin + 1, (bucket + 1) * count / buckets);
-        std::size_t low = begin;
-        std::size_t high = begin;
-        for (std::size_t i = begin; i < end; ++i) {
-            // A non-finite value (a pose the statics refuse) is kept: the gap must show.
-            if (!std::isfinite(values[i])) {
-                low = high = i;
-                break;
-            }
-            low = values[i] < values[low] ? i : low;
-            high = values[i] > values[high] ? i : high;
-        }
-        for (std::size_t i : {std::min(low, high), std::max(low, high)}) {
-            points.append(point(i));
-        }
-    }
-    return points;
-}
 
 }  // namespace
 
@@ -114,7 +76,7 @@ void BoundedTraceChart::set_names(const QString& trace, const QString& bound, co
 }
 
 void BoundedTraceChart::set_trace(std::span<const double> time_s, std::span<const double> values) {
-    trace_->replace(thinned(time_s, values));
+    trace_->replace(thinned_points(time_s, values));
     peak_ = 0.0;
     for (const double value : values) {
         if (std::isfinite(value)) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <QChart>
 #include <QEvent>
@@ -12,47 +13,17 @@
 
 #include "charts/legend_fit.hpp"
 #include "charts/round_ticks.hpp"
+#include "charts/thinned_points.hpp"
 
 namespace talus::ui {
 
 namespace {
 
-// More points than pixels only costs time; pairs of (min, max) per bucket keep the peaks visible.
-constexpr std::size_t kMaxPointsPerSeries = 2000;
 const std::array<QColor, 3> kLegColours{QColor(0x1f, 0x77, 0xb4), QColor(0x2c, 0xa0, 0x2c),
                                         QColor(0x94, 0x67, 0xbd)};
 
 double millimetres(double metres) {
     return metres * 1000.0;
-}
-
-QList<QPointF> thinned(std::span<const double> time_s, std::span<const kinematics::LegLengths> lengths_m,
-                       int leg) {
-    QList<QPointF> points;
-    const std::size_t count = std::min(time_s.size(), lengths_m.size());
-    if (count <= kMaxPointsPerSeries) {
-        points.reserve(static_cast<qsizetype>(count));
-        for (std::size_t i = 0; i < count; ++i) {
-            points.append({time_s[i], millimetres(lengths_m[i][leg])});
-        }
-        return points;
-    }
-    const std::size_t buckets = kMaxPointsPerSeries / 2;
-    points.reserve(static_cast<qsizetype>(kMaxPointsPerSeries));
-    for (std::size_t bucket = 0; bucket < buckets; ++bucket) {
-        const std::size_t begin = bucket * count / buckets;
-        const std::size_t end = std::max(begin + 1, (bucket + 1) * count / buckets);
-        std::size_t low = begin;
-        std::size_t high = begin;
-        for (std::size_t i = begin; i < end; ++i) {
-            low = lengths_m[i][leg] < lengths_m[low][leg] ? i : low;
-            high = lengths_m[i][leg] > lengths_m[high][leg] ? i : high;
-        }
-        for (std::size_t i : {std::min(low, high), std::max(low, high)}) {
-            points.append({time_s[i], millimetres(lengths_m[i][leg])});
-        }
-    }
-    return points;
 }
 
 QLineSeries* make_series(QChart* chart, const QPen& pen) {
@@ -147,8 +118,11 @@ void LegLengthChart::set_stroke_limits(double stroke_min_m, double stroke_max_m)
 
 void LegLengthChart::set_trace(std::array<QLineSeries*, 3>& series, std::span<const double> time_s,
                                std::span<const kinematics::LegLengths> lengths_m) {
+    std::vector<double> leg_mm(lengths_m.size());
     for (int leg = 0; leg < 3; ++leg) {
-        series[leg]->replace(thinned(time_s, lengths_m, leg));
+        std::transform(lengths_m.begin(), lengths_m.end(), leg_mm.begin(),
+                       [leg](const kinematics::LegLengths& lengths) { return millimetres(lengths[leg]); });
+        series[leg]->replace(thinned_points(time_s, leg_mm));
     }
     if (!time_s.empty()) {
         update_time_axis(time_s.front(), time_s.back());
