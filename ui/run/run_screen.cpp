@@ -496,18 +496,10 @@ void RunScreen::start_jog(double speed_deg_s, bool home_when_needed) {
     request.speed_deg_s = speed_deg_s;
     request.home_when_needed = home_when_needed;
     if (const std::optional<clinic::RunRefusal> refused = runs_.start_jog(*clinic_.store(), request)) {
-        banner_->show_fault(fixed_wording(refused->message),
-                            [] { return tr("Nothing moved and nothing was recorded."); });
-        state_words_.show([] { return tr("Not started"); });
-        showing_refusal_ = true;
-        update_buttons();
+        show_refusal(*refused);
         return;
     }
-    showing_refusal_ = false;
-    chart_->clear_traces();
-    live_timer_->start();
-    clinic_.notify_runs_changed();
-    update_buttons();
+    show_streaming_began();
 }
 
 void RunScreen::start_run() {
@@ -533,28 +525,35 @@ void RunScreen::start_run() {
                                            {{"side", side}, {"injured_side", injured}}});
     }
     if (const std::optional<clinic::RunRefusal> refused = runs_.start(*clinic_.store(), request, notes)) {
-        // The service words its refusal once; the screen's own sentences follow the language.
-        if (refused->reason == clinic::RunRefusal::Reason::kPlanInvalid &&
-            !refused->report.violations.empty()) {
-            const QString message = refused->message;
-            const sessions::Violation first = refused->report.violations.front();
-            banner_->show_fault(
-                [message, first] { return tr("%1 The first: %2").arg(message, violation_sentence(first)); },
-                [] { return tr("Nothing moved and nothing was recorded."); });
-        } else {
-            banner_->show_fault(fixed_wording(refused->message),
-                                [] { return tr("Nothing moved and nothing was recorded."); });
-        }
-        // Not the state of an earlier run (an "EMERGENCY STOP" of minutes ago) but this answer.
-        state_words_.show([] { return tr("Not started"); });
-        showing_refusal_ = true;
-        update_buttons();
+        show_refusal(*refused);
         return;
     }
-    showing_refusal_ = false;
     clinic_.clear_notes_for_next_run();  // in this run's events now
     checklist_->clear();                 // this run's answers; the next run asks again
     pain_panel_->run_started();
+    show_streaming_began();
+}
+
+void RunScreen::show_refusal(const clinic::RunRefusal& refused) {
+    // The service words its refusal once; the screen's own sentences follow the language.
+    if (refused.reason == clinic::RunRefusal::Reason::kPlanInvalid && !refused.report.violations.empty()) {
+        const QString message = refused.message;
+        const sessions::Violation first = refused.report.violations.front();
+        banner_->show_fault(
+            [message, first] { return tr("%1 The first: %2").arg(message, violation_sentence(first)); },
+            [] { return tr("Nothing moved and nothing was recorded."); });
+    } else {
+        banner_->show_fault(fixed_wording(refused.message),
+                            [] { return tr("Nothing moved and nothing was recorded."); });
+    }
+    // Not the state of an earlier run (an "EMERGENCY STOP" of minutes ago) but this answer.
+    state_words_.show([] { return tr("Not started"); });
+    showing_refusal_ = true;
+    update_buttons();
+}
+
+void RunScreen::show_streaming_began() {
+    showing_refusal_ = false;
     chart_->clear_traces();
     live_timer_->start();
     clinic_.notify_runs_changed();

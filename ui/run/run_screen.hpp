@@ -36,6 +36,7 @@ namespace talus::clinic {
 class Clinic;
 class PlanDocument;
 class RunService;
+struct RunRefusal;
 }  // namespace talus::clinic
 
 namespace talus::ui {
@@ -108,6 +109,10 @@ class RunScreen : public QWidget {
     void start_run();
     /// Jog pressed: a jog for the patient and the foot confirmed, on the chosen device.
     void start_jog(double speed_deg_s, bool home_when_needed);
+    /// Start (a run or a jog) was refused: the banner says why, the state says "Not started".
+    void show_refusal(const clinic::RunRefusal& refused);
+    /// A run or a jog streams: its live traces start afresh.
+    void show_streaming_began();
     /// Why a run or a jog cannot start before anything is asked of the run service (no patient, no
     /// database, no foot confirmed); false when it can.
     bool refuse_before_asking(bool needs_plan);
