@@ -39,6 +39,12 @@ std::string write_temp_file(const std::string& name, const std::string& content)
     return path.string();
 }
 
+std::string fresh_db(const std::string& name) {
+    const auto path = temp_dir() / name;
+    std::filesystem::remove(path);
+    return path.string();
+}
+
 CliResult run_cli(const std::vector<std::string>& words) {
     static int counter = 0;
     const auto out_file = temp_dir() / ("out-" + std::to_string(++counter));

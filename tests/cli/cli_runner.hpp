@@ -18,5 +18,7 @@ CliResult run_cli(const std::vector<std::string>& words);
 void expect_bad_input(const std::vector<std::string>& words, const std::string& named_in_message);
 /// A file under the test's temporary directory with the given content; returns its path.
 std::string write_temp_file(const std::string& name, const std::string& content);
+/// A path under the test's temporary directory where no file is (yet): for a database the CLI creates.
+std::string fresh_db(const std::string& name);
 
 }  // namespace talus::testing

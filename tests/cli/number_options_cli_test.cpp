@@ -13,12 +13,6 @@ namespace {
 
 const std::string kTemplate = std::string(TALUS_RESOURCE_DIR) + "/protocols/lateral-sprain-2-mobility.json";
 
-std::string fresh_db(const std::string& name) {
-    const std::string path = write_temp_file(name, "");
-    std::remove(path.c_str());
-    return path;
-}
-
 void expect_refused(const std::vector<std::string>& words, const std::vector<std::string>& named) {
     const CliResult result = run_cli(words);
     EXPECT_EQ(result.exit_status, 2) << result.err << result.out;

@@ -15,12 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string fresh_db(const std::string& name) {
-    const std::string path = write_temp_file(name, "");
-    std::filesystem::remove(path);
-    return path;
-}
-
 TEST(PainCli, PainBeforeAndAfterAreRecordedForARunAndListedInProgress) {
     const std::string db = fresh_db("pain.sqlite");
     const std::int64_t run_id = database_with_finished_run(std::filesystem::path(db), "P-9", 50);

@@ -12,12 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string fresh_db(const std::string& name) {
-    const std::string path = write_temp_file(name, "");
-    std::filesystem::remove(path);
-    return path;
-}
-
 TEST(PatientAnkleAxisCli, AddedInCentimetresEditedAndCleared) {
     const std::string db = fresh_db("ankle-axis-cli.sqlite");
     const CliResult added =

@@ -25,12 +25,6 @@ const std::string kTemplate = kResources + "/protocols/lateral-sprain-2-mobility
 const std::string kPlan = R"({"format": "talus-plan", "version": 1, "name": "cli", "exercises": [
     {"movement": "dorsiflexion", "from_deg": -10, "to_deg": 15, "speed_deg_s": 10, "repetitions": 2}]})";
 
-std::string fresh_db(const std::string& name) {
-    const std::string path = write_temp_file(name, "");
-    std::filesystem::remove(path);
-    return path;
-}
-
 TEST(SessionsCli, ValidateAnswersYesForAShippedTemplate) {
     const CliResult result = run_cli({"validate", kTemplate});
     ASSERT_EQ(result.exit_status, 0) << result.err << result.out;
