@@ -55,6 +55,8 @@ class Args {
         return {number((prefix + "abduction_deg").c_str()), number((prefix + "dorsiflexion_deg").c_str()),
                 number((prefix + "eversion_deg").c_str())};
     }
+    /// An arg that is there but names nothing this console knows.
+    void mark_unreadable() { complete_ = false; }
     bool complete() const { return complete_; }
 
   private:
@@ -121,7 +123,7 @@ QString range_marked_words(Args& args) {
                 .arg(args.number("angle_deg"), 0, 'f', 1);
         }
     }
-    args.text("");  // a direction this console does not know: the message says it
+    args.mark_unreadable();  // a direction this console does not know: the message says it
     return {};
 }
 

@@ -158,6 +158,9 @@ class EventWordingTest : public QObject {
         RunEvent bad_side = coded(code::kFootOnPlatform, {{"side", "middle"}});
         QCOMPARE(event_words(bad_side, FootSide::kRight),
                  QStringLiteral("the English message of foot_on_platform"));
+        RunEvent odd_direction = coded(code::kRangeMarked, {{"direction", "sideways"}, {"angle_deg", "3"}});
+        QCOMPARE(event_words(odd_direction, FootSide::kRight),
+                 QStringLiteral("the English message of range_marked"));
         const RunEvent note{2.0, EventKind::kNote, "patient asked for a break"};
         QCOMPARE(event_words(note, FootSide::kRight), QStringLiteral("patient asked for a break"));
     }
