@@ -49,6 +49,7 @@ add_library(talus_records STATIC
   records/src/database_check.cpp
   records/src/run_recovery_file.cpp
   records/src/sample_writer.cpp
+  records/src/run_recovery_contents.cpp
   records/src/run_recovery.cpp
   records/src/run_log_space.cpp
   records/src/run_recorder.cpp

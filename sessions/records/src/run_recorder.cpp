@@ -129,9 +129,7 @@ RecordedRun RunRecorder::finish(RunOutcome outcome) {
                      detail::append_to_recovery_file(result.recovery_files.back(), line);
         if (!saved) {
             std::string why_not;
-            if (auto file = detail::RecoveryFile::create(
-                    store_.location().is_file() ? store_.file() : std::filesystem::path(), run_.id, 0,
-                    why_not);
+            if (auto file = detail::RecoveryFile::create(store_.location(), run_.id, 0, why_not);
                 file && file->append(line)) {
                 result.recovery_files.push_back(file->path());
                 saved = true;

@@ -92,7 +92,7 @@ bool write_all(int fd, const std::string& text) {
 
 }  // namespace
 
-std::vector<std::filesystem::path> recovery_directories(const std::filesystem::path& database) {
+std::vector<std::filesystem::path> recovery_directories(const StoreLocation& database) {
     std::vector<std::filesystem::path> places;
     auto add = [&](const std::filesystem::path& place) {
         if (place.empty()) {
@@ -107,8 +107,9 @@ std::vector<std::filesystem::path> recovery_directories(const std::filesystem::p
         }
         places.push_back(absolute);
     };
-    if (!database.empty()) {  // none for a database on a server
-        add(database.has_parent_path() ? database.parent_path() : std::filesystem::path("."));
+    if (database.is_file()) {
+        const std::filesystem::path& file = database.file();
+        add(file.has_parent_path() ? file.parent_path() : std::filesystem::path("."));
     }
     for (const char* variable : {"XDG_RUNTIME_DIR", "TMPDIR"}) {
         if (const char* value = std::getenv(variable); value != nullptr && *value != '\0') {
@@ -119,21 +120,36 @@ std::vector<std::filesystem::path> recovery_directories(const std::filesystem::p
     return places;
 }
 
-std::optional<RecoveryFile> RecoveryFile::create(const std::filesystem::path& database, std::int64_t run_id,
+std::string recovery_database_name(const StoreLocation& database) {
+    if (!database.is_file()) {
+        return database.display();
+    }
+    std::error_code ignored;
+    return std::filesystem::absolute(database.file(), ignored).lexically_normal().string();
+}
+
+std::string recovery_file_stem(const StoreLocation& database) {
+    return database.is_file() ? database.file().filename().string() : std::string("clinic-server");
+}
+
+std::string recovery_header_line(const RunRecoveryHeader& header) {
+    return line({{"format", kRecoveryFormat},
+                 {"version", 1},
+                 {"database", header.database},
+                 {"run_id", header.run_id},
+                 {"created_at", header.created_at},
+                 {"note",
+                  "what the database could not take; the console offers to import it (Settings), or: "
+                  "talus-cli db recover THIS-FILE --db DATABASE"}});
+}
+
+std::optional<RecoveryFile> RecoveryFile::create(const StoreLocation& database, std::int64_t run_id,
                                                  std::size_t skip, std::string& why_not) {
     const std::vector<std::filesystem::path> places = recovery_directories(database);
-    const std::string name = database.filename().string() + ".run-" + std::to_string(run_id) + "-" +
-                             file_stamp() + ".recovery.jsonl";
-    std::error_code ignored;
+    const std::string name = recovery_file_stem(database) + ".run-" + std::to_string(run_id) + "-" +
+                             file_stamp() + std::string(kRecoveryFileSuffix);
     const std::string header =
-        line({{"format", kRecoveryFormat},
-              {"version", 1},
-              {"database", std::filesystem::absolute(database, ignored).string()},
-              {"run_id", run_id},
-              {"created_at", utc_now_iso8601()},
-              {"note",
-               "what the database could not take; import with: talus-cli db recover THIS-FILE --db "
-               "DATABASE"}});
+        recovery_header_line({run_id, recovery_database_name(database), utc_now_iso8601()});
     why_not.clear();
     for (std::size_t place = skip; place < places.size(); ++place) {
         const std::filesystem::path path = places[place] / name;

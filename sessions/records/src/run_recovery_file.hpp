@@ -3,6 +3,7 @@
 // nothing the platform did goes unrecorded. One JSON object per line, fsynced after every write:
 //
 //   {"format": "talus-run-recovery", "version": 1, "database": "/.../talus.sqlite", "run_id": 7, ...}
+//                                                     (for a server: "postgresql://anna@host/clinic")
 //   {"sample": {"sequence": 0, "t_s": 0, ...}}        every column of a LoggedSample
 //   {"measurement": {"sequence": 0, ...}}             feedback that arrived after its sample was kept
 //   {"event": {"t_s": 1.5, "kind": "pause", "message": "..."}}
@@ -10,7 +11,8 @@
 //
 // The file is created owner-only (0600) in the first place that takes it: beside the database, then
 // $XDG_RUNTIME_DIR, $TMPDIR, /tmp (a full disk usually fills the database's own directory first).
-// import_run_recovery (run_recovery.hpp) reads it back into the database.
+// parse_run_recovery (run_recovery_contents.hpp) reads it; import_run_recovery (run_recovery.hpp) puts it
+// into the database, and find_run_recoveries finds the files that wait for one.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -21,19 +23,29 @@
 #include "talus/sessions/logged_sample.hpp"
 #include "talus/sessions/run_event.hpp"
 #include "talus/sessions/run_record.hpp"
+#include "talus/sessions/run_recovery_contents.hpp"
+#include "talus/sessions/store_location.hpp"
 
 namespace talus::sessions::detail {
 
 inline constexpr std::string_view kRecoveryFormat = "talus-run-recovery";
 
-/// Where recovery files may go, in order of preference.
-std::vector<std::filesystem::path> recovery_directories(const std::filesystem::path& database);
+/// Where recovery files may go, in order of preference: beside a database file first; for a server, the
+/// places after that.
+std::vector<std::filesystem::path> recovery_directories(const StoreLocation& database);
+
+/// How a file's header names its database: the file's absolute path, or the server's URI without its
+/// password (StoreLocation::display), so that the console finds the files of the database it has open.
+std::string recovery_database_name(const StoreLocation& database);
+/// The start of its files' names: the database file's name, or "clinic-server".
+std::string recovery_file_stem(const StoreLocation& database);
+inline constexpr std::string_view kRecoveryFileSuffix = ".recovery.jsonl";
 
 class RecoveryFile {
   public:
     /// The first directory of recovery_directories (after `skip` of them) where a new file takes its header
     /// line, or nothing; `why_not` then says what each place answered.
-    static std::optional<RecoveryFile> create(const std::filesystem::path& database, std::int64_t run_id,
+    static std::optional<RecoveryFile> create(const StoreLocation& database, std::int64_t run_id,
                                               std::size_t skip, std::string& why_not);
 
     const std::filesystem::path& path() const { return path_; }
@@ -53,6 +65,7 @@ class RecoveryFile {
 /// Appends to a recovery file made before (RecoveryFile::append's rules); false when it cannot.
 bool append_to_recovery_file(const std::filesystem::path& file, const std::string& lines);
 
+std::string recovery_header_line(const RunRecoveryHeader& header);
 std::string recovery_lines(std::span<const LoggedSample> samples, std::span<const Measurement> measurements,
                            std::span<const RunEvent> events);
 std::string recovery_outcome_line(RunOutcome outcome, const std::string& ended_at);

@@ -25,7 +25,6 @@ bool is_constraint_failure(const std::exception& error) {
 
 SampleWriter::SampleWriter(const StoreLocation& database, std::int64_t run_id, SampleWriterOptions options)
     : location_(database),
-      database_(database.is_file() ? database.file() : std::filesystem::path()),
       run_id_(run_id),
       options_(options),
       // The run's recorder opened (and checked) the file a moment ago.
@@ -171,7 +170,7 @@ std::string SampleWriter::keep_message(const std::string& failure) {
     }
     if (!recovery_file_ && recovery_unavailable_.empty()) {
         std::string why_not;
-        if (auto created = detail::RecoveryFile::create(database_, run_id_, 0, why_not)) {
+        if (auto created = detail::RecoveryFile::create(location_, run_id_, 0, why_not)) {
             recovery_file_ = std::make_unique<detail::RecoveryFile>(std::move(*created));
         } else {
             recovery_unavailable_ = why_not;
@@ -192,7 +191,7 @@ void SampleWriter::save_to_recovery(Queue& batch) {
     while (!saved) {
         if (!recovery_file_) {
             std::string why_not;
-            auto created = detail::RecoveryFile::create(database_, run_id_, next_place, why_not);
+            auto created = detail::RecoveryFile::create(location_, run_id_, next_place, why_not);
             if (!created) {
                 recovery_unavailable_ = why_not;
                 break;

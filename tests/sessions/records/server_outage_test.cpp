@@ -8,6 +8,7 @@
 
 #include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
+#include "talus/sessions/run_recovery.hpp"
 #include "talus/sessions/sample_writer.hpp"
 #include "talus/sessions/session_store.hpp"
 
@@ -59,6 +60,35 @@ TEST(ServerOutageOnPostgres, TheRunGoesOnWhileTheServerIsAwayAndEverySampleArriv
     EXPECT_EQ(stored[777].measured_angles_rad, samples[777].measured_angles_rad);
     EXPECT_EQ(fixture.store.events(fixture.run.id).size(), 1u);
     fixture.store.finish_run(fixture.run.id, RunOutcome::kCompleted);
+}
+
+TEST(ServerOutageOnPostgres, RowsStillWaitingWhenTheRunIsClosedAreFoundForTheServerAndArriveOnImport) {
+    const StoreLocation server = testing::fresh_postgres_location();
+    auto fixture = testing::store_with_run(server);
+    const auto samples = testing::logged_samples(600);
+    std::vector<std::filesystem::path> files;
+    {
+        SampleWriter writer(server, fixture.run.id);
+        push_run(writer, samples, 0, 200);
+        ASSERT_TRUE(writer.flush());
+        testing::stop_postgres_server();
+        push_run(writer, samples, 200, 600);
+        writer.close();  // the console closed during the outage: what waits in memory goes to a file
+        files = writer.recovery().files;
+        EXPECT_EQ(writer.recovery().samples, 400);
+        EXPECT_EQ(writer.recovery().rows_lost, 0);
+    }
+    ASSERT_EQ(files.size(), 1u);
+    EXPECT_EQ(files[0].filename().string().rfind("clinic-server.run-", 0), 0u) << files[0];
+    const std::vector<PendingRecovery> pending = find_run_recoveries(server);
+    ASSERT_EQ(pending.size(), 1u);
+    EXPECT_EQ(pending[0].file, files[0]);
+    EXPECT_EQ(pending[0].header.database, server.display()) << "the server's address, without a password";
+
+    testing::start_postgres_server();
+    EXPECT_EQ(import_run_recovery(fixture.store, files[0]).samples, 400);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 600);
+    std::filesystem::remove(files[0]);
 }
 
 TEST(ServerOutageOnPostgres, AStoreWhoseServerIsAwaySaysSoAndWorksOnceItIsBack) {

@@ -1,12 +1,17 @@
 #pragma once
 // A run's recovery file read back into the database: the samples, measurements, events and outcome the
-// SampleWriter and RunRecorder could not commit during the run (disk full, file gone) and saved instead (see
-// RecordedRun::recovery_files). talus-cli db recover FILE --db DATABASE.
+// SampleWriter and RunRecorder could not commit during the run (a disk full, a server gone) and saved
+// instead (see RecordedRun::recovery_files). The console lists the files that wait for the database it has
+// open (find_run_recoveries) and imports them on the clinician's word; talus-cli db recover FILE imports one.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "talus/sessions/run_record.hpp"
+#include "talus/sessions/run_recovery_contents.hpp"
+#include "talus/sessions/store_location.hpp"
 
 namespace talus::sessions {
 
@@ -22,9 +27,23 @@ struct RecoveredRows {
 };
 
 /// Adds the file's samples, measurements and events to its run in one transaction (all of them or none),
-/// then its outcome when the run has none. Throws StoreError
+/// then its outcome when the run has none, and notes the import in the audit trail. Throws StoreError
 /// naming the file and the line when it is not a recovery file, its run is not in this database, or some of
-/// its samples are there already (imported before).
+/// its samples are there already (imported before). The file is left where it is.
 RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::path& file);
+
+/// A recovery file that waits for a database.
+struct PendingRecovery {
+    std::filesystem::path file;
+    RunRecoveryHeader header;
+    std::uintmax_t size_bytes = 0;
+    /// Why the file cannot be read, when it cannot (its header is then empty): it is listed all the same,
+    /// so that a damaged file of this database is seen rather than silently passed over.
+    std::string problem;
+};
+
+/// The recovery files in recovery_directories(database) whose header names `database` (or, unreadable,
+/// whose name says they are its), oldest first. Only the first line of each is read.
+std::vector<PendingRecovery> find_run_recoveries(const StoreLocation& database);
 
 }  // namespace talus::sessions

@@ -118,9 +118,8 @@ class SampleWriter {
     /// On close: the last try, then the recovery file for what is left.
     void finish(Queue& batch);
 
+    /// Also where recovery files go first: beside the database file (recovery_directories).
     StoreLocation location_;
-    /// Where recovery files go first: beside the database file; none for a server (recovery_directories).
-    std::filesystem::path database_;
     std::int64_t run_id_;
     SampleWriterOptions options_;
     mutable std::mutex mutex_;

@@ -1,0 +1,169 @@
+// Recovery files as values and as files waiting for their database: what parse_run_recovery reads it
+// writes back the same, it refuses what no run logged (infinite times, out-of-range counters), and
+// find_run_recoveries lists the files of the database it is asked about and no other's.
+#include "talus/sessions/run_recovery.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "support/store_fixtures.hpp"
+#include "support/temp_paths.hpp"
+#include "talus/sessions/sample_writer.hpp"
+
+namespace talus::sessions {
+namespace {
+
+RunRecoveryContents contents_of_a_short_run() {
+    RunRecoveryContents contents;
+    contents.header = {7, "/clinic/talus.sqlite", "2026-12-17T23:00:00Z"};
+    contents.samples = testing::logged_samples(40, true);
+    contents.measurements.push_back(
+        Measurement{3, Eigen::Vector3d(0.25, 0.26, 0.27), std::nullopt, DeviceReport{1.5, "moving", 4}});
+    contents.events.push_back(RunEvent{
+        0.75, EventKind::kStop, "the run log cannot be written", "stopped_log_failure", {{"error", "x"}}});
+    contents.outcome = RunOutcome::kStopped;
+    contents.ended_at = "2026-12-17T23:01:00Z";
+    return contents;
+}
+
+RunRecoveryContents parsed(const std::string& text) {
+    std::istringstream stream(text);
+    return parse_run_recovery(stream, "run.recovery.jsonl");
+}
+
+std::string refusal_of(const std::string& text) {
+    try {
+        parsed(text);
+    } catch (const StoreError& error) {
+        return error.what();
+    }
+    return "(read without complaint)";
+}
+
+const std::string kHeader =
+    "{\"format\": \"talus-run-recovery\", \"version\": 1, \"run_id\": 7, \"database\": "
+    "\"/clinic/talus.sqlite\"}\n";
+
+std::string sample_line(const std::string& replace_from, const std::string& replace_to) {
+    std::string line =
+        "{\"sample\": {\"sequence\": 0, \"t_s\": 0.5, \"exercise\": 0, \"repetition\": 0, \"phase\": 1, "
+        "\"angles_rad\": [0, 0, 0], \"angular_velocity_rad_s\": [0, 0, 0], \"lengths_m\": [0.3, 0.3, 0.3], "
+        "\"leg_speeds_m_s\": [0, 0, 0], \"device\": {\"time_s\": 0.5, \"state\": \"moving\", \"fault_bits\": "
+        "0}}}\n";
+    const auto at = line.find(replace_from);
+    if (at != std::string::npos) {
+        line.replace(at, replace_from.size(), replace_to);
+    }
+    return line;
+}
+
+TEST(RunRecoveryContents, WhatIsReadIsWrittenBackLineForLine) {
+    const RunRecoveryContents contents = contents_of_a_short_run();
+    const std::string text = run_recovery_text(contents);
+    const RunRecoveryContents read = parsed(text);
+    EXPECT_EQ(read.header, contents.header);
+    ASSERT_EQ(read.samples.size(), contents.samples.size());
+    EXPECT_EQ(read.samples[5].commanded.angles_rad, contents.samples[5].commanded.angles_rad);
+    EXPECT_EQ(read.samples[4].measured_angles_rad, contents.samples[4].measured_angles_rad);
+    EXPECT_EQ(read.samples[4].device, contents.samples[4].device);
+    EXPECT_EQ(read.events, contents.events);
+    EXPECT_EQ(read.outcome, contents.outcome);
+    EXPECT_EQ(read.ended_at, contents.ended_at);
+    EXPECT_EQ(run_recovery_text(read), text);
+}
+
+TEST(RunRecoveryContents, AValueNoRunLoggedIsRefusedNamingTheLineAndTheField) {
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"t_s\": 0.5", "\"t_s\": 1e999"))
+                  .find("line 2: not valid JSON"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("[0.3, 0.3, 0.3]", "[0.3, -1e400, 0.3]"))
+                  .find("line 2: not valid JSON"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"fault_bits\": 0", "\"fault_bits\": 4294967296"))
+                  .find("'fault_bits' 4294967296 is out of range"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"fault_bits\": 0", "\"fault_bits\": -1"))
+                  .find("'fault_bits' -1 is out of range"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"exercise\": 0", "\"exercise\": 3000000000"))
+                  .find("'exercise' 3000000000 is out of range"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"sequence\": 0", "\"sequence\": 18446744073709551615"))
+                  .find("'sequence' 18446744073709551615 is out of range"),
+              std::string::npos);
+    EXPECT_NE(
+        refusal_of(kHeader + sample_line("\"phase\": 1", "\"phase\": 9")).find("'phase' 9 is out of range"),
+        std::string::npos);
+    EXPECT_NE(refusal_of("{\"format\": \"talus-run-recovery\", \"version\": 1, \"run_id\": 0}\n")
+                  .find("line 1: 'run_id' 0 is out of range"),
+              std::string::npos);
+    EXPECT_NE(refusal_of("{\"format\": \"talus-run-recovery\"}\n").find("version (none) is not known"),
+              std::string::npos);
+    EXPECT_NE(refusal_of("").find("empty"), std::string::npos);
+    // A good line after a bad one is never reached: the first wrong line is the one named.
+    EXPECT_NE(refusal_of(kHeader + "[1]\n" + sample_line("", "")).find("line 2: not a JSON object"),
+              std::string::npos);
+}
+
+/// A run whose database filled up: every row went to a recovery file beside it.
+std::filesystem::path recovery_file_of_a_full_database(const std::filesystem::path& database,
+                                                       testing::StoreWithRun& fixture) {
+    SampleWriterOptions options;
+    options.flush_interval = std::chrono::milliseconds(10);
+    options.max_page_count = testing::page_count(database);
+    SampleWriter writer(database, fixture.run.id, options);
+    for (const LoggedSample& sample : testing::logged_samples(300)) {
+        writer.push(sample);
+    }
+    writer.close();
+    EXPECT_EQ(writer.recovery().files.size(), 1u);
+    return writer.recovery().files.empty() ? std::filesystem::path() : writer.recovery().files[0];
+}
+
+TEST(RunRecoveries, TheFilesOfThisDatabaseAreFoundAndAnotherDatabasesAreNot) {
+    const auto folder = testing::temp_path("recoveries-found");
+    std::filesystem::create_directories(folder);
+    const auto database = folder / "clinic.sqlite";
+    auto fixture = testing::store_with_run(database);
+    const auto file = recovery_file_of_a_full_database(database, fixture);
+    ASSERT_EQ(file.parent_path(), folder) << "the first place is beside the database";
+
+    const auto other = folder / "other.sqlite";
+    auto other_fixture = testing::store_with_run(other);
+    const auto others_file = recovery_file_of_a_full_database(other, other_fixture);
+
+    const std::vector<PendingRecovery> pending = find_run_recoveries(database);
+    ASSERT_EQ(pending.size(), 1u);
+    EXPECT_EQ(pending[0].file, file);
+    EXPECT_EQ(pending[0].header.run_id, fixture.run.id);
+    EXPECT_TRUE(pending[0].problem.empty()) << pending[0].problem;
+    EXPECT_GT(pending[0].size_bytes, 0u);
+    ASSERT_EQ(find_run_recoveries(other).size(), 1u);
+    EXPECT_EQ(find_run_recoveries(other)[0].file, others_file);
+
+    // Imported, its rows are the run's; the file stays for whoever imported it to remove.
+    const RecoveredRows recovered = import_run_recovery(fixture.store, file);
+    EXPECT_EQ(recovered.samples, 300);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 300);
+    EXPECT_TRUE(std::filesystem::exists(file));
+}
+
+TEST(RunRecoveries, ADamagedFileNamedAsThisDatabasesIsListedWithWhatIsWrong) {
+    const auto folder = testing::temp_path("recoveries-damaged");
+    std::filesystem::create_directories(folder);
+    const auto database = folder / "clinic.sqlite";
+    testing::store_with_run(database);
+    std::ofstream(folder / "clinic.sqlite.run-3-20261217T230000Z.recovery.jsonl") << "\x01\x02 not json\n";
+    std::ofstream(folder / "elsewhere.sqlite.run-3-20261217T230000Z.recovery.jsonl") << "not json either\n";
+    std::filesystem::create_symlink(folder / "clinic.sqlite.run-3-20261217T230000Z.recovery.jsonl",
+                                    folder / "clinic.sqlite.run-4-20261217T230000Z.recovery.jsonl");
+    const std::vector<PendingRecovery> pending = find_run_recoveries(database);
+    ASSERT_EQ(pending.size(), 1u) << "the other database's file and the link are not this database's";
+    EXPECT_EQ(pending[0].file.filename(), "clinic.sqlite.run-3-20261217T230000Z.recovery.jsonl");
+    EXPECT_NE(pending[0].problem.find("line 1: not valid JSON"), std::string::npos) << pending[0].problem;
+}
+
+}  // namespace
+}  // namespace talus::sessions
