@@ -165,7 +165,9 @@ void require_rom(const RangeOfMotion& rom) {
 
 void require_known_fields(const json& object, const std::string& path, const char* const* begin,
                           const char* const* end) {
-    for (const auto& [key, value] : object.items()) {
+    for (const auto& item : object.items()) {
+        // Not a structured binding: clang 14 (the fuzz build's) cannot capture one in a lambda.
+        const std::string& key = item.key();
         if (std::find_if(begin, end, [&](const char* known) { return key == known; }) == end) {
             std::string known_list;
             for (auto field = begin; field != end; ++field) {
