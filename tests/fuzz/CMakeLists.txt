@@ -2,7 +2,7 @@
 # With TALUS_BUILD_FUZZERS (clang, build-fuzz/ of `scripts/talus fuzz`): fuzz_<harness>, libFuzzer's own main.
 # With TALUS_BUILD_TESTS (the normal build): fuzz_replay_<harness>, the same harness under replay_main.cpp,
 # registered with ctest to replay corpus/<harness> and regressions/<harness>.
-set(talus_fuzz_harnesses plan_parser profile_parser frame_decoder line_framer)
+set(talus_fuzz_harnesses plan_parser profile_parser frame_decoder line_framer run_recovery)
 
 option(TALUS_FUZZ_CHECK_MESSAGES "The parser harnesses also fail on an error message that shows library text" OFF)
 
@@ -20,6 +20,8 @@ function(talus_fuzz_link target harness)
     target_link_libraries(${target} PRIVATE talus_plans)
   elseif(harness STREQUAL "profile_parser")
     target_link_libraries(${target} PRIVATE talus_kinematics)
+  elseif(harness STREQUAL "run_recovery")
+    target_link_libraries(${target} PRIVATE talus_records)
   else()
     target_link_libraries(${target} PRIVATE talus_fuzz_protocol)
   endif()
@@ -39,7 +41,7 @@ if(TALUS_BUILD_FUZZERS)
 endif()
 
 if(TALUS_BUILD_TESTS)
-  # Compiled once for the four replays.
+  # Compiled once for the replays.
   add_library(talus_fuzz_replay_main STATIC replay_main.cpp)
   # CONFIGURE_DEPENDS: the first regression input of a harness adds its folder to the test by itself.
   file(GLOB regression_dirs CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/regressions/*)
