@@ -32,6 +32,7 @@ add_library(talus_clinic STATIC
   include/talus/clinic/store_run_log.hpp
   include/talus/clinic/streamer_options_for.hpp
   include/talus/clinic/violation_stretch.hpp
+  include/talus/clinic/waiting_run_log.hpp
   include/talus/clinic/wording.hpp
   src/clinic.cpp
   src/homing_watch.cpp
@@ -50,6 +51,7 @@ add_library(talus_clinic STATIC
   src/run_service_jog.cpp
   src/streamer_options_for.cpp
   src/violation_stretch.cpp
+  src/waiting_run_log.cpp
 )
 target_include_directories(talus_clinic PUBLIC include)
 # libsodium: Argon2id password hashes and the audit trail's SHA-256 (accounts.hpp, audit_trail.hpp).

@@ -2,8 +2,13 @@
 //   db check [--db FILE]: is it intact? Reads the whole file (PRAGMA integrity_check and foreign_key_check)
 //     and its schema version, and changes nothing. Exit 0 intact, 1 damaged (what, on stderr and in the
 //     JSON), 2 bad input (no such file, cannot be opened).
-//   db recover RECOVERY-FILE [--db FILE]: adds what a run saved outside the database (disk full) to its
-//     run. Exit 0 imported, 2 bad input (not a recovery file, not this database's run, imported before).
+//   db recover RECOVERY-FILE [--db FILE]: adds what a run saved outside the database (disk full, server
+//     away) to its run. Exit 0 imported, 2 bad input (not a recovery file, not this database's run, imported
+//     before). The file is left: it can be deleted.
+//   db recover --all [--db FILE|URI]: imports every file that waits for the database (as `db waiting` lists
+//     them) and removes each one imported, as the console's Settings do. Exit 0 when every one was imported
+//     (or none waits), 1 when some could not be (each named, with why, on stderr and in the JSON).
+//   db waiting [--db FILE|URI]: lists the recovery files that wait for the database (clinic/waiting_run_log).
 //   db copy --from FILE --to URI [--user ADMIN]: moves the clinic in FILE to an empty PostgreSQL database
 //     (sessions/clinic_copy.hpp), every table's rows counted on both sides; a file with users needs its
 //     admin logged in, and its audit trail records the copy before it is copied. Exit 0 copied, 2 refused
@@ -18,6 +23,7 @@
 #include "password_prompt.hpp"
 #include "talus/clinic/accounts.hpp"
 #include "talus/clinic/audit_trail.hpp"
+#include "talus/clinic/waiting_run_log.hpp"
 #include "talus/sessions/clinic_copy.hpp"
 #include "talus/sessions/database_check.hpp"
 #include "talus/sessions/run_recovery.hpp"
@@ -64,8 +70,67 @@ int check(const ArgumentList& arguments, CommandContext& context) {
     return kAnswerIsNo;
 }
 
-int recover(const ArgumentList& arguments, CommandContext& context) {
+nlohmann::json waiting_json(const clinic::WaitingRunLog& log) {
+    const std::string why_not = log.why_not_importable();
+    return {{"file", log.file.file.string()},
+            {"run_id", log.file.problem.empty() ? nlohmann::json(log.file.header.run_id) : nlohmann::json()},
+            {"patient", log.run ? nlohmann::json(log.run->patient_code) : nlohmann::json()},
+            {"created_at", log.file.header.created_at},
+            {"size_bytes", log.file.size_bytes},
+            {"importable", why_not.empty()},
+            {"why_not", why_not.empty() ? nlohmann::json() : nlohmann::json(why_not)}};
+}
+
+int waiting(const ArgumentList& arguments, CommandContext& context) {
     arguments.allow_only({"db", "user"});
+    if (arguments.positionals().size() > 1) {
+        throw UsageError("unexpected argument '" + arguments.positionals()[1] + "'");
+    }
+    sessions::SessionStore store = open_database_as_user(arguments, context.err);
+    nlohmann::json out = nlohmann::json::array();
+    for (const clinic::WaitingRunLog& log : clinic::waiting_run_logs(store, std::nullopt)) {
+        out.push_back(waiting_json(log));
+    }
+    context.out << out.dump(2) << "\n";
+    return kAnswered;
+}
+
+int recover_all(const ArgumentList& arguments, CommandContext& context) {
+    if (arguments.positionals().size() > 1) {
+        throw UsageError("db recover --all imports every waiting file: no file is named with it");
+    }
+    sessions::SessionStore store = open_database_as_user(arguments, context.err);
+    nlohmann::json imported = nlohmann::json::array();
+    nlohmann::json refused = nlohmann::json::array();
+    // A run playing on another console of this PC may still add to its file; talus-cli cannot know
+    // which runs play, so a run without an outcome is left for the console that plays it or a later try.
+    for (const clinic::WaitingRunLog& log : clinic::waiting_run_logs(store, std::nullopt)) {
+        try {
+            const clinic::ImportedRunLog done = clinic::import_waiting_run_log(store, log);
+            imported.push_back({{"file", log.file.file.string()},
+                                {"run_id", done.rows.run_id},
+                                {"samples", done.rows.samples},
+                                {"measurements", done.rows.measurements},
+                                {"events", done.rows.events}});
+            if (!done.file_not_removed.empty()) {
+                context.err << "talus-cli db recover: " << done.file_not_removed << "\n";
+            }
+        } catch (const std::exception& error) {
+            refused.push_back({{"file", log.file.file.string()}, {"why", error.what()}});
+            context.err << "talus-cli db recover: " << error.what() << "\n";
+        }
+    }
+    context.out << nlohmann::json{{"imported", imported}, {"not_imported", refused}}.dump(2) << "\n";
+    context.err << "talus-cli db recover: " << imported.size() << " imported, " << refused.size()
+                << " not imported\n";
+    return refused.empty() ? kAnswered : kAnswerIsNo;
+}
+
+int recover(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db", "user", "all"});
+    if (arguments.flag("all")) {
+        return recover_all(arguments, context);
+    }
     const auto& positionals = arguments.positionals();
     if (positionals.size() != 2) {
         throw UsageError(positionals.size() < 2 ? "which recovery file? db recover FILE"
@@ -153,10 +218,10 @@ int copy(const ArgumentList& arguments, CommandContext& context) {
 }  // namespace
 
 int run_db(const std::vector<std::string>& words, CommandContext& context) {
-    const ArgumentList arguments(words);
+    const ArgumentList arguments(words, {"all"});
     const auto& action = arguments.positionals();
     if (action.empty()) {
-        throw UsageError("which action? check, recover or copy");
+        throw UsageError("which action? check, recover, waiting or copy");
     }
     if (action.front() == "check") {
         if (action.size() > 1) {
@@ -167,10 +232,13 @@ int run_db(const std::vector<std::string>& words, CommandContext& context) {
     if (action.front() == "recover") {
         return recover(arguments, context);
     }
+    if (action.front() == "waiting") {
+        return waiting(arguments, context);
+    }
     if (action.front() == "copy") {
         return copy(arguments, context);
     }
-    throw UsageError("unknown action '" + action.front() + "' (check, recover or copy)");
+    throw UsageError("unknown action '" + action.front() + "' (check, recover, waiting or copy)");
 }
 
 }  // namespace talus::cli

@@ -44,7 +44,7 @@ constexpr std::array kCommands{
     Command{"runs", "runs list [--patient CODE] [--db FILE|URI]", talus::cli::run_runs},
     Command{"replay", "replay --run ID [--csv OUT] [--db FILE|URI]", talus::cli::run_replay},
     Command{"db",
-            "db check [--db FILE] | db recover RECOVERY-FILE [--db FILE|URI]"
+            "db check [--db FILE] | db recover RECOVERY-FILE|--all [--db FILE|URI] | db waiting [--db FILE|URI]"
             " | db copy --from FILE --to URI [--user ADMIN]",
             talus::cli::run_db},
     Command{"users",

@@ -258,5 +258,48 @@ TEST(ClinicFilesCli, DbRecoverImportsWhatAFullDatabaseCouldNotTakeOnce) {
     std::filesystem::remove(file);
 }
 
+TEST(ClinicFilesCli, DbWaitingListsTheFilesThatWaitAndRecoverAllImportsAndRemovesThem) {
+    const std::filesystem::path folder = fresh_path("waiting");
+    std::filesystem::create_directories(folder);
+    const std::string db = (folder / "clinic.sqlite").string();
+    const std::int64_t run_id = database_with_finished_run(db, "W-1", 10);
+    // A second run of the same patient, whose rows a full disk sent to a file.
+    std::int64_t second_run = 0;
+    {
+        sessions::SessionStore store(db);
+        const sessions::RunRecord first = store.run(run_id).value();
+        second_run =
+            store.begin_run({first.patient_id, std::nullopt, first.plan_json, first.profile_json, "sim"}).id;
+    }
+    const std::filesystem::path file = recovery_file_of_a_full_database(db, second_run, 120);
+    std::ofstream(folder / "clinic.sqlite.run-99-20261217T230000Z.recovery.jsonl") << "garbled\n";
+
+    const CliResult listed = run_cli({"db", "waiting", "--db", db});
+    ASSERT_EQ(listed.exit_status, 0) << listed.err;
+    const json waiting = json::parse(listed.out);
+    ASSERT_EQ(waiting.size(), 2u) << listed.out;
+    const json& good = waiting[0]["file"] == file.string() ? waiting[0] : waiting[1];
+    const json& bad = waiting[0]["file"] == file.string() ? waiting[1] : waiting[0];
+    EXPECT_EQ(good["run_id"], second_run);
+    EXPECT_EQ(good["patient"], "W-1");
+    EXPECT_TRUE(good["importable"].get<bool>());
+    EXPECT_FALSE(bad["importable"].get<bool>());
+    EXPECT_NE(bad["why_not"].get<std::string>().find("not valid JSON"), std::string::npos) << bad;
+
+    // The good one is imported and removed; the garbled one is named, left, and makes the answer no.
+    const CliResult recovered = run_cli({"db", "recover", "--all", "--db", db});
+    expect_exit(recovered, 1, {"1 imported, 1 not imported", "not valid JSON"});
+    const json out = json::parse(recovered.out);
+    ASSERT_EQ(out["imported"].size(), 1u);
+    EXPECT_EQ(out["imported"][0]["samples"], 120);
+    EXPECT_FALSE(std::filesystem::exists(file));
+    EXPECT_EQ(sessions::SessionStore(db).sample_count(second_run), 120);
+    expect_exit(run_cli({"db", "recover", "--all", file.string(), "--db", db}), 2, {"no file is named"});
+    std::filesystem::remove(folder / "clinic.sqlite.run-99-20261217T230000Z.recovery.jsonl");
+    const CliResult none = run_cli({"db", "recover", "--all", "--db", db});
+    ASSERT_EQ(none.exit_status, 0) << none.err;
+    EXPECT_NE(none.err.find("0 imported, 0 not imported"), std::string::npos) << none.err;
+}
+
 }  // namespace
 }  // namespace talus::testing

@@ -14,6 +14,7 @@
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/sample_writer.hpp"
 #include "talus/sessions/trajectory.hpp"
 
 namespace talus::testing {
@@ -153,6 +154,23 @@ std::vector<std::filesystem::path> recovery_files_named_in(const std::string& me
         }
     }
     return files;
+}
+
+std::filesystem::path recovery_file_of_a_full_database(const std::filesystem::path& database,
+                                                       std::int64_t run_id, std::size_t sample_count) {
+    sessions::SampleWriterOptions options;
+    options.flush_interval = std::chrono::milliseconds(10);
+    options.max_page_count = page_count(database);
+    sessions::SampleWriter writer(database, run_id, options);
+    for (const sessions::LoggedSample& sample : logged_samples(sample_count)) {
+        writer.push(sample);
+    }
+    writer.close();
+    if (writer.recovery().files.size() != 1) {
+        throw std::runtime_error("the full database's run left " +
+                                 std::to_string(writer.recovery().files.size()) + " recovery files, not one");
+    }
+    return writer.recovery().files[0];
 }
 
 std::int64_t samples_in_recovery_file(const std::filesystem::path& file) {

@@ -40,6 +40,11 @@ std::int64_t page_count(const std::filesystem::path& file);
 std::vector<std::filesystem::path> recovery_files_named_in(const std::string& message);
 /// The "sample" lines of a recovery file.
 std::int64_t samples_in_recovery_file(const std::filesystem::path& file);
+/// A recovery file for `run_id` of the database file, as a run leaves it when its database is full: a
+/// SampleWriter that may not grow the file pushes `sample_count` samples and closes. Throws when no single
+/// file holds them.
+std::filesystem::path recovery_file_of_a_full_database(const std::filesystem::path& database,
+                                                       std::int64_t run_id, std::size_t sample_count);
 
 /// count samples of a short dorsiflexion trajectory, every other one with measured lengths and a device
 /// report (and angles when with_measured_angles).

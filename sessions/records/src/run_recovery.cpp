@@ -36,7 +36,8 @@ std::optional<PendingRecovery> pending_if_ours(const std::filesystem::directory_
     if (!entry.is_regular_file(error) || entry.is_symlink(error)) {
         return std::nullopt;
     }
-    PendingRecovery pending{entry.path(), {}, entry.file_size(error), {}};
+    PendingRecovery pending{
+        entry.path(), {}, entry.file_size(error), detail::recovery_file_in_use(entry.path()), {}};
     try {
         std::ifstream stream(entry.path());
         if (!stream) {
@@ -53,6 +54,12 @@ std::optional<PendingRecovery> pending_if_ours(const std::filesystem::directory_
 }  // namespace
 
 RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::path& file) {
+    if (detail::recovery_file_in_use(file)) {
+        throw StoreError(
+            file.string() +
+            ": nothing was imported: a run on this computer is still writing to it (import it once "
+            "that run has ended)");
+    }
     const RunRecoveryContents contents = read_recovery_file(file);
     RecoveredRows recovered;
     recovered.run_id = contents.header.run_id;

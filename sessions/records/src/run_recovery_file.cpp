@@ -1,6 +1,7 @@
 #include "run_recovery_file.hpp"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -99,7 +101,7 @@ std::vector<std::filesystem::path> recovery_directories(const StoreLocation& dat
             return;
         }
         std::error_code ignored;
-        const std::filesystem::path absolute = std::filesystem::absolute(place, ignored);
+        const std::filesystem::path absolute = std::filesystem::absolute(place, ignored).lexically_normal();
         for (const std::filesystem::path& known : places) {
             if (known == absolute) {
                 return;
@@ -124,8 +126,11 @@ std::string recovery_database_name(const StoreLocation& database) {
     if (!database.is_file()) {
         return database.display();
     }
-    std::error_code ignored;
-    return std::filesystem::absolute(database.file(), ignored).lexically_normal().string();
+    // Resolved, so that the same file reached through a link (or "./") is the same database.
+    std::error_code error;
+    const std::filesystem::path resolved = std::filesystem::weakly_canonical(database.file(), error);
+    return error ? std::filesystem::absolute(database.file(), error).lexically_normal().string()
+                 : resolved.string();
 }
 
 std::string recovery_file_stem(const StoreLocation& database) {
@@ -159,16 +164,48 @@ std::optional<RecoveryFile> RecoveryFile::create(const StoreLocation& database, 
             continue;
         }
         ::fchmod(fd, 0600);
+        ::flock(fd, LOCK_EX | LOCK_NB);  // new (O_EXCL): nobody else holds it
         const bool written = write_all(fd, header);
         const int error = errno;
-        ::close(fd);
         if (written) {
-            return RecoveryFile(path, place);
+            return RecoveryFile(path, place, fd);
         }
+        ::close(fd);
         ::unlink(path.c_str());
         why_not += (why_not.empty() ? "" : "; ") + path.string() + ": " + std::strerror(error);
     }
     return std::nullopt;
+}
+
+RecoveryFile::RecoveryFile(RecoveryFile&& other) noexcept
+    : path_(std::move(other.path_)), place_(other.place_), lock_fd_(std::exchange(other.lock_fd_, -1)) {}
+
+RecoveryFile& RecoveryFile::operator=(RecoveryFile&& other) noexcept {
+    if (this != &other) {
+        if (lock_fd_ >= 0) {
+            ::close(lock_fd_);
+        }
+        path_ = std::move(other.path_);
+        place_ = other.place_;
+        lock_fd_ = std::exchange(other.lock_fd_, -1);
+    }
+    return *this;
+}
+
+RecoveryFile::~RecoveryFile() {
+    if (lock_fd_ >= 0) {
+        ::close(lock_fd_);  // and with it the lock
+    }
+}
+
+bool recovery_file_in_use(const std::filesystem::path& file) {
+    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) {
+        return false;
+    }
+    const bool held = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    ::close(fd);
+    return held;
 }
 
 bool RecoveryFile::append(const std::string& lines) {

@@ -41,8 +41,18 @@ std::string recovery_database_name(const StoreLocation& database);
 std::string recovery_file_stem(const StoreLocation& database);
 inline constexpr std::string_view kRecoveryFileSuffix = ".recovery.jsonl";
 
+/// A recovery file is locked (flock, exclusive) by the run that writes it for as long as it may still add to
+/// it, so that an import elsewhere on this computer (the console's Settings, talus-cli db recover) never
+/// takes half a run's rows and removes the file under it.
 class RecoveryFile {
   public:
+    RecoveryFile(RecoveryFile&& other) noexcept;
+    RecoveryFile& operator=(RecoveryFile&& other) noexcept;
+    RecoveryFile(const RecoveryFile&) = delete;
+    RecoveryFile& operator=(const RecoveryFile&) = delete;
+    /// Releases the lock.
+    ~RecoveryFile();
+
     /// The first directory of recovery_directories (after `skip` of them) where a new file takes its header
     /// line, or nothing; `why_not` then says what each place answered.
     static std::optional<RecoveryFile> create(const StoreLocation& database, std::int64_t run_id,
@@ -57,10 +67,15 @@ class RecoveryFile {
     void remove() const;
 
   private:
-    RecoveryFile(std::filesystem::path path, std::size_t place) : path_(std::move(path)), place_(place) {}
+    RecoveryFile(std::filesystem::path path, std::size_t place, int lock_fd)
+        : path_(std::move(path)), place_(place), lock_fd_(lock_fd) {}
     std::filesystem::path path_;
     std::size_t place_ = 0;
+    int lock_fd_ = -1;  // open, and locked, while this lives
 };
+
+/// Whether a run on this computer still holds the file's lock (it may add to it).
+bool recovery_file_in_use(const std::filesystem::path& file);
 
 /// Appends to a recovery file made before (RecoveryFile::append's rules); false when it cannot.
 bool append_to_recovery_file(const std::filesystem::path& file, const std::string& lines);

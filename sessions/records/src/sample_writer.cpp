@@ -298,8 +298,8 @@ void SampleWriter::finish(Queue& batch) {
     }
     if (recovery_file_ && !recovery_file_holds_rows_) {
         recovery_file_->remove();  // made at a failure the database recovered from: nothing in it
-        recovery_file_.reset();
     }
+    recovery_file_.reset();  // nothing more goes to it: its lock is released, and it may be imported
 }
 
 }  // namespace talus::sessions

@@ -75,9 +75,9 @@ TEST(RunRecoveryContents, WhatIsReadIsWrittenBackLineForLine) {
 }
 
 TEST(RunRecoveryContents, AValueNoRunLoggedIsRefusedNamingTheLineAndTheField) {
-    EXPECT_NE(refusal_of(kHeader + sample_line("\"t_s\": 0.5", "\"t_s\": 1e999"))
-                  .find("line 2: not valid JSON"),
-              std::string::npos);
+    EXPECT_NE(
+        refusal_of(kHeader + sample_line("\"t_s\": 0.5", "\"t_s\": 1e999")).find("line 2: not valid JSON"),
+        std::string::npos);
     EXPECT_NE(refusal_of(kHeader + sample_line("[0.3, 0.3, 0.3]", "[0.3, -1e400, 0.3]"))
                   .find("line 2: not valid JSON"),
               std::string::npos);
@@ -107,32 +107,17 @@ TEST(RunRecoveryContents, AValueNoRunLoggedIsRefusedNamingTheLineAndTheField) {
               std::string::npos);
 }
 
-/// A run whose database filled up: every row went to a recovery file beside it.
-std::filesystem::path recovery_file_of_a_full_database(const std::filesystem::path& database,
-                                                       testing::StoreWithRun& fixture) {
-    SampleWriterOptions options;
-    options.flush_interval = std::chrono::milliseconds(10);
-    options.max_page_count = testing::page_count(database);
-    SampleWriter writer(database, fixture.run.id, options);
-    for (const LoggedSample& sample : testing::logged_samples(300)) {
-        writer.push(sample);
-    }
-    writer.close();
-    EXPECT_EQ(writer.recovery().files.size(), 1u);
-    return writer.recovery().files.empty() ? std::filesystem::path() : writer.recovery().files[0];
-}
-
 TEST(RunRecoveries, TheFilesOfThisDatabaseAreFoundAndAnotherDatabasesAreNot) {
     const auto folder = testing::temp_path("recoveries-found");
     std::filesystem::create_directories(folder);
     const auto database = folder / "clinic.sqlite";
     auto fixture = testing::store_with_run(database);
-    const auto file = recovery_file_of_a_full_database(database, fixture);
+    const auto file = testing::recovery_file_of_a_full_database(database, fixture.run.id, 300);
     ASSERT_EQ(file.parent_path(), folder) << "the first place is beside the database";
 
     const auto other = folder / "other.sqlite";
     auto other_fixture = testing::store_with_run(other);
-    const auto others_file = recovery_file_of_a_full_database(other, other_fixture);
+    const auto others_file = testing::recovery_file_of_a_full_database(other, other_fixture.run.id, 300);
 
     const std::vector<PendingRecovery> pending = find_run_recoveries(database);
     ASSERT_EQ(pending.size(), 1u);
@@ -148,6 +133,37 @@ TEST(RunRecoveries, TheFilesOfThisDatabaseAreFoundAndAnotherDatabasesAreNot) {
     EXPECT_EQ(recovered.samples, 300);
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 300);
     EXPECT_TRUE(std::filesystem::exists(file));
+}
+
+TEST(RunRecoveries, AFileItsRunStillWritesIsInUseAndNotImportedUntilTheRunIsClosed) {
+    const auto folder = testing::temp_path("recoveries-in-use");
+    std::filesystem::create_directories(folder);
+    const auto database = folder / "clinic.sqlite";
+    auto fixture = testing::store_with_run(database);
+    SampleWriterOptions options;
+    options.flush_interval = std::chrono::milliseconds(10);
+    options.max_kept_rows = 50;  // past this the rows go to the file while the run goes on
+    options.max_page_count = testing::page_count(database);
+    SampleWriter writer(database, fixture.run.id, options);
+    for (const LoggedSample& sample : testing::logged_samples(200)) {
+        writer.push(sample);
+    }
+    EXPECT_FALSE(writer.flush());
+    ASSERT_EQ(writer.recovery().files.size(), 1u);
+    const auto file = writer.recovery().files[0];
+    const std::vector<PendingRecovery> during = find_run_recoveries(database);
+    ASSERT_EQ(during.size(), 1u);
+    EXPECT_TRUE(during[0].in_use);
+    try {
+        import_run_recovery(fixture.store, file);
+        ADD_FAILURE() << "imported while its run still writes to it";
+    } catch (const StoreError& error) {
+        EXPECT_NE(std::string(error.what()).find("still writing to it"), std::string::npos) << error.what();
+    }
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
+    writer.close();
+    EXPECT_FALSE(find_run_recoveries(database).at(0).in_use);
+    EXPECT_EQ(import_run_recovery(fixture.store, file).samples, 200);
 }
 
 TEST(RunRecoveries, ADamagedFileNamedAsThisDatabasesIsListedWithWhatIsWrong) {

@@ -28,8 +28,9 @@ struct RecoveredRows {
 
 /// Adds the file's samples, measurements and events to its run in one transaction (all of them or none),
 /// then its outcome when the run has none, and notes the import in the audit trail. Throws StoreError
-/// naming the file and the line when it is not a recovery file, its run is not in this database, or some of
-/// its samples are there already (imported before). The file is left where it is.
+/// naming the file and the line when it is not a recovery file, a run on this computer still writes to it,
+/// its run is not in this database, or some of its samples are there already (imported before). The file
+/// is left where it is.
 RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::path& file);
 
 /// A recovery file that waits for a database.
@@ -37,6 +38,8 @@ struct PendingRecovery {
     std::filesystem::path file;
     RunRecoveryHeader header;
     std::uintmax_t size_bytes = 0;
+    /// A run on this computer still writes to it (it holds the file's lock): not to be imported yet.
+    bool in_use = false;
     /// Why the file cannot be read, when it cannot (its header is then empty): it is listed all the same,
     /// so that a damaged file of this database is seen rather than silently passed over.
     std::string problem;
