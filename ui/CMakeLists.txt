@@ -76,8 +76,10 @@ talus_ui_folder(workspace
   PRIVATE requirements_table_model.hpp
   SOURCES requirements_table_model.cpp workspace_analysis.cpp workspace_screen.cpp)
 talus_ui_folder(settings
-  PUBLIC console_settings.hpp profile_source.hpp settings_screen.hpp
-  SOURCES console_settings.cpp profile_source.cpp settings_screen.cpp)
+  PUBLIC accounts_panel.hpp console_settings.hpp profile_source.hpp settings_screen.hpp waiting_run_logs_panel.hpp
+  PRIVATE user_table_model.hpp waiting_run_log_model.hpp
+  SOURCES accounts_panel.cpp console_settings.cpp profile_source.cpp settings_screen.cpp user_table_model.cpp
+          waiting_run_log_model.cpp waiting_run_logs_panel.cpp)
 # The main window, which owns the clinic, the run service, the plan document and the emergency-stop keys.
 talus_ui_folder(shell
   PUBLIC device_activity_indicator.hpp emergency_stop_keys.hpp keyboard_help.hpp main_window.hpp

@@ -983,6 +983,97 @@
     </message>
 </context>
 <context>
+    <name>talus::ui::AccountsPanel</name>
+    <message>
+        <source>%1 is this database&apos;s admin and is logged in.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User accounts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No database is open: its accounts are shown once one is.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add a user</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Name</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Role</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pass&amp;word</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Confir&amp;m password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add &amp;user</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New pa&amp;ssword</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>R&amp;epeat new password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Se&amp;t password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only an admin adds users or sets another user&apos;s password.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The accounts cannot be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a user to set a password</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Password of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two passwords differ; nobody was added.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 was added (%2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nobody was added: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two passwords differ; the password was not changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The password of %1 was changed.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The password was not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::AcknowledgePanel</name>
     <message>
         <source>Check the patient, then acknowledge</source>
@@ -2401,6 +2492,13 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>only an admin may change the device profile (%1 is a therapist).</source>
         <translation type="unfinished"></translation>
     </message>
+    <message numerus="yes">
+        <source>%n run log(s) wait outside the database (saved while it could not take them): import them in Settings, under “Run logs waiting outside the database”.</source>
+        <translation>
+            <numerusform>%n run log waits outside the database (saved while it could not take it): import it in Settings, under “Run logs waiting outside the database”.</numerusform>
+            <numerusform>%n run logs wait outside the database (saved while it could not take them): import them in Settings, under “Run logs waiting outside the database”.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::OutcomeProgressChart</name>
@@ -3804,6 +3902,33 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
 </context>
 <context>
+    <name>talus::ui::UserTableModel</name>
+    <message>
+        <source>admin</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>therapist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Since</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Failed logins</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::ViewScreen</name>
     <message>
         <source>No plan loaded: set the pose by hand, or open a plan to play it back.</source>
@@ -3871,6 +3996,83 @@ Without accounts the console works as before: anyone at this computer sees and c
     <message>
         <source>Median</source>
         <translation>Median</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::WaitingRunLogModel</name>
+    <message>
+        <source>Cannot be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Its run is playing now: import it once the run has ended</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1 is not in this database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ready to import</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished">Run</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation type="unfinished">Patient</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::WaitingRunLogsPanel</name>
+    <message>
+        <source>Run logs waiting outside the database</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Import into their runs</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The selected logs, or all of them when none is selected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Look a&amp;gain</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No run log waits: every run&apos;s rows are in the database.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run log(s) could not be written to the database during their runs and were saved on this computer instead. Import them to make them part of their runs (replay, reports, progress).</source>
+        <translation>
+            <numerusform>%n run log could not be written to the database during its run and was saved on this computer instead. Import it to make it part of its run (replay, reports, progress).</numerusform>
+            <numerusform>%n run logs could not be written to the database during their runs and were saved on this computer instead. Import them to make them part of their runs (replay, reports, progress).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not imported: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run %1: %2 samples, %3 measurements and %4 events added.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

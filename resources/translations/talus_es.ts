@@ -983,6 +983,97 @@
     </message>
 </context>
 <context>
+    <name>talus::ui::AccountsPanel</name>
+    <message>
+        <source>%1 is this database&apos;s admin and is logged in.</source>
+        <translation>%1 es el administrador de esta base de datos y ha iniciado sesión.</translation>
+    </message>
+    <message>
+        <source>User accounts</source>
+        <translation>Cuentas de usuario</translation>
+    </message>
+    <message>
+        <source>No database is open: its accounts are shown once one is.</source>
+        <translation>No hay ninguna base de datos abierta: sus cuentas se muestran cuando se abra una.</translation>
+    </message>
+    <message>
+        <source>Add a user</source>
+        <translation>Añadir un usuario</translation>
+    </message>
+    <message>
+        <source>&amp;Name</source>
+        <translation>&amp;Nombre</translation>
+    </message>
+    <message>
+        <source>&amp;Role</source>
+        <translation>&amp;Rol</translation>
+    </message>
+    <message>
+        <source>Pass&amp;word</source>
+        <translation>&amp;Contraseña</translation>
+    </message>
+    <message>
+        <source>Confir&amp;m password</source>
+        <translation>Confir&amp;mar contraseña</translation>
+    </message>
+    <message>
+        <source>Add &amp;user</source>
+        <translation>Añadir &amp;usuario</translation>
+    </message>
+    <message>
+        <source>New pa&amp;ssword</source>
+        <translation>Nueva c&amp;ontraseña</translation>
+    </message>
+    <message>
+        <source>R&amp;epeat new password</source>
+        <translation>Repetir nue&amp;va contraseña</translation>
+    </message>
+    <message>
+        <source>Se&amp;t password</source>
+        <translation>Cambiar contra&amp;seña</translation>
+    </message>
+    <message>
+        <source>Only an admin adds users or sets another user&apos;s password.</source>
+        <translation>Solo un administrador añade usuarios o cambia la contraseña de otro usuario.</translation>
+    </message>
+    <message>
+        <source>The accounts cannot be read: %1</source>
+        <translation>No se pueden leer las cuentas: %1</translation>
+    </message>
+    <message>
+        <source>Choose a user to set a password</source>
+        <translation>Elija un usuario para cambiar su contraseña</translation>
+    </message>
+    <message>
+        <source>Password of %1</source>
+        <translation>Contraseña de %1</translation>
+    </message>
+    <message>
+        <source>The two passwords differ; nobody was added.</source>
+        <translation>Las dos contraseñas no coinciden; no se añadió a nadie.</translation>
+    </message>
+    <message>
+        <source>%1 was added (%2).</source>
+        <translation>Se añadió a %1 (%2).</translation>
+    </message>
+    <message>
+        <source>Nobody was added: %1</source>
+        <translation>No se añadió a nadie: %1</translation>
+    </message>
+    <message>
+        <source>The two passwords differ; the password was not changed.</source>
+        <translation>Las dos contraseñas no coinciden; la contraseña no se cambió.</translation>
+    </message>
+    <message>
+        <source>The password of %1 was changed.</source>
+        <translation>Se cambió la contraseña de %1.</translation>
+    </message>
+    <message>
+        <source>The password was not changed: %1</source>
+        <translation>La contraseña no se cambió: %1</translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::AcknowledgePanel</name>
     <message>
         <source>Check the patient, then acknowledge</source>
@@ -2402,6 +2493,13 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>only an admin may change the device profile (%1 is a therapist).</source>
         <translation>solo un administrador puede cambiar el perfil del dispositivo (%1 es terapeuta).</translation>
     </message>
+    <message numerus="yes">
+        <source>%n run log(s) wait outside the database (saved while it could not take them): import them in Settings, under “Run logs waiting outside the database”.</source>
+        <translation>
+            <numerusform>%n registro de ejecución espera fuera de la base de datos (guardado mientras ella no podía aceptarlo): impórtelo en Configuración, en «Registros de ejecución fuera de la base de datos».</numerusform>
+            <numerusform>%n registros de ejecución esperan fuera de la base de datos (guardados mientras ella no podía aceptarlos): impórtelos en Configuración, en «Registros de ejecución fuera de la base de datos».</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::OutcomeProgressChart</name>
@@ -3805,6 +3903,33 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     </message>
 </context>
 <context>
+    <name>talus::ui::UserTableModel</name>
+    <message>
+        <source>admin</source>
+        <translation>administrador</translation>
+    </message>
+    <message>
+        <source>therapist</source>
+        <translation>terapeuta</translation>
+    </message>
+    <message>
+        <source>User</source>
+        <translation>Usuario</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Rol</translation>
+    </message>
+    <message>
+        <source>Since</source>
+        <translation>Desde</translation>
+    </message>
+    <message>
+        <source>Failed logins</source>
+        <translation>Inicios fallidos</translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::ViewScreen</name>
     <message>
         <source>No plan loaded: set the pose by hand, or open a plan to play it back.</source>
@@ -3872,6 +3997,83 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>Median</source>
         <translation>Mediana</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::WaitingRunLogModel</name>
+    <message>
+        <source>Cannot be read: %1</source>
+        <translation>No se puede leer: %1</translation>
+    </message>
+    <message>
+        <source>Its run is playing now: import it once the run has ended</source>
+        <translation>Su ejecución está en curso: impórtelo cuando haya terminado</translation>
+    </message>
+    <message>
+        <source>Run %1 is not in this database</source>
+        <translation>La ejecución %1 no está en esta base de datos</translation>
+    </message>
+    <message>
+        <source>Ready to import</source>
+        <translation>Listo para importar</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Ejecución</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Paciente</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>Guardado</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Tamaño</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Estado</translation>
+    </message>
+</context>
+<context>
+    <name>talus::ui::WaitingRunLogsPanel</name>
+    <message>
+        <source>Run logs waiting outside the database</source>
+        <translation>Registros de ejecución fuera de la base de datos</translation>
+    </message>
+    <message>
+        <source>&amp;Import into their runs</source>
+        <translation>Importar a sus e&amp;jecuciones</translation>
+    </message>
+    <message>
+        <source>The selected logs, or all of them when none is selected.</source>
+        <translation>Los registros seleccionados, o todos si no hay ninguno seleccionado.</translation>
+    </message>
+    <message>
+        <source>Look a&amp;gain</source>
+        <translation>Buscar otra ve&amp;z</translation>
+    </message>
+    <message>
+        <source>No run log waits: every run&apos;s rows are in the database.</source>
+        <translation>No espera ningún registro: las filas de todas las ejecuciones están en la base de datos.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run log(s) could not be written to the database during their runs and were saved on this computer instead. Import them to make them part of their runs (replay, reports, progress).</source>
+        <translation>
+            <numerusform>%n registro de ejecución no se pudo escribir en la base de datos durante su ejecución y se guardó en este ordenador. Impórtelo para que forme parte de su ejecución (reproducción, informes, progreso).</numerusform>
+            <numerusform>%n registros de ejecución no se pudieron escribir en la base de datos durante sus ejecuciones y se guardaron en este ordenador. Impórtelos para que formen parte de sus ejecuciones (reproducción, informes, progreso).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Not imported: %1</source>
+        <translation>No importado: %1</translation>
+    </message>
+    <message>
+        <source>Run %1: %2 samples, %3 measurements and %4 events added.</source>
+        <translation>Ejecución %1: se añadieron %2 muestras, %3 medidas y %4 eventos.</translation>
     </message>
 </context>
 <context>

@@ -26,6 +26,7 @@ add_executable(talus_ui_tests
   workspace/workspace_screen_test.cpp
   workspace/workspace_forces_test.cpp
   settings/settings_screen_test.cpp
+  settings/accounts_and_run_logs_test.cpp
   shell/main_window_test.cpp
   shell/window_size_test.cpp
   shell/live_language_test.cpp

@@ -40,6 +40,7 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
       browse_database_(new QPushButton(this)),
       browse_profile_(new QPushButton(this)),
       form_(new QFormLayout),
+      sections_(new QVBoxLayout),
       message_(new QLabel(this)),
       message_words_(message_) {
     auto* layout = new QVBoxLayout(this);
@@ -114,6 +115,7 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
     message_->setWordWrap(true);
     message_->setTextFormat(Qt::PlainText);
     layout->addWidget(message_);
+    layout->addLayout(sections_);
     layout->addStretch(1);
     retranslate();
 }
@@ -201,6 +203,11 @@ QString SettingsScreen::check_database_uri(const QString& uri) const {
             .arg(shown);
     }
     return {};
+}
+
+void SettingsScreen::add_section(QWidget* section) {
+    section->setParent(this);
+    sections_->addWidget(section);
 }
 
 void SettingsScreen::show_message(const QString& message, bool problem) {

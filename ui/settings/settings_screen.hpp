@@ -1,5 +1,6 @@
 #pragma once
-// Settings: database location, device profile, language. Apply checks the choice first (a profile that
+// Settings: database location, device profile, language, idle lock; below them the sections the main window
+// adds (user accounts, run logs waiting outside the database). Apply checks the choice first (a profile that
 // does not load is refused with the reason, and nothing changes).
 #include <QWidget>
 
@@ -13,6 +14,7 @@ class QLabel;
 class QLineEdit;
 class QPushButton;
 class QSpinBox;
+class QVBoxLayout;
 
 namespace talus::ui {
 
@@ -29,6 +31,8 @@ class SettingsScreen : public QWidget {
     void show_message(const QString& message, bool problem);
     /// The same, worded again when the language changes.
     void show_message(Wording message, bool problem);
+    /// Adds a section below the form (the accounts, the run logs that wait), in the order added.
+    void add_section(QWidget* section);
     /// What `applied` asked for could not be used after all (a run holds the database): says why, and
     /// goes on comparing the next choice with `in_use`.
     void refuse(const QString& why, const ConsoleSettings& in_use);
@@ -65,6 +69,7 @@ class SettingsScreen : public QWidget {
     QPushButton* browse_database_;
     QPushButton* browse_profile_;
     QFormLayout* form_;
+    QVBoxLayout* sections_;
     QLabel* message_;
     WordedLabel message_words_;
 };

@@ -26,7 +26,9 @@
 #include "patients/patients_screen.hpp"
 #include "replay/replay_screen.hpp"
 #include "run/run_screen.hpp"
+#include "settings/accounts_panel.hpp"
 #include "settings/settings_screen.hpp"
+#include "settings/waiting_run_logs_panel.hpp"
 #include "shell/device_activity_indicator.hpp"
 #include "shell/keyboard_help.hpp"
 #include "talus/clinic/profile_loosening.hpp"
@@ -149,6 +151,12 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     // Last of the central widget's children, so that its lock screen lies on top of the screens.
     session_ = new ConsoleSession(clinic_, run_service_, central, screens_, user_status_,
                                   settings.lock_after_minutes, this);
+    accounts_panel_ = new AccountsPanel(clinic_, *session_, settings_screen_);
+    settings_screen_->add_section(accounts_panel_);
+    waiting_run_logs_panel_ = new WaitingRunLogsPanel(clinic_, settings_screen_);
+    settings_screen_->add_section(waiting_run_logs_panel_);
+    connect(waiting_run_logs_panel_, &WaitingRunLogsPanel::waiting_changed, this,
+            &MainWindow::show_waiting_run_logs);
     connect(settings_screen_, &SettingsScreen::applied, this, &MainWindow::apply_settings);
     connect(&clinic_, &clinic::Clinic::replay_requested, this,
             [this] { screens_->setCurrentWidget(replay_screen_); });
@@ -172,6 +180,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
             true);
         screens_->setCurrentWidget(settings_screen_);
     }
+    waiting_run_logs_panel_->refresh();  // after the start's problems, which the notice gives way to
     // 1280x800, the clinic's screens; on a smaller one the console supports (down to 1024x768) no more than
     // it has, so that nothing (the emergency stop first) opens beyond its edge. Below that nothing is
     // supported (the headless platform's 800x600 among them), and the window keeps 1280x800.
@@ -264,7 +273,29 @@ void MainWindow::show_banner(const QString& text, bool problem) {
     show_banner(text.isEmpty() ? Wording() : fixed_wording(text), problem);
 }
 
+void MainWindow::show_waiting_run_logs(int count) {
+    if (banner_wording_ && !banner_says_logs_wait_) {
+        return;  // a problem (or the start's notice) is worth more than this notice
+    }
+    if (count == 0) {
+        if (banner_says_logs_wait_) {
+            show_banner(Wording(), false);
+        }
+        return;
+    }
+    show_banner(
+        [count] {
+            return tr(
+                "%n run log(s) wait outside the database (saved while it could not take them): import them "
+                "in Settings, under “Run logs waiting outside the database”.",
+                nullptr, count);
+        },
+        false);
+    banner_says_logs_wait_ = true;
+}
+
 void MainWindow::show_banner(Wording wording, bool problem) {
+    banner_says_logs_wait_ = false;
     banner_wording_ = std::move(wording);
     const QString text = banner_wording_ ? banner_wording_() : QString();
     banner_->setVisible(!text.isEmpty());

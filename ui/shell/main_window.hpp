@@ -23,6 +23,7 @@ class QToolButton;
 
 namespace talus::ui {
 
+class AccountsPanel;
 class ComposerScreen;
 class DeviceActivityIndicator;
 class ElidedLabel;
@@ -33,6 +34,7 @@ class ReplayScreen;
 class RunScreen;
 class SettingsScreen;
 class ViewScreen;
+class WaitingRunLogsPanel;
 class WorkspaceScreen;
 
 class MainWindow : public QMainWindow {
@@ -57,6 +59,8 @@ class MainWindow : public QMainWindow {
     ViewScreen* view_screen() const { return view_screen_; }
     WorkspaceScreen* workspace_screen() const { return workspace_screen_; }
     SettingsScreen* settings_screen() const { return settings_screen_; }
+    AccountsPanel* accounts_panel() const { return accounts_panel_; }
+    WaitingRunLogsPanel* waiting_run_logs_panel() const { return waiting_run_logs_panel_; }
     /// The clinic's: the one profile every screen uses.
     const kinematics::DeviceProfile& profile() const { return clinic_.profile(); }
     const ConsoleSettings& settings() const { return settings_; }
@@ -96,6 +100,8 @@ class MainWindow : public QMainWindow {
     void show_run_plan_in_3d();
     void apply_settings(const ConsoleSettings& settings, const kinematics::DeviceProfile& profile);
     void show_profile_in_status_bar();
+    /// A notice across the top while run logs wait outside the database (unless a problem is shown).
+    void show_waiting_run_logs(int count);
     /// Ctrl+1 ... Ctrl+7 show the screens, from the key table.
     void add_screen_keys();
     /// A profile that allows more than the one in use (clinic::looser_limits) is applied only when the same
@@ -130,6 +136,10 @@ class MainWindow : public QMainWindow {
     ViewScreen* view_screen_;
     WorkspaceScreen* workspace_screen_;
     SettingsScreen* settings_screen_;
+    AccountsPanel* accounts_panel_ = nullptr;
+    WaitingRunLogsPanel* waiting_run_logs_panel_ = nullptr;
+    /// Whether the banner shows the notice of run logs waiting (and so may be taken down when none waits).
+    bool banner_says_logs_wait_ = false;
     /// The looser profile the last Apply showed; the next Apply of the same one confirms it.
     std::optional<kinematics::DeviceProfile> looser_shown_;
 };

@@ -1,0 +1,175 @@
+#include "settings/waiting_run_logs_panel.hpp"
+
+#include <optional>
+#include <vector>
+
+#include <QEvent>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QPushButton>
+#include <QStringList>
+#include <QTableView>
+#include <QVBoxLayout>
+
+#include "settings/waiting_run_log_model.hpp"
+#include "talus/clinic/clinic.hpp"
+
+namespace talus::ui {
+
+WaitingRunLogsPanel::WaitingRunLogsPanel(clinic::Clinic& clinic, QWidget* parent)
+    : QGroupBox(parent),
+      clinic_(clinic),
+      model_(new WaitingRunLogModel(this)),
+      table_(new QTableView(this)),
+      summary_(new QLabel(this)),
+      import_(new QPushButton(this)),
+      look_again_(new QPushButton(this)),
+      message_(new QLabel(this)),
+      message_words_(message_) {
+    setObjectName(QStringLiteral("waiting_run_logs_panel"));
+    auto* layout = new QVBoxLayout(this);
+    summary_->setObjectName(QStringLiteral("waiting_run_logs_summary"));
+    summary_->setWordWrap(true);
+    layout->addWidget(summary_);
+    table_->setObjectName(QStringLiteral("waiting_run_logs"));
+    table_->setModel(model_);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->verticalHeader()->hide();
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setMaximumHeight(130);
+    layout->addWidget(table_);
+    auto* buttons = new QHBoxLayout;
+    import_->setObjectName(QStringLiteral("import_run_logs"));
+    look_again_->setObjectName(QStringLiteral("look_for_run_logs"));
+    buttons->addWidget(look_again_);
+    buttons->addStretch(1);
+    buttons->addWidget(import_);
+    layout->addLayout(buttons);
+    message_->setObjectName(QStringLiteral("waiting_run_logs_message"));
+    message_->setWordWrap(true);
+    message_->setTextFormat(Qt::PlainText);
+    layout->addWidget(message_);
+    connect(import_, &QPushButton::clicked, this, &WaitingRunLogsPanel::import_selected);
+    connect(look_again_, &QPushButton::clicked, this, [this] {
+        message_words_.clear();
+        refresh();
+    });
+    connect(&clinic_, &clinic::Clinic::database_changed, this, [this] {
+        message_words_.clear();
+        refresh();
+    });
+    // A run that ends may have left a file; one that begins makes its own file not importable.
+    connect(&clinic_, &clinic::Clinic::runs_changed, this, &WaitingRunLogsPanel::refresh);
+    retranslate();
+    refresh();
+}
+
+void WaitingRunLogsPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) {
+        retranslate();
+    }
+    QGroupBox::changeEvent(event);
+}
+
+void WaitingRunLogsPanel::showEvent(QShowEvent* event) {
+    refresh();
+    QGroupBox::showEvent(event);
+}
+
+void WaitingRunLogsPanel::retranslate() {
+    setTitle(tr("Run logs waiting outside the database"));
+    import_->setText(tr("&Import into their runs"));
+    import_->setToolTip(tr("The selected logs, or all of them when none is selected."));
+    look_again_->setText(tr("Look a&gain"));
+    model_->retranslate();
+    show_summary();
+    message_words_.reword();
+}
+
+int WaitingRunLogsPanel::refresh() {
+    std::vector<clinic::WaitingRunLog> logs;
+    if (clinic_.store() != nullptr) {
+        logs = clinic::waiting_run_logs(*clinic_.store(), clinic_.run_in_progress());
+    }
+    const int count = static_cast<int>(logs.size());
+    model_->set_logs(std::move(logs));
+    table_->resizeColumnsToContents();
+    show_summary();
+    emit waiting_changed(count);
+    return count;
+}
+
+void WaitingRunLogsPanel::show_summary() {
+    const int count = model_->rowCount();
+    table_->setVisible(count > 0);
+    import_->setVisible(count > 0);
+    summary_->setText(count == 0
+                          ? tr("No run log waits: every run's rows are in the database.")
+                          : tr("%n run log(s) could not be written to the database during their runs and "
+                               "were saved on this computer instead. Import them to make them part of "
+                               "their runs (replay, reports, progress).",
+                               nullptr, count));
+}
+
+void WaitingRunLogsPanel::import_selected() {
+    sessions::SessionStore* store = clinic_.store();
+    if (store == nullptr || model_->rowCount() == 0) {
+        return;
+    }
+    std::vector<int> rows;
+    for (const QModelIndex& index : table_->selectionModel()->selectedRows()) {
+        rows.push_back(index.row());
+    }
+    if (rows.empty()) {
+        for (int row = 0; row < model_->rowCount(); ++row) {
+            rows.push_back(row);
+        }
+    }
+    // Each import is whole or nothing; one refused does not hold back the others.
+    struct Outcome {
+        qlonglong run_id = 0;
+        std::optional<clinic::ImportedRunLog> imported;
+        QString refusal;  // the store's words, when not imported
+    };
+    std::vector<Outcome> outcomes;
+    bool problem = false;
+    for (const int row : rows) {
+        const clinic::WaitingRunLog& log = model_->log(row);
+        Outcome outcome{log.file.header.run_id, std::nullopt, {}};
+        try {
+            outcome.imported = clinic::import_waiting_run_log(*store, log);
+            problem = problem || !outcome.imported->file_not_removed.empty();
+        } catch (const std::exception& error) {
+            outcome.refusal = QString::fromStdString(error.what());
+            problem = true;
+        }
+        outcomes.push_back(std::move(outcome));
+    }
+    message_->setStyleSheet(problem ? QStringLiteral("QLabel { color: #b3261e; }") : QString());
+    message_words_.show([outcomes = std::move(outcomes)] {
+        QStringList said;
+        for (const Outcome& outcome : outcomes) {
+            if (!outcome.imported) {
+                said << tr("Not imported: %1").arg(outcome.refusal);
+                continue;
+            }
+            const sessions::RecoveredRows& rows = outcome.imported->rows;
+            said << tr("Run %1: %2 samples, %3 measurements and %4 events added.")
+                        .arg(outcome.run_id)
+                        .arg(rows.samples)
+                        .arg(rows.measurements)
+                        .arg(rows.events);
+            if (!outcome.imported->file_not_removed.empty()) {
+                said << QString::fromStdString(outcome.imported->file_not_removed);
+            }
+        }
+        return said.join(QLatin1Char('\n'));
+    });
+    clinic_.notify_runs_changed();  // the run table, the replay and the progress read the new rows
+    refresh();
+}
+
+}  // namespace talus::ui
