@@ -21,8 +21,16 @@ EventArgs event_args_from_json(const nlohmann::json& object) {
     if (!object.is_object()) {
         return args;
     }
-    for (const auto& [name, value] : object.items()) {
-        args[name] = value.is_string() ? value.get<std::string>() : value.dump();
+    for (const auto& item : object.items()) {
+        const nlohmann::json& value = item.value();
+        if (value.is_string()) {
+            args[item.key()] = value.get<std::string>();
+        } else if (value.is_number() || value.is_boolean()) {
+            args[item.key()] = value.dump();
+        }
+        // An array, an object or null is no arg's value: that arg is lost, never the event. Never dumped:
+        // dump() recurses, and a 100 000-deep array ran it out of stack
+        // (tests/fuzz/regressions/run_recovery).
     }
     return args;
 }

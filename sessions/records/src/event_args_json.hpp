@@ -13,7 +13,8 @@ namespace talus::sessions::detail {
 
 nlohmann::json event_args_to_json(const EventArgs& args);
 std::string event_args_to_text(const EventArgs& args);
-/// Strings are taken as they are, numbers and booleans as their JSON text; anything but an object: none.
+/// Strings are taken as they are, numbers and booleans as their JSON text, other values (arrays, objects,
+/// null) left out; anything but an object: no args.
 EventArgs event_args_from_json(const nlohmann::json& object);
 EventArgs event_args_from_text(std::string_view text);
 

@@ -157,7 +157,13 @@ class LineReader {
             fail("not a talus run recovery file (no \"format\": \"talus-run-recovery\")");
         }
         if (!line.contains("version") || line["version"] != 1) {
-            fail("recovery file version " + (line.contains("version") ? line["version"].dump() : "(none)") +
+            // A version that is not a number is not dumped into the message: dump() recurses, and a deep
+            // array would run it out of stack (tests/fuzz/regressions/run_recovery).
+            const json* version = line.contains("version") ? &line["version"] : nullptr;
+            fail("recovery file version " +
+                 (version == nullptr     ? std::string("(none)")
+                  : version->is_number() ? version->dump()
+                                         : std::string("(not a number)")) +
                  " is not known to this program");
         }
         RunRecoveryHeader header;

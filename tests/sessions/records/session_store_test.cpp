@@ -88,6 +88,13 @@ TEST(SessionStore, EventsFromBeforeCodesWereKeptMigrateWithTheirMessageAsTheirOn
     EXPECT_EQ(garbled[0].event.code, "completed");
     EXPECT_TRUE(garbled[0].event.args.empty());
     EXPECT_EQ(garbled[0].event.message, "completed");
+    // An arg whose value is no text, number or truth (here a 100 000-deep array) is left out, the rest kept.
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    testing::execute_sql(file,
+                         "UPDATE events SET args = '{\"deep\": " + deep + ", \"side\": \"left\", \"n\": 3}'");
+    const auto deep_args = store.events(run_id);
+    ASSERT_EQ(deep_args.size(), 1u);
+    EXPECT_EQ(deep_args[0].event.args, (EventArgs{{"n", "3"}, {"side", "left"}}));
 }
 
 TEST_P(SessionStoreOnBothBackends, ADeviceReportArrivesWithItsMeasurementAndIsKeptAsSaid) {
