@@ -4,9 +4,11 @@
 set(CMAKE_AUTOMOC ON)
 add_library(talus_clinic STATIC
   include/talus/clinic/accounts.hpp
+  include/talus/clinic/audit_anchor.hpp
   include/talus/clinic/audit_trail.hpp
   include/talus/clinic/password_hash.hpp
   src/accounts.cpp
+  src/audit_anchor.cpp
   src/audit_trail.cpp
   src/password_hash.cpp
   include/talus/clinic/clinic.hpp

@@ -1,5 +1,9 @@
-// talus-cli audit: the audit trail, listed (filtered by patient or user) or its hash chain checked. Its
-// --user filters the list, so the login is --as NAME; reading the trail takes an admin.
+// talus-cli audit: the audit trail, listed (filtered by patient or user), its hash chain checked (against
+// anchors kept elsewhere, so that entries cut off its end are seen), or its end printed as an anchor to keep
+// elsewhere. Its --user filters the list, so the login is --as NAME; reading the trail takes an admin.
+//   audit verify [--anchor ID:HASH[,ID:HASH...]]: exit 0 intact, 1 broken (the first broken entry named).
+//   audit head: the newest entry as an anchor ({"id", "hash", "anchor"}), for a log kept outside the
+//   database.
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +12,7 @@
 #include "commands.hpp"
 #include "database_option.hpp"
 #include "talus/clinic/accounts.hpp"
+#include "talus/clinic/audit_anchor.hpp"
 #include "talus/clinic/audit_trail.hpp"
 
 namespace talus::cli {
@@ -61,11 +66,53 @@ int list(const ArgumentList& arguments, CommandContext& context) {
     return kAnswered;
 }
 
-int verify(const ArgumentList& arguments, CommandContext& context) {
+std::vector<clinic::AuditAnchor> anchors_option(const ArgumentList& arguments) {
+    std::vector<clinic::AuditAnchor> anchors;
+    const auto text = arguments.option("anchor");
+    if (!text) {
+        return anchors;
+    }
+    std::size_t start = 0;
+    while (start <= text->size()) {
+        const std::size_t comma = std::min(text->find(',', start), text->size());
+        std::string why_not;
+        const auto anchor =
+            clinic::parse_audit_anchor(std::string_view(*text).substr(start, comma - start), why_not);
+        if (!anchor) {
+            throw UsageError("--anchor: " + why_not);
+        }
+        anchors.push_back(*anchor);
+        start = comma + 1;
+    }
+    return anchors;
+}
+
+int head(const ArgumentList& arguments, CommandContext& context) {
     arguments.allow_only({"db", "as"});
     sessions::SessionStore store = open_as_admin(arguments, context);
-    const clinic::AuditVerdict verdict = clinic::verify_audit_trail(store.audit_entries());
-    nlohmann::json out{{"intact", verdict.intact()}, {"entries", verdict.entries}};
+    const std::optional<sessions::AuditEntry> last = store.last_audit_entry();
+    if (!last) {
+        context.out << "null\n";
+        context.err << "talus-cli audit head: the audit trail of " << store.file().string() << " is empty\n";
+        return kAnswered;
+    }
+    const clinic::AuditAnchor anchor = clinic::audit_anchor_of(*last);
+    context.out << nlohmann::json{{"id", anchor.id},
+                                  {"hash", anchor.hash},
+                                  {"at", last->at},
+                                  {"anchor", clinic::audit_anchor_text(anchor)}}
+                       .dump(2)
+                << "\n";
+    return kAnswered;
+}
+
+int verify(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db", "as", "anchor"});
+    const std::vector<clinic::AuditAnchor> anchors = anchors_option(arguments);
+    sessions::SessionStore store = open_as_admin(arguments, context);
+    const clinic::AuditVerdict verdict = clinic::verify_audit_trail(store.audit_entries(), anchors);
+    nlohmann::json out{
+        {"intact", verdict.intact()}, {"entries", verdict.entries}, {"anchors_checked", anchors.size()}};
     if (!verdict.intact()) {
         out["first_broken_id"] = *verdict.first_broken_id;
         out["reason"] = verdict.reason;
@@ -85,7 +132,7 @@ int run_audit(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
     const auto& action = arguments.positionals();
     if (action.empty()) {
-        throw UsageError("which action? list or verify");
+        throw UsageError("which action? list, verify or head");
     }
     if (action.size() > 1) {
         throw UsageError("unexpected argument '" + action[1] + "'");
@@ -96,7 +143,10 @@ int run_audit(const std::vector<std::string>& words, CommandContext& context) {
     if (action.front() == "verify") {
         return verify(arguments, context);
     }
-    throw UsageError("unknown action '" + action.front() + "' (list or verify)");
+    if (action.front() == "head") {
+        return head(arguments, context);
+    }
+    throw UsageError("unknown action '" + action.front() + "' (list, verify or head)");
 }
 
 }  // namespace talus::cli

@@ -50,7 +50,8 @@ constexpr std::array kCommands{
     Command{"users",
             "users add --name N --role therapist|admin | users list | users passwd --name N  [--db FILE|URI]",
             talus::cli::run_users},
-    Command{"audit", "audit list [--patient CODE] [--user NAME] | audit verify  [--as ADMIN] [--db FILE|URI]",
+    Command{"audit", "audit list [--patient CODE] [--user NAME] | audit verify [--anchor ID:HASH] | audit head  [--as ADMIN] "
+            "[--db FILE|URI]",
             talus::cli::run_audit},
     Command{"run",
             "run PLAN --patient ID [--side left|right] --strapped --limits-confirmed --pain-before 0-10 "

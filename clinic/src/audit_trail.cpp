@@ -45,7 +45,8 @@ void seal_audit_trail(sessions::SessionStore& store) {
     store.set_audit_seal(&audit_hash);
 }
 
-AuditVerdict verify_audit_trail(const std::vector<sessions::AuditEntry>& entries) {
+AuditVerdict verify_audit_trail(const std::vector<sessions::AuditEntry>& entries,
+                                const std::vector<AuditAnchor>& anchors) {
     AuditVerdict verdict;
     verdict.entries = static_cast<std::int64_t>(entries.size());
     std::string previous_hash = sessions::kAuditGenesisHash;
@@ -68,6 +69,14 @@ AuditVerdict verify_audit_trail(const std::vector<sessions::AuditEntry>& entries
         }
         previous_hash = entry.hash;
         ++expected_id;
+    }
+    // An intact chain, as long as it should be: each anchor names an entry that must still be in it.
+    for (const AuditAnchor& anchor : anchors) {
+        if (std::string problem = anchor_problem(entries, anchor); !problem.empty()) {
+            verdict.first_broken_id = anchor.id;
+            verdict.reason = std::move(problem);
+            return verdict;
+        }
     }
     return verdict;
 }

@@ -981,6 +981,10 @@
         <source>Device fault: %1. The platform was halted.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Record integrity: when this report was made, the database&apos;s audit trail ended at entry %1 (hash %2). Keep this report: an administrator checks with “talus-cli audit verify --anchor %1:%2” that no entry after it was removed.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AccountsPanel</name>

@@ -169,6 +169,32 @@ TEST(AccountsCli, AuditListAndVerifyFindAnEditedEntry) {
     ASSERT_EQ(intact.exit_status, 0) << intact.err;
     EXPECT_TRUE(json::parse(intact.out)["intact"].get<bool>());
 
+    // The trail's end, kept elsewhere; entries cut off after it are then seen.
+    const CliResult head = run_with(with_db({"audit", "head", "--as", "Ana"}, db), kAdminPassword);
+    ASSERT_EQ(head.exit_status, 0) << head.err;
+    const std::string anchor = json::parse(head.out)["anchor"];
+    const CliResult anchored =
+        run_with(with_db({"audit", "verify", "--anchor", anchor, "--as", "Ana"}, db), kAdminPassword);
+    ASSERT_EQ(anchored.exit_status, 0) << anchored.err;
+    EXPECT_EQ(json::parse(anchored.out)["anchors_checked"], 1);
+    expect_bad_input(with_db({"audit", "verify", "--anchor", "12:zz", "--as", "Ana"}, db), "hex digits");
+    {
+        sqlite3* raw = nullptr;
+        ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
+        // The anchored entry (the head command's own login), the one before it and every one after it: what
+        // is left is an intact, shorter chain, which this check's login then extends by one.
+        const std::string cut = "DROP TRIGGER audit_refuses_delete; DELETE FROM audit WHERE id >= " +
+                                std::to_string(json::parse(head.out)["id"].get<std::int64_t>() - 1);
+        ASSERT_EQ(sqlite3_exec(raw, cut.c_str(), nullptr, nullptr, nullptr), SQLITE_OK);
+        sqlite3_close(raw);
+    }
+    const CliResult cut_off =
+        run_with(with_db({"audit", "verify", "--anchor", anchor, "--as", "Ana"}, db), kAdminPassword);
+    EXPECT_EQ(cut_off.exit_status, 1) << cut_off.err;
+    EXPECT_NE(cut_off.err.find("entries were cut off its end"), std::string::npos) << cut_off.err;
+    EXPECT_TRUE(run_with(with_db({"audit", "verify", "--as", "Ana"}, db), kAdminPassword).exit_status == 0)
+        << "without the anchor the shorter chain looks intact";
+
     // An attacker with the file: the triggers dropped, the assessment's entry made to name another user.
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);

@@ -155,6 +155,46 @@ TEST_P(AuditTrailOnBothBackends, AnEntryDeletedOrReSealedIsNamed) {
     EXPECT_NE(verdict.reason.find("does not hold the hash"), std::string::npos) << verdict.reason;
 }
 
+TEST_P(AuditTrailOnBothBackends, EntriesCutOffTheEndAreSeenOnlyAgainstAnAnchorKeptElsewhere) {
+    const auto cut = audited_clinic(fresh_location("cut.sqlite"));
+    const std::optional<AuditEntry> end = SessionStore(cut).last_audit_entry();
+    ASSERT_TRUE(end);
+    const AuditAnchor anchor = audit_anchor_of(*end);
+    const AuditAnchor as_printed = audit_anchor_of(*end, kShortestAnchorHash);
+    EXPECT_EQ(as_printed.hash.size(), kShortestAnchorHash);
+    EXPECT_TRUE(verify_audit_trail(SessionStore(cut).audit_entries(), {anchor, as_printed}).intact());
+    ASSERT_EQ(sql_error(cut, drop_trigger("audit_refuses_delete") +
+                                 "DELETE FROM audit WHERE id >= " + std::to_string(end->id - 1)),
+              "");
+    const auto entries = SessionStore(cut).audit_entries();
+    EXPECT_TRUE(verify_audit_trail(entries).intact())
+        << "the shorter chain is intact: the chain alone cannot tell";
+    const AuditVerdict verdict = verify_audit_trail(entries, {as_printed});
+    EXPECT_EQ(verdict.first_broken_id, std::optional<std::int64_t>(end->id));
+    EXPECT_NE(verdict.reason.find("ends at entry " + std::to_string(end->id - 2) +
+                                  ": entries were cut off its end"),
+              std::string::npos)
+        << verdict.reason;
+    // An anchor whose entry is there with another hash: the trail was rewritten from it on.
+    AuditAnchor other = audit_anchor_of(entries.back());
+    other.hash = std::string(64, 'a');
+    EXPECT_NE(verify_audit_trail(entries, {other}).reason.find("rewritten"), std::string::npos);
+}
+
+TEST(AuditAnchor, IsReadBackFromItsTextAndAnythingElseIsRefusedWithWhy) {
+    std::string why_not;
+    const std::string hash(64, 'c');
+    EXPECT_EQ(parse_audit_anchor("12:" + hash, why_not), (AuditAnchor{12, hash}));
+    EXPECT_EQ(audit_anchor_text(AuditAnchor{12, hash}), "12:" + hash);
+    EXPECT_EQ(parse_audit_anchor("3:0123456789abcdef", why_not), (AuditAnchor{3, "0123456789abcdef"}));
+    for (const std::string& bad :
+         {std::string("12"), "x:" + hash, "0:" + hash, "-1:" + hash, "12:" + hash + "0",
+          std::string("12:0123456789abcde"), "12:" + std::string(64, 'C'), "99999999999999999999:" + hash}) {
+        EXPECT_FALSE(parse_audit_anchor(bad, why_not)) << bad;
+        EXPECT_FALSE(why_not.empty()) << bad;
+    }
+}
+
 TEST_P(WhoDidItOnBothBackends, PlansAssessmentsAndRunsCarryTheLoggedInUser) {
     const auto file = audited_clinic(fresh_location("who.sqlite"));
     const SessionStore store(file);

@@ -426,14 +426,22 @@ QString ReplayScreen::export_pdf(const QString& path) const {
         return tr("Choose a run first.");
     }
     std::optional<sessions::PatientProgress> progress;
+    std::optional<clinic::AuditAnchor> audit_end;
     if (clinic_.store() != nullptr) {
         try {
             progress = sessions::patient_progress(*clinic_.store(), replay_->run().patient_id);
         } catch (const std::exception&) {
             // The report is still worth having without the progress section; it says so by leaving it out.
         }
+        try {
+            if (const auto last = clinic_.store()->last_audit_entry()) {
+                audit_end = clinic::audit_anchor_of(*last, clinic::kShortestAnchorHash);
+            }
+        } catch (const std::exception&) {
+            // Without it the report lacks only its integrity line.
+        }
     }
-    return write_run_report_pdf(path, *replay_, progress);
+    return write_run_report_pdf(path, *replay_, progress, audit_end);
 }
 
 }  // namespace talus::ui

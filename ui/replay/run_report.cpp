@@ -135,7 +135,8 @@ QString paragraphs(const QStringList& lines) {
 }  // namespace
 
 QString run_report_html(const sessions::RunReplay& replay,
-                        const std::optional<sessions::PatientProgress>& progress) {
+                        const std::optional<sessions::PatientProgress>& progress,
+                        const std::optional<clinic::AuditAnchor>& audit_end) {
     const sessions::RunRecord& run = replay.run();
     QString html = QStringLiteral("<h1>%1</h1>").arg(tr("Session report").toHtmlEscaped());
     html += QStringLiteral("<table cellpadding='3'>");
@@ -205,11 +206,22 @@ QString run_report_html(const sessions::RunReplay& replay,
                              .toHtmlEscaped(),
                          device_events);
     }
+    if (audit_end) {
+        html +=
+            QStringLiteral("<p style='font-size: 7pt'>%1</p>")
+                .arg(tr("Record integrity: when this report was made, the database's audit trail ended at "
+                        "entry %1 (hash %2). Keep this report: an administrator checks with “talus-cli audit "
+                        "verify --anchor %1:%2” that no entry after it was removed.")
+                         .arg(audit_end->id)
+                         .arg(QString::fromStdString(audit_end->hash))
+                         .toHtmlEscaped());
+    }
     return html;
 }
 
 QString write_run_report_pdf(const QString& path, const sessions::RunReplay& replay,
-                             const std::optional<sessions::PatientProgress>& progress) {
+                             const std::optional<sessions::PatientProgress>& progress,
+                             const std::optional<clinic::AuditAnchor>& audit_end) {
     QTextDocument document;
     document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("chart://lengths")),
                          length_chart_image(replay));
@@ -222,7 +234,7 @@ QString write_run_report_pdf(const QString& path, const sessions::RunReplay& rep
         document.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("chart://outcomes")),
                              outcome_chart_image(*progress));
     }
-    document.setHtml(run_report_html(replay, progress));
+    document.setHtml(run_report_html(replay, progress, audit_end));
 
     // Written beside the target, then renamed over it: a failure never leaves half a report at `path`.
     const QString temporary = path + QStringLiteral(".writing");

@@ -1132,6 +1132,24 @@ AuditEntry SessionStore::append_audit_entry(const NewAuditEntry& entry) {
     return appended;
 }
 
+namespace {
+
+/// The columns of SELECT id, at, user_name, action, patient_code, detail, previous_hash, hash.
+AuditEntry audit_entry_from(const detail::Statement& select) {
+    AuditEntry entry;
+    entry.id = select.integer(0);
+    entry.at = select.raw_text(1);
+    entry.user_name = select.is_null(2) ? std::nullopt : std::optional(select.raw_text(2));
+    entry.action = select.raw_text(3);
+    entry.patient_code = select.is_null(4) ? std::nullopt : std::optional(select.raw_text(4));
+    entry.detail = select.raw_text(5);
+    entry.previous_hash = select.raw_text(6);
+    entry.hash = select.raw_text(7);
+    return entry;
+}
+
+}  // namespace
+
 std::vector<AuditEntry> SessionStore::audit_entries(const AuditFilter& filter) const {
     // Patient codes and user names are matched as they are kept (exactly).
     Statement select(
@@ -1141,18 +1159,16 @@ std::vector<AuditEntry> SessionStore::audit_entries(const AuditFilter& filter) c
     select.bind(1, filter.patient_code).bind(2, filter.user_name);
     std::vector<AuditEntry> result;
     while (select.step()) {
-        AuditEntry entry;
-        entry.id = select.integer(0);
-        entry.at = select.raw_text(1);
-        entry.user_name = select.is_null(2) ? std::nullopt : std::optional(select.raw_text(2));
-        entry.action = select.raw_text(3);
-        entry.patient_code = select.is_null(4) ? std::nullopt : std::optional(select.raw_text(4));
-        entry.detail = select.raw_text(5);
-        entry.previous_hash = select.raw_text(6);
-        entry.hash = select.raw_text(7);
-        result.push_back(std::move(entry));
+        result.push_back(audit_entry_from(select));
     }
     return result;
+}
+
+std::optional<AuditEntry> SessionStore::last_audit_entry() const {
+    Statement select(*db_,
+                     "SELECT id, at, user_name, action, patient_code, detail, previous_hash, hash FROM audit "
+                     "ORDER BY id DESC LIMIT 1");
+    return select.step() ? std::optional(audit_entry_from(select)) : std::nullopt;
 }
 
 }  // namespace talus::sessions

@@ -210,6 +210,11 @@ class ReplayScreenTest : public QObject {
         }
         QVERIFY(talus::ui::run_report_html(*replay.replay(), std::nullopt)
                     .contains(QStringLiteral("could not be read")));
+        QVERIFY(!html.contains(QStringLiteral("Record integrity")));
+        const QString anchored = talus::ui::run_report_html(
+            *replay.replay(), progress, talus::clinic::AuditAnchor{41, "0123456789abcdef"});
+        QVERIFY2(anchored.contains(QStringLiteral("audit verify --anchor 41:0123456789abcdef")),
+                 qPrintable(anchored.right(400)));
     }
 
     void a_run_that_does_not_exist_is_a_message() {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "talus/clinic/audit_anchor.hpp"
 #include "talus/sessions/audit_entry.hpp"
 #include "talus/sessions/session_store.hpp"
 
@@ -31,8 +32,10 @@ struct AuditVerdict {
     bool intact() const { return !first_broken_id; }
 };
 
-/// Checks the chain from the first entry to the last. It cannot tell that entries were cut off the end
-/// (the last hash is nowhere else): see docs/accounts-and-audit.md.
-AuditVerdict verify_audit_trail(const std::vector<sessions::AuditEntry>& entries);
+/// Checks the chain from the first entry to the last, then that every anchor's entry is still there with
+/// its hash (audit_anchor.hpp). Without an anchor it cannot tell that entries were cut off the end: see
+/// docs/accounts-and-audit.md.
+AuditVerdict verify_audit_trail(const std::vector<sessions::AuditEntry>& entries,
+                                const std::vector<AuditAnchor>& anchors = {});
 
 }  // namespace talus::clinic

@@ -179,6 +179,8 @@ class SessionStore {
     bool audits() const { return static_cast<bool>(seal_); }
     AuditEntry record_audit(const NewAuditEntry& entry);
     std::vector<AuditEntry> audit_entries(const AuditFilter& filter = {}) const;  // oldest first
+    /// The newest entry (the trail's end, for an anchor kept elsewhere); none for an empty trail.
+    std::optional<AuditEntry> last_audit_entry() const;
     // Pain (pain_rating.hpp; pain_records.cpp). Ratings are refused, naming what is wrong, outside 0..10.
     /// Records the ratings given (either or both; one not given keeps what was recorded) for a run of this
     /// patient. Refuses a run that is not this patient's, and a call that gives neither.
