@@ -982,7 +982,11 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Record integrity: when this report was made, the database&apos;s audit trail ended at entry %1 (hash %2). Keep this report: an administrator checks with “talus-cli audit verify --anchor %1:%2” that no entry after it was removed.</source>
+        <source>Audit trail</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ended at entry %1 (hash %2) when this report was made; an administrator checks that no entry after it was removed with “talus-cli audit verify --anchor %1:%2”</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

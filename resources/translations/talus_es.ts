@@ -982,8 +982,12 @@
         <translation>Falla del dispositivo: %1. La plataforma se detuvo.</translation>
     </message>
     <message>
-        <source>Record integrity: when this report was made, the database&apos;s audit trail ended at entry %1 (hash %2). Keep this report: an administrator checks with “talus-cli audit verify --anchor %1:%2” that no entry after it was removed.</source>
-        <translation>Integridad del registro: cuando se hizo este informe, el registro de auditoría de la base de datos terminaba en la entrada %1 (hash %2). Conserve este informe: un administrador comprueba con «talus-cli audit verify --anchor %1:%2» que no se eliminó ninguna entrada posterior.</translation>
+        <source>Audit trail</source>
+        <translation>Registro de auditoría</translation>
+    </message>
+    <message>
+        <source>ended at entry %1 (hash %2) when this report was made; an administrator checks that no entry after it was removed with “talus-cli audit verify --anchor %1:%2”</source>
+        <translation>terminaba en la entrada %1 (hash %2) cuando se hizo este informe; un administrador comprueba que no se eliminó ninguna entrada posterior con «talus-cli audit verify --anchor %1:%2»</translation>
     </message>
 </context>
 <context>

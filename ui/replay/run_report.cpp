@@ -164,6 +164,14 @@ QString run_report_html(const sessions::RunReplay& replay,
         run.user_name ? QString::fromStdString(*run.user_name) : tr("not recorded (no accounts)"));
     row(tr("Duration"), clock_text(replay.duration_s()));
     row(tr("Samples"), QString::number(replay.samples().size()));
+    if (audit_end) {
+        // On the first page, where a copy handed out keeps it: the trail's length, outside the database.
+        row(tr("Audit trail"),
+            tr("ended at entry %1 (hash %2) when this report was made; an administrator checks that no entry "
+               "after it was removed with “talus-cli audit verify --anchor %1:%2”")
+                .arg(audit_end->id)
+                .arg(QString::fromStdString(audit_end->hash)));
+    }
     html += QStringLiteral("</table>");
 
     html += QStringLiteral("<h2>%1</h2><ol>").arg(tr("Exercises").toHtmlEscaped());
@@ -205,16 +213,6 @@ QString run_report_html(const sessions::RunReplay& replay,
                             "the platform.")
                              .toHtmlEscaped(),
                          device_events);
-    }
-    if (audit_end) {
-        html +=
-            QStringLiteral("<p style='font-size: 7pt'>%1</p>")
-                .arg(tr("Record integrity: when this report was made, the database's audit trail ended at "
-                        "entry %1 (hash %2). Keep this report: an administrator checks with “talus-cli audit "
-                        "verify --anchor %1:%2” that no entry after it was removed.")
-                         .arg(audit_end->id)
-                         .arg(QString::fromStdString(audit_end->hash))
-                         .toHtmlEscaped());
     }
     return html;
 }

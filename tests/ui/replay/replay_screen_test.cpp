@@ -210,7 +210,7 @@ class ReplayScreenTest : public QObject {
         }
         QVERIFY(talus::ui::run_report_html(*replay.replay(), std::nullopt)
                     .contains(QStringLiteral("could not be read")));
-        QVERIFY(!html.contains(QStringLiteral("Record integrity")));
+        QVERIFY(!html.contains(QStringLiteral("Audit trail")));
         const QString anchored = talus::ui::run_report_html(
             *replay.replay(), progress, talus::clinic::AuditAnchor{41, "0123456789abcdef"});
         QVERIFY2(anchored.contains(QStringLiteral("audit verify --anchor 41:0123456789abcdef")),
