@@ -1,7 +1,11 @@
 #include "talus/sessions/run_recovery.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 
 #include "run_recovery_file.hpp"
 #include "talus/sessions/session_store.hpp"
@@ -23,6 +27,44 @@ bool is_recovery_file_name(const std::string& name, const std::string& stem) {
            name.ends_with(suffix);
 }
 
+/// The header of a file found lying about: its first line only, and at most kLongestHeaderLine of it (a
+/// file in /tmp may be anyone's, as long as anyone likes).
+constexpr std::size_t kLongestHeaderLine = 64 * 1024;
+
+RunRecoveryHeader read_found_header(const std::filesystem::path& file) {
+    std::ifstream stream(file, std::ios::binary);
+    if (!stream) {
+        throw StoreError(file.string() + ": cannot be read");
+    }
+    std::string first(kLongestHeaderLine, '\0');
+    stream.read(first.data(), static_cast<std::streamsize>(first.size()));
+    first.resize(static_cast<std::size_t>(stream.gcount()));
+    const std::size_t end = first.find('\n');
+    if (end == std::string::npos && first.size() == kLongestHeaderLine) {
+        throw StoreError(file.string() + " line 1: longer than " + std::to_string(kLongestHeaderLine) +
+                         " bytes, not a recovery file's header");
+    }
+    std::istringstream line(first.substr(0, end));
+    return parse_run_recovery_header(line, file.string());
+}
+
+/// Why a file found cannot be this account's recovery file, or "". The program makes them owner-only;
+/// one another account could write (in /tmp anyone can make a file named like ours) may hold anything.
+std::string foreign_file_problem(const std::filesystem::path& file) {
+    struct stat status {};
+    if (::lstat(file.c_str(), &status) != 0) {
+        return file.string() + ": cannot be read";
+    }
+    if (status.st_uid != ::geteuid()) {
+        return file.string() + ": belongs to another account, so this program did not make it; not imported";
+    }
+    if ((status.st_mode & (S_IWGRP | S_IWOTH)) != 0) {
+        return file.string() +
+               ": others may write to it, so what it holds may not be the run's; not imported";
+    }
+    return {};
+}
+
 /// A file of this database's, or nothing: the header names another database (or the file is not one, and
 /// its name does not say it is this database's).
 std::optional<PendingRecovery> pending_if_ours(const std::filesystem::directory_entry& entry,
@@ -33,17 +75,17 @@ std::optional<PendingRecovery> pending_if_ours(const std::filesystem::directory_
     }
     std::error_code error;
     // A symbolic link is not followed: the files are made by this program, never as links.
-    if (!entry.is_regular_file(error) || entry.is_symlink(error)) {
+    if (entry.is_symlink(error) || !entry.is_regular_file(error)) {
         return std::nullopt;
     }
     PendingRecovery pending{
-        entry.path(), {}, entry.file_size(error), detail::recovery_file_in_use(entry.path()), {}};
+        entry.path(), {}, entry.file_size(error), false, foreign_file_problem(entry.path())};
+    if (!pending.problem.empty()) {
+        return is_recovery_file_name(name, stem) ? std::optional(pending) : std::nullopt;
+    }
+    pending.in_use = detail::recovery_file_in_use(entry.path());
     try {
-        std::ifstream stream(entry.path());
-        if (!stream) {
-            throw StoreError(entry.path().string() + ": cannot be read");
-        }
-        pending.header = parse_run_recovery_header(stream, entry.path().string());
+        pending.header = read_found_header(entry.path());
     } catch (const StoreError& problem) {
         pending.problem = problem.what();
         return is_recovery_file_name(name, stem) ? std::optional(pending) : std::nullopt;

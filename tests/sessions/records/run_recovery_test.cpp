@@ -3,6 +3,9 @@
 // find_run_recoveries lists the files of the database it is asked about and no other's.
 #include "talus/sessions/run_recovery.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -179,6 +182,40 @@ TEST(RunRecoveries, ADamagedFileNamedAsThisDatabasesIsListedWithWhatIsWrong) {
     ASSERT_EQ(pending.size(), 1u) << "the other database's file and the link are not this database's";
     EXPECT_EQ(pending[0].file.filename(), "clinic.sqlite.run-3-20261217T230000Z.recovery.jsonl");
     EXPECT_NE(pending[0].problem.find("line 1: not valid JSON"), std::string::npos) << pending[0].problem;
+}
+
+TEST(RunRecoveries, AFileAnotherAccountCouldHaveWrittenIsNeverImportable) {
+    const auto folder = testing::temp_path("recoveries-foreign");
+    std::filesystem::create_directories(folder);
+    const auto database = folder / "clinic.sqlite";
+    auto fixture = testing::store_with_run(database);
+    // A forged file, well formed and naming this database, but open to others' writes.
+    const auto forged =
+        folder / ("clinic.sqlite.run-" + std::to_string(fixture.run.id) + "-x.recovery.jsonl");
+    std::ofstream(forged) << "{\"format\": \"talus-run-recovery\", \"version\": 1, \"run_id\": "
+                          << fixture.run.id << ", \"database\": \""
+                          << std::filesystem::weakly_canonical(database).string() << "\"}\n";
+    std::filesystem::permissions(forged, std::filesystem::perms::others_write,
+                                 std::filesystem::perm_options::add);
+    // And one whose first line never ends.
+    const auto endless = folder / "clinic.sqlite.run-9-y.recovery.jsonl";
+    std::ofstream(endless) << std::string(100 * 1024, '{');
+    std::vector<PendingRecovery> pending = find_run_recoveries(database);
+    ASSERT_EQ(pending.size(), 2u);
+    std::sort(pending.begin(), pending.end(),
+              [](const PendingRecovery& a, const PendingRecovery& b) { return a.file < b.file; });
+    EXPECT_NE(pending[0].problem.find("others may write to it"), std::string::npos) << pending[0].problem;
+    EXPECT_NE(pending[1].problem.find("longer than 65536 bytes"), std::string::npos) << pending[1].problem;
+    if (::geteuid() == 0) {  // only root can give a file to another account
+        std::filesystem::permissions(forged, std::filesystem::perms::others_write,
+                                     std::filesystem::perm_options::remove);
+        ASSERT_EQ(::chown(forged.c_str(), 65534, 65534), 0);
+        const auto again = find_run_recoveries(database);
+        const auto found = std::find_if(again.begin(), again.end(),
+                                        [&](const PendingRecovery& p) { return p.file == forged; });
+        ASSERT_NE(found, again.end());
+        EXPECT_NE(found->problem.find("belongs to another account"), std::string::npos) << found->problem;
+    }
 }
 
 }  // namespace

@@ -46,7 +46,9 @@ struct PendingRecovery {
 };
 
 /// The recovery files in recovery_directories(database) whose header names `database` (or, unreadable,
-/// whose name says they are its), oldest first. Only the first line of each is read.
+/// whose name says they are its), oldest first. Only the first line of each is read, and at most 64 KiB of
+/// it. A file of another account, or one others may write to, is never this account's: listed with that
+/// problem when its name says it is the database's, passed over otherwise. Links are not followed.
 std::vector<PendingRecovery> find_run_recoveries(const StoreLocation& database);
 
 }  // namespace talus::sessions
