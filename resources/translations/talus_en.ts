@@ -3663,7 +3663,7 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Nothing is lost: the rows wait in memory and arrive if the database takes them again before the run is closed; what it still refuses then is saved to a recovery file, named when the run ends.</source>
+        <source>Nothing is lost: the rows wait in memory, copied to a recovery file on this computer as they wait, and arrive if the database takes them again; what it still refuses when the run is closed stays in that file, which Settings offers to import.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -3664,8 +3664,8 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <translation>El registro de la ejecución va con retraso: %1 filas esperan a la base de datos.</translation>
     </message>
     <message>
-        <source>Nothing is lost: the rows wait in memory and arrive if the database takes them again before the run is closed; what it still refuses then is saved to a recovery file, named when the run ends.</source>
-        <translation>No se pierde nada: las filas esperan en memoria y llegan si la base de datos vuelve a aceptarlas antes de cerrar la ejecución; lo que aún rechace entonces se guarda en un archivo de recuperación, que se indica al terminar la ejecución.</translation>
+        <source>Nothing is lost: the rows wait in memory, copied to a recovery file on this computer as they wait, and arrive if the database takes them again; what it still refuses when the run is closed stays in that file, which Settings offers to import.</source>
+        <translation>No se pierde nada: las filas esperan en memoria, copiadas a un archivo de recuperación en este ordenador mientras esperan, y llegan si la base de datos vuelve a aceptarlas; lo que aún rechace al cerrar la ejecución queda en ese archivo, que Configuración ofrece importar.</translation>
     </message>
 </context>
 <context>

@@ -168,7 +168,7 @@ std::optional<RecoveryFile> RecoveryFile::create(const StoreLocation& database, 
         const bool written = write_all(fd, header);
         const int error = errno;
         if (written) {
-            return RecoveryFile(path, place, fd);
+            return RecoveryFile(path, place, fd, header.size());
         }
         ::close(fd);
         ::unlink(path.c_str());
@@ -178,7 +178,10 @@ std::optional<RecoveryFile> RecoveryFile::create(const StoreLocation& database, 
 }
 
 RecoveryFile::RecoveryFile(RecoveryFile&& other) noexcept
-    : path_(std::move(other.path_)), place_(other.place_), lock_fd_(std::exchange(other.lock_fd_, -1)) {}
+    : path_(std::move(other.path_)),
+      place_(other.place_),
+      lock_fd_(std::exchange(other.lock_fd_, -1)),
+      header_bytes_(other.header_bytes_) {}
 
 RecoveryFile& RecoveryFile::operator=(RecoveryFile&& other) noexcept {
     if (this != &other) {
@@ -188,6 +191,7 @@ RecoveryFile& RecoveryFile::operator=(RecoveryFile&& other) noexcept {
         path_ = std::move(other.path_);
         place_ = other.place_;
         lock_fd_ = std::exchange(other.lock_fd_, -1);
+        header_bytes_ = other.header_bytes_;
     }
     return *this;
 }
@@ -230,6 +234,16 @@ bool append_to_recovery_file(const std::filesystem::path& file, const std::strin
 
 void RecoveryFile::remove() const {
     ::unlink(path_.c_str());
+}
+
+bool RecoveryFile::cut_to_header() const {
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) {
+        return false;
+    }
+    const bool cut = ::ftruncate(fd, static_cast<off_t>(header_bytes_)) == 0 && ::fsync(fd) == 0;
+    ::close(fd);
+    return cut;
 }
 
 std::string recovery_lines(std::span<const LoggedSample> samples, std::span<const Measurement> measurements,

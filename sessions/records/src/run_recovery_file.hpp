@@ -65,13 +65,16 @@ class RecoveryFile {
     bool append(const std::string& lines);
     /// Deletes the file (when everything reached the database after all).
     void remove() const;
+    /// Cuts the file back to its header line and fsyncs: the rows it held reached the database after all.
+    bool cut_to_header() const;
 
   private:
-    RecoveryFile(std::filesystem::path path, std::size_t place, int lock_fd)
-        : path_(std::move(path)), place_(place), lock_fd_(lock_fd) {}
+    RecoveryFile(std::filesystem::path path, std::size_t place, int lock_fd, std::size_t header_bytes)
+        : path_(std::move(path)), place_(place), lock_fd_(lock_fd), header_bytes_(header_bytes) {}
     std::filesystem::path path_;
     std::size_t place_ = 0;
     int lock_fd_ = -1;  // open, and locked, while this lives
+    std::size_t header_bytes_ = 0;
 };
 
 /// Whether a run on this computer still holds the file's lock (it may add to it).

@@ -1,5 +1,6 @@
 #include "talus/sessions/sample_writer.hpp"
 
+#include <span>
 #include <string_view>
 
 #include "run_recovery_file.hpp"
@@ -227,6 +228,38 @@ void SampleWriter::save_to_recovery(Queue& batch) {
     batch = Queue{};
 }
 
+void SampleWriter::mirror(const Queue& batch, bool intact) {
+    if (!recovery_file_ || mirror_refused_ || saving_to_recovery_) {
+        return;
+    }
+    if (!intact) {
+        unmirror();
+    }
+    auto tail = [](const auto& items, std::size_t from) { return std::span(items).subspan(from); };
+    const std::string lines =
+        detail::recovery_lines(tail(batch.samples, mirrored_[0]), tail(batch.measurements, mirrored_[1]),
+                               tail(batch.events, mirrored_[2]));
+    if (lines.empty()) {
+        return;
+    }
+    if (!recovery_file_->append(lines)) {
+        mirror_refused_ = true;  // that disk is full too: the rows wait in memory only, as before
+        unmirror();
+        return;
+    }
+    mirrored_ = {batch.samples.size(), batch.measurements.size(), batch.events.size()};
+}
+
+void SampleWriter::unmirror() {
+    if (mirrored_ != std::array<std::size_t, 3>{0, 0, 0} && recovery_file_ &&
+        !recovery_file_->cut_to_header()) {
+        // Rows the database now holds must not stay in a file that would be imported: without them, or gone.
+        recovery_file_->remove();
+        recovery_file_.reset();
+    }
+    mirrored_ = {0, 0, 0};
+}
+
 void SampleWriter::run() {
     Queue batch;  // what the database has not taken yet, oldest first
     for (;;) {
@@ -249,13 +282,19 @@ void SampleWriter::run() {
                 save_to_recovery(batch);
                 result.ok = false;
             } else {
+                const std::size_t rows_before = batch.rows();
                 result = commit(batch);
                 message = result.error;
-                if (!result.ok && !batch.empty()) {
+                if (batch.empty()) {
+                    unmirror();  // every waiting row is in the database
+                } else if (!result.ok) {
                     message = keep_message(*result.error);
                     if (batch.rows() > options_.max_kept_rows) {
+                        unmirror();  // written whole, once, below
                         save_to_recovery(batch);
                         message.reset();  // save_to_recovery said where
+                    } else {
+                        mirror(batch, batch.rows() == rows_before);
                     }
                 }
             }
@@ -293,6 +332,7 @@ void SampleWriter::finish(Queue& batch) {
             error_ = result.error;  // only refusals: dropped, and said so
         }
     }
+    unmirror();  // what is left is written whole below; what the last try committed is in the database
     if (!batch.empty()) {
         save_to_recovery(batch);
     }

@@ -104,8 +104,9 @@ TEST(SampleWriter, AFullDatabaseKeepsTheRowsRetriesThemAndNamesWhereTheyWouldGo)
     auto fixture = testing::store_with_run(file);
     const std::int64_t other = run_with_samples(fixture, 3000);
     SampleWriter writer(file, fixture.run.id, full_at(file));
-    for (const LoggedSample& sample : testing::logged_samples(500)) {
-        writer.push(sample);
+    const auto samples = testing::logged_samples(600);
+    for (std::size_t i = 0; i < 500; ++i) {
+        writer.push(samples[i]);
     }
     writer.push(RunEvent{0.5, EventKind::kNote, "kept"});
     EXPECT_FALSE(writer.flush());
@@ -115,14 +116,22 @@ TEST(SampleWriter, AFullDatabaseKeepsTheRowsRetriesThemAndNamesWhereTheyWouldGo)
     const auto named = testing::recovery_files_named_in(*writer.error());
     ASSERT_EQ(named.size(), 1u) << *writer.error();
     EXPECT_EQ(named[0].parent_path(), file.parent_path()) << "beside the database first";
-    EXPECT_TRUE(std::filesystem::exists(named[0]));
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
-    // Space comes back (another run's samples deleted): the kept rows go in at the next try, in order.
+    // Waiting in memory, and copied to the file as they arrive, each once: a process killed now loses none.
+    EXPECT_EQ(testing::samples_in_recovery_file(named[0]), 500);
+    for (std::size_t i = 500; i < samples.size(); ++i) {
+        writer.push(samples[i]);
+    }
+    EXPECT_FALSE(writer.flush());
+    EXPECT_EQ(testing::samples_in_recovery_file(named[0]), 600);
+    // Space comes back (another run's samples deleted): the kept rows go in at the next try, in order, and
+    // the copy is cut back to its header.
     testing::execute_sql(file, "DELETE FROM samples WHERE run_id = " + std::to_string(other));
     EXPECT_TRUE(writer.flush());
     EXPECT_FALSE(writer.error());
-    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 500);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 600);
     EXPECT_EQ(fixture.store.events(fixture.run.id).size(), 1u);
+    EXPECT_EQ(testing::samples_in_recovery_file(named[0]), 0);
     writer.close();
     EXPECT_TRUE(writer.recovery().empty());
     EXPECT_FALSE(std::filesystem::exists(named[0])) << "a recovery file nothing went to is removed";
@@ -326,6 +335,49 @@ TEST(SampleWriter, SigkillLosesAtMost200MsAndNeverCorruptsTheFile) {
         ASSERT_EQ(read[i].sequence, static_cast<std::int64_t>(i));
         ASSERT_EQ(read[i].commanded.lengths_m, samples[i].commanded.lengths_m);
     }
+}
+
+TEST(SampleWriter, AProcessKilledWhileTheDatabaseRefusesLeavesEveryWaitingRowToImport) {
+    const auto folder = testing::temp_path("killed-outage");
+    std::filesystem::create_directories(folder);
+    const auto file = folder / "clinic.sqlite";
+    std::int64_t run_id = 0;
+    {
+        auto fixture = testing::store_with_run(file);
+        run_id = fixture.run.id;
+    }
+    auto* refused = static_cast<std::atomic<int>*>(
+        mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+    ASSERT_NE(refused, MAP_FAILED);
+    new (refused) std::atomic<int>(0);
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        SampleWriter writer(file, run_id, full_at(file));
+        for (const LoggedSample& sample : testing::logged_samples(500)) {
+            writer.push(sample);
+        }
+        refused->store(writer.flush() ? 2 : 1);  // 1: refused, as a full disk or a server gone would
+        std::this_thread::sleep_for(30s);        // never closes: killed first
+        _exit(0);
+    }
+    for (int waited_ms = 0; refused->load() == 0 && waited_ms < 20000; waited_ms += 10) {
+        std::this_thread::sleep_for(10ms);
+    }
+    const int said = refused->load();
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    munmap(refused, sizeof(std::atomic<int>));
+    ASSERT_EQ(said, 1) << "the database should have refused the rows";
+
+    const std::vector<PendingRecovery> waiting = find_run_recoveries(file);
+    ASSERT_EQ(waiting.size(), 1u);
+    EXPECT_FALSE(waiting[0].in_use) << "the killed process's lock went with it";
+    SessionStore store(file);
+    EXPECT_EQ(import_run_recovery(store, waiting[0].file).samples, 500);
+    EXPECT_EQ(store.sample_count(run_id), 500);
+    std::filesystem::remove(waiting[0].file);
 }
 
 TALUS_ON_BOTH_BACKENDS(SampleWriterOnBothBackends);

@@ -13,6 +13,10 @@
 // from then on everything goes there, so that feedback stays with its samples. recovery() says what went
 // where; a recovery file nobody needed in the end is removed. import_run_recovery reads one back.
 //
+// While rows wait in memory they are also copied to the recovery file as they arrive (fsynced at every
+// interval), and the file is cut back to its header once the database has taken them: a process killed
+// or a machine that loses power during an outage leaves them there to import, not lost with the memory.
+//
 // A row the database refuses for good (a sequence pushed twice) is dropped alone, the rest of its batch
 // committed, and error() says so.
 //
@@ -20,6 +24,7 @@
 // run goes on, its rows wait in memory (rows_waiting()) and are retried every flush_interval on a new
 // connection, and arrive when the server is back; a longer outage than max_kept_rows covers goes to the
 // recovery file as a full disk does (docs/clinic-database.md).
+#include <array>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -117,6 +122,12 @@ class SampleWriter {
     void save_to_recovery(Queue& batch);
     /// On close: the last try, then the recovery file for what is left.
     void finish(Queue& batch);
+    /// Copies to the recovery file the rows of `batch` (all waiting) that are not there yet; all of them
+    /// again when `intact` is false (rows left it from the middle). Stops copying when the file refuses.
+    void mirror(const Queue& batch, bool intact);
+    /// The copied rows reached the database (or are about to be written whole): the file goes back to its
+    /// header.
+    void unmirror();
 
     /// Also where recovery files go first: beside the database file (recovery_directories).
     StoreLocation location_;
@@ -140,6 +151,10 @@ class SampleWriter {
     std::unique_ptr<detail::RecoveryFile> recovery_file_;
     bool recovery_file_holds_rows_ = false;
     bool saving_to_recovery_ = false;
+    /// How many of the waiting batch's samples, measurements and events (from the front) are copied to the
+    /// recovery file; copying stops for good when the file refuses (the rows stay in memory as ever).
+    std::array<std::size_t, 3> mirrored_{0, 0, 0};
+    bool mirror_refused_ = false;
     std::string first_failure_;
     std::string recovery_unavailable_;
     std::thread thread_;
