@@ -705,13 +705,14 @@ class Streamer::Run {
         log_.push(measurement);
     }
 
-    /// After the end: what is already on its way back is still logged (no fault checks any more).
+    /// After the end: what is already on its way back is still logged (no fault checks any more), for as
+    /// long as the watchdog gives any answer. It was capped at 50 ms, which a loaded machine overran: the
+    /// last setpoints of a completed run were then logged without the measurement the device did send.
     void drain_feedback() {
         if (!driver_.is_connected()) {
             return;
         }
-        const auto until =
-            Clock::now() + std::min<Clock::duration>(watchdog_.bound(), std::chrono::milliseconds(50));
+        const auto until = Clock::now() + watchdog_.bound();
         while (driver_.setpoint_unanswered() && Clock::now() < until) {
             const FeedbackBatch batch = driver_.poll_feedback();
             count(batch);
@@ -1568,7 +1569,8 @@ StreamOutcome Streamer::wait() {
         thread_->wait();
     }
     std::lock_guard lock(mutex_);
-    return outcome_.value_or(StreamOutcome{sessions::RunOutcome::kStopped, "the run was never started", {}, {}});
+    return outcome_.value_or(
+        StreamOutcome{sessions::RunOutcome::kStopped, "the run was never started", {}, {}});
 }
 
 }  // namespace talus::device
