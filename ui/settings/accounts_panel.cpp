@@ -32,6 +32,29 @@ QLineEdit* password_field(const char* name, QWidget* parent) {
     return field;
 }
 
+/// A password row of the form: its label (worded in retranslate) and the field.
+QLineEdit* add_password_row(QFormLayout& form, QLabel*& label, const char* name, QWidget* page) {
+    label = new QLabel(page);
+    QLineEdit* field = password_field(name, page);
+    form.addRow(label, field);
+    return field;
+}
+
+/// A bold line across the form that says what the rows below it are for.
+QLabel* add_title_row(QFormLayout& form, QWidget* page) {
+    auto* title = new QLabel(page);
+    title->setStyleSheet(QStringLiteral("font-weight: bold;"));
+    form.addRow(title);
+    return title;
+}
+
+QPushButton* add_button_row(QFormLayout& form, const char* name, QWidget* page) {
+    auto* button = new QPushButton(page);
+    button->setObjectName(QString::fromLatin1(name));
+    form.addRow(QString(), button);
+    return button;
+}
+
 }  // namespace
 
 AccountsPanel::AccountsPanel(clinic::Clinic& clinic, ConsoleSession& session, QWidget* parent)
@@ -96,9 +119,7 @@ QWidget* AccountsPanel::build_managed_page() {
     // One form for both, so that their fields line up: adding a user (an admin's rows), then a password.
     auto* forms = new QVBoxLayout;
     form_ = new QFormLayout;
-    add_title_ = new QLabel(page);
-    add_title_->setStyleSheet(QStringLiteral("font-weight: bold;"));
-    form_->addRow(add_title_);
+    add_title_ = add_title_row(*form_, page);
     name_label_ = new QLabel(page);
     new_name_ = new QLineEdit(page);
     new_name_->setObjectName(QStringLiteral("new_user_name"));
@@ -110,32 +131,18 @@ QWidget* AccountsPanel::build_managed_page() {
     new_role_->addItem(QString(), static_cast<int>(sessions::UserRole::kTherapist));
     new_role_->addItem(QString(), static_cast<int>(sessions::UserRole::kAdmin));
     form_->addRow(role_label_, new_role_);
-    new_password_label_ = new QLabel(page);
-    new_password_ = password_field("new_user_password", page);
-    form_->addRow(new_password_label_, new_password_);
-    new_again_label_ = new QLabel(page);
-    new_password_again_ = password_field("new_user_password_again", page);
-    form_->addRow(new_again_label_, new_password_again_);
-    add_ = new QPushButton(page);
-    add_->setObjectName(QStringLiteral("add_user"));
-    form_->addRow(QString(), add_);
+    new_password_ = add_password_row(*form_, new_password_label_, "new_user_password", page);
+    new_password_again_ = add_password_row(*form_, new_again_label_, "new_user_password_again", page);
+    add_ = add_button_row(*form_, "add_user", page);
     add_rows_ = form_->rowCount();
     connect(add_, &QPushButton::clicked, this, &AccountsPanel::add_user);
     connect(new_password_again_, &QLineEdit::returnPressed, this, &AccountsPanel::add_user);
 
-    password_title_ = new QLabel(page);
+    password_title_ = add_title_row(*form_, page);
     password_title_->setObjectName(QStringLiteral("password_title"));
-    password_title_->setStyleSheet(QStringLiteral("font-weight: bold;"));
-    form_->addRow(password_title_);
-    password_label_ = new QLabel(page);
-    password_ = password_field("user_password", page);
-    form_->addRow(password_label_, password_);
-    again_label_ = new QLabel(page);
-    password_again_ = password_field("user_password_again", page);
-    form_->addRow(again_label_, password_again_);
-    set_password_ = new QPushButton(page);
-    set_password_->setObjectName(QStringLiteral("set_password"));
-    form_->addRow(QString(), set_password_);
+    password_ = add_password_row(*form_, password_label_, "user_password", page);
+    password_again_ = add_password_row(*form_, again_label_, "user_password_again", page);
+    set_password_ = add_button_row(*form_, "set_password", page);
     forms->addLayout(form_);
     connect(set_password_, &QPushButton::clicked, this, &AccountsPanel::set_password);
     connect(password_again_, &QLineEdit::returnPressed, this, &AccountsPanel::set_password);
