@@ -102,22 +102,22 @@ int recover_all(const ArgumentList& arguments, CommandContext& context) {
     sessions::SessionStore store = open_database_as_user(arguments, context.err);
     nlohmann::json imported = nlohmann::json::array();
     nlohmann::json refused = nlohmann::json::array();
-    // A run playing on another console of this PC may still add to its file; talus-cli cannot know
-    // which runs play, so a run without an outcome is left for the console that plays it or a later try.
-    for (const clinic::WaitingRunLog& log : clinic::waiting_run_logs(store, std::nullopt)) {
-        try {
-            const clinic::ImportedRunLog done = clinic::import_waiting_run_log(store, log);
-            imported.push_back({{"file", log.file.file.string()},
-                                {"run_id", done.rows.run_id},
-                                {"samples", done.rows.samples},
-                                {"measurements", done.rows.measurements},
-                                {"events", done.rows.events}});
-            if (!done.file_not_removed.empty()) {
-                context.err << "talus-cli db recover: " << done.file_not_removed << "\n";
-            }
-        } catch (const std::exception& error) {
-            refused.push_back({{"file", log.file.file.string()}, {"why", error.what()}});
-            context.err << "talus-cli db recover: " << error.what() << "\n";
+    // A run playing on this PC holds its file's lock, and is refused as still writing to it.
+    for (const clinic::RunLogImportAttempt& attempt : clinic::import_waiting_run_logs(store, std::nullopt)) {
+        const std::string file = attempt.log.file.file.string();
+        if (!attempt.imported) {
+            refused.push_back({{"file", file}, {"why", attempt.refusal}});
+            context.err << "talus-cli db recover: " << attempt.refusal << "\n";
+            continue;
+        }
+        const sessions::RecoveredRows& rows = attempt.imported->rows;
+        imported.push_back({{"file", file},
+                            {"run_id", rows.run_id},
+                            {"samples", rows.samples},
+                            {"measurements", rows.measurements},
+                            {"events", rows.events}});
+        if (!attempt.imported->file_not_removed.empty()) {
+            context.err << "talus-cli db recover: " << attempt.imported->file_not_removed << "\n";
         }
     }
     context.out << nlohmann::json{{"imported", imported}, {"not_imported", refused}}.dump(2) << "\n";

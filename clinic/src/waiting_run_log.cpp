@@ -48,4 +48,19 @@ ImportedRunLog import_waiting_run_log(sessions::SessionStore& store, const Waiti
     return imported;
 }
 
+std::vector<RunLogImportAttempt> import_waiting_run_logs(sessions::SessionStore& store,
+                                                         std::optional<std::int64_t> run_in_progress) {
+    std::vector<RunLogImportAttempt> attempts;
+    for (WaitingRunLog& log : waiting_run_logs(store, run_in_progress)) {
+        RunLogImportAttempt attempt{std::move(log), std::nullopt, {}};
+        try {
+            attempt.imported = import_waiting_run_log(store, attempt.log);
+        } catch (const std::exception& error) {
+            attempt.refusal = error.what();
+        }
+        attempts.push_back(std::move(attempt));
+    }
+    return attempts;
+}
+
 }  // namespace talus::clinic

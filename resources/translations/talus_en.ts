@@ -2507,6 +2507,13 @@ Without accounts the console works as before: anyone at this computer sees and c
             <numerusform>%n run logs wait outside the database (saved while it could not take them): import them in Settings, under “Run logs waiting outside the database”.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n run log(s) saved outside the database while it could not take them were added to their runs (Settings says what each held).</source>
+        <translation>
+            <numerusform>%n run log saved outside the database while it could not take it was added to its run (Settings says what it held).</numerusform>
+            <numerusform>%n run logs saved outside the database while it could not take them were added to their runs (Settings says what each held).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::OutcomeProgressChart</name>
@@ -3217,9 +3224,9 @@ Without accounts the console works as before: anyone at this computer sees and c
     <message numerus="yes">
         <source>%n out of reach</source>
         <comment>poses of the range</comment>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n out of reach</numerusform>
+            <numerusform>%n out of reach</numerusform>
         </translation>
     </message>
     <message>

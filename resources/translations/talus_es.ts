@@ -2508,6 +2508,13 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
             <numerusform>%n registros de ejecución esperan fuera de la base de datos (guardados mientras ella no podía aceptarlos): impórtelos en Configuración, en «Registros de ejecución fuera de la base de datos».</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n run log(s) saved outside the database while it could not take them were added to their runs (Settings says what each held).</source>
+        <translation>
+            <numerusform>%n registro de ejecución guardado fuera de la base de datos mientras ella no podía aceptarlo se añadió a su ejecución (Configuración dice lo que contenía).</numerusform>
+            <numerusform>%n registros de ejecución guardados fuera de la base de datos mientras ella no podía aceptarlos se añadieron a sus ejecuciones (Configuración dice lo que contenía cada uno).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::OutcomeProgressChart</name>

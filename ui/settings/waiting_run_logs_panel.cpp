@@ -1,5 +1,6 @@
 #include "settings/waiting_run_logs_panel.hpp"
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -95,10 +96,16 @@ int WaitingRunLogsPanel::refresh() {
         logs = clinic::waiting_run_logs(*clinic_.store(), clinic_.run_in_progress());
     }
     const int count = static_cast<int>(logs.size());
+    // A run still writing its file (a database away now, mid-run) is the Run screen's to show; the notice
+    // is for what waits on the clinician.
+    const auto left =
+        static_cast<int>(std::count_if(logs.begin(), logs.end(), [](const clinic::WaitingRunLog& log) {
+            return !log.file.in_use && !log.run_is_playing;
+        }));
     model_->set_logs(std::move(logs));
     table_->resizeColumnsToContents();
     show_summary();
-    emit waiting_changed(count);
+    emit waiting_changed(left);
     return count;
 }
 
@@ -129,41 +136,73 @@ void WaitingRunLogsPanel::import_selected() {
         }
     }
     // Each import is whole or nothing; one refused does not hold back the others.
-    struct Outcome {
-        qlonglong run_id = 0;
-        std::optional<clinic::ImportedRunLog> imported;
-        QString refusal;  // the store's words, when not imported
-    };
-    std::vector<Outcome> outcomes;
-    bool problem = false;
+    std::vector<clinic::RunLogImportAttempt> attempts;
     for (const int row : rows) {
-        const clinic::WaitingRunLog& log = model_->log(row);
-        Outcome outcome{log.file.header.run_id, std::nullopt, {}};
+        clinic::RunLogImportAttempt attempt{model_->log(row), std::nullopt, {}};
         try {
-            outcome.imported = clinic::import_waiting_run_log(*store, log);
-            problem = problem || !outcome.imported->file_not_removed.empty();
+            attempt.imported = clinic::import_waiting_run_log(*store, attempt.log);
         } catch (const std::exception& error) {
-            outcome.refusal = QString::fromStdString(error.what());
-            problem = true;
+            attempt.refusal = error.what();
         }
-        outcomes.push_back(std::move(outcome));
+        attempts.push_back(std::move(attempt));
     }
-    message_->setStyleSheet(problem ? QStringLiteral("QLabel { color: #b3261e; }") : QString());
-    message_words_.show([outcomes = std::move(outcomes)] {
-        QStringList said;
-        for (const Outcome& outcome : outcomes) {
-            if (!outcome.imported) {
-                said << tr("Not imported: %1").arg(outcome.refusal);
+    show_attempts(std::move(attempts));
+}
+
+int WaitingRunLogsPanel::import_all_ready() {
+    sessions::SessionStore* store = clinic_.store();
+    if (store == nullptr) {
+        return 0;
+    }
+    std::vector<clinic::RunLogImportAttempt> attempts;
+    try {
+        for (clinic::WaitingRunLog& log : clinic::waiting_run_logs(*store, clinic_.run_in_progress())) {
+            // Not news every time: what cannot be imported yet (a run still writing), or was refused before.
+            if (!log.why_not_importable().empty() || refused_on_their_own_.contains(log.file.file)) {
                 continue;
             }
-            const sessions::RecoveredRows& rows = outcome.imported->rows;
+            clinic::RunLogImportAttempt attempt{std::move(log), std::nullopt, {}};
+            try {
+                attempt.imported = clinic::import_waiting_run_log(*store, attempt.log);
+            } catch (const std::exception& error) {
+                attempt.refusal = error.what();
+                refused_on_their_own_.insert(attempt.log.file.file);  // the clinician may still try it
+            }
+            attempts.push_back(std::move(attempt));
+        }
+    } catch (const std::exception&) {
+        return 0;  // the database cannot even be asked now: the next try will tell
+    }
+    const auto imported = static_cast<int>(
+        std::count_if(attempts.begin(), attempts.end(),
+                      [](const clinic::RunLogImportAttempt& a) { return a.imported.has_value(); }));
+    if (!attempts.empty()) {
+        show_attempts(std::move(attempts));
+    }
+    return imported;
+}
+
+void WaitingRunLogsPanel::show_attempts(std::vector<clinic::RunLogImportAttempt> attempts) {
+    const bool problem =
+        std::any_of(attempts.begin(), attempts.end(), [](const clinic::RunLogImportAttempt& a) {
+            return !a.imported || !a.imported->file_not_removed.empty();
+        });
+    message_->setStyleSheet(problem ? QStringLiteral("QLabel { color: #b3261e; }") : QString());
+    message_words_.show([attempts = std::move(attempts)] {
+        QStringList said;
+        for (const clinic::RunLogImportAttempt& attempt : attempts) {
+            if (!attempt.imported) {
+                said << tr("Not imported: %1").arg(QString::fromStdString(attempt.refusal));
+                continue;
+            }
+            const sessions::RecoveredRows& rows = attempt.imported->rows;
             said << tr("Run %1: %2 samples, %3 measurements and %4 events added.")
-                        .arg(outcome.run_id)
+                        .arg(rows.run_id)
                         .arg(rows.samples)
                         .arg(rows.measurements)
                         .arg(rows.events);
-            if (!outcome.imported->file_not_removed.empty()) {
-                said << QString::fromStdString(outcome.imported->file_not_removed);
+            if (!attempt.imported->file_not_removed.empty()) {
+                said << QString::fromStdString(attempt.imported->file_not_removed);
             }
         }
         return said.join(QLatin1Char('\n'));

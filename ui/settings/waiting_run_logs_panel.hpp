@@ -1,11 +1,17 @@
 #pragma once
 // The Settings screen's run logs that wait outside the database: what runs saved to recovery files while
-// the database would not take their rows (a server away, a full disk), listed for the database open now
-// and imported into their runs on the clinician's word. Looked for again when the database changes, a run
-// ends, the screen is shown, or on asking.
+// the database would not take their rows (a server away, a full disk, the console closed or killed during
+// an outage), listed for the database open now and imported into their runs: by the console on its own
+// when the database takes them (import_all_ready, which the main window calls), or on the clinician's word.
+// Looked for again when the database changes, a run ends, the screen is shown, or on asking.
+#include <filesystem>
+#include <set>
+#include <vector>
+
 #include <QGroupBox>
 
 #include "common/wording.hpp"
+#include "talus/clinic/waiting_run_log.hpp"
 
 class QLabel;
 class QPushButton;
@@ -13,7 +19,7 @@ class QTableView;
 
 namespace talus::clinic {
 class Clinic;
-}
+}  // namespace talus::clinic
 
 namespace talus::ui {
 
@@ -26,8 +32,12 @@ class WaitingRunLogsPanel : public QGroupBox {
 
     /// Looks for the files again; returns how many wait.
     int refresh();
-    /// Imports every selected log that can be (all of them when none is selected), and says what each gave.
+    /// Imports every selected log (all of them when none is selected), and says what each gave.
     void import_selected();
+    /// Imports, without asking, every log that can be imported now (the console does so when its database is
+    /// there and someone works on it: "the spool uploads when the server is back"); says what each gave when
+    /// any was tried, and returns how many were imported.
+    int import_all_ready();
 
     QTableView* table() const { return table_; }
     WaitingRunLogModel* model() const { return model_; }
@@ -37,7 +47,8 @@ class WaitingRunLogsPanel : public QGroupBox {
     QLabel* message() const { return message_; }
 
   signals:
-    /// How many logs wait, each time they are looked for.
+    /// How many logs wait for the clinician (not those a run on this computer still writes), each time they
+    /// are looked for.
     void waiting_changed(int count);
 
   protected:
@@ -46,6 +57,7 @@ class WaitingRunLogsPanel : public QGroupBox {
 
   private:
     void retranslate();
+    void show_attempts(std::vector<clinic::RunLogImportAttempt> attempts);
     void show_summary();
 
     clinic::Clinic& clinic_;
@@ -56,6 +68,8 @@ class WaitingRunLogsPanel : public QGroupBox {
     QPushButton* look_again_;
     QLabel* message_;
     WordedLabel message_words_;
+    /// Files import_all_ready tried and the import refused: not tried again on their own.
+    std::set<std::filesystem::path> refused_on_their_own_;
 };
 
 }  // namespace talus::ui

@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QStringList>
 #include <QTabWidget>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -157,6 +158,13 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     settings_screen_->add_section(waiting_run_logs_panel_);
     connect(waiting_run_logs_panel_, &WaitingRunLogsPanel::waiting_changed, this,
             &MainWindow::show_waiting_run_logs);
+    // At the start (once the window is up), at each login, and every 30 s: a server back, a log imported.
+    auto* import_again = new QTimer(this);
+    import_again->setInterval(std::chrono::seconds(30));
+    connect(import_again, &QTimer::timeout, this, &MainWindow::import_waiting_run_logs);
+    import_again->start();
+    connect(session_, &ConsoleSession::user_changed, this, &MainWindow::import_waiting_run_logs);
+    QTimer::singleShot(0, this, &MainWindow::import_waiting_run_logs);
     connect(settings_screen_, &SettingsScreen::applied, this, &MainWindow::apply_settings);
     connect(&clinic_, &clinic::Clinic::replay_requested, this,
             [this] { screens_->setCurrentWidget(replay_screen_); });
@@ -292,6 +300,23 @@ void MainWindow::show_waiting_run_logs(int count) {
         },
         false);
     banner_says_logs_wait_ = true;
+}
+
+void MainWindow::import_waiting_run_logs() {
+    if (session_->locked() || (session_->accounts_required() && !session_->user())) {
+        return;  // the import is audited as someone's: it waits for the login
+    }
+    const int imported = waiting_run_logs_panel_->import_all_ready();
+    if (imported > 0 && (!banner_wording_ || banner_says_logs_wait_)) {
+        show_banner(
+            [imported] {
+                return tr("%n run log(s) saved outside the database while it could not take them were added "
+                          "to their runs (Settings says what each held).",
+                          nullptr, imported);
+            },
+            false);
+        banner_says_logs_wait_ = true;  // a notice of the logs: gone at the next look for them
+    }
 }
 
 void MainWindow::show_banner(Wording wording, bool problem) {

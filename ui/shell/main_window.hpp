@@ -102,6 +102,9 @@ class MainWindow : public QMainWindow {
     void show_profile_in_status_bar();
     /// A notice across the top while run logs wait outside the database (unless a problem is shown).
     void show_waiting_run_logs(int count);
+    /// The spool uploads when the database is back: whenever someone works on the console (logged in, or a
+    /// database without accounts), what waits is imported on its own, and the notice says how much.
+    void import_waiting_run_logs();
     /// Ctrl+1 ... Ctrl+7 show the screens, from the key table.
     void add_screen_keys();
     /// A profile that allows more than the one in use (clinic::looser_limits) is applied only when the same

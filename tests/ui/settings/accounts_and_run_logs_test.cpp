@@ -68,6 +68,21 @@ void select_user(talus::ui::AccountsPanel& panel, const QString& name) {
     QFAIL(qPrintable(QStringLiteral("no row for ") + name));
 }
 
+/// A run of the database in `dir` (made, or added to) whose `samples` rows a full disk sent to a recovery
+/// file beside it.
+struct RunLogOutside {
+    RunLogOutside(const QTemporaryDir& dir, std::size_t samples)
+        : database(dir.filePath(QStringLiteral("talus.sqlite"))) {
+        const std::filesystem::path path = database.toStdString();
+        // A console may have the file open already: the run is then its patient's first.
+        run_id = talus::testing::store_with_run(path).run.id;
+        file = talus::testing::recovery_file_of_a_full_database(path, run_id, samples);
+    }
+    QString database;
+    std::int64_t run_id = 0;
+    std::filesystem::path file;
+};
+
 bool password_is(const MainWindow& window, const std::string& name, const char* password) {
     const auto user = const_cast<MainWindow&>(window).clinic().store()->user_by_name(name);
     return user && talus::clinic::password_matches(user->password_hash, password);
@@ -161,38 +176,72 @@ class AccountsAndRunLogsTest : public QObject {
         talus::ui::test::save_screenshot(window, QStringLiteral("settings-accounts-therapist"));
     }
 
-    void a_run_log_saved_outside_the_database_is_announced_and_imported() {
+    void a_run_log_waiting_at_the_start_is_added_to_its_run_on_its_own() {
         QTemporaryDir dir;
-        const std::filesystem::path database = dir.filePath(QStringLiteral("talus.sqlite")).toStdString();
-        std::int64_t run_id = 0;
-        std::filesystem::path file;
-        {
-            auto fixture = talus::testing::store_with_run(database);
-            run_id = fixture.run.id;
-            file = talus::testing::recovery_file_of_a_full_database(database, run_id, 250);
-        }
-        MainWindow window(settings_for(QString::fromStdString(database.string())),
-                          talus::testing::default_profile());
+        const RunLogOutside outside(dir, 250);
+        MainWindow window(settings_for(outside.database), talus::testing::default_profile());
         window.show();
-        QVERIFY(window.banner()->isVisible());
+        QTRY_VERIFY2(window.clinic().store()->sample_count(outside.run_id) == 250, "imported on its own");
+        QVERIFY(!std::filesystem::exists(outside.file));
+        QVERIFY2(window.banner()->text().contains(QStringLiteral("1 run log saved outside the database")) &&
+                     window.banner()->text().contains(QStringLiteral("was added to its run")),
+                 qPrintable(window.banner()->text()));
+        talus::ui::WaitingRunLogsPanel& panel = *window.waiting_run_logs_panel();
+        QVERIFY2(panel.message()->text().contains(
+                     QStringLiteral("Run %1: 250 samples, 0 measurements and 0 events added.")
+                         .arg(outside.run_id)),
+                 qPrintable(panel.message()->text()));
+        QCOMPARE(panel.model()->rowCount(), 0);
+        QCOMPARE(window.clinic().store()->audit_entries().back().action, std::string("run_recovered"));
+        window.show_screen(window.settings_screen());
+        QVERIFY2(!window.banner()->isVisible(), "the notice goes at the next look for the logs");
+    }
+
+    void on_a_database_with_accounts_the_import_waits_for_a_login_and_is_theirs() {
+        QTemporaryDir dir;
+        const RunLogOutside outside(dir, 120);
+        add_ana_and_ben(outside.database);
+        MainWindow window(settings_for(outside.database), talus::testing::default_profile());
+        window.show();
+        QTest::qWait(50);
+        QCOMPARE(window.clinic().store()->sample_count(outside.run_id), 0);
         QVERIFY2(window.banner()->text().contains(QStringLiteral("1 run log waits outside the database")),
                  qPrintable(window.banner()->text()));
+        log_in(window, QStringLiteral("Ben"), kTherapistPassword);
+        QTRY_COMPARE(window.clinic().store()->sample_count(outside.run_id), 120);
+        const auto audit = window.clinic().store()->audit_entries();
+        QCOMPARE(audit.back().action, std::string("run_recovered"));
+        QCOMPARE(audit.back().user_name, std::optional<std::string>("Ben"));
+    }
+
+    void a_run_log_found_later_is_listed_and_imported_on_a_click() {
+        QTemporaryDir dir;
+        const QString database = dir.filePath(QStringLiteral("talus.sqlite"));
+        MainWindow window(settings_for(database), talus::testing::default_profile());
+        window.show();
         window.show_screen(window.settings_screen());
         talus::ui::WaitingRunLogsPanel& panel = *window.waiting_run_logs_panel();
+        QVERIFY(panel.summary()->text().contains(QStringLiteral("No run log waits")));
+        // A run of this database left its log outside it (another console on this PC, a crash).
+        const RunLogOutside outside(dir, 250);
+        QTest::mouseClick(panel.look_again_button(), Qt::LeftButton);
         QCOMPARE(panel.model()->rowCount(), 1);
         QCOMPARE(panel.model()->index(0, talus::ui::WaitingRunLogModel::kPatient).data().toString(),
                  QStringLiteral("P-001"));
         QCOMPARE(panel.model()->index(0, talus::ui::WaitingRunLogModel::kState).data().toString(),
                  QStringLiteral("Ready to import"));
         QVERIFY(panel.import_button()->isVisible());
+        QVERIFY2(window.banner()->text().contains(QStringLiteral("1 run log waits outside the database")),
+                 qPrintable(window.banner()->text()));
         talus::ui::test::save_screenshot(window, QStringLiteral("settings-run-logs-waiting"));
 
         QTest::mouseClick(panel.import_button(), Qt::LeftButton);
         QVERIFY2(panel.message()->text().contains(
-                     QStringLiteral("Run %1: 250 samples, 0 measurements and 0 events added.").arg(run_id)),
+                     QStringLiteral("Run %1: 250 samples, 0 measurements and 0 events added.")
+                         .arg(outside.run_id)),
                  qPrintable(panel.message()->text()));
-        QCOMPARE(window.clinic().store()->sample_count(run_id), 250);
-        QVERIFY(!std::filesystem::exists(file));
+        QCOMPARE(window.clinic().store()->sample_count(outside.run_id), 250);
+        QVERIFY(!std::filesystem::exists(outside.file));
         QCOMPARE(panel.model()->rowCount(), 0);
         QVERIFY(!panel.table()->isVisible());
         QVERIFY2(!window.banner()->isVisible(), qPrintable(window.banner()->text()));

@@ -40,4 +40,17 @@ struct ImportedRunLog {
 /// was imported (why_not_importable, or what the reader or the database refused).
 ImportedRunLog import_waiting_run_log(sessions::SessionStore& store, const WaitingRunLog& log);
 
+/// What became of one waiting log when all were tried.
+struct RunLogImportAttempt {
+    WaitingRunLog log;
+    std::optional<ImportedRunLog> imported;
+    std::string refusal;  // why not, when not imported (why_not_importable, or what the import refused)
+};
+
+/// Tries every log that waits for `store`'s database, oldest first: the console when its database is back
+/// (and on asking), talus-cli db recover --all. Each import is whole or nothing and one refused does not
+/// hold back the others.
+std::vector<RunLogImportAttempt> import_waiting_run_logs(sessions::SessionStore& store,
+                                                         std::optional<std::int64_t> run_in_progress);
+
 }  // namespace talus::clinic
