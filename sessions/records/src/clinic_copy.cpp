@@ -16,9 +16,18 @@ namespace {
 
 /// Every table, parents before children (users and patients before what refers to them; runs before the
 /// assessments measured in a jog run).
-constexpr std::array<const char*, 12> kTables{
-    "users",       "patients",        "plans",            "runs", "rom_assessments", "events", "samples", "run_pain",
-    "pain_events", "pain_stop_rules", "cait_assessments", "audit"};
+constexpr std::array<const char*, 12> kTables{"users",
+                                              "patients",
+                                              "plans",
+                                              "runs",
+                                              "rom_assessments",
+                                              "events",
+                                              "samples",
+                                              "run_pain",
+                                              "pain_events",
+                                              "pain_stop_rules",
+                                              "cait_assessments",
+                                              "audit"};
 
 /// The tables whose id the server hands out (an identity column), so their next id follows the copied ones.
 bool has_identity(const std::string& table) {
@@ -115,7 +124,7 @@ void insert_rows(sqlite3* source, detail::Connection& target, const std::string&
 void append_copy_value(std::string& line, sqlite3_stmt* row, int column) {
     switch (sqlite3_column_type(row, column)) {
         case SQLITE_NULL:
-            line += "\\N";
+            line += detail::kCopyNull;
             return;
         case SQLITE_INTEGER:
             line += std::to_string(sqlite3_column_int64(row, column));
@@ -124,78 +133,29 @@ void append_copy_value(std::string& line, sqlite3_stmt* row, int column) {
             line += detail::float8_text(sqlite3_column_double(row, column));
             return;
         default:
-            break;
-    }
-    for (const char c : column_text(row, column)) {
-        switch (c) {
-            case '\\':
-                line += "\\\\";
-                break;
-            case '\t':
-                line += "\\t";
-                break;
-            case '\n':
-                line += "\\n";
-                break;
-            case '\r':
-                line += "\\r";
-                break;
-            default:
-                line += c;
-        }
+            detail::append_copy_text(line, column_text(row, column));
     }
 }
 
 /// The samples (nearly every row of a clinic) by COPY FROM STDIN, in blocks of about a megabyte.
 void copy_rows(sqlite3* source, detail::PostgresConnection& target, const std::string& table,
                const std::vector<std::string>& columns) {
-    PGconn* server = target.handle();
-    PGresult* started =
-        PQexec(server, ("COPY " + table + " (" + joined(columns, ", ") + ") FROM STDIN").c_str());
-    const bool copying = PQresultStatus(started) == PGRES_COPY_IN;
-    if (!copying) {
-        target.check(started, PGRES_COPY_IN, "starting to copy " + table);
-    }
-    PQclear(started);
     SqliteRows rows(source, "SELECT " + joined(columns, ", ") + " FROM " + table);
-    std::string block;
-    auto send = [&] {
-        if (!block.empty() && PQputCopyData(server, block.data(), static_cast<int>(block.size())) != 1) {
-            PQputCopyEnd(server, "talus: the copy stopped");
-            throw StoreError("copying " + table + ": " + PQerrorMessage(server));
-        }
-        block.clear();
-    };
-    while (rows.step()) {
-        for (int column = 0; column < static_cast<int>(columns.size()); ++column) {
-            if (column > 0) {
-                block += '\t';
+    target.copy_in(table + " (" + joined(columns, ", ") + ")", [&](std::string& block) {
+        while (block.size() < (1u << 20)) {
+            if (!rows.step()) {
+                return false;
             }
-            append_copy_value(block, rows.get(), column);
+            for (int column = 0; column < static_cast<int>(columns.size()); ++column) {
+                if (column > 0) {
+                    block += '\t';
+                }
+                append_copy_value(block, rows.get(), column);
+            }
+            block += '\n';
         }
-        block += '\n';
-        if (block.size() >= (1u << 20)) {
-            send();
-        }
-    }
-    send();
-    if (PQputCopyEnd(server, nullptr) != 1) {
-        throw StoreError("copying " + table + ": " + PQerrorMessage(server));
-    }
-    PGresult* finished = PQgetResult(server);
-    try {
-        target.check(finished, PGRES_COMMAND_OK, "copying " + table);
-    } catch (...) {
-        PQclear(finished);
-        while (PGresult* rest = PQgetResult(server)) {
-            PQclear(rest);
-        }
-        throw;
-    }
-    PQclear(finished);
-    while (PGresult* rest = PQgetResult(server)) {
-        PQclear(rest);
-    }
+        return true;
+    });
 }
 
 std::unique_ptr<detail::SqliteConnection> open_source(const std::filesystem::path& file) {

@@ -236,6 +236,71 @@ void PostgresConnection::ensure_connected() {
     PQsetClientEncoding(connection_, "UTF8");
 }
 
+void append_copy_text(std::string& line, std::string_view text) {
+    for (const char c : text) {
+        switch (c) {
+            case '\\':
+                line += "\\\\";
+                break;
+            case '\t':
+                line += "\\t";
+                break;
+            case '\n':
+                line += "\\n";
+                break;
+            case '\r':
+                line += "\\r";
+                break;
+            default:
+                line += c;
+        }
+    }
+}
+
+void PostgresConnection::copy_in(const std::string& target,
+                                 const std::function<bool(std::string& block)>& next_block) {
+    ensure_connected();
+    const std::string doing = "copying into " + target.substr(0, target.find(' '));
+    PGresult* started = PQexec(connection_, ("COPY " + target + " FROM STDIN").c_str());
+    if (PQresultStatus(started) != PGRES_COPY_IN) {
+        try {
+            check(started, PGRES_COPY_IN, doing);  // throws, with the server's reason
+        } catch (...) {
+            PQclear(started);
+            throw;
+        }
+    }
+    PQclear(started);
+    std::string block;
+    bool more = true;
+    while (more) {
+        block.clear();
+        more = next_block(block);
+        if (!block.empty() && PQputCopyData(connection_, block.data(), static_cast<int>(block.size())) != 1) {
+            PQputCopyEnd(connection_, "talus: the copy stopped");
+            throw StoreError(doing + ": " + PQerrorMessage(connection_));
+        }
+    }
+    if (PQputCopyEnd(connection_, nullptr) != 1) {
+        throw StoreError(doing + ": " + PQerrorMessage(connection_));
+    }
+    PGresult* finished = PQgetResult(connection_);
+    const auto clear_the_rest = [this] {
+        while (PGresult* rest = PQgetResult(connection_)) {
+            PQclear(rest);
+        }
+    };
+    try {
+        check(finished, PGRES_COMMAND_OK, doing);
+    } catch (...) {
+        PQclear(finished);
+        clear_the_rest();
+        throw;
+    }
+    PQclear(finished);
+    clear_the_rest();
+}
+
 void PostgresConnection::check(PGresult* result, ExecStatusType expected, const std::string& doing) {
     if (result != nullptr && PQresultStatus(result) == expected) {
         last_failure_ = FailureKind::kNone;

@@ -3,6 +3,7 @@
 // statement, prepared once per connection and text (the SQL with ?N as $N, and the types of the first
 // parameters bound) and reused after; values travel in libpq's text format, doubles with the digits that
 // give the same double back.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -35,6 +36,13 @@ class PostgresConnection final : public Connection {
     /// Throws StoreError for a result that is not `expected`, noting its SQLSTATE for last_failure().
     void check(PGresult* result, ExecStatusType expected, const std::string& doing);
 
+    /// COPY `target` ("table (column, ...)") FROM STDIN: `next_block` fills a block of rows in COPY's text
+    /// format (copy_text_field, a tab between fields, a line feed after each row) and returns false when
+    /// there are no more. Inside the caller's transaction, if any. Throws StoreError with the server's reason
+    /// (its SQLSTATE noted for last_failure(), so that a duplicate row is a kUniqueViolation as for an
+    /// INSERT).
+    void copy_in(const std::string& target, const std::function<bool(std::string& block)>& next_block);
+
     StoreBackend backend() const override { return StoreBackend::kPostgres; }
     std::unique_ptr<PreparedStatement> prepare(std::string_view sql) override;
     void execute(const std::string& sql) override;
@@ -56,5 +64,9 @@ class PostgresConnection final : public Connection {
 std::string postgres_parameters(std::string_view sql);
 /// The double as PostgreSQL's float8 reads it back exactly (NaN and the infinities by name).
 std::string float8_text(double value);
+/// Appends text as one field of COPY's text format: backslash escapes for what would end a field or a row.
+void append_copy_text(std::string& line, std::string_view text);
+/// COPY's NULL.
+inline constexpr std::string_view kCopyNull = "\\N";
 
 }  // namespace talus::sessions::detail

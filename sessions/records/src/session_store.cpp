@@ -814,18 +814,75 @@ std::optional<RunRecord> SessionStore::run(std::int64_t run_id) const {
     return select.step() ? std::optional(read_run(select)) : std::nullopt;
 }
 
+namespace {
+
+constexpr const char* kSampleColumns =
+    "run_id, sequence, t_s, exercise, repetition, phase, psi_rad, theta_rad, phi_rad, psi_rate_rad_s, "
+    "theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, v1_m_s, v2_m_s, v3_m_s, measured_l1_m, "
+    "measured_l2_m, "
+    "measured_l3_m, measured_psi_rad, measured_theta_rad, measured_phi_rad, device_time_s, device_state, "
+    "device_fault_bits";
+
+/// One sample as a row of COPY's text format, its columns in kSampleColumns' order.
+void append_sample_copy_row(std::string& block, std::int64_t run_id, const LoggedSample& sample) {
+    const TrajectorySample& c = sample.commanded;
+    auto field = [&block](const std::string& text) {
+        block += text;
+        block += '\t';
+    };
+    auto real = [&](double value) { field(detail::float8_text(value)); };
+    auto optional_vector = [&](const auto& vector) {
+        for (int i = 0; i < 3; ++i) {
+            field(vector ? detail::float8_text((*vector)[i]) : std::string(detail::kCopyNull));
+        }
+    };
+    field(std::to_string(run_id));
+    field(std::to_string(sample.sequence));
+    real(c.t_s);
+    field(std::to_string(c.exercise_index));
+    field(std::to_string(c.repetition));
+    field(std::to_string(static_cast<int>(c.phase)));
+    for (const Eigen::Vector3d* vector :
+         {&c.angles_rad, &c.angular_velocity_rad_s, &c.lengths_m, &c.leg_speeds_m_s}) {
+        for (int i = 0; i < 3; ++i) {
+            real((*vector)[i]);
+        }
+    }
+    optional_vector(sample.measured_lengths_m);
+    optional_vector(sample.measured_angles_rad);
+    if (sample.device) {
+        real(sample.device->device_time_s);
+        detail::append_copy_text(block, detail::with_replacement_characters(sample.device->state));
+        block += '\t';
+        block += std::to_string(sample.device->fault_bits);
+    } else {
+        block += std::string(detail::kCopyNull) + '\t' + std::string(detail::kCopyNull) + '\t' +
+                 std::string(detail::kCopyNull);
+    }
+    block += '\n';
+}
+
+}  // namespace
+
 void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> samples,
                           std::span<const Measurement> measurements, std::span<const RunEvent> events) {
     detail::Transaction transaction(*db_);
-    if (!samples.empty()) {
-        Statement insert(
-            *db_,
-            "INSERT INTO samples (run_id, sequence, t_s, exercise, repetition, phase, psi_rad, "
-            "theta_rad, phi_rad, psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, "
-            "v1_m_s, v2_m_s, v3_m_s, measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, "
-            "measured_theta_rad, measured_phi_rad, device_time_s, device_state, device_fault_bits) VALUES "
-            "(?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, "
-            "?21, ?22, ?23, ?24, ?25, ?26, ?27)");
+    if (auto* server = dynamic_cast<detail::PostgresConnection*>(db_.get());
+        server != nullptr && !samples.empty()) {
+        // On a server the samples go by COPY: one round trip for the batch, where an INSERT each took one per
+        // sample (docs/benchmarks.md).
+        std::size_t next = 0;
+        server->copy_in(std::string("samples (") + kSampleColumns + ")", [&](std::string& block) {
+            for (; next < samples.size() && block.size() < (1u << 20); ++next) {
+                append_sample_copy_row(block, run_id, samples[next]);
+            }
+            return next < samples.size();
+        });
+    } else if (!samples.empty()) {
+        Statement insert(*db_,
+                         std::string("INSERT INTO samples (") + kSampleColumns +
+                             ") VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, "
+                             "?16, ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26, ?27)");
         for (const LoggedSample& sample : samples) {
             const TrajectorySample& c = sample.commanded;
             insert.bind(1, run_id).bind(2, sample.sequence).bind(3, c.t_s).bind(4, c.exercise_index);

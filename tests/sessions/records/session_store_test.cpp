@@ -118,6 +118,44 @@ TEST_P(SessionStoreOnBothBackends, ADeviceReportArrivesWithItsMeasurementAndIsKe
     EXPECT_EQ(*fixture.store.samples(fixture.run.id)[1].device, faulted);
 }
 
+TEST_P(SessionStoreOnBothBackends, SamplesComeBackBitForBitWhateverTheirTextAndNumbersHold) {
+    // On a server samples go by COPY, whose text format has its own escapes and NULL: every column must
+    // read back as it went in, a device's state with tabs, line feeds, backslashes and bytes that are not
+    // UTF-8 included (kept with U+FFFD, as by an INSERT).
+    auto fixture = testing::store_with_run(fresh_location("copy-text.sqlite"));
+    std::vector<LoggedSample> samples = testing::logged_samples(4, true);
+    samples[0].device = DeviceReport{1.0 / 3.0, "tab\there\nline\\back\\N", 0xffffffffu};
+    samples[1].device = DeviceReport{-0.0, std::string("bad \xff byte"), 0};
+    samples[2].device.reset();
+    samples[2].measured_lengths_m.reset();
+    samples[3].commanded.t_s = 5e-324;  // the smallest double there is
+    fixture.store.append(fixture.run.id, samples);
+    const std::vector<LoggedSample> stored = fixture.store.samples(fixture.run.id);
+    ASSERT_EQ(stored.size(), samples.size());
+    EXPECT_EQ(stored[0].device, samples[0].device);
+    EXPECT_EQ(stored[1].device->state, "bad \xef\xbf\xbd byte");
+    EXPECT_FALSE(stored[2].device);
+    EXPECT_FALSE(stored[2].measured_lengths_m);
+    EXPECT_EQ(stored[3].commanded.t_s, 5e-324);
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        EXPECT_EQ(stored[i].commanded.angles_rad, samples[i].commanded.angles_rad) << i;
+        EXPECT_EQ(stored[i].commanded.leg_speeds_m_s, samples[i].commanded.leg_speeds_m_s) << i;
+        EXPECT_EQ(stored[i].measured_angles_rad, samples[i].measured_angles_rad) << i;
+        EXPECT_EQ(stored[i].commanded.phase, samples[i].commanded.phase) << i;
+    }
+    // A sequence logged twice is refused whole, and named as a duplicate, as an INSERT's would be.
+    try {
+        fixture.store.append(fixture.run.id, std::span(samples).subspan(3, 1));
+        ADD_FAILURE() << "a sequence was logged twice";
+    } catch (const StoreError& error) {
+        const std::string what = error.what();
+        EXPECT_TRUE(what.find("UNIQUE") != std::string::npos ||
+                    what.find("duplicate key") != std::string::npos)
+            << what;
+    }
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 4);
+}
+
 TEST(SessionStore, RefusesAFileFromANewerProgram) {
     const auto file = temp_path("future.sqlite");
     { SessionStore store(file); }

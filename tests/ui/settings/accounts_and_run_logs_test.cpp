@@ -233,6 +233,7 @@ class AccountsAndRunLogsTest : public QObject {
         QVERIFY(panel.import_button()->isVisible());
         QVERIFY2(window.banner()->text().contains(QStringLiteral("1 run log waits outside the database")),
                  qPrintable(window.banner()->text()));
+        QTest::qWait(50);  // the window lays out the notice that appeared
         talus::ui::test::save_screenshot(window, QStringLiteral("settings-run-logs-waiting"));
 
         QTest::mouseClick(panel.import_button(), Qt::LeftButton);
