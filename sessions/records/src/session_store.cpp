@@ -816,12 +816,13 @@ std::optional<RunRecord> SessionStore::run(std::int64_t run_id) const {
 
 namespace {
 
+// In the order of the INSERT's ?1..?27 and of append_sample_copy_row's fields.
 constexpr const char* kSampleColumns =
-    "run_id, sequence, t_s, exercise, repetition, phase, psi_rad, theta_rad, phi_rad, psi_rate_rad_s, "
-    "theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, l3_m, v1_m_s, v2_m_s, v3_m_s, measured_l1_m, "
-    "measured_l2_m, "
-    "measured_l3_m, measured_psi_rad, measured_theta_rad, measured_phi_rad, device_time_s, device_state, "
-    "device_fault_bits";
+    "run_id, sequence, t_s, exercise, repetition, phase, "
+    "psi_rad, theta_rad, phi_rad, psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, "
+    "l1_m, l2_m, l3_m, v1_m_s, v2_m_s, v3_m_s, "
+    "measured_l1_m, measured_l2_m, measured_l3_m, measured_psi_rad, measured_theta_rad, measured_phi_rad, "
+    "device_time_s, device_state, device_fault_bits";
 
 /// One sample as a row of COPY's text format, its columns in kSampleColumns' order.
 void append_sample_copy_row(std::string& block, std::int64_t run_id, const LoggedSample& sample) {

@@ -219,6 +219,7 @@ class AccountsAndRunLogsTest : public QObject {
         const QString database = dir.filePath(QStringLiteral("talus.sqlite"));
         MainWindow window(settings_for(database), talus::testing::default_profile());
         window.show();
+        QTest::qWait(50);  // the start's own import, with nothing to import yet
         window.show_screen(window.settings_screen());
         talus::ui::WaitingRunLogsPanel& panel = *window.waiting_run_logs_panel();
         QVERIFY(panel.summary()->text().contains(QStringLiteral("No run log waits")));
