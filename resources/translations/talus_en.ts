@@ -4089,6 +4089,10 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>Run %1: %2 samples, %3 measurements and %4 events added.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Not imported now: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::WorkspaceScreen</name>

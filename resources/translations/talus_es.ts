@@ -4090,6 +4090,10 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>Run %1: %2 samples, %3 measurements and %4 events added.</source>
         <translation>Ejecución %1: se añadieron %2 muestras, %3 medidas y %4 eventos.</translation>
     </message>
+    <message>
+        <source>Not imported now: %1.</source>
+        <translation>No se importa ahora: %1.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::WorkspaceScreen</name>

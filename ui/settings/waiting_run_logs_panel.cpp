@@ -126,6 +126,13 @@ void WaitingRunLogsPanel::import_selected() {
     if (store == nullptr || model_->rowCount() == 0) {
         return;
     }
+    // An import of a long run takes seconds on this thread, which also reads the emergency stop's keys.
+    if (const QString why = clinic_.why_settings_must_wait(); !why.isEmpty()) {
+        message_->setStyleSheet(QStringLiteral("QLabel { color: #b3261e; }"));
+        message_words_.show(
+            [this] { return tr("Not imported now: %1.").arg(clinic_.why_settings_must_wait()); });
+        return;
+    }
     std::vector<int> rows;
     for (const QModelIndex& index : table_->selectionModel()->selectedRows()) {
         rows.push_back(index.row());
@@ -151,7 +158,8 @@ void WaitingRunLogsPanel::import_selected() {
 
 int WaitingRunLogsPanel::import_all_ready() {
     sessions::SessionStore* store = clinic_.store();
-    if (store == nullptr) {
+    // Never while the device can move: the import runs on the thread that reads the emergency stop's keys.
+    if (store == nullptr || !clinic_.why_settings_must_wait().isEmpty()) {
         return 0;
     }
     std::vector<clinic::RunLogImportAttempt> attempts;

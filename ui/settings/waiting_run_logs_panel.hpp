@@ -32,11 +32,12 @@ class WaitingRunLogsPanel : public QGroupBox {
 
     /// Looks for the files again; returns how many wait.
     int refresh();
-    /// Imports every selected log (all of them when none is selected), and says what each gave.
+    /// Imports every selected log (all of them when none is selected), and says what each gave; not while the
+    /// device can move (an import takes this thread, which reads the emergency stop's keys, for a while).
     void import_selected();
     /// Imports, without asking, every log that can be imported now (the console does so when its database is
     /// there and someone works on it: "the spool uploads when the server is back"); says what each gave when
-    /// any was tried, and returns how many were imported.
+    /// any was tried, and returns how many were imported. Nothing while the device can move.
     int import_all_ready();
 
     QTableView* table() const { return table_; }
