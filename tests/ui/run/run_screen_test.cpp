@@ -10,6 +10,8 @@
 
 #include <sqlite3.h>
 
+#include <filesystem>
+
 #include <QComboBox>
 #include <QFontMetrics>
 #include <QLabel>
@@ -28,15 +30,19 @@
 #include "run/fault_banner.hpp"
 #include "run/speed_control.hpp"
 #include "settings/profile_source.hpp"
+#include "settings/waiting_run_logs_panel.hpp"
 #include "shell/emergency_stop_keys.hpp"
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
+#include "support/store_fixtures.hpp"
 #include "support/ui_test_support.hpp"
 #include "talus/clinic/plan_document.hpp"
 #include "talus/clinic/run_service.hpp"
+#include "talus/kinematics/device_profile_json.hpp"
+#include "talus/sessions/plan_json.hpp"
 #include "view3d/platform_view.hpp"
 
 using talus::clinic::RunEnding;
@@ -198,6 +204,34 @@ class RunScreenTest : public QObject {
         QVERIFY(runs.front().sample_count > 0);
         // Far from the whole plan: the stop came mid-run.
         QVERIFY(runs.front().sample_count < static_cast<std::int64_t>(20 * 4 * 100));
+    }
+
+    void a_run_log_waiting_outside_the_database_is_not_imported_while_the_device_moves() {
+        // An import takes the main thread, which reads the emergency stop's keys: it waits for the run's end.
+        ReadyToRun run("RUN-0009", talus::testing::gentle_plan(20));
+        talus::sessions::SessionStore& store = *run.fixture.clinic.store();
+        const std::int64_t earlier =
+            store
+                .begin_run({run.patient.id, std::nullopt,
+                            talus::sessions::plan_to_json(talus::testing::gentle_plan(1)),
+                            talus::kinematics::device_profile_to_json(run.fixture.clinic.profile()), "sim"})
+                .id;
+        const std::filesystem::path file =
+            talus::testing::recovery_file_of_a_full_database(store.location().file(), earlier, 100);
+        talus::ui::WaitingRunLogsPanel panel(run.fixture.clinic);
+        start(run.screen);
+        QVERIFY(wait_until_playing(run.fixture.runs));
+        QCOMPARE(panel.import_all_ready(), 0);
+        panel.import_selected();
+        QVERIFY2(panel.message()->text().startsWith(QStringLiteral("Not imported now: a run is in progress")),
+                 qPrintable(panel.message()->text()));
+        QVERIFY(std::filesystem::exists(file));
+        QTest::keyClick(run.screen.start_button(), Qt::Key_Escape);
+        QCOMPARE(wait_for_ending(run.finished).outcome, RunOutcome::kEmergencyStop);
+        // Stopped, the device still waits for the acknowledge, but nothing moves: the import may go on.
+        QCOMPARE(panel.import_all_ready(), 1);
+        QVERIFY2(store.sample_count(earlier) == 100, qPrintable(panel.message()->text()));
+        QVERIFY(!std::filesystem::exists(file));
     }
 
     void emergency_stop_answers_esc_and_the_button_too() {
