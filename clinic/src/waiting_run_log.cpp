@@ -5,18 +5,32 @@
 
 namespace talus::clinic {
 
-std::string WaitingRunLog::why_not_importable() const {
+WaitingRunLog::Blocker WaitingRunLog::blocker() const {
     if (!file.problem.empty()) {
-        return file.problem;
+        return Blocker::kUnreadable;
     }
     if (file.in_use) {
-        return "a run on this computer is still writing to it";
+        return Blocker::kStillWritten;
     }
     if (run_is_playing) {
-        return "its run " + std::to_string(file.header.run_id) + " is playing now and may still add to it";
+        return Blocker::kRunPlaying;
     }
-    if (!run) {
-        return "its run " + std::to_string(file.header.run_id) + " is not in this database";
+    return run ? Blocker::kNone : Blocker::kRunNotHere;
+}
+
+std::string WaitingRunLog::why_not_importable() const {
+    const std::string run_id = std::to_string(file.header.run_id);
+    switch (blocker()) {
+        case Blocker::kNone:
+            return {};
+        case Blocker::kUnreadable:
+            return file.problem;
+        case Blocker::kStillWritten:
+            return "a run on this computer is still writing to it";
+        case Blocker::kRunPlaying:
+            return "its run " + run_id + " is playing now and may still add to it";
+        case Blocker::kRunNotHere:
+            return "its run " + run_id + " is not in this database";
     }
     return {};
 }
@@ -48,17 +62,21 @@ ImportedRunLog import_waiting_run_log(sessions::SessionStore& store, const Waiti
     return imported;
 }
 
+RunLogImportAttempt try_import_waiting_run_log(sessions::SessionStore& store, WaitingRunLog log) {
+    RunLogImportAttempt attempt{std::move(log), std::nullopt, {}};
+    try {
+        attempt.imported = import_waiting_run_log(store, attempt.log);
+    } catch (const std::exception& error) {
+        attempt.refusal = error.what();
+    }
+    return attempt;
+}
+
 std::vector<RunLogImportAttempt> import_waiting_run_logs(sessions::SessionStore& store,
                                                          std::optional<std::int64_t> run_in_progress) {
     std::vector<RunLogImportAttempt> attempts;
     for (WaitingRunLog& log : waiting_run_logs(store, run_in_progress)) {
-        RunLogImportAttempt attempt{std::move(log), std::nullopt, {}};
-        try {
-            attempt.imported = import_waiting_run_log(store, attempt.log);
-        } catch (const std::exception& error) {
-            attempt.refusal = error.what();
-        }
-        attempts.push_back(std::move(attempt));
+        attempts.push_back(try_import_waiting_run_log(store, std::move(log)));
     }
     return attempts;
 }

@@ -31,16 +31,19 @@ int WaitingRunLogModel::columnCount(const QModelIndex& parent) const {
 }
 
 QString WaitingRunLogModel::state_text(const clinic::WaitingRunLog& log) const {
-    if (!log.file.problem.empty()) {
-        return tr("Cannot be read: %1").arg(QString::fromStdString(log.file.problem));
+    using Blocker = clinic::WaitingRunLog::Blocker;
+    switch (log.blocker()) {
+        case Blocker::kNone:
+            return tr("Ready to import");
+        case Blocker::kUnreadable:
+            return tr("Cannot be read: %1").arg(QString::fromStdString(log.file.problem));
+        case Blocker::kStillWritten:
+        case Blocker::kRunPlaying:
+            return tr("Its run is playing now: import it once the run has ended");
+        case Blocker::kRunNotHere:
+            return tr("Run %1 is not in this database").arg(log.file.header.run_id);
     }
-    if (log.run_is_playing || log.file.in_use) {
-        return tr("Its run is playing now: import it once the run has ended");
-    }
-    if (!log.run) {
-        return tr("Run %1 is not in this database").arg(log.file.header.run_id);
-    }
-    return tr("Ready to import");
+    return {};
 }
 
 QVariant WaitingRunLogModel::data(const QModelIndex& index, int role) const {
@@ -48,7 +51,8 @@ QVariant WaitingRunLogModel::data(const QModelIndex& index, int role) const {
         return {};
     }
     const clinic::WaitingRunLog& item = log(index.row());
-    if (role == Qt::ForegroundRole && index.column() == kState && !item.why_not_importable().empty()) {
+    if (role == Qt::ForegroundRole && index.column() == kState &&
+        item.blocker() != clinic::WaitingRunLog::Blocker::kNone) {
         return QBrush(QColor(0xb3, 0x26, 0x1e));
     }
     if (role == Qt::ToolTipRole) {

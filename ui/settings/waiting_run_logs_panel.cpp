@@ -145,13 +145,7 @@ void WaitingRunLogsPanel::import_selected() {
     // Each import is whole or nothing; one refused does not hold back the others.
     std::vector<clinic::RunLogImportAttempt> attempts;
     for (const int row : rows) {
-        clinic::RunLogImportAttempt attempt{model_->log(row), std::nullopt, {}};
-        try {
-            attempt.imported = clinic::import_waiting_run_log(*store, attempt.log);
-        } catch (const std::exception& error) {
-            attempt.refusal = error.what();
-        }
-        attempts.push_back(std::move(attempt));
+        attempts.push_back(clinic::try_import_waiting_run_log(*store, model_->log(row)));
     }
     show_attempts(std::move(attempts));
 }
@@ -166,14 +160,12 @@ int WaitingRunLogsPanel::import_all_ready() {
     try {
         for (clinic::WaitingRunLog& log : clinic::waiting_run_logs(*store, clinic_.run_in_progress())) {
             // Not news every time: what cannot be imported yet (a run still writing), or was refused before.
-            if (!log.why_not_importable().empty() || refused_on_their_own_.contains(log.file.file)) {
+            if (log.blocker() != clinic::WaitingRunLog::Blocker::kNone ||
+                refused_on_their_own_.contains(log.file.file)) {
                 continue;
             }
-            clinic::RunLogImportAttempt attempt{std::move(log), std::nullopt, {}};
-            try {
-                attempt.imported = clinic::import_waiting_run_log(*store, attempt.log);
-            } catch (const std::exception& error) {
-                attempt.refusal = error.what();
+            clinic::RunLogImportAttempt attempt = clinic::try_import_waiting_run_log(*store, std::move(log));
+            if (!attempt.imported) {
                 refused_on_their_own_.insert(attempt.log.file.file);  // the clinician may still try it
             }
             attempts.push_back(std::move(attempt));

@@ -282,8 +282,8 @@ void MainWindow::show_banner(const QString& text, bool problem) {
 }
 
 void MainWindow::show_waiting_run_logs(int count) {
-    if (banner_wording_ && !banner_says_logs_wait_) {
-        return;  // a problem (or the start's notice) is worth more than this notice
+    if (!banner_free_for_a_log_notice()) {
+        return;
     }
     if (count == 0) {
         if (banner_says_logs_wait_) {
@@ -291,15 +291,12 @@ void MainWindow::show_waiting_run_logs(int count) {
         }
         return;
     }
-    show_banner(
-        [count] {
-            return tr(
-                "%n run log(s) wait outside the database (saved while it could not take them): import them "
-                "in Settings, under “Run logs waiting outside the database”.",
-                nullptr, count);
-        },
-        false);
-    banner_says_logs_wait_ = true;
+    show_log_notice([count] {
+        return tr(
+            "%n run log(s) wait outside the database (saved while it could not take them): import them "
+            "in Settings, under “Run logs waiting outside the database”.",
+            nullptr, count);
+    });
 }
 
 void MainWindow::import_waiting_run_logs() {
@@ -307,16 +304,24 @@ void MainWindow::import_waiting_run_logs() {
         return;  // the import is audited as someone's: it waits for the login
     }
     const int imported = waiting_run_logs_panel_->import_all_ready();
-    if (imported > 0 && (!banner_wording_ || banner_says_logs_wait_)) {
-        show_banner(
-            [imported] {
-                return tr("%n run log(s) saved outside the database while it could not take them were added "
-                          "to their runs (Settings says what each held).",
-                          nullptr, imported);
-            },
-            false);
-        banner_says_logs_wait_ = true;  // a notice of the logs: gone at the next look for them
+    if (imported > 0 && banner_free_for_a_log_notice()) {
+        show_log_notice([imported] {
+            return tr(
+                "%n run log(s) saved outside the database while it could not take them were added "
+                "to their runs (Settings says what each held).",
+                nullptr, imported);
+        });
     }
+}
+
+bool MainWindow::banner_free_for_a_log_notice() const {
+    // A problem (or the start's notice) is worth more than a notice of the logs.
+    return !banner_wording_ || banner_says_logs_wait_;
+}
+
+void MainWindow::show_log_notice(Wording notice) {
+    show_banner(std::move(notice), false);
+    banner_says_logs_wait_ = true;  // gone at the next look for the logs that finds none
 }
 
 void MainWindow::show_banner(Wording wording, bool problem) {

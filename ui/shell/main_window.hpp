@@ -105,6 +105,9 @@ class MainWindow : public QMainWindow {
     /// The spool uploads when the database is back: whenever someone works on the console (logged in, or a
     /// database without accounts), what waits is imported on its own, and the notice says how much.
     void import_waiting_run_logs();
+    bool banner_free_for_a_log_notice() const;
+    /// Shows a notice of the logs, which the next look for them that finds none takes down.
+    void show_log_notice(Wording notice);
     /// Ctrl+1 ... Ctrl+7 show the screens, from the key table.
     void add_screen_keys();
     /// A profile that allows more than the one in use (clinic::looser_limits) is applied only when the same

@@ -16,12 +16,23 @@
 namespace talus::clinic {
 
 struct WaitingRunLog {
+    /// What keeps a log from being imported now, the first that applies, in this order.
+    enum class Blocker {
+        kNone,
+        kUnreadable,    // file.problem says why (not a recovery file, another account's, ...)
+        kStillWritten,  // a run on this computer holds its lock
+        kRunPlaying,    // its run is the one the device plays now
+        kRunNotHere,    // its run is not in this database
+    };
+
     sessions::PendingRecovery file;
     /// The run the file belongs to, as the database has it; none when it is not there (a file of a
     /// database with the same name, or of one restored from an older copy).
     std::optional<sessions::RunRecord> run;
     bool run_is_playing = false;
-    /// Why it cannot be imported as it is; empty when it can.
+
+    Blocker blocker() const;
+    /// blocker() in English words; empty when it can be imported.
     std::string why_not_importable() const;
 };
 
@@ -40,12 +51,15 @@ struct ImportedRunLog {
 /// was imported (why_not_importable, or what the reader or the database refused).
 ImportedRunLog import_waiting_run_log(sessions::SessionStore& store, const WaitingRunLog& log);
 
-/// What became of one waiting log when all were tried.
+/// What became of one waiting log when it was tried.
 struct RunLogImportAttempt {
     WaitingRunLog log;
     std::optional<ImportedRunLog> imported;
     std::string refusal;  // why not, when not imported (why_not_importable, or what the import refused)
 };
+
+/// import_waiting_run_log, its refusal kept as words rather than thrown.
+RunLogImportAttempt try_import_waiting_run_log(sessions::SessionStore& store, WaitingRunLog log);
 
 /// Tries every log that waits for `store`'s database, oldest first: the console when its database is back
 /// (and on asking), talus-cli db recover --all. Each import is whole or nothing and one refused does not
