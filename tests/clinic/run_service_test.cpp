@@ -402,6 +402,8 @@ TEST_F(RunServiceTest, ALogTheDatabaseRefusesIsSaidWaitingStopsTheRunAndArrivesW
     // Another program holds the database's write lock: the log's commits fail once they give up waiting.
     sqlite3* other = nullptr;
     ASSERT_EQ(sqlite3_open(clinic.database_path().toStdString().c_str(), &other), SQLITE_OK);
+    // The log's own commit may hold the lock at this instant: wait for it, as any program would.
+    sqlite3_busy_timeout(other, 5000);
     ASSERT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
     ASSERT_TRUE(testing::wait_until([this] {
         const std::optional<LogBacklog> backlog = runs.log_backlog();

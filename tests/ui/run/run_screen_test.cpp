@@ -258,6 +258,8 @@ class RunScreenTest : public QObject {
         // Another program holds the database's write lock.
         sqlite3* other = nullptr;
         QCOMPARE(sqlite3_open(run.fixture.clinic.database_path().toStdString().c_str(), &other), SQLITE_OK);
+        // The log's own commit may hold the lock at this instant: wait for it, as any program would.
+        sqlite3_busy_timeout(other, 5000);
         QCOMPARE(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
         const auto banner_text = [&screen] { return screen.banner()->findChild<QLabel*>()->text(); };
         QTRY_VERIFY_WITH_TIMEOUT(

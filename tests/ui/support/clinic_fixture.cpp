@@ -9,6 +9,10 @@
 
 namespace talus::ui::test {
 
+ClinicFixture::~ClinicFixture() {
+    runs.shut_down();
+}
+
 ClinicFixture::ClinicFixture() {
     if (!dir.isValid()) {
         throw std::runtime_error("no temporary folder for the test database");

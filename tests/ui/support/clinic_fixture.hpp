@@ -20,6 +20,11 @@ struct ClinicFixture {
     clinic::Clinic clinic{runs};
     clinic::PlanDocument document;
     ClinicFixture();
+    /// Ends a run still playing (a test that failed mid-run) while the clinic's store lives: members go in
+    /// reverse order, the clinic and its store before the run service that logs into it.
+    ~ClinicFixture();
+    ClinicFixture(const ClinicFixture&) = delete;
+    ClinicFixture& operator=(const ClinicFixture&) = delete;
     QString path(const QString& name) const { return dir.filePath(name); }
     /// Adds a patient to the store and makes them the clinic's patient; their injured side (the foot the Run
     /// screen preselects) is the right one unless told otherwise.
