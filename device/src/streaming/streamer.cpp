@@ -758,7 +758,9 @@ class Streamer::Run {
 
     // ---- commands ----------------------------------------------------------------------------------------
     void apply_commands() {
-        const unsigned commands = commands_.exchange(0);
+        // Takes every command but the emergency stop, which stays set until the loop halts on it: one
+        // pressed while this tick read the answers (after the loop last looked) was erased here before.
+        const unsigned commands = commands_.fetch_and(kEmergencyStop) & ~unsigned{kEmergencyStop};
         if (jog_) {
             if ((commands & kStop) && !jog_ending_) {
                 end_jog(stop_reason_);

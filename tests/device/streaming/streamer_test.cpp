@@ -218,6 +218,53 @@ TEST_F(StreamerTest, EmergencyStopHaltsAtOnce) {
     EXPECT_LE(logged.samples.back().commanded.t_s, *halted_at_s);
 }
 
+/// The run's own log, which presses the emergency stop (and moves the speed slider in the same instant)
+/// as it is given the first measurement: the press lands while the streamer reads the device's answers,
+/// after the tick looked for an emergency stop and before it takes that tick's other commands.
+class StopPressedWhileAnswersAreRead : public RunLog {
+  public:
+    explicit StopPressedWhileAnswersAreRead(RunLog& log) : log_(log) {}
+    Streamer* streamer = nullptr;
+    bool pressed = false;  // only the streamer's thread touches it
+
+    void push(const sessions::LoggedSample& sample) override { log_.push(sample); }
+    void push(const sessions::RunEvent& event) override { log_.push(event); }
+    void push(const sessions::Measurement& measurement) override {
+        log_.push(measurement);
+        if (!pressed) {
+            pressed = true;
+            streamer->set_speed(0.5);
+            streamer->emergency_stop();
+        }
+    }
+    std::optional<std::string> error() const override { return log_.error(); }
+
+  private:
+    RunLog& log_;
+};
+
+class EmergencyStopMidTick : public StreamerTest, public ::testing::WithParamInterface<int> {};
+
+TEST_P(EmergencyStopMidTick, APressWhileTheAnswersAreReadIsNeverLost) {
+    testing::LoopbackHost host(kTimeScale,
+                               [](SimulatedDeviceConfig& config) { config.protocol_version = GetParam(); });
+    testing::ScratchRun scratch("estop-mid-tick");
+    StopPressedWhileAnswersAreRead log(scratch.log());
+    Streamer streamer(*host.driver, trajectory(3), log, options);
+    log.streamer = &streamer;
+    streamer.start();
+    const StreamOutcome outcome = streamer.wait();
+    ASSERT_TRUE(log.pressed);
+    EXPECT_EQ(outcome.outcome, sessions::RunOutcome::kEmergencyStop) << outcome.reason;
+    EXPECT_EQ(host.link->device().state(), DeviceState::kEmergencyStopped);
+    expect_nothing_lost(read_back(scratch), outcome);
+}
+
+INSTANTIATE_TEST_SUITE_P(ProtocolVersions, EmergencyStopMidTick, ::testing::Values(1, 2),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                             return "Version" + std::to_string(info.param);
+                         });
+
 struct FaultCase {
     const char* name;
     SimulatedFaultKind kind;
