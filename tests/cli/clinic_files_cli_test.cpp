@@ -225,7 +225,8 @@ TEST(ClinicFilesCli, DbRecoverImportsWhatAFullDatabaseCouldNotTakeOnce) {
         sessions::SessionStore store(db);
         const sessions::RunRecord first = store.runs().front();
         sessions::SampleWriterOptions full;
-        full.max_page_count = page_count(db) + 1;
+        const FilledDatabase filled = fill_to_the_last_page(db);
+        full.max_page_count = filled.page_count;  // held at the size the run's row brings it to
         sessions::RunRecorder recorder(
             store, {first.patient_id, std::nullopt, first.plan_json, first.profile_json, "sim"}, full);
         const kinematics::DeviceProfile profile =
@@ -239,6 +240,7 @@ TEST(ClinicFilesCli, DbRecoverImportsWhatAFullDatabaseCouldNotTakeOnce) {
             recorder.writer().push(sample);
         }
         recorded = recorder.finish(sessions::RunOutcome::kStopped);
+        remove_filler(db, filled);
     }
     ASSERT_EQ(recorded.recovery_files.size(), 1u) << recorded.log_problem.value_or("");
     const std::string file = recorded.recovery_files[0].string();

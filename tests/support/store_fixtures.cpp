@@ -141,6 +141,68 @@ std::int64_t page_count(const std::filesystem::path& file) {
     return pages;
 }
 
+namespace {
+
+/// Steps `sql` (with ?1 bound to `run_id`) until the file is full; throws on any other error.
+void insert_until_full(sqlite3* db, const std::string& sql, std::int64_t run_id) {
+    sqlite3_stmt* statement = nullptr;
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement, nullptr) != SQLITE_OK) {
+        throw std::runtime_error(std::string("cannot prepare the filler: ") + sqlite3_errmsg(db));
+    }
+    for (int rows = 0;; ++rows) {
+        sqlite3_bind_int64(statement, 1, run_id);
+        sqlite3_bind_int64(statement, 2, rows);
+        const int status = sqlite3_step(statement);
+        sqlite3_reset(statement);
+        if (status == SQLITE_FULL) {
+            break;
+        }
+        if (status != SQLITE_DONE || rows > 1000000) {
+            const std::string reason = sqlite3_errmsg(db);
+            sqlite3_finalize(statement);
+            throw std::runtime_error("the filler stopped before the file was full: " + reason);
+        }
+    }
+    sqlite3_finalize(statement);
+}
+
+}  // namespace
+
+FilledDatabase fill_to_the_last_page(const std::filesystem::path& file) {
+    execute_sql(file,
+                "CREATE TEMP TABLE filler_run AS SELECT * FROM runs WHERE id = (SELECT max(id) FROM runs);"
+                "UPDATE filler_run SET id = (SELECT max(id) + 1 FROM runs);"
+                "INSERT INTO runs SELECT * FROM filler_run;");
+    sqlite3* db = nullptr;
+    sqlite3_open(file.c_str(), &db);
+    const FilledDatabase filled = [&] {
+        sqlite3_exec(db, "PRAGMA synchronous = OFF", nullptr, nullptr, nullptr);
+        sqlite3_stmt* statement = nullptr;
+        sqlite3_prepare_v2(db, "SELECT max(id) FROM runs", -1, &statement, nullptr);
+        sqlite3_step(statement);
+        const std::int64_t filler_run = sqlite3_column_int64(statement, 0);
+        sqlite3_finalize(statement);
+        sqlite3_exec(db, "PRAGMA max_page_count = 1", nullptr, nullptr, nullptr);  // clamps to the size now
+        // Zeros are stored in a byte each: no row the program logs is smaller than these.
+        insert_until_full(db,
+                          "INSERT INTO samples (run_id, sequence, t_s, exercise, repetition, phase, psi_rad, "
+                          "theta_rad, phi_rad, psi_rate_rad_s, theta_rate_rad_s, phi_rate_rad_s, l1_m, l2_m, "
+                          "l3_m, v1_m_s, v2_m_s, v3_m_s) VALUES (?1, ?2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, "
+                          "0, 0, 0, 0)",
+                          filler_run);
+        insert_until_full(db, "INSERT INTO events (run_id, t_s, kind) VALUES (?1, ?2 * 0, '')", filler_run);
+        return FilledDatabase{page_count(file), filler_run};
+    }();
+    sqlite3_close(db);
+    return filled;
+}
+
+void remove_filler(const std::filesystem::path& file, const FilledDatabase& filled) {
+    const std::string run = std::to_string(filled.filler_run_id);
+    execute_sql(file, "DELETE FROM samples WHERE run_id = " + run + "; DELETE FROM events WHERE run_id = " +
+                          run + "; DELETE FROM runs WHERE id = " + run + ";");
+}
+
 std::vector<std::filesystem::path> recovery_files_named_in(const std::string& message) {
     const std::string suffix = ".recovery.jsonl";
     std::vector<std::filesystem::path> files;
@@ -160,12 +222,14 @@ std::filesystem::path recovery_file_of_a_full_database(const std::filesystem::pa
                                                        std::int64_t run_id, std::size_t sample_count) {
     sessions::SampleWriterOptions options;
     options.flush_interval = std::chrono::milliseconds(10);
-    options.max_page_count = page_count(database);
+    const FilledDatabase filled = fill_to_the_last_page(database);
+    options.max_page_count = filled.page_count;
     sessions::SampleWriter writer(database, run_id, options);
     for (const sessions::LoggedSample& sample : logged_samples(sample_count)) {
         writer.push(sample);
     }
     writer.close();
+    remove_filler(database, filled);
     if (writer.recovery().files.size() != 1) {
         throw std::runtime_error("the full database's run left " +
                                  std::to_string(writer.recovery().files.size()) + " recovery files, not one");

@@ -36,6 +36,18 @@ void database_at_version(const std::filesystem::path& file, int version);
 
 /// PRAGMA page_count of the file: a writer limited to it cannot grow the file at all.
 std::int64_t page_count(const std::filesystem::path& file);
+/// Fills the free space of the file's samples and events tables with a run of its own (a copy of the
+/// newest run's row, with the smallest samples and events there are) until not one more fits, and returns
+/// the file's page count then. A writer limited to it finds no room for a single row, however few its
+/// first commit holds (a database only limited in size still takes a small first batch into the free
+/// space of a page: a test that counts on refusal must not depend on when the writer commits).
+struct FilledDatabase {
+    std::int64_t page_count = 0;
+    std::int64_t filler_run_id = 0;
+};
+FilledDatabase fill_to_the_last_page(const std::filesystem::path& file);
+/// Deletes the filler run and its rows: the file has room again, and lists no run the test did not make.
+void remove_filler(const std::filesystem::path& file, const FilledDatabase& filled);
 /// Every ".recovery.jsonl" path a message names.
 std::vector<std::filesystem::path> recovery_files_named_in(const std::string& message);
 /// The "sample" lines of a recovery file.

@@ -95,7 +95,8 @@ TEST(RunRecorder, AFullDatabaseMidRunSavesTheRestAndNamesTheFileInTheResult) {
     const auto file = testing::temp_path("recorder-full.sqlite");
     auto fixture = testing::store_with_run(file);
     SampleWriterOptions options;
-    options.max_page_count = testing::page_count(file) + 1;  // the run's own row still fits
+    // A limit below the size the run's own row may bring the file to holds it at that size (SQLite's rule).
+    options.max_page_count = testing::fill_to_the_last_page(file).page_count;
     RunRecorder recorder(fixture.store, another_run(fixture), options);
     for (const LoggedSample& sample : testing::logged_samples(475)) {
         recorder.writer().push(sample);

@@ -146,7 +146,7 @@ TEST(RunRecoveries, AFileItsRunStillWritesIsInUseAndNotImportedUntilTheRunIsClos
     SampleWriterOptions options;
     options.flush_interval = std::chrono::milliseconds(10);
     options.max_kept_rows = 50;  // past this the rows go to the file while the run goes on
-    options.max_page_count = testing::page_count(database);
+    options.max_page_count = testing::fill_to_the_last_page(database).page_count;
     SampleWriter writer(database, fixture.run.id, options);
     for (const LoggedSample& sample : testing::logged_samples(200)) {
         writer.push(sample);

@@ -95,7 +95,7 @@ SampleWriterOptions full_at(const std::filesystem::path& file, std::size_t max_k
     SampleWriterOptions options;
     options.flush_interval = std::chrono::milliseconds(10);
     options.max_kept_rows = max_kept_rows;
-    options.max_page_count = testing::page_count(file);
+    options.max_page_count = testing::fill_to_the_last_page(file).page_count;
     return options;
 }
 
