@@ -70,10 +70,11 @@ UserAccount Accounts::add_user(const std::string& name, UserRole role, std::stri
         throw AccountError("the first user of a database is its admin: add " + quoted(name) +
                            " with role admin (therapists come after); nothing was changed");
     }
-    if (!first && (!by || by->role != UserRole::kAdmin)) {
-        throw AccountError("only an admin may add users" +
-                           (by ? " (" + quoted(by->name) + " is a therapist)" : std::string()) +
-                           "; nothing was changed");
+    if (!first) {
+        if (!by) {
+            throw AccountError("only an admin may add users; nothing was changed");
+        }
+        admin_now(*by, "add users");
     }
     check_new_password(password);
     return store_.add_user({name, role, hash_password(password)});
@@ -107,6 +108,12 @@ UserAccount Accounts::log_in(const std::string& name, std::string_view password,
         audit(store_, "login_failed", quoted(user->name) + ": wrong password");
         throw AccountError(wrong);
     }
+    if (!user->may_log_in()) {
+        // Said only after the right password: a refusal for a wrong one does not tell who was disabled.
+        audit(store_, "login_refused", quoted(user->name) + ": account disabled");
+        throw AccountError("the account " + quoted(user->name) + " was disabled by an admin (" +
+                           *user->disabled_at + "): ask an admin to enable it; nothing was changed");
+    }
     store_.clear_failed_logins(user->id);
     store_.set_acting_user(user);
     audit(store_, "login", user->name + " (" + std::string(sessions::role_name(user->role)) + ")");
@@ -119,11 +126,53 @@ void Accounts::change_password(const std::string& name, std::string_view new_pas
     if (!user) {
         throw AccountError("no user named " + quoted(name) + "; nothing was changed");
     }
-    if (user->id != by.id && by.role != UserRole::kAdmin) {
-        throw AccountError("only an admin may change another user's password; nothing was changed");
+    if (user->id != by.id) {
+        admin_now(by, "change another user's password");
     }
     check_new_password(new_password);
     store_.set_password_hash(user->id, hash_password(new_password));
+}
+
+UserAccount Accounts::admin_now(const UserAccount& by, const std::string& what) const {
+    const std::optional<UserAccount> now = store_.user_by_name(by.name);
+    std::string why_not;
+    if (!now || now->id != by.id) {
+        why_not = quoted(by.name) + " is not a user any more";
+    } else if (!now->may_log_in()) {
+        why_not = quoted(by.name) + "'s account is disabled";
+    } else if (now->role != UserRole::kAdmin) {
+        why_not = quoted(by.name) + " is a therapist";
+    } else {
+        return *now;
+    }
+    throw AccountError("only an admin may " + what + " (" + why_not + "); nothing was changed");
+}
+
+UserAccount Accounts::other_user(const std::string& name, const UserAccount& admin) const {
+    const std::optional<UserAccount> user = store_.user_by_name(name);
+    if (!user) {
+        throw AccountError("no user named " + quoted(name) + "; nothing was changed");
+    }
+    if (user->id == admin.id) {
+        throw AccountError("an admin's own role and account are changed by another admin (" +
+                           quoted(admin.name) +
+                           " would otherwise stay logged in with rights the database no longer gives); "
+                           "nothing was changed");
+    }
+    return *user;
+}
+
+UserAccount Accounts::change_role(const std::string& name, UserRole role, const UserAccount& by) {
+    const UserAccount user = other_user(name, admin_now(by, "change a user's role"));
+    store_.set_user_role(user.id, role);  // the store keeps an admin who may log in
+    return *store_.user_by_name(name);
+}
+
+UserAccount Accounts::set_may_log_in(const std::string& name, bool may_log_in, const UserAccount& by) {
+    const UserAccount user =
+        other_user(name, admin_now(by, may_log_in ? "enable an account" : "disable an account"));
+    store_.set_user_disabled(user.id, !may_log_in);  // the store keeps an admin who may log in
+    return *store_.user_by_name(name);
 }
 
 }  // namespace talus::clinic

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/clinic/audit_trail.hpp"
@@ -21,7 +22,9 @@ constexpr const char* kAdminPassword = "correct horse";
 constexpr const char* kTherapistPassword = "battery staple";
 
 struct SealedStore {
-    explicit SealedStore(const std::filesystem::path& file) : store(file) { seal_audit_trail(store); }
+    explicit SealedStore(const sessions::StoreLocation& location) : store(location) {
+        seal_audit_trail(store);
+    }
     SessionStore store;
     Accounts accounts{store};
 };
@@ -158,6 +161,111 @@ TEST(Accounts, ATherapistChangesOnlyTheirOwnPassword) {
     clinic.accounts.change_password("Ben", "reset by admin", admin);
     EXPECT_EQ(clinic.accounts.log_in("Ben", "reset by admin").name, "Ben");
 }
+
+/// The actions of the audit trail's entries, oldest first, from the first one that is `from`.
+std::vector<std::string> audited_actions_from(const SessionStore& store, const std::string& from) {
+    std::vector<std::string> actions;
+    for (const sessions::AuditEntry& entry : store.audit_entries()) {
+        if (entry.action == from || !actions.empty()) {
+            actions.push_back(entry.action);
+        }
+    }
+    return actions;
+}
+
+class AccountsOnBothBackends : public testing::StoreBackendTest {};
+
+TEST_P(AccountsOnBothBackends, ADisabledAccountCannotLogInEvenWithItsPasswordUntilEnabled) {
+    SealedStore clinic(fresh_location("disabled.sqlite"));
+    const auto admin = clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+    const auto therapist = clinic.accounts.add_user("Ben", UserRole::kTherapist, kTherapistPassword, admin);
+    EXPECT_NE(message_of([&] {
+                  clinic.accounts.set_may_log_in("Ana", false, therapist);
+              }).find("only an admin may disable an account ('Ben' is a therapist)"),
+              std::string::npos);
+    const auto disabled = clinic.accounts.set_may_log_in("Ben", false, admin);
+    ASSERT_TRUE(disabled.disabled_at);
+    EXPECT_FALSE(disabled.may_log_in());
+    // A wrong password is refused as ever (the refusal does not tell that the account is disabled); the
+    // right one is refused naming why, and counts as no failure.
+    EXPECT_EQ(message_of([&] { clinic.accounts.log_in("Ben", "a guess"); }),
+              "wrong user name or password; nothing was changed");
+    const std::string refused = message_of([&] { clinic.accounts.log_in("Ben", kTherapistPassword); });
+    EXPECT_NE(refused.find("the account 'Ben' was disabled by an admin (" + *disabled.disabled_at + ")"),
+              std::string::npos)
+        << refused;
+    EXPECT_EQ(clinic.store.user_by_name("Ben")->failed_logins, 1) << "only the wrong guess";
+    EXPECT_EQ(clinic.accounts.set_may_log_in("Ben", true, admin).disabled_at, std::nullopt);
+    EXPECT_EQ(clinic.accounts.log_in("Ben", kTherapistPassword).name, "Ben");
+    EXPECT_EQ(audited_actions_from(clinic.store, "user_disabled"),
+              (std::vector<std::string>{"user_disabled", "login_failed", "login_refused", "user_enabled",
+                                        "login"}));
+    EXPECT_TRUE(verify_audit_trail(clinic.store.audit_entries()).intact());
+}
+
+TEST_P(AccountsOnBothBackends, RolesChangeButTheLastAdminWhoMayLogInIsNeverTakenAway) {
+    SealedStore clinic(fresh_location("roles.sqlite"));
+    const auto ana = clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+    const auto ben = clinic.accounts.add_user("Ben", UserRole::kTherapist, kTherapistPassword, ana);
+    // Nobody changes their own role or account: another admin does.
+    EXPECT_NE(message_of([&] {
+                  clinic.accounts.change_role("Ana", UserRole::kTherapist, ana);
+              }).find("changed by another admin"),
+              std::string::npos);
+    EXPECT_NE(message_of([&] { clinic.accounts.set_may_log_in("Ana", false, ana); }).find("another admin"),
+              std::string::npos);
+    // Below the rules of who asks, the store itself keeps one admin who may log in.
+    const std::string last = message_of([&] { clinic.store.set_user_role(ana.id, UserRole::kTherapist); });
+    EXPECT_NE(last.find("'Ana' is the only admin who may log in"), std::string::npos) << last;
+    EXPECT_NE(message_of([&] { clinic.store.set_user_disabled(ana.id, true); }).find("only admin"),
+              std::string::npos);
+    EXPECT_EQ(clinic.accounts.change_role("Ben", UserRole::kAdmin, ana).role, UserRole::kAdmin);
+    // Ben, now an admin, may disable Ana; then Ana's admin role is no admin who may log in.
+    const auto ben_admin = *clinic.store.user_by_name("Ben");
+    clinic.accounts.set_may_log_in("Ana", false, ben_admin);
+    EXPECT_NE(message_of([&] {
+                  clinic.store.set_user_role(ben.id, UserRole::kTherapist);
+              }).find("'Ben' is the only admin who may log in"),
+              std::string::npos);
+    EXPECT_EQ(clinic.store.user_by_name("Ben")->role, UserRole::kAdmin) << "nothing was changed";
+    // What already is changes nothing and is not audited.
+    const std::size_t entries = clinic.store.audit_entries().size();
+    clinic.accounts.change_role("Ana", UserRole::kAdmin, ben_admin);
+    clinic.accounts.set_may_log_in("Ana", false, ben_admin);
+    EXPECT_EQ(clinic.store.audit_entries().size(), entries);
+    EXPECT_EQ(audited_actions_from(clinic.store, "user_role_changed"),
+              (std::vector<std::string>{"user_role_changed", "user_disabled"}));
+    EXPECT_NE(clinic.store.audit_entries().back().detail.find("Ana (admin)"), std::string::npos);
+}
+
+TEST_P(AccountsOnBothBackends, AnAdminTakenAwayOnAnotherConsoleCanNoLongerManageUsersHere) {
+    const sessions::StoreLocation location = fresh_location("other-console.sqlite");
+    SealedStore here(location);
+    const auto ana = here.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+    const auto cai = here.accounts.add_user("Cai", UserRole::kAdmin, kAdminPassword, ana);
+    const auto logged_in_here = here.accounts.log_in("Ana", kAdminPassword);
+    {
+        SealedStore there(location);
+        there.accounts.change_role("Ana", UserRole::kTherapist, there.accounts.log_in("Cai", kAdminPassword));
+    }
+    const std::string refused = message_of(
+        [&] { here.accounts.add_user("Dee", UserRole::kTherapist, kTherapistPassword, logged_in_here); });
+    EXPECT_NE(refused.find("only an admin may add users ('Ana' is a therapist)"), std::string::npos)
+        << refused;
+    EXPECT_FALSE(here.store.user_by_name("Dee"));
+    {
+        SealedStore there(location);
+        there.accounts.set_may_log_in("Ana", false, there.accounts.log_in("Cai", kAdminPassword));
+    }
+    EXPECT_NE(message_of([&] {
+                  here.accounts.change_password("Cai", "not yours", logged_in_here);
+              }).find("'Ana''s account is disabled"),
+              std::string::npos);
+    EXPECT_TRUE(password_matches(here.store.user_by_name("Cai")->password_hash, kAdminPassword));
+    EXPECT_EQ(cai.role, UserRole::kAdmin);
+}
+
+TALUS_ON_BOTH_BACKENDS(AccountsOnBothBackends);
 
 }  // namespace
 }  // namespace talus::clinic

@@ -22,7 +22,7 @@ struct Migration {
     void (*program_step)(Connection& db, std::vector<std::string>& notes) = nullptr;
 };
 
-inline constexpr std::array<Migration, 10> kMigrations{
+inline constexpr std::array<Migration, 11> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -209,6 +209,11 @@ ALTER TABLE patients ADD COLUMN ankle_axis_height_m REAL
     Migration{R"sql(
 ALTER TABLE events ADD COLUMN code TEXT NOT NULL DEFAULT '';
 ALTER TABLE events ADD COLUMN args TEXT NOT NULL DEFAULT '{}';
+)sql"},
+    // 11: an account an admin disabled (its user left the clinic, or shares no more): when, in ISO 8601
+    // UTC; NULL for one that may log in. Accounts are never deleted, since records name who made them.
+    Migration{R"sql(
+ALTER TABLE users ADD COLUMN disabled_at TEXT;
 )sql"},
 };
 

@@ -14,7 +14,7 @@
 
 namespace talus::sessions::detail {
 
-inline constexpr std::array<Migration, 10> kPostgresMigrations{
+inline constexpr std::array<Migration, 11> kPostgresMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -202,6 +202,10 @@ ALTER TABLE patients ADD COLUMN ankle_axis_height_m DOUBLE PRECISION
     Migration{R"sql(
 ALTER TABLE events ADD COLUMN code TEXT NOT NULL DEFAULT '';
 ALTER TABLE events ADD COLUMN args TEXT NOT NULL DEFAULT '{}';
+)sql"},
+    // 11: when an admin disabled an account (NULL: it may log in).
+    Migration{R"sql(
+ALTER TABLE users ADD COLUMN disabled_at TEXT;
 )sql"},
 };
 

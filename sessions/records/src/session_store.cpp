@@ -162,7 +162,7 @@ StoredPlan read_plan(const Statement& row) {
 }
 
 constexpr const char* kUserColumns =
-    "id, name, role, password_hash, created_at, failed_logins, last_failure_at";
+    "id, name, role, password_hash, created_at, failed_logins, last_failure_at, disabled_at";
 
 UserAccount read_user(const Statement& row) {
     UserAccount user;
@@ -173,6 +173,7 @@ UserAccount read_user(const Statement& row) {
     user.created_at = row.text(4);
     user.failed_logins = static_cast<int>(row.integer(5));
     user.last_failure_at = row.optional_text(6);
+    user.disabled_at = row.optional_text(7);
     return user;
 }
 
@@ -1116,6 +1117,65 @@ void SessionStore::set_password_hash(std::int64_t user_id, const std::string& pa
     name.bind(1, user_id);
     name.step();
     audit_change({"password_changed", std::nullopt, "password of " + name.text(0)});
+    transaction.commit();
+}
+
+UserAccount SessionStore::user_to_change(std::int64_t user_id) {
+    // Every user change holds the audit chain's lock from here to its commit: two consoles on one server
+    // then change users in turn, and neither can take away the last admin while the other does.
+    db_->lock_audit_chain();
+    Statement select(*db_, std::string("SELECT ") + kUserColumns + " FROM users WHERE id = ?1");
+    select.bind(1, user_id);
+    if (!select.step()) {
+        throw StoreError("no user with id " + std::to_string(user_id) + "; nothing was changed");
+    }
+    return read_user(select);
+}
+
+void SessionStore::keep_an_admin_besides(const UserAccount& user, const char* change) {
+    Statement others(*db_,
+                     "SELECT count(*) FROM users WHERE role = 'admin' AND disabled_at IS NULL AND id <> ?1");
+    others.bind(1, user.id);
+    others.step();
+    if (others.integer(0) == 0) {
+        throw StoreError(detail::printable_quote(user.name) + " is the only admin who may log in: " + change +
+                         " would leave nobody to manage users and device profiles (make another user an "
+                         "admin first); nothing was changed");
+    }
+}
+
+void SessionStore::set_user_role(std::int64_t user_id, UserRole role) {
+    detail::Transaction transaction(*db_);
+    const UserAccount user = user_to_change(user_id);
+    if (user.role == role) {
+        return;
+    }
+    if (user.role == UserRole::kAdmin && user.may_log_in()) {
+        keep_an_admin_besides(user, "making them a therapist");
+    }
+    Statement update(*db_, "UPDATE users SET role = ?2 WHERE id = ?1");
+    update.bind(1, user_id).bind(2, role_name(role));
+    update.run();
+    audit_change(
+        {"user_role_changed", std::nullopt,
+         user.name + ": " + std::string(role_name(user.role)) + " -> " + std::string(role_name(role))});
+    transaction.commit();
+}
+
+void SessionStore::set_user_disabled(std::int64_t user_id, bool disabled) {
+    detail::Transaction transaction(*db_);
+    const UserAccount user = user_to_change(user_id);
+    if (user.may_log_in() != disabled) {
+        return;
+    }
+    if (disabled && user.role == UserRole::kAdmin) {
+        keep_an_admin_besides(user, "disabling their account");
+    }
+    Statement update(*db_, "UPDATE users SET disabled_at = ?2 WHERE id = ?1");
+    update.bind(1, user_id).bind(2, disabled ? std::optional(utc_now_iso8601()) : std::nullopt);
+    update.run();
+    audit_change({disabled ? "user_disabled" : "user_enabled", std::nullopt,
+                  user.name + " (" + std::string(role_name(user.role)) + ")"});
     transaction.commit();
 }
 

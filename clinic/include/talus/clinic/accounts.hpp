@@ -5,6 +5,12 @@
 // Rules:
 // - The first user of a database is its admin; adding anyone else, or changing another user's password,
 //   takes an admin. A therapist may change their own password.
+// - An admin changes another user's role and disables or enables their account (never their own: another
+//   admin does that, so that nobody is left logged in with rights the database no longer gives them). The
+//   store refuses a change that leaves no admin who may log in. A disabled account cannot log in, even
+//   with its right password; what it made keeps its name.
+// - Who asks is judged as the database has them now, not as they were at their login: an admin disabled
+//   or made a therapist on another console can no longer manage users from this one.
 // - A login with a wrong password changes nothing but the user's failure count (kept in the database, so
 //   the slowdown holds across processes) and the audit trail. After kFreeLoginFailures failures in a row
 //   each further attempt must wait login_delay(failures) after the last failure, or it is refused without
@@ -54,8 +60,18 @@ class Accounts {
                                  WallClock::time_point now = WallClock::now());
     void change_password(const std::string& name, std::string_view new_password,
                          const sessions::UserAccount& by);
+    /// The user as changed. Throws AccountError saying why not, changing nothing.
+    sessions::UserAccount change_role(const std::string& name, sessions::UserRole role,
+                                      const sessions::UserAccount& by);
+    sessions::UserAccount set_may_log_in(const std::string& name, bool may_log_in,
+                                         const sessions::UserAccount& by);
 
   private:
+    /// `by` as the database has them now; AccountError unless they are an admin who may log in.
+    sessions::UserAccount admin_now(const sessions::UserAccount& by, const std::string& what) const;
+    /// The user named, for an admin's change to someone else's account.
+    sessions::UserAccount other_user(const std::string& name, const sessions::UserAccount& admin) const;
+
     sessions::SessionStore& store_;
 };
 

@@ -51,7 +51,7 @@ class SqliteConnection;
 }  // namespace detail
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
-inline constexpr int kSchemaVersion = 10;
+inline constexpr int kSchemaVersion = 11;
 
 struct StoredPlan {
     std::int64_t id = 0;
@@ -163,6 +163,11 @@ class SessionStore {
     std::vector<UserAccount> users() const;  // by name
     std::optional<UserAccount> user_by_name(const std::string& name) const;
     void set_password_hash(std::int64_t user_id, const std::string& password_hash);
+    /// A user's role, and whether they may log in (a disabled account keeps its name on what it made).
+    /// A change that would leave no admin who may log in is a StoreError naming the user, and changes
+    /// nothing; so is an unknown id. Setting what already is changes nothing and audits nothing.
+    void set_user_role(std::int64_t user_id, UserRole role);
+    void set_user_disabled(std::int64_t user_id, bool disabled);
     /// One more failed login, at `at` (ISO 8601 UTC); clear_failed_logins after a good one.
     void record_failed_login(std::int64_t user_id, const std::string& at);
     void clear_failed_logins(std::int64_t user_id);
@@ -209,6 +214,10 @@ class SessionStore {
     /// Appends the entry when there is a seal; the caller holds a transaction.
     void audit_change(const NewAuditEntry& entry);
     AuditEntry append_audit_entry(const NewAuditEntry& entry);
+    /// The user, read with the audit chain's lock held (the caller holds a transaction).
+    UserAccount user_to_change(std::int64_t user_id);
+    /// A StoreError unless an admin who may log in is left when `user` no longer is one.
+    void keep_an_admin_besides(const UserAccount& user, const char* change);
     std::optional<std::int64_t> acting_user_id() const;
     StoreLocation location_;
     std::vector<std::string> notices_;

@@ -1,7 +1,8 @@
 #pragma once
 // A clinician's account as the store keeps it: a name unique regardless of case (as patient codes are), a
 // role, the password's Argon2id hash (never the password) and the count of failed logins since the last
-// good one. What the roles may do, how the hash is made and how failures slow logins down live above the
+// good one, and whether an admin disabled it (an account is never deleted: the records name who made
+// them). What the roles may do, how the hash is made and how failures slow logins down live above the
 // store (clinic/accounts.hpp); docs/accounts-and-audit.md says why.
 #include <cstdint>
 #include <optional>
@@ -32,6 +33,10 @@ struct UserAccount {
     std::string created_at;  // ISO 8601 UTC
     int failed_logins = 0;   // since the last successful login
     std::optional<std::string> last_failure_at;
+    /// When an admin disabled the account (ISO 8601 UTC); none while it may log in.
+    std::optional<std::string> disabled_at;
+
+    bool may_log_in() const { return !disabled_at; }
 };
 
 /// Longest user name, in characters.
