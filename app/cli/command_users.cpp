@@ -1,5 +1,6 @@
 // talus-cli users: the clinic's accounts. The first user of a database is its admin; after that adding a
-// user or changing another's password takes an admin's login (--user NAME, TALUS_PASSWORD).
+// user, changing another's password or role, and disabling or enabling an account take an admin's login
+// (--user NAME, TALUS_PASSWORD).
 #include <ostream>
 
 #include <nlohmann/json.hpp>
@@ -20,7 +21,9 @@ nlohmann::json user_json(const sessions::UserAccount& user) {
         {"role", std::string(sessions::role_name(user.role))},
         {"created_at", user.created_at},
         {"failed_logins", user.failed_logins},
-        {"last_failure_at", user.last_failure_at ? nlohmann::json(*user.last_failure_at) : nlohmann::json()}};
+        {"last_failure_at", user.last_failure_at ? nlohmann::json(*user.last_failure_at) : nlohmann::json()},
+        {"may_log_in", user.may_log_in()},
+        {"disabled_at", user.disabled_at ? nlohmann::json(*user.disabled_at) : nlohmann::json()}};
 }
 
 std::string required_name(const ArgumentList& arguments) {
@@ -31,9 +34,7 @@ std::string required_name(const ArgumentList& arguments) {
     return *name;
 }
 
-int add(const ArgumentList& arguments, CommandContext& context) {
-    arguments.allow_only({"db", "user", "name", "role"});
-    const std::string name = required_name(arguments);
+sessions::UserRole required_role(const ArgumentList& arguments) {
     const auto role_text = arguments.option("role");
     if (!role_text) {
         throw UsageError("--role therapist|admin is required");
@@ -42,6 +43,23 @@ int add(const ArgumentList& arguments, CommandContext& context) {
     if (!role) {
         throw UsageError("--role must be therapist or admin, got '" + *role_text + "'");
     }
+    return *role;
+}
+
+/// The admin logged in with --user, for a change to someone else's account.
+const sessions::UserAccount& logged_in(const sessions::SessionStore& store) {
+    if (!store.acting_user()) {
+        throw UsageError(store.location().display() +
+                         " has no users yet (`talus-cli users add --name NAME --role "
+                         "admin` creates its admin)");
+    }
+    return *store.acting_user();
+}
+
+int add(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db", "user", "name", "role"});
+    const std::string name = required_name(arguments);
+    const sessions::UserRole role = required_role(arguments);
     sessions::SessionStore store = open_database_as_user(arguments, context.err, MissingDatabase::kCreate);
     clinic::Accounts accounts(store);
     // The first user has no one to log in as: their own password comes from TALUS_PASSWORD. After that
@@ -53,8 +71,27 @@ int add(const ArgumentList& arguments, CommandContext& context) {
     }
     const std::string password =
         read_new_password(first ? kPasswordVariable : kNewPasswordVariable, "new password for " + name);
-    const sessions::UserAccount added = accounts.add_user(name, *role, password, store.acting_user());
+    const sessions::UserAccount added = accounts.add_user(name, role, password, store.acting_user());
     context.out << user_json(added).dump(2) << "\n";
+    return kAnswered;
+}
+
+int change_role(const ArgumentList& arguments, CommandContext& context) {
+    arguments.allow_only({"db", "user", "name", "role"});
+    const std::string name = required_name(arguments);
+    const sessions::UserRole wanted = required_role(arguments);
+    sessions::SessionStore store = open_database_as_user(arguments, context.err);
+    clinic::Accounts accounts(store);
+    context.out << user_json(accounts.change_role(name, wanted, logged_in(store))).dump(2) << "\n";
+    return kAnswered;
+}
+
+int set_may_log_in(const ArgumentList& arguments, CommandContext& context, bool may_log_in) {
+    arguments.allow_only({"db", "user", "name"});
+    const std::string name = required_name(arguments);
+    sessions::SessionStore store = open_database_as_user(arguments, context.err);
+    clinic::Accounts accounts(store);
+    context.out << user_json(accounts.set_may_log_in(name, may_log_in, logged_in(store))).dump(2) << "\n";
     return kAnswered;
 }
 
@@ -73,14 +110,10 @@ int passwd(const ArgumentList& arguments, CommandContext& context) {
     arguments.allow_only({"db", "user", "name"});
     const std::string name = required_name(arguments);
     sessions::SessionStore store = open_database_as_user(arguments, context.err);
-    if (!store.acting_user()) {
-        throw UsageError(store.file().string() +
-                         " has no users yet (`talus-cli users add --name NAME --role "
-                         "admin` creates its admin)");
-    }
+    const sessions::UserAccount& by = logged_in(store);
     clinic::Accounts accounts(store);
     const std::string password = read_new_password(kNewPasswordVariable, "new password for " + name);
-    accounts.change_password(name, password, *store.acting_user());
+    accounts.change_password(name, password, by);
     context.out << user_json(*store.user_by_name(name)).dump(2) << "\n";
     return kAnswered;
 }
@@ -90,8 +123,9 @@ int passwd(const ArgumentList& arguments, CommandContext& context) {
 int run_users(const std::vector<std::string>& words, CommandContext& context) {
     const ArgumentList arguments(words);
     const auto& action = arguments.positionals();
+    constexpr const char* kActions = "add, list, passwd, role, disable or enable";
     if (action.empty()) {
-        throw UsageError("which action? add, list or passwd");
+        throw UsageError(std::string("which action? ") + kActions);
     }
     if (action.size() > 1) {
         throw UsageError("unexpected argument '" + action[1] + "'");
@@ -105,7 +139,13 @@ int run_users(const std::vector<std::string>& words, CommandContext& context) {
     if (action.front() == "passwd") {
         return passwd(arguments, context);
     }
-    throw UsageError("unknown action '" + action.front() + "' (add, list or passwd)");
+    if (action.front() == "role") {
+        return change_role(arguments, context);
+    }
+    if (action.front() == "disable" || action.front() == "enable") {
+        return set_may_log_in(arguments, context, action.front() == "enable");
+    }
+    throw UsageError("unknown action '" + action.front() + "' (" + kActions + ")");
 }
 
 }  // namespace talus::cli

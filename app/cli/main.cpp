@@ -43,14 +43,19 @@ constexpr std::array kCommands{
         talus::cli::run_patients},
     Command{"runs", "runs list [--patient CODE] [--db FILE|URI]", talus::cli::run_runs},
     Command{"replay", "replay --run ID [--csv OUT] [--db FILE|URI]", talus::cli::run_replay},
-    Command{"db",
-            "db check [--db FILE] | db recover RECOVERY-FILE|--all [--db FILE|URI] | db waiting [--db FILE|URI]"
-            " | db copy --from FILE --to URI [--user ADMIN]",
-            talus::cli::run_db},
+    Command{
+        "db",
+        "db check [--db FILE] | db recover RECOVERY-FILE|--all [--db FILE|URI] | db waiting [--db FILE|URI]"
+        " | db copy --from FILE --to URI [--user ADMIN]",
+        talus::cli::run_db},
     Command{"users",
-            "users add --name N --role therapist|admin | users list | users passwd --name N  [--db FILE|URI]",
+            "users add --name N --role therapist|admin | users list | users passwd --name N | users role "
+            "--name N "
+            "--role therapist|admin | users disable|enable --name N  [--db FILE|URI]",
             talus::cli::run_users},
-    Command{"audit", "audit list [--patient CODE] [--user NAME] | audit verify [--anchor ID:HASH] | audit head  [--as ADMIN] "
+    Command{"audit",
+            "audit list [--patient CODE] [--user NAME] | audit verify [--anchor ID:HASH] | audit head  [--as "
+            "ADMIN] "
             "[--db FILE|URI]",
             talus::cli::run_audit},
     Command{"run",

@@ -135,6 +135,57 @@ TEST(AccountsCli, OnlyAnAdminAddsUsersOrChangesAnotherPassword) {
     EXPECT_EQ(run_with(with_db({"patients", "list", "--user", "Ben"}, db), "my new phrase").exit_status, 0);
 }
 
+TEST(AccountsCli, AnAdminDisablesEnablesAndChangesTheRoleOfAnotherAccount) {
+    const std::string db = clinic_with_users("disable.sqlite");
+    const auto as_ana = [&](std::vector<std::string> words) {
+        words.insert(words.end(), {"--user", "Ana"});
+        return run_with(with_db(words, db), kAdminPassword);
+    };
+    const CliResult disabled = as_ana({"users", "disable", "--name", "Ben"});
+    ASSERT_EQ(disabled.exit_status, 0) << disabled.err;
+    EXPECT_FALSE(json::parse(disabled.out)["may_log_in"].get<bool>());
+    EXPECT_TRUE(json::parse(disabled.out)["disabled_at"].is_string());
+    const CliResult refused =
+        run_with(with_db({"patients", "list", "--user", "Ben"}, db), kTherapistPassword);
+    EXPECT_EQ(refused.exit_status, 2);
+    EXPECT_NE(refused.err.find("the account 'Ben' was disabled by an admin"), std::string::npos)
+        << refused.err;
+    EXPECT_EQ(refused.out, "");
+    // Nobody takes away their own account or role, and the last admin stays one.
+    const CliResult own = as_ana({"users", "disable", "--name", "Ana"});
+    EXPECT_EQ(own.exit_status, 2);
+    EXPECT_NE(own.err.find("changed by another admin"), std::string::npos) << own.err;
+    EXPECT_EQ(as_ana({"users", "role", "--name", "Ana", "--role", "therapist"}).exit_status, 2);
+    const CliResult unknown = as_ana({"users", "enable", "--name", "Nobody"});
+    EXPECT_EQ(unknown.exit_status, 2);
+    EXPECT_NE(unknown.err.find("no user named 'Nobody'"), std::string::npos) << unknown.err;
+    const CliResult bad_role = as_ana({"users", "role", "--name", "Ben", "--role", "boss"});
+    EXPECT_EQ(bad_role.exit_status, 2);
+    EXPECT_NE(bad_role.err.find("--role must be therapist or admin, got 'boss'"), std::string::npos)
+        << bad_role.err;
+
+    ASSERT_EQ(as_ana({"users", "enable", "--name", "Ben"}).exit_status, 0);
+    const CliResult promoted = as_ana({"users", "role", "--name", "Ben", "--role", "admin"});
+    ASSERT_EQ(promoted.exit_status, 0) << promoted.err;
+    EXPECT_EQ(json::parse(promoted.out)["role"], "admin");
+    // Ben, an admin now, may take Ana's admin role away; then Ana manages nobody.
+    const CliResult demoted =
+        run_with(with_db({"users", "role", "--name", "Ana", "--role", "therapist", "--user", "Ben"}, db),
+                 kTherapistPassword);
+    ASSERT_EQ(demoted.exit_status, 0) << demoted.err;
+    const CliResult not_admin = as_ana({"users", "disable", "--name", "Ben"});
+    EXPECT_EQ(not_admin.exit_status, 2);
+    EXPECT_NE(not_admin.err.find("only an admin may disable an account ('Ana' is a therapist)"),
+              std::string::npos)
+        << not_admin.err;
+    const CliResult trail =
+        run_with(with_db({"audit", "list", "--user", "Ben", "--as", "Ben"}, db), kTherapistPassword);
+    ASSERT_EQ(trail.exit_status, 0) << trail.err;
+    EXPECT_NE(trail.out.find("user_role_changed"), std::string::npos) << trail.out;
+    EXPECT_NE(trail.out.find("Ana: admin -> therapist"), std::string::npos) << trail.out;
+    EXPECT_EQ(run_with(with_db({"audit", "verify", "--as", "Ben"}, db), kTherapistPassword).exit_status, 0);
+}
+
 TEST(AccountsCli, AuditListAndVerifyFindAnEditedEntry) {
     const std::string db = clinic_with_users("audit.sqlite");
     ASSERT_EQ(run_with(with_db({"patients", "assess", "--code", "P-1", "--rom", "-10,10,-10,10,-5,5",
