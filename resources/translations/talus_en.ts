@@ -1041,10 +1041,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>Only an admin adds users or sets another user&apos;s password.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>The accounts cannot be read: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1078,6 +1074,58 @@
     </message>
     <message>
         <source>The password was not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only an admin adds users, sets another user&apos;s password, or changes a user&apos;s role or account.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose a user to change their account</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Account of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 may log in again.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 may no longer log in; what they recorded keeps their name.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The account was not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is now %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The role was not changed: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disa&amp;ble account</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ena&amp;ble account</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove admin rig&amp;hts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Give admin rig&amp;hts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Your own account: another admin changes it</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3940,6 +3988,18 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>Failed logins</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>may log in</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>disabled since %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Access</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

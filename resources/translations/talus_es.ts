@@ -1041,10 +1041,6 @@
         <translation>Cambiar contra&amp;seña</translation>
     </message>
     <message>
-        <source>Only an admin adds users or sets another user&apos;s password.</source>
-        <translation>Solo un administrador añade usuarios o cambia la contraseña de otro usuario.</translation>
-    </message>
-    <message>
         <source>The accounts cannot be read: %1</source>
         <translation>No se pueden leer las cuentas: %1</translation>
     </message>
@@ -1079,6 +1075,58 @@
     <message>
         <source>The password was not changed: %1</source>
         <translation>La contraseña no se cambió: %1</translation>
+    </message>
+    <message>
+        <source>Only an admin adds users, sets another user&apos;s password, or changes a user&apos;s role or account.</source>
+        <translation>Solo un administrador añade usuarios, cambia la contraseña de otro usuario o cambia el rol o la cuenta de un usuario.</translation>
+    </message>
+    <message>
+        <source>Choose a user to change their account</source>
+        <translation>Elija un usuario para cambiar su cuenta</translation>
+    </message>
+    <message>
+        <source>Account of %1</source>
+        <translation>Cuenta de %1</translation>
+    </message>
+    <message>
+        <source>%1 may log in again.</source>
+        <translation>%1 puede volver a iniciar sesión.</translation>
+    </message>
+    <message>
+        <source>%1 may no longer log in; what they recorded keeps their name.</source>
+        <translation>%1 ya no puede iniciar sesión; lo que registró conserva su nombre.</translation>
+    </message>
+    <message>
+        <source>The account was not changed: %1</source>
+        <translation>La cuenta no se cambió: %1</translation>
+    </message>
+    <message>
+        <source>%1 is now %2.</source>
+        <translation>%1 es ahora %2.</translation>
+    </message>
+    <message>
+        <source>The role was not changed: %1</source>
+        <translation>El rol no se cambió: %1</translation>
+    </message>
+    <message>
+        <source>Disa&amp;ble account</source>
+        <translation>&amp;Quitar el acceso</translation>
+    </message>
+    <message>
+        <source>Ena&amp;ble account</source>
+        <translation>&amp;Devolver el acceso</translation>
+    </message>
+    <message>
+        <source>Remove admin rig&amp;hts</source>
+        <translation>&amp;Hacer terapeuta</translation>
+    </message>
+    <message>
+        <source>Give admin rig&amp;hts</source>
+        <translation>&amp;Hacer administrador</translation>
+    </message>
+    <message>
+        <source>Your own account: another admin changes it</source>
+        <translation>Su propia cuenta: la cambia otro administrador</translation>
     </message>
 </context>
 <context>
@@ -3942,6 +3990,18 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>Failed logins</source>
         <translation>Inicios fallidos</translation>
+    </message>
+    <message>
+        <source>may log in</source>
+        <translation>puede iniciar sesión</translation>
+    </message>
+    <message>
+        <source>disabled since %1</source>
+        <translation>desactivada desde el %1</translation>
+    </message>
+    <message>
+        <source>Access</source>
+        <translation>Acceso</translation>
     </message>
 </context>
 <context>

@@ -143,7 +143,21 @@ QWidget* AccountsPanel::build_managed_page() {
     password_ = add_password_row(*form_, password_label_, "user_password", page);
     password_again_ = add_password_row(*form_, again_label_, "user_password_again", page);
     set_password_ = add_button_row(*form_, "set_password", page);
+    account_first_row_ = form_->rowCount();
+    account_title_ = add_title_row(*form_, page);
+    account_title_->setObjectName(QStringLiteral("account_title"));
+    // Side by side: the form is as tall as the Settings screen may be.
+    auto* account_buttons = new QHBoxLayout;
+    access_ = new QPushButton(page);
+    access_->setObjectName(QStringLiteral("account_access"));
+    role_ = new QPushButton(page);
+    role_->setObjectName(QStringLiteral("account_role"));
+    account_buttons->addWidget(access_);
+    account_buttons->addWidget(role_);
+    form_->addRow(QString(), account_buttons);
     forms->addLayout(form_);
+    connect(access_, &QPushButton::clicked, this, &AccountsPanel::toggle_access);
+    connect(role_, &QPushButton::clicked, this, &AccountsPanel::toggle_role);
     connect(set_password_, &QPushButton::clicked, this, &AccountsPanel::set_password);
     connect(password_again_, &QLineEdit::returnPressed, this, &AccountsPanel::set_password);
     therapist_note_ = new QLabel(page);
@@ -181,7 +195,8 @@ void AccountsPanel::retranslate() {
     again_label_->setText(tr("R&epeat new password"));
     again_label_->setBuddy(password_again_);
     set_password_->setText(tr("Se&t password"));
-    therapist_note_->setText(tr("Only an admin adds users or sets another user's password."));
+    therapist_note_->setText(
+        tr("Only an admin adds users, sets another user's password, or changes a user's role or account."));
     model_->retranslate();
     show_selection();
     message_words_.reword();
@@ -227,8 +242,17 @@ void AccountsPanel::refresh() {
     for (int row = 0; row < add_rows_; ++row) {
         form_->setRowVisible(row, admin);
     }
+    for (int row = account_first_row_; row < form_->rowCount(); ++row) {
+        form_->setRowVisible(row, admin);
+    }
     therapist_note_->setVisible(!admin);
     show_selection();
+}
+
+void AccountsPanel::show_users(sessions::SessionStore& store, std::int64_t user_id) {
+    model_->set_users(store.users());
+    table_->selectRow(model_->row_of(user_id));
+    table_->resizeColumnsToContents();
 }
 
 QString AccountsPanel::selected_name() const {
@@ -248,6 +272,18 @@ void AccountsPanel::show_selection() {
                            static_cast<QWidget*>(set_password_)}) {
         field->setEnabled(allowed);
     }
+    // The selected account, for an admin: another user's only.
+    const QModelIndexList rows = table_->selectionModel()->selectedRows();
+    const int row = rows.isEmpty() ? -1 : rows.front().row();
+    account_title_->setText(row < 0 ? tr("Choose a user to change their account")
+                            : own   ? tr("Your own account: another admin changes it")
+                                    : tr("Account of %1").arg(name));
+    const bool may_log_in = row < 0 || model_->may_log_in(row);
+    const bool is_admin = row >= 0 && model_->user_role(row) == sessions::UserRole::kAdmin;
+    access_->setText(may_log_in ? tr("Disa&ble account") : tr("Ena&ble account"));
+    role_->setText(is_admin ? tr("Remove admin rig&hts") : tr("Give admin rig&hts"));
+    access_->setEnabled(admin && row >= 0 && !own);
+    role_->setEnabled(admin && row >= 0 && !own);
 }
 
 void AccountsPanel::show_message(Wording message, bool problem) {
@@ -278,13 +314,61 @@ void AccountsPanel::add_user() {
         show_message([name = QString::fromStdString(added.name),
                       role] { return tr("%1 was added (%2).").arg(name, role_label(role)); },
                      false);
-        model_->set_users(store->users());
-        table_->selectRow(model_->row_of(added.id));
-        table_->resizeColumnsToContents();
+        show_users(*store, added.id);
     } catch (const std::exception& error) {
         show_message(
             [why = QString::fromStdString(error.what())] { return tr("Nobody was added: %1").arg(why); },
             true);
+    }
+}
+
+void AccountsPanel::toggle_access() {
+    sessions::SessionStore* store = clinic_.store();
+    const QModelIndexList rows = table_->selectionModel()->selectedRows();
+    if (store == nullptr || rows.isEmpty() || !session_.user() || !access_->isEnabled()) {
+        return;
+    }
+    const int row = rows.front().row();
+    const QString name = model_->user_name(row);
+    const bool may_log_in = !model_->may_log_in(row);
+    try {
+        const sessions::UserAccount changed =
+            clinic::Accounts(*store).set_may_log_in(name.toStdString(), may_log_in, *session_.user());
+        show_message(
+            [name, may_log_in] {
+                return may_log_in
+                           ? tr("%1 may log in again.").arg(name)
+                           : tr("%1 may no longer log in; what they recorded keeps their name.").arg(name);
+            },
+            false);
+        show_users(*store, changed.id);
+    } catch (const std::exception& error) {
+        show_message([why = QString::fromStdString(
+                          error.what())] { return tr("The account was not changed: %1").arg(why); },
+                     true);
+    }
+}
+
+void AccountsPanel::toggle_role() {
+    sessions::SessionStore* store = clinic_.store();
+    const QModelIndexList rows = table_->selectionModel()->selectedRows();
+    if (store == nullptr || rows.isEmpty() || !session_.user() || !role_->isEnabled()) {
+        return;
+    }
+    const int row = rows.front().row();
+    const QString name = model_->user_name(row);
+    const sessions::UserRole role = model_->user_role(row) == sessions::UserRole::kAdmin
+                                        ? sessions::UserRole::kTherapist
+                                        : sessions::UserRole::kAdmin;
+    try {
+        const sessions::UserAccount changed =
+            clinic::Accounts(*store).change_role(name.toStdString(), role, *session_.user());
+        show_message([name, role] { return tr("%1 is now %2.").arg(name, role_label(role)); }, false);
+        show_users(*store, changed.id);
+    } catch (const std::exception& error) {
+        show_message([why = QString::fromStdString(
+                          error.what())] { return tr("The role was not changed: %1").arg(why); },
+                     true);
     }
 }
 

@@ -1,11 +1,13 @@
 #pragma once
 // The Settings screen's accounts: who may log in to this database, and their passwords. An admin adds
-// users (therapists or admins) and sets anyone's password; a therapist sets their own. A database without
+// users (therapists or admins), sets anyone's password, and changes another user's role or disables (and
+// enables again) their account; a therapist sets their own password. A database without
 // accounts offers to create its admin here, as at the start. Every change goes through clinic::Accounts
 // (its rules, its hashing) and is in the audit trail; a refusal says why and changes nothing.
 #include <QGroupBox>
 
 #include "common/wording.hpp"
+#include "talus/sessions/session_store.hpp"
 
 class QComboBox;
 class QFormLayout;
@@ -44,6 +46,10 @@ class AccountsPanel : public QGroupBox {
     QLineEdit* password() const { return password_; }
     QLineEdit* password_again() const { return password_again_; }
     QPushButton* set_password_button() const { return set_password_; }
+    /// An admin's, for the selected user: "Disable account" / "Enable account", "Give admin rights" /
+    /// "Remove admin rights" (disabled for the admin's own account, which another admin changes).
+    QPushButton* access_button() const { return access_; }
+    QPushButton* role_button() const { return role_; }
     QLabel* message() const { return message_; }
 
   protected:
@@ -54,6 +60,11 @@ class AccountsPanel : public QGroupBox {
     void retranslate();
     void add_user();
     void set_password();
+    /// The selected user's account: may they log in, which role.
+    void toggle_access();
+    void toggle_role();
+    /// Reads the users again, keeping the selection on `user_id`.
+    void show_users(sessions::SessionStore& store, std::int64_t user_id);
     /// The selected user's name, or empty.
     QString selected_name() const;
     /// Shows what may be done with the selection: the password of oneself, or of anyone for an admin.
@@ -86,6 +97,11 @@ class AccountsPanel : public QGroupBox {
     QLabel* again_label_;
     QLineEdit* password_again_;
     QPushButton* set_password_;
+    /// The form's last rows, an admin's only: the selected user's account.
+    int account_first_row_ = 0;
+    QLabel* account_title_;
+    QPushButton* access_;
+    QPushButton* role_;
     QLabel* therapist_note_;
     QLabel* message_;
     WordedLabel message_words_;

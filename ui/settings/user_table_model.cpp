@@ -5,6 +5,16 @@
 
 namespace talus::ui {
 
+namespace {
+
+/// The store's UTC time as the clinic's local date; the text as stored when it is not one.
+QString local_date(const QString& utc) {
+    const QDateTime time = QDateTime::fromString(utc, Qt::ISODate);
+    return time.isValid() ? QLocale().toString(time.toLocalTime().date(), QLocale::ShortFormat) : utc;
+}
+
+}  // namespace
+
 QString role_label(sessions::UserRole role) {
     return role == sessions::UserRole::kAdmin ? UserTableModel::tr("admin") : UserTableModel::tr("therapist");
 }
@@ -16,7 +26,8 @@ void UserTableModel::set_users(const std::vector<sessions::UserAccount>& users) 
     rows_.clear();
     for (const sessions::UserAccount& user : users) {
         rows_.push_back({user.id, QString::fromStdString(user.name), user.role,
-                         QString::fromStdString(user.created_at), user.failed_logins});
+                         QString::fromStdString(user.created_at), user.failed_logins,
+                         QString::fromStdString(user.disabled_at.value_or(std::string()))});
     }
     endResetModel();
 }
@@ -55,14 +66,13 @@ QVariant UserTableModel::data(const QModelIndex& index, int role) const {
             return row.name;
         case kRole:
             return role_label(row.role);
-        case kSince: {
-            // The store keeps UTC; the clinic reads its own date.
-            const QDateTime created = QDateTime::fromString(row.created_at, Qt::ISODate);
-            return created.isValid() ? QLocale().toString(created.toLocalTime().date(), QLocale::ShortFormat)
-                                     : row.created_at;
-        }
+        case kSince:
+            return local_date(row.created_at);
         case kFailedLogins:
             return row.failed_logins;
+        case kAccess:
+            return row.disabled_at.isEmpty() ? tr("may log in")
+                                             : tr("disabled since %1").arg(local_date(row.disabled_at));
         default:
             return {};
     }
@@ -81,6 +91,8 @@ QVariant UserTableModel::headerData(int section, Qt::Orientation orientation, in
             return tr("Since");
         case kFailedLogins:
             return tr("Failed logins");
+        case kAccess:
+            return tr("Access");
         default:
             return {};
     }

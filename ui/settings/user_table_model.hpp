@@ -1,5 +1,6 @@
 #pragma once
-// The database's user accounts as a table (name, role, since when, failed logins in a row) for the Settings
+// The database's user accounts as a table (name, role, since when, failed logins in a row, whether the
+// account may log in) for the Settings
 // screen's accounts section; filled from the store, never edited in place. No password hash leaves the
 // store's value: the model keeps what it shows.
 #include <cstdint>
@@ -15,7 +16,7 @@ namespace talus::ui {
 class UserTableModel : public QAbstractTableModel {
     Q_OBJECT
   public:
-    enum Column { kName, kRole, kSince, kFailedLogins, kColumnCount };
+    enum Column { kName, kRole, kSince, kFailedLogins, kAccess, kColumnCount };
 
     explicit UserTableModel(QObject* parent = nullptr);
 
@@ -26,6 +27,8 @@ class UserTableModel : public QAbstractTableModel {
     int row_of(std::int64_t user_id) const;
     std::int64_t user_id(int row) const { return rows_.at(static_cast<std::size_t>(row)).id; }
     const QString& user_name(int row) const { return rows_.at(static_cast<std::size_t>(row)).name; }
+    sessions::UserRole user_role(int row) const { return rows_.at(static_cast<std::size_t>(row)).role; }
+    bool may_log_in(int row) const { return rows_.at(static_cast<std::size_t>(row)).disabled_at.isEmpty(); }
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
@@ -39,6 +42,7 @@ class UserTableModel : public QAbstractTableModel {
         sessions::UserRole role = sessions::UserRole::kTherapist;
         QString created_at;
         int failed_logins = 0;
+        QString disabled_at;  // empty while the account may log in
     };
     std::vector<Row> rows_;
 };

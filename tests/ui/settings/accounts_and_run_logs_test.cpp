@@ -176,6 +176,58 @@ class AccountsAndRunLogsTest : public QObject {
         talus::ui::test::save_screenshot(window, QStringLiteral("settings-accounts-therapist"));
     }
 
+    void an_admin_disables_a_therapist_who_then_cannot_log_in_and_gives_them_admin_rights() {
+        QTemporaryDir dir;
+        const QString database = dir.filePath(QStringLiteral("talus.sqlite"));
+        add_ana_and_ben(database);
+        MainWindow window(settings_for(database), talus::testing::default_profile());
+        window.show();
+        log_in(window, QStringLiteral("Ana"), kAdminPassword);
+        QVERIFY(!window.console_session()->locked());
+        window.show_screen(window.settings_screen());
+        talus::ui::AccountsPanel& panel = *window.accounts_panel();
+        // Her own account: another admin changes it.
+        select_user(panel, QStringLiteral("Ana"));
+        QVERIFY(panel.access_button()->isVisible());
+        QVERIFY(!panel.access_button()->isEnabled());
+        QVERIFY(!panel.role_button()->isEnabled());
+        select_user(panel, QStringLiteral("Ben"));
+        QVERIFY(panel.access_button()->isEnabled());
+        QCOMPARE(panel.access_button()->text(), QStringLiteral("Disa&ble account"));
+        QTest::mouseClick(panel.access_button(), Qt::LeftButton);
+        QVERIFY2(panel.message()->text().contains(QStringLiteral("Ben may no longer log in")),
+                 qPrintable(panel.message()->text()));
+        const int ben = panel.user_model()->row_of(window.clinic().store()->user_by_name("Ben")->id);
+        QVERIFY(panel.user_model()
+                    ->index(ben, talus::ui::UserTableModel::kAccess)
+                    .data()
+                    .toString()
+                    .startsWith(QStringLiteral("disabled since")));
+        QCOMPARE(panel.access_button()->text(), QStringLiteral("Ena&ble account"));
+        QVERIFY(!window.clinic().store()->user_by_name("Ben")->may_log_in());
+        QTest::qWait(50);
+        talus::ui::test::save_screenshot(window, QStringLiteral("settings-accounts-disabled"));
+
+        // Locked, Ben's right password does not let him in, and says why.
+        window.console_session()->lock();
+        log_in(window, QStringLiteral("Ben"), kTherapistPassword);
+        QVERIFY(window.console_session()->locked());
+        const QString refusal = window.console_session()->lock_screen()->login_panel()->message()->text();
+        QVERIFY2(refusal.contains(QStringLiteral("was disabled by an admin")), qPrintable(refusal));
+
+        log_in(window, QStringLiteral("Ana"), kAdminPassword);
+        QVERIFY(!window.console_session()->locked());
+        select_user(panel, QStringLiteral("Ben"));
+        QTest::mouseClick(panel.access_button(), Qt::LeftButton);
+        QVERIFY(window.clinic().store()->user_by_name("Ben")->may_log_in());
+        QCOMPARE(panel.role_button()->text(), QStringLiteral("Give admin rig&hts"));
+        QTest::mouseClick(panel.role_button(), Qt::LeftButton);
+        QVERIFY2(panel.message()->text().contains(QStringLiteral("Ben is now admin")),
+                 qPrintable(panel.message()->text()));
+        QCOMPARE(window.clinic().store()->user_by_name("Ben")->role, talus::sessions::UserRole::kAdmin);
+        QCOMPARE(panel.role_button()->text(), QStringLiteral("Remove admin rig&hts"));
+    }
+
     void a_run_log_waiting_at_the_start_is_added_to_its_run_on_its_own() {
         QTemporaryDir dir;
         const RunLogOutside outside(dir, 250);
