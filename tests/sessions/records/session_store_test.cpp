@@ -62,6 +62,21 @@ TEST(SessionStore, MigratesAVersionOneFileForwardKeepingItsRows) {
     EXPECT_EQ(store.samples(record.id)[1].device, samples[1].device);
 }
 
+TEST(SessionStore, AccountsFromBeforeTheyCouldBeDisabledMayAllLogIn) {
+    const auto file = temp_path("v10-users.sqlite");
+    {
+        SessionStore store(file);
+        store.add_user({"Ana", UserRole::kAdmin, "$argon2id$not-checked-here"});
+    }
+    testing::execute_sql(file, "ALTER TABLE users DROP COLUMN disabled_at; PRAGMA user_version = 10;");
+    SessionStore store(file);
+    EXPECT_EQ(store.schema_version(), kSchemaVersion);
+    const auto ana = store.user_by_name("Ana");
+    ASSERT_TRUE(ana);
+    EXPECT_TRUE(ana->may_log_in());
+    EXPECT_EQ(ana->role, UserRole::kAdmin);
+}
+
 TEST(SessionStore, EventsFromBeforeCodesWereKeptMigrateWithTheirMessageAsTheirOnlyWords) {
     const auto file = temp_path("v9-events.sqlite");
     std::int64_t run_id = 0;
@@ -70,10 +85,11 @@ TEST(SessionStore, EventsFromBeforeCodesWereKeptMigrateWithTheirMessageAsTheirOn
         run_id = fixture.run.id;
         fixture.store.add_event(run_id, RunEvent{1.0, EventKind::kNote, "completed"});
     }
-    // A version 9 file: events had a message only (SQLite drops columns since 3.35).
+    // A version 9 file: events had a message only (SQLite drops columns since 3.35), and accounts could
+    // not be disabled (version 11).
     testing::execute_sql(file,
                          "ALTER TABLE events DROP COLUMN code; ALTER TABLE events DROP COLUMN args; "
-                         "PRAGMA user_version = 9;");
+                         "ALTER TABLE users DROP COLUMN disabled_at; PRAGMA user_version = 9;");
     SessionStore store(file);
     EXPECT_EQ(store.schema_version(), kSchemaVersion);
     const auto events = store.events(run_id);
