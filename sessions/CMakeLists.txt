@@ -51,6 +51,7 @@ add_library(talus_records STATIC
   records/src/sample_writer.cpp
   records/src/run_recovery_contents.cpp
   records/src/run_recovery.cpp
+  records/src/run_recovery_overlap.cpp
   records/src/run_log_space.cpp
   records/src/run_recorder.cpp
   records/src/replay.cpp

@@ -95,6 +95,20 @@ int waiting(const ArgumentList& arguments, CommandContext& context) {
     return kAnswered;
 }
 
+/// What an import added, and what of the file the run held already.
+nlohmann::json recovered_json(const sessions::RecoveredRows& rows) {
+    return {{"run_id", rows.run_id},
+            {"samples", rows.samples},
+            {"measurements", rows.measurements},
+            {"events", rows.events},
+            {"already_there",
+             {{"samples", rows.samples_there},
+              {"measurements", rows.measurements_there},
+              {"events", rows.events_there}}},
+            {"outcome",
+             rows.outcome ? nlohmann::json(std::string(outcome_name(*rows.outcome))) : nlohmann::json()}};
+}
+
 int recover_all(const ArgumentList& arguments, CommandContext& context) {
     if (arguments.positionals().size() > 1) {
         throw UsageError("db recover --all imports every waiting file: no file is named with it");
@@ -110,12 +124,9 @@ int recover_all(const ArgumentList& arguments, CommandContext& context) {
             context.err << "talus-cli db recover: " << attempt.refusal << "\n";
             continue;
         }
-        const sessions::RecoveredRows& rows = attempt.imported->rows;
-        imported.push_back({{"file", file},
-                            {"run_id", rows.run_id},
-                            {"samples", rows.samples},
-                            {"measurements", rows.measurements},
-                            {"events", rows.events}});
+        nlohmann::json rows = recovered_json(attempt.imported->rows);
+        rows["file"] = file;
+        imported.push_back(std::move(rows));
         if (!attempt.imported->file_not_removed.empty()) {
             context.err << "talus-cli db recover: " << attempt.imported->file_not_removed << "\n";
         }
@@ -138,15 +149,7 @@ int recover(const ArgumentList& arguments, CommandContext& context) {
     }
     sessions::SessionStore store = open_database_as_user(arguments, context.err);
     const sessions::RecoveredRows recovered = sessions::import_run_recovery(store, positionals[1]);
-    context.out << nlohmann::json{{"run_id", recovered.run_id},
-                                  {"samples", recovered.samples},
-                                  {"measurements", recovered.measurements},
-                                  {"events", recovered.events},
-                                  {"outcome", recovered.outcome ? nlohmann::json(std::string(
-                                                                      outcome_name(*recovered.outcome)))
-                                                                : nlohmann::json()}}
-                       .dump(2)
-                << "\n";
+    context.out << recovered_json(recovered).dump(2) << "\n";
     context.err << "talus-cli db recover: imported into run " << recovered.run_id << "; " << positionals[1]
                 << " can be deleted\n";
     return kAnswered;

@@ -4153,6 +4153,10 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>Not imported now: %1.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>(%1 samples, %2 measurements and %3 events of its file were in the database already.)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::WorkspaceScreen</name>

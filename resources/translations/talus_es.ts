@@ -4154,6 +4154,10 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>Not imported now: %1.</source>
         <translation>No se importa ahora: %1.</translation>
     </message>
+    <message>
+        <source>(%1 samples, %2 measurements and %3 events of its file were in the database already.)</source>
+        <translation>(%1 muestras, %2 medidas y %3 eventos de su archivo ya estaban en la base de datos.)</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::WorkspaceScreen</name>

@@ -252,8 +252,12 @@ TEST(ClinicFilesCli, DbRecoverImportsWhatAFullDatabaseCouldNotTakeOnce) {
     const CliResult listed = run_cli({"runs", "list", "--db", db});
     ASSERT_EQ(listed.exit_status, 0) << listed.err;
     EXPECT_EQ(json::parse(listed.out)[0]["samples"], 300);
-    expect_exit(run_cli({"db", "recover", file, "--db", db}), 2,
-                {file, "nothing was imported", "imported before"});
+    // Again: nothing is added, and the answer says that all of it was there.
+    const CliResult again = run_cli({"db", "recover", file, "--db", db});
+    ASSERT_EQ(again.exit_status, 0) << again.err;
+    EXPECT_EQ(json::parse(again.out)["samples"], 0);
+    EXPECT_EQ(json::parse(again.out)["already_there"]["samples"], 300);
+    EXPECT_EQ(json::parse(run_cli({"runs", "list", "--db", db}).out)[0]["samples"], 300);
     expect_exit(run_cli({"db", "recover", "--db", db}), 2, {"which recovery file"});
     expect_exit(run_cli({"db", "recover", write_temp_file("not-recovery.jsonl", "{}\n"), "--db", db}), 2,
                 {"not a talus run recovery file"});

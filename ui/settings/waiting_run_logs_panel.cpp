@@ -201,6 +201,13 @@ void WaitingRunLogsPanel::show_attempts(std::vector<clinic::RunLogImportAttempt>
                         .arg(rows.samples)
                         .arg(rows.measurements)
                         .arg(rows.events);
+            if (rows.samples_there + rows.measurements_there + rows.events_there > 0) {
+                said << tr("(%1 samples, %2 measurements and %3 events of its file were in the database "
+                           "already.)")
+                            .arg(rows.samples_there)
+                            .arg(rows.measurements_there)
+                            .arg(rows.events_there);
+            }
             if (!attempt.imported->file_not_removed.empty()) {
                 said << QString::fromStdString(attempt.imported->file_not_removed);
             }

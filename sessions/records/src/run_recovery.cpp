@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "run_recovery_file.hpp"
+#include "run_recovery_overlap.hpp"
 #include "talus/sessions/session_store.hpp"
 
 namespace talus::sessions {
@@ -110,19 +111,29 @@ RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::pa
         throw StoreError(file.string() + ": its run " + std::to_string(recovered.run_id) + " is not in " +
                          store.location().display() + " (is this the database it came from?)");
     }
+    const RecoveryOverlap overlap = overlap_with_run(store, contents);
+    if (overlap.conflict) {
+        throw StoreError(file.string() + ": nothing was imported: " + *overlap.conflict);
+    }
+    const RunRecoveryContents& lacking = overlap.lacking;
     try {
-        store.append(recovered.run_id, contents.samples, contents.measurements, contents.events);
+        store.append(recovered.run_id, lacking.samples, lacking.measurements, lacking.events);
     } catch (const StoreError& error) {
         const std::string what = error.what();
         const bool duplicate =
             what.find("UNIQUE") != std::string::npos || what.find("duplicate key") != std::string::npos;
         throw StoreError(
             file.string() + ": nothing was imported: " + what +
-            (duplicate ? " (some of its samples are in the run already: imported before?)" : ""));
+            (duplicate ? " (some of its samples reached the run while this import ran: another console "
+                         "importing it?)"
+                       : ""));
     }
-    recovered.samples = static_cast<std::int64_t>(contents.samples.size());
-    recovered.measurements = static_cast<std::int64_t>(contents.measurements.size());
-    recovered.events = static_cast<std::int64_t>(contents.events.size());
+    recovered.samples = static_cast<std::int64_t>(lacking.samples.size());
+    recovered.measurements = static_cast<std::int64_t>(lacking.measurements.size());
+    recovered.events = static_cast<std::int64_t>(lacking.events.size());
+    recovered.samples_there = overlap.samples_there;
+    recovered.measurements_there = overlap.measurements_there;
+    recovered.events_there = overlap.events_there;
     if (contents.outcome && !run->outcome) {
         store.finish_run(recovered.run_id, *contents.outcome,
                          contents.ended_at.empty() ? std::optional<std::string>() : contents.ended_at);
@@ -133,7 +144,12 @@ RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::pa
             {"run_recovered", run->patient_code,
              "run " + std::to_string(recovered.run_id) + ": " + std::to_string(recovered.samples) +
                  " samples, " + std::to_string(recovered.measurements) + " measurements, " +
-                 std::to_string(recovered.events) + " events from " + file.filename().string()});
+                 std::to_string(recovered.events) + " events from " + file.filename().string() +
+                 (overlap.samples_there + overlap.measurements_there + overlap.events_there > 0
+                      ? " (" + std::to_string(overlap.samples_there) + " samples, " +
+                            std::to_string(overlap.measurements_there) + " measurements and " +
+                            std::to_string(overlap.events_there) + " events were there already)"
+                      : "")});
     }
     return recovered;
 }

@@ -169,6 +169,63 @@ TEST(RunRecoveries, AFileItsRunStillWritesIsInUseAndNotImportedUntilTheRunIsClos
     EXPECT_EQ(import_run_recovery(fixture.store, file).samples, 200);
 }
 
+/// The file's contents, read as the import reads them.
+RunRecoveryContents contents_of(const std::filesystem::path& file) {
+    std::ifstream stream(file);
+    return parse_run_recovery(stream, file.string());
+}
+
+TEST(RunRecoveries, AFileWhoseFirstRowsReachedTheDatabaseAddsOnlyTheRest) {
+    // A process killed after a commit and before it cut the file's copy of those rows: the database holds
+    // the first 120 samples (one without the answer that came after the commit), the file all 300.
+    const auto folder = testing::temp_path("recoveries-half-there");
+    std::filesystem::create_directories(folder);
+    const auto database = folder / "clinic.sqlite";
+    auto fixture = testing::store_with_run(database);
+    const auto file = testing::recovery_file_of_a_full_database(database, fixture.run.id, 300);
+    RunRecoveryContents contents = contents_of(file);
+    ASSERT_EQ(contents.samples.size(), 300u);
+    std::vector<LoggedSample> committed(contents.samples.begin(), contents.samples.begin() + 120);
+    ASSERT_TRUE(committed[3].measured_lengths_m);
+    committed[3].measured_lengths_m.reset();  // its answer came after the commit: the file has it
+    committed[3].device.reset();
+    fixture.store.append(fixture.run.id, committed);
+
+    const RecoveredRows recovered = import_run_recovery(fixture.store, file);
+    EXPECT_EQ(recovered.samples, 180);
+    EXPECT_EQ(recovered.samples_there, 120);
+    EXPECT_EQ(recovered.measurements, 1) << "sample 3's measured lengths, which the run lacked";
+    const std::vector<LoggedSample> read = fixture.store.samples(fixture.run.id);
+    ASSERT_EQ(read.size(), 300u);
+    for (std::size_t i = 0; i < read.size(); ++i) {
+        EXPECT_EQ(read[i].sequence, static_cast<std::int64_t>(i));
+        EXPECT_EQ(read[i].measured_lengths_m, contents.samples[i].measured_lengths_m) << i;
+        EXPECT_EQ(read[i].device, contents.samples[i].device) << i;
+    }
+}
+
+TEST(RunRecoveries, AFileThatDisagreesWithItsRunIsRefusedWholeNamingTheSample) {
+    const auto folder = testing::temp_path("recoveries-disagree");
+    std::filesystem::create_directories(folder);
+    const auto database = folder / "clinic.sqlite";
+    auto fixture = testing::store_with_run(database);
+    const auto file = testing::recovery_file_of_a_full_database(database, fixture.run.id, 200);
+    std::vector<LoggedSample> other = contents_of(file).samples;
+    other.resize(50);
+    other[42].commanded.lengths_m.x() += 1e-6;  // another run's pose under this run's sequence
+    fixture.store.append(fixture.run.id, other);
+    try {
+        import_run_recovery(fixture.store, file);
+        ADD_FAILURE() << "a file that disagrees with its run was imported";
+    } catch (const StoreError& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find("nothing was imported: sample 42 is in the run already with another commanded"),
+                  std::string::npos)
+            << what;
+    }
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 50);
+}
+
 TEST(RunRecoveries, ADamagedFileNamedAsThisDatabasesIsListedWithWhatIsWrong) {
     const auto folder = testing::temp_path("recoveries-damaged");
     std::filesystem::create_directories(folder);

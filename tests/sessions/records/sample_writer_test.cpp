@@ -196,9 +196,14 @@ TEST(SampleWriter, WhatTheDatabaseStillRefusesAtCloseIsSavedAndReadsBackExactly)
         }
     }
     EXPECT_EQ(fixture.store.events(fixture.run.id)[0].event.message, stopped.message);
-    // Twice is refused, whole.
-    EXPECT_THROW(import_run_recovery(fixture.store, recovery.files[0]), StoreError);
+    // Twice adds nothing: every row is there as the file has it.
+    const RecoveredRows again = import_run_recovery(fixture.store, recovery.files[0]);
+    EXPECT_EQ(again.samples + again.measurements + again.events, 0);
+    EXPECT_EQ(again.samples_there, 475);
+    EXPECT_EQ(again.measurements_there, 238);
+    EXPECT_EQ(again.events_there, 1);
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 475);
+    EXPECT_EQ(fixture.store.events(fixture.run.id).size(), 1u);
 }
 
 TEST(SampleWriter, MoreRowsThanItMayKeepGoToTheRecoveryFileAtOnceAndSoDoesEverythingAfter) {

@@ -43,7 +43,7 @@ std::vector<WaitingRunLog> waiting_run_logs(const sessions::SessionStore& store,
 struct ImportedRunLog {
     sessions::RecoveredRows rows;
     /// Empty when the file was removed; otherwise why it was not (its rows are in the database all the same,
-    /// and importing it again would be refused as imported before).
+    /// and importing it again adds nothing).
     std::string file_not_removed;
 };
 

@@ -19,18 +19,26 @@ class SessionStore;
 
 struct RecoveredRows {
     std::int64_t run_id = 0;
+    /// The rows added.
     std::int64_t samples = 0;
     std::int64_t measurements = 0;
     std::int64_t events = 0;
+    /// The file's rows the run held already, as the file has them (a process killed after the database
+    /// took them and before it cut them from the file, or a file imported before): passed over.
+    std::int64_t samples_there = 0;
+    std::int64_t measurements_there = 0;
+    std::int64_t events_there = 0;
     /// The outcome the file recorded, applied when the run had none.
     std::optional<RunOutcome> outcome;
 };
 
-/// Adds the file's samples, measurements and events to its run in one transaction (all of them or none),
-/// then its outcome when the run has none, and notes the import in the audit trail. Throws StoreError
-/// naming the file and the line when it is not a recovery file, a run on this computer still writes to it,
-/// its run is not in this database, or some of its samples are there already (imported before). The file
-/// is left where it is.
+/// Adds the file's samples, measurements and events the run lacks to it in one transaction (all of them or
+/// none), then its outcome when the run has none, and notes the import in the audit trail. Rows the run
+/// holds already as the file has them are passed over and counted: a file imported again adds nothing.
+/// Throws StoreError naming the file (and the line, or the sample) when it is not a recovery file, a run on
+/// this computer still writes to it, its run is not in this database, or a sample of it is in the run with
+/// other commanded values (the file is not that run's record): nothing is imported then. The file is left
+/// where it is.
 RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::path& file);
 
 /// A recovery file that waits for a database.
