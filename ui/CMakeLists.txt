@@ -82,9 +82,9 @@ talus_ui_folder(settings
           waiting_run_log_model.cpp waiting_run_logs_panel.cpp)
 # The main window, which owns the clinic, the run service, the plan document and the emergency-stop keys.
 talus_ui_folder(shell
-  PUBLIC device_activity_indicator.hpp emergency_stop_keys.hpp keyboard_help.hpp main_window.hpp
+  PUBLIC corner_emergency_stop.hpp device_activity_indicator.hpp emergency_stop_keys.hpp keyboard_help.hpp main_window.hpp
   PRIVATE key_binding_table_model.hpp
-  SOURCES device_activity_indicator.cpp emergency_stop_keys.cpp key_binding_table_model.cpp keyboard_help.cpp
+  SOURCES corner_emergency_stop.cpp device_activity_indicator.cpp emergency_stop_keys.cpp key_binding_table_model.cpp keyboard_help.cpp
           main_window.cpp)
 
 target_link_libraries(talus_ui

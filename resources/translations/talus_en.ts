@@ -1807,15 +1807,14 @@ the patient is checked</translation>
     </message>
 </context>
 <context>
+    <name>talus::ui::CornerEmergencyStop</name>
+    <message>
+        <source>EMERGENCY STOP (Space or Esc)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::DeviceActivityIndicator</name>
-    <message>
-        <source>● Run in progress · Space or Esc: emergency stop</source>
-        <translation>● Run in progress · Space or Esc: emergency stop</translation>
-    </message>
-    <message>
-        <source>● Homing · Space or Esc: emergency stop</source>
-        <translation>● Homing · Space or Esc: emergency stop</translation>
-    </message>
     <message>
         <source>⚠ Halted: check the patient, then acknowledge on the Run screen</source>
         <translation>⚠ Halted: check the patient, then acknowledge on the Run screen</translation>
@@ -1823,6 +1822,14 @@ the patient is checked</translation>
     <message>
         <source>Go to the Run screen</source>
         <translation>Go to the Run screen</translation>
+    </message>
+    <message>
+        <source>● Run in progress</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>● Homing</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -1807,15 +1807,14 @@ paciente revisado</translation>
     </message>
 </context>
 <context>
+    <name>talus::ui::CornerEmergencyStop</name>
+    <message>
+        <source>EMERGENCY STOP (Space or Esc)</source>
+        <translation>PARADA DE EMERGENCIA (Espacio o Esc)</translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::DeviceActivityIndicator</name>
-    <message>
-        <source>● Run in progress · Space or Esc: emergency stop</source>
-        <translation>● Ejecución en curso · Espacio o Esc: parada de emergencia</translation>
-    </message>
-    <message>
-        <source>● Homing · Space or Esc: emergency stop</source>
-        <translation>● Buscando el origen · Espacio o Esc: parada de emergencia</translation>
-    </message>
     <message>
         <source>⚠ Halted: check the patient, then acknowledge on the Run screen</source>
         <translation>⚠ Detenida: revise al paciente y confirme en la pantalla Ejecución</translation>
@@ -1823,6 +1822,14 @@ paciente revisado</translation>
     <message>
         <source>Go to the Run screen</source>
         <translation>Ir a la pantalla Ejecución</translation>
+    </message>
+    <message>
+        <source>● Run in progress</source>
+        <translation>● Ejecución en curso</translation>
+    </message>
+    <message>
+        <source>● Homing</source>
+        <translation>● Buscando el origen</translation>
     </message>
 </context>
 <context>

@@ -6,18 +6,23 @@
 
 namespace talus::ui {
 
+void on_device_activity_change(const clinic::RunService& runs, QObject* receiver,
+                               std::function<void()> refresh) {
+    QObject::connect(&runs, &clinic::RunService::state_changed, receiver, refresh);
+    QObject::connect(&runs, &clinic::RunService::finished, receiver, refresh);
+    QObject::connect(&runs, &clinic::RunService::homing_started, receiver, refresh);
+    QObject::connect(&runs, &clinic::RunService::homed, receiver, refresh);
+    QObject::connect(&runs, &clinic::RunService::home_failed, receiver, refresh);
+    QObject::connect(&runs, &clinic::RunService::latch_changed, receiver, refresh);
+}
+
 DeviceActivityIndicator::DeviceActivityIndicator(const clinic::RunService& runs, QWidget* parent)
     : QPushButton(parent), runs_(runs) {
     setObjectName(QStringLiteral("deviceActivity"));
     // Space must reach the emergency stop, never click this.
     setFocusPolicy(Qt::NoFocus);
     setCursor(Qt::PointingHandCursor);
-    connect(&runs_, &clinic::RunService::state_changed, this, &DeviceActivityIndicator::refresh);
-    connect(&runs_, &clinic::RunService::finished, this, &DeviceActivityIndicator::refresh);
-    connect(&runs_, &clinic::RunService::homing_started, this, &DeviceActivityIndicator::refresh);
-    connect(&runs_, &clinic::RunService::homed, this, &DeviceActivityIndicator::refresh);
-    connect(&runs_, &clinic::RunService::home_failed, this, &DeviceActivityIndicator::refresh);
-    connect(&runs_, &clinic::RunService::latch_changed, this, &DeviceActivityIndicator::refresh);
+    on_device_activity_change(runs_, this, [this] { refresh(); });
     refresh();
 }
 
@@ -32,10 +37,10 @@ void DeviceActivityIndicator::refresh() {
     QString text;
     QString colours;
     if (runs_.running()) {
-        text = tr("● Run in progress · Space or Esc: emergency stop");
+        text = tr("● Run in progress");  // the emergency stop beside it (CornerEmergencyStop)
         colours = QStringLiteral("background: #c62828; color: white; border: 2px solid #7f0000;");
     } else if (runs_.homing()) {
-        text = tr("● Homing · Space or Esc: emergency stop");
+        text = tr("● Homing");
         colours = QStringLiteral("background: #c62828; color: white; border: 2px solid #7f0000;");
     } else if (runs_.awaiting_acknowledge()) {
         text = tr("⚠ Halted: check the patient, then acknowledge on the Run screen");

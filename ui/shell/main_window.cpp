@@ -30,6 +30,7 @@
 #include "settings/accounts_panel.hpp"
 #include "settings/settings_screen.hpp"
 #include "settings/waiting_run_logs_panel.hpp"
+#include "shell/corner_emergency_stop.hpp"
 #include "shell/device_activity_indicator.hpp"
 #include "shell/keyboard_help.hpp"
 #include "talus/clinic/profile_loosening.hpp"
@@ -78,6 +79,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
       banner_(new QLabel(this)),
       profile_status_(new ElidedLabel(this)),
       device_activity_(nullptr),
+      corner_emergency_stop_(nullptr),
       patients_screen_(nullptr),
       composer_screen_(nullptr),
       run_screen_(nullptr),
@@ -140,8 +142,10 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     help_button_->setMenu(help_menu);
     connect(keyboard_help_action_, &QAction::triggered, this, &MainWindow::show_keyboard_help);
     device_activity_ = new DeviceActivityIndicator(run_service_, corner);
+    corner_emergency_stop_ = new CornerEmergencyStop(run_service_, corner);
     corner_layout->addWidget(help_button_);
     corner_layout->addWidget(device_activity_);
+    corner_layout->addWidget(corner_emergency_stop_);
     screens_->setCornerWidget(corner, Qt::TopRightCorner);
     add_screen_keys();
     connect(device_activity_, &QPushButton::clicked, this,

@@ -25,6 +25,7 @@ namespace talus::ui {
 
 class AccountsPanel;
 class ComposerScreen;
+class CornerEmergencyStop;
 class DeviceActivityIndicator;
 class ElidedLabel;
 class ConsoleSession;
@@ -69,6 +70,7 @@ class MainWindow : public QMainWindow {
     ElidedLabel* status_line() const { return profile_status_; }
     /// Beside the tabs: whether the device can move now, on every screen.
     DeviceActivityIndicator* device_activity() const { return device_activity_; }
+    CornerEmergencyStop* corner_emergency_stop() const { return corner_emergency_stop_; }
     /// The language the console speaks now ("en", "es"); Settings change it in the open window.
     QString language() const { return translations_.language(); }
     /// Help -> Keyboard (F1): null until first shown.
@@ -132,6 +134,7 @@ class MainWindow : public QMainWindow {
     QLabel* user_status_ = nullptr;
     ConsoleSession* session_ = nullptr;
     DeviceActivityIndicator* device_activity_;
+    CornerEmergencyStop* corner_emergency_stop_;
     QToolButton* help_button_ = nullptr;
     QAction* keyboard_help_action_ = nullptr;
     KeyboardHelp* keyboard_help_ = nullptr;

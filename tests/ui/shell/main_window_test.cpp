@@ -22,6 +22,8 @@
 #include "run/run_screen.hpp"
 #include "settings/profile_source.hpp"
 #include "settings/settings_screen.hpp"
+#include "replay/replay_screen.hpp"
+#include "shell/corner_emergency_stop.hpp"
 #include "shell/device_activity_indicator.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
@@ -196,6 +198,43 @@ class MainWindowTest : public QObject {
                 talus::sessions::RunOutcome::kEmergencyStop);
         // With nothing moving, Space is an ordinary key again.
         QVERIFY(!window.run_service().device_active());
+    }
+
+    void the_emergency_stop_beside_the_tabs_is_whole_on_every_screen_and_halts_a_run_data() {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("English") << QStringLiteral("en");
+        QTest::newRow("Spanish") << QStringLiteral("es");
+    }
+
+    void the_emergency_stop_beside_the_tabs_is_whole_on_every_screen_and_halts_a_run() {
+        QFETCH(QString, language);
+        QTemporaryDir dir;
+        talus::ui::ConsoleSettings settings = settings_in(dir);
+        settings.language = language;
+        MainWindow window(settings, talus::testing::default_profile());
+        window.show();
+        talus::ui::CornerEmergencyStop* stop = window.corner_emergency_stop();
+        QVERIFY(stop->isHidden());  // nothing can move
+        QVERIFY(start_a_long_run(window));
+        for (int i = 0; i < window.screens()->count(); ++i) {
+            window.screens()->setCurrentIndex(i);
+            QTest::qWait(20);  // the corner lays out
+            // Whole: inside the window, and never narrower than its words.
+            QVERIFY2(stop->isVisible(), qPrintable(window.screens()->tabText(i)));
+            const QRect in_window(stop->mapTo(&window, QPoint(0, 0)), stop->size());
+            QVERIFY2(window.rect().contains(in_window), qPrintable(window.screens()->tabText(i)));
+            QVERIFY2(stop->width() >= stop->sizeHint().width(), qPrintable(window.screens()->tabText(i)));
+        }
+        talus::ui::test::save_screenshot(window, QStringLiteral("shell-corner-emergency-stop-") + language);
+        window.screens()->setCurrentWidget(window.replay_screen());
+        QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
+        QTest::mousePress(stop, Qt::LeftButton);
+        QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        QVERIFY(finished.takeFirst().at(0).value<talus::clinic::RunEnding>().outcome ==
+                talus::sessions::RunOutcome::kEmergencyStop);
+        QTest::mouseRelease(stop, Qt::LeftButton);
+        QVERIFY(stop->isHidden());
+        QVERIFY(window.run_service().awaiting_acknowledge());
     }
 
     void every_tab_shows_that_the_device_can_move_and_that_a_stop_waits_for_the_acknowledge() {
