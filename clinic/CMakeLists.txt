@@ -6,10 +6,12 @@ add_library(talus_clinic STATIC
   include/talus/clinic/accounts.hpp
   include/talus/clinic/audit_anchor.hpp
   include/talus/clinic/audit_trail.hpp
+  include/talus/clinic/audit_witness.hpp
   include/talus/clinic/password_hash.hpp
   src/accounts.cpp
   src/audit_anchor.cpp
   src/audit_trail.cpp
+  src/audit_witness.cpp
   src/password_hash.cpp
   include/talus/clinic/clinic.hpp
   include/talus/clinic/device_setup.hpp

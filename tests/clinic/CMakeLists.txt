@@ -17,6 +17,7 @@ add_executable(talus_clinic_tests
   violation_stretch_test.cpp
   accounts_test.cpp
   audit_trail_test.cpp
+  audit_witness_test.cpp
   waiting_run_log_test.cpp
 )
 target_link_libraries(talus_clinic_tests PRIVATE talus_clinic talus_test_support talus_resources Qt6::Test GTest::gtest

@@ -1,0 +1,155 @@
+#include "talus/clinic/audit_witness.hpp"
+
+#include <sodium.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "talus/clinic/accounts.hpp"
+
+namespace talus::clinic {
+namespace {
+
+constexpr const char* kNotAsSeen = "audit_trail_not_as_seen";
+
+/// The file's name: a digest of where the database is, so that each database has its own and the name
+/// says nothing of the path (its first line does, for whoever looks).
+std::string file_name_for(const std::string& database) {
+    unsigned char digest[crypto_hash_sha256_BYTES];
+    crypto_hash_sha256(digest, reinterpret_cast<const unsigned char*>(database.data()), database.size());
+    char hex[2 * crypto_hash_sha256_BYTES + 1];
+    sodium_bin2hex(hex, sizeof hex, digest, sizeof digest);
+    return "audit-witness-" + std::string(hex, 16) + ".txt";
+}
+
+std::string now_utc() {
+    return iso8601_utc(WallClock::now());
+}
+
+/// The words of a break that the trail records: the first broken entry, so that a break already
+/// recorded is known again.
+std::string break_detail(const AuditVerdict& verdict) {
+    return "entry " + std::to_string(*verdict.first_broken_id) + ": " + verdict.reason;
+}
+
+bool recorded_already(const std::vector<sessions::AuditEntry>& entries, const std::string& detail) {
+    return std::any_of(entries.begin(), entries.end(), [&](const sessions::AuditEntry& entry) {
+        return entry.action == kNotAsSeen && entry.detail.starts_with(detail);
+    });
+}
+
+}  // namespace
+
+AuditWitness::AuditWitness(const std::filesystem::path& folder, const sessions::StoreLocation& database)
+    : file_(folder / file_name_for(database.display())), database_(database.display()) {}
+
+std::vector<WitnessedAnchor> AuditWitness::read(std::vector<std::string>& problems) const {
+    std::vector<WitnessedAnchor> anchors;
+    std::ifstream stream(file_);
+    std::string line;
+    for (int number = 1; std::getline(stream, line); ++number) {
+        if (line.empty() || line.front() == '#') {
+            continue;
+        }
+        std::istringstream words(line);
+        std::string anchor_text;
+        std::string seen_at;
+        words >> anchor_text >> seen_at;
+        std::string why_not;
+        const std::optional<AuditAnchor> anchor = parse_audit_anchor(anchor_text, why_not);
+        if (!anchor) {
+            problems.push_back(file_.string() + " line " + std::to_string(number) + ": " + why_not +
+                               "; passed over");
+            continue;
+        }
+        anchors.push_back({*anchor, seen_at});
+    }
+    return anchors;
+}
+
+void AuditWitness::keep(const AuditAnchor& anchor, const std::string& seen_at) {
+    std::vector<std::string> ignored;
+    std::vector<WitnessedAnchor> anchors = read(ignored);
+    if (!anchors.empty() && anchors.back().anchor == anchor) {
+        return;
+    }
+    anchors.push_back({anchor, seen_at});
+    if (anchors.size() > kWitnessedAnchors) {
+        anchors.erase(anchors.begin(), anchors.end() - static_cast<std::ptrdiff_t>(kWitnessedAnchors));
+    }
+    write(anchors);
+}
+
+void AuditWitness::start_again_from(const AuditAnchor& anchor, const std::string& seen_at) {
+    write({{anchor, seen_at}});
+}
+
+void AuditWitness::write(const std::vector<WitnessedAnchor>& anchors) const {
+    std::error_code error;
+    std::filesystem::create_directories(file_.parent_path(), error);
+    // Written whole beside it, then renamed over it: a console killed meanwhile leaves the old file.
+    const std::filesystem::path next = file_.string() + ".new";
+    {
+        std::ofstream out(next, std::ios::trunc);
+        std::filesystem::permissions(
+            next, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write, error);
+        out << "# talus: the end of the audit trail of " << database_ << " as this computer saw it\n";
+        for (const WitnessedAnchor& kept : anchors) {
+            out << audit_anchor_text(kept.anchor) << ' ' << kept.seen_at << '\n';
+        }
+        out.flush();
+        if (!out) {
+            throw std::runtime_error(next.string() + ": cannot be written");
+        }
+    }
+    std::filesystem::rename(next, file_, error);
+    if (error) {
+        throw std::runtime_error(file_.string() + ": cannot be replaced (" + error.message() + ")");
+    }
+}
+
+WitnessCheck check_audit_witness(sessions::SessionStore& store, AuditWitness& witness) {
+    WitnessCheck check;
+    const std::vector<WitnessedAnchor> witnessed = witness.read(check.problems);
+    std::vector<AuditAnchor> anchors;
+    for (const WitnessedAnchor& kept : witnessed) {
+        anchors.push_back(kept.anchor);
+    }
+    const std::vector<sessions::AuditEntry> entries = store.audit_entries();
+    check.verdict = verify_audit_trail(entries, anchors);
+    if (check.intact()) {
+        keep_audit_end(store, witness);
+        return check;
+    }
+    for (const WitnessedAnchor& kept : witnessed) {
+        if (!anchor_problem(entries, kept.anchor).empty()) {
+            check.not_held = kept;
+            break;
+        }
+    }
+    const std::string detail = break_detail(check.verdict);
+    if (!recorded_already(entries, detail)) {
+        store.record_audit(
+            {kNotAsSeen, std::nullopt,
+             detail + (check.not_held ? " (this computer saw it on " + check.not_held->seen_at + ")"
+                                      : std::string())});
+    }
+    if (check.not_held) {
+        // Reported: from here on the trail is compared with its end as it is now.
+        if (const std::optional<sessions::AuditEntry> last = store.last_audit_entry()) {
+            witness.start_again_from(audit_anchor_of(*last), now_utc());
+        }
+    }
+    return check;
+}
+
+void keep_audit_end(const sessions::SessionStore& store, AuditWitness& witness) {
+    if (const std::optional<sessions::AuditEntry> last = store.last_audit_entry()) {
+        witness.keep(audit_anchor_of(*last), now_utc());
+    }
+}
+
+}  // namespace talus::clinic
