@@ -2569,6 +2569,18 @@ Without accounts the console works as before: anyone at this computer sees and c
             <numerusform>%n run logs saved outside the database while it could not take them were added to their runs (Settings says what each held).</numerusform>
         </translation>
     </message>
+    <message>
+        <source>The audit trail of this database is not as this console saw it on %1: %2. Entries were removed or rewritten, or the database was restored from an older copy. This is now recorded in the trail; tell the clinic&apos;s admin.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The audit trail of this database is broken at entry %1: %2. Tell the clinic&apos;s admin (talus-cli audit verify says the same).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The audit trail could not be checked against what this console saw of it: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::OutcomeProgressChart</name>

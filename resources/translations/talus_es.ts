@@ -2570,6 +2570,18 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
             <numerusform>%n registros de ejecución guardados fuera de la base de datos mientras ella no podía aceptarlos se añadieron a sus ejecuciones (Configuración dice lo que contenía cada uno).</numerusform>
         </translation>
     </message>
+    <message>
+        <source>The audit trail of this database is not as this console saw it on %1: %2. Entries were removed or rewritten, or the database was restored from an older copy. This is now recorded in the trail; tell the clinic&apos;s admin.</source>
+        <translation>El registro de auditoría de esta base de datos no es como esta consola lo vio el %1: %2. Se quitaron o reescribieron entradas, o la base de datos se restauró desde una copia más antigua. Queda anotado en el registro; avise al administrador de la clínica.</translation>
+    </message>
+    <message>
+        <source>The audit trail of this database is broken at entry %1: %2. Tell the clinic&apos;s admin (talus-cli audit verify says the same).</source>
+        <translation>El registro de auditoría de esta base de datos está roto en la entrada %1: %2. Avise al administrador de la clínica (talus-cli audit verify dice lo mismo).</translation>
+    </message>
+    <message>
+        <source>The audit trail could not be checked against what this console saw of it: %1</source>
+        <translation>No se pudo comprobar el registro de auditoría con lo que esta consola vio de él: %1</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::OutcomeProgressChart</name>

@@ -12,6 +12,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QShortcut>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QStringList>
 #include <QTabWidget>
@@ -22,6 +23,7 @@
 #include "common/clinical_labels.hpp"
 #include "common/elided_label.hpp"
 #include "common/key_bindings.hpp"
+#include "common/run_wording.hpp"
 #include "composer/composer_screen.hpp"
 #include "login/console_session.hpp"
 #include "patients/patients_screen.hpp"
@@ -33,6 +35,7 @@
 #include "shell/corner_emergency_stop.hpp"
 #include "shell/device_activity_indicator.hpp"
 #include "shell/keyboard_help.hpp"
+#include "talus/clinic/audit_witness.hpp"
 #include "talus/clinic/profile_loosening.hpp"
 #include "talus/sessions/run_event_code.hpp"
 #include "talus/sessions/trajectory.hpp"
@@ -192,6 +195,12 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
             true);
         screens_->setCurrentWidget(settings_screen_);
     }
+    audit_witness_folder_ =
+        std::filesystem::path(
+            QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString()) /
+        "audit-witness";
+    check_audit_trail();  // beside the start's problems
+    connect(session_, &ConsoleSession::user_changed, this, &MainWindow::keep_audit_end);
     waiting_run_logs_panel_->refresh();  // after the start's problems, which the notice gives way to
     // 1280x800, the clinic's screens; on a smaller one the console supports (down to 1024x768) no more than
     // it has, so that nothing (the emergency stop first) opens beyond its edge. Below that nothing is
@@ -209,7 +218,67 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
     resize(size);
 }
 
+void MainWindow::add_problem_to_banner(Wording problem) {
+    if (banner_wording_ && banner_shows_a_problem_) {
+        problem = [before = banner_wording_, problem = std::move(problem)] {
+            return before() + QLatin1Char('\n') + problem();
+        };
+    }
+    show_banner(std::move(problem), true);
+}
+
+void MainWindow::check_audit_trail() {
+    sessions::SessionStore* store = clinic_.store();
+    if (store == nullptr) {
+        return;
+    }
+    try {
+        clinic::AuditWitness witness(audit_witness_folder_, store->location());
+        const clinic::WitnessCheck check = clinic::check_audit_witness(*store, witness);
+        if (check.intact()) {
+            return;
+        }
+        const QString reason = QString::fromStdString(check.verdict.reason);
+        if (check.not_held) {
+            add_problem_to_banner([reason, seen = check.not_held->seen_at] {
+                return tr("The audit trail of this database is not as this console saw it on %1: %2. Entries "
+                          "were removed or rewritten, or the database was restored from an older copy. This "
+                          "is "
+                          "now recorded in the trail; tell the clinic's admin.")
+                    .arg(iso_to_local_text(seen), reason);
+            });
+        } else {
+            add_problem_to_banner([reason, entry = *check.verdict.first_broken_id] {
+                return tr("The audit trail of this database is broken at entry %1: %2. Tell the clinic's "
+                          "admin "
+                          "(talus-cli audit verify says the same).")
+                    .arg(entry)
+                    .arg(reason);
+            });
+        }
+    } catch (const std::exception& error) {
+        add_problem_to_banner([why = QString::fromStdString(error.what())] {
+            return tr("The audit trail could not be checked against what this console saw of it: %1")
+                .arg(why);
+        });
+    }
+}
+
+void MainWindow::keep_audit_end() {
+    sessions::SessionStore* store = clinic_.store();
+    if (store == nullptr) {
+        return;
+    }
+    try {
+        clinic::AuditWitness witness(audit_witness_folder_, store->location());
+        clinic::keep_audit_end(*store, witness);
+    } catch (const std::exception&) {
+        // Kept at the next login or start; the check at the start says what it cannot read.
+    }
+}
+
 MainWindow::~MainWindow() {
+    keep_audit_end();
     // The clinic's store is destroyed before the run service (which the clinic asks before it changes the
     // database): a run still playing is closed in that store while it lives.
     run_service_.shut_down();
@@ -330,6 +399,7 @@ void MainWindow::show_log_notice(Wording notice) {
 
 void MainWindow::show_banner(Wording wording, bool problem) {
     banner_says_logs_wait_ = false;
+    banner_shows_a_problem_ = problem && wording;
     banner_wording_ = std::move(wording);
     const QString text = banner_wording_ ? banner_wording_() : QString();
     banner_->setVisible(!text.isEmpty());
@@ -379,7 +449,8 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     if (!looser_profile_confirmed(profile)) {
         return;  // nothing changes until the same choice is applied again
     }
-    if (settings.database_path != clinic_.database_path()) {
+    const bool database_changed = settings.database_path != clinic_.database_path();
+    if (database_changed) {
         if (!new_database_confirmed(settings.database_path)) {
             settings_screen_->refuse(
                 tr("there is no database at %1, and no new one was made. The database %2 stays open.")
@@ -426,6 +497,9 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     save_console_settings(store, settings);
     clinic_.set_run_block({});  // the profile is now one the clinician chose
     show_banner(QString(), false);
+    if (database_changed) {
+        check_audit_trail();
+    }
 }
 
 bool MainWindow::database_at_start_confirmed(const ConsoleSettings& settings) {

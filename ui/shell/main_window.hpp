@@ -3,6 +3,7 @@
 // window lives: the clinic (database, device profile, patient), the run service (the device and its run),
 // the plan being composed and the emergency-stop keys. Screens take references to them. Settings choose the
 // database, the profile and the language.
+#include <filesystem>
 #include <optional>
 
 #include <QMainWindow>
@@ -110,6 +111,13 @@ class MainWindow : public QMainWindow {
     bool banner_free_for_a_log_notice() const;
     /// Shows a notice of the logs, which the next look for them that finds none takes down.
     void show_log_notice(Wording notice);
+    /// Checks the whole audit trail against what this console saw of it (clinic::AuditWitness): a trail cut
+    /// or rewritten is said across the top, beside any other problem; otherwise its end is kept.
+    void check_audit_trail();
+    /// Keeps the trail's end in this console's witness (at a login, as the console closes).
+    void keep_audit_end();
+    /// Shows `problem` across the top, after the problem shown there already, if any.
+    void add_problem_to_banner(Wording problem);
     /// Ctrl+1 ... Ctrl+7 show the screens, from the key table.
     void add_screen_keys();
     /// A profile that allows more than the one in use (clinic::looser_limits) is applied only when the same
@@ -149,6 +157,9 @@ class MainWindow : public QMainWindow {
     WaitingRunLogsPanel* waiting_run_logs_panel_ = nullptr;
     /// Whether the banner shows the notice of run logs waiting (and so may be taken down when none waits).
     bool banner_says_logs_wait_ = false;
+    bool banner_shows_a_problem_ = false;
+    /// Where this console keeps its witness of each database's audit trail.
+    std::filesystem::path audit_witness_folder_;
     /// The looser profile the last Apply showed; the next Apply of the same one confirms it.
     std::optional<kinematics::DeviceProfile> looser_shown_;
 };

@@ -18,17 +18,18 @@
 
 #include "common/elided_label.hpp"
 #include "composer/composer_screen.hpp"
+#include "replay/replay_screen.hpp"
 #include "run/fault_banner.hpp"
 #include "run/run_screen.hpp"
 #include "settings/profile_source.hpp"
 #include "settings/settings_screen.hpp"
-#include "replay/replay_screen.hpp"
 #include "shell/corner_emergency_stop.hpp"
 #include "shell/device_activity_indicator.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
+#include "support/store_backends.hpp"
 #include "support/ui_test_support.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/resources/embedded_resources.hpp"
@@ -235,6 +236,43 @@ class MainWindowTest : public QObject {
         QTest::mouseRelease(stop, Qt::LeftButton);
         QVERIFY(stop->isHidden());
         QVERIFY(window.run_service().awaiting_acknowledge());
+    }
+
+    void an_audit_trail_cut_since_this_console_saw_it_is_said_once_across_the_top() {
+        QTemporaryDir dir;
+        const std::string database = dir.filePath(QStringLiteral("talus.sqlite")).toStdString();
+        {
+            MainWindow window(settings_in(dir), talus::testing::default_profile());
+            talus::sessions::NewPatient patient;
+            patient.code = "CUT-1";
+            window.clinic().store()->add_patient(patient);
+            patient.code = "CUT-2";
+            window.clinic().store()->add_patient(patient);
+        }  // closing keeps the trail's end
+        const std::int64_t end = talus::sessions::SessionStore(database).last_audit_entry()->id;
+        QCOMPARE(talus::testing::sql_error(
+                     database, "DROP TRIGGER audit_refuses_delete; DELETE FROM audit WHERE id = " +
+                                   std::to_string(end)),
+                 std::string());
+        {
+            MainWindow window(settings_in(dir), talus::testing::default_profile());
+            window.show();
+            QVERIFY(window.banner()->isVisible());
+            QVERIFY2(window.banner()->text().contains(QStringLiteral("is not as this console saw it")),
+                     qPrintable(window.banner()->text()));
+            QVERIFY2(window.banner()->text().contains(QStringLiteral("entries were cut off its end")),
+                     qPrintable(window.banner()->text()));
+            QTest::qWait(50);
+            talus::ui::test::save_screenshot(window, QStringLiteral("shell-audit-trail-cut"));
+        }
+        // Said once: recorded in the trail, and the witness starts again from it.
+        MainWindow window(settings_in(dir), talus::testing::default_profile());
+        QVERIFY2(window.banner()->isHidden(), qPrintable(window.banner()->text()));
+        int reported = 0;
+        for (const talus::sessions::AuditEntry& entry : window.clinic().store()->audit_entries()) {
+            reported += entry.action == "audit_trail_not_as_seen" ? 1 : 0;
+        }
+        QCOMPARE(reported, 1);
     }
 
     void every_tab_shows_that_the_device_can_move_and_that_a_stop_waits_for_the_acknowledge() {
