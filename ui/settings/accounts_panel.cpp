@@ -322,13 +322,18 @@ void AccountsPanel::add_user() {
     }
 }
 
+int AccountsPanel::row_to_change(const QPushButton* button) const {
+    const QModelIndexList rows = table_->selectionModel()->selectedRows();
+    const bool may_act = clinic_.store() != nullptr && session_.user() && button->isEnabled();
+    return may_act && !rows.isEmpty() ? rows.front().row() : -1;
+}
+
 void AccountsPanel::toggle_access() {
     sessions::SessionStore* store = clinic_.store();
-    const QModelIndexList rows = table_->selectionModel()->selectedRows();
-    if (store == nullptr || rows.isEmpty() || !session_.user() || !access_->isEnabled()) {
+    const int row = row_to_change(access_);
+    if (row < 0) {
         return;
     }
-    const int row = rows.front().row();
     const QString name = model_->user_name(row);
     const bool may_log_in = !model_->may_log_in(row);
     try {
@@ -351,11 +356,10 @@ void AccountsPanel::toggle_access() {
 
 void AccountsPanel::toggle_role() {
     sessions::SessionStore* store = clinic_.store();
-    const QModelIndexList rows = table_->selectionModel()->selectedRows();
-    if (store == nullptr || rows.isEmpty() || !session_.user() || !role_->isEnabled()) {
+    const int row = row_to_change(role_);
+    if (row < 0) {
         return;
     }
-    const int row = rows.front().row();
     const QString name = model_->user_name(row);
     const sessions::UserRole role = model_->user_role(row) == sessions::UserRole::kAdmin
                                         ? sessions::UserRole::kTherapist

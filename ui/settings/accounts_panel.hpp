@@ -60,6 +60,8 @@ class AccountsPanel : public QGroupBox {
     void retranslate();
     void add_user();
     void set_password();
+    /// The selected row, when a database is open, someone is logged in and `button` may act; -1 otherwise.
+    int row_to_change(const QPushButton* button) const;
     /// The selected user's account: may they log in, which role.
     void toggle_access();
     void toggle_role();
