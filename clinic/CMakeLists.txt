@@ -7,11 +7,13 @@ add_library(talus_clinic STATIC
   include/talus/clinic/audit_anchor.hpp
   include/talus/clinic/audit_trail.hpp
   include/talus/clinic/audit_witness.hpp
+  include/talus/clinic/audit_witness_text.hpp
   include/talus/clinic/password_hash.hpp
   src/accounts.cpp
   src/audit_anchor.cpp
   src/audit_trail.cpp
   src/audit_witness.cpp
+  src/audit_witness_text.cpp
   src/password_hash.cpp
   include/talus/clinic/clinic.hpp
   include/talus/clinic/device_setup.hpp

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -47,27 +46,8 @@ AuditWitness::AuditWitness(const std::filesystem::path& folder, const sessions::
     : file_(folder / file_name_for(database.display())), database_(database.display()) {}
 
 std::vector<WitnessedAnchor> AuditWitness::read(std::vector<std::string>& problems) const {
-    std::vector<WitnessedAnchor> anchors;
     std::ifstream stream(file_);
-    std::string line;
-    for (int number = 1; std::getline(stream, line); ++number) {
-        if (line.empty() || line.front() == '#') {
-            continue;
-        }
-        std::istringstream words(line);
-        std::string anchor_text;
-        std::string seen_at;
-        words >> anchor_text >> seen_at;
-        std::string why_not;
-        const std::optional<AuditAnchor> anchor = parse_audit_anchor(anchor_text, why_not);
-        if (!anchor) {
-            problems.push_back(file_.string() + " line " + std::to_string(number) + ": " + why_not +
-                               "; passed over");
-            continue;
-        }
-        anchors.push_back({*anchor, seen_at});
-    }
-    return anchors;
+    return parse_audit_witness(stream, file_.string(), problems);
 }
 
 void AuditWitness::keep(const AuditAnchor& anchor, const std::string& seen_at) {
@@ -96,10 +76,7 @@ void AuditWitness::write(const std::vector<WitnessedAnchor>& anchors) const {
         std::ofstream out(next, std::ios::trunc);
         std::filesystem::permissions(
             next, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write, error);
-        out << "# talus: the end of the audit trail of " << database_ << " as this computer saw it\n";
-        for (const WitnessedAnchor& kept : anchors) {
-            out << audit_anchor_text(kept.anchor) << ' ' << kept.seen_at << '\n';
-        }
+        out << audit_witness_text(database_, anchors);
         out.flush();
         if (!out) {
             throw std::runtime_error(next.string() + ": cannot be written");

@@ -2,7 +2,7 @@
 # With TALUS_BUILD_FUZZERS (clang, build-fuzz/ of `scripts/talus fuzz`): fuzz_<harness>, libFuzzer's own main.
 # With TALUS_BUILD_TESTS (the normal build): fuzz_replay_<harness>, the same harness under replay_main.cpp,
 # registered with ctest to replay corpus/<harness> and regressions/<harness>.
-set(talus_fuzz_harnesses plan_parser profile_parser frame_decoder line_framer run_recovery)
+set(talus_fuzz_harnesses plan_parser profile_parser frame_decoder line_framer run_recovery audit_witness)
 
 option(TALUS_FUZZ_CHECK_MESSAGES "The parser harnesses also fail on an error message that shows library text" OFF)
 
@@ -15,6 +15,15 @@ add_library(talus_fuzz_protocol STATIC
 )
 target_include_directories(talus_fuzz_protocol PUBLIC ${PROJECT_SOURCE_DIR}/device/include)
 
+# The audit witness's text and the anchors in it, from their sources for the same reason (talus_clinic
+# links Qt Core and libsodium; these two files need neither).
+add_library(talus_fuzz_audit_witness STATIC
+  ${PROJECT_SOURCE_DIR}/clinic/src/audit_anchor.cpp
+  ${PROJECT_SOURCE_DIR}/clinic/src/audit_witness_text.cpp
+)
+target_include_directories(talus_fuzz_audit_witness PUBLIC ${PROJECT_SOURCE_DIR}/clinic/include
+                                                           ${PROJECT_SOURCE_DIR}/sessions/records/include)
+
 function(talus_fuzz_link target harness)
   if(harness STREQUAL "plan_parser")
     target_link_libraries(${target} PRIVATE talus_plans)
@@ -22,6 +31,8 @@ function(talus_fuzz_link target harness)
     target_link_libraries(${target} PRIVATE talus_kinematics)
   elseif(harness STREQUAL "run_recovery")
     target_link_libraries(${target} PRIVATE talus_records)
+  elseif(harness STREQUAL "audit_witness")
+    target_link_libraries(${target} PRIVATE talus_fuzz_audit_witness)
   else()
     target_link_libraries(${target} PRIVATE talus_fuzz_protocol)
   endif()

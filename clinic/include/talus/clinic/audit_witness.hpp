@@ -21,16 +21,12 @@
 
 #include "talus/clinic/audit_anchor.hpp"
 #include "talus/clinic/audit_trail.hpp"
+#include "talus/clinic/audit_witness_text.hpp"
 #include "talus/sessions/session_store.hpp"
 
 namespace talus::clinic {
 
 inline constexpr std::size_t kWitnessedAnchors = 32;
-
-struct WitnessedAnchor {
-    AuditAnchor anchor;
-    std::string seen_at;  // ISO 8601 UTC
-};
 
 class AuditWitness {
   public:
@@ -38,8 +34,8 @@ class AuditWitness {
     AuditWitness(const std::filesystem::path& folder, const sessions::StoreLocation& database);
 
     const std::filesystem::path& file() const { return file_; }
-    /// What the file holds, oldest first. A line that is not an anchor is passed over and said in
-    /// `problems` (a file damaged or edited by hand must not stop the console, nor be trusted).
+    /// What the file holds, oldest first (parse_audit_witness: a line that is not an anchor is passed over
+    /// and said in `problems`).
     std::vector<WitnessedAnchor> read(std::vector<std::string>& problems) const;
     /// Keeps `anchor` as the newest, unless it is the newest already; the oldest go past kWitnessedAnchors.
     /// Throws std::runtime_error naming the file when it cannot be written.
