@@ -241,17 +241,15 @@ void MainWindow::check_audit_trail() {
         const QString reason = QString::fromStdString(check.verdict.reason);
         if (check.not_held) {
             add_problem_to_banner([reason, seen = check.not_held->seen_at] {
-                return tr("The audit trail of this database is not as this console saw it on %1: %2. Entries "
-                          "were removed or rewritten, or the database was restored from an older copy. This "
-                          "is "
-                          "now recorded in the trail; tell the clinic's admin.")
+                return tr("The audit trail of this database is not as this console saw it on %1: %2. "
+                          "Entries were removed or rewritten, or the database was restored from an older "
+                          "copy. This is now recorded in the trail; tell the clinic's admin.")
                     .arg(iso_to_local_text(seen), reason);
             });
         } else {
             add_problem_to_banner([reason, entry = *check.verdict.first_broken_id] {
-                return tr("The audit trail of this database is broken at entry %1: %2. Tell the clinic's "
-                          "admin "
-                          "(talus-cli audit verify says the same).")
+                return tr("The audit trail of this database is broken at entry %1: %2. Tell the "
+                          "clinic's admin (talus-cli audit verify says the same).")
                     .arg(entry)
                     .arg(reason);
             });
