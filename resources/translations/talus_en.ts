@@ -1805,6 +1805,10 @@ the patient is checked</translation>
         <source>No user accounts: anyone here sees and changes every patient</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>The account %1 was disabled by an admin (on this console or another), and was logged out.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::CornerEmergencyStop</name>

@@ -1805,6 +1805,10 @@ paciente revisado</translation>
         <source>No user accounts: anyone here sees and changes every patient</source>
         <translation>Sin cuentas de usuario: cualquiera aquí ve y cambia todos los pacientes</translation>
     </message>
+    <message>
+        <source>The account %1 was disabled by an admin (on this console or another), and was logged out.</source>
+        <translation>Un administrador desactivó la cuenta %1 (en esta consola o en otra), y se cerró su sesión.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::CornerEmergencyStop</name>

@@ -1,8 +1,12 @@
 #include "login/console_session.hpp"
 
+#include <chrono>
+
 #include <QLabel>
+#include <QTimer>
 
 #include "login/lock_screen.hpp"
+#include "login/login_panel.hpp"
 #include "talus/clinic/accounts.hpp"
 
 namespace talus::ui {
@@ -13,7 +17,8 @@ ConsoleSession::ConsoleSession(clinic::Clinic& clinic, clinic::RunService& runs,
       clinic_(clinic),
       screens_(screens),
       status_(status),
-      lock_screen_(new LockScreen(runs, covered)) {
+      lock_screen_(new LockScreen(runs, covered)),
+      recheck_(new QTimer(this)) {
     status_->setObjectName(QStringLiteral("user_status"));
     set_lock_after_minutes(lock_after_minutes);
     connect(&idle_, &IdleWatch::idle, this, &ConsoleSession::lock);
@@ -27,7 +32,43 @@ ConsoleSession::ConsoleSession(clinic::Clinic& clinic, clinic::RunService& runs,
         emit user_changed();
     });
     connect(&clinic_, &clinic::Clinic::database_changed, this, &ConsoleSession::database_opened);
+    recheck_->setInterval(std::chrono::seconds(30));
+    connect(recheck_, &QTimer::timeout, this, &ConsoleSession::recheck_user);
+    recheck_->start();
     database_opened();
+}
+
+void ConsoleSession::recheck_user() {
+    sessions::SessionStore* store = clinic_.store();
+    if (!user_ || store == nullptr) {
+        return;
+    }
+    std::optional<sessions::UserAccount> now;
+    try {
+        now = store->user_by_name(user_->name);
+    } catch (const std::exception&) {
+        return;  // a server away: read again at the next tick
+    }
+    if (now && now->id == user_->id && now->may_log_in()) {
+        if (now->role != user_->role) {
+            user_ = *now;
+            store->set_acting_user(*now);
+            retranslate();
+            emit user_changed();
+        }
+        return;
+    }
+    const QString name = QString::fromStdString(user_->name);
+    user_.reset();
+    store->set_acting_user(std::nullopt);
+    idle_.stop();
+    screens_->setEnabled(false);
+    lock_screen_->lock({}, store);
+    lock_screen_->login_panel()->show_problem(
+        tr("The account %1 was disabled by an admin (on this console or another), and was logged out.")
+            .arg(name));
+    retranslate();
+    emit user_changed();
 }
 
 bool ConsoleSession::accounts_required() const {

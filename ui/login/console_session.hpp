@@ -2,7 +2,9 @@
 // Who is using the console: on a database with accounts nobody works until someone logs in (the lock
 // screen covers the screens from the start), the user is shown in the status bar, and the console locks
 // after the idle time set in Settings (0: never). On a database without accounts the console works as
-// before, and says so. Opening another database logs out.
+// before, and says so. Opening another database logs out. Every 30 s the user is read again from the
+// database: an account disabled there (on any console) is logged out here and the console locks, saying
+// why; a role changed there is the role here from then on.
 #include <optional>
 
 #include <QObject>
@@ -13,6 +15,7 @@
 #include "talus/sessions/user_account.hpp"
 
 class QLabel;
+class QTimer;
 
 namespace talus::ui {
 
@@ -37,6 +40,8 @@ class ConsoleSession : public QObject {
     bool accounts_required() const;
     void lock();
     bool locked() const;
+    /// Reads the logged-in user again from the database (see above); the timer calls it every 30 s.
+    void recheck_user();
     LockScreen* lock_screen() const { return lock_screen_; }
     IdleWatch& idle_watch() { return idle_; }
     /// Words the status line again (the language changed).
@@ -55,6 +60,7 @@ class ConsoleSession : public QObject {
     QLabel* status_;
     LockScreen* lock_screen_;
     IdleWatch idle_;
+    QTimer* recheck_;
     std::optional<sessions::UserAccount> user_;
 };
 

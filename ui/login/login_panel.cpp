@@ -66,6 +66,10 @@ void LoginPanel::reset() {
     (name_->text().isEmpty() ? name_ : password_)->setFocus();
 }
 
+void LoginPanel::show_problem(const QString& text) {
+    message_->setText(text);
+}
+
 void LoginPanel::submit() {
     if (store_ == nullptr) {
         message_->setText(tr("No database is open: nobody can log in."));

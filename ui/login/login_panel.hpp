@@ -24,6 +24,8 @@ class LoginPanel : public QWidget {
     void fix_name(const QString& name);
     /// Empties the password and the message, and gives the focus to the first empty field.
     void reset();
+    /// Says why the console asks for a login (after reset(), which empties it).
+    void show_problem(const QString& text);
 
     QLineEdit* name_field() const { return name_; }
     QLineEdit* password_field() const { return password_; }

@@ -1,11 +1,14 @@
 // The console's accounts: the login (Enter submits, a clear message on failure, the slowdown respected),
 // the first admin offered on a database without accounts, and the lock after idle time, which covers the
 // screens but never the emergency stop and keeps the plan being composed.
+#include <functional>
+
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -229,6 +232,52 @@ class LoginTest : public QObject {
         QCOMPARE(runs->index(0, talus::ui::RunTableModel::kUser).data().toString(), QStringLiteral("Ana"));
         QCOMPARE(runs->headerData(talus::ui::RunTableModel::kUser, Qt::Horizontal).toString(),
                  QStringLiteral("Run by"));
+    }
+
+    void an_account_disabled_elsewhere_is_logged_out_here_and_a_new_role_is_taken() {
+        QTemporaryDir dir;
+        const QString database = dir.filePath(QStringLiteral("talus.sqlite"));
+        add_admin(database);
+        {
+            talus::sessions::SessionStore store(database.toStdString());
+            talus::clinic::seal_audit_trail(store);
+            talus::clinic::Accounts accounts(store);
+            accounts.add_user("Ben", talus::sessions::UserRole::kTherapist, kPassword,
+                              accounts.log_in("Ana", kPassword));
+        }
+        MainWindow window(settings_in(dir), talus::testing::default_profile());
+        window.show();
+        talus::ui::ConsoleSession& session = *window.console_session();
+        type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ben"),
+                   QString::fromUtf8(kPassword));
+        QVERIFY(!session.locked());
+        // Another console (talus-cli, as Ana) makes Ben an admin: taken at the next look.
+        const auto elsewhere = [&](const std::function<void(talus::clinic::Accounts&,
+                                                            const talus::sessions::UserAccount&)>& change) {
+            talus::sessions::SessionStore store(database.toStdString());
+            talus::clinic::seal_audit_trail(store);
+            talus::clinic::Accounts accounts(store);
+            change(accounts, accounts.log_in("Ana", kPassword));
+        };
+        elsewhere([](auto& accounts, const auto& ana) {
+            accounts.change_role("Ben", talus::sessions::UserRole::kAdmin, ana);
+        });
+        session.recheck_user();
+        QCOMPARE(session.user()->role, talus::sessions::UserRole::kAdmin);
+        QVERIFY2(window.statusBar()
+                     ->findChild<QLabel*>(QStringLiteral("user_status"))
+                     ->text()
+                     .contains(QStringLiteral("Ben (admin)")),
+                 "the status bar says the role the database gives now");
+        // Then disables him: logged out, locked, and told why.
+        elsewhere([](auto& accounts, const auto& ana) { accounts.set_may_log_in("Ben", false, ana); });
+        session.recheck_user();
+        QVERIFY(session.locked());
+        QVERIFY(!session.user());
+        QVERIFY(!window.clinic().store()->acting_user());
+        const QString said = session.lock_screen()->login_panel()->message()->text();
+        QVERIFY2(said.contains(QStringLiteral("The account Ben was disabled by an admin")), qPrintable(said));
+        QVERIFY2(!session.lock_screen()->login_panel()->name_field()->isReadOnly(), "anyone may log in");
     }
 
     void log_out_lets_another_user_log_in() {
