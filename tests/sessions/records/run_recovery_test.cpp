@@ -110,10 +110,16 @@ TEST(RunRecoveryContents, AValueNoRunLoggedIsRefusedNamingTheLineAndTheField) {
               std::string::npos);
 }
 
-TEST(RunRecoveries, TheFilesOfThisDatabaseAreFoundAndAnotherDatabasesAreNot) {
-    const auto folder = testing::temp_path("recoveries-found");
+/// A database file alone in a new folder (recovery files go beside it): its path.
+std::filesystem::path clinic_in_a_folder_of_its_own(const std::string& folder_name) {
+    const auto folder = testing::temp_path(folder_name);
     std::filesystem::create_directories(folder);
-    const auto database = folder / "clinic.sqlite";
+    return folder / "clinic.sqlite";
+}
+
+TEST(RunRecoveries, TheFilesOfThisDatabaseAreFoundAndAnotherDatabasesAreNot) {
+    const auto database = clinic_in_a_folder_of_its_own("recoveries-found");
+    const auto folder = database.parent_path();
     auto fixture = testing::store_with_run(database);
     const auto file = testing::recovery_file_of_a_full_database(database, fixture.run.id, 300);
     ASSERT_EQ(file.parent_path(), folder) << "the first place is beside the database";
@@ -139,9 +145,7 @@ TEST(RunRecoveries, TheFilesOfThisDatabaseAreFoundAndAnotherDatabasesAreNot) {
 }
 
 TEST(RunRecoveries, AFileItsRunStillWritesIsInUseAndNotImportedUntilTheRunIsClosed) {
-    const auto folder = testing::temp_path("recoveries-in-use");
-    std::filesystem::create_directories(folder);
-    const auto database = folder / "clinic.sqlite";
+    const auto database = clinic_in_a_folder_of_its_own("recoveries-in-use");
     auto fixture = testing::store_with_run(database);
     SampleWriterOptions options;
     options.flush_interval = std::chrono::milliseconds(10);
@@ -178,9 +182,7 @@ RunRecoveryContents contents_of(const std::filesystem::path& file) {
 TEST(RunRecoveries, AFileWhoseFirstRowsReachedTheDatabaseAddsOnlyTheRest) {
     // A process killed after a commit and before it cut the file's copy of those rows: the database holds
     // the first 120 samples (one without the answer that came after the commit), the file all 300.
-    const auto folder = testing::temp_path("recoveries-half-there");
-    std::filesystem::create_directories(folder);
-    const auto database = folder / "clinic.sqlite";
+    const auto database = clinic_in_a_folder_of_its_own("recoveries-half-there");
     auto fixture = testing::store_with_run(database);
     const auto file = testing::recovery_file_of_a_full_database(database, fixture.run.id, 300);
     RunRecoveryContents contents = contents_of(file);
@@ -205,9 +207,7 @@ TEST(RunRecoveries, AFileWhoseFirstRowsReachedTheDatabaseAddsOnlyTheRest) {
 }
 
 TEST(RunRecoveries, AFileThatDisagreesWithItsRunIsRefusedWholeNamingTheSample) {
-    const auto folder = testing::temp_path("recoveries-disagree");
-    std::filesystem::create_directories(folder);
-    const auto database = folder / "clinic.sqlite";
+    const auto database = clinic_in_a_folder_of_its_own("recoveries-disagree");
     auto fixture = testing::store_with_run(database);
     const auto file = testing::recovery_file_of_a_full_database(database, fixture.run.id, 200);
     std::vector<LoggedSample> other = contents_of(file).samples;
@@ -227,9 +227,8 @@ TEST(RunRecoveries, AFileThatDisagreesWithItsRunIsRefusedWholeNamingTheSample) {
 }
 
 TEST(RunRecoveries, ADamagedFileNamedAsThisDatabasesIsListedWithWhatIsWrong) {
-    const auto folder = testing::temp_path("recoveries-damaged");
-    std::filesystem::create_directories(folder);
-    const auto database = folder / "clinic.sqlite";
+    const auto database = clinic_in_a_folder_of_its_own("recoveries-damaged");
+    const auto folder = database.parent_path();
     testing::store_with_run(database);
     std::ofstream(folder / "clinic.sqlite.run-3-20261217T230000Z.recovery.jsonl") << "\x01\x02 not json\n";
     std::ofstream(folder / "elsewhere.sqlite.run-3-20261217T230000Z.recovery.jsonl") << "not json either\n";
@@ -242,9 +241,8 @@ TEST(RunRecoveries, ADamagedFileNamedAsThisDatabasesIsListedWithWhatIsWrong) {
 }
 
 TEST(RunRecoveries, AFileAnotherAccountCouldHaveWrittenIsNeverImportable) {
-    const auto folder = testing::temp_path("recoveries-foreign");
-    std::filesystem::create_directories(folder);
-    const auto database = folder / "clinic.sqlite";
+    const auto database = clinic_in_a_folder_of_its_own("recoveries-foreign");
+    const auto folder = database.parent_path();
     auto fixture = testing::store_with_run(database);
     // A forged file, well formed and naming this database, but open to others' writes.
     const auto forged =
