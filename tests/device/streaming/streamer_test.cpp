@@ -2,7 +2,10 @@
 // time-scaled so that a run takes a fraction of its length.
 #include "talus/device/streaming/streamer.hpp"
 
+#include <functional>
 #include <thread>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -218,51 +221,82 @@ TEST_F(StreamerTest, EmergencyStopHaltsAtOnce) {
     EXPECT_LE(logged.samples.back().commanded.t_s, *halted_at_s);
 }
 
-/// The run's own log, which presses the emergency stop (and moves the speed slider in the same instant)
-/// as it is given the first measurement: the press lands while the streamer reads the device's answers,
-/// after the tick looked for an emergency stop and before it takes that tick's other commands.
-class StopPressedWhileAnswersAreRead : public RunLog {
+/// What a clinician presses, at the n-th measurement the run log is given (0 for the first): the presses
+/// land while the streamer reads the device's answers, after the tick looked for an emergency stop and
+/// before it takes that tick's other commands.
+struct PressScript {
+    const char* name;
+    std::vector<std::pair<int, std::function<void(Streamer&)>>> presses;  // the last is the emergency stop
+};
+
+/// The run's own log, which carries out a PressScript as the measurements arrive.
+class PressesWhileAnswersAreRead : public RunLog {
   public:
-    explicit StopPressedWhileAnswersAreRead(RunLog& log) : log_(log) {}
+    PressesWhileAnswersAreRead(RunLog& log, const PressScript& script) : log_(log), script_(script) {}
     Streamer* streamer = nullptr;
-    bool pressed = false;  // only the streamer's thread touches it
+    std::size_t pressed = 0;  // only the streamer's thread touches it
 
     void push(const sessions::LoggedSample& sample) override { log_.push(sample); }
     void push(const sessions::RunEvent& event) override { log_.push(event); }
     void push(const sessions::Measurement& measurement) override {
         log_.push(measurement);
-        if (!pressed) {
-            pressed = true;
-            streamer->set_speed(0.5);
-            streamer->emergency_stop();
+        while (pressed < script_.presses.size() && script_.presses[pressed].first <= measurements_) {
+            script_.presses[pressed++].second(*streamer);
         }
+        ++measurements_;
     }
     std::optional<std::string> error() const override { return log_.error(); }
 
   private:
     RunLog& log_;
+    const PressScript& script_;
+    int measurements_ = 0;
 };
 
-class EmergencyStopMidTick : public StreamerTest, public ::testing::WithParamInterface<int> {};
+const std::vector<PressScript>& press_scripts() {
+    static const std::vector<PressScript> scripts{
+        {"WithASpeedChange",
+         {{0, [](Streamer& s) { s.set_speed(0.5); }}, {0, [](Streamer& s) { s.emergency_stop(); }}}},
+        {"WithAPause", {{0, [](Streamer& s) { s.pause(); }}, {0, [](Streamer& s) { s.emergency_stop(); }}}},
+        {"WithAStop", {{0, [](Streamer& s) { s.stop(); }}, {0, [](Streamer& s) { s.emergency_stop(); }}}},
+        {"DuringTheStopsRamp",
+         {{3, [](Streamer& s) { s.stop(); }}, {10, [](Streamer& s) { s.emergency_stop(); }}}},
+        {"AfterAResume",
+         {{2, [](Streamer& s) { s.pause(); }},
+          {2, [](Streamer& s) { s.resume(); }},
+          {6, [](Streamer& s) { s.resume(); }},
+          {6, [](Streamer& s) { s.emergency_stop(); }}}},
+    };
+    return scripts;
+}
+
+class EmergencyStopMidTick : public StreamerTest,
+                             public ::testing::WithParamInterface<std::tuple<int, std::size_t>> {};
 
 TEST_P(EmergencyStopMidTick, APressWhileTheAnswersAreReadIsNeverLost) {
-    testing::LoopbackHost host(kTimeScale,
-                               [](SimulatedDeviceConfig& config) { config.protocol_version = GetParam(); });
+    const auto [version, script_index] = GetParam();
+    const PressScript& script = press_scripts()[script_index];
+    testing::LoopbackHost host(kTimeScale, [version = version](SimulatedDeviceConfig& config) {
+        config.protocol_version = version;
+    });
     testing::ScratchRun scratch("estop-mid-tick");
-    StopPressedWhileAnswersAreRead log(scratch.log());
+    PressesWhileAnswersAreRead log(scratch.log(), script);
     Streamer streamer(*host.driver, trajectory(3), log, options);
     log.streamer = &streamer;
     streamer.start();
     const StreamOutcome outcome = streamer.wait();
-    ASSERT_TRUE(log.pressed);
+    ASSERT_EQ(log.pressed, script.presses.size()) << "the run ended before the emergency stop was pressed";
     EXPECT_EQ(outcome.outcome, sessions::RunOutcome::kEmergencyStop) << outcome.reason;
     EXPECT_EQ(host.link->device().state(), DeviceState::kEmergencyStopped);
     expect_nothing_lost(read_back(scratch), outcome);
 }
 
-INSTANTIATE_TEST_SUITE_P(ProtocolVersions, EmergencyStopMidTick, ::testing::Values(1, 2),
-                         [](const ::testing::TestParamInfo<int>& info) {
-                             return "Version" + std::to_string(info.param);
+INSTANTIATE_TEST_SUITE_P(ProtocolVersionsAndPresses, EmergencyStopMidTick,
+                         ::testing::Combine(::testing::Values(1, 2),
+                                            ::testing::Range<std::size_t>(0, press_scripts().size())),
+                         [](const ::testing::TestParamInfo<std::tuple<int, std::size_t>>& info) {
+                             return "Version" + std::to_string(std::get<0>(info.param)) +
+                                    press_scripts()[std::get<1>(info.param)].name;
                          });
 
 struct FaultCase {
