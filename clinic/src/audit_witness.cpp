@@ -98,7 +98,9 @@ WitnessCheck check_audit_witness(sessions::SessionStore& store, AuditWitness& wi
     const std::vector<sessions::AuditEntry> entries = store.audit_entries();
     check.verdict = verify_audit_trail(entries, anchors);
     if (check.intact()) {
-        keep_audit_end(store, witness);
+        if (!entries.empty()) {
+            witness.keep(audit_anchor_of(entries.back()), now_utc());  // the end just read and checked
+        }
         return check;
     }
     for (const WitnessedAnchor& kept : witnessed) {
