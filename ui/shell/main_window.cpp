@@ -200,7 +200,12 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
             QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString()) /
         "audit-witness";
     check_audit_trail();  // beside the start's problems
-    connect(session_, &ConsoleSession::user_changed, this, &MainWindow::keep_audit_end);
+    // At a login only: a database just opened (which logs out) is checked before its end is kept.
+    connect(session_, &ConsoleSession::user_changed, this, [this] {
+        if (session_->user()) {
+            keep_audit_end();
+        }
+    });
     waiting_run_logs_panel_->refresh();  // after the start's problems, which the notice gives way to
     // 1280x800, the clinic's screens; on a smaller one the console supports (down to 1024x768) no more than
     // it has, so that nothing (the emergency stop first) opens beyond its edge. Below that nothing is
