@@ -255,9 +255,14 @@ void AccountsPanel::show_users(sessions::SessionStore& store, std::int64_t user_
     table_->resizeColumnsToContents();
 }
 
-QString AccountsPanel::selected_name() const {
+int AccountsPanel::selected_row() const {
     const QModelIndexList rows = table_->selectionModel()->selectedRows();
-    return rows.isEmpty() ? QString() : model_->user_name(rows.front().row());
+    return rows.isEmpty() ? -1 : rows.front().row();
+}
+
+QString AccountsPanel::selected_name() const {
+    const int row = selected_row();
+    return row < 0 ? QString() : model_->user_name(row);
 }
 
 void AccountsPanel::show_selection() {
@@ -273,8 +278,7 @@ void AccountsPanel::show_selection() {
         field->setEnabled(allowed);
     }
     // The selected account, for an admin: another user's only.
-    const QModelIndexList rows = table_->selectionModel()->selectedRows();
-    const int row = rows.isEmpty() ? -1 : rows.front().row();
+    const int row = selected_row();
     account_title_->setText(row < 0 ? tr("Choose a user to change their account")
                             : own   ? tr("Your own account: another admin changes it")
                                     : tr("Account of %1").arg(name));
@@ -323,9 +327,8 @@ void AccountsPanel::add_user() {
 }
 
 int AccountsPanel::row_to_change(const QPushButton* button) const {
-    const QModelIndexList rows = table_->selectionModel()->selectedRows();
     const bool may_act = clinic_.store() != nullptr && session_.user() && button->isEnabled();
-    return may_act && !rows.isEmpty() ? rows.front().row() : -1;
+    return may_act ? selected_row() : -1;
 }
 
 void AccountsPanel::toggle_access() {

@@ -67,6 +67,8 @@ class AccountsPanel : public QGroupBox {
     void toggle_role();
     /// Reads the users again, keeping the selection on `user_id`.
     void show_users(sessions::SessionStore& store, std::int64_t user_id);
+    /// The selected row, or -1.
+    int selected_row() const;
     /// The selected user's name, or empty.
     QString selected_name() const;
     /// Shows what may be done with the selection: the password of oneself, or of anyone for an admin.

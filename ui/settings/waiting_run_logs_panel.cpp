@@ -100,7 +100,8 @@ int WaitingRunLogsPanel::refresh() {
     // is for what waits on the clinician.
     const auto left =
         static_cast<int>(std::count_if(logs.begin(), logs.end(), [](const clinic::WaitingRunLog& log) {
-            return !log.file.in_use && !log.run_is_playing;
+            using Blocker = clinic::WaitingRunLog::Blocker;
+            return log.blocker() != Blocker::kStillWritten && log.blocker() != Blocker::kRunPlaying;
         }));
     model_->set_logs(std::move(logs));
     table_->resizeColumnsToContents();
