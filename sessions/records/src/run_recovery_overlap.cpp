@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include "talus/sessions/session_store.hpp"
 
@@ -46,7 +47,14 @@ RecoveryOverlap overlap_with_run(const SessionStore& store, const RunRecoveryCon
     overlap.lacking.outcome = contents.outcome;
     overlap.lacking.ended_at = contents.ended_at;
     std::vector<Measurement> carried;  // the measured fields of samples that are there already
+    std::set<std::int64_t> in_the_file;
     for (const LoggedSample& sample : contents.samples) {
+        if (!in_the_file.insert(sample.sequence).second) {
+            // No run logs a sequence twice: the file was damaged or put together by hand.
+            overlap.conflict = "sample " + std::to_string(sample.sequence) +
+                               " is in the file twice (no run logs a sample twice)";
+            return overlap;
+        }
         const auto there = stored.find(sample.sequence);
         if (there == stored.end()) {
             overlap.lacking.samples.push_back(sample);

@@ -21,8 +21,8 @@ struct RecoveryOverlap {
     std::int64_t samples_there = 0;
     std::int64_t measurements_there = 0;
     std::int64_t events_there = 0;
-    /// Why the file and the run disagree ("sample 12 is in the run with another commanded pose"), if they
-    /// do.
+    /// Why the file and the run disagree ("sample 12 is in the run with another commanded pose"), or the
+    /// file with itself (a sample in it twice), if they do.
     std::optional<std::string> conflict;
 };
 

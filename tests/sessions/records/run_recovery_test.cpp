@@ -226,6 +226,26 @@ TEST(RunRecoveries, AFileThatDisagreesWithItsRunIsRefusedWholeNamingTheSample) {
     EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 50);
 }
 
+TEST(RunRecoveries, AFileWithASampleTwiceIsRefusedWholeNamingTheSample) {
+    const auto database = clinic_in_a_folder_of_its_own("recoveries-twice");
+    auto fixture = testing::store_with_run(database);
+    const auto file = testing::recovery_file_of_a_full_database(database, fixture.run.id, 20);
+    std::string text = testing::file_bytes(file);
+    const std::size_t first = text.find("{\"sample\":");
+    ASSERT_NE(first, std::string::npos);
+    text += text.substr(first, text.find('\n', first) + 1 - first);  // its first sample again
+    std::ofstream(file, std::ios::trunc) << text;
+    try {
+        import_run_recovery(fixture.store, file);
+        ADD_FAILURE() << "a file with a sample twice was imported";
+    } catch (const StoreError& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find("nothing was imported: sample 0 is in the file twice"), std::string::npos)
+            << what;
+    }
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
+}
+
 TEST(RunRecoveries, ADamagedFileNamedAsThisDatabasesIsListedWithWhatIsWrong) {
     const auto database = clinic_in_a_folder_of_its_own("recoveries-damaged");
     const auto folder = database.parent_path();
