@@ -16,7 +16,9 @@
 // ("stall:2", "silence", "garble", "delay:0.3", "drift:0.002", "disconnect") they fire at once. Besides the
 // faults an honest device has, it can lie on the wire so that a human can watch the host refuse to believe
 // it: "ack-ahead", "ack-stale", "flood", "skip-setpoints:2", "fault-bits-while-moving", "clock-backwards",
-// "clock-jump:5", "absurd-lengths" (device/PROTOCOL.md says what the host makes of each).
+// "clock-jump:5", "absurd-lengths", "ignore-stop" and "mute-stop" (an emergency stop answered still moving,
+// or never answered), "freeze" (no actuator moves), "offset-length:0.01", "garble-every:2"
+// (docs/device-safety.md says what the host makes of each).
 #include <poll.h>
 #include <unistd.h>
 

@@ -7,7 +7,7 @@
 namespace talus::device {
 
 LoopbackLink::LoopbackLink(SimulatedDeviceConfig config, double time_scale)
-    : clock_(time_scale), device_(std::move(config), 0.0) {}
+    : clock_(time_scale), device_rate_(1.0 + config.clock_rate_ppm * 1e-6), device_(std::move(config), 0.0) {}
 
 void LoopbackLink::open() {
     if (device_.disconnected()) {
@@ -31,12 +31,12 @@ void LoopbackLink::require_open() const {
 
 void LoopbackLink::write(std::string_view bytes) {
     require_open();
-    device_.receive(bytes, clock_.now_s());
+    device_.receive(bytes, device_now_s());
 }
 
 std::string LoopbackLink::read_available() {
     require_open();
-    const double now_s = clock_.now_s();
+    const double now_s = device_now_s();
     device_.advance(now_s);
     return device_.take_output(now_s, kMaxReadBytes);
 }

@@ -33,7 +33,7 @@ void SimulatedActuators::step(double dt_s) {
     const double lag_fraction =
         model_.lag_time_constant_s > 0.0 ? 1.0 - std::exp(-dt_s / model_.lag_time_constant_s) : 1.0;
     for (int leg = 0; leg < 3; ++leg) {
-        if (stalled_ && *stalled_ == leg) {
+        if (frozen_ || (stalled_ && *stalled_ == leg)) {
             continue;
         }
         const double move_m =

@@ -200,6 +200,21 @@ void SimulatedDevice::inject(SimulatedFaultKind kind, double argument) {
         case SimulatedFaultKind::kAbsurdLengths:
             lies_.absurd_lengths = true;
             break;
+        case SimulatedFaultKind::kIgnoreStop:
+            lies_.ignore_stop = true;
+            break;
+        case SimulatedFaultKind::kMuteStop:
+            lies_.mute_stop = true;
+            break;
+        case SimulatedFaultKind::kFreeze:
+            actuators_.freeze();
+            break;
+        case SimulatedFaultKind::kOffsetLength:
+            lies_.length_offset_m += argument;
+            break;
+        case SimulatedFaultKind::kGarbleEvery:
+            lies_.garble_every_line = static_cast<int>(argument);
+            break;
     }
 }
 
@@ -301,6 +316,13 @@ void SimulatedDevice::handle_frame(const protocol::Frame& frame, double now_s) {
             [&](const protocol::CutFrame& f) { handle_cut(f, now_s); },
             [&](const protocol::HeartbeatFrame&) { reply_feedback(sequence, now_s); },
             [&](const protocol::EmergencyStopFrame&) {
+                if (lies_.mute_stop) {
+                    return;  // a firmware that drops the stop: the legs go on
+                }
+                if (lies_.ignore_stop) {
+                    reply_feedback(sequence, now_s);  // "moving", and moving
+                    return;
+                }
                 // A homed platform stopped where it stood still knows where its legs are: it may be released
                 // there. One stopped while homing (or before) may not.
                 if (state_ != DeviceState::kEmergencyStopped) {
@@ -501,11 +523,13 @@ void SimulatedDevice::reply_feedback(std::uint32_t acknowledged, double now_s, b
     if (lies_.clock_backwards_from_s) {
         time_s -= 2.0 * (now_s - *lies_.clock_backwards_from_s);
     }
-    feedback.time_us = to_microseconds(time_s);
+    // The offset in whole microseconds, added as an integer: near 2^63 us a double cannot hold the stamp.
+    feedback.time_us = to_microseconds(time_s) + std::llround(config_.time_stamp_offset_s * 1e6);
     feedback.measured_um = lengths_to_micrometres(actuators_.measured_m());
     if (lies_.absurd_lengths) {
         feedback.measured_um[0] = 10'000'000;
     }
+    feedback.measured_um[0] += to_micrometres(lies_.length_offset_m);
     feedback.state = static_cast<char>(state_);
     feedback.faults = fault_bits_ | (lies_.fault_bits_while_moving ? fault_bit::kActuatorStall : 0u);
     last_acknowledged_ = acknowledged;
@@ -527,7 +551,9 @@ void SimulatedDevice::queue(std::string line, double now_s) {
         ++replies_dropped_;
         return;
     }
-    if (garble_ && line.size() > 8) {
+    const bool garbled =
+        garble_ || (lies_.garble_every_line > 0 && ++lies_.lines_sent % lies_.garble_every_line == 0);
+    if (garbled && line.size() > 8) {
         // One flipped bit in the payload: the checksum no longer matches.
         line[line.size() / 2] = static_cast<char>(line[line.size() / 2] ^ 0x01);
     }

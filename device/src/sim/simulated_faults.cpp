@@ -39,6 +39,11 @@ constexpr KindSpec kKinds[] = {
     {"clock-backwards", SimulatedFaultKind::kClockBackwards, ""},
     {"clock-jump", SimulatedFaultKind::kClockJump, "SECONDS"},
     {"absurd-lengths", SimulatedFaultKind::kAbsurdLengths, ""},
+    {"ignore-stop", SimulatedFaultKind::kIgnoreStop, ""},
+    {"mute-stop", SimulatedFaultKind::kMuteStop, ""},
+    {"freeze", SimulatedFaultKind::kFreeze, ""},
+    {"offset-length", SimulatedFaultKind::kOffsetLength, "METRES"},
+    {"garble-every", SimulatedFaultKind::kGarbleEvery, "EVERY"},
 };
 
 }  // namespace
@@ -96,6 +101,11 @@ ScheduledFault parse_scheduled_fault(std::string_view text) {
         }
         if (fault.kind == SimulatedFaultKind::kDelay && fault.argument <= 0.0) {
             throw std::invalid_argument("fault '" + std::string(text) + "': the delay must be positive");
+        }
+        if (fault.kind == SimulatedFaultKind::kGarbleEvery &&
+            (fault.argument < 1.0 || fault.argument != std::floor(fault.argument))) {
+            throw std::invalid_argument("fault '" + std::string(text) +
+                                        "': EVERY must be a whole number, 1 or more (1 corrupts every line)");
         }
         if (fault.kind == SimulatedFaultKind::kSkipSetpoints &&
             (fault.argument < 1.0 || fault.argument != std::floor(fault.argument))) {

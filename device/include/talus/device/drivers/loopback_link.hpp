@@ -26,8 +26,11 @@ class LoopbackLink : public Link {
 
   private:
     void require_open() const;
+    /// The device's clock: session time at the device's rate (SimulatedDeviceConfig::clock_rate_ppm).
+    double device_now_s() const { return clock_.now_s() * device_rate_; }
 
     SessionClock clock_;
+    double device_rate_;
     SimulatedDevice device_;
     bool open_ = false;
 };

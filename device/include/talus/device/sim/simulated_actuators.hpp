@@ -37,6 +37,8 @@ class SimulatedActuators {
     bool at_targets(double tolerance_m) const;
 
     void stall(std::optional<int> actuator) { stalled_ = actuator; }
+    /// Every actuator stops moving where it is (a drive that lost power, or a brake that stayed on).
+    void freeze() { frozen_ = true; }
     /// Sensor drift of one actuator, in m/s of device time (0 stops the walk; the offset stays).
     void drift(int actuator, double rate_m_s) {
         drift_actuator_ = actuator;
@@ -52,6 +54,7 @@ class SimulatedActuators {
     kinematics::LegLengths drift_offset_m_ = kinematics::LegLengths::Zero();
     double speed_fraction_ = 1.0;
     std::optional<int> stalled_;
+    bool frozen_ = false;
     int drift_actuator_ = 0;
     double drift_rate_m_s_ = 0.0;
     std::mt19937 random_;

@@ -44,6 +44,13 @@ struct SimulatedDeviceConfig {
     double underrun_deceleration_m_s2 = 1.0;
     /// Keeps what the actuators executed at every control tick, for take_executed().
     bool record_execution = false;
+    /// How fast the device's own clock runs against the host's, in parts per million (positive: fast), as
+    /// a crystal off its nominal frequency. The owner applies it (LoopbackLink): the device's whole time
+    /// base, its time stamps and the times it executes its queue at, runs at that rate.
+    double clock_rate_ppm = 0.0;
+    /// Added to every TIME_US stamp the device sends, not to the clock it executes its queue on: a lie for
+    /// the host's tests (a clock near the top of its 64-bit range); with it, timed setpoints mean nothing.
+    double time_stamp_offset_s = 0.0;
 };
 
 /// Where the actuators were at one control tick: what talus-devsim --record writes.
@@ -162,6 +169,11 @@ class SimulatedDevice {
         std::optional<double> clock_backwards_from_s;
         double clock_jump_s = 0.0;
         bool absurd_lengths = false;
+        bool ignore_stop = false;
+        bool mute_stop = false;
+        double length_offset_m = 0.0;
+        int garble_every_line = 0;
+        std::int64_t lines_sent = 0;
     };
     Lies lies_;
     std::uint32_t last_acknowledged_ = 0;

@@ -24,6 +24,11 @@ enum class SimulatedFaultKind {
     kClockBackwards,        // its clock (TIME_US) runs backwards from the lie on
     kClockJump,             // its clock jumps forward (argument: seconds)
     kAbsurdLengths,         // reports leg 1 at 10 m
+    kIgnoreStop,            // answers an emergency stop in the state it is in, and goes on moving
+    kMuteStop,              // never answers an emergency stop, and goes on moving
+    kFreeze,                // no actuator moves any more; the lengths it reports are where they stopped
+    kOffsetLength,          // reports leg 1 this far from where it is (argument: metres)
+    kGarbleEvery,           // corrupts every Nth line it sends (argument: N; 2 corrupts half of them)
 };
 
 /// One fault to inject at a time after motion starts (the first setpoint), in device seconds.
@@ -35,7 +40,8 @@ struct ScheduledFault {
 
 /// "stall:2@1.5", "silence@3", "garble@0.5", "drift:0.002@1", "delay:0.3@2", "disconnect@4", "ack-ahead@1",
 /// "ack-stale@1", "flood@1", "skip-setpoints:2@1", "fault-bits-while-moving@1", "clock-backwards@1",
-/// "clock-jump:5@1", "absurd-lengths@1".
+/// "clock-jump:5@1", "absurd-lengths@1", "ignore-stop@0", "mute-stop@0", "freeze@1", "offset-length:0.01@2",
+/// "garble-every:2@1".
 /// Throws std::invalid_argument naming what is wrong.
 ScheduledFault parse_scheduled_fault(std::string_view text);
 std::string fault_kind_name(SimulatedFaultKind kind);
