@@ -11,6 +11,7 @@ add_library(talus_device STATIC
   src/protocol/line_framer.cpp
   src/protocol/device_status.cpp
   src/drivers/driver.cpp
+  src/drivers/await_halt.cpp
   src/drivers/protocol_driver.cpp
   src/drivers/loopback_link.cpp
   src/drivers/serial_link.cpp
@@ -21,6 +22,9 @@ add_library(talus_device STATIC
   src/safety/pending_answers.cpp
   src/safety/feedback_judge.cpp
   src/safety/queue_invariants.cpp
+  src/safety/halt_confirmation.cpp
+  src/safety/motion_following.cpp
+  src/safety/corrupted_lines.cpp
   src/sim/simulated_actuators.cpp
   src/sim/simulated_faults.cpp
   src/sim/simulated_device.cpp

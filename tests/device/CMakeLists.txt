@@ -11,6 +11,11 @@ add_executable(talus_device_tests
   safety/device_trust_test.cpp
   safety/lying_device_test.cpp
   safety/queue_invariants_test.cpp
+  safety/halt_confirmation_test.cpp
+  safety/motion_following_test.cpp
+  safety/unconfirmed_halt_test.cpp
+  safety/motion_lies_test.cpp
+  safety/clock_and_link_lies_test.cpp
   sim/simulated_device_test.cpp
   sim/simulated_device_queue_test.cpp
   streaming/pacing_pieces_test.cpp

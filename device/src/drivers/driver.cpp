@@ -109,16 +109,19 @@ std::uint32_t Driver::heartbeat() {
     return sequence;
 }
 
-void Driver::emergency_stop() noexcept {
+std::optional<std::uint32_t> Driver::emergency_stop() noexcept {
     limiter_.forget_previous_setpoint();
     queue_.forget();  // the device flushes its queue
     if (!connected_) {
-        return;
+        return std::nullopt;
     }
     try {
-        sent(do_emergency_stop(), FrameKind::kEmergencyStop);
+        const std::uint32_t sequence = do_emergency_stop();
+        sent(sequence, FrameKind::kEmergencyStop);
+        return sequence;
     } catch (...) {
         // The link is gone; the device's own host timeout halts it. Nothing more can be done from here.
+        return std::nullopt;
     }
 }
 

@@ -80,6 +80,14 @@ std::optional<std::string> FeedbackJudge::clock_problem(const Feedback& feedback
     if (!std::isfinite(device_time_s)) {
         return std::string("the device's clock reads no number");
     }
+    if (device_time_s < 0.0 || device_time_s > kMaxDeviceTime_s) {
+        // Near the top of TIME_US's 64-bit range the host's timed setpoints would overflow into negative
+        // frame times; beyond 2^53 us a double no longer holds its microseconds exactly.
+        return format(
+            "the device's clock reads %.6g s, outside 0..%.6g s (2^53 us, about 285 years): no time "
+            "the host can schedule on",
+            device_time_s, kMaxDeviceTime_s);
+    }
     std::optional<std::string> problem;
     if (previous_device_time_s_) {
         const double advanced_s = device_time_s - *previous_device_time_s_;

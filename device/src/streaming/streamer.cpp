@@ -13,7 +13,10 @@
 
 #include "talus/device/drivers/device_error.hpp"
 #include "talus/device/protocol/sequence_numbers.hpp"
+#include "talus/device/safety/corrupted_lines.hpp"
 #include "talus/device/safety/feedback_judge.hpp"
+#include "talus/device/safety/halt_confirmation.hpp"
+#include "talus/device/safety/motion_following.hpp"
 #include "talus/device/safety/watchdog.hpp"
 #include "talus/device/streaming/clock_sync.hpp"
 #include "talus/device/streaming/glide.hpp"
@@ -68,9 +71,16 @@ constexpr int kMaxWarningEvents = 20;
 /// A cut (pause, stop) leaves this much of the queued future, beyond two periods and the clock's
 /// uncertainty, so that it reaches the device before the device gets there.
 constexpr double kCutMargin_s = 0.004;
-/// The schedule's offset from the host's clock follows the estimate at most this fast (s per s): smooth
-/// in time, so the estimate's noise never shows as a jerk.
+/// The schedule's offset from the host's clock follows the estimate at most this much faster (s per s) than
+/// the estimated drift makes it move: smooth in time, so the estimate's noise never shows as a jerk. Capped
+/// at 200 ppm alone, it fell behind any clock more than 200 ppm off, and a long session then faulted with
+/// the host blamed for a queue it had not fed in time.
 constexpr double kMaxOffsetSlew = 200e-6;
+/// A device clock further than this from the host's (parts per million) is refused, naming its rate: no
+/// crystal is that far off, and an oscillator that is should not time a patient's motion. Judged once the
+/// clock's answers span kClockRateJudgedAfter_s, when a millisecond of jitter moves the estimate 100 ppm.
+constexpr double kMaxClockDrift_ppm = 5000.0;
+constexpr double kClockRateJudgedAfter_s = 10.0;
 /// The schedule's offset is left alone while the estimate stays this close to it (or within twice its
 /// uncertainty): the estimate's noise would otherwise show as a wobble in the motion's timing.
 constexpr double kOffsetDeadband_s = 0.002;
@@ -174,6 +184,9 @@ class Streamer::Run {
         }
         run_time_s_ = host_time_s_;  // what was queued and never came due was never executed
         drain_feedback();
+        if (std::optional<HaltUnconfirmed> unconfirmed = halt_unconfirmed()) {
+            outcome = halt_not_confirmed(*unconfirmed, outcome);
+        }
         driver_.disconnect();
         note_what_was_not_believed();
         set_state(StreamerState::kFinished, outcome.reason.empty() ? "completed" : outcome.reason, false);
@@ -199,20 +212,18 @@ class Streamer::Run {
     void connect() {
         set_state(StreamerState::kConnecting, "connecting to " + driver_.name());
         if (!jog_ && trajectory_.samples.empty()) {
-            throw RunEnded{RunOutcome::kDeviceFault, "the trajectory has no samples",
-                           fault_args(fault_cause::kSetup)};
+            throw_setup_fault("the trajectory has no samples");
         }
         const Capabilities capabilities = driver_.connect();
+        connected_once_ = true;
         const SafetyLimits& limits = driver_.limits();
         note(format("connected to %s (%s): stroke %.4f..%.4f m, speed %.4f m/s, up to %.0f Hz",
                     driver_.name().c_str(), capabilities.firmware.c_str(), limits.stroke_min_m,
                     limits.stroke_max_m, limits.max_speed_m_s, capabilities.max_rate_hz));
         const double max_rate_hz = std::min(capabilities.max_rate_hz, options_.max_rate_hz);
         if (!(trajectory_.rate_hz > 0.0) || trajectory_.rate_hz > max_rate_hz) {
-            throw RunEnded{RunOutcome::kDeviceFault,
-                           format("the plan's rate %.0f Hz is above what the device accepts (%.0f Hz)",
-                                  trajectory_.rate_hz, max_rate_hz),
-                           fault_args(fault_cause::kSetup)};
+            throw_setup_fault(format("the plan's rate %.0f Hz is above what the device accepts (%.0f Hz)",
+                                     trajectory_.rate_hz, max_rate_hz));
         }
         judge_.emplace(judge_settings(capabilities, limits));
         if (capabilities.has_timed_queue() && !jog_) {
@@ -253,7 +264,22 @@ class Streamer::Run {
         std::string message;
         std::string_view code;
         double run_s;
+        /// The last setpoint's device time and lengths: the answer that ends the motion must be at them.
+        double device_s = 0.0;
+        kinematics::LegLengths lengths_m = kinematics::LegLengths::Zero();
     };
+    /// The end of the motion, with the last setpoint queued (schedule_.back()).
+    Final final_after_last_setpoint(RunOutcome outcome, std::string reason, EventKind kind,
+                                    std::string message, std::string_view code) const {
+        return Final{outcome,
+                     std::move(reason),
+                     kind,
+                     std::move(message),
+                     code,
+                     run_time_s_,
+                     schedule_.back().device_s,
+                     schedule_.back().logged.commanded.lengths_m};
+    }
     /// What a tick's computation of the next setpoint changes, so that a cut can go back to it.
     struct Playhead {
         StreamerState state;
@@ -278,10 +304,8 @@ class Streamer::Run {
 
     void setup_timed_queue(const Capabilities& capabilities) {
         if (!(options_.queue_lead_s > 0.0) || !std::isfinite(options_.queue_lead_s)) {
-            throw RunEnded{
-                RunOutcome::kDeviceFault,
-                format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s),
-                fault_args(fault_cause::kSetup)};
+            throw_setup_fault(
+                format("the queue lead %g s is not a positive number of seconds", options_.queue_lead_s));
         }
         // One entry is being executed, one more may be due early, and the host counts what is ahead by its
         // estimate of the device's clock, which the schedule may be off by its dead band either way.
@@ -291,11 +315,10 @@ class Streamer::Run {
         lead_ticks_ = static_cast<std::int64_t>(std::floor(lead_s_ / period_s_ + 1e-9));
         lead_s_ = static_cast<double>(lead_ticks_) * period_s_;
         if (lead_s_ < period_s_) {
-            throw RunEnded{RunOutcome::kDeviceFault,
-                           format("the device's queue holds %lld setpoints: too few to queue even one period "
-                                  "(%.1f ms) ahead",
-                                  static_cast<long long>(capabilities.queue_depth), period_s_ * 1e3),
-                           fault_args(fault_cause::kSetup)};
+            throw_setup_fault(
+                format("the device's queue holds %lld setpoints: too few to queue even one period "
+                       "(%.1f ms) ahead",
+                       static_cast<long long>(capabilities.queue_depth), period_s_ * 1e3));
         }
         timed_ = true;
         QueueLimits limits;
@@ -351,7 +374,7 @@ class Streamer::Run {
             const double deadband_s = offset_deadband_s();
             const double error_s = target_s - *schedule_offset_s_;
             if (std::abs(error_s) > deadband_s) {
-                const double slew_s = kMaxOffsetSlew * period_s_;
+                const double slew_s = (kMaxOffsetSlew + std::abs(clock_.drift_ppm()) * 1e-6) * period_s_;
                 *schedule_offset_s_ +=
                     std::clamp(error_s - std::copysign(deadband_s, error_s), -slew_s, slew_s);
             }
@@ -374,6 +397,7 @@ class Streamer::Run {
         last_commanded_ = playhead.last_commanded;
         next_sample_sequence_ = playhead.next_sample_sequence;
         final_ = playhead.final_state;
+        final_settled_ = false;
         state_ = playhead.state;
         std::lock_guard lock(progress_mutex_);
         progress_.state = state_;
@@ -415,13 +439,37 @@ class Streamer::Run {
         }
         run_time_s_ = host_s;
         if (final_ && host_s >= final_->run_s && !driver_.setpoint_unanswered()) {
-            log_due(host_s);
-            event(final_->kind, final_->message, final_->code);
-            throw RunEnded{final_->outcome, final_->reason};
+            if (final_settled_) {
+                log_due(host_s);
+                if (final_->outcome == RunOutcome::kCompleted) {
+                    require_motion_followed();
+                }
+                event(final_->kind, final_->message, final_->code);
+                throw RunEnded{final_->outcome, final_->reason};
+            }
+            require_settled_in_time(host_s);
         }
         if (!sent) {
             driver_.heartbeat();  // nothing to queue: the device still hears from the host every tick
         }
+    }
+
+    /// The device must say it holds at the last setpoint within the watchdog bound of its time.
+    void require_settled_in_time(double host_s) {
+        const double waited_s = host_s - final_->run_s;
+        const double bound_s = std::chrono::duration<double>(watchdog_.bound()).count() * options_.time_scale;
+        if (waited_s <= bound_s) {
+            return;
+        }
+        const double waited_ms = waited_s / options_.time_scale * 1e3;
+        throw_fault(
+            format("the device did not report holding at the motion's last setpoint %.0f ms after it "
+                   "was due (the bound is %.0f ms)%s",
+                   waited_ms, milliseconds(watchdog_.bound()),
+                   last_feedback_ ? (": it says it is " + state_name(last_feedback_->state)).c_str() : ""),
+            fault_args(fault_cause::kNotSettled,
+                       {{"waited_ms", event_code::number_arg(waited_ms)},
+                        {"bound_ms", event_code::number_arg(milliseconds(watchdog_.bound()))}}));
     }
 
     /// Discards what is queued beyond run time cut_s, on the device and here, and goes back to the state
@@ -559,6 +607,15 @@ class Streamer::Run {
     void take_feedback(Clock::time_point now) {
         const FeedbackBatch batch = driver_.poll_feedback();
         count(batch);
+        corrupted_lines_.add(static_cast<std::int64_t>(batch.feedback.size()) + batch.stale,
+                             batch.corrupted_lines);
+        if (corrupted_lines_.too_many()) {
+            throw_fault(
+                format("the link corrupted %zu of the last %zu lines from the device (more than %zu): "
+                       "it cannot be trusted",
+                       corrupted_lines_.corrupted(), corrupted_lines_.lines(), CorruptedLines::kMaxCorrupted),
+                fault_args(fault_cause::kLink));
+        }
         for (const Feedback& feedback : batch.feedback) {
             take_answer(feedback, now);
         }
@@ -604,10 +661,55 @@ class Streamer::Run {
         }
         if (timed_) {
             clock_.add(host_seconds(feedback.answered.sent_at), host_seconds(now), feedback.device_time_s);
+            check_clock_rate();
         }
         if (answers_setpoint) {
             check_answer(feedback, now);
+        } else if (timed_ && !schedule_.empty()) {
+            // A heartbeat's or a cut's answer while anything is queued or held measures the legs too.
+            check_tracking(feedback, queued_lengths_at(feedback.device_time_s), "where its queue had it");
+        } else if (!timed_ && next_sample_sequence_ > 0 && is_moving_state()) {
+            check_tracking(feedback, last_commanded_.lengths_m, "where its last setpoint held it");
         }
+        if (timed_) {
+            note_settled_at_final(feedback);
+        }
+    }
+
+    void check_clock_rate() {
+        if (clock_.span_s() >= kClockRateJudgedAfter_s && std::abs(clock_.drift_ppm()) > kMaxClockDrift_ppm) {
+            throw_fault(
+                format("the device's clock runs %+.0f ppm from the host's (the bound is %.0f ppm): no "
+                       "crystal is that far off, and the motion's timing cannot be trusted to it",
+                       clock_.drift_ppm(), kMaxClockDrift_ppm),
+                fault_args(fault_cause::kDeviceAnswer));
+        }
+    }
+
+    /// The states in which the platform follows setpoints the streamer sent.
+    bool is_moving_state() const {
+        switch (state_) {
+            case StreamerState::kLeadIn:
+            case StreamerState::kPlaying:
+            case StreamerState::kPausing:
+            case StreamerState::kPaused:
+            case StreamerState::kResuming:
+            case StreamerState::kStopping:
+                return true;
+            default:
+                return false;
+        }
+    }
+
+    /// Protocol version 2: the motion's end is believed only from an answer stamped at or after the last
+    /// setpoint's device time, holding (ready) where that setpoint put the legs.
+    void note_settled_at_final(const Feedback& feedback) {
+        if (!final_ || final_settled_ || feedback.device_time_s < final_->device_s ||
+            feedback.state != DeviceState::kReady) {
+            return;
+        }
+        check_tracking(feedback, final_->lengths_m, "the motion's last setpoint");
+        final_settled_ = true;
     }
 
     void check_answer(const Feedback& feedback, Clock::time_point now) {
@@ -625,21 +727,49 @@ class Streamer::Run {
         // A timed setpoint is for later: the legs are measured against where the queue had them when the
         // device stamped its answer.
         const bool timed = answered.kind == FrameKind::kTimedSetpoint && !schedule_.empty();
-        const kinematics::LegLengths expected_m =
-            timed ? queued_lengths_at(feedback.device_time_s) : answered.lengths_m;
+        check_tracking(feedback, timed ? queued_lengths_at(feedback.device_time_s) : answered.lengths_m,
+                       timed ? "where its queue had it" : "its setpoint");
+    }
+
+    /// The legs measured against where they were commanded to be: each within the tracking bound, and the
+    /// motion followed (MotionFollowing), so that a motion smaller than the bound is judged too.
+    void check_tracking(const Feedback& feedback, const kinematics::LegLengths& expected_m,
+                        const char* expected_what) {
         const kinematics::LegLengths error_m = (feedback.measured_m - expected_m).cwiseAbs();
         int leg = 0;
         if (error_m.maxCoeff(&leg) > options_.tracking_error_max_m) {
             throw_fault(
                 format("leg %d measured %.6f m, %.6f m from %s %.6f m (the bound is %.6f m): "
                        "a stalled actuator or a drifting sensor",
-                       leg + 1, feedback.measured_m[leg], error_m[leg],
-                       timed ? "where its queue had it" : "its setpoint", expected_m[leg],
+                       leg + 1, feedback.measured_m[leg], error_m[leg], expected_what, expected_m[leg],
                        options_.tracking_error_max_m),
                 fault_args(fault_cause::kNotFollowing,
                            {{"actuator", std::to_string(leg + 1)},
                             {"error_mm", event_code::number_arg(error_m[leg] * 1e3)},
                             {"bound_mm", event_code::number_arg(options_.tracking_error_max_m * 1e3)}}));
+        }
+        if (const std::optional<MotionNotFollowed> missed =
+                following_.add(host_time_s_, expected_m, feedback.measured_m)) {
+            throw_not_followed(*missed);
+        }
+    }
+
+    [[noreturn]] void throw_not_followed(const MotionNotFollowed& missed) {
+        throw_fault(
+            format("leg %d made %.0f %% of the %.3f mm it was commanded to move: the platform did "
+                   "not follow the motion (a stalled actuator, an unpowered drive, or a sensor that "
+                   "does not see it)",
+                   missed.leg + 1, missed.followed_fraction * 100.0, missed.commanded_excursion_m * 1e3),
+            fault_args(fault_cause::kMotionNotFollowed,
+                       {{"actuator", std::to_string(missed.leg + 1)},
+                        {"commanded_mm", event_code::number_arg(missed.commanded_excursion_m * 1e3)},
+                        {"followed_percent", event_code::number_arg(missed.followed_fraction * 100.0)}}));
+    }
+
+    /// A run completes only if the motion not yet judged was followed too.
+    void require_motion_followed() {
+        if (const std::optional<MotionNotFollowed> missed = following_.judge_rest()) {
+            throw_not_followed(*missed);
         }
     }
 
@@ -708,20 +838,35 @@ class Streamer::Run {
     /// After the end: what is already on its way back is still logged (no fault checks any more), for as
     /// long as the watchdog gives any answer. It was capped at 50 ms, which a loaded machine overran: the
     /// last setpoints of a completed run were then logged without the measurement the device did send.
+    ///
+    /// A halt sent (halt_device) is waited for the same way, to its own deadline: the answer to the stop
+    /// frame says whether the device halted (HaltConfirmation).
     void drain_feedback() {
         if (!driver_.is_connected()) {
             return;
         }
-        const auto until = Clock::now() + watchdog_.bound();
-        while (driver_.setpoint_unanswered() && Clock::now() < until) {
+        auto until = Clock::now() + watchdog_.bound();
+        if (halt_) {
+            until = std::max(until, halt_->deadline());
+        }
+        const auto awaited = [&] {
+            return driver_.setpoint_unanswered() || (halt_ && halt_->waiting(Clock::now()));
+        };
+        while (awaited() && Clock::now() < until) {
             const FeedbackBatch batch = driver_.poll_feedback();
             count(batch);
             for (const Feedback& feedback : batch.feedback) {
                 if (is_setpoint(feedback.answered.kind) && feedback.answered.reference >= 0) {
                     log_answer(feedback);
                 }
+                if (halt_) {
+                    halt_->answer(feedback);
+                }
             }
             if (batch.failure) {
+                if (halt_) {
+                    halt_->link_failed(*batch.failure);
+                }
                 return;
             }
             QThread::usleep(1000);
@@ -850,7 +995,48 @@ class Streamer::Run {
         if (judge_) {
             judge_->host_halted();
         }
-        driver_.emergency_stop();
+        const std::optional<std::uint32_t> stop = driver_.emergency_stop();
+        if (connected_once_) {
+            // Before the link ever opened nothing was commanded in this run: there is no halt to confirm.
+            halt_.emplace(stop, Clock::now(), watchdog_.bound());
+        }
+    }
+
+    /// Why the last halt sent was not confirmed by the device, once the drain has waited for its answer;
+    /// nullopt when no halt was sent or the device confirmed it.
+    std::optional<HaltUnconfirmed> halt_unconfirmed() {
+        if (!halt_) {
+            return std::nullopt;
+        }
+        if (halt_->waiting(Clock::now())) {
+            halt_->link_failed("the device is not connected");  // the drain could not wait for it
+        }
+        return halt_->unconfirmed(Clock::now());
+    }
+
+    /// A halt the device did not confirm is a fault of its own, and the most urgent: the platform may still
+    /// move. It replaces the outcome the halt was made for (an emergency stop, a fault, a stop before
+    /// motion), whose own event stays in the log; the reason keeps that outcome's reason.
+    StreamOutcome halt_not_confirmed(const HaltUnconfirmed& unconfirmed, const StreamOutcome& halted_for) {
+        std::string why = describe(unconfirmed);
+        if (!halted_for.reason.empty()) {
+            why += "; the halt was for: " + halted_for.reason;
+        }
+        sessions::EventArgs cause =
+            fault_args(fault_cause::kHaltUnconfirmed,
+                       {{"why", halt_unconfirmed_why_name(unconfirmed.why)},
+                        {"waited_ms", event_code::number_arg(unconfirmed.waited_ms)},
+                        {"bound_ms", event_code::number_arg(unconfirmed.bound_ms)},
+                        {"halted_for", std::string(sessions::outcome_name(halted_for.outcome))}});
+        if (unconfirmed.state) {
+            cause["state"] = state_name(*unconfirmed.state);
+        }
+        if (const auto first = halted_for.fault.find("cause"); first != halted_for.fault.end()) {
+            cause["halted_for_cause"] = first->second;
+        }
+        cause["reason"] = why;
+        event(EventKind::kFault, why, event_code::kDeviceFault, cause);
+        return {RunOutcome::kDeviceFault, why, {}, cause};
     }
 
     // ---- one tick ----------------------------------------------------------------------------------------
@@ -982,12 +1168,9 @@ class Streamer::Run {
             return;
         }
         if (timed_) {
-            final_ = Final{RunOutcome::kStopped,
-                           stop_reason_.empty() ? "stopped by the user" : stop_reason_,
-                           EventKind::kStop,
-                           "at neutral",
-                           event_code::kStoppedAtNeutral,
-                           run_time_s_};
+            final_ = final_after_last_setpoint(RunOutcome::kStopped,
+                                               stop_reason_.empty() ? "stopped by the user" : stop_reason_,
+                                               EventKind::kStop, "at neutral", event_code::kStoppedAtNeutral);
             return;
         }
         event(EventKind::kStop, "at neutral", event_code::kStoppedAtNeutral);
@@ -998,6 +1181,7 @@ class Streamer::Run {
         rate_ = ramp_.at(run_time_s_);
         if (plan_finished_) {
             if (!driver_.setpoint_unanswered()) {
+                require_motion_followed();
                 event(EventKind::kNote, "completed", event_code::kCompleted);
                 throw RunEnded{RunOutcome::kCompleted, {}};
             }
@@ -1014,8 +1198,8 @@ class Streamer::Run {
         send(sample);
         plan_finished_ = ends;
         if (timed_ && ends) {
-            final_ = Final{RunOutcome::kCompleted, {},         EventKind::kNote, "completed",
-                           event_code::kCompleted, run_time_s_};
+            final_ = final_after_last_setpoint(RunOutcome::kCompleted, {}, EventKind::kNote, "completed",
+                                               event_code::kCompleted);
         }
         plan_time_s_ = std::min(plan_time_s_ + rate_ * period_s_, cursor_.duration_s());
         if (state_ != StreamerState::kPlaying && ramp_.done(run_time_s_)) {
@@ -1371,6 +1555,14 @@ class Streamer::Run {
         event(EventKind::kFault, why, event_code::kDeviceFault, cause);
         return {RunOutcome::kDeviceFault, why, {}, cause};
     }
+    /// The run cannot be played as it was set up: nothing of it was commanded, so nothing is halted, but the
+    /// run's events say why (before, only the outcome did, and the store keeps no outcome's reason).
+    [[noreturn]] void throw_setup_fault(const std::string& why) {
+        sessions::EventArgs cause = fault_args(fault_cause::kSetup);
+        cause["reason"] = why;
+        event(EventKind::kFault, why, event_code::kDeviceFault, cause);
+        throw RunEnded{RunOutcome::kDeviceFault, why, cause};
+    }
     [[noreturn]] void throw_fault(const std::string& why, sessions::EventArgs cause) {
         const StreamOutcome faulted = fault(why, std::move(cause));
         throw RunEnded{RunOutcome::kDeviceFault, why, faulted.fault};
@@ -1407,7 +1599,11 @@ class Streamer::Run {
     Pacer pacer_;
     Watchdog watchdog_;
     MeasuredPoses poses_;
-    std::optional<FeedbackJudge> judge_;  // from connect on, when the stroke is known
+    std::optional<FeedbackJudge> judge_;    // from connect on, when the stroke is known
+    std::optional<HaltConfirmation> halt_;  // the last halt sent, until the device confirms it
+    bool connected_once_ = false;           // the driver connected in this run
+    MotionFollowing following_;
+    CorruptedLines corrupted_lines_;
     std::atomic<unsigned> commands_{0};
     mutable std::mutex progress_mutex_;
     StreamProgress progress_;
@@ -1460,6 +1656,7 @@ class Streamer::Run {
     std::vector<Deferred> deferred_;  // events and state changes computed ahead, published when due
     bool sending_last_ = false;
     std::optional<Final> final_;
+    bool final_settled_ = false;  // an answer at or after the last setpoint's time said it holds there
     ClockSync clock_;
     std::optional<double> schedule_offset_s_;
     std::deque<Scheduled> schedule_;

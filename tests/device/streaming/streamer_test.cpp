@@ -305,6 +305,9 @@ struct FaultCase {
     double argument;
     const char* reason;  // in the outcome's reason
     const char* cause;   // the fault's cause, as the clinician is told it (run_event_code.hpp)
+    /// Whether the device can still confirm the halt the fault makes: one that answers nothing (or too late)
+    /// cannot, and the fault is then halt_unconfirmed, for `cause`.
+    bool halt_confirmed = true;
 };
 
 class StreamerFaultTest : public StreamerTest, public ::testing::WithParamInterface<FaultCase> {};
@@ -325,7 +328,13 @@ TEST_P(StreamerFaultTest, EndsInAFaultWithEverythingLogged) {
     EXPECT_EQ(static_cast<std::int64_t>(logged.samples.size()), outcome.progress.setpoints_sent);
     EXPECT_TRUE(logged.has_event(sessions::EventKind::kFault, fault.reason));
     // The same fault as data: its cause in the outcome and in its event.
-    EXPECT_EQ(outcome.fault.at("cause"), fault.cause) << outcome.reason;
+    if (fault.halt_confirmed) {
+        EXPECT_EQ(outcome.fault.at("cause"), fault.cause) << outcome.reason;
+    } else {
+        EXPECT_EQ(outcome.fault.at("cause"), "halt_unconfirmed") << outcome.reason;
+        EXPECT_EQ(outcome.fault.at("halted_for_cause"), fault.cause) << outcome.reason;
+        EXPECT_NE(outcome.reason.find("use the hardware stop"), std::string::npos) << outcome.reason;
+    }
     bool coded = false;
     for (const sessions::StoredEvent& stored : logged.events) {
         coded = coded || (stored.event.kind == sessions::EventKind::kFault &&
@@ -336,13 +345,13 @@ TEST_P(StreamerFaultTest, EndsInAFaultWithEverythingLogged) {
 
 INSTANTIATE_TEST_SUITE_P(
     Faults, StreamerFaultTest,
-    ::testing::Values(FaultCase{"stall", SimulatedFaultKind::kStall, 1, "stalled actuator", "not_following"},
-                      FaultCase{"drift", SimulatedFaultKind::kDrift, 0.02, "drifting sensor",
-                                "not_following"},
-                      FaultCase{"silence", SimulatedFaultKind::kSilence, 0, "no feedback", "no_answer"},
-                      FaultCase{"garble", SimulatedFaultKind::kGarble, 0, "corrupted frames", "link"},
-                      FaultCase{"delay", SimulatedFaultKind::kDelay, 0.6, "feedback", "no_answer"},
-                      FaultCase{"disconnect", SimulatedFaultKind::kDisconnect, 0, "disconnected", "link"}),
+    ::testing::Values(
+        FaultCase{"stall", SimulatedFaultKind::kStall, 1, "stalled actuator", "not_following"},
+        FaultCase{"drift", SimulatedFaultKind::kDrift, 0.02, "drifting sensor", "not_following"},
+        FaultCase{"silence", SimulatedFaultKind::kSilence, 0, "no feedback", "no_answer", false},
+        FaultCase{"garble", SimulatedFaultKind::kGarble, 0, "corrupted frames", "link", false},
+        FaultCase{"delay", SimulatedFaultKind::kDelay, 0.6, "feedback", "no_answer", false},
+        FaultCase{"disconnect", SimulatedFaultKind::kDisconnect, 0, "disconnected", "link", false}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(StreamerTest, ASetpointTheLimiterRefusesNeverLeavesAndHalts) {

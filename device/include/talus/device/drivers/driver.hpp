@@ -50,7 +50,8 @@ class Driver {
     /// caller calls it, handed back with its answer (Feedback::answered).
     Setpoint send_setpoint(double time_s, const kinematics::LegLengths& lengths_m,
                            std::int64_t reference = -1);
-    /// What send_setpoint's check would say about this setpoint now, sending nothing (nullopt: it would pass).
+    /// What send_setpoint's check would say about this setpoint now, sending nothing (nullopt: it would
+    /// pass).
     std::optional<std::string> preview_setpoint(double time_s, const kinematics::LegLengths& lengths_m) const;
     /// Protocol version 2: checks the setpoint as send_setpoint does, and the queue's invariants with the
     /// caller's estimate of the device's clock now (device_now_s), then queues it on the device for
@@ -65,7 +66,9 @@ class Driver {
     /// Asks for feedback without commanding anything; returns the frame's sequence number.
     std::uint32_t heartbeat();
     /// Halts the device at once. Never throws: it is what is called when everything else went wrong.
-    void emergency_stop() noexcept;
+    /// Returns the stop frame's sequence number, whose answer confirms the halt (HaltConfirmation), or
+    /// nothing when it could not be sent (not connected, the link gone).
+    std::optional<std::uint32_t> emergency_stop() noexcept;
     /// Clears the device's latched faults and emergency stop; it then needs a new home before it moves.
     /// Returns the frame's sequence number.
     std::uint32_t reset_faults();

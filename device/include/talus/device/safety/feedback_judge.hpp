@@ -9,7 +9,8 @@
 //   a later frame with fault bits set, or in a halted state the host did not ask for, is a fault. Before
 //   that, during connect and reset, latched faults are the old run's and the reset clears them.
 // - A setpoint's answer must say the device is following setpoints (moving or ready).
-// - The device's clock (TIME_US): never backwards from one answer to the next, and never further forward
+// - The device's clock (TIME_US): within 0..2^53 us, never backwards from one answer to the next, and never
+// further forward
 //   than the host's own time allows. Answer i was stamped after its frame was sent and before the host read
 //   it, so between answers i-1 and i the device's clock may advance at most (read_i - sent_{i-1}) *
 //   time_scale, plus clock_slack_s.
@@ -40,6 +41,9 @@ struct FeedbackJudgeSettings {
 class FeedbackJudge {
   public:
     using Clock = std::chrono::steady_clock;
+    /// The latest device time believed: 2^53 microseconds, the last a double holds to the microsecond
+    /// (about 285 years of uptime), far below where TIME_US + a lead would overflow 64 bits.
+    static constexpr double kMaxDeviceTime_s = 9007199254.740992;
 
     explicit FeedbackJudge(FeedbackJudgeSettings settings) : settings_(settings) {}
 

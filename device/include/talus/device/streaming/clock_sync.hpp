@@ -41,6 +41,8 @@ class ClockSync {
     /// device_at(host_s) - host_s, the offset the host schedules with.
     double offset_s(double host_s) const { return device_at(host_s) - host_s; }
     std::size_t answers() const { return answers_; }
+    /// Host seconds between the first answer and the latest: how much the rate's fit has to go on.
+    double span_s() const { return last_host_s_ - first_host_s_; }
 
   private:
     struct Bracket {

@@ -47,6 +47,11 @@ inline constexpr std::string_view kLink = "link";
 inline constexpr std::string_view kNoAnswer = "no_answer";
 /// actuator (1-3), error_mm, bound_mm: an actuator did not follow its command.
 inline constexpr std::string_view kNotFollowing = "not_following";
+/// actuator (1-3), commanded_mm, followed_percent: the leg's measured motion was not the commanded one
+/// (a motion too small for the tracking bound, on a platform that did not move).
+inline constexpr std::string_view kMotionNotFollowed = "motion_not_followed";
+/// waited_ms, bound_ms: the device did not say it holds at the motion's last setpoint in time.
+inline constexpr std::string_view kNotSettled = "not_settled";
 /// The host fell behind the device's timed queue.
 inline constexpr std::string_view kQueueRanDry = "queue_ran_dry";
 /// timeout_s: homing did not finish in time.
@@ -59,6 +64,11 @@ inline constexpr std::string_view kClockUnknown = "clock_unknown";
 inline constexpr std::string_view kSetup = "setup";
 /// The program itself failed (an exception); the reason says where.
 inline constexpr std::string_view kProgram = "program";
+/// why ("no_answer", "not_halted", "not_sent", "link_lost"), waited_ms, bound_ms, state (not_halted: what the
+/// device claimed), halted_for (the outcome the halt was made for), halted_for_cause (that fault's cause):
+/// the host halted the device and the device did not confirm it. The platform may still move: the most
+/// urgent thing the console says (use the hardware stop).
+inline constexpr std::string_view kHaltUnconfirmed = "halt_unconfirmed";
 }  // namespace fault_cause
 /// A jog ended before it moved.
 inline constexpr std::string_view kJogEndedBeforeStart = "jog_ended_before_start";
