@@ -10,6 +10,7 @@
 #include <QStringList>
 
 #include "talus/clinic/streamer_options_for.hpp"
+#include "talus/device/drivers/await_halt.hpp"
 #include "talus/device/drivers/device_choice.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/sessions/plan_json.hpp"
@@ -331,6 +332,7 @@ void RunService::on_finished(const device::StreamOutcome& outcome) {
                             ? StopLatch::Cause::kEmergencyStop
                             : StopLatch::Cause::kDeviceFault;
         latched.reason = outcome.reason;
+        latched.halt_unconfirmed = ending.halt_unconfirmed();
         latched.run_id = recorded.run_id;
         latched.plan_time_s = outcome.progress.plan_time_s;
         latch(std::move(latched));
@@ -368,6 +370,11 @@ void RunService::acknowledge() {
 }
 
 QString RunService::latched_words() const {
+    if (latch_ && latch_->halt_unconfirmed) {
+        return tr(
+            "the device did not confirm that it stopped: use the platform's hardware emergency stop, "
+            "check the patient, then press Acknowledge.");
+    }
     const QString what = latch_ && latch_->cause == StopLatch::Cause::kDeviceFault ? tr("a device fault")
                                                                                    : tr("an emergency stop");
     return tr("the platform was halted by %1 and nobody has acknowledged it yet. Check the patient, then "
@@ -466,12 +473,21 @@ std::optional<std::array<HomingWatch::Leg, 3>> RunService::homing_legs() const {
     return homing_watch_->legs();
 }
 
-void RunService::end_homing(const QString& failure, StopLatch::Cause cause) {
+void RunService::end_homing(QString failure, StopLatch::Cause cause) {
     homing_timer_.stop();
     measurement_.reports_ended();
     const QString firmware = QString::fromStdString(driver_->capabilities().firmware);
+    bool halt_unconfirmed = false;
     if (!failure.isEmpty()) {
-        driver_->emergency_stop();
+        // A homing move has no streamer to wait for the stop's answer: wait here, as briefly as the
+        // watchdog allows a run to.
+        if (device::await_halt(*driver_, driver_->emergency_stop(), device::Watchdog::kDefaultBound)) {
+            halt_unconfirmed = true;
+            cause = StopLatch::Cause::kDeviceFault;
+            failure = tr("%1; then the device did not confirm that it stopped: use the platform's hardware "
+                         "emergency stop")
+                          .arg(failure);
+        }
     }
     driver_->disconnect();
     if (failure.isEmpty()) {
@@ -481,6 +497,7 @@ void RunService::end_homing(const QString& failure, StopLatch::Cause cause) {
         drop_driver();
         StopLatch latched;
         latched.cause = cause;
+        latched.halt_unconfirmed = halt_unconfirmed;
         latched.during_homing = true;
         if (cause == StopLatch::Cause::kDeviceFault) {
             latched.reason = failure.toStdString();

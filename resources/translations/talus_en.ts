@@ -251,6 +251,14 @@
         <source>The assessment was not recorded: %1</source>
         <translation type="unfinished">The assessment was not recorded: %1</translation>
     </message>
+    <message>
+        <source>the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop, check the patient, then press Acknowledge.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; then the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::console</name>
@@ -989,6 +997,58 @@
         <source>ended at entry %1 (hash %2) when this report was made; an administrator checks that no entry after it was removed with “talus-cli audit verify --anchor %1:%2”</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>holding a position, ready to move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>idle, not homed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>homing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: it answered the stop saying it is %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the stop could not be sent to it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the connection failed before it answered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: no answer to the stop within %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>actuator %1 made %2 % of the %3 mm it was commanded to move: the platform did not follow the motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device did not say it holds at the end of the motion within %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1. Use the platform&apos;s hardware emergency stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (at %2 of the plan). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (during the jog). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AccountsPanel</name>
@@ -1180,6 +1240,14 @@ the patient is checked</translation>
     <message>
         <source>Then press Acknowledge. Home and Start stay off until you do.</source>
         <translation>Then press Acknowledge. Home and Start stay off until you do.</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED. Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First press the platform&apos;s hardware emergency stop, or switch the platform off: the console sent its stop, but the device did not say that it stopped, and it may still move.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

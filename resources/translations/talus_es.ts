@@ -251,6 +251,14 @@
         <source>The assessment was not recorded: %1</source>
         <translation>La valoración no se registró: %1</translation>
     </message>
+    <message>
+        <source>the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop, check the patient, then press Acknowledge.</source>
+        <translation>el dispositivo no confirmó que se detuvo: use la parada de emergencia física de la plataforma, revise al paciente y después pulse Confirmar.</translation>
+    </message>
+    <message>
+        <source>%1; then the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop</source>
+        <translation>%1; después el dispositivo no confirmó que se detuvo: use la parada de emergencia física de la plataforma</translation>
+    </message>
 </context>
 <context>
     <name>talus::console</name>
@@ -989,6 +997,58 @@
         <source>ended at entry %1 (hash %2) when this report was made; an administrator checks that no entry after it was removed with “talus-cli audit verify --anchor %1:%2”</source>
         <translation>terminaba en la entrada %1 (hash %2) cuando se hizo este informe; un administrador comprueba que no se eliminó ninguna entrada posterior con «talus-cli audit verify --anchor %1:%2»</translation>
     </message>
+    <message>
+        <source>moving</source>
+        <translation>en movimiento</translation>
+    </message>
+    <message>
+        <source>holding a position, ready to move</source>
+        <translation>manteniendo una posición, listo para moverse</translation>
+    </message>
+    <message>
+        <source>idle, not homed</source>
+        <translation>en reposo, sin posición de origen</translation>
+    </message>
+    <message>
+        <source>homing</source>
+        <translation>yendo a la posición de origen</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: it answered the stop saying it is %1</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: respondió a la parada diciendo que está %1</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the stop could not be sent to it</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: no se le pudo enviar la parada</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the connection failed before it answered</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: la conexión falló antes de que respondiera</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: no answer to the stop within %1 ms</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: ninguna respuesta a la parada en %1 ms</translation>
+    </message>
+    <message>
+        <source>actuator %1 made %2 % of the %3 mm it was commanded to move: the platform did not follow the motion</source>
+        <translation>el actuador %1 hizo el %2 % de los %3 mm que se le ordenó mover: la plataforma no siguió el movimiento</translation>
+    </message>
+    <message>
+        <source>the device did not say it holds at the end of the motion within %1 ms</source>
+        <translation>el dispositivo no indicó que se mantiene al final del movimiento en %1 ms</translation>
+    </message>
+    <message>
+        <source>%1. Use the platform&apos;s hardware emergency stop.</source>
+        <translation>%1. Use la parada de emergencia física de la plataforma.</translation>
+    </message>
+    <message>
+        <source>%1 (at %2 of the plan). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation>%1 (en %2 del plan). Pulse ahora la parada de emergencia física de la plataforma, o apague la plataforma.</translation>
+    </message>
+    <message>
+        <source>%1 (during the jog). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation>%1 (durante el movimiento manual). Pulse ahora la parada de emergencia física de la plataforma, o apague la plataforma.</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::AccountsPanel</name>
@@ -1180,6 +1240,14 @@ paciente revisado</translation>
     <message>
         <source>Then press Acknowledge. Home and Start stay off until you do.</source>
         <translation>Luego pulse Confirmar. Origen e Iniciar siguen desactivados hasta que lo haga.</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED. Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO. Pulse ahora la parada de emergencia física de la plataforma, o apague la plataforma.</translation>
+    </message>
+    <message>
+        <source>First press the platform&apos;s hardware emergency stop, or switch the platform off: the console sent its stop, but the device did not say that it stopped, and it may still move.</source>
+        <translation>Primero pulse la parada de emergencia física de la plataforma, o apáguela: la consola envió su parada, pero el dispositivo no indicó que se detuvo y puede seguir moviéndose.</translation>
     </message>
 </context>
 <context>

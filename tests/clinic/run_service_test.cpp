@@ -348,6 +348,49 @@ TEST_F(RunServiceTest, AStalledActuatorLatchesAFaultThatStartDoesNotClear) {
     EXPECT_EQ(clinic.store().runs(clinic.patient().id).size(), 1u);
 }
 
+TEST_F(RunServiceTest, AnEmergencyStopTheDeviceDoesNotConfirmLatchesSayingUseTheHardwareStop) {
+    // Issue 23.1: the run's ending and the latch no longer say the platform was halted.
+    const FaultyDevsim devsim(QStringLiteral("ignore-stop@0"));
+    ASSERT_FALSE(devsim.device().isEmpty()) << "talus-devsim did not start";
+    RunRequest request = request_for(testing::gentle_plan(5));
+    request.device.device = devsim.device();
+    request.device.time_scale = 1.0;
+    const std::optional<RunRefusal> refused = runs.start(clinic.store(), request);
+    ASSERT_FALSE(refused) << refused->message.toStdString();
+    ASSERT_TRUE(testing::wait_until([this] { return runs.progress() && runs.progress()->plan_time_s > 0.3; },
+                                    kRunTimeoutMs));
+    runs.emergency_stop();
+    ASSERT_TRUE(wait_for_ending());
+    EXPECT_EQ(ending->outcome, RunOutcome::kDeviceFault) << ending->reason;
+    EXPECT_TRUE(ending->halt_unconfirmed()) << ending->reason;
+    ASSERT_TRUE(runs.latch());
+    EXPECT_TRUE(runs.latch()->halt_unconfirmed);
+    EXPECT_EQ(runs.latch()->cause, StopLatch::Cause::kDeviceFault);
+    const std::optional<RunRefusal> again = runs.start(clinic.store(), request);
+    ASSERT_TRUE(again);
+    EXPECT_TRUE(again->message.contains(QStringLiteral("hardware emergency stop")))
+        << again->message.toStdString();
+}
+
+TEST_F(RunServiceTest, AHomingMoveStoppedOnADeviceThatDoesNotConfirmItLatchesSayingUseTheHardwareStop) {
+    FaultyDevsim devsim;
+    ASSERT_FALSE(devsim.device().isEmpty()) << "talus-devsim did not start";
+    devsim.inject(QStringLiteral("ignore-stop"));
+    DeviceSetup setup = testing::simulated_device();
+    setup.device = devsim.device();
+    setup.time_scale = 1.0;
+    QSignalSpy failed(&runs, &RunService::home_failed);
+    ASSERT_EQ(runs.home(setup), QString());
+    ASSERT_TRUE(testing::wait_until([this] { return runs.homing_legs().has_value(); }, 5'000));
+    runs.emergency_stop();
+    ASSERT_EQ(failed.count(), 1);
+    const QString why = failed.at(0).at(0).toString();
+    EXPECT_TRUE(why.contains(QStringLiteral("did not confirm that it stopped"))) << why.toStdString();
+    ASSERT_TRUE(runs.latch());
+    EXPECT_TRUE(runs.latch()->halt_unconfirmed);
+    EXPECT_EQ(runs.latch()->cause, StopLatch::Cause::kDeviceFault);
+}
+
 TEST_F(RunServiceTest, AHomingMoveThatStallsSaysWhichActuatorAndHowFarShortWithinSeconds) {
     FaultyDevsim devsim;
     ASSERT_FALSE(devsim.device().isEmpty()) << "talus-devsim did not start";

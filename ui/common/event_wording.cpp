@@ -159,6 +159,40 @@ QString fault_bit_words(const QString& name) {
     return name;
 }
 
+/// A state the device claimed (device_status.cpp's names) in the clinician's words.
+QString device_state_words(const QString& name) {
+    if (name == QLatin1String("moving")) {
+        return tr("moving");
+    }
+    if (name == QLatin1String("ready")) {
+        return tr("holding a position, ready to move");
+    }
+    if (name == QLatin1String("idle")) {
+        return tr("idle, not homed");
+    }
+    if (name == QLatin1String("homing")) {
+        return tr("homing");
+    }
+    return name;
+}
+
+/// Why the device's halt is not confirmed (a halt_unconfirmed fault's args).
+QString halt_unconfirmed_words(Args& args) {
+    const QString why = args.text("why");
+    if (why == QLatin1String("not_halted")) {
+        return tr("THE DEVICE DID NOT CONFIRM THAT IT STOPPED: it answered the stop saying it is %1")
+            .arg(device_state_words(args.text("state")));
+    }
+    if (why == QLatin1String("not_sent")) {
+        return tr("THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the stop could not be sent to it");
+    }
+    if (why == QLatin1String("link_lost")) {
+        return tr("THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the connection failed before it answered");
+    }
+    return tr("THE DEVICE DID NOT CONFIRM THAT IT STOPPED: no answer to the stop within %1 ms")
+        .arg(args.number("bound_ms"), 0, 'f', 0);
+}
+
 /// The cause of a device_fault in words; empty when there is none this console knows (the caller then
 /// falls back to the logged words).
 QString cause_words(Args& args) {
@@ -204,6 +238,20 @@ QString cause_words(Args& args) {
             .arg(args.text("actuator"))
             .arg(args.number("error_mm"), 0, 'f', 1)
             .arg(args.number("bound_mm"), 0, 'f', 1);
+    }
+    if (is(cause::kMotionNotFollowed)) {
+        return tr("actuator %1 made %2 % of the %3 mm it was commanded to move: the platform did not follow "
+                  "the motion")
+            .arg(args.text("actuator"))
+            .arg(args.number("followed_percent"), 0, 'f', 0)
+            .arg(args.number("commanded_mm"), 0, 'f', 1);
+    }
+    if (is(cause::kNotSettled)) {
+        return tr("the device did not say it holds at the end of the motion within %1 ms")
+            .arg(args.number("bound_ms"), 0, 'f', 0);
+    }
+    if (is(cause::kHaltUnconfirmed)) {
+        return halt_unconfirmed_words(args);
     }
     if (is(cause::kQueueRanDry)) {
         return tr("the console fell behind the device's queue of timed commands");
@@ -256,6 +304,10 @@ QString coded_words(const QString& code_text, Args& args, kinematics::FootSide s
         return tr("Emergency stop pressed: the platform halted where it was.");
     }
     if (is(code::kDeviceFault)) {
+        if (args.has("cause") && args.text("cause") == QLatin1String(code::fault_cause::kHaltUnconfirmed)) {
+            // Never "the platform was halted": nobody knows that it was.
+            return tr("%1. Use the platform's hardware emergency stop.").arg(halt_unconfirmed_words(args));
+        }
         const QString cause = cause_words(args);
         return cause.isEmpty() ? tr("Device fault: the platform was halted (the device layer says: %1).")
                                      .arg(args.text("reason"))

@@ -80,6 +80,11 @@ QString ending_what_happened(const clinic::RunEnding& ending) {
         case sessions::RunOutcome::kEmergencyStop:
             return tr("Emergency stop at %1 of the plan: the platform halted where it was.").arg(at);
         case sessions::RunOutcome::kDeviceFault:
+            if (ending.halt_unconfirmed()) {
+                return tr("%1 (at %2 of the plan). Press the platform's hardware emergency stop now, or "
+                          "switch the platform off.")
+                    .arg(fault_text(ending), at);
+            }
             return tr("Device fault at %1 of the plan: %2. The platform was halted.")
                 .arg(at, fault_text(ending));
     }
@@ -95,6 +100,11 @@ QString jog_ending_what_happened(const clinic::RunEnding& ending) {
         case sessions::RunOutcome::kEmergencyStop:
             return tr("Emergency stop during the jog: the platform halted where it was.");
         case sessions::RunOutcome::kDeviceFault:
+            if (ending.halt_unconfirmed()) {
+                return tr("%1 (during the jog). Press the platform's hardware emergency stop now, or switch "
+                          "the platform off.")
+                    .arg(fault_text(ending));
+            }
             return tr("Device fault during the jog: %1. The platform was halted.").arg(fault_text(ending));
     }
     return {};

@@ -78,6 +78,11 @@ void AcknowledgePanel::retranslate() {
 }
 
 QString AcknowledgePanel::what_happened() const {
+    if (latch_.halt_unconfirmed) {
+        return tr(
+            "THE DEVICE DID NOT CONFIRM THAT IT STOPPED. Press the platform's hardware emergency stop "
+            "now, or switch the platform off.");
+    }
     const bool fault = latch_.cause == clinic::StopLatch::Cause::kDeviceFault;
     const QString reason = QString::fromStdString(latch_.reason);
     if (latch_.during_homing) {
@@ -90,7 +95,13 @@ QString AcknowledgePanel::what_happened() const {
 }
 
 QString AcknowledgePanel::what_to_check() const {
-    QStringList checks{
+    QStringList checks;
+    if (latch_.halt_unconfirmed) {
+        checks << tr(
+            "First press the platform's hardware emergency stop, or switch the platform off: the console "
+            "sent its stop, but the device did not say that it stopped, and it may still move.");
+    }
+    checks << QStringList{
         tr("Ask the patient about pain and look at the ankle and the foot: the platform stopped where it "
            "was, "
            "and may hold the ankle there."),

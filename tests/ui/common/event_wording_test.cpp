@@ -114,9 +114,50 @@ class EventWordingTest : public QObject {
                            "stalled actuator or a drifting sensor"));
         QCOMPARE(words({{"cause", "device_faults"}, {"fault_bits", "actuator_stall, hardware_stop"}}),
                  QStringLiteral("the device reported an actuator stalled; the hardware stop button"));
+        QCOMPARE(
+            words({{"cause", "motion_not_followed"},
+                   {"actuator", "1"},
+                   {"commanded_mm", "1.62"},
+                   {"followed_percent", "3.4"}}),
+            QStringLiteral("actuator 1 made 3 % of the 1.6 mm it was commanded to move: the platform did "
+                           "not follow the motion"));
+        QCOMPARE(words({{"cause", "not_settled"}, {"waited_ms", "230"}, {"bound_ms", "200"}}),
+                 QStringLiteral("the device did not say it holds at the end of the motion within 200 ms"));
+        QCOMPARE(
+            words({{"cause", "halt_unconfirmed"}, {"why", "not_halted"}, {"state", "moving"}}),
+            QStringLiteral("THE DEVICE DID NOT CONFIRM THAT IT STOPPED: it answered the stop saying it is "
+                           "moving"));
+        QCOMPARE(words({{"cause", "halt_unconfirmed"}, {"why", "no_answer"}, {"bound_ms", "100"}}),
+                 QStringLiteral(
+                     "THE DEVICE DID NOT CONFIRM THAT IT STOPPED: no answer to the stop within 100 ms"));
         QVERIFY(words({{"cause", "a_cause_from_a_newer_console"}}).isEmpty());
         QVERIFY(words({}).isEmpty());  // no cause: the reason is said
         QVERIFY(words({{"cause", "not_following"}, {"actuator", "2"}}).isEmpty());  // numbers missing
+    }
+
+    void a_halt_the_device_did_not_confirm_is_never_said_to_have_halted_the_platform() {
+        talus::clinic::RunEnding ending;
+        ending.outcome = talus::sessions::RunOutcome::kDeviceFault;
+        ending.reason = "the device did not confirm the emergency stop (...): use the hardware stop";
+        ending.progress.plan_time_s = 12.0;
+        ending.fault = {{"cause", "halt_unconfirmed"},
+                        {"why", "no_answer"},
+                        {"bound_ms", "100"},
+                        {"halted_for", "emergency_stop"},
+                        {"reason", ending.reason}};
+        QVERIFY(ending.halt_unconfirmed());
+        const QString worded = talus::ui::ending_what_happened(ending);
+        QVERIFY2(worded.contains(QStringLiteral("DID NOT CONFIRM THAT IT STOPPED")), qPrintable(worded));
+        QVERIFY2(worded.contains(QStringLiteral("hardware emergency stop")), qPrintable(worded));
+        QVERIFY2(!worded.contains(QStringLiteral("was halted")), qPrintable(worded));
+        talus::sessions::RunEvent event;
+        event.kind = talus::sessions::EventKind::kFault;
+        event.code = std::string(talus::sessions::event_code::kDeviceFault);
+        event.args = ending.fault;
+        event.message = ending.reason;
+        const QString event_words = talus::ui::event_words(event, talus::kinematics::FootSide::kRight);
+        QVERIFY2(event_words.contains(QStringLiteral("hardware emergency stop")), qPrintable(event_words));
+        QVERIFY2(!event_words.contains(QStringLiteral("was halted")), qPrintable(event_words));
     }
 
     void a_run_ending_in_a_fault_says_its_cause_or_else_the_device_layers_words() {

@@ -8,6 +8,7 @@
 #include <QMetaType>
 
 #include "talus/device/streaming/streamer.hpp"
+#include "talus/sessions/run_event_code.hpp"
 #include "talus/sessions/run_record.hpp"
 
 namespace talus::clinic {
@@ -27,6 +28,12 @@ struct RunEnding {
     std::optional<std::string> log_problem;
     /// A jog ended (no pain after is asked for a jog).
     bool jog = false;
+
+    /// The device did not confirm the halt that ended the run: the platform may still move.
+    bool halt_unconfirmed() const {
+        const auto cause = fault.find("cause");
+        return cause != fault.end() && cause->second == sessions::event_code::fault_cause::kHaltUnconfirmed;
+    }
 };
 
 }  // namespace talus::clinic

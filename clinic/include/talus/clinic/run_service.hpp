@@ -200,7 +200,7 @@ class RunService : public QObject {
     void on_finished(const device::StreamOutcome& outcome);
     void poll_homing();
     /// `failure` empty: homed. `cause` says what the failure latches.
-    void end_homing(const QString& failure, StopLatch::Cause cause = StopLatch::Cause::kDeviceFault);
+    void end_homing(QString failure, StopLatch::Cause cause = StopLatch::Cause::kDeviceFault);
     void latch(StopLatch latched);
     /// Reads the streamer's progress for a new measurement (every kMeasurementPollMs during a run).
     void watch_run_measurement();

@@ -15,6 +15,9 @@ struct StopLatch {
         kDeviceFault,    // the device, the link or the host's checks halted it
     };
     Cause cause = Cause::kEmergencyStop;
+    /// The host halted the device and the device did not confirm it (a fault, kDeviceFault): the platform
+    /// may still move, and the clinician is told to use the hardware stop before anything else.
+    bool halt_unconfirmed = false;
     /// True when it came during a homing move (no run was recorded), false during a run.
     bool during_homing = false;
     /// The device layer's words for a fault; empty for an emergency stop.
