@@ -1903,6 +1903,10 @@ the patient is checked</translation>
         <source>● Homing</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>⚠ STOP NOT CONFIRMED: use the platform&apos;s hardware emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ExerciseEditor</name>
@@ -3094,10 +3098,6 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation>Too close to a position where the platform loses control of a movement (a singular pose).</translation>
     </message>
     <message>
-        <source>Device halted: %1.</source>
-        <translation>Device halted: %1.</translation>
-    </message>
-    <message>
         <source>Not allowed: the platform can reach it, but validation would refuse it.</source>
         <translation>Not allowed: the platform can reach it, but validation would refuse it.</translation>
     </message>
@@ -3661,14 +3661,6 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation>Acknowledged: Home or Start when the patient is ready.</translation>
     </message>
     <message>
-        <source>a device fault, not yet acknowledged</source>
-        <translation>a device fault, not yet acknowledged</translation>
-    </message>
-    <message>
-        <source>an emergency stop, not yet acknowledged</source>
-        <translation>an emergency stop, not yet acknowledged</translation>
-    </message>
-    <message>
         <source>actuator %1 home</source>
         <translation>actuator %1 home</translation>
     </message>
@@ -3810,6 +3802,18 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>Nothing is lost: the rows wait in memory, copied to a recovery file on this computer as they wait, and arrive if the database takes them again; what it still refuses when the run is closed stays in that file, which Settings offers to import.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The device did not confirm that it stopped: use the platform&apos;s hardware emergency stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device halted: a device fault, not yet acknowledged.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device halted: an emergency stop, not yet acknowledged.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1903,6 +1903,10 @@ paciente revisado</translation>
         <source>● Homing</source>
         <translation>● Buscando el origen</translation>
     </message>
+    <message>
+        <source>⚠ STOP NOT CONFIRMED: use the platform&apos;s hardware emergency stop</source>
+        <translation>⚠ PARADA NO CONFIRMADA: use la parada de emergencia física de la plataforma</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::ExerciseEditor</name>
@@ -3095,10 +3099,6 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <translation>Demasiado cerca de una posición en la que la plataforma pierde el control de un movimiento (una postura singular).</translation>
     </message>
     <message>
-        <source>Device halted: %1.</source>
-        <translation>Dispositivo detenido: %1.</translation>
-    </message>
-    <message>
         <source>Not allowed: the platform can reach it, but validation would refuse it.</source>
         <translation>No permitida: la plataforma puede alcanzarla, pero la validación la rechazaría.</translation>
     </message>
@@ -3662,14 +3662,6 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <translation>Confirmado: Origen o Iniciar cuando el paciente esté listo.</translation>
     </message>
     <message>
-        <source>a device fault, not yet acknowledged</source>
-        <translation>una falla del dispositivo, aún sin confirmar</translation>
-    </message>
-    <message>
-        <source>an emergency stop, not yet acknowledged</source>
-        <translation>una parada de emergencia, aún sin confirmar</translation>
-    </message>
-    <message>
         <source>actuator %1 home</source>
         <translation>actuador %1 en el origen</translation>
     </message>
@@ -3812,6 +3804,18 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>Nothing is lost: the rows wait in memory, copied to a recovery file on this computer as they wait, and arrive if the database takes them again; what it still refuses when the run is closed stays in that file, which Settings offers to import.</source>
         <translation>No se pierde nada: las filas esperan en memoria, copiadas a un archivo de recuperación en este ordenador mientras esperan, y llegan si la base de datos vuelve a aceptarlas; lo que aún rechace al cerrar la ejecución queda en ese archivo, que Configuración ofrece importar.</translation>
+    </message>
+    <message>
+        <source>The device did not confirm that it stopped: use the platform&apos;s hardware emergency stop.</source>
+        <translation>El dispositivo no confirmó que se detuvo: use la parada de emergencia física de la plataforma.</translation>
+    </message>
+    <message>
+        <source>Device halted: a device fault, not yet acknowledged.</source>
+        <translation>Dispositivo detenido: una falla del dispositivo, aún sin confirmar.</translation>
+    </message>
+    <message>
+        <source>Device halted: an emergency stop, not yet acknowledged.</source>
+        <translation>Dispositivo detenido: una parada de emergencia, aún sin confirmar.</translation>
     </message>
 </context>
 <context>

@@ -21,6 +21,7 @@ add_executable(talus_ui_tests
   run/run_screen_test.cpp
   run/pain_and_checklist_test.cpp
   run/jog_panel_test.cpp
+  run/unconfirmed_halt_test.cpp
   patients/pain_and_outcomes_test.cpp
   replay/replay_screen_test.cpp
   workspace/workspace_screen_test.cpp
@@ -36,7 +37,9 @@ add_executable(talus_ui_tests
 target_include_directories(talus_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talus_ui_tests PRIVATE talus_ui talus_test_support Qt6::Test SQLite::SQLite3)
 target_compile_definitions(talus_ui_tests PRIVATE
-  TALUS_SPANISH_TS="${PROJECT_SOURCE_DIR}/resources/translations/talus_es.ts")
+  TALUS_SPANISH_TS="${PROJECT_SOURCE_DIR}/resources/translations/talus_es.ts"
+  TALUS_DEVSIM_PATH="$<TARGET_FILE:talus-devsim>")
+add_dependencies(talus_ui_tests talus-devsim)
 
 set(TALUS_UI_SUITES common view3d patients composer run replay workspace settings shell login)
 foreach(suite IN LISTS TALUS_UI_SUITES)

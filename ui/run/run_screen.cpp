@@ -641,9 +641,11 @@ void RunScreen::show_measurement() {
 void RunScreen::show_latch() {
     if (const std::optional<clinic::StopLatch>& latch = runs_.latch()) {
         acknowledge_->show_latch(*latch);
-        view_->set_device_halted(latch->cause == clinic::StopLatch::Cause::kDeviceFault
-                                     ? tr("a device fault, not yet acknowledged")
-                                     : tr("an emergency stop, not yet acknowledged"));
+        view_->set_device_halted(latch->halt_unconfirmed ? tr("The device did not confirm that it stopped: "
+                                                              "use the platform's hardware emergency stop.")
+                                 : latch->cause == clinic::StopLatch::Cause::kDeviceFault
+                                     ? tr("Device halted: a device fault, not yet acknowledged.")
+                                     : tr("Device halted: an emergency stop, not yet acknowledged."));
     } else {
         acknowledge_->hide();
         view_->set_device_halted({});

@@ -42,6 +42,10 @@ void DeviceActivityIndicator::refresh() {
     } else if (runs_.homing()) {
         text = tr("● Homing");
         colours = QStringLiteral("background: #c62828; color: white; border: 2px solid #7f0000;");
+    } else if (runs_.latch() && runs_.latch()->halt_unconfirmed) {
+        // Not "halted": the device never said so. The most urgent thing on any screen.
+        text = tr("⚠ STOP NOT CONFIRMED: use the platform's hardware emergency stop");
+        colours = QStringLiteral("background: #c62828; color: white; border: 2px solid #7f0000;");
     } else if (runs_.awaiting_acknowledge()) {
         text = tr("⚠ Halted: check the patient, then acknowledge on the Run screen");
         colours = QStringLiteral("background: #fff4ce; color: #1a1a1a; border: 2px solid #c62828;");

@@ -270,11 +270,11 @@ void PlatformView::set_pose_limits(const std::optional<clinic::PoseLimits>& limi
     refresh();
 }
 
-void PlatformView::set_device_halted(const QString& why) {
-    if (why == device_halted_) {
+void PlatformView::set_device_halted(const QString& sentence) {
+    if (sentence == device_halted_) {
         return;
     }
-    device_halted_ = why;
+    device_halted_ = sentence;
     refresh();
 }
 
@@ -309,7 +309,7 @@ bool PlatformView::verdict_good() const {
 QStringList PlatformView::verdict_lines() const {
     QStringList lines;
     if (!device_halted_.isEmpty()) {
-        lines << tr("Device halted: %1.").arg(device_halted_);
+        lines << device_halted_;
     }
     if (!commanded_.check.valid()) {
         lines << tr("Not reachable.");
@@ -357,7 +357,7 @@ QString PlatformView::picture_verdict() const {
     if (commanded_.check.valid() && beyond_limits_lines().isEmpty()) {
         // Short: the status line below has every leg. A halted device is said first, in red.
         if (!device_halted_.isEmpty()) {
-            lines << tr("Device halted: %1.").arg(device_halted_);
+            lines << device_halted_;
         }
         double most_used = 0.0;
         for (const auto& leg : commanded_.legs) {

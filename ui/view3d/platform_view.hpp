@@ -52,9 +52,10 @@ class PlatformView : public QWidget {
     /// set, "Reachable" means what plan validation would accept, and a pose beyond them says which and by how
     /// much. Without them (a hand-set pose on the 3D view screen) the verdict is the mechanism's alone.
     void set_pose_limits(const std::optional<clinic::PoseLimits>& limits);
-    /// The device is halted (an emergency stop or a fault not yet acknowledged): the verdict says so first
-    /// and is never shown as good. An empty text: it is not.
-    void set_device_halted(const QString& why);
+    /// The device is halted, or was told to halt and never confirmed it (an emergency stop or a fault not
+    /// yet acknowledged): `sentence`, the caller's whole words for it, comes first in the verdict, which is
+    /// never shown as good. An empty text: it is not.
+    void set_device_halted(const QString& sentence);
     void set_camera(CameraPreset preset);
     void set_envelope_visible(bool visible);
     /// The height of the ankle's axis above the foot plate (the patient's, else the profile's): the picture
