@@ -26,6 +26,7 @@ add_executable(talus_device_tests
   streaming/timed_queue_run_test.cpp
   streaming/speed_override_test.cpp
   streaming/jog_test.cpp
+  streaming/tracking_bound_test.cpp
 )
 target_link_libraries(talus_device_tests PRIVATE talus_device talus_test_support talus_resources
                       nlohmann_json::nlohmann_json Qt6::Core GTest::gtest)

@@ -80,6 +80,8 @@ constexpr double kMaxOffsetSlew = 200e-6;
 /// crystal is that far off, and an oscillator that is should not time a patient's motion. Judged once the
 /// clock's answers span kClockRateJudgedAfter_s, when a millisecond of jitter moves the estimate 100 ppm.
 constexpr double kMaxClockDrift_ppm = 5000.0;
+/// A window of the motion's check closes at this many tracking bounds of commanded travel (MotionFollowing).
+constexpr double kWindowTrackingBounds = 4.0;
 constexpr double kClockRateJudgedAfter_s = 10.0;
 /// The schedule's offset is left alone while the estimate stays this close to it (or within twice its
 /// uncertainty): the estimate's noise would otherwise show as a wobble in the motion's timing.
@@ -225,6 +227,7 @@ class Streamer::Run {
             throw_setup_fault(format("the plan's rate %.0f Hz is above what the device accepts (%.0f Hz)",
                                      trajectory_.rate_hz, max_rate_hz));
         }
+        set_tracking_bound(limits);
         judge_.emplace(judge_settings(capabilities, limits));
         if (capabilities.has_timed_queue() && !jog_) {
             setup_timed_queue(capabilities);
@@ -234,13 +237,29 @@ class Streamer::Run {
         driver_.heartbeat();
     }
 
+    /// The tracking bound grows with the device's speed, and the motion's windows with it (several bounds, so
+    /// that a lagging leg's error stays a small part of a window).
+    void set_tracking_bound(const SafetyLimits& limits) {
+        tracking_bound_m_ =
+            std::max(options_.tracking_error_max_m, limits.max_speed_m_s * options_.tracking_lag_s);
+        MotionFollowingSettings following;
+        following.window_excursion_m = kWindowTrackingBounds * tracking_bound_m_;
+        following_ = MotionFollowing(following);
+        if (tracking_bound_m_ > options_.tracking_error_max_m) {
+            note(format("tracking bound %.1f mm: the device's top speed %.3f m/s for %.0f ms of lag",
+                        tracking_bound_m_ * 1e3, limits.max_speed_m_s, options_.tracking_lag_s * 1e3));
+        }
+        std::lock_guard lock(progress_mutex_);
+        progress_.tracking_bound_m = tracking_bound_m_;
+    }
+
     /// The device's lengths are believed within either stroke, the device's or the profile's, widened by the
     /// tracking bound; its clock may run ahead of the host's by the watchdog bound and two periods.
     FeedbackJudgeSettings judge_settings(const Capabilities& capabilities, const SafetyLimits& limits) const {
         FeedbackJudgeSettings settings;
         settings.stroke_min_m = std::min(capabilities.stroke_min_m, limits.stroke_min_m);
         settings.stroke_max_m = std::max(capabilities.stroke_max_m, limits.stroke_max_m);
-        settings.length_margin_m = options_.tracking_error_max_m;
+        settings.length_margin_m = tracking_bound_m_;
         settings.time_scale = options_.time_scale;
         settings.clock_slack_s =
             std::chrono::duration<double>(options_.watchdog_bound).count() * options_.time_scale +
@@ -737,16 +756,15 @@ class Streamer::Run {
                         const char* expected_what) {
         const kinematics::LegLengths error_m = (feedback.measured_m - expected_m).cwiseAbs();
         int leg = 0;
-        if (error_m.maxCoeff(&leg) > options_.tracking_error_max_m) {
-            throw_fault(
-                format("leg %d measured %.6f m, %.6f m from %s %.6f m (the bound is %.6f m): "
-                       "a stalled actuator or a drifting sensor",
-                       leg + 1, feedback.measured_m[leg], error_m[leg], expected_what, expected_m[leg],
-                       options_.tracking_error_max_m),
-                fault_args(fault_cause::kNotFollowing,
-                           {{"actuator", std::to_string(leg + 1)},
-                            {"error_mm", event_code::number_arg(error_m[leg] * 1e3)},
-                            {"bound_mm", event_code::number_arg(options_.tracking_error_max_m * 1e3)}}));
+        if (error_m.maxCoeff(&leg) > tracking_bound_m_) {
+            throw_fault(format("leg %d measured %.6f m, %.6f m from %s %.6f m (the bound is %.6f m): "
+                               "a stalled actuator or a drifting sensor",
+                               leg + 1, feedback.measured_m[leg], error_m[leg], expected_what,
+                               expected_m[leg], tracking_bound_m_),
+                        fault_args(fault_cause::kNotFollowing,
+                                   {{"actuator", std::to_string(leg + 1)},
+                                    {"error_mm", event_code::number_arg(error_m[leg] * 1e3)},
+                                    {"bound_mm", event_code::number_arg(tracking_bound_m_ * 1e3)}}));
         }
         if (const std::optional<MotionNotFollowed> missed =
                 following_.add(host_time_s_, expected_m, feedback.measured_m)) {
@@ -1602,6 +1620,7 @@ class Streamer::Run {
     std::optional<FeedbackJudge> judge_;    // from connect on, when the stroke is known
     std::optional<HaltConfirmation> halt_;  // the last halt sent, until the device confirms it
     bool connected_once_ = false;           // the driver connected in this run
+    double tracking_bound_m_ = 0.0;         // set at connect (set_tracking_bound)
     MotionFollowing following_;
     CorruptedLines corrupted_lines_;
     std::atomic<unsigned> commands_{0};

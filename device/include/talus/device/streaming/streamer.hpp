@@ -76,8 +76,11 @@ struct StreamerOptions {
     std::chrono::milliseconds watchdog_bound{Watchdog::kDefaultBound};
     /// How long a pause takes to come to a hold, and a resume to get back up to speed (session seconds).
     double ramp_s = 0.6;
-    /// A measured length this far from its setpoint is a fault.
+    /// A measured length this far from its setpoint is a fault: the bound for a slow device. A drive at its
+    /// top speed lags its command by up to tracking_lag_s, so a faster device's bound is its speed (the
+    /// strictest of the device's and the profile's) times that, when more (StreamProgress::tracking_bound_m).
     double tracking_error_max_m = 0.003;
+    double tracking_lag_s = 0.03;
     double homing_timeout_s = 60.0;
     /// A device that answers the first heartbeat ready (homed, holding, no latched fault) keeps the home it
     /// has: the homing move is only made when the device is idle, halted or faulted, or when this is set.
@@ -141,6 +144,8 @@ struct StreamProgress {
     std::int64_t unposed_measurements = 0;  // forward kinematics found no pose (logged without one)
     /// The live speed override in force (what the playback runs at, or ramps to): a fraction of the plan's.
     double speed_fraction = 1.0;
+    /// The tracking bound in force, known from connect on (StreamerOptions::tracking_lag_s).
+    double tracking_bound_m = 0.0;
     /// A jog: the control held now, and why the last step asked for was not made (empty once one is).
     std::optional<JogMove> jog_move;
     std::optional<std::string> jog_held_because;
