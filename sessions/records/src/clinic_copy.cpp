@@ -196,7 +196,11 @@ ClinicCopy copy_clinic(const StoreLocation& from, const StoreLocation& to) {
     { SessionStore source(from); }
     { SessionStore target(to); }
     const auto source = open_source(from.file());
-    detail::PostgresConnection target(to.connection_uri(), to.display());
+    // One COPY of every sample a clinic holds may take minutes: no statement_timeout, but a server silent
+    // for two minutes is given up on all the same (the transaction, and so the copy, is then undone).
+    const StoreDeadlines bulk{std::chrono::milliseconds(0), std::chrono::milliseconds(5000),
+                              std::chrono::milliseconds(120000), std::chrono::seconds(10)};
+    detail::PostgresConnection target(to.connection_uri(), to.display(), bulk);
 
     std::string held;
     for (const char* table : kTables) {

@@ -3,7 +3,9 @@
 // prepared statements with bound parameters, stepping through rows, column reads, transactions. The SQL is
 // written once with SQLite's numbered parameters (?1, ?2, ...); the PostgreSQL connection turns them into
 // $1, $2, ... Where the dialects differ (DDL, pragmas, the version record) the store asks backend().
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -58,6 +60,12 @@ class Connection {
     /// program's role may not lock the table it may only insert into).
     virtual void lock_audit_chain() = 0;
     virtual FailureKind last_failure() const = 0;
+    /// Called over and over (about every kWaitHookEvery) while a statement waits for the database: a lock,
+    /// a slow or silent server. The sample writer spools its waiting rows from it. Empty for none.
+    virtual void set_wait_hook(std::function<void()> hook) = 0;
 };
+
+/// How often a waiting statement calls its connection's wait hook.
+inline constexpr std::chrono::milliseconds kWaitHookEvery{20};
 
 }  // namespace talus::sessions::detail

@@ -1,5 +1,7 @@
 #include "postgres_connection.hpp"
 
+#include <poll.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -133,10 +135,15 @@ class PostgresStatement final : public PreparedStatement {
         for (const auto& value : values_) {
             pointers.push_back(value ? value->c_str() : nullptr);
         }
+        const std::string doing = "running '" + sql_.substr(0, 60) + "'";
         auto send = [&] {
             const std::string name = connection_.prepared_name(sql_, types_);
-            return PQexecPrepared(connection_.handle(), name.c_str(), static_cast<int>(pointers.size()),
-                                  pointers.data(), nullptr, nullptr, 0);
+            return connection_.round_trip(
+                [&](PGconn* server) {
+                    return PQsendQueryPrepared(server, name.c_str(), static_cast<int>(pointers.size()),
+                                               pointers.data(), nullptr, nullptr, 0);
+                },
+                doing);
         };
         result_ = send();
         if (!succeeded(result_) && connection_.worth_sending_again()) {
@@ -146,8 +153,7 @@ class PostgresStatement final : public PreparedStatement {
         }
         const ExecStatusType status = PQresultStatus(result_);
         try {
-            connection_.check(result_, status == PGRES_TUPLES_OK ? PGRES_TUPLES_OK : PGRES_COMMAND_OK,
-                              "running '" + sql_.substr(0, 60) + "'");
+            connection_.check(result_, status == PGRES_TUPLES_OK ? PGRES_TUPLES_OK : PGRES_COMMAND_OK, doing);
         } catch (...) {
             PQclear(result_);
             result_ = nullptr;
@@ -193,47 +199,206 @@ std::string float8_text(double value) {
     return std::string(text, end);
 }
 
-PostgresConnection::PostgresConnection(const std::string& uri, const std::string& shown) : shown_(shown) {
-    // A server that does not answer is given up on after 10 s (libpq waits for TCP's own timeout otherwise),
-    // unless the URI says otherwise: its parameters come after, and win.
-    const char* keywords[] = {"connect_timeout", "dbname", nullptr};
-    const char* values[] = {"10", uri.c_str(), nullptr};
-    connection_ = PQconnectdbParams(keywords, values, 1);
-    if (connection_ == nullptr || PQstatus(connection_) != CONNECTION_OK) {
-        const std::string reason =
-            connection_ != nullptr ? trimmed(PQerrorMessage(connection_)) : std::string("out of memory");
-        PQfinish(connection_);
-        connection_ = nullptr;
-        throw StoreError(shown + ": cannot connect: " + reason);
+PostgresConnection::PostgresConnection(const std::string& uri, const std::string& shown,
+                                       StoreDeadlines deadlines)
+    : uri_(uri), deadlines_(deadlines), shown_(shown) {
+    try {
+        connect();
+    } catch (const StoreError& error) {
+        throw StoreError(shown + ": cannot connect: " + error.what());
     }
-    if (PQsetClientEncoding(connection_, "UTF8") != 0) {
-        PQfinish(connection_);
-        connection_ = nullptr;
-        throw StoreError(shown + ": the server cannot talk UTF-8");
-    }
-    // Notices (NOTICE: relation exists...) are the server's, not the user's.
-    PQsetNoticeProcessor(
-        connection_, [](void*, const char*) {}, nullptr);
 }
 
 PostgresConnection::~PostgresConnection() {
     PQfinish(connection_);
 }
 
+void PostgresConnection::connect() {
+    PQfinish(connection_);
+    prepared_.clear();  // they went with the server's session
+    // Ours first, the URI's after them: a URI that sets one wins. Keepalives find a peer gone quiet while
+    // idle; tcp_user_timeout bounds data the server never acknowledges; the client encoding is set in the
+    // startup packet, since PQsetClientEncoding would block.
+    const std::string connect_s = std::to_string(deadlines_.connect.count());
+    const std::string unacknowledged_ms = std::to_string(deadlines_.reply.count());
+    const char* keywords[] = {"connect_timeout",  "keepalives",
+                              "keepalives_idle",  "keepalives_interval",
+                              "keepalives_count", "tcp_user_timeout",
+                              "client_encoding",  "fallback_application_name",
+                              "dbname",           nullptr};
+    const char* values[] = {connect_s.c_str(),         "1",    "5",     "2",          "3",
+                            unacknowledged_ms.c_str(), "UTF8", "talus", uri_.c_str(), nullptr};
+    connection_ = PQconnectStartParams(keywords, values, 1);
+    if (connection_ == nullptr) {
+        throw StoreError("out of memory");
+    }
+    std::chrono::seconds connect_deadline = deadlines_.connect;
+    if (PQconninfoOption* options = PQconninfo(connection_)) {
+        for (PQconninfoOption* option = options; option->keyword != nullptr; ++option) {
+            // The URI's, if it sets one; never none (libpq's 0), and at least libpq's own 2 s.
+            const long seconds = option->val != nullptr ? std::strtol(option->val, nullptr, 10) : 0;
+            if (std::string_view(option->keyword) == "connect_timeout" && seconds > 0) {
+                connect_deadline = std::chrono::seconds(std::max(2L, seconds));
+            }
+        }
+        PQconninfoFree(options);
+    }
+    const auto deadline = Clock::now() + connect_deadline;
+    PostgresPollingStatusType polling = PGRES_POLLING_WRITING;
+    while (PQstatus(connection_) != CONNECTION_BAD && polling != PGRES_POLLING_OK &&
+           polling != PGRES_POLLING_FAILED) {
+        if (!wait_for_socket(polling == PGRES_POLLING_READING ? POLLIN : POLLOUT, deadline)) {
+            PQfinish(connection_);
+            connection_ = nullptr;
+            throw StoreError("the server did not answer within " + std::to_string(connect_deadline.count()) +
+                             " s");
+        }
+        polling = PQconnectPoll(connection_);
+    }
+    if (PQstatus(connection_) != CONNECTION_OK) {
+        const std::string reason = trimmed(PQerrorMessage(connection_));
+        PQfinish(connection_);
+        connection_ = nullptr;
+        throw StoreError(reason);
+    }
+    if (std::string_view(pg_encoding_to_char(PQclientEncoding(connection_))) != "UTF8") {
+        PQfinish(connection_);
+        connection_ = nullptr;
+        throw StoreError("the server cannot talk UTF-8");
+    }
+    // Notices (NOTICE: relation exists...) are the server's, not the user's.
+    PQsetNoticeProcessor(
+        connection_, [](void*, const char*) {}, nullptr);
+    PQsetnonblocking(connection_, 1);
+    const std::string timeouts = "SET statement_timeout = " + std::to_string(deadlines_.statement.count()) +
+                                 "; SET lock_timeout = " + std::to_string(deadlines_.lock.count());
+    PGresult* set = round_trip([&](PGconn* server) { return PQsendQuery(server, timeouts.c_str()); },
+                               "setting the session's timeouts");
+    try {
+        check(set, PGRES_COMMAND_OK, "setting the session's timeouts");
+    } catch (...) {
+        PQclear(set);
+        PQfinish(connection_);  // never a session without its deadlines
+        connection_ = nullptr;
+        throw;
+    }
+    PQclear(set);
+}
+
 void PostgresConnection::ensure_connected() {
-    if (PQstatus(connection_) == CONNECTION_OK) {
+    if (connection_ != nullptr && PQstatus(connection_) == CONNECTION_OK) {
         return;
     }
     if (in_transaction_) {
         throw StoreError(
             shown_ + ": the connection to the server was lost inside a transaction; nothing of it was kept");
     }
-    PQreset(connection_);
-    prepared_.clear();  // they went with the server's session
-    if (PQstatus(connection_) != CONNECTION_OK) {
-        throw StoreError(shown_ + ": the server cannot be reached: " + trimmed(PQerrorMessage(connection_)));
+    try {
+        connect();
+    } catch (const StoreError& error) {
+        throw StoreError(shown_ + ": the server cannot be reached: " + error.what());
     }
-    PQsetClientEncoding(connection_, "UTF8");
+}
+
+bool PostgresConnection::wait_for_socket(short events, Clock::time_point deadline) {
+    for (;;) {
+        const auto left = std::chrono::ceil<std::chrono::milliseconds>(deadline - Clock::now());
+        if (left.count() <= 0) {
+            return false;
+        }
+        pollfd socket{PQsocket(connection_), events, 0};
+        if (socket.fd < 0) {
+            return true;  // nothing to wait on: the next libpq call says what is wrong
+        }
+        const int ready = ::poll(&socket, 1, static_cast<int>(std::min(left, kWaitHookEvery).count()));
+        if (ready != 0) {
+            return true;  // ready, hung up or failed: libpq reads which (EINTR: it waits again)
+        }
+        if (wait_hook_) {
+            wait_hook_();
+        }
+    }
+}
+
+void PostgresConnection::give_up(const std::string& doing) {
+    // The server may still be running it; the socket goes, and with it the transaction, so that the server
+    // rolls back whatever it was doing once it runs again (or its own statement_timeout does).
+    PQfinish(connection_);
+    connection_ = nullptr;
+    prepared_.clear();
+    last_failure_ = FailureKind::kOther;
+    throw StoreError(doing + ": the server did not answer within " +
+                     std::to_string(deadlines_.reply.count()) +
+                     " ms (the connection to the server is dropped, and made again before the next "
+                     "statement)");
+}
+
+void PostgresConnection::flush_within(Clock::time_point deadline, const std::string& doing) {
+    for (;;) {
+        const int pending = PQflush(connection_);
+        if (pending <= 0) {
+            return;  // all sent, or failed: the result says which
+        }
+        if (!wait_for_socket(POLLIN | POLLOUT, deadline)) {
+            give_up(doing);
+        }
+        PQconsumeInput(connection_);  // the server may answer while we send; libpq must read it
+    }
+}
+
+void PostgresConnection::await_result(Clock::time_point deadline, const std::string& doing) {
+    while (PQisBusy(connection_) != 0) {
+        if (!wait_for_socket(POLLIN, deadline)) {
+            give_up(doing);
+        }
+        if (PQconsumeInput(connection_) == 0) {
+            return;  // the connection failed: PQgetResult says so
+        }
+    }
+}
+
+PGresult* PostgresConnection::round_trip(const std::function<int(PGconn*)>& send, const std::string& doing) {
+    if (send(connection_) == 0) {
+        return nullptr;
+    }
+    const auto deadline = Clock::now() + deadlines_.reply;
+    flush_within(deadline, doing);
+    PGresult* kept = nullptr;
+    for (;;) {
+        await_result(deadline, doing);
+        PGresult* next = PQgetResult(connection_);
+        if (next == nullptr) {
+            return kept;
+        }
+        const ExecStatusType status = PQresultStatus(next);
+        if (status == PGRES_COPY_IN || status == PGRES_COPY_OUT || status == PGRES_COPY_BOTH) {
+            PQclear(kept);
+            return next;
+        }
+        if (kept != nullptr && !succeeded(kept)) {
+            PQclear(next);  // the first failure is the one to tell
+        } else {
+            PQclear(kept);
+            kept = next;
+        }
+    }
+}
+
+void PostgresConnection::put_copy(const std::function<int()>& put, const std::string& doing) {
+    const auto deadline = Clock::now() + deadlines_.reply;
+    for (;;) {
+        const int taken = put();
+        if (taken != 0) {
+            if (taken < 0) {
+                throw StoreError(doing + ": " + trimmed(PQerrorMessage(connection_)));
+            }
+            return;
+        }
+        if (!wait_for_socket(POLLIN | POLLOUT, deadline)) {
+            give_up(doing);
+        }
+        PQconsumeInput(connection_);
+    }
 }
 
 void append_copy_text(std::string& line, std::string_view text) {
@@ -261,7 +426,8 @@ void PostgresConnection::copy_in(const std::string& target,
                                  const std::function<bool(std::string& block)>& next_block) {
     ensure_connected();
     const std::string doing = "copying into " + target.substr(0, target.find(' '));
-    PGresult* started = PQexec(connection_, ("COPY " + target + " FROM STDIN").c_str());
+    const std::string sql = "COPY " + target + " FROM STDIN";
+    PGresult* started = round_trip([&](PGconn* server) { return PQsendQuery(server, sql.c_str()); }, doing);
     if (PQresultStatus(started) != PGRES_COPY_IN) {
         try {
             check(started, PGRES_COPY_IN, doing);  // throws, with the server's reason
@@ -276,29 +442,20 @@ void PostgresConnection::copy_in(const std::string& target,
     while (more) {
         block.clear();
         more = next_block(block);
-        if (!block.empty() && PQputCopyData(connection_, block.data(), static_cast<int>(block.size())) != 1) {
-            PQputCopyEnd(connection_, "talus: the copy stopped");
-            throw StoreError(doing + ": " + PQerrorMessage(connection_));
+        if (!block.empty()) {
+            put_copy([&] { return PQputCopyData(connection_, block.data(), static_cast<int>(block.size())); },
+                     doing);
         }
     }
-    if (PQputCopyEnd(connection_, nullptr) != 1) {
-        throw StoreError(doing + ": " + PQerrorMessage(connection_));
-    }
-    PGresult* finished = PQgetResult(connection_);
-    const auto clear_the_rest = [this] {
-        while (PGresult* rest = PQgetResult(connection_)) {
-            PQclear(rest);
-        }
-    };
+    put_copy([&] { return PQputCopyEnd(connection_, nullptr); }, doing);
+    PGresult* finished = round_trip([](PGconn*) { return 1; }, doing);  // sent already: its result
     try {
         check(finished, PGRES_COMMAND_OK, doing);
     } catch (...) {
         PQclear(finished);
-        clear_the_rest();
         throw;
     }
     PQclear(finished);
-    clear_the_rest();
 }
 
 void PostgresConnection::check(PGresult* result, ExecStatusType expected, const std::string& doing) {
@@ -312,10 +469,10 @@ void PostgresConnection::check(PGresult* result, ExecStatusType expected, const 
                     : code == "23503" ? FailureKind::kForeignKeyViolation
                                       : FailureKind::kOther;
     std::string reason = result != nullptr ? trimmed(PQresultErrorMessage(result)) : "";
-    if (reason.empty()) {
+    if (reason.empty() && connection_ != nullptr) {
         reason = trimmed(PQerrorMessage(connection_));
     }
-    if (PQstatus(connection_) == CONNECTION_BAD) {
+    if (connection_ == nullptr || PQstatus(connection_) == CONNECTION_BAD) {
         reason += " (the connection to the server is lost)";
     }
     throw StoreError(doing + ": " + reason);
@@ -330,18 +487,25 @@ std::string PostgresConnection::prepared_name(const std::string& sql, const std:
     if (const auto found = prepared_.find(key); found != prepared_.end()) {
         return found->second;
     }
-    std::string name = "talus_" + std::to_string(prepared_.size() + 1);
-    PGresult* result =
-        PQprepare(connection_, name.c_str(), sql.c_str(), static_cast<int>(types.size()), types.data());
+    const std::string doing = "preparing '" + sql.substr(0, 60) + "'";
+    std::string name;
+    auto send = [&] {
+        name = "talus_" + std::to_string(prepared_.size() + 1);
+        return round_trip(
+            [&](PGconn* server) {
+                return PQsendPrepare(server, name.c_str(), sql.c_str(), static_cast<int>(types.size()),
+                                     types.data());
+            },
+            doing);
+    };
+    PGresult* result = send();
     if (PQresultStatus(result) != PGRES_COMMAND_OK && worth_sending_again()) {
         PQclear(result);
         ensure_connected();  // a new session: no statement is prepared on it yet
-        name = "talus_" + std::to_string(prepared_.size() + 1);
-        result =
-            PQprepare(connection_, name.c_str(), sql.c_str(), static_cast<int>(types.size()), types.data());
+        result = send();
     }
     try {
-        check(result, PGRES_COMMAND_OK, "preparing '" + sql.substr(0, 60) + "'");
+        check(result, PGRES_COMMAND_OK, doing);
     } catch (...) {
         PQclear(result);
         throw;
@@ -356,16 +520,20 @@ std::unique_ptr<PreparedStatement> PostgresConnection::prepare(std::string_view 
 }
 
 void PostgresConnection::execute(const std::string& sql) {
+    const std::string doing = "running '" + sql.substr(0, 60) + "'";
+    auto send = [&] {
+        return round_trip([&](PGconn* server) { return PQsendQuery(server, sql.c_str()); }, doing);
+    };
     ensure_connected();
-    PGresult* result = PQexec(connection_, sql.c_str());
+    PGresult* result = send();
     if (!succeeded(result) && worth_sending_again()) {
         PQclear(result);
         ensure_connected();
-        result = PQexec(connection_, sql.c_str());
+        result = send();
     }
     const bool rows = result != nullptr && PQresultStatus(result) == PGRES_TUPLES_OK;  // SELECT pg_...()
     try {
-        check(result, rows ? PGRES_TUPLES_OK : PGRES_COMMAND_OK, "running '" + sql.substr(0, 60) + "'");
+        check(result, rows ? PGRES_TUPLES_OK : PGRES_COMMAND_OK, doing);
     } catch (...) {
         PQclear(result);
         throw;
@@ -390,15 +558,21 @@ void PostgresConnection::commit() {
 
 void PostgresConnection::rollback() noexcept {
     in_transaction_ = false;
-    if (PQstatus(connection_) == CONNECTION_OK) {
-        PQclear(PQexec(connection_, "ROLLBACK"));
+    if (connection_ == nullptr || PQstatus(connection_) != CONNECTION_OK) {
+        return;  // the transaction went with the connection
+    }
+    try {
+        PQclear(round_trip([](PGconn* server) { return PQsendQuery(server, "ROLLBACK"); }, "rolling back"));
+    } catch (const StoreError&) {
+        // Dropped: the server rolls back a transaction whose connection is gone.
     }
 }
 
 void PostgresConnection::lock_audit_chain() {
     ensure_connected();
-    PGresult* result = PQexec(
-        connection_, ("SELECT pg_advisory_xact_lock(" + std::to_string(kAuditChainLockKey) + ")").c_str());
+    const std::string sql = "SELECT pg_advisory_xact_lock(" + std::to_string(kAuditChainLockKey) + ")";
+    PGresult* result = round_trip([&](PGconn* server) { return PQsendQuery(server, sql.c_str()); },
+                                  "locking the audit trail");
     try {
         check(result, PGRES_TUPLES_OK, "locking the audit trail");
     } catch (...) {

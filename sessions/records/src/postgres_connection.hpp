@@ -3,6 +3,14 @@
 // statement, prepared once per connection and text (the SQL with ?N as $N, and the types of the first
 // parameters bound) and reused after; values travel in libpq's text format, doubles with the digits that
 // give the same double back.
+//
+// Nothing waits without limit (StoreDeadlines, docs/clinic-database.md#deadlines): the session runs with
+// statement_timeout and lock_timeout, TCP keepalives find a peer gone quiet, and every exchange goes through
+// libpq's non-blocking calls with a poll() deadline, so that a server that stops answering (a frozen
+// process, no reset) fails the statement after `reply` as a refusal would; the connection is then dropped
+// and made again before the next statement. No PQcancel on expiry: libpq 15's blocks on a frozen
+// postmaster, and the server's own statement_timeout ends what the backend was doing.
+#include <chrono>
 #include <functional>
 #include <map>
 #include <string>
@@ -11,25 +19,34 @@
 #include <libpq-fe.h>
 
 #include "connection.hpp"
+#include "talus/sessions/store_deadlines.hpp"
 
 namespace talus::sessions::detail {
 
 class PostgresConnection final : public Connection {
   public:
     /// Connects; throws StoreError naming `shown` (the URI without its password) and the server's reason.
-    PostgresConnection(const std::string& uri, const std::string& shown);
+    PostgresConnection(const std::string& uri, const std::string& shown, StoreDeadlines deadlines = {});
     ~PostgresConnection() override;
     PostgresConnection(const PostgresConnection&) = delete;
     PostgresConnection& operator=(const PostgresConnection&) = delete;
 
-    PGconn* handle() const { return connection_; }
-    /// A connection the server dropped (restarted, network gone) is made again before the next statement,
-    /// its prepared statements with it; throws StoreError when the server cannot be reached, or when the
-    /// connection was lost inside a transaction (which is gone with it: nothing of it was kept).
+    /// A connection the server dropped (restarted, network gone) or that missed its deadline is made again
+    /// before the next statement, its prepared statements with it; throws StoreError when the server cannot
+    /// be reached, or when the connection was lost inside a transaction (which is gone with it: nothing of
+    /// it was kept).
     void ensure_connected();
     /// After a statement failed: whether it failed because the connection is gone outside a transaction,
-    /// and so may be sent again once on a new connection (the server never ran it, or ran it alone).
-    bool worth_sending_again() const { return PQstatus(connection_) == CONNECTION_BAD && !in_transaction_; }
+    /// and so may be sent again once on a new connection (the server never ran it, or ran it alone). Never
+    /// after a missed deadline, which throws at once: the server may still be running it.
+    bool worth_sending_again() const {
+        return (connection_ == nullptr || PQstatus(connection_) == CONNECTION_BAD) && !in_transaction_;
+    }
+    /// Sends one request with `send` (PQsendQuery and its kin) and waits for its results within the reply
+    /// deadline: the last result (the first failed one, if any), or the COPY IN result that starts a copy;
+    /// null when it could not be sent (PQerrorMessage says why). A server silent past the deadline: the
+    /// connection is dropped and a StoreError says so, naming `doing`.
+    PGresult* round_trip(const std::function<int(PGconn*)>& send, const std::string& doing);
     /// The name of the prepared statement for this SQL and these parameter types, preparing it the first
     /// time.
     std::string prepared_name(const std::string& sql, const std::vector<Oid>& types);
@@ -51,8 +68,26 @@ class PostgresConnection final : public Connection {
     void rollback() noexcept override;
     void lock_audit_chain() override;
     FailureKind last_failure() const override { return last_failure_; }
+    void set_wait_hook(std::function<void()> hook) override { wait_hook_ = std::move(hook); }
 
   private:
+    using Clock = std::chrono::steady_clock;
+    /// A new connection within the connect deadline, its session's timeouts set; throws StoreError.
+    void connect();
+    /// Until the socket is ready for `events` (POLLIN, POLLOUT); false at `deadline`. Calls the wait hook.
+    bool wait_for_socket(short events, Clock::time_point deadline);
+    /// Sends what libpq still buffers, reading meanwhile; throws past the deadline.
+    void flush_within(Clock::time_point deadline, const std::string& doing);
+    /// Reads until a result is ready without blocking; throws past the deadline.
+    void await_result(Clock::time_point deadline, const std::string& doing);
+    /// The server missed the deadline: drops the connection and throws, naming what waited.
+    [[noreturn]] void give_up(const std::string& doing);
+    /// PQputCopyData or PQputCopyEnd (`put`) until libpq takes it; throws past the deadline.
+    void put_copy(const std::function<int()>& put, const std::string& doing);
+
+    std::string uri_;
+    StoreDeadlines deadlines_;
+    std::function<void()> wait_hook_;
     PGconn* connection_ = nullptr;
     std::string shown_;
     bool in_transaction_ = false;

@@ -41,8 +41,6 @@ void bind_device_report(Statement& statement, int first, const std::optional<Dev
     }
 }
 
-constexpr int kBusyTimeoutMs = 5000;
-
 /// The advisory lock one PostgreSQL store holds while it reads the schema version and migrates.
 constexpr std::int64_t kMigrationLockKey = 0x74616c76;
 
@@ -298,7 +296,8 @@ std::string utc_now_iso8601() {
     return text;
 }
 
-SessionStore::SessionStore(const StoreLocation& location, OpenCheck check) : location_(location) {
+SessionStore::SessionStore(const StoreLocation& location, OpenCheck check, StoreDeadlines deadlines)
+    : location_(location), deadlines_(deadlines) {
     if (location_.is_file()) {
         open_sqlite(check);
     } else {
@@ -331,9 +330,8 @@ void SessionStore::open_sqlite(OpenCheck check) {
         sqlite3_close(handle);
         throw StoreError(file.string() + ": cannot be opened: " + reason);
     }
-    db_ = std::make_unique<detail::SqliteConnection>(handle);
+    db_ = std::make_unique<detail::SqliteConnection>(handle, deadlines_.lock);
     try {
-        sqlite3_busy_timeout(handle, kBusyTimeoutMs);
         detail::execute(*db_, "PRAGMA foreign_keys = ON");
         // Everything up to the migrations only reads: a file that is refused is left exactly as it was.
         const int version = read_known_version();
@@ -362,7 +360,7 @@ void SessionStore::open_sqlite(OpenCheck check) {
 
 void SessionStore::open_postgres() {
     const std::string shown = location_.display();
-    db_ = std::make_unique<detail::PostgresConnection>(location_.connection_uri(), shown);
+    db_ = std::make_unique<detail::PostgresConnection>(location_.connection_uri(), shown, deadlines_);
     try {
         // One store migrates at a time: a second console opening the same new database waits, then finds it
         // migrated. A session-level advisory lock, since the migrations take transactions of their own.
@@ -445,6 +443,10 @@ void SessionStore::write_schema_version(int version) {
     Statement insert(*db_, "INSERT INTO talus_schema (version) VALUES (?1)");
     insert.bind(1, version);
     insert.run();
+}
+
+void SessionStore::set_wait_hook(std::function<void()> hook) {
+    db_->set_wait_hook(std::move(hook));
 }
 
 void SessionStore::set_max_page_count(std::int64_t pages) {

@@ -1,5 +1,8 @@
 #include "sqlite_connection.hpp"
 
+#include <algorithm>
+#include <thread>
+
 #include "talus/sessions/store_error.hpp"
 
 namespace talus::sessions::detail {
@@ -83,6 +86,32 @@ class SqliteStatement final : public PreparedStatement {
 };
 
 }  // namespace
+
+SqliteConnection::SqliteConnection(sqlite3* db, std::chrono::milliseconds lock_deadline)
+    : db_(db), lock_deadline_(lock_deadline) {
+    sqlite3_busy_handler(db_, &SqliteConnection::on_busy, this);
+}
+
+int SqliteConnection::on_busy(void* self, int attempts) {
+    auto& connection = *static_cast<SqliteConnection*>(self);
+    const auto now = std::chrono::steady_clock::now();
+    if (attempts == 0) {
+        connection.busy_since_ = now;
+        connection.hook_called_ = now;
+    }
+    const auto left = connection.lock_deadline_ - (now - connection.busy_since_);
+    if (left <= std::chrono::steady_clock::duration::zero()) {
+        return 0;  // SQLITE_BUSY: the statement fails, as a refusal would
+    }
+    if (connection.wait_hook_ && now - connection.hook_called_ >= kWaitHookEvery) {
+        connection.hook_called_ = now;
+        connection.wait_hook_();
+    }
+    // Short steps: the lock is usually a reader's checkpoint or another writer's commit, gone in a moment.
+    std::this_thread::sleep_for(
+        std::min<std::chrono::steady_clock::duration>(left, std::chrono::milliseconds(2)));
+    return 1;
+}
 
 SqliteConnection::~SqliteConnection() {
     sqlite3_close(db_);

@@ -3,6 +3,8 @@
 // what only SQLite has (pragmas, the file checks of database_check.cpp).
 #include <sqlite3.h>
 
+#include <chrono>
+#include <functional>
 #include <string>
 
 #include "connection.hpp"
@@ -11,8 +13,9 @@ namespace talus::sessions::detail {
 
 class SqliteConnection final : public Connection {
   public:
-    /// Takes ownership of an open handle.
-    explicit SqliteConnection(sqlite3* db) : db_(db) {}
+    /// Takes ownership of an open handle. A statement waits up to `lock_deadline` for another connection's
+    /// lock (the busy handler), then fails with SQLITE_BUSY ("database is locked") like any refusal.
+    explicit SqliteConnection(sqlite3* db, std::chrono::milliseconds lock_deadline = std::chrono::seconds(5));
     ~SqliteConnection() override;
     SqliteConnection(const SqliteConnection&) = delete;
     SqliteConnection& operator=(const SqliteConnection&) = delete;
@@ -27,9 +30,17 @@ class SqliteConnection final : public Connection {
     void rollback() noexcept override;
     void lock_audit_chain() override {}  // BEGIN IMMEDIATE holds every other writer off already
     FailureKind last_failure() const override;
+    void set_wait_hook(std::function<void()> hook) override { wait_hook_ = std::move(hook); }
 
   private:
+    /// sqlite3_busy_handler: waits in short steps, calling the wait hook, until the lock deadline.
+    static int on_busy(void* self, int attempts);
+
     sqlite3* db_;
+    std::chrono::milliseconds lock_deadline_;
+    std::function<void()> wait_hook_;
+    std::chrono::steady_clock::time_point busy_since_{};
+    std::chrono::steady_clock::time_point hook_called_{};
 };
 
 /// Throws StoreError with SQLite's message; a damaged file (SQLITE_CORRUPT, SQLITE_NOTADB) is named as such,

@@ -23,6 +23,7 @@
 // SessionStore on the same location for another thread (the SampleWriter does that for its own thread).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -39,6 +40,7 @@
 #include "talus/sessions/run_event.hpp"
 #include "talus/sessions/run_record.hpp"
 #include "talus/sessions/session_plan.hpp"
+#include "talus/sessions/store_deadlines.hpp"
 #include "talus/sessions/store_error.hpp"
 #include "talus/sessions/store_location.hpp"
 #include "talus/sessions/user_account.hpp"
@@ -88,8 +90,10 @@ class SessionStore {
     /// Opens or creates the file (and its parent directories), or connects to the server, and migrates the
     /// database to kSchemaVersion. Throws StoreError naming the file (or the URI without its password) when
     /// it cannot be opened, is not a talus database or has a schema version this program does not know, and
-    /// DamagedDatabaseError when the check finds a file damaged.
-    explicit SessionStore(const StoreLocation& location, OpenCheck check = OpenCheck::kQuick);
+    /// DamagedDatabaseError when the check finds a file damaged. Every statement is bounded by `deadlines`
+    /// (store_deadlines.hpp): past one it fails with a StoreError, as a refusal would.
+    explicit SessionStore(const StoreLocation& location, OpenCheck check = OpenCheck::kQuick,
+                          StoreDeadlines deadlines = {});
     ~SessionStore();
     SessionStore(const SessionStore&) = delete;
     SessionStore& operator=(const SessionStore&) = delete;
@@ -110,6 +114,9 @@ class SessionStore {
     /// fails with SQLITE_FULL exactly as on a full disk. For a writer that must stay within a quota, and for
     /// tests of what a full disk does. SQLite only: a StoreError on PostgreSQL.
     void set_max_page_count(std::int64_t pages);
+    /// Called over and over, on the calling thread, while a statement waits for the database (a lock, a
+    /// silent server), until its deadline: the sample writer spools its waiting rows from it.
+    void set_wait_hook(std::function<void()> hook);
 
     // Patients (text rules in patient.hpp). The code is unique regardless of case: adding it twice is a
     // StoreError naming the code. Looked up by code: the exact code first, else the same code in any case.
@@ -220,6 +227,7 @@ class SessionStore {
     void keep_an_admin_besides(const UserAccount& user, const char* change);
     std::optional<std::int64_t> acting_user_id() const;
     StoreLocation location_;
+    StoreDeadlines deadlines_;
     std::vector<std::string> notices_;
     std::unique_ptr<detail::Connection> db_;
     std::optional<UserAccount> acting_user_;
