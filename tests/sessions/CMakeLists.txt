@@ -26,6 +26,7 @@ add_executable(talus_sessions_tests
   records/schema_twins_test.cpp
   records/shared_server_test.cpp
   records/server_outage_test.cpp
+  records/sample_writer_deadline_test.cpp
   records/run_recovery_test.cpp
 )
 # The records tests build broken and old databases with the store's own private schema code.

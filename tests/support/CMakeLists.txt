@@ -16,6 +16,7 @@ add_library(talus_test_support STATIC
   executed_motion.cpp
   stalled_run.cpp
   played_run.cpp
+  held_database.cpp
 )
 target_include_directories(talus_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # store_fixtures builds databases at old schema versions with the store's own private migrations.

@@ -15,6 +15,14 @@ void append_all(std::vector<T>& into, std::vector<T>& from) {
     from.clear();
 }
 
+/// The recovery lines of the items of each kind past the first `from` of them.
+template <typename Samples, typename Measurements, typename Events>
+std::string lines_after(const Samples& samples, const Measurements& measurements, const Events& events,
+                        const std::array<std::size_t, 3>& from) {
+    auto tail = [](const auto& items, std::size_t first) { return std::span(items).subspan(first); };
+    return detail::recovery_lines(tail(samples, from[0]), tail(measurements, from[1]), tail(events, from[2]));
+}
+
 /// SQLite's "UNIQUE constraint failed: ..." or PostgreSQL's "... violates unique constraint ...".
 bool is_constraint_failure(const std::exception& error) {
     const std::string_view what = error.what();
@@ -29,7 +37,8 @@ SampleWriter::SampleWriter(const StoreLocation& database, std::int64_t run_id, S
       run_id_(run_id),
       options_(options),
       // The run's recorder opened (and checked) the file a moment ago.
-      store_(std::make_unique<SessionStore>(database, OpenCheck::kNone)) {
+      store_(std::make_unique<SessionStore>(database, OpenCheck::kNone, options.deadlines)) {
+    store_->set_wait_hook([this] { spool_while_waiting(); });
     if (options_.max_page_count > 0) {
         store_->set_max_page_count(options_.max_page_count);
     }
@@ -114,11 +123,15 @@ RecoveryReport SampleWriter::recovery() const {
 SampleWriter::CommitResult SampleWriter::commit(Queue& batch) {
     CommitResult result;
     try {
+        committing_ = &batch;  // the wait hook may copy it to the recovery file meanwhile, never change it
+        commit_started_ = std::chrono::steady_clock::now();
         store_->append(run_id_, batch.samples, batch.measurements, batch.events);
+        committing_ = nullptr;
         result.samples_committed = static_cast<std::int64_t>(batch.samples.size());
         batch = Queue{};
         return result;
     } catch (const std::exception& error) {
+        committing_ = nullptr;
         result.ok = false;
         result.error = error.what();
         if (!is_constraint_failure(error)) {
@@ -169,6 +182,15 @@ std::string SampleWriter::keep_message(const std::string& failure) {
     if (first_failure_.empty()) {
         first_failure_ = failure;
     }
+    ensure_recovery_file();
+    const std::string where = recovery_file_ ? "saved to " + recovery_file_->path().string()
+                                             : "lost, because no recovery file could be made either (" +
+                                                   recovery_unavailable_ + ")";
+    return failure + "; the run log is kept in memory and retried, and " + where +
+           " if the database stays unwritable";
+}
+
+bool SampleWriter::ensure_recovery_file() {
     if (!recovery_file_ && recovery_unavailable_.empty()) {
         std::string why_not;
         if (auto created = detail::RecoveryFile::create(location_, run_id_, 0, why_not)) {
@@ -177,11 +199,7 @@ std::string SampleWriter::keep_message(const std::string& failure) {
             recovery_unavailable_ = why_not;
         }
     }
-    const std::string where = recovery_file_ ? "saved to " + recovery_file_->path().string()
-                                             : "lost, because no recovery file could be made either (" +
-                                                   recovery_unavailable_ + ")";
-    return failure + "; the run log is kept in memory and retried, and " + where +
-           " if the database stays unwritable";
+    return recovery_file_ != nullptr;
 }
 
 void SampleWriter::save_to_recovery(Queue& batch) {
@@ -235,10 +253,7 @@ void SampleWriter::mirror(const Queue& batch, bool intact) {
     if (!intact) {
         unmirror();
     }
-    auto tail = [](const auto& items, std::size_t from) { return std::span(items).subspan(from); };
-    const std::string lines =
-        detail::recovery_lines(tail(batch.samples, mirrored_[0]), tail(batch.measurements, mirrored_[1]),
-                               tail(batch.events, mirrored_[2]));
+    const std::string lines = lines_after(batch.samples, batch.measurements, batch.events, mirrored_);
     if (lines.empty()) {
         return;
     }
@@ -251,13 +266,82 @@ void SampleWriter::mirror(const Queue& batch, bool intact) {
 }
 
 void SampleWriter::unmirror() {
-    if (mirrored_ != std::array<std::size_t, 3>{0, 0, 0} && recovery_file_ &&
+    constexpr std::array<std::size_t, 3> none{0, 0, 0};
+    if ((mirrored_ != none || arrivals_mirrored_ != none) && recovery_file_ &&
         !recovery_file_->cut_to_header()) {
         // Rows the database now holds must not stay in a file that would be imported: without them, or gone.
         recovery_file_->remove();
         recovery_file_.reset();
     }
-    mirrored_ = {0, 0, 0};
+    mirrored_ = none;
+    arrivals_mirrored_ = none;
+}
+
+void SampleWriter::spool_while_waiting() {
+    if (committing_ == nullptr || saving_to_recovery_ || mirror_refused_) {
+        return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (now - commit_started_ < options_.spool_after || now - last_spool_ < options_.flush_interval) {
+        return;  // not late yet, or copied a moment ago (each copy is fsynced)
+    }
+    last_spool_ = now;
+    if (!ensure_recovery_file()) {
+        return;
+    }
+    const Queue& batch = *committing_;
+    mirror(batch, true);
+    if (!recovery_file_ || mirror_refused_) {
+        return;
+    }
+    {
+        std::lock_guard lock(mutex_);
+        append_all(arrivals_.samples, queue_.samples);
+        append_all(arrivals_.measurements, queue_.measurements);
+        append_all(arrivals_.events, queue_.events);
+        rows_kept_ = static_cast<std::int64_t>(batch.rows() + arrivals_.rows());
+    }
+    const std::string lines =
+        lines_after(arrivals_.samples, arrivals_.measurements, arrivals_.events, arrivals_mirrored_);
+    if (lines.empty()) {
+        return;
+    }
+    if (!recovery_file_->append(lines)) {
+        mirror_refused_ = true;
+        unmirror();
+        return;
+    }
+    arrivals_mirrored_ = {arrivals_.samples.size(), arrivals_.measurements.size(), arrivals_.events.size()};
+}
+
+bool SampleWriter::take_arrivals(Queue& batch, bool intact) {
+    if (arrivals_.empty()) {
+        return intact;
+    }
+    if (batch.empty()) {
+        // The batch is in the database, the file must hold the arrivals alone; they have waited long.
+        unmirror();
+        batch = std::move(arrivals_);
+        arrivals_ = Queue{};
+        mirror(batch, true);
+        return true;
+    }
+    // The file holds the batch, then the arrivals' first rows of each kind: still the waiting rows' first
+    // rows of each kind once they join, if the batch is there whole.
+    constexpr std::array<std::size_t, 3> none{0, 0, 0};
+    const std::array<std::size_t, 3> batch_rows{batch.samples.size(), batch.measurements.size(),
+                                                batch.events.size()};
+    const bool still_first_rows = intact && (arrivals_mirrored_ == none || mirrored_ == batch_rows);
+    if (still_first_rows) {
+        for (std::size_t kind = 0; kind < 3; ++kind) {
+            mirrored_[kind] += arrivals_mirrored_[kind];
+        }
+    }
+    arrivals_mirrored_ = none;
+    append_all(batch.samples, arrivals_.samples);
+    append_all(batch.measurements, arrivals_.measurements);
+    append_all(batch.events, arrivals_.events);
+    return still_first_rows;
 }
 
 void SampleWriter::run() {
@@ -274,6 +358,7 @@ void SampleWriter::run() {
             append_all(batch.samples, queue_.samples);
             append_all(batch.measurements, queue_.measurements);
             append_all(batch.events, queue_.events);
+            rows_kept_ = static_cast<std::int64_t>(batch.rows());  // waiting still, while it is committed
         }
         CommitResult result;
         std::optional<std::string> message;
@@ -284,6 +369,7 @@ void SampleWriter::run() {
             } else {
                 const std::size_t rows_before = batch.rows();
                 result = commit(batch);
+                const bool intact = take_arrivals(batch, batch.rows() == rows_before);
                 message = result.error;
                 if (batch.empty()) {
                     unmirror();  // every waiting row is in the database
@@ -294,7 +380,7 @@ void SampleWriter::run() {
                         save_to_recovery(batch);
                         message.reset();  // save_to_recovery said where
                     } else {
-                        mirror(batch, batch.rows() == rows_before);
+                        mirror(batch, intact);
                     }
                 }
             }
@@ -323,6 +409,7 @@ void SampleWriter::finish(Queue& batch) {
     // One more try for what the database refused; what it still refuses goes to the recovery file.
     if (!batch.empty() && !saving_to_recovery_) {
         const CommitResult result = commit(batch);
+        take_arrivals(batch, false);
         std::lock_guard lock(mutex_);
         samples_committed_ += result.samples_committed;
         if (result.ok) {

@@ -16,6 +16,10 @@
 // While rows wait in memory they are also copied to the recovery file as they arrive (fsynced at every
 // interval), and the file is cut back to its header once the database has taken them: a process killed
 // or a machine that loses power during an outage leaves them there to import, not lost with the memory.
+// That starts as soon as a commit is late (spool_after), not only once it failed: a commit that waits for a
+// lock or a silent server has its rows, and those pushed meanwhile, copied there while it waits. And no
+// commit waits long: past its deadline (options.deadlines, StoreDeadlines::for_run_log) it fails as a
+// refusal does, the connection is made again, and the rows are retried.
 //
 // A row the database refuses for good (a sequence pushed twice) is dropped alone, the rest of its batch
 // committed, and error() says so.
@@ -39,6 +43,7 @@
 
 #include "talus/sessions/logged_sample.hpp"
 #include "talus/sessions/run_event.hpp"
+#include "talus/sessions/store_deadlines.hpp"
 #include "talus/sessions/store_location.hpp"
 
 namespace talus::sessions {
@@ -55,6 +60,11 @@ struct SampleWriterOptions {
     std::size_t max_kept_rows = 360000;
     /// PRAGMA max_page_count for the writer's connection, 0 for none (SessionStore::set_max_page_count).
     std::int64_t max_page_count = 0;
+    /// How long the writer's statements may wait for the database before they fail.
+    StoreDeadlines deadlines = StoreDeadlines::for_run_log();
+    /// A commit still waiting this long is late: its rows, and those pushed while it waits, are copied to
+    /// the recovery file, so that a process killed meanwhile loses none of them.
+    std::chrono::milliseconds spool_after{200};
 };
 
 /// What the writer saved outside the database because the database would not take it.
@@ -128,6 +138,15 @@ class SampleWriter {
     /// The copied rows reached the database (or are about to be written whole): the file goes back to its
     /// header.
     void unmirror();
+    /// The recovery file, made now if there is none; false when no place takes one.
+    bool ensure_recovery_file();
+    /// Called by the store while a commit waits: once it is late, copies the batch it commits and what was
+    /// pushed since to the recovery file.
+    void spool_while_waiting();
+    /// After a commit returned: what arrived while it waited joins the batch. Whether the file still holds
+    /// the waiting rows' first rows of each kind (`intact`: the commit left the batch whole); when not,
+    /// mirror() writes them again.
+    bool take_arrivals(Queue& batch, bool intact);
 
     /// Also where recovery files go first: beside the database file (recovery_directories).
     StoreLocation location_;
@@ -157,6 +176,13 @@ class SampleWriter {
     bool mirror_refused_ = false;
     std::string first_failure_;
     std::string recovery_unavailable_;
+    /// While a commit runs: its batch (read only), when it started, and what was taken from the queue
+    /// meanwhile (copied to the file behind the batch: `arrivals_mirrored_` of each kind).
+    const Queue* committing_ = nullptr;
+    std::chrono::steady_clock::time_point commit_started_{};
+    std::chrono::steady_clock::time_point last_spool_{};
+    Queue arrivals_;
+    std::array<std::size_t, 3> arrivals_mirrored_{0, 0, 0};
     std::thread thread_;
 };
 
