@@ -333,22 +333,22 @@ void PostgresConnection::give_up(const std::string& doing) {
                      "statement)");
 }
 
-void PostgresConnection::flush_within(Clock::time_point deadline, const std::string& doing) {
+void PostgresConnection::flush_within(const std::string& doing) {
     for (;;) {
         const int pending = PQflush(connection_);
         if (pending <= 0) {
             return;  // all sent, or failed: the result says which
         }
-        if (!wait_for_socket(POLLIN | POLLOUT, deadline)) {
+        if (!wait_for_socket(POLLIN | POLLOUT, Clock::now() + deadlines_.reply)) {
             give_up(doing);
         }
         PQconsumeInput(connection_);  // the server may answer while we send; libpq must read it
     }
 }
 
-void PostgresConnection::await_result(Clock::time_point deadline, const std::string& doing) {
+void PostgresConnection::await_result(const std::string& doing) {
     while (PQisBusy(connection_) != 0) {
-        if (!wait_for_socket(POLLIN, deadline)) {
+        if (!wait_for_socket(POLLIN, Clock::now() + deadlines_.reply)) {
             give_up(doing);
         }
         if (PQconsumeInput(connection_) == 0) {
@@ -361,11 +361,10 @@ PGresult* PostgresConnection::round_trip(const std::function<int(PGconn*)>& send
     if (send(connection_) == 0) {
         return nullptr;
     }
-    const auto deadline = Clock::now() + deadlines_.reply;
-    flush_within(deadline, doing);
+    flush_within(doing);
     PGresult* kept = nullptr;
     for (;;) {
-        await_result(deadline, doing);
+        await_result(doing);
         PGresult* next = PQgetResult(connection_);
         if (next == nullptr) {
             return kept;
@@ -385,7 +384,6 @@ PGresult* PostgresConnection::round_trip(const std::function<int(PGconn*)>& send
 }
 
 void PostgresConnection::put_copy(const std::function<int()>& put, const std::string& doing) {
-    const auto deadline = Clock::now() + deadlines_.reply;
     for (;;) {
         const int taken = put();
         if (taken != 0) {
@@ -394,7 +392,7 @@ void PostgresConnection::put_copy(const std::function<int()>& put, const std::st
             }
             return;
         }
-        if (!wait_for_socket(POLLIN | POLLOUT, deadline)) {
+        if (!wait_for_socket(POLLIN | POLLOUT, Clock::now() + deadlines_.reply)) {
             give_up(doing);
         }
         PQconsumeInput(connection_);

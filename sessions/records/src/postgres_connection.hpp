@@ -42,10 +42,10 @@ class PostgresConnection final : public Connection {
     bool worth_sending_again() const {
         return (connection_ == nullptr || PQstatus(connection_) == CONNECTION_BAD) && !in_transaction_;
     }
-    /// Sends one request with `send` (PQsendQuery and its kin) and waits for its results within the reply
-    /// deadline: the last result (the first failed one, if any), or the COPY IN result that starts a copy;
-    /// null when it could not be sent (PQerrorMessage says why). A server silent past the deadline: the
-    /// connection is dropped and a StoreError says so, naming `doing`.
+    /// Sends one request with `send` (PQsendQuery and its kin) and waits for its results, each wait for the
+    /// server within the reply deadline: the last result (the first failed one, if any), or the COPY IN
+    /// result that starts a copy; null when it could not be sent (PQerrorMessage says why). A server silent
+    /// past the deadline: the connection is dropped and a StoreError says so, naming `doing`.
     PGresult* round_trip(const std::function<int(PGconn*)>& send, const std::string& doing);
     /// The name of the prepared statement for this SQL and these parameter types, preparing it the first
     /// time.
@@ -76,13 +76,15 @@ class PostgresConnection final : public Connection {
     void connect();
     /// Until the socket is ready for `events` (POLLIN, POLLOUT); false at `deadline`. Calls the wait hook.
     bool wait_for_socket(short events, Clock::time_point deadline);
-    /// Sends what libpq still buffers, reading meanwhile; throws past the deadline.
-    void flush_within(Clock::time_point deadline, const std::string& doing);
-    /// Reads until a result is ready without blocking; throws past the deadline.
-    void await_result(Clock::time_point deadline, const std::string& doing);
+    // Each wait for the server has the reply deadline: a result that streams in for longer is no silence.
+    /// Sends what libpq still buffers, reading meanwhile; throws when the server takes nothing for `reply`.
+    void flush_within(const std::string& doing);
+    /// Reads until a result is ready without blocking; throws when the server says nothing for `reply`.
+    void await_result(const std::string& doing);
     /// The server missed the deadline: drops the connection and throws, naming what waited.
     [[noreturn]] void give_up(const std::string& doing);
-    /// PQputCopyData or PQputCopyEnd (`put`) until libpq takes it; throws past the deadline.
+    /// PQputCopyData or PQputCopyEnd (`put`) until libpq takes it; throws when the server takes nothing for
+    /// `reply`.
     void put_copy(const std::function<int()>& put, const std::string& doing);
 
     std::string uri_;

@@ -44,6 +44,10 @@ void bind_device_report(Statement& statement, int first, const std::optional<Dev
 /// The advisory lock one PostgreSQL store holds while it reads the schema version and migrates.
 constexpr std::int64_t kMigrationLockKey = 0x74616c76;
 
+/// Samples per COPY statement on a server: about a tenth of a second's work for it (117,000 samples/s over
+/// loopback, docs/benchmarks.md), far within a run log's 2 s statement deadline.
+constexpr std::size_t kSamplesPerCopy = 10000;
+
 constexpr const char* kPatientColumns =
     "id, code, name, birth_year, sport, injured_side, notes, created_at, ankle_axis_height_m";
 
@@ -874,14 +878,18 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
     if (auto* server = dynamic_cast<detail::PostgresConnection*>(db_.get());
         server != nullptr && !samples.empty()) {
         // On a server the samples go by COPY: one round trip for the batch, where an INSERT each took one per
-        // sample (docs/benchmarks.md).
-        std::size_t next = 0;
-        server->copy_in(std::string("samples (") + kSampleColumns + ")", [&](std::string& block) {
-            for (; next < samples.size() && block.size() < (1u << 20); ++next) {
-                append_sample_copy_row(block, run_id, samples[next]);
-            }
-            return next < samples.size();
-        });
+        // sample (docs/benchmarks.md). A long backlog (an outage's) goes in several, each one statement well
+        // within the statement deadline.
+        for (std::size_t first = 0; first < samples.size(); first += kSamplesPerCopy) {
+            const std::size_t end = std::min(samples.size(), first + kSamplesPerCopy);
+            std::size_t next = first;
+            server->copy_in(std::string("samples (") + kSampleColumns + ")", [&](std::string& block) {
+                for (; next < end && block.size() < (1u << 20); ++next) {
+                    append_sample_copy_row(block, run_id, samples[next]);
+                }
+                return next < end;
+            });
+        }
     } else if (!samples.empty()) {
         Statement insert(*db_,
                          std::string("INSERT INTO samples (") + kSampleColumns +

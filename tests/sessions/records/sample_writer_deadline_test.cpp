@@ -166,6 +166,17 @@ TEST_P(SampleWriterDeadlineOnBothBackends, AProcessKilledWhileACommitWaitsForALo
 
 TALUS_ON_BOTH_BACKENDS(SampleWriterDeadlineOnBothBackends);
 
+TEST(DeadlinesOnPostgres, AnOutagesBacklogGoesInThoughItIsMoreThanOneStatementCouldTakeInTime) {
+    const StoreLocation server = testing::fresh_postgres_location();
+    auto fixture = testing::store_with_run(server);
+    StoreDeadlines deadlines;
+    deadlines.statement = 600ms;  // one COPY of all of them takes about twice that
+    SessionStore store(server, OpenCheck::kNone, deadlines);
+    const auto backlog = testing::logged_samples(150000);
+    store.append(fixture.run.id, backlog);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 150000);
+}
+
 TEST(FrozenServerOnPostgres, ACommitToAServerThatStopsAnsweringFailsInTimeIsSpooledAndArrivesWhenItAnswers) {
     const StoreLocation server = testing::fresh_postgres_location();
     auto fixture = testing::store_with_run(server);

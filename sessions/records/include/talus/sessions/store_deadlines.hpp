@@ -8,16 +8,17 @@
 namespace talus::sessions {
 
 struct StoreDeadlines {
-    /// The server's statement_timeout for the session: a statement running longer is cancelled by the
-    /// server, which says so. Zero for none (a bulk copy, whose one COPY may take minutes). PostgreSQL only.
-    std::chrono::milliseconds statement{15000};
+    /// The server's statement_timeout for the session: a statement running longer (its rows sent
+    /// included) is cancelled by the server, which says so. Zero for none (a bulk copy, whose one COPY may
+    /// take minutes). PostgreSQL only.
+    std::chrono::milliseconds statement{60000};
     /// A statement waiting this long for a lock fails: PostgreSQL's lock_timeout (a table another session
     /// locked, a row another transaction inserts), SQLite's busy timeout (another connection's write lock).
     std::chrono::milliseconds lock{5000};
-    /// The client's own bound on one wait for the server, a reply or room to send: a server that stops
-    /// answering entirely is given up on after it, the connection dropped and made again before the next
-    /// statement. Longer than `statement`, so that a server that still works says its own reason first.
-    /// PostgreSQL only.
+    /// The client's own bound on one wait for the server, for a reply or for room to send: a server silent
+    /// that long (a frozen process, a cable cut without a reset) is given up on, the connection dropped and
+    /// made again before the next statement. A result that keeps arriving is never cut by it. PostgreSQL
+    /// only.
     std::chrono::milliseconds reply{20000};
     /// Connecting, TLS and login included (libpq's connect_timeout, which a URI's own connect_timeout
     /// overrides). PostgreSQL only.
