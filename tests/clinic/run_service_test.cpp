@@ -394,7 +394,8 @@ TEST_F(RunServiceTest, TheRequestsNotesAreTheRunsFirstEvents) {
 TEST_F(RunServiceTest, ALogTheDatabaseRefusesIsSaidWaitingStopsTheRunAndArrivesWhenItIsTakenAgain) {
     EXPECT_FALSE(runs.log_backlog());  // no run logs
     // Long enough (80 s of plan, 20 s at kTimeScale) that the run is still playing when the log's commits
-    // give up waiting for the lock (5 s): with 20 repetitions it could end first on a loaded machine.
+    // give up waiting for the lock (the run log's lock deadline, 1 s): with 20 repetitions it could end
+    // first on a loaded machine.
     start(testing::plan_away_from_neutral(10.0, 80));
     ASSERT_TRUE(wait_until_playing_at(5.0));
     ASSERT_TRUE(runs.log_backlog());
