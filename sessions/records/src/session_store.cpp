@@ -41,10 +41,12 @@ void bind_device_report(Statement& statement, int first, const std::optional<Dev
     }
 }
 
-constexpr int kBusyTimeoutMs = 5000;
-
 /// The advisory lock one PostgreSQL store holds while it reads the schema version and migrates.
 constexpr std::int64_t kMigrationLockKey = 0x74616c76;
+
+/// Samples per COPY statement on a server: about a tenth of a second's work for it (117,000 samples/s over
+/// loopback, docs/benchmarks.md), far within a run log's 2 s statement deadline.
+constexpr std::size_t kSamplesPerCopy = 10000;
 
 constexpr const char* kPatientColumns =
     "id, code, name, birth_year, sport, injured_side, notes, created_at, ankle_axis_height_m";
@@ -298,7 +300,8 @@ std::string utc_now_iso8601() {
     return text;
 }
 
-SessionStore::SessionStore(const StoreLocation& location, OpenCheck check) : location_(location) {
+SessionStore::SessionStore(const StoreLocation& location, OpenCheck check, StoreDeadlines deadlines)
+    : location_(location), deadlines_(deadlines) {
     if (location_.is_file()) {
         open_sqlite(check);
     } else {
@@ -331,9 +334,8 @@ void SessionStore::open_sqlite(OpenCheck check) {
         sqlite3_close(handle);
         throw StoreError(file.string() + ": cannot be opened: " + reason);
     }
-    db_ = std::make_unique<detail::SqliteConnection>(handle);
+    db_ = std::make_unique<detail::SqliteConnection>(handle, deadlines_.lock);
     try {
-        sqlite3_busy_timeout(handle, kBusyTimeoutMs);
         detail::execute(*db_, "PRAGMA foreign_keys = ON");
         // Everything up to the migrations only reads: a file that is refused is left exactly as it was.
         const int version = read_known_version();
@@ -362,7 +364,7 @@ void SessionStore::open_sqlite(OpenCheck check) {
 
 void SessionStore::open_postgres() {
     const std::string shown = location_.display();
-    db_ = std::make_unique<detail::PostgresConnection>(location_.connection_uri(), shown);
+    db_ = std::make_unique<detail::PostgresConnection>(location_.connection_uri(), shown, deadlines_);
     try {
         // One store migrates at a time: a second console opening the same new database waits, then finds it
         // migrated. A session-level advisory lock, since the migrations take transactions of their own.
@@ -445,6 +447,10 @@ void SessionStore::write_schema_version(int version) {
     Statement insert(*db_, "INSERT INTO talus_schema (version) VALUES (?1)");
     insert.bind(1, version);
     insert.run();
+}
+
+void SessionStore::set_wait_hook(std::function<void()> hook) {
+    db_->set_wait_hook(std::move(hook));
 }
 
 void SessionStore::set_max_page_count(std::int64_t pages) {
@@ -872,14 +878,18 @@ void SessionStore::append(std::int64_t run_id, std::span<const LoggedSample> sam
     if (auto* server = dynamic_cast<detail::PostgresConnection*>(db_.get());
         server != nullptr && !samples.empty()) {
         // On a server the samples go by COPY: one round trip for the batch, where an INSERT each took one per
-        // sample (docs/benchmarks.md).
-        std::size_t next = 0;
-        server->copy_in(std::string("samples (") + kSampleColumns + ")", [&](std::string& block) {
-            for (; next < samples.size() && block.size() < (1u << 20); ++next) {
-                append_sample_copy_row(block, run_id, samples[next]);
-            }
-            return next < samples.size();
-        });
+        // sample (docs/benchmarks.md). A long backlog (an outage's) goes in several, each one statement well
+        // within the statement deadline.
+        for (std::size_t first = 0; first < samples.size(); first += kSamplesPerCopy) {
+            const std::size_t end = std::min(samples.size(), first + kSamplesPerCopy);
+            std::size_t next = first;
+            server->copy_in(std::string("samples (") + kSampleColumns + ")", [&](std::string& block) {
+                for (; next < end && block.size() < (1u << 20); ++next) {
+                    append_sample_copy_row(block, run_id, samples[next]);
+                }
+                return next < end;
+            });
+        }
     } else if (!samples.empty()) {
         Statement insert(*db_,
                          std::string("INSERT INTO samples (") + kSampleColumns +
