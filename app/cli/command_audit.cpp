@@ -1,7 +1,8 @@
 // talus-cli audit: the audit trail, listed (filtered by patient or user), its hash chain checked (against
 // anchors kept elsewhere, so that entries cut off its end are seen), or its end printed as an anchor to keep
 // elsewhere. Its --user filters the list, so the login is --as NAME; reading the trail takes an admin.
-//   audit verify [--anchor ID:HASH[,ID:HASH...]]: exit 0 intact, 1 broken (the first broken entry named).
+//   audit verify [--anchor ID:HASH[,ID:HASH...]]: exit 0 intact, 1 broken (the first broken entry named, a
+//   missing append-only trigger, an account not as the trail last recorded it: each said).
 //   audit head: the newest entry as an anchor ({"id", "hash", "anchor"}), for a log kept outside the
 //   database.
 #include <ostream>
@@ -111,18 +112,36 @@ int verify(const ArgumentList& arguments, CommandContext& context) {
     const std::vector<clinic::AuditAnchor> anchors = anchors_option(arguments);
     sessions::SessionStore store = open_as_admin(arguments, context);
     const clinic::AuditVerdict verdict = clinic::verify_audit_trail(store.audit_entries(), anchors);
-    nlohmann::json out{
-        {"intact", verdict.intact()}, {"entries", verdict.entries}, {"anchors_checked", anchors.size()}};
+    // An intact chain proves little if the table no longer refuses changes, or if the accounts it vouches
+    // for were changed beside it.
+    const std::vector<std::string> guard = store.audit_guard_problems();
+    const std::vector<std::string> accounts = store.account_seal_problems();
+    const bool intact = verdict.intact() && guard.empty() && accounts.empty();
+    nlohmann::json out{{"intact", intact},
+                       {"entries", verdict.entries},
+                       {"anchors_checked", anchors.size()},
+                       {"append_only", guard},
+                       {"accounts", accounts}};
     if (!verdict.intact()) {
         out["first_broken_id"] = *verdict.first_broken_id;
         out["reason"] = verdict.reason;
     }
     context.out << out.dump(2) << "\n";
-    if (verdict.intact()) {
+    if (intact) {
         return kAnswered;
     }
-    context.err << "talus-cli audit verify: the audit trail of " << store.file().string()
-                << " is broken at entry " << *verdict.first_broken_id << ": " << verdict.reason << "\n";
+    const std::string trail = "talus-cli audit verify: the audit trail of " + store.file().string();
+    if (!verdict.intact()) {
+        context.err << trail << " is broken at entry " << *verdict.first_broken_id << ": " << verdict.reason
+                    << "\n";
+    }
+    for (const std::string& problem : guard) {
+        context.err << trail << " is not append-only: " << problem << "\n";
+    }
+    for (const std::string& problem : accounts) {
+        context.err << "talus-cli audit verify: an account is not as the trail recorded it: " << problem
+                    << "\n";
+    }
     return kAnswerIsNo;
 }
 

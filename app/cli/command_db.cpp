@@ -1,6 +1,7 @@
 // talus-cli db: the clinic's database file itself.
-//   db check [--db FILE]: is it intact? Reads the whole file (PRAGMA integrity_check and foreign_key_check)
-//     and its schema version, and changes nothing. Exit 0 intact, 1 damaged (what, on stderr and in the
+//   db check [--db FILE]: is it intact? Reads the whole file (PRAGMA integrity_check and foreign_key_check),
+//     its schema version, the audit trail's append-only triggers and the accounts against the trail, and
+//     changes nothing. Exit 0 intact, 1 damaged (what, on stderr and in the
 //     JSON), 2 bad input (no such file, cannot be opened).
 //   db recover RECOVERY-FILE [--db FILE]: adds what a run saved outside the database (disk full, server
 //     away) to its run. Exit 0 imported, 2 bad input (not a recovery file, not this database's run, imported
@@ -41,7 +42,8 @@ nlohmann::json lines_json(const std::vector<std::string>& lines) {
 
 int check(const ArgumentList& arguments, CommandContext& context) {
     arguments.allow_only({"db"});
-    const sessions::DatabaseCheck check = sessions::check_database(database_path_from_option(arguments));
+    const sessions::DatabaseCheck check =
+        sessions::check_database(database_path_from_option(arguments), &clinic::account_digest);
     const nlohmann::json out{
         {"file", check.file.string()},
         {"intact", check.intact()},
@@ -51,6 +53,7 @@ int check(const ArgumentList& arguments, CommandContext& context) {
                           : lines_json(check.integrity_problems)},
         {"foreign_keys", lines_json(check.foreign_key_problems)},
         {"schema_problems", lines_json(check.schema_problems)},
+        {"audit", lines_json(check.audit_problems)},
         {"warnings", lines_json(check.warnings)},
     };
     context.out << out.dump(2) << "\n";
@@ -61,8 +64,8 @@ int check(const ArgumentList& arguments, CommandContext& context) {
         return kAnswered;
     }
     context.err << "talus-cli db check: " << check.file.string() << " is damaged:\n";
-    for (const auto* lines :
-         {&check.schema_problems, &check.integrity_problems, &check.foreign_key_problems}) {
+    for (const auto* lines : {&check.schema_problems, &check.integrity_problems, &check.foreign_key_problems,
+                              &check.audit_problems}) {
         for (const std::string& line : *lines) {
             context.err << "  " << line << "\n";
         }

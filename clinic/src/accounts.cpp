@@ -114,6 +114,14 @@ UserAccount Accounts::log_in(const std::string& name, std::string_view password,
         throw AccountError("the account " + quoted(user->name) + " was disabled by an admin (" +
                            *user->disabled_at + "): ask an admin to enable it; nothing was changed");
     }
+    if (const std::optional<std::string> changed = store_.account_seal_problem(*user)) {
+        // The row is not what talus last made it (a role edited, a password hash copied in): whoever logs
+        // in with it would act as someone the trail never said they were.
+        audit(store_, "login_refused", quoted(user->name) + ": " + *changed);
+        throw AccountError(*changed +
+                           "; the login is refused and nothing was changed: tell the clinic's admin "
+                           "(talus-cli audit verify names every such account)");
+    }
     store_.clear_failed_logins(user->id);
     store_.set_acting_user(user);
     audit(store_, "login", user->name + " (" + std::string(sessions::role_name(user->role)) + ")");

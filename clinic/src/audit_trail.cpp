@@ -29,11 +29,12 @@ std::string audit_canonical_form(const sessions::AuditEntry& entry) {
     return form;
 }
 
-std::string audit_hash(const sessions::AuditEntry& entry) {
+namespace {
+
+std::string sha256_hex(const std::string& form) {
     if (sodium_init() < 0) {
         throw std::runtime_error("libsodium cannot start on this system: the audit trail cannot be sealed");
     }
-    const std::string form = audit_canonical_form(entry);
     unsigned char digest[crypto_hash_sha256_BYTES];
     crypto_hash_sha256(digest, reinterpret_cast<const unsigned char*>(form.data()), form.size());
     char hex[2 * crypto_hash_sha256_BYTES + 1];
@@ -41,8 +42,24 @@ std::string audit_hash(const sessions::AuditEntry& entry) {
     return hex;
 }
 
+}  // namespace
+
+std::string audit_hash(const sessions::AuditEntry& entry) {
+    return sha256_hex(audit_canonical_form(entry));
+}
+
+std::string account_digest(const sessions::UserAccount& account) {
+    std::string form = "talus-account-1\n";
+    append_field(form, std::to_string(account.id));
+    append_field(form, account.name);
+    append_field(form, std::string(sessions::role_name(account.role)));
+    append_field(form, account.password_hash);
+    append_field(form, account.disabled_at);
+    return sha256_hex(form);
+}
+
 void seal_audit_trail(sessions::SessionStore& store) {
-    store.set_audit_seal(&audit_hash);
+    store.set_audit_seal(sessions::AuditSeal(&audit_hash, &account_digest));
 }
 
 AuditVerdict verify_audit_trail(const std::vector<sessions::AuditEntry>& entries,

@@ -243,8 +243,15 @@ TEST(AccountsCli, AuditListAndVerifyFindAnEditedEntry) {
         run_with(with_db({"audit", "verify", "--anchor", anchor, "--as", "Ana"}, db), kAdminPassword);
     EXPECT_EQ(cut_off.exit_status, 1) << cut_off.err;
     EXPECT_NE(cut_off.err.find("entries were cut off its end"), std::string::npos) << cut_off.err;
-    EXPECT_TRUE(run_with(with_db({"audit", "verify", "--as", "Ana"}, db), kAdminPassword).exit_status == 0)
-        << "without the anchor the shorter chain looks intact";
+    // Without the anchor the shorter chain looks intact, but the trigger dropped to cut it is said.
+    const CliResult unanchored = run_with(with_db({"audit", "verify", "--as", "Ana"}, db), kAdminPassword);
+    EXPECT_EQ(unanchored.exit_status, 1) << unanchored.err;
+    const json unanchored_verdict = json::parse(unanchored.out);
+    EXPECT_FALSE(unanchored_verdict.contains("first_broken_id")) << "the chain itself is intact";
+    ASSERT_EQ(unanchored_verdict["append_only"].size(), 1u);
+    EXPECT_NE(unanchored.err.find("is not append-only: the trigger audit_refuses_delete is missing"),
+              std::string::npos)
+        << unanchored.err;
 
     // An attacker with the file: the triggers dropped, the assessment's entry made to name another user.
     sqlite3* raw = nullptr;
@@ -271,6 +278,44 @@ TEST(AccountsCli, AuditListAndVerifyFindAnEditedEntry) {
     EXPECT_EQ(verdict["first_broken_id"], edited_id);
     EXPECT_NE(broken.err.find("broken at entry " + std::to_string(edited_id)), std::string::npos)
         << broken.err;
+}
+
+TEST(AccountsCli, DbCheckAndAuditVerifyNameAnAccountEditedAndATriggerDropped) {
+    const std::string db = clinic_with_users("tampered.sqlite");
+    const CliResult clean = run_cli({"db", "check", "--db", db});
+    ASSERT_EQ(clean.exit_status, 0) << clean.err;
+    EXPECT_TRUE(json::parse(clean.out)["audit"].empty());
+
+    execute_sql(db, "UPDATE users SET role = 'admin' WHERE name = 'Ben'");
+    const std::string named = "user 'Ben' (id 2) is not as the audit trail last recorded it";
+    const CliResult checked = run_cli({"db", "check", "--db", db});
+    EXPECT_EQ(checked.exit_status, 1) << checked.err;
+    EXPECT_NE(checked.err.find(named), std::string::npos) << checked.err;
+    const CliResult verified = run_with(with_db({"audit", "verify", "--as", "Ana"}, db), kAdminPassword);
+    EXPECT_EQ(verified.exit_status, 1) << verified.err;
+    const json verdict = json::parse(verified.out);
+    EXPECT_FALSE(verdict["intact"].get<bool>());
+    ASSERT_EQ(verdict["accounts"].size(), 1u);
+    EXPECT_NE(verdict["accounts"][0].get<std::string>().find(named), std::string::npos);
+    const CliResult ben = run_with(with_db({"patients", "list", "--user", "Ben"}, db), kTherapistPassword);
+    EXPECT_EQ(ben.exit_status, 2);
+    EXPECT_NE(ben.err.find("the login is refused"), std::string::npos) << ben.err;
+
+    execute_sql(db, "DROP TRIGGER audit_refuses_update");
+    const CliResult dropped = run_cli({"db", "check", "--db", db});
+    EXPECT_EQ(dropped.exit_status, 1);
+    EXPECT_NE(dropped.err.find("the trigger audit_refuses_update is missing"), std::string::npos)
+        << dropped.err;
+    EXPECT_EQ(json::parse(dropped.out)["audit"].size(), 2u);
+}
+
+TEST(AccountsCli, ADatabaseWhoseUsersWereDeletedIsRefusedNotOpenedWithoutALogin) {
+    const std::string db = clinic_with_users("users-deleted.sqlite");
+    execute_sql(db, "DELETE FROM users");
+    expect_bad_input(with_db({"patients", "list"}, db), "they were deleted outside talus");
+    const CliResult checked = run_cli({"db", "check", "--db", db});
+    EXPECT_EQ(checked.exit_status, 1);
+    EXPECT_NE(checked.err.find("the users table has none"), std::string::npos) << checked.err;
 }
 
 TEST(AccountsCli, RunsListAndProgressNameWhoDidIt) {

@@ -198,8 +198,8 @@ TEST_P(AccountsOnBothBackends, ADisabledAccountCannotLogInEvenWithItsPasswordUnt
     EXPECT_EQ(clinic.accounts.set_may_log_in("Ben", true, admin).disabled_at, std::nullopt);
     EXPECT_EQ(clinic.accounts.log_in("Ben", kTherapistPassword).name, "Ben");
     EXPECT_EQ(audited_actions_from(clinic.store, "user_disabled"),
-              (std::vector<std::string>{"user_disabled", "login_failed", "login_refused", "user_enabled",
-                                        "login"}));
+              (std::vector<std::string>{"user_disabled", "account_sealed", "login_failed", "login_refused",
+                                        "user_enabled", "account_sealed", "login"}));
     EXPECT_TRUE(verify_audit_trail(clinic.store.audit_entries()).intact());
 }
 
@@ -233,9 +233,13 @@ TEST_P(AccountsOnBothBackends, RolesChangeButTheLastAdminWhoMayLogInIsNeverTaken
     clinic.accounts.change_role("Ana", UserRole::kAdmin, ben_admin);
     clinic.accounts.set_may_log_in("Ana", false, ben_admin);
     EXPECT_EQ(clinic.store.audit_entries().size(), entries);
-    EXPECT_EQ(audited_actions_from(clinic.store, "user_role_changed"),
-              (std::vector<std::string>{"user_role_changed", "user_disabled"}));
-    EXPECT_NE(clinic.store.audit_entries().back().detail.find("Ana (admin)"), std::string::npos);
+    EXPECT_EQ(
+        audited_actions_from(clinic.store, "user_role_changed"),
+        (std::vector<std::string>{"user_role_changed", "account_sealed", "user_disabled", "account_sealed"}));
+    const auto entries_now = clinic.store.audit_entries();
+    EXPECT_NE(entries_now[entries_now.size() - 2].detail.find("Ana (admin)"), std::string::npos);
+    EXPECT_NE(entries_now.back().detail.find("(Ana, admin, disabled since "), std::string::npos)
+        << entries_now.back().detail;
 }
 
 TEST_P(AccountsOnBothBackends, AnAdminTakenAwayOnAnotherConsoleCanNoLongerManageUsersHere) {
@@ -265,7 +269,130 @@ TEST_P(AccountsOnBothBackends, AnAdminTakenAwayOnAnotherConsoleCanNoLongerManage
     EXPECT_EQ(cai.role, UserRole::kAdmin);
 }
 
+/// Accounts sealed into the audit trail: a user row changed, added or deleted outside talus (by SQL, as
+/// anyone who can write the file or, on a server, the table could) is named, and its login refused.
+class AccountsSealedOnBothBackends : public testing::StoreBackendTest {
+  protected:
+    /// Admin Ana and therapist Ben, added as talus adds them; the store is closed on return.
+    sessions::StoreLocation clinic_of_ana_and_ben(const std::string& name) const {
+        const sessions::StoreLocation location = fresh_location(name);
+        SealedStore clinic(location);
+        const auto ana = clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+        clinic.accounts.add_user("Ben", UserRole::kTherapist, kTherapistPassword, ana);
+        EXPECT_TRUE(clinic.store.account_seal_problems().empty());
+        return location;
+    }
+};
+
+TEST_P(AccountsSealedOnBothBackends, ARoleEditedOutsideTalusIsNamedAndItsLoginRefused) {
+    const auto location = clinic_of_ana_and_ben("role-edited.sqlite");
+    ASSERT_EQ(testing::sql_error(location, "UPDATE users SET role = 'admin' WHERE name = 'Ben'"), "");
+    SealedStore clinic(location);
+    const std::vector<std::string> problems = clinic.store.account_seal_problems();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("user 'Ben' (id 2) is not as the audit trail last recorded it"),
+              std::string::npos)
+        << problems[0];
+    const std::string refused = message_of([&] { clinic.accounts.log_in("Ben", kTherapistPassword); });
+    EXPECT_NE(refused.find("changed outside talus; the login is refused"), std::string::npos) << refused;
+    EXPECT_FALSE(clinic.store.acting_user());
+    EXPECT_EQ(clinic.store.audit_entries().back().action, "login_refused");
+    EXPECT_EQ(clinic.accounts.log_in("Ana", kAdminPassword).name, "Ana") << "Ana's row is as sealed";
+}
+
+TEST_P(AccountsSealedOnBothBackends, APasswordHashCopiedFromAnotherUserIsNamedAndItsLoginRefused) {
+    const auto location = clinic_of_ana_and_ben("hash-copied.sqlite");
+    // Ben's hash onto Ana: Ben's password would then log in as Ana, and the trail would name her.
+    ASSERT_EQ(
+        testing::sql_error(location,
+                           "UPDATE users SET password_hash = (SELECT password_hash FROM users WHERE name = "
+                           "'Ben') WHERE name = 'Ana'"),
+        "");
+    SealedStore clinic(location);
+    const std::vector<std::string> problems = clinic.store.account_seal_problems();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("user 'Ana' (id 1)"), std::string::npos) << problems[0];
+    const std::string refused = message_of([&] { clinic.accounts.log_in("Ana", kTherapistPassword); });
+    EXPECT_NE(refused.find("the login is refused"), std::string::npos) << refused;
+    EXPECT_FALSE(clinic.store.acting_user());
+}
+
+TEST_P(AccountsSealedOnBothBackends, AUserAddedOutsideTalusIsNamed) {
+    const auto location = clinic_of_ana_and_ben("user-inserted.sqlite");
+    ASSERT_EQ(
+        testing::sql_error(location,
+                           "INSERT INTO users (name, name_key, role, password_hash, created_at) SELECT "
+                           "'Eve', 'eve', 'admin', password_hash, created_at FROM users WHERE name = 'Ben'"),
+        "");
+    SealedStore clinic(location);
+    const std::vector<std::string> problems = clinic.store.account_seal_problems();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("user 'Eve' (id 3) has no account entry in the audit trail"),
+              std::string::npos)
+        << problems[0];
+    EXPECT_NE(
+        message_of([&] { clinic.accounts.log_in("Eve", kTherapistPassword); }).find("added outside talus"),
+        std::string::npos);
+}
+
+TEST_P(AccountsSealedOnBothBackends,
+       ADatabaseWhoseUsersWereAllDeletedIsRefusedNotTakenForOneWithoutAccounts) {
+    const auto location = clinic_of_ana_and_ben("users-deleted.sqlite");
+    // The superuser the tests connect as passes the revoked DELETE; the program's role could not.
+    ASSERT_EQ(testing::sql_error(location, "DELETE FROM users"), "");
+    const std::string refused = message_of([&] { SealedStore clinic(location); });
+    EXPECT_NE(refused.find("the users table has none: they were deleted outside talus"), std::string::npos)
+        << refused;
+    EXPECT_NE(refused.find("nothing was changed"), std::string::npos) << refused;
+}
+
+TEST_P(AccountsSealedOnBothBackends, AccountsAreChangedOnlyOnAConnectionThatSealsThem) {
+    SessionStore unsealed(fresh_location("unsealed.sqlite"));
+    EXPECT_NE(message_of([&] {
+                  unsealed.add_user({"Ana", UserRole::kAdmin, hash_password(kAdminPassword)});
+              }).find("accounts are changed only with them"),
+              std::string::npos);
+    EXPECT_EQ(unsealed.user_count(), 0);
+}
+
+TEST(AccountsSealed, AccountsOfADatabaseFromBeforeTheyWereSealedAreSealedAsTheyAreOnce) {
+    const auto file = testing::temp_path("v11-accounts.sqlite");
+    testing::database_at_version(file, 11);
+    testing::execute_sql(file,
+                         "INSERT INTO users (name, name_key, role, password_hash, created_at) VALUES ('Ana', "
+                         "'ana', 'admin', '" +
+                             hash_password(kAdminPassword) + "', '2026-01-01T00:00:00Z')");
+    {
+        SealedStore clinic(file);
+        EXPECT_TRUE(clinic.store.account_seal_problems().empty());
+        EXPECT_EQ(clinic.accounts.log_in("Ana", kAdminPassword).name, "Ana");
+        const auto entries = clinic.store.audit_entries();
+        ASSERT_EQ(entries.size(), 2u);
+        EXPECT_EQ(entries[0].action, "account_sealed");
+        EXPECT_NE(entries[0].detail.find("as found when accounts were first sealed"), std::string::npos);
+    }
+    SealedStore again(file);
+    EXPECT_EQ(again.store.audit_entries().size(), 2u) << "sealed once";
+    testing::execute_sql(file, "UPDATE users SET role = 'therapist'");
+    EXPECT_EQ(again.store.account_seal_problems().size(), 1u);
+}
+
+// On a server the program's role cannot delete an account at all (nor the database's id).
+TEST(AccountsSealedOnPostgres, TheProgramsRoleMayNotDeleteAccounts) {
+    const auto location = testing::fresh_postgres_location_as("talus_accounts", "accounts-pw");
+    {
+        SealedStore clinic(location);
+        clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+    }
+    for (const char* change : {"DELETE FROM users", "TRUNCATE users", "DELETE FROM talus_meta"}) {
+        const std::string error = testing::sql_error(location, change);
+        EXPECT_NE(error.find("permission denied"), std::string::npos) << change << ": " << error;
+    }
+    EXPECT_EQ(SessionStore(location).user_count(), 1);
+}
+
 TALUS_ON_BOTH_BACKENDS(AccountsOnBothBackends);
+TALUS_ON_BOTH_BACKENDS(AccountsSealedOnBothBackends);
 
 }  // namespace
 }  // namespace talus::clinic

@@ -82,18 +82,23 @@ TEST_P(AuditTrailOnBothBackends, EveryChangeAndLoginLeavesAChainedEntry) {
     const SessionStore store(file);
     const auto entries = store.audit_entries();
     EXPECT_EQ(actions_of(entries),
-              (std::vector<std::string>{"user_added", "login", "patient_added", "assessment_added",
-                                        "plan_saved", "run_started", "run_finished", "patient_read"}));
+              (std::vector<std::string>{"user_added", "account_sealed", "login", "patient_added",
+                                        "assessment_added", "plan_saved", "run_started", "run_finished",
+                                        "patient_read"}));
     EXPECT_EQ(entries.front().previous_hash, sessions::kAuditGenesisHash);
+    EXPECT_TRUE(entries[1].detail.starts_with("user 1: ")) << entries[1].detail;
+    EXPECT_TRUE(entries[1].detail.ends_with(" (Ana, admin, may log in)")) << entries[1].detail;
     for (std::size_t i = 1; i < entries.size(); ++i) {
         EXPECT_EQ(entries[i].previous_hash, entries[i - 1].hash);
-        EXPECT_EQ(entries[i].user_name, std::optional<std::string>("Ana"));
+        if (i >= 2) {
+            EXPECT_EQ(entries[i].user_name, std::optional<std::string>("Ana"));
+        }
     }
-    EXPECT_EQ(entries[6].detail, "run 1: completed");
-    EXPECT_EQ(entries[6].patient_code, std::optional<std::string>("P-7"));
+    EXPECT_EQ(entries[7].detail, "run 1: completed");
+    EXPECT_EQ(entries[7].patient_code, std::optional<std::string>("P-7"));
     const AuditVerdict verdict = verify_audit_trail(entries);
     EXPECT_TRUE(verdict.intact()) << verdict.reason;
-    EXPECT_EQ(verdict.entries, 8);
+    EXPECT_EQ(verdict.entries, 9);
     EXPECT_EQ(store.audit_entries(about_patient("P-7")).size(), 6u);
     EXPECT_EQ(store.audit_entries(by_user("Nobody")).size(), 0u);
 }
@@ -133,6 +138,29 @@ TEST_P(AuditTrailOnBothBackends, AnEntryEditedWithTheTriggersDroppedIsNamed) {
     EXPECT_FALSE(verdict.intact());
     EXPECT_EQ(verdict.first_broken_id, std::optional<std::int64_t>(4));
     EXPECT_NE(verdict.reason.find("hash does not match"), std::string::npos) << verdict.reason;
+}
+
+TEST_P(AuditTrailOnBothBackends, ATriggerDroppedOrMadeHarmlessIsNamed) {
+    const auto location = audited_clinic(fresh_location("guard.sqlite"));
+    EXPECT_TRUE(SessionStore(location).audit_guard_problems().empty());
+    ASSERT_EQ(sql_error(location, drop_trigger("audit_refuses_delete")), "");
+    std::vector<std::string> problems = SessionStore(location).audit_guard_problems();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("the trigger audit_refuses_delete is missing"), std::string::npos)
+        << problems[0];
+    // The other kept by name but made to let changes through.
+    const bool sqlite = backend() == sessions::StoreBackend::kSqlite;
+    ASSERT_EQ(sql_error(location, sqlite ? "DROP TRIGGER audit_refuses_update; CREATE TRIGGER "
+                                           "audit_refuses_update BEFORE UPDATE ON audit BEGIN SELECT 1; END;"
+                                         : "ALTER TABLE audit DISABLE TRIGGER audit_refuses_update"),
+              "");
+    problems = SessionStore(location).audit_guard_problems();
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_NE(problems[0].find(sqlite ? "the trigger audit_refuses_update does not refuse updates"
+                                      : "the trigger audit_refuses_update is disabled"),
+              std::string::npos)
+        << problems[0];
+    EXPECT_NE(problems[1].find("audit_refuses_delete is missing"), std::string::npos) << problems[1];
 }
 
 TEST_P(AuditTrailOnBothBackends, AnEntryDeletedOrReSealedIsNamed) {
@@ -252,7 +280,7 @@ TEST(AuditTrailOnPostgres, TheProgramsRoleMayOnlyInsertEvenWithTheTriggersDroppe
         EXPECT_NE(error.find("permission denied"), std::string::npos) << change << ": " << error;
     }
     const SessionStore store(location);
-    EXPECT_EQ(store.audit_entries().size(), 8u);
+    EXPECT_EQ(store.audit_entries().size(), 9u);
     EXPECT_TRUE(verify_audit_trail(store.audit_entries()).intact());
 }
 

@@ -3,7 +3,9 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <random>
 #include <stdexcept>
@@ -69,6 +71,34 @@ std::int64_t database_with_finished_run(const sessions::StoreLocation& location,
     fixture.store.add_event(fixture.run.id, {1.0, sessions::EventKind::kNote, "fine"});
     fixture.store.finish_run(fixture.run.id, sessions::RunOutcome::kCompleted);
     return fixture.run.id;
+}
+
+namespace {
+
+/// 64 hex digits of `text`'s std::hash, four times over with different salts.
+std::string hex_of(const std::string& text) {
+    std::string hex;
+    for (char salt = 'a'; salt < 'e'; ++salt) {
+        char part[17];
+        std::snprintf(part, sizeof part, "%016zx", std::hash<std::string>{}(salt + text));
+        hex += part;
+    }
+    return hex;
+}
+
+}  // namespace
+
+sessions::AuditSeal test_audit_seal() {
+    return sessions::AuditSeal(
+        [](const sessions::AuditEntry& entry) {
+            return hex_of(std::to_string(entry.id) + "\n" + entry.action + "\n" + entry.detail + "\n" +
+                          entry.previous_hash);
+        },
+        [](const sessions::UserAccount& user) {
+            return hex_of(std::to_string(user.id) + "\n" + user.name + "\n" +
+                          std::string(sessions::role_name(user.role)) + "\n" + user.password_hash + "\n" +
+                          user.disabled_at.value_or("-"));
+        });
 }
 
 void execute_sql(const std::filesystem::path& file, const std::string& sql) {

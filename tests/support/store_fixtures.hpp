@@ -24,6 +24,9 @@ StoreWithRun store_with_run(const sessions::StoreLocation& location,
 /// the CLI's runs, replay and db commands read); returns the run's id. The store is closed on return.
 std::int64_t database_with_finished_run(const sessions::StoreLocation& location,
                                         const std::string& patient_code, std::size_t sample_count);
+/// A seal for the records' own tests (the program's, with SHA-256, is clinic::seal_audit_trail): entry
+/// hashes and account digests that differ when what they cover differs.
+sessions::AuditSeal test_audit_seal();
 /// Runs SQL on the file through a connection of its own (to build what an older or broken talus left).
 void execute_sql(const std::filesystem::path& file, const std::string& sql);
 /// The file's bytes, to show that something left it unchanged.

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 
+#include "account_seal.hpp"
 #include "case_folding.hpp"
 #include "sqlite_connection.hpp"
 #include "statement.hpp"
@@ -122,6 +123,29 @@ void check_patients(detail::SqliteConnection& db, DatabaseCheck& check) {
     }
 }
 
+/// The audit table's triggers (from version 6) and the accounts against the trail (sealed from 12).
+void check_audit(detail::SqliteConnection& db, int version, const AccountDigest& digest,
+                 DatabaseCheck& check) {
+    try {
+        check.audit_problems = detail::audit_guard_problems(db);
+        if (version >= kSchemaVersion) {
+            for (std::string& problem : detail::account_seal_problems(db, digest)) {
+                check.audit_problems.push_back(std::move(problem));
+            }
+            if (detail::accounts_seal_pending(db)) {
+                check.warnings.push_back(
+                    "its accounts are from before they were sealed into the audit trail: the next talus that "
+                    "opens it seals them as they are");
+            }
+        } else if (auto deleted = detail::accounts_deleted_problem(db)) {
+            check.audit_problems.push_back(std::move(*deleted));
+        }
+    } catch (const StoreError& error) {
+        check.audit_problems.emplace_back(std::string("the audit trail and accounts cannot be read: ") +
+                                          error.what());
+    }
+}
+
 bool has_tables(detail::SqliteConnection& db) {
     try {
         Statement tables(db, "SELECT count(*) FROM sqlite_schema WHERE type = 'table'");
@@ -133,7 +157,7 @@ bool has_tables(detail::SqliteConnection& db) {
 
 }  // namespace
 
-DatabaseCheck check_database(const std::filesystem::path& file) {
+DatabaseCheck check_database(const std::filesystem::path& file, const AccountDigest& account_digest) {
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error)) {
         throw StoreError(file.string() + ": no such database file (db check reads a file; it creates none)");
@@ -173,6 +197,9 @@ DatabaseCheck check_database(const std::filesystem::path& file) {
             "it is an SQLite database but not a talus one (it has tables and no talus schema version)");
     } else if (version > 0 && version <= kSchemaVersion && check.integrity_problems.empty()) {
         check_patients(db, check);
+        if (version >= 6) {
+            check_audit(db, version, account_digest, check);
+        }
     }
     return check;
 }

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <map>
+#include <mutex>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -133,19 +135,50 @@ std::string recovery_database_name(const StoreLocation& database) {
                  : resolved.string();
 }
 
+namespace {
+
+struct NotedIds {
+    std::mutex mutex;
+    std::map<std::string, std::string> by_database;
+};
+
+NotedIds& noted_ids() {
+    static NotedIds ids;
+    return ids;
+}
+
+}  // namespace
+
+void note_database_id(const StoreLocation& database, const std::string& id) {
+    NotedIds& ids = noted_ids();
+    const std::lock_guard lock(ids.mutex);
+    ids.by_database[recovery_database_name(database)] = id;
+}
+
+std::string noted_database_id(const StoreLocation& database) {
+    NotedIds& ids = noted_ids();
+    const std::lock_guard lock(ids.mutex);
+    const auto found = ids.by_database.find(recovery_database_name(database));
+    return found == ids.by_database.end() ? std::string() : found->second;
+}
+
 std::string recovery_file_stem(const StoreLocation& database) {
     return database.is_file() ? database.file().filename().string() : std::string("clinic-server");
 }
 
 std::string recovery_header_line(const RunRecoveryHeader& header) {
-    return line({{"format", kRecoveryFormat},
-                 {"version", 1},
-                 {"database", header.database},
-                 {"run_id", header.run_id},
-                 {"created_at", header.created_at},
-                 {"note",
-                  "what the database could not take; the console offers to import it (Settings), or: "
-                  "talus-cli db recover THIS-FILE --db DATABASE"}});
+    json out{{"format", kRecoveryFormat},
+             {"version", 1},
+             {"database", header.database},
+             {"run_id", header.run_id},
+             {"created_at", header.created_at},
+             {"note",
+              "what the database could not take; the console offers to import it (Settings), or: "
+              "talus-cli db recover THIS-FILE --db DATABASE"}};
+    if (!header.database_id.empty()) {
+        out["database_id"] = header.database_id;
+    }
+    return line(out);
 }
 
 std::optional<RecoveryFile> RecoveryFile::create(const StoreLocation& database, std::int64_t run_id,
@@ -153,8 +186,8 @@ std::optional<RecoveryFile> RecoveryFile::create(const StoreLocation& database, 
     const std::vector<std::filesystem::path> places = recovery_directories(database);
     const std::string name = recovery_file_stem(database) + ".run-" + std::to_string(run_id) + "-" +
                              file_stamp() + std::string(kRecoveryFileSuffix);
-    const std::string header =
-        recovery_header_line({run_id, recovery_database_name(database), utc_now_iso8601()});
+    const std::string header = recovery_header_line(
+        {run_id, recovery_database_name(database), utc_now_iso8601(), noted_database_id(database)});
     why_not.clear();
     for (std::size_t place = skip; place < places.size(); ++place) {
         const std::filesystem::path path = places[place] / name;

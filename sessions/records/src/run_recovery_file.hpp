@@ -2,8 +2,9 @@
 // Internal: where a run's log goes when the database will not take it (disk full, file gone), so that
 // nothing the platform did goes unrecorded. One JSON object per line, fsynced after every write:
 //
-//   {"format": "talus-run-recovery", "version": 1, "database": "/.../talus.sqlite", "run_id": 7, ...}
-//                                                     (for a server: "postgresql://anna@host/clinic")
+//   {"format": "talus-run-recovery", "version": 1, "database": "/.../talus.sqlite",
+//    "database_id": "5f0c...", "run_id": 7, ...}      (for a server: "postgresql://anna@host/clinic"; the id
+//                                                     is the database's own, SessionStore::database_id)
 //   {"sample": {"sequence": 0, "t_s": 0, ...}}        every column of a LoggedSample
 //   {"measurement": {"sequence": 0, ...}}             feedback that arrived after its sample was kept
 //   {"event": {"t_s": 1.5, "kind": "pause", "message": "..."}}
@@ -37,6 +38,11 @@ std::vector<std::filesystem::path> recovery_directories(const StoreLocation& dat
 /// How a file's header names its database: the file's absolute path, or the server's URI without its
 /// password (StoreLocation::display), so that the console finds the files of the database it has open.
 std::string recovery_database_name(const StoreLocation& database);
+/// The id of the database at `database` as a store last opened it in this process (SessionStore notes it):
+/// a file is written when the database no longer answers, so its id is the one read while it did. Empty
+/// when no store opened it here.
+void note_database_id(const StoreLocation& database, const std::string& id);
+std::string noted_database_id(const StoreLocation& database);
 /// The start of its files' names: the database file's name, or "clinic-server".
 std::string recovery_file_stem(const StoreLocation& database);
 inline constexpr std::string_view kRecoveryFileSuffix = ".recovery.jsonl";

@@ -1,6 +1,8 @@
 #include "schema.hpp"
 
+#include <cstdio>
 #include <map>
+#include <random>
 
 #include "statement.hpp"
 #include "talus/sessions/patient.hpp"
@@ -41,6 +43,26 @@ void fill_patient_code_keys(Connection& db, std::vector<std::string>& notes) {
         update.run();
     }
     execute(db, "CREATE UNIQUE INDEX patients_by_code_key ON patients(code_key)");
+}
+
+void fill_database_identity(Connection& db, std::vector<std::string>& /*notes*/) {
+    // Not a secret: an id that tells one database from another, so that a recovery file made for one is
+    // never imported into another. 128 bits from the system's entropy, as hex.
+    std::random_device entropy;
+    std::string id;
+    for (int word = 0; word < 4; ++word) {
+        char hex[9];
+        std::snprintf(hex, sizeof hex, "%08x", static_cast<unsigned>(entropy()));
+        id += hex;
+    }
+    Statement insert(db, "INSERT INTO talus_meta (key, value) VALUES (?1, ?2)");
+    insert.bind(1, std::string(kDatabaseIdKey)).bind(2, id);
+    insert.run();
+    Statement users(db, "SELECT count(*) FROM users");
+    if (users.step() && users.integer(0) > 0) {
+        insert.bind(1, std::string(kAccountsSealKey)).bind(2, std::string(kAccountsSealPending));
+        insert.run();
+    }
 }
 
 }  // namespace talus::sessions::detail

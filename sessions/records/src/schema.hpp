@@ -17,12 +17,23 @@ namespace talus::sessions::detail {
 /// to rename.
 void fill_patient_code_keys(Connection& db, std::vector<std::string>& notes);
 
+/// talus_meta's keys (migration 12): the database's id, and whether its accounts wait to be sealed.
+inline constexpr std::string_view kDatabaseIdKey = "database_id";
+inline constexpr std::string_view kAccountsSealKey = "accounts_seal";
+inline constexpr std::string_view kAccountsSealPending = "pending";
+inline constexpr std::string_view kAccountsSealDone = "sealed";
+
+/// Migration 12's program step: the database's own id (128 random bits as hex, which recovery files name),
+/// and, when it has accounts already, the note that they are to be sealed into the audit trail as they are
+/// (by the next connection with a seal: SessionStore::set_audit_seal), since a migration cannot seal.
+void fill_database_identity(Connection& db, std::vector<std::string>& notes);
+
 struct Migration {
     std::string_view sql;
     void (*program_step)(Connection& db, std::vector<std::string>& notes) = nullptr;
 };
 
-inline constexpr std::array<Migration, 11> kMigrations{
+inline constexpr std::array<Migration, 12> kMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -215,6 +226,17 @@ ALTER TABLE events ADD COLUMN args TEXT NOT NULL DEFAULT '{}';
     Migration{R"sql(
 ALTER TABLE users ADD COLUMN disabled_at TEXT;
 )sql"},
+    // 12: the database's own id, which recovery files name so that a file is imported only into the
+    // database it was written for, and whether its accounts still wait to be sealed into the audit trail
+    // (docs/accounts-and-audit.md); the trail's entries by action, for an account's last seal at each login.
+    Migration{R"sql(
+CREATE TABLE talus_meta (
+    key TEXT PRIMARY KEY,
+    value TEXT NOT NULL
+);
+CREATE INDEX audit_by_action ON audit(action, id);
+)sql",
+              fill_database_identity},
 };
 
 }  // namespace talus::sessions::detail

@@ -14,7 +14,7 @@
 
 namespace talus::sessions::detail {
 
-inline constexpr std::array<Migration, 11> kPostgresMigrations{
+inline constexpr std::array<Migration, 12> kPostgresMigrations{
     // 1: patients, assessments, plans, runs with frozen plan and profile, events, samples.
     Migration{R"sql(
 CREATE TABLE patients (
@@ -207,6 +207,17 @@ ALTER TABLE events ADD COLUMN args TEXT NOT NULL DEFAULT '{}';
     Migration{R"sql(
 ALTER TABLE users ADD COLUMN disabled_at TEXT;
 )sql"},
+    // 12: the database's own id and whether its accounts wait to be sealed; the trail by action. Accounts
+    // are never deleted, so the program's role may not delete them (nor the database's id) either.
+    Migration{R"sql(
+CREATE TABLE talus_meta (
+    key TEXT COLLATE "C" PRIMARY KEY,
+    value TEXT NOT NULL
+);
+CREATE INDEX audit_by_action ON audit(action, id);
+REVOKE DELETE, TRUNCATE ON users, talus_meta FROM PUBLIC, CURRENT_USER;
+)sql",
+              fill_database_identity},
 };
 
 static_assert(kPostgresMigrations.size() == kMigrations.size(),

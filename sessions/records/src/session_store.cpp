@@ -351,6 +351,7 @@ void SessionStore::open_sqlite(OpenCheck check) {
         // commits.
         detail::execute(*db_, "PRAGMA synchronous = NORMAL");
         migrate(version);
+        check_opened();
     } catch (const DamagedDatabaseError&) {
         db_.reset();
         throw;
@@ -376,6 +377,7 @@ void SessionStore::open_postgres() {
             throw;
         }
         detail::execute(*db_, "SELECT pg_advisory_unlock(" + std::to_string(kMigrationLockKey) + ")");
+        check_opened();
     } catch (const StoreError& error) {
         db_.reset();
         throw StoreError(shown + ": " + error.what());
@@ -1071,6 +1073,7 @@ UserAccount SessionStore::add_user(const NewUserAccount& user) {
                      "VALUES (?1, ?2, ?3, ?4, ?5)");
     insert.bind(1, user.name).bind(2, detail::fold_case(user.name)).bind(3, role_name(user.role));
     insert.bind(4, user.password_hash).bind(5, utc_now_iso8601());
+    require_account_digest();
     detail::Transaction transaction(*db_);
     try {
         insert.run();
@@ -1082,6 +1085,10 @@ UserAccount SessionStore::add_user(const NewUserAccount& user) {
         throw;
     }
     audit_change({"user_added", std::nullopt, user.name + " (" + std::string(role_name(user.role)) + ")"});
+    Statement added(*db_, "SELECT id FROM users WHERE name_key = ?1");
+    added.bind(1, detail::fold_case(user.name));
+    added.step();
+    seal_account(added.integer(0));
     transaction.commit();
     return *user_by_name(user.name);
 }
@@ -1109,6 +1116,7 @@ void SessionStore::set_password_hash(std::int64_t user_id, const std::string& pa
                      "UPDATE users SET password_hash = ?2, failed_logins = 0, last_failure_at = NULL "
                      "WHERE id = ?1");
     update.bind(1, user_id).bind(2, password_hash);
+    require_account_digest();
     detail::Transaction transaction(*db_);
     if (update.run() == 0) {
         throw StoreError("no user with id " + std::to_string(user_id));
@@ -1117,6 +1125,7 @@ void SessionStore::set_password_hash(std::int64_t user_id, const std::string& pa
     name.bind(1, user_id);
     name.step();
     audit_change({"password_changed", std::nullopt, "password of " + name.text(0)});
+    seal_account(user_id);
     transaction.commit();
 }
 
@@ -1145,6 +1154,7 @@ void SessionStore::keep_an_admin_besides(const UserAccount& user, const char* ch
 }
 
 void SessionStore::set_user_role(std::int64_t user_id, UserRole role) {
+    require_account_digest();
     detail::Transaction transaction(*db_);
     const UserAccount user = user_to_change(user_id);
     if (user.role == role) {
@@ -1159,10 +1169,12 @@ void SessionStore::set_user_role(std::int64_t user_id, UserRole role) {
     audit_change(
         {"user_role_changed", std::nullopt,
          user.name + ": " + std::string(role_name(user.role)) + " -> " + std::string(role_name(role))});
+    seal_account(user_id);
     transaction.commit();
 }
 
 void SessionStore::set_user_disabled(std::int64_t user_id, bool disabled) {
+    require_account_digest();
     detail::Transaction transaction(*db_);
     const UserAccount user = user_to_change(user_id);
     if (user.may_log_in() != disabled) {
@@ -1176,6 +1188,7 @@ void SessionStore::set_user_disabled(std::int64_t user_id, bool disabled) {
     update.run();
     audit_change({disabled ? "user_disabled" : "user_enabled", std::nullopt,
                   user.name + " (" + std::string(role_name(user.role)) + ")"});
+    seal_account(user_id);
     transaction.commit();
 }
 
@@ -1198,6 +1211,7 @@ void SessionStore::set_acting_user(std::optional<UserAccount> user) {
 
 void SessionStore::set_audit_seal(AuditSeal seal) {
     seal_ = std::move(seal);
+    seal_pending_accounts();
 }
 
 void SessionStore::audit_change(const NewAuditEntry& entry) {
@@ -1238,7 +1252,7 @@ AuditEntry SessionStore::append_audit_entry(const NewAuditEntry& entry) {
         appended.patient_code = detail::with_replacement_characters(*entry.patient_code);
     }
     appended.detail = detail::with_replacement_characters(entry.detail);
-    appended.hash = seal_(appended);
+    appended.hash = seal_.entry_hash(appended);
     Statement insert(
         *db_,
         "INSERT INTO audit (id, at, user_name, action, patient_code, detail, previous_hash, hash) "

@@ -66,9 +66,12 @@ TEST(SessionStore, AccountsFromBeforeTheyCouldBeDisabledMayAllLogIn) {
     const auto file = temp_path("v10-users.sqlite");
     {
         SessionStore store(file);
+        store.set_audit_seal(testing::test_audit_seal());
         store.add_user({"Ana", UserRole::kAdmin, "$argon2id$not-checked-here"});
     }
-    testing::execute_sql(file, "ALTER TABLE users DROP COLUMN disabled_at; PRAGMA user_version = 10;");
+    testing::execute_sql(file,
+                         "DROP TABLE talus_meta; DROP INDEX audit_by_action; ALTER TABLE users DROP COLUMN "
+                         "disabled_at; PRAGMA user_version = 10;");
     SessionStore store(file);
     EXPECT_EQ(store.schema_version(), kSchemaVersion);
     const auto ana = store.user_by_name("Ana");
@@ -85,11 +88,12 @@ TEST(SessionStore, EventsFromBeforeCodesWereKeptMigrateWithTheirMessageAsTheirOn
         run_id = fixture.run.id;
         fixture.store.add_event(run_id, RunEvent{1.0, EventKind::kNote, "completed"});
     }
-    // A version 9 file: events had a message only (SQLite drops columns since 3.35), and accounts could
-    // not be disabled (version 11).
+    // A version 9 file: events had a message only (SQLite drops columns since 3.35), accounts could not be
+    // disabled (version 11), and the database had no id (version 12).
     testing::execute_sql(file,
                          "ALTER TABLE events DROP COLUMN code; ALTER TABLE events DROP COLUMN args; "
-                         "ALTER TABLE users DROP COLUMN disabled_at; PRAGMA user_version = 9;");
+                         "ALTER TABLE users DROP COLUMN disabled_at; DROP TABLE talus_meta; "
+                         "DROP INDEX audit_by_action; PRAGMA user_version = 9;");
     SessionStore store(file);
     EXPECT_EQ(store.schema_version(), kSchemaVersion);
     const auto events = store.events(run_id);

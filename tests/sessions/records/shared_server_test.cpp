@@ -63,7 +63,7 @@ TEST(SharedServerOnPostgres, AuditEntriesFromTwoConsolesChainOneAfterTheOther) {
     const StoreLocation server = testing::fresh_postgres_location();
     auto append = [&](const std::string& console) {
         SessionStore store(server);
-        store.set_audit_seal(test_seal);
+        store.set_audit_seal(AuditSeal(test_seal));
         for (int i = 0; i < 60; ++i) {
             store.record_audit({"patient_read", std::nullopt, console + " " + std::to_string(i)});
         }

@@ -144,8 +144,10 @@ class AccountsAndRunLogsTest : public QObject {
                  qPrintable(panel.message()->text()));
         QVERIFY(password_is(window, "Ben", "a new staple"));
         const auto audit = window.clinic().store()->audit_entries();
-        QCOMPARE(audit.back().action, std::string("password_changed"));
-        QCOMPARE(audit.back().user_name, std::optional<std::string>("Ana"));
+        QVERIFY(audit.size() >= 2);
+        QCOMPARE(audit[audit.size() - 2].action, std::string("password_changed"));
+        QCOMPARE(audit[audit.size() - 2].user_name, std::optional<std::string>("Ana"));
+        QCOMPARE(audit.back().action, std::string("account_sealed"));  // Ben's row as it now is
         talus::ui::test::save_screenshot(window, QStringLiteral("settings-accounts-admin"));
     }
 

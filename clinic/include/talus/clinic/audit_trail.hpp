@@ -21,7 +21,13 @@ namespace talus::clinic {
 std::string audit_canonical_form(const sessions::AuditEntry& entry);
 /// Lowercase hex SHA-256 of the canonical form.
 std::string audit_hash(const sessions::AuditEntry& entry);
-/// From now on the store audits every change and accepts record_audit (sessions::AuditSeal).
+/// An account's digest (sessions::AccountDigest): the lowercase hex SHA-256 of
+///   talus-account-1\n  id  name  role  password_hash  disabled_at
+/// in the canonical form's fields (a disabled_at of none is "-"). What decides who the account is and what it
+/// may do; its failed logins are not in it (they change without an admin, at every wrong password).
+std::string account_digest(const sessions::UserAccount& account);
+/// From now on the store audits every change, seals every account change, and accepts record_audit
+/// (sessions::AuditSeal); the accounts of a database from before version 12 are sealed as they are.
 void seal_audit_trail(sessions::SessionStore& store);
 
 struct AuditVerdict {

@@ -7,6 +7,9 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
+
+#include "talus/sessions/user_account.hpp"
 
 namespace talus::sessions {
 
@@ -29,7 +32,22 @@ struct AuditEntry {
 };
 
 /// Computes an entry's hash from every field but `hash` (lowercase hex).
-using AuditSeal = std::function<std::string(const AuditEntry& unsealed)>;
+using AuditEntryHash = std::function<std::string(const AuditEntry& unsealed)>;
+/// A digest of what decides who an account is and what it may do: its id, name, role, password hash and
+/// whether it may log in (lowercase hex). Each account change records it in the trail ("account_sealed"),
+/// so that a row changed outside the program no longer matches what the trail last said of it.
+using AccountDigest = std::function<std::string(const UserAccount& account)>;
+
+/// What the program gives the store to keep the trail (clinic::seal_audit_trail). A seal without an
+/// account digest audits, but cannot seal or check accounts: the store then refuses to change them.
+struct AuditSeal {
+    AuditSeal() = default;
+    AuditSeal(AuditEntryHash entry, AccountDigest account = {})  // NOLINT: a hash alone is a seal
+        : entry_hash(std::move(entry)), account_digest(std::move(account)) {}
+    AuditEntryHash entry_hash;
+    AccountDigest account_digest;
+    explicit operator bool() const { return static_cast<bool>(entry_hash); }
+};
 
 /// Which entries audit_entries returns; an empty filter returns all.
 struct AuditFilter {

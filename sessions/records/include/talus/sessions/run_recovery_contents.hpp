@@ -23,6 +23,8 @@ struct RunRecoveryHeader {
     /// written for a server.
     std::string database;
     std::string created_at;  // ISO 8601 UTC; empty when the file does not say
+    /// The database's own id (SessionStore::database_id); empty in files of versions before it was kept.
+    std::string database_id;
     bool operator==(const RunRecoveryHeader&) const = default;
 };
 

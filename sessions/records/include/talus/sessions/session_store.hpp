@@ -51,7 +51,7 @@ class SqliteConnection;
 }  // namespace detail
 
 /// The schema version this program writes; older files are migrated forward, newer ones refused.
-inline constexpr int kSchemaVersion = 11;
+inline constexpr int kSchemaVersion = 12;
 
 struct StoredPlan {
     std::int64_t id = 0;
@@ -104,6 +104,9 @@ class SessionStore {
     /// patients that differ only in case. Empty when there was nothing to say.
     const std::vector<std::string>& notices() const { return notices_; }
     int schema_version() const;
+    /// The database's own id (32 hex digits, made at random when it reached schema version 12): what a
+    /// recovery file names, so that it is imported into this database only.
+    const std::string& database_id() const { return database_id_; }
     /// "ok", or what PRAGMA integrity_check reports (PostgreSQL checks its own pages: always "ok").
     std::string integrity_check() const;
     /// A ceiling on the file's size, in pages, for this connection (PRAGMA max_page_count): a write past it
@@ -179,13 +182,24 @@ class SessionStore {
     // The audit trail (audit_entry.hpp). Once a seal is set, every change this store makes (patients,
     // assessments, plans, runs and their outcomes, users and passwords) appends its entry in the change's
     // own transaction; record_audit adds the rest (logins, reads). Without a seal nothing is audited, and
-    // record_audit is a StoreError.
+    // record_audit is a StoreError. Account changes also seal the row as it now is ("account_sealed");
+    // without an account digest they are StoreErrors. Setting a seal first seals the accounts of a
+    // database from before version 12, as they are, once.
     void set_audit_seal(AuditSeal seal);
     bool audits() const { return static_cast<bool>(seal_); }
     AuditEntry record_audit(const NewAuditEntry& entry);
     std::vector<AuditEntry> audit_entries(const AuditFilter& filter = {}) const;  // oldest first
     /// The newest entry (the trail's end, for an anchor kept elsewhere); none for an empty trail.
     std::optional<AuditEntry> last_audit_entry() const;
+    /// What is missing of the audit table's append-only guard (a trigger dropped, disabled or replaced; on
+    /// PostgreSQL a privilege granted back to the program's role), each said; empty when whole.
+    std::vector<std::string> audit_guard_problems() const;
+    /// Every user row that is not as the trail's account entries last recorded it (changed, added or
+    /// deleted outside the program; docs/accounts-and-audit.md), each naming the user; empty when all are.
+    /// Needs a seal with an account digest (without one only deleted accounts are seen).
+    std::vector<std::string> account_seal_problems() const;
+    /// The same for one user, at a login: what is wrong with their row, or none (none without a digest).
+    std::optional<std::string> account_seal_problem(const UserAccount& user) const;
     // Pain (pain_rating.hpp; pain_records.cpp). Ratings are refused, naming what is wrong, outside 0..10.
     /// Records the ratings given (either or both; one not given keeps what was recorded) for a run of this
     /// patient. Refuses a run that is not this patient's, and a call that gives neither.
@@ -211,6 +225,14 @@ class SessionStore {
     int read_known_version() const;
     void migrate(int version);
     void write_schema_version(int version);
+    /// After the migrations: reads the database's id and refuses a database whose accounts were deleted.
+    void check_opened();
+    /// Appends the user's account_sealed entry (in the caller's transaction); a StoreError without a digest.
+    void seal_account(std::int64_t user_id);
+    /// A StoreError unless this connection can seal what an account change does.
+    void require_account_digest() const;
+    /// Seals the accounts of a database from before version 12, once.
+    void seal_pending_accounts();
     /// Appends the entry when there is a seal; the caller holds a transaction.
     void audit_change(const NewAuditEntry& entry);
     AuditEntry append_audit_entry(const NewAuditEntry& entry);
@@ -223,6 +245,7 @@ class SessionStore {
     std::vector<std::string> notices_;
     std::unique_ptr<detail::Connection> db_;
     std::optional<UserAccount> acting_user_;
+    std::string database_id_;
     AuditSeal seal_;
 };
 
