@@ -13,6 +13,7 @@ namespace talus::clinic {
 namespace {
 
 constexpr const char* kNotAsSeen = "audit_trail_not_as_seen";
+constexpr const char* kFirstSeen = "audit_trail_first_seen";
 
 /// The file's name: a digest of where the database is, so that each database has its own and the name
 /// says nothing of the path (its first line does, for whoever looks).
@@ -98,9 +99,22 @@ WitnessCheck check_audit_witness(sessions::SessionStore& store, AuditWitness& wi
     const std::vector<sessions::AuditEntry> entries = store.audit_entries();
     check.verdict = verify_audit_trail(entries, anchors);
     if (check.intact()) {
-        if (!entries.empty()) {
-            witness.keep(audit_anchor_of(entries.back()), now_utc());  // the end just read and checked
+        if (entries.empty()) {
+            return check;
         }
+        if (witnessed.empty()) {
+            // A trail used before, and no witness of it here: a console new to this database, or a witness
+            // removed. Either way what was done to the trail before cannot be checked here; the trail says
+            // so once (the witness keeps its end from now on).
+            check.first_seen = true;
+            const sessions::AuditEntry recorded = store.record_audit(
+                {kFirstSeen, std::nullopt,
+                 "this computer kept no witness of the trail, which ended at entry " +
+                     std::to_string(entries.back().id) + ": what was done to it before is not checked here"});
+            witness.keep(audit_anchor_of(recorded), now_utc());
+            return check;
+        }
+        witness.keep(audit_anchor_of(entries.back()), now_utc());  // the end just read and checked
         return check;
     }
     for (const WitnessedAnchor& kept : witnessed) {

@@ -56,7 +56,7 @@ TEST_P(AuditWitnessOnBothBackends, EntriesCutOffTheEndAreSaidOnceRecordedAndTheW
         AuditWitness witness(folder, location);
         EXPECT_TRUE(check_audit_witness(store, witness).intact());
         clinic(location, 0).add_patient(patient_coded("P-9"));  // another console, later
-        keep_audit_end(store, witness);                    // at a login here
+        keep_audit_end(store, witness);                         // at a login here
         std::vector<std::string> problems;
         ASSERT_EQ(witness.read(problems).size(), 2u);
         EXPECT_TRUE(problems.empty());
@@ -84,6 +84,30 @@ TEST_P(AuditWitnessOnBothBackends, EntriesCutOffTheEndAreSaidOnceRecordedAndTheW
     // Said once: the next check compares with the trail as it was reported.
     EXPECT_TRUE(check_audit_witness(store, witness).intact());
     EXPECT_EQ(count_of(store, "audit_trail_not_as_seen"), 1);
+}
+
+TEST_P(AuditWitnessOnBothBackends, ATrailUsedBeforeThatThisComputerNeverSawIsRecordedOnce) {
+    const sessions::StoreLocation location = fresh_location("first-seen.sqlite");
+    SessionStore store = clinic(location, 0);
+    AuditWitness witness(folder, location);
+    EXPECT_FALSE(check_audit_witness(store, witness).first_seen) << "an empty trail has nothing to miss";
+    EXPECT_EQ(count_of(store, "audit_trail_first_seen"), 0);
+    store.add_patient(patient_coded("P-1"));
+    store.add_patient(patient_coded("P-2"));
+    AuditWitness elsewhere(testing::temp_path("witness-of-a-new-console"), location);
+    const WitnessCheck first = check_audit_witness(store, elsewhere);
+    EXPECT_TRUE(first.intact());
+    EXPECT_TRUE(first.first_seen);
+    ASSERT_EQ(count_of(store, "audit_trail_first_seen"), 1);
+    EXPECT_NE(store.last_audit_entry()->detail.find("kept no witness of the trail, which ended at entry 2"),
+              std::string::npos)
+        << store.last_audit_entry()->detail;
+    EXPECT_FALSE(check_audit_witness(store, elsewhere).first_seen) << "said once";
+    EXPECT_EQ(count_of(store, "audit_trail_first_seen"), 1);
+    // A witness removed (as one would to hide a cut) is recorded again: the trail keeps both.
+    std::filesystem::remove(elsewhere.file());
+    EXPECT_TRUE(check_audit_witness(store, elsewhere).first_seen);
+    EXPECT_EQ(count_of(store, "audit_trail_first_seen"), 2);
 }
 
 TEST_P(AuditWitnessOnBothBackends, ARewrittenEntryIsSaidAtEveryCheckAndRecordedOnce) {

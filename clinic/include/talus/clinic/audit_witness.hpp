@@ -11,6 +11,9 @@
 // is reported once by each console and a further one is seen again. A chain broken inside (an entry changed)
 // stays broken, and is said at every start; it is recorded once.
 //
+// A trail with entries and no witness here is recorded once as "audit_trail_first_seen": a console new to
+// an existing database is normal, and a witness removed to hide a cut is then seen in the trail itself.
+//
 // The file holds numbers and hashes, nothing of a patient: "ID:HASH SEEN-AT" lines, the newest last, at
 // most kWitnessedAnchors of them, owner-only.
 #include <cstdint>
@@ -56,6 +59,9 @@ struct WitnessCheck {
     std::optional<WitnessedAnchor> not_held;
     /// Lines of the witness file that were passed over.
     std::vector<std::string> problems;
+    /// The trail has entries but this computer kept no witness of it (a console new to the database, which
+    /// is normal, or a witness file removed): recorded in the trail as "audit_trail_first_seen", once.
+    bool first_seen = false;
     bool intact() const { return verdict.intact(); }
 };
 
