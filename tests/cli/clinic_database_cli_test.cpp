@@ -70,6 +70,8 @@ TEST(ClinicDatabaseCliOnPostgres, CopiesAClinicToAnEmptyServerWithEveryCountChec
         EXPECT_EQ(server_samples[i].measured_lengths_m, file_samples[i].measured_lengths_m) << i;
     }
     EXPECT_EQ(to.audit_entries().back().action, "clinic_copied");
+    EXPECT_EQ(to.database_id(), from.database_id())
+        << "the recovery files waiting for the file are the server's";
 
     // The copied trail verifies on the server, and the server takes new patients after the copied ids.
     const CliResult verified = run_as_admin({"audit", "verify", "--as", "Ana", "--db", server});

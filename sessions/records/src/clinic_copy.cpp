@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "postgres_connection.hpp"
+#include "schema.hpp"
 #include "sqlite_connection.hpp"
 #include "statement.hpp"
 #include "talus/sessions/session_store.hpp"
@@ -232,6 +233,17 @@ ClinicCopy copy_clinic(const StoreLocation& from, const StoreLocation& to) {
                              "; nothing was committed");
         }
         copy.tables.push_back({table, in_file});
+    }
+    // The server holds the clinic from now on, under the file's id: the recovery files that wait for the
+    // file are imported into it (run_recovery.hpp).
+    {
+        detail::Statement id(*source, "SELECT value FROM talus_meta WHERE key = ?1");
+        id.bind(1, std::string(detail::kDatabaseIdKey));
+        if (id.step()) {
+            detail::Statement update(target, "UPDATE talus_meta SET value = ?2 WHERE key = ?1");
+            update.bind(1, std::string(detail::kDatabaseIdKey)).bind(2, id.raw_text(0));
+            update.run();
+        }
     }
     transaction.commit();
     return copy;

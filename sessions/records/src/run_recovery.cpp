@@ -94,6 +94,77 @@ std::optional<PendingRecovery> pending_if_ours(const std::filesystem::directory_
     return pending.header.database == database ? std::optional(pending) : std::nullopt;
 }
 
+std::string quoted_or_none(const std::string& text) {
+    return text.empty() ? std::string("(none)") : "'" + text + "'";
+}
+
+/// A file names the database it was written for by its id; one of a version before ids, by its path or
+/// URI only, and it is then imported only into the database of that name (and, see below, only into a run
+/// that is still open).
+void refuse_another_database(const SessionStore& store, const std::filesystem::path& file,
+                             const RunRecoveryHeader& header) {
+    if (!header.database_id.empty()) {
+        if (header.database_id != store.database_id()) {
+            throw StoreError(file.string() + ": nothing was imported: it was written for the database " +
+                             header.database_id + " (" + quoted_or_none(header.database) + "), and " +
+                             store.location().display() + " is the database " + store.database_id() +
+                             " (a file is imported only into the database it was written for)");
+        }
+        return;
+    }
+    const std::string here = detail::recovery_database_name(store.location());
+    if (header.database != here) {
+        throw StoreError(file.string() + ": nothing was imported: it was written by an older talus for " +
+                         quoted_or_none(header.database) +
+                         " and names no database id, so it is imported only "
+                         "into that database, and this is " +
+                         here);
+    }
+}
+
+/// A run's file is made while the run plays: one made before the run started, or after it was closed, is
+/// not its record.
+void refuse_outside_the_run(const std::filesystem::path& file, const RunRecoveryHeader& header,
+                            const RunRecord& run) {
+    if (header.created_at.empty()) {
+        return;
+    }
+    if (header.created_at < run.started_at) {
+        throw StoreError(file.string() + ": nothing was imported: it was made at " + header.created_at +
+                         ", before its run " + std::to_string(run.id) + " started (" + run.started_at +
+                         "): it is not that run's record");
+    }
+    if (run.ended_at && header.created_at > *run.ended_at) {
+        throw StoreError(file.string() + ": nothing was imported: it was made at " + header.created_at +
+                         ", after its run " + std::to_string(run.id) + " was closed (" + *run.ended_at +
+                         "): it is not that run's record");
+    }
+}
+
+/// A run closed in the database (its outcome recorded) may still lack rows a file kept (the disk was full
+/// during the run, and had room again for its end): the file may add them, and change nothing recorded.
+void refuse_changes_to_a_closed_run(const std::filesystem::path& file, const RunRecoveryContents& contents,
+                                    const RunRecord& run, const RecoveryOverlap& overlap) {
+    const std::string closed = "its run " + std::to_string(run.id) + " was closed (" +
+                               std::string(outcome_name(*run.outcome)) +
+                               ") and the file may only add what it "
+                               "lacks, ";
+    if (contents.header.database_id.empty()) {
+        throw StoreError(file.string() + ": nothing was imported: " + closed +
+                         "but a file of an older talus (no database id) is imported only into a run that is "
+                         "still open");
+    }
+    if (contents.outcome && *contents.outcome != *run.outcome) {
+        throw StoreError(file.string() + ": nothing was imported: " + closed + "and the file says it ended " +
+                         std::string(outcome_name(*contents.outcome)));
+    }
+    if (overlap.first_overwritten) {
+        throw StoreError(file.string() + ": nothing was imported: " + closed +
+                         "and the file would write over " + "the measured values of sample " +
+                         std::to_string(*overlap.first_overwritten));
+    }
+}
+
 }  // namespace
 
 RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::path& file) {
@@ -104,6 +175,7 @@ RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::pa
             "that run has ended)");
     }
     const RunRecoveryContents contents = read_recovery_file(file);
+    refuse_another_database(store, file, contents.header);
     RecoveredRows recovered;
     recovered.run_id = contents.header.run_id;
     const std::optional<RunRecord> run = store.run(recovered.run_id);
@@ -111,9 +183,13 @@ RecoveredRows import_run_recovery(SessionStore& store, const std::filesystem::pa
         throw StoreError(file.string() + ": its run " + std::to_string(recovered.run_id) + " is not in " +
                          store.location().display() + " (is this the database it came from?)");
     }
+    refuse_outside_the_run(file, contents.header, *run);
     const RecoveryOverlap overlap = overlap_with_run(store, contents);
     if (overlap.conflict) {
         throw StoreError(file.string() + ": nothing was imported: " + *overlap.conflict);
+    }
+    if (run->outcome) {
+        refuse_changes_to_a_closed_run(file, contents, *run, overlap);
     }
     const RunRecoveryContents& lacking = overlap.lacking;
     try {

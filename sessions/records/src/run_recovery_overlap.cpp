@@ -82,6 +82,13 @@ RecoveryOverlap overlap_with_run(const SessionStore& store, const RunRecoveryCon
             overlap.lacking.measurements.push_back(measurement);
         }
     }
+    for (const Measurement& measurement : overlap.lacking.measurements) {
+        const auto there = stored.find(measurement.sequence);
+        if (there != stored.end() && there->second.measured_lengths_m) {
+            overlap.first_overwritten = measurement.sequence;
+            break;
+        }
+    }
     std::vector<RunEvent> unmatched;
     for (const StoredEvent& event : store.events(run_id)) {
         unmatched.push_back(event.event);

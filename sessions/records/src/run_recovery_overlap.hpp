@@ -24,6 +24,9 @@ struct RecoveryOverlap {
     /// Why the file and the run disagree ("sample 12 is in the run with another commanded pose"), or the
     /// file with itself (a sample in it twice), if they do.
     std::optional<std::string> conflict;
+    /// The first sample whose measured values the import would write over (it holds others already): on
+    /// a closed run that is a change of what was recorded, and the file is refused.
+    std::optional<std::int64_t> first_overwritten;
 };
 
 RecoveryOverlap overlap_with_run(const SessionStore& store, const RunRecoveryContents& contents);

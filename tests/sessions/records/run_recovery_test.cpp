@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "run_recovery_file.hpp"
+#include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
 #include "support/temp_paths.hpp"
 #include "talus/sessions/sample_writer.hpp"
@@ -20,7 +22,7 @@ namespace {
 
 RunRecoveryContents contents_of_a_short_run() {
     RunRecoveryContents contents;
-    contents.header = {7, "/clinic/talus.sqlite", "2026-12-17T23:00:00Z"};
+    contents.header = {7, "/clinic/talus.sqlite", "2026-12-17T23:00:00Z", ""};
     contents.samples = testing::logged_samples(40, true);
     contents.measurements.push_back(
         Measurement{3, Eigen::Vector3d(0.25, 0.26, 0.27), std::nullopt, DeviceReport{1.5, "moving", 4}});
@@ -107,6 +109,37 @@ TEST(RunRecoveryContents, AValueNoRunLoggedIsRefusedNamingTheLineAndTheField) {
     EXPECT_NE(refusal_of("").find("empty"), std::string::npos);
     // A good line after a bad one is never reached: the first wrong line is the one named.
     EXPECT_NE(refusal_of(kHeader + "[1]\n" + sample_line("", "")).find("line 2: not a JSON object"),
+              std::string::npos);
+}
+
+TEST(RunRecoveryContents, AKeyTwiceAnAbsurdValueOrAnEndlessLineIsRefusedNamingIt) {
+    // The key given twice would read as its last value: the line says two things.
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"t_s\": 0.5", "\"t_s\": 0.5, \"t_s\": 99"))
+                  .find("line 2: the key 't_s' is given twice in one object"),
+              std::string::npos);
+    EXPECT_NE(refusal_of("{\"format\": \"talus-run-recovery\", \"version\": 1, \"run_id\": 7, \"run_id\": "
+                         "8}\n")
+                  .find("line 1: the key 'run_id' is given twice"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"t_s\": 0.5", "\"t_s\": -1e300"))
+                  .find("line 2: 't_s' -1e+300 is out of range (0 to 86400)"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("[0.3, 0.3, 0.3]", "[0.3, 1e300, 0.3]"))
+                  .find("line 2: 'lengths_m' [1] 1e+300 is out of range (0 to 2)"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + sample_line("\"time_s\": 0.5", "\"time_s\": -3"))
+                  .find("'time_s' -3 is out of range"),
+              std::string::npos);
+    const std::string event = "{\"event\": {\"t_s\": 1, \"kind\": \"note\", \"message\": \"";
+    EXPECT_NE(refusal_of(kHeader + event + std::string(20 * 1024, 'x') + "\"}}\n")
+                  .find("line 2: 'message' is 20480 bytes long, more than 16384"),
+              std::string::npos);
+    // A line past any a run writes is refused before it is read whole (a 300 MB message is never held).
+    EXPECT_NE(refusal_of(kHeader + event + std::string(300 * 1024, 'x') + "\"}}\n")
+                  .find("line 2: longer than 262144 bytes"),
+              std::string::npos);
+    EXPECT_NE(refusal_of(kHeader + event + "m\", \"args\": {\"a\": [[[[1]]]]}}}\n")
+                  .find("line 2: nested deeper than a recovery file's lines are"),
               std::string::npos);
 }
 
@@ -292,6 +325,127 @@ TEST(RunRecoveries, AFileAnotherAccountCouldHaveWrittenIsNeverImportable) {
         EXPECT_NE(found->problem.find("belongs to another account"), std::string::npos) << found->problem;
     }
 }
+
+/// Recovery files imported on either backend: a file is believed only where it cannot change what the
+/// database recorded, and only in the database it was written for.
+class RunRecoveryImportOnBothBackends : public testing::StoreBackendTest {
+  protected:
+    /// A file for `store`'s run `run_id`, made now, with `samples` (and the rest of `contents`).
+    std::filesystem::path file_for(const SessionStore& store, std::int64_t run_id,
+                                   RunRecoveryContents contents, const std::string& name) const {
+        contents.header = {run_id, detail::recovery_database_name(store.location()), utc_now_iso8601(),
+                           store.database_id()};
+        const auto file = testing::temp_path(name);
+        std::ofstream(file, std::ios::trunc) << run_recovery_text(contents);
+        return file;
+    }
+
+    static std::string refusal(SessionStore& store, const std::filesystem::path& file) {
+        try {
+            import_run_recovery(store, file);
+        } catch (const StoreError& error) {
+            return error.what();
+        }
+        return "(imported)";
+    }
+};
+
+TEST_P(RunRecoveryImportOnBothBackends, AFileForAnotherDatabaseIsRefusedNamingBoth) {
+    auto ours = testing::store_with_run(fresh_location("ours.sqlite"));
+    auto theirs = testing::store_with_run(fresh_location("theirs.sqlite"));
+    ASSERT_EQ(ours.run.id, theirs.run.id) << "the same run id in two databases";
+    ASSERT_NE(ours.store.database_id(), theirs.store.database_id());
+    RunRecoveryContents contents;
+    contents.samples = testing::logged_samples(10);
+    const auto file = file_for(theirs.store, theirs.run.id, contents, "theirs.recovery.jsonl");
+    const std::string refused = refusal(ours.store, file);
+    EXPECT_NE(
+        refused.find("nothing was imported: it was written for the database " + theirs.store.database_id()),
+        std::string::npos)
+        << refused;
+    EXPECT_NE(refused.find("is the database " + ours.store.database_id()), std::string::npos) << refused;
+    EXPECT_EQ(ours.store.sample_count(ours.run.id), 0);
+    EXPECT_EQ(import_run_recovery(theirs.store, file).samples, 10) << "its own database takes it";
+}
+
+TEST_P(RunRecoveryImportOnBothBackends, AClosedRunTakesOnlyWhatItLacksAndNothingItRecordedChanges) {
+    auto fixture = testing::store_with_run(fresh_location("closed.sqlite"));
+    std::vector<LoggedSample> samples = testing::logged_samples(20);
+    ASSERT_TRUE(samples[3].measured_lengths_m);
+    fixture.store.append(fixture.run.id, std::span(samples).first(10));
+    RunRecoveryContents contents;
+    contents.samples = samples;  // made during the run: the last 10 never reached the database
+    const auto lacking = file_for(fixture.store, fixture.run.id, contents, "lacking.recovery.jsonl");
+    // Another outcome than the one recorded, or another measurement of a sample that has one.
+    RunRecoveryContents completed = contents;
+    completed.outcome = RunOutcome::kCompleted;
+    completed.ended_at = utc_now_iso8601();
+    const auto other_outcome = file_for(fixture.store, fixture.run.id, completed, "outcome.recovery.jsonl");
+    RunRecoveryContents remeasured = contents;
+    remeasured.measurements.push_back(
+        Measurement{3, Eigen::Vector3d(0.2, 0.2, 0.2), std::nullopt, std::nullopt});
+    const auto overwriting = file_for(fixture.store, fixture.run.id, remeasured, "remeasured.recovery.jsonl");
+    fixture.store.finish_run(fixture.run.id, RunOutcome::kStopped);
+
+    EXPECT_NE(refusal(fixture.store, other_outcome)
+                  .find("was closed (stopped) and the file may only add what it "
+                        "lacks, and the file says it ended completed"),
+              std::string::npos)
+        << refusal(fixture.store, other_outcome);
+    EXPECT_NE(refusal(fixture.store, overwriting).find("would write over the measured values of sample 3"),
+              std::string::npos)
+        << refusal(fixture.store, overwriting);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 10);
+    EXPECT_EQ(fixture.store.samples(fixture.run.id)[3].measured_lengths_m, samples[3].measured_lengths_m);
+    EXPECT_EQ(fixture.store.run(fixture.run.id)->outcome, RunOutcome::kStopped);
+
+    // The disk was full during the run and had room for its end: the rows it lacks are added.
+    const RecoveredRows recovered = import_run_recovery(fixture.store, lacking);
+    EXPECT_EQ(recovered.samples, 10);
+    EXPECT_EQ(recovered.samples_there, 10);
+    EXPECT_EQ(fixture.store.run(fixture.run.id)->outcome, RunOutcome::kStopped);
+}
+
+TEST_P(RunRecoveryImportOnBothBackends, AFileMadeAfterItsRunWasClosedIsNotItsRecord) {
+    auto fixture = testing::store_with_run(fresh_location("after.sqlite"));
+    fixture.store.finish_run(fixture.run.id, RunOutcome::kEmergencyStop, "2000-01-01T00:00:00Z");
+    RunRecoveryContents invented;
+    invented.samples = testing::logged_samples(20);
+    invented.outcome = RunOutcome::kCompleted;
+    invented.ended_at = utc_now_iso8601();
+    const auto file = file_for(fixture.store, fixture.run.id, invented, "invented.recovery.jsonl");
+    EXPECT_NE(
+        refusal(fixture.store, file)
+            .find("after its run " + std::to_string(fixture.run.id) + " was closed (2000-01-01T00:00:00Z)"),
+        std::string::npos)
+        << refusal(fixture.store, file);
+    EXPECT_EQ(fixture.store.sample_count(fixture.run.id), 0);
+}
+
+TEST_P(RunRecoveryImportOnBothBackends, AFileOfAnOlderTalusIsImportedOnlyIntoTheOpenRunOfTheDatabaseItNames) {
+    auto fixture = testing::store_with_run(fresh_location("older.sqlite"));
+    RunRecoveryContents contents;
+    contents.samples = testing::logged_samples(5);
+    contents.header = {fixture.run.id, "/elsewhere/clinic.sqlite", utc_now_iso8601(), ""};
+    const auto elsewhere = testing::temp_path("older-elsewhere.recovery.jsonl");
+    std::ofstream(elsewhere) << run_recovery_text(contents);
+    EXPECT_NE(refusal(fixture.store, elsewhere)
+                  .find("written by an older talus for '/elsewhere/clinic.sqlite' and names no database id"),
+              std::string::npos)
+        << refusal(fixture.store, elsewhere);
+    contents.header.database = detail::recovery_database_name(fixture.store.location());
+    const auto here = testing::temp_path("older-here.recovery.jsonl");
+    std::ofstream(here) << run_recovery_text(contents);
+    EXPECT_EQ(import_run_recovery(fixture.store, here).samples, 5);
+    fixture.store.finish_run(fixture.run.id, RunOutcome::kStopped);
+    EXPECT_NE(refusal(fixture.store, here)
+                  .find("a file of an older talus (no database id) is imported only into "
+                        "a run that is still open"),
+              std::string::npos)
+        << refusal(fixture.store, here);
+}
+
+TALUS_ON_BOTH_BACKENDS(RunRecoveryImportOnBothBackends);
 
 }  // namespace
 }  // namespace talus::sessions
