@@ -389,6 +389,12 @@ TEST(AccountsSealedOnPostgres, TheProgramsRoleMayNotDeleteAccounts) {
         EXPECT_NE(error.find("permission denied"), std::string::npos) << change << ": " << error;
     }
     EXPECT_EQ(SessionStore(location).user_count(), 1);
+    // The schema's owner can grant it back: audit verify then says so.
+    EXPECT_TRUE(SessionStore(location).audit_guard_problems().empty());
+    ASSERT_EQ(testing::sql_error(location, "GRANT DELETE ON users TO CURRENT_USER"), "");
+    const std::vector<std::string> problems = SessionStore(location).audit_guard_problems();
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_NE(problems[0].find("may DELETE the users table"), std::string::npos) << problems[0];
 }
 
 TALUS_ON_BOTH_BACKENDS(AccountsOnBothBackends);

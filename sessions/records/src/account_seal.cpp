@@ -105,20 +105,29 @@ std::vector<std::string> postgres_guard_problems(Connection& db) {
         }
     }
     // A superuser passes every privilege: the triggers are the guard then. The program's own role must not
-    // hold what migration 6 revoked from it.
+    // hold what migrations 6 and 12 revoked from it.
+    struct Revoked {
+        const char* table;
+        const char* privilege;
+    };
+    constexpr Revoked kRevoked[] = {
+        {"audit", "UPDATE"},   {"audit", "DELETE"},      {"audit", "TRUNCATE"},     {"users", "DELETE"},
+        {"users", "TRUNCATE"}, {"talus_meta", "DELETE"}, {"talus_meta", "TRUNCATE"}};
     Statement role(db,
-                   "SELECT CASE WHEN r.rolsuper THEN 1 ELSE 0 END, current_user::text, "
-                   "CASE WHEN has_table_privilege('audit', 'UPDATE') THEN 1 ELSE 0 END, "
-                   "CASE WHEN has_table_privilege('audit', 'DELETE') THEN 1 ELSE 0 END, "
-                   "CASE WHEN has_table_privilege('audit', 'TRUNCATE') THEN 1 ELSE 0 END "
-                   "FROM pg_roles r WHERE r.rolname = current_user");
-    if (role.step() && role.integer(0) == 0) {
-        const char* privileges[] = {"UPDATE", "DELETE", "TRUNCATE"};
-        for (int i = 0; i < 3; ++i) {
-            if (role.integer(2 + i) != 0) {
-                problems.push_back("the role " + printable_quote(role.raw_text(1)) + " may " + privileges[i] +
-                                   " the audit table (talus revoked that; it was granted outside talus)");
-            }
+                   "SELECT CASE WHEN r.rolsuper THEN 1 ELSE 0 END, current_user::text FROM pg_roles r "
+                   "WHERE r.rolname = current_user");
+    if (!role.step() || role.integer(0) != 0) {
+        return problems;
+    }
+    const std::string name = role.raw_text(1);
+    Statement holds(db, "SELECT CASE WHEN has_table_privilege(?1, ?2) THEN 1 ELSE 0 END");
+    for (const Revoked& revoked : kRevoked) {
+        holds.bind(1, revoked.table).bind(2, revoked.privilege);
+        const bool held = holds.step() && holds.integer(0) != 0;
+        holds.reset();
+        if (held) {
+            problems.push_back("the role " + printable_quote(name) + " may " + revoked.privilege + " the " +
+                               revoked.table + " table (talus revoked that; it was granted outside talus)");
         }
     }
     return problems;

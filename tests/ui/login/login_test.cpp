@@ -286,6 +286,7 @@ class LoginTest : public QObject {
         add_admin(database);
         {
             talus::sessions::SessionStore store(database.toStdString());
+            talus::clinic::seal_audit_trail(store);  // as talus-cli does: accounts change only sealed
             talus::clinic::Accounts accounts(store);
             accounts.add_user("Ben", talus::sessions::UserRole::kTherapist, "battery staple",
                               accounts.log_in("Ana", kPassword));
@@ -311,6 +312,7 @@ class LoginTest : public QObject {
         add_admin(database);
         {
             talus::sessions::SessionStore store(database.toStdString());
+            talus::clinic::seal_audit_trail(store);  // as talus-cli does: accounts change only sealed
             talus::clinic::Accounts accounts(store);
             accounts.add_user("Ben", talus::sessions::UserRole::kTherapist, "battery staple",
                               accounts.log_in("Ana", kPassword));
