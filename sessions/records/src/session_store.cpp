@@ -368,7 +368,7 @@ void SessionStore::open_postgres() {
         // migrated. A session-level advisory lock, since the migrations take transactions of their own.
         detail::execute(*db_, "SELECT pg_advisory_lock(" + std::to_string(kMigrationLockKey) + ")");
         try {
-            detail::execute(*db_, "CREATE TABLE IF NOT EXISTS talus_schema (version INTEGER NOT NULL)");
+            create_postgres_version_table();
             migrate(read_known_version());
         } catch (...) {
             db_->rollback();
@@ -379,6 +379,18 @@ void SessionStore::open_postgres() {
     } catch (const StoreError& error) {
         db_.reset();
         throw StoreError(shown + ": " + error.what());
+    }
+}
+
+void SessionStore::create_postgres_version_table() {
+    // Asked first, not CREATE TABLE IF NOT EXISTS: PostgreSQL checks the right to create in the schema even
+    // when the table is there, and the consoles' least-privileged role has no such right. Opening an
+    // up-to-date database thus runs no DDL at all.
+    Statement table(*db_,
+                    "SELECT count(*) FROM pg_tables WHERE schemaname = current_schema() AND "
+                    "tablename = 'talus_schema'");
+    if (table.step() && table.integer(0) == 0) {
+        detail::execute(*db_, "CREATE TABLE talus_schema (version INTEGER NOT NULL)");
     }
 }
 

@@ -81,5 +81,38 @@ TEST(SharedServerOnPostgres, AuditEntriesFromTwoConsolesChainOneAfterTheOther) {
     }
 }
 
+TEST(SharedServerOnPostgres, TheConsolesLeastPrivilegedRoleOpensAnUpToDateDatabaseAndWorks) {
+    // As docs/clinic-database.md deploys it: an administrative role owns the schema and runs the first open;
+    // the consoles' role may read and write rows, only insert into the audit trail, and create nothing.
+    const StoreLocation owned = testing::fresh_postgres_location();
+    NewPatient patient;
+    patient.code = "P-OWNER";
+    SessionStore(owned).add_patient(patient);
+    const std::string uri = owned.connection_uri();
+    const std::string schema = uri.substr(uri.rfind("%3D") + 3);
+    for (const std::string& grant :
+         {std::string("DO $$ BEGIN CREATE ROLE talus_console LOGIN PASSWORD 'console-pw'; "
+                      "EXCEPTION WHEN duplicate_object THEN NULL; END $$"),
+          "GRANT USAGE ON SCHEMA " + schema + " TO talus_console",
+          "GRANT SELECT, INSERT, UPDATE, DELETE ON ALL TABLES IN SCHEMA " + schema + " TO talus_console",
+          "REVOKE UPDATE, DELETE ON " + schema + ".audit FROM talus_console",
+          "REVOKE INSERT, UPDATE, DELETE ON " + schema + ".talus_schema FROM talus_console",
+          "GRANT USAGE ON ALL SEQUENCES IN SCHEMA " + schema + " TO talus_console"}) {
+        ASSERT_EQ(testing::sql_error(owned, grant), "") << grant;
+    }
+    const StoreLocation console = StoreLocation::postgres_uri(
+        "postgresql://talus_console:console-pw@/" + uri.substr(std::string("postgresql:///").size()));
+    ASSERT_NE(testing::sql_error(console, "CREATE TABLE " + schema + ".probe (x INTEGER)"), "")
+        << "the role may not create tables";
+
+    SessionStore store(console);  // refused before: "permission denied for schema" at every open
+    store.set_audit_seal(test_seal);
+    patient.code = "P-CONSOLE";
+    store.add_patient(patient);
+    EXPECT_TRUE(store.patient_by_code("P-OWNER"));
+    EXPECT_EQ(store.audit_entries().size(), 1u);
+    EXPECT_EQ(store.schema_version(), kSchemaVersion);
+}
+
 }  // namespace
 }  // namespace talus::sessions

@@ -206,6 +206,8 @@ class SessionStore {
   private:
     void open_sqlite(OpenCheck check);
     void open_postgres();
+    /// PostgreSQL's version table, made only when the schema lacks it (a new database).
+    void create_postgres_version_table();
     /// The SQLite connection, for what only SQLite has; a StoreError on PostgreSQL.
     detail::SqliteConnection& sqlite() const;
     int read_known_version() const;
