@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "talus/clinic/accounts.hpp"
+#include "talus/sessions/private_files.hpp"
 
 namespace talus::clinic {
 namespace {
@@ -69,7 +70,8 @@ void AuditWitness::start_again_from(const AuditAnchor& anchor, const std::string
 
 void AuditWitness::write(const std::vector<WitnessedAnchor>& anchors) const {
     std::error_code error;
-    std::filesystem::create_directories(file_.parent_path(), error);
+    // Owner-only like the database: which databases this console opened, and when, is the clinic's business.
+    sessions::make_private_folder(file_.parent_path());
     // Written whole beside it, then renamed over it: a console killed meanwhile leaves the old file.
     const std::filesystem::path next = file_.string() + ".new";
     {

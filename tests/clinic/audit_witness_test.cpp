@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/file_modes.hpp"
 #include "support/store_backends.hpp"
 #include "support/temp_paths.hpp"
 
@@ -126,6 +127,27 @@ TEST(AuditWitness, AFileDamagedOrEditedByHandIsPassedOverLineByLineAndKeptOwnerO
     EXPECT_EQ(status.st_mode & 07777, 0600u);
     // Another database's witness is another file.
     EXPECT_NE(AuditWitness(folder, testing::temp_path("other.sqlite")).file(), witness.file());
+}
+
+TEST(AuditWitness, ItsFolderIsOwnerOnlyWhateverTheUmaskAndAnOpenOneIsTightened) {
+    const testing::UmaskGuard umask(022);  // the usual one, which leaves new folders readable by all
+    const auto data = testing::temp_path("witness-modes");
+    const auto folder = data / "audit-witness";
+    const auto database = testing::temp_path("witness-modes.sqlite");
+    SessionStore store(database);
+    seal_audit_trail(store);
+    store.add_patient(patient_coded("P-1"));
+    AuditWitness first(folder, database);
+    ASSERT_TRUE(check_audit_witness(store, first).intact());
+    EXPECT_EQ(testing::mode_of(folder), 0700u);
+    EXPECT_EQ(testing::mode_of(data), 0700u);  // a missing parent is made as private
+    // A folder an older console made readable by all is tightened at the next write.
+    std::filesystem::permissions(folder, std::filesystem::perms(0755));
+    store.add_patient(patient_coded("P-2"));
+    AuditWitness witness(folder, database);
+    ASSERT_TRUE(check_audit_witness(store, witness).intact());
+    EXPECT_EQ(testing::mode_of(folder), 0700u);
+    EXPECT_EQ(testing::mode_of(witness.file()), 0600u);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "replay/run_report.hpp"
 
+#include <unistd.h>
+
 #include <vector>
 
 #include <QChart>
@@ -20,6 +22,7 @@
 #include "replay/run_pain_wording.hpp"
 #include "replay/run_summary_model.hpp"
 #include "talus/kinematics/pose.hpp"
+#include "talus/sessions/private_files.hpp"
 #include "talus/sessions/run_summary.hpp"
 
 namespace talus::ui {
@@ -237,7 +240,20 @@ QString write_run_report_pdf(const QString& path, const sessions::RunReplay& rep
     // Written beside the target, then renamed over it: a failure never leaves half a report at `path`.
     const QString temporary = path + QStringLiteral(".writing");
     {
-        QPdfWriter writer(temporary);
+        // Created owner-only before a byte is written: a report is health data, like the database.
+        int descriptor = -1;
+        try {
+            descriptor = sessions::create_private_file(temporary.toStdString());
+        } catch (const std::exception&) {
+            return tr("The report could not be written to %1.").arg(path);
+        }
+        QFile file;
+        if (!file.open(descriptor, QIODevice::WriteOnly, QFileDevice::AutoCloseHandle)) {
+            ::close(descriptor);
+            QFile::remove(temporary);
+            return tr("The report could not be written to %1.").arg(path);
+        }
+        QPdfWriter writer(&file);
         writer.setPageSize(QPageSize(QPageSize::A4));
         writer.setResolution(150);
         writer.setTitle(QStringLiteral("Talus session report, run %1").arg(replay.run().id));

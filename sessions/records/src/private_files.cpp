@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "talus/sessions/private_files.hpp"
 #include "talus/sessions/store_error.hpp"
 
 namespace talus::sessions::detail {
@@ -88,3 +89,62 @@ std::vector<std::string> make_database_files_private(const std::filesystem::path
 }
 
 }  // namespace talus::sessions::detail
+
+namespace talus::sessions {
+
+int create_private_file(const std::filesystem::path& file) {
+    ::unlink(file.c_str());  // an old file keeps its mode, and whoever opened it may read on
+    const int created =
+        ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, detail::kPrivateFile);
+    if (created < 0) {
+        throw StoreError(file.string() + ": cannot be created: " + detail::system_reason());
+    }
+    ::fchmod(created, detail::kPrivateFile);  // open() applied the umask, which only takes bits away
+    return created;
+}
+
+void write_private_file(const std::filesystem::path& file, std::string_view content) {
+    const std::filesystem::path writing = file.string() + ".writing";
+    const int out = create_private_file(writing);
+    std::size_t written = 0;
+    while (written < content.size()) {
+        const ssize_t now = ::write(out, content.data() + written, content.size() - written);
+        if (now < 0 && errno == EINTR) {
+            continue;
+        }
+        if (now <= 0) {
+            const std::string reason = detail::system_reason();
+            ::close(out);
+            ::unlink(writing.c_str());
+            throw StoreError(file.string() + ": writing failed (" + reason + "; disk full?)");
+        }
+        written += static_cast<std::size_t>(now);
+    }
+    if (::close(out) != 0 || ::rename(writing.c_str(), file.c_str()) != 0) {
+        const std::string reason = detail::system_reason();
+        ::unlink(writing.c_str());
+        throw StoreError(file.string() + ": cannot be written: " + reason);
+    }
+}
+
+void make_private_folder(const std::filesystem::path& folder) {
+    std::filesystem::path built;
+    for (const std::filesystem::path& part : folder) {
+        built /= part;
+        if (::mkdir(built.c_str(), detail::kPrivateDirectory) == 0) {
+            ::chmod(built.c_str(), detail::kPrivateDirectory);
+        } else if (errno != EEXIST) {
+            throw StoreError(built.string() + ": cannot make the folder: " + detail::system_reason());
+        }
+    }
+    struct stat status {};
+    if (::stat(folder.c_str(), &status) != 0 || !S_ISDIR(status.st_mode)) {
+        throw StoreError(folder.string() + ": is not a folder");
+    }
+    if ((status.st_mode & detail::kGroupAndOthers) != 0 &&
+        ::chmod(folder.c_str(), detail::kPrivateDirectory) != 0) {
+        throw StoreError(folder.string() + ": cannot be made private (" + detail::system_reason() + ")");
+    }
+}
+
+}  // namespace talus::sessions

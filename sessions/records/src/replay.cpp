@@ -1,13 +1,13 @@
 #include "talus/sessions/replay.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/private_files.hpp"
 
 namespace talus::sessions {
 namespace {
@@ -111,15 +111,8 @@ std::string replay_to_csv(const RunReplay& replay) {
 }
 
 void export_replay_csv(const RunReplay& replay, const std::filesystem::path& file) {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        throw StoreError(file.string() + ": cannot be written");
-    }
-    out << replay_to_csv(replay);
-    out.close();
-    if (!out) {
-        throw StoreError(file.string() + ": writing failed (disk full?)");
-    }
+    // A run's samples are health data: owner-only, like the database they come from.
+    write_private_file(file, replay_to_csv(replay));
 }
 
 }  // namespace talus::sessions

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/file_modes.hpp"
 #include "support/profiles.hpp"
 #include "support/store_backends.hpp"
 #include "support/store_fixtures.hpp"
@@ -80,6 +81,21 @@ TEST(Replay, ExportsCsvWithEmptyCellsForMissingMeasurements) {
     export_replay_csv(replay, file);
     EXPECT_GT(std::filesystem::file_size(file), header.size());
     EXPECT_THROW(export_replay_csv(replay, "/nonexistent-dir/run.csv"), StoreError);
+}
+
+TEST(Replay, ACsvExportIsOwnerOnlyWhateverTheUmaskEvenOverAFileReadableByAll) {
+    const testing::UmaskGuard umask(022);
+    auto fixture = testing::store_with_run(testing::temp_path("csv-mode.sqlite"));
+    fixture.store.append(fixture.run.id, testing::logged_samples(3));
+    const RunReplay replay = RunReplay::load(fixture.store, fixture.run.id);
+    const auto file = testing::temp_path("run-mode.csv");
+    export_replay_csv(replay, file);
+    EXPECT_EQ(testing::mode_of(file), 0600u);
+    std::filesystem::permissions(file, std::filesystem::perms(0644));
+    export_replay_csv(replay, file);  // a file chosen again, made readable by all meanwhile
+    EXPECT_EQ(testing::mode_of(file), 0600u);
+    EXPECT_EQ(std::filesystem::file_size(file), replay_to_csv(replay).size());
+    EXPECT_FALSE(std::filesystem::exists(file.string() + ".writing"));
 }
 
 TEST_P(ReplayOnBothBackends, UnknownRunIsAStoreError) {

@@ -20,6 +20,7 @@
 #include "run/run_screen.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
+#include "support/file_modes.hpp"
 #include "support/plans.hpp"
 #include "support/ui_test_support.hpp"
 #include "view3d/platform_view.hpp"
@@ -115,8 +116,11 @@ class ReplayScreenTest : public QObject {
         replay.playback()->seek(replay.playback()->duration_s() / 3.0);
         talus::ui::test::save_screenshot(replay, QStringLiteral("replay"));
 
+        // Exports are health data: owner-only whatever the umask, like the database.
+        const talus::testing::UmaskGuard umask(022);
         const QString csv = fixture.path(QStringLiteral("run.csv"));
         QCOMPARE(replay.export_csv(csv), QString());
+        QCOMPARE(talus::testing::mode_of(csv.toStdString()), 0600u);
         QFile csv_file(csv);
         QVERIFY(csv_file.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = csv_file.readAll().split('\n');
@@ -125,6 +129,7 @@ class ReplayScreenTest : public QObject {
 
         const QString pdf = fixture.path(QStringLiteral("report.pdf"));
         QCOMPARE(replay.export_pdf(pdf), QString());
+        QCOMPARE(talus::testing::mode_of(pdf.toStdString()), 0600u);
         QFile pdf_file(pdf);
         QVERIFY(pdf_file.open(QIODevice::ReadOnly));
         QVERIFY(pdf_file.read(5) == "%PDF-");

@@ -56,7 +56,8 @@ class RunReplay {
 /// v1_m_s,v2_m_s,v3_m_s,measured_l1_m,measured_l2_m,measured_l3_m,measured_psi_deg,measured_theta_deg,
 /// measured_phi_deg"; missing measurements are empty cells.
 std::string replay_to_csv(const RunReplay& replay);
-/// Writes replay_to_csv to a file; throws StoreError naming the file when it cannot be written.
+/// Writes replay_to_csv to a file, owner-only (0600: write_private_file); throws StoreError naming the file
+/// when it cannot be written.
 void export_replay_csv(const RunReplay& replay, const std::filesystem::path& file);
 
 }  // namespace talus::sessions
