@@ -10,10 +10,13 @@
 // run), then streams it and logs the run: the same clinic::RunService the console runs its plans through.
 // Progress on stderr; the outcome as JSON on stdout. Exit 0 completed, 1 stopped or faulted, 2 bad input.
 // The first SIGINT stops the run (decelerate to neutral, log, close); a second one is an emergency stop.
+// SIGTERM, SIGHUP (the terminal closed) and SIGQUIT are an emergency stop at once, logged as such: their
+// default would end the process and leave a moving device to its own host timeout.
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <iterator>
 #include <optional>
 #include <ostream>
 #include <thread>
@@ -35,19 +38,53 @@ namespace talus::cli {
 namespace {
 
 volatile std::sig_atomic_t g_interrupts = 0;
-void on_interrupt(int) {
-    g_interrupts = g_interrupts + 1;
+volatile std::sig_atomic_t g_ending_signal = 0;  // the last SIGTERM, SIGHUP or SIGQUIT, 0 for none
+
+void on_signal(int number) {
+    if (number == SIGINT) {
+        g_interrupts = g_interrupts + 1;
+    } else {
+        g_ending_signal = number;
+    }
 }
 
-/// Restores the previous SIGINT handler however the command ends.
+/// The signals that would otherwise end talus-cli in the middle of a run.
+constexpr int kHandledSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
+/// Handles kHandledSignals while it lives, and restores their previous handlers however the command ends.
 class InterruptGuard {
   public:
-    InterruptGuard() : previous_(std::signal(SIGINT, on_interrupt)) { g_interrupts = 0; }
-    ~InterruptGuard() { std::signal(SIGINT, previous_); }
+    InterruptGuard() {
+        g_interrupts = 0;
+        g_ending_signal = 0;
+        for (std::size_t i = 0; i < std::size(kHandledSignals); ++i) {
+            previous_[i] = std::signal(kHandledSignals[i], on_signal);
+        }
+    }
+    ~InterruptGuard() {
+        for (std::size_t i = 0; i < std::size(kHandledSignals); ++i) {
+            std::signal(kHandledSignals[i], previous_[i]);
+        }
+    }
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
 
   private:
-    void (*previous_)(int);
+    void (*previous_[std::size(kHandledSignals)])(int) = {};
 };
+
+const char* signal_name(int number) {
+    switch (number) {
+        case SIGTERM:
+            return "SIGTERM";
+        case SIGHUP:
+            return "SIGHUP";
+        case SIGQUIT:
+            return "SIGQUIT";
+        default:
+            return "a signal";
+    }
+}
 
 sessions::Patient find_patient(const sessions::SessionStore& store, const std::string& code) {
     if (auto patient = store.patient_by_code(code)) {
@@ -239,6 +276,8 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
     const kinematics::FootSide side = run_side(arguments, patient);
     require_checklist(checklist);
 
+    // Before the start: a signal from here on reaches the loop below, which stops the run it started.
+    const InterruptGuard interrupts;
     std::optional<clinic::RunEnding> ending;
     QObject::connect(&runs, &clinic::RunService::finished,
                      [&ending](const clinic::RunEnding& ended) { ending = ended; });
@@ -249,7 +288,6 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
     }
     const clinic::RunInfo run = *runs.latest_run();
     ProgressPrinter printer(context.err);
-    const InterruptGuard interrupts;
     context.err << "run " << run.run_id << ": " << plan.name << " for " << patient.code << " on "
                 << run.device << " (" << run.duration_s << " s at " << run.rate_hz << " Hz";
     if (time_scale != 1.0) {
@@ -260,10 +298,15 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
     }
     context.err << ")\n";
     int interrupts_seen = 0;
+    bool emergency_stopped = false;
     while (!ending) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
         QCoreApplication::processEvents();  // the run's reports arrive as queued calls
-        if (g_interrupts > interrupts_seen) {
+        if (g_ending_signal != 0 && !emergency_stopped) {
+            context.err << signal_name(g_ending_signal) << ": emergency stop\n";
+            runs.emergency_stop();
+            emergency_stopped = true;
+        } else if (g_interrupts > interrupts_seen && !emergency_stopped) {
             interrupts_seen = g_interrupts;
             if (interrupts_seen == 1) {
                 context.err << "interrupted: stopping (decelerating to neutral); interrupt again for an "
@@ -271,6 +314,7 @@ int run_run(const std::vector<std::string>& words, CommandContext& context) {
                 runs.stop();
             } else {
                 runs.emergency_stop();
+                emergency_stopped = true;
             }
         }
         if (const std::optional<device::StreamProgress> progress = runs.progress()) {

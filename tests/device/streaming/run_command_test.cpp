@@ -1,6 +1,8 @@
-// talus-cli run as a user runs it: exit codes, the outcome JSON, SIGINT and SIGKILL.
+// talus-cli run as a user runs it: exit codes, the outcome JSON, SIGINT, SIGTERM, SIGHUP, SIGQUIT and
+// SIGKILL.
 #include <signal.h>
 
+#include <algorithm>
 #include <fstream>
 #include <thread>
 
@@ -298,6 +300,39 @@ TEST_F(RunCommandTest, AFloodingDeviceFaultsTheRun) {
     const nlohmann::json outcome = nlohmann::json::parse(cli->read_rest());
     EXPECT_EQ(outcome["outcome"], "device_fault") << outcome.dump();
     EXPECT_NE(outcome["reason"].get<std::string>().find("flood"), std::string::npos) << outcome.dump();
+}
+
+TEST_F(RunCommandTest, SigtermSighupAndSigquitAreAnEmergencyStopLoggedAsSuch) {
+    // Their default ended talus-cli at once: the run had no outcome and a moving device was left to its own
+    // host timeout.
+    write_plan(testing::dorsiflexion_sweep_plan(4));
+    const std::pair<int, std::string> signals[] = {
+        {SIGTERM, "SIGTERM"}, {SIGHUP, "SIGHUP"}, {SIGQUIT, "SIGQUIT"}};
+    for (const auto& [number, name] : signals) {
+        SCOPED_TRACE(name);
+        std::filesystem::remove(directory / "cli.log");  // each run's words alone
+        auto cli = run({"--patient", "P-7", "--time-scale", "2"});
+        const auto playing_by = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+        while (log().find("repetition 1") == std::string::npos &&
+               std::chrono::steady_clock::now() < playing_by &&
+               !cli->wait_for(std::chrono::milliseconds(20))) {
+        }
+        cli->signal(number);
+        const std::optional<int> status = cli->wait_for(std::chrono::seconds(5));
+        if (!status) {
+            cli->signal(SIGKILL);
+        }
+        ASSERT_TRUE(status) << "talus-cli run did not end within 5 s of the signal\n" << log();
+        EXPECT_EQ(*status, 1) << log();
+        EXPECT_EQ(nlohmann::json::parse(cli->read_rest())["outcome"], "emergency_stop") << log();
+        EXPECT_NE(log().find(name + ": emergency stop"), std::string::npos) << log();
+        sessions::SessionStore store(database);
+        const auto runs = store.runs();
+        ASSERT_FALSE(runs.empty());
+        const auto latest = std::max_element(runs.begin(), runs.end(),
+                                             [](const auto& a, const auto& b) { return a.id < b.id; });
+        EXPECT_EQ(latest->outcome, sessions::RunOutcome::kEmergencyStop);
+    }
 }
 
 }  // namespace
