@@ -12,6 +12,7 @@ add_library(talus_plans STATIC
   plans/src/run_event.cpp
   plans/src/run_event_code.cpp
   plans/src/plan_fields_check.cpp
+  plans/src/plan_text_check.cpp
   plans/src/plan_json.cpp
   plans/src/motion_timing.cpp
   plans/src/trajectory_segments.cpp

@@ -241,7 +241,8 @@ QString PlanDocument::open_stored(const sessions::SessionStore& store, std::int6
         if (!stored) {
             return tr("Plan %1 is not in the database.").arg(plan_id);
         }
-        plan = sessions::parse_plan(stored->plan_json);
+        // As it was saved, so that a plan saved before the text rules opens; saving it again checks them.
+        plan = sessions::parse_plan(stored->plan_json, sessions::PlanText::kAsRecorded);
         name = QString::fromStdString(stored->name);
     } catch (const std::exception& error) {
         return tr("The stored plan cannot be opened: %1").arg(QString::fromStdString(error.what()));

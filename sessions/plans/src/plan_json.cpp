@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "plan_fields_check.hpp"
+#include "plan_text_check.hpp"
 #include "talus/kinematics/json_reader.hpp"
 #include "talus/sessions/plan_limits.hpp"
 #include "trajectory_segments.hpp"
@@ -242,7 +243,7 @@ void require(bool condition, const std::string& path, const std::string& message
     }
 }
 
-SessionPlan read_plan(const json& document) {
+SessionPlan read_plan(const json& document, PlanText text) {
     ObjectReader reader(document, "");
     const auto format = reader.string("format");
     require(format.has_value(), "format", "missing (a plan file starts with \"format\": \"talus-plan\")");
@@ -278,7 +279,7 @@ SessionPlan read_plan(const json& document) {
         plan.exercises.push_back(read_exercise((*exercises)[i], index_path("exercises", i)));
     }
     reader.finish();
-    check_plan(plan);
+    check_plan(plan, text);
     return plan;
 }
 
@@ -326,13 +327,16 @@ json exercise_json(const Exercise& exercise) {
 
 }  // namespace
 
-void check_plan(const SessionPlan& plan) {
+void check_plan(const SessionPlan& plan, PlanText text) {
+    if (text == PlanText::kChecked) {
+        detail::check_plan_text(plan);
+    }
     detail::check_plan_fields(plan);
     // Its length (at most 4 hours) and a trapezoid's keyframe timing are only known once it is laid out.
     detail::plan_segments(plan);
 }
 
-SessionPlan parse_plan(std::string_view json_text) {
+SessionPlan parse_plan(std::string_view json_text, PlanText text) {
     json document;
     try {
         document = kinematics::parse_strict(json_text, kPlanJsonLimits);
@@ -340,7 +344,7 @@ SessionPlan parse_plan(std::string_view json_text) {
         throw PlanError(error.path(), error.what());
     }
     try {
-        return read_plan(document);
+        return read_plan(document, text);
     } catch (const PlanError&) {
         throw;
     } catch (const std::bad_alloc&) {

@@ -35,7 +35,7 @@ RunReplay RunReplay::load(const SessionStore& store, std::int64_t run_id) {
     if (run->kind == RunKind::kJog) {
         replay.plan_.name = run->plan_name;  // a jog played no plan: its frozen settings are not one
     } else {
-        replay.plan_ = parse_plan(run->plan_json);
+        replay.plan_ = parse_plan(run->plan_json, PlanText::kAsRecorded);  // a run of long ago replays
     }
     replay.profile_ = kinematics::parse_device_profile(run->profile_json);
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(replay.profile_);

@@ -9,6 +9,7 @@
 
 #include "support/plans.hpp"
 #include "support/temp_paths.hpp"
+#include "talus/sessions/plan_limits.hpp"
 
 namespace talus::sessions {
 namespace {
@@ -220,6 +221,75 @@ TEST(PlanJson, HandBuiltPlansAreCheckedToo) {
     plan.exercises[0].speed_deg_s = 5;
     plan.exercises[0].to_deg = std::numeric_limits<double>::infinity();
     EXPECT_THROW(check_plan(plan), PlanError);
+}
+
+/// What check_plan says of a hand-built plan: "path: reason", or "" when it passes.
+std::string refusal_of(const SessionPlan& plan) {
+    try {
+        check_plan(plan);
+        return "";
+    } catch (const PlanError& error) {
+        return error.path() + ": " + error.reason();
+    }
+}
+
+TEST(PlanJson, TextIsOneBoundedLineOrNotesWithoutControlCharactersOrBidiControls) {
+    const SessionPlan good = testing::single_exercise_plan(Movement::kEversion, 0, 5, 5);
+    auto named = [&](const std::string& name) {
+        SessionPlan plan = good;
+        plan.name = name;
+        return plan;
+    };
+    EXPECT_EQ(refusal_of(named(
+                  "Dorsiflexi\xc3\xb3n, semana 2 \xe8\xb6\xb3\xe9\xa6\x96 \xd7\xa9\xd7\x9c\xd7\x95\xd7\x9d")),
+              "");
+    EXPECT_EQ(refusal_of(named("\x1b[2J\x1b]0;owned\x07")),
+              "name: has a control character (U+001B) at character 1");
+    EXPECT_EQ(refusal_of(named("week\t2")), "name: has a control character (U+0009) at character 5");
+    EXPECT_EQ(refusal_of(named("a\nb")), "name: has a control character (U+000A) at character 2");
+    EXPECT_EQ(refusal_of(named("del\x7f")), "name: has a control character (U+007F) at character 4");
+    EXPECT_EQ(refusal_of(named("c1\xc2\x9b"
+                               "2J")),
+              "name: has a control character (U+009B) at character 3");
+    EXPECT_EQ(refusal_of(named("x\xe2\x80\xa8y")),
+              "name: has a line break (U+2028) at character 2 (it is one line)");
+    EXPECT_EQ(refusal_of(named("gpj.\xe2\x80\xae" "exe")),
+              "name: has a bidirectional control (U+202E) at character 5, which reorders what is shown");
+    EXPECT_EQ(refusal_of(named("\xe2\x81\xa6x")),
+              "name: has a bidirectional control (U+2066) at character 1, which reorders what is shown");
+    EXPECT_EQ(refusal_of(named("bad \xff")), "name: is not valid UTF-8 (byte 0xFF at offset 4)");
+    EXPECT_EQ(refusal_of(named(std::string(kMaxPlanNameCharacters, 'n'))), "");
+    EXPECT_EQ(refusal_of(named(std::string(10 * 1024 * 1024, 'n'))),
+              "name: is 10485760 characters long; at most 200");
+
+    SessionPlan plan = good;
+    plan.notes = "line one\n\tline two\r\n";  // notes and the source keep their lines and tabs
+    plan.source = "Author (2024),\npage 3";
+    plan.exercises[0].notes = "slowly\nthen hold";
+    EXPECT_EQ(refusal_of(plan), "");
+    plan.exercises[0].notes = "\x1b[31mred";
+    EXPECT_EQ(refusal_of(plan), "exercises[0].notes: has a control character (U+001B) at character 1");
+    plan.exercises[0].notes = std::string(kMaxPlanNotesCharacters + 1, 'x');
+    EXPECT_EQ(refusal_of(plan), "exercises[0].notes: is 10001 characters long; at most 10000");
+    plan.exercises[0].notes.clear();
+    plan.notes = "\x1b";
+    EXPECT_EQ(refusal_of(plan), "notes: has a control character (U+001B) at character 1");
+    plan.notes.clear();
+    plan.source = "\xe2\x80\xad";
+    EXPECT_EQ(refusal_of(plan).rfind("source: has a bidirectional control (U+202D)", 0), 0u)
+        << refusal_of(plan);
+    plan.source.clear();
+    plan.patient_code = "P\x01";
+    EXPECT_EQ(refusal_of(plan), "patient: has a control character (U+0001) at character 2");
+    plan.patient_code = std::string(33, 'P');
+    EXPECT_EQ(refusal_of(plan), "patient: is 33 characters long; at most 32");
+
+    // From a file the same, named by its path; a plan recorded before the rules is read as it was.
+    const std::string escaped =
+        R"({"format": "talus-plan", "version": 1, "name": "\u001b[2Jx", "exercises": [
+         {"movement": "dorsiflexion", "from_deg": -15, "to_deg": 20, "speed_deg_s": 10}]})";
+    expect_error(escaped, "name", "control character (U+001B)");
+    EXPECT_EQ(parse_plan(escaped, PlanText::kAsRecorded).name, "\x1b[2Jx");
 }
 
 TEST(PlanJson, LoadPlanNamesAMissingFile) {

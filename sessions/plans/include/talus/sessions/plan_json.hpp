@@ -44,15 +44,24 @@ class PlanError : public std::runtime_error {
 
 inline constexpr int kPlanFormatVersion = 1;
 
+/// Whether a plan's text (its name, patient code, source and notes) is held to the rules of plan_limits.hpp.
+enum class PlanText {
+    kChecked,
+    /// A plan frozen into the database before those rules (a run's, a saved one): read as it was recorded,
+    /// so that nothing recorded becomes unreadable; its numbers are checked all the same.
+    kAsRecorded,
+};
+
 /// Throws PlanError and nothing else (no library's exception or words reach the caller).
-SessionPlan parse_plan(std::string_view json_text);
+SessionPlan parse_plan(std::string_view json_text, PlanText text = PlanText::kChecked);
 /// As parse_plan; every PlanError names the file (a missing, unreadable or too large one too).
 SessionPlan load_plan(const std::filesystem::path& file);
 /// The plan as the JSON parse_plan reads back to an equal plan (indented, for files and frozen copies).
 std::string plan_to_json(const SessionPlan& plan);
 /// Throws PlanError naming the field when a hand-built plan (the composer's) breaks a rule of the format:
 /// every number in its range, non-empty ranges, increasing keyframes, at most 1000 exercises and 10 000
-/// keyframes an exercise, at most 100 000 moves, at most 4 hours long, keyframe times a trapezoid can meet.
-void check_plan(const SessionPlan& plan);
+/// keyframes an exercise, at most 100 000 moves, at most 4 hours long, keyframe times a trapezoid can meet,
+/// and its text bounded and free of control characters and bidirectional controls (PlanText::kChecked).
+void check_plan(const SessionPlan& plan, PlanText text = PlanText::kChecked);
 
 }  // namespace talus::sessions

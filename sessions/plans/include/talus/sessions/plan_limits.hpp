@@ -33,6 +33,14 @@ inline constexpr std::size_t kMaxKeyframes = 10000;
 /// At most 100 000 moves in a plan (each exercise's repetitions times the moves of one repetition): what a
 /// 4-hour session could hold if every move took a seventh of a second.
 inline constexpr long long kMaxMoves = 100000;
+/// The plan's text: `name` 1..200 characters on one line, `patient` at most 32 (as the store's patient
+/// codes), `source`, `notes` and each exercise's `notes` at most 10 000 (as the store's notes), tabs and line
+/// breaks allowed. No text holds a control character (C0, DEL, C1: a terminal obeys an escape sequence in a
+/// name it prints) or a bidirectional embedding, override or isolate (U+202A..U+202E, U+2066..U+2069: they
+/// reorder what a screen or a report shows).
+inline constexpr std::size_t kMaxPlanNameCharacters = 200;
+inline constexpr std::size_t kMaxPlanPatientCharacters = 32;
+inline constexpr std::size_t kMaxPlanNotesCharacters = 10000;
 /// A plan file is at most 16 MiB.
 inline constexpr std::size_t kMaxPlanFileBytes = 16 * 1024 * 1024;
 
