@@ -47,6 +47,7 @@ add_library(talus_records STATIC
   records/src/postgres_connection.cpp
   records/src/schema.cpp
   records/src/session_store.cpp
+  records/src/login_attempt.cpp
   records/src/database_check.cpp
   records/src/run_recovery_file.cpp
   records/src/sample_writer.cpp

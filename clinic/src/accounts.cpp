@@ -28,6 +28,56 @@ std::string quoted(const std::string& name) {
     return "'" + name + "'";
 }
 
+/// An Argon2id hash, with hash_password's limits, of a random secret that was thrown away: what a name no
+/// user has is checked against.
+constexpr std::string_view kNobodysHash =
+    "$argon2id$v=19$m=65536,t=2,p=1$NlqbfL+YVXB8KtReYcFaCg$AnJJ634UAHgqEloRjo5Ms8T/qkQ0WUoXNazjaS019qA";
+
+/// UTF-8 characters (bytes that do not continue one); a byte that is not UTF-8 counts as one.
+std::size_t character_count(std::string_view text) {
+    return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char byte) {
+        return (static_cast<unsigned char>(byte) & 0xc0) != 0x80;
+    }));
+}
+
+/// The first kUserNameMaxCharacters characters of a name, cut where a character starts.
+std::string at_most_a_user_name(const std::string& name) {
+    std::size_t characters = 0;
+    for (std::size_t i = 0; i < name.size(); ++i) {
+        if ((static_cast<unsigned char>(name[i]) & 0xc0) != 0x80 &&
+            characters++ == sessions::kUserNameMaxCharacters) {
+            return name.substr(0, i);
+        }
+    }
+    return name;
+}
+
+/// How long an attempt must still wait after the failures in a row it finds; zero when it may go on.
+std::chrono::seconds wait_left(const sessions::LoginState& state, WallClock::time_point now) {
+    const auto delay = login_delay(state.failed_logins);
+    if (delay.count() == 0 || !state.last_failure_at) {
+        return std::chrono::seconds{0};
+    }
+    const auto allowed_at = parse_iso8601_utc(*state.last_failure_at).value_or(now) + delay;
+    return now < allowed_at ? std::chrono::ceil<std::chrono::seconds>(allowed_at - now)
+                            : std::chrono::seconds{0};
+}
+
+/// The same words for every name, as it was typed: they tell nobody whether a user has it.
+std::string wait_message(const std::string& name, const sessions::LoginState& state,
+                         std::chrono::seconds wait) {
+    return std::to_string(state.failed_logins) + " failed logins in a row for " + quoted(name) + ": wait " +
+           std::to_string(wait.count()) +
+           " s before trying again (the wait doubles with each further failure, up to " +
+           std::to_string(kLongestLoginDelay.count()) +
+           " s; a correct login resets it); the password was not checked";
+}
+
+std::string refused_detail(const std::string& name, const sessions::LoginState& state) {
+    return quoted(state.user ? state.user->name : name) + " after " + std::to_string(state.failed_logins) +
+           " failed logins";
+}
+
 }  // namespace
 
 std::chrono::seconds login_delay(int failed_logins) {
@@ -81,43 +131,78 @@ UserAccount Accounts::add_user(const std::string& name, UserRole role, std::stri
 }
 
 UserAccount Accounts::log_in(const std::string& name, std::string_view password, WallClock::time_point now) {
-    // The same words for an unknown name and a wrong password: a refusal does not tell which names exist.
-    const std::string wrong = "wrong user name or password; nothing was changed";
-    const std::optional<UserAccount> user = store_.user_by_name(name);
-    if (!user) {
-        audit(store_, "login_failed", "unknown user " + quoted(name));
-        throw AccountError(wrong);
+    if (character_count(name) > sessions::kUserNameMaxCharacters) {
+        // No user has such a name, so refusing it at once tells nothing; the trail keeps a bounded record.
+        audit(store_, "login_failed",
+              "unknown user " + quoted(at_most_a_user_name(name) + "...") + " (" +
+                  std::to_string(name.size()) + " bytes)");
+        throw AccountError("wrong user name or password (a user name has at most " +
+                           std::to_string(sessions::kUserNameMaxCharacters) +
+                           " characters); nothing was changed");
     }
-    const auto delay = login_delay(user->failed_logins);
-    if (delay.count() > 0 && user->last_failure_at) {
-        const auto last_failure = parse_iso8601_utc(*user->last_failure_at);
-        const auto allowed_at = last_failure.value_or(now) + delay;
-        if (now < allowed_at) {
-            const auto wait_s = std::chrono::ceil<std::chrono::seconds>(allowed_at - now).count();
-            audit(store_, "login_refused",
-                  quoted(user->name) + " after " + std::to_string(user->failed_logins) + " failed logins");
-            throw AccountError(std::to_string(user->failed_logins) + " failed logins in a row for " +
-                               quoted(user->name) + ": wait " + std::to_string(wait_s) +
-                               " s before trying again (the wait doubles with each further failure, up to " +
-                               std::to_string(kLongestLoginDelay.count()) +
-                               " s; a correct login resets it); the password was not checked");
-        }
+    // A first look without the lock: during a wait the password is not checked, so that guesses hammered
+    // at a slowed-down name cost no Argon2id each.
+    const sessions::LoginState seen = store_.login_state(name);
+    if (const auto wait = wait_left(seen, now); wait.count() > 0) {
+        audit(store_, "login_refused", refused_detail(name, seen));
+        throw AccountError(wait_message(name, seen, wait));
     }
-    if (!password_matches(user->password_hash, password)) {
-        store_.record_failed_login(user->id, iso8601_utc(now));
-        audit(store_, "login_failed", quoted(user->name) + ": wrong password");
-        throw AccountError(wrong);
+    // The verdict outside the lock, since Argon2id is the slow part. A name no user has is checked against a
+    // hash no password matches, which takes as long: its refusal does not tell that nobody has the name.
+    const std::string hash_seen = seen.user ? seen.user->password_hash : std::string(kNobodysHash);
+    const bool matches_seen = password_matches(hash_seen, password);
+
+    // The verdict counts only through the atomic step: the delay is checked again against the failures as
+    // they are then, after every attempt made meanwhile on any connection.
+    enum class Outcome { kWaiting, kWrong, kDisabled, kGood };
+    Outcome outcome = Outcome::kWrong;
+    std::chrono::seconds wait{0};
+    using Count = sessions::LoginDecision::Count;
+    const sessions::LoginState held = store_.attempt_login(
+        name, iso8601_utc(now), [&](const sessions::LoginState& state) -> sessions::LoginDecision {
+            wait = wait_left(state, now);
+            if (wait.count() > 0) {
+                outcome = Outcome::kWaiting;  // its verdict is not used
+                return {Count::kLeave, false, {"login_refused", std::nullopt, refused_detail(name, state)}};
+            }
+            const std::string hash = state.user ? state.user->password_hash : std::string(kNobodysHash);
+            // A password changed meanwhile (rare) is checked again, under the lock.
+            if (!(hash == hash_seen ? matches_seen : password_matches(hash, password))) {
+                outcome = Outcome::kWrong;
+                return {Count::kOneMore,
+                        false,
+                        {"login_failed", std::nullopt,
+                         state.user ? quoted(state.user->name) + ": wrong password"
+                                    : sessions::unknown_user_audit_detail(name, iso8601_utc(now))}};
+            }
+            if (!state.user->may_log_in()) {
+                // Said only after the right password: a refusal for a wrong one does not tell who was
+                // disabled. Its failure count is left as it is.
+                outcome = Outcome::kDisabled;
+                return {Count::kLeave,
+                        false,
+                        {"login_refused", std::nullopt, quoted(state.user->name) + ": account disabled"}};
+            }
+            outcome = Outcome::kGood;
+            return {Count::kReset,
+                    true,
+                    {"login", std::nullopt,
+                     state.user->name + " (" + std::string(sessions::role_name(state.user->role)) + ")"}};
+        });
+    switch (outcome) {
+        case Outcome::kWaiting:
+            throw AccountError(wait_message(name, held, wait));
+        case Outcome::kWrong:
+            // The same words for an unknown name and a wrong password: a refusal does not tell which names
+            // exist.
+            throw AccountError("wrong user name or password; nothing was changed");
+        case Outcome::kDisabled:
+            throw AccountError("the account " + quoted(held.user->name) + " was disabled by an admin (" +
+                               *held.user->disabled_at + "): ask an admin to enable it; nothing was changed");
+        case Outcome::kGood:
+            break;
     }
-    if (!user->may_log_in()) {
-        // Said only after the right password: a refusal for a wrong one does not tell who was disabled.
-        audit(store_, "login_refused", quoted(user->name) + ": account disabled");
-        throw AccountError("the account " + quoted(user->name) + " was disabled by an admin (" +
-                           *user->disabled_at + "): ask an admin to enable it; nothing was changed");
-    }
-    store_.clear_failed_logins(user->id);
-    store_.set_acting_user(user);
-    audit(store_, "login", user->name + " (" + std::string(sessions::role_name(user->role)) + ")");
-    return *user;
+    return *held.user;
 }
 
 void Accounts::change_password(const std::string& name, std::string_view new_password,

@@ -3,6 +3,12 @@
 // (separate processes each open their own).
 #include "talus/clinic/accounts.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "support/store_backends.hpp"
@@ -162,6 +168,27 @@ TEST(Accounts, ATherapistChangesOnlyTheirOwnPassword) {
     EXPECT_EQ(clinic.accounts.log_in("Ben", "reset by admin").name, "Ben");
 }
 
+TEST(Accounts, ANameNobodyHasTakesAsLongToRefuseAsAWrongPassword) {
+    // An Argon2id verify either way (against a hash no password matches for a name nobody has): the time a
+    // refusal takes does not tell which names exist.
+    SealedStore clinic(testing::temp_path("refusal-time.sqlite"));
+    clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+    auto fastest_s = [&](const std::function<std::string(int)>& name_of_try) {
+        double fastest = 1e9;
+        for (int i = 0; i < 2; ++i) {
+            const auto start = std::chrono::steady_clock::now();
+            EXPECT_THROW(clinic.accounts.log_in(name_of_try(i), "not the password"), AccountError);
+            fastest = std::min(
+                fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+        return fastest;
+    };
+    const double user_s = fastest_s([](int) { return std::string("Ana"); });
+    const double nobody_s = fastest_s([](int i) { return "Nobody" + std::to_string(i); });
+    EXPECT_GT(nobody_s, user_s / 3) << "a user's name " << user_s << " s, a name nobody has " << nobody_s
+                                    << " s";
+}
+
 /// The actions of the audit trail's entries, oldest first, from the first one that is `from`.
 std::vector<std::string> audited_actions_from(const SessionStore& store, const std::string& from) {
     std::vector<std::string> actions;
@@ -263,6 +290,116 @@ TEST_P(AccountsOnBothBackends, AnAdminTakenAwayOnAnotherConsoleCanNoLongerManage
               std::string::npos);
     EXPECT_TRUE(password_matches(here.store.user_by_name("Cai")->password_hash, kAdminPassword));
     EXPECT_EQ(cai.role, UserRole::kAdmin);
+}
+
+/// How many entries of the trail have this action.
+std::size_t audited(const SessionStore& store, const std::string& action) {
+    const auto entries = store.audit_entries();
+    return static_cast<std::size_t>(std::count_if(entries.begin(), entries.end(),
+                                                  [&](const auto& entry) { return entry.action == action; }));
+}
+
+TEST_P(AccountsOnBothBackends, GuessesMadeAtOnceOnSeveralConnectionsGetNoMoreTriesThanTheRuleAllows) {
+    const auto location = fresh_location("parallel-guesses.sqlite");
+    SealedStore clinic(location);
+    clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+    const auto t0 = parse_iso8601_utc("2026-12-17T10:00:00Z").value();
+    // Each guesser on a connection of its own, as separate talus-cli processes or consoles are, all at once.
+    constexpr int kGuessers = 6;
+    std::vector<std::unique_ptr<SealedStore>> guessers;
+    for (int i = 0; i < kGuessers; ++i) {
+        guessers.push_back(std::make_unique<SealedStore>(location));
+    }
+    std::vector<std::string> refusals(kGuessers);
+    std::atomic<int> ready{0};
+    std::vector<std::thread> threads;
+    for (int i = 0; i < kGuessers; ++i) {
+        threads.emplace_back([&, i] {
+            ++ready;
+            while (ready.load() < kGuessers) {
+                std::this_thread::yield();
+            }
+            refusals[i] = message_of(
+                [&] { guessers[i]->accounts.log_in("Ana", "guess number " + std::to_string(i), t0); });
+        });
+    }
+    for (std::thread& thread : threads) {
+        thread.join();
+    }
+    const auto judged =
+        std::count(refusals.begin(), refusals.end(), "wrong user name or password; nothing was changed");
+    const auto waiting = std::count_if(refusals.begin(), refusals.end(), [](const std::string& refusal) {
+        return refusal.starts_with("3 failed logins in a row for 'Ana': wait 5 s");
+    });
+    EXPECT_EQ(judged, kFreeLoginFailures) << "guesses whose password was judged";
+    EXPECT_EQ(waiting, kGuessers - kFreeLoginFailures);
+    EXPECT_EQ(clinic.store.user_by_name("Ana")->failed_logins, kFreeLoginFailures);
+    EXPECT_EQ(audited(clinic.store, "login_failed"), static_cast<std::size_t>(kFreeLoginFailures));
+    EXPECT_EQ(audited(clinic.store, "login_refused"),
+              static_cast<std::size_t>(kGuessers - kFreeLoginFailures));
+    EXPECT_TRUE(verify_audit_trail(clinic.store.audit_entries()).intact());
+}
+
+TEST_P(AccountsOnBothBackends, ARefusalSaysTheSameForANameNobodyHasAsForAUsersName) {
+    const auto location = fresh_location("names-told.sqlite");
+    const auto t0 = parse_iso8601_utc("2026-12-17T10:00:00Z").value();
+    {
+        SealedStore clinic(location);
+        clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+        for (const std::string name : {"Ana", "Nobody"}) {
+            for (int i = 0; i < 3; ++i) {
+                // Typed in another case once: one name regardless of case, a user's or not.
+                const std::string typed = i == 1 ? name == "Ana" ? "ANA" : "NOBODY" : name;
+                EXPECT_EQ(
+                    message_of([&] { clinic.accounts.log_in(typed, "guess " + std::to_string(i), t0); }),
+                    "wrong user name or password; nothing was changed");
+            }
+        }
+    }
+    // Another process: the failures of both names are read from the database.
+    SealedStore later(location);
+    auto both_say = [&](const std::string& password, WallClock::time_point at) {
+        const std::string for_ana = message_of([&] { later.accounts.log_in("Ana", password, at); });
+        std::string for_nobody = message_of([&] { later.accounts.log_in("Nobody", password, at); });
+        const std::size_t name_at = for_nobody.find("'Nobody'");
+        if (name_at != std::string::npos) {
+            for_nobody.replace(name_at, 8, "'Ana'");
+        }
+        EXPECT_EQ(for_nobody, for_ana);
+        return for_ana;
+    };
+    EXPECT_NE(both_say(kTherapistPassword, t0 + 2s).find("3 failed logins in a row for 'Ana': wait 3 s"),
+              std::string::npos);
+    EXPECT_EQ(both_say("guess 3", t0 + 5s), "wrong user name or password; nothing was changed");
+    EXPECT_NE(both_say(kTherapistPassword, t0 + 6s).find("4 failed logins in a row for 'Ana': wait 9 s"),
+              std::string::npos);
+    EXPECT_EQ(later.store.user_by_name("Ana")->failed_logins, 4);
+    EXPECT_TRUE(verify_audit_trail(later.store.audit_entries()).intact());
+}
+
+TEST_P(AccountsOnBothBackends, ANameLongerThanAnyUserNameIsRefusedAndRecordedShortened) {
+    SealedStore clinic(fresh_location("long-name.sqlite"));
+    clinic.accounts.add_user("Ana", UserRole::kAdmin, kAdminPassword, std::nullopt);
+    const std::string huge(100'000, 'x');
+    const std::string refusal = message_of([&] { clinic.accounts.log_in(huge, kAdminPassword); });
+    EXPECT_EQ(refusal,
+              "wrong user name or password (a user name has at most 64 characters); nothing was changed");
+    std::string longest;
+    for (std::size_t i = 0; i < sessions::kUserNameMaxCharacters + 1; ++i) {
+        longest += "\xc3\xb1";  // ñ: 65 characters, 130 bytes
+    }
+    EXPECT_NE(message_of([&] { clinic.accounts.log_in(longest, kAdminPassword); }).find("at most 64"),
+              std::string::npos);
+    const auto entries = clinic.store.audit_entries();
+    ASSERT_GE(entries.size(), 2u);
+    const sessions::AuditEntry& recorded = entries[entries.size() - 2];
+    EXPECT_EQ(recorded.action, "login_failed");
+    EXPECT_LT(recorded.detail.size(), 200u);
+    EXPECT_EQ(recorded.detail, "unknown user '" + std::string(64, 'x') + "...' (100000 bytes)");
+    EXPECT_EQ(entries.back().detail, "unknown user '" + longest.substr(0, 128) + "...' (130 bytes)");
+    // A name of the longest length is an ordinary name nobody has.
+    EXPECT_EQ(message_of([&] { clinic.accounts.log_in(std::string(64, 'x'), kAdminPassword); }),
+              "wrong user name or password; nothing was changed");
 }
 
 TALUS_ON_BOTH_BACKENDS(AccountsOnBothBackends);

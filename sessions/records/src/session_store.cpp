@@ -1191,19 +1191,6 @@ void SessionStore::set_user_disabled(std::int64_t user_id, bool disabled) {
     transaction.commit();
 }
 
-void SessionStore::record_failed_login(std::int64_t user_id, const std::string& at) {
-    Statement update(
-        *db_, "UPDATE users SET failed_logins = failed_logins + 1, last_failure_at = ?2 WHERE id = ?1");
-    update.bind(1, user_id).bind(2, at);
-    update.run();
-}
-
-void SessionStore::clear_failed_logins(std::int64_t user_id) {
-    Statement update(*db_, "UPDATE users SET failed_logins = 0, last_failure_at = NULL WHERE id = ?1");
-    update.bind(1, user_id);
-    update.run();
-}
-
 void SessionStore::set_acting_user(std::optional<UserAccount> user) {
     acting_user_ = std::move(user);
 }

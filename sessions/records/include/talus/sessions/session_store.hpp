@@ -23,6 +23,7 @@
 // SessionStore on the same location for another thread (the SampleWriter does that for its own thread).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -33,6 +34,7 @@
 #include "talus/sessions/audit_entry.hpp"
 #include "talus/sessions/cait_record.hpp"
 #include "talus/sessions/logged_sample.hpp"
+#include "talus/sessions/login_attempt.hpp"
 #include "talus/sessions/pain_rating.hpp"
 #include "talus/sessions/patient.hpp"
 #include "talus/sessions/rom_assessment.hpp"
@@ -168,9 +170,17 @@ class SessionStore {
     /// nothing; so is an unknown id. Setting what already is changes nothing and audits nothing.
     void set_user_role(std::int64_t user_id, UserRole role);
     void set_user_disabled(std::int64_t user_id, bool disabled);
-    /// One more failed login, at `at` (ISO 8601 UTC); clear_failed_logins after a good one.
-    void record_failed_login(std::int64_t user_id, const std::string& at);
-    void clear_failed_logins(std::int64_t user_id);
+    /// What the database holds about a name typed at a login (login_attempt.hpp), read without a lock: for a
+    /// first look that spares the password check during a wait.
+    LoginState login_state(const std::string& name) const;
+    /// One login attempt as one atomic step however many run at once, on however many connections: the
+    /// name's state is read and held while `decide` judges it, and the decision's count and audit entry are
+    /// written before any other attempt reads the state (SQLite: the write lock of BEGIN IMMEDIATE;
+    /// PostgreSQL: the audit chain's transaction advisory lock, which every login takes). `at` (ISO 8601
+    /// UTC) is the time a failure is counted at. Returns the state `decide` judged. `decide` should be quick
+    /// (the lock is held) and should not throw.
+    LoginState attempt_login(const std::string& name, const std::string& at,
+                             const std::function<LoginDecision(const LoginState&)>& decide);
     /// Who acts on this connection from now on: every plan, assessment and run written carries them, and
     /// every audit entry names them. None (the default) on a database without accounts.
     void set_acting_user(std::optional<UserAccount> user);
@@ -216,6 +226,8 @@ class SessionStore {
     /// Appends the entry when there is a seal; the caller holds a transaction.
     void audit_change(const NewAuditEntry& entry);
     AuditEntry append_audit_entry(const NewAuditEntry& entry);
+    /// A name no user has: its failed logins in a row, from the audit trail (login_attempt.cpp).
+    void count_unknown_name_failures(const std::string& name, LoginState& state) const;
     /// The user, read with the audit chain's lock held (the caller holds a transaction).
     UserAccount user_to_change(std::int64_t user_id);
     /// A StoreError unless an admin who may log in is left when `user` no longer is one.
