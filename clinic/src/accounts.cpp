@@ -167,7 +167,8 @@ UserAccount Accounts::log_in(const std::string& name, std::string_view password,
             }
             const std::string hash = state.user ? state.user->password_hash : std::string(kNobodysHash);
             // A password changed meanwhile (rare) is checked again, under the lock.
-            if (!(hash == hash_seen ? matches_seen : password_matches(hash, password))) {
+            const bool matches = hash == hash_seen ? matches_seen : password_matches(hash, password);
+            if (!matches || !state.user) {
                 outcome = Outcome::kWrong;
                 return {Count::kOneMore,
                         false,
