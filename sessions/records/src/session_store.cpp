@@ -685,7 +685,6 @@ std::optional<RomAssessment> SessionStore::latest_assessment(std::int64_t patien
 }
 
 StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::int64_t> patient_id) {
-    check_plan(plan);
     detail::check_utf8("plan name", plan.name);
     detail::check_utf8("plan patient code", plan.patient_code.value_or(""));
     detail::check_utf8("plan source", plan.source);
@@ -693,6 +692,7 @@ StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::i
     for (std::size_t i = 0; i < plan.exercises.size(); ++i) {
         detail::check_utf8("plan exercises[" + std::to_string(i) + "].notes", plan.exercises[i].notes);
     }
+    check_plan(plan);  // after the store's own UTF-8 check, which says so in the store's words as before
     detail::Transaction transaction(*db_);
     std::optional<std::string> patient_code;
     if (patient_id) {
