@@ -12,6 +12,7 @@ add_library(talus_plans STATIC
   plans/src/run_event.cpp
   plans/src/run_event_code.cpp
   plans/src/plan_fields_check.cpp
+  plans/src/plan_text_check.cpp
   plans/src/plan_json.cpp
   plans/src/motion_timing.cpp
   plans/src/trajectory_segments.cpp
@@ -48,6 +49,7 @@ add_library(talus_records STATIC
   records/src/session_store.cpp
   records/src/account_seal.cpp
   records/src/store_integrity.cpp
+  records/src/login_attempt.cpp
   records/src/database_check.cpp
   records/src/run_recovery_file.cpp
   records/src/sample_writer.cpp

@@ -1,13 +1,13 @@
 #include "talus/sessions/replay.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <sstream>
 
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/kinematics/forward_kinematics.hpp"
 #include "talus/kinematics/mechanism.hpp"
 #include "talus/sessions/plan_json.hpp"
+#include "talus/sessions/private_files.hpp"
 
 namespace talus::sessions {
 namespace {
@@ -35,7 +35,7 @@ RunReplay RunReplay::load(const SessionStore& store, std::int64_t run_id) {
     if (run->kind == RunKind::kJog) {
         replay.plan_.name = run->plan_name;  // a jog played no plan: its frozen settings are not one
     } else {
-        replay.plan_ = parse_plan(run->plan_json);
+        replay.plan_ = parse_plan(run->plan_json, PlanText::kAsRecorded);  // a run of long ago replays
     }
     replay.profile_ = kinematics::parse_device_profile(run->profile_json);
     const kinematics::Mechanism mechanism = kinematics::make_mechanism(replay.profile_);
@@ -111,15 +111,8 @@ std::string replay_to_csv(const RunReplay& replay) {
 }
 
 void export_replay_csv(const RunReplay& replay, const std::filesystem::path& file) {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        throw StoreError(file.string() + ": cannot be written");
-    }
-    out << replay_to_csv(replay);
-    out.close();
-    if (!out) {
-        throw StoreError(file.string() + ": writing failed (disk full?)");
-    }
+    // A run's samples are health data: owner-only, like the database they come from.
+    write_private_file(file, replay_to_csv(replay));
 }
 
 }  // namespace talus::sessions

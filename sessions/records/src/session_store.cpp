@@ -371,7 +371,7 @@ void SessionStore::open_postgres() {
         // migrated. A session-level advisory lock, since the migrations take transactions of their own.
         detail::execute(*db_, "SELECT pg_advisory_lock(" + std::to_string(kMigrationLockKey) + ")");
         try {
-            detail::execute(*db_, "CREATE TABLE IF NOT EXISTS talus_schema (version INTEGER NOT NULL)");
+            create_postgres_version_table();
             migrate(read_known_version());
         } catch (...) {
             db_->rollback();
@@ -383,6 +383,18 @@ void SessionStore::open_postgres() {
     } catch (const StoreError& error) {
         db_.reset();
         throw StoreError(shown + ": " + error.what());
+    }
+}
+
+void SessionStore::create_postgres_version_table() {
+    // Asked first, not CREATE TABLE IF NOT EXISTS: PostgreSQL checks the right to create in the schema even
+    // when the table is there, and the consoles' least-privileged role has no such right. Opening an
+    // up-to-date database thus runs no DDL at all.
+    Statement table(*db_,
+                    "SELECT count(*) FROM pg_tables WHERE schemaname = current_schema() AND "
+                    "tablename = 'talus_schema'");
+    if (table.step() && table.integer(0) == 0) {
+        detail::execute(*db_, "CREATE TABLE talus_schema (version INTEGER NOT NULL)");
     }
 }
 
@@ -681,7 +693,6 @@ std::optional<RomAssessment> SessionStore::latest_assessment(std::int64_t patien
 }
 
 StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::int64_t> patient_id) {
-    check_plan(plan);
     detail::check_utf8("plan name", plan.name);
     detail::check_utf8("plan patient code", plan.patient_code.value_or(""));
     detail::check_utf8("plan source", plan.source);
@@ -689,6 +700,7 @@ StoredPlan SessionStore::save_plan(const SessionPlan& plan, std::optional<std::i
     for (std::size_t i = 0; i < plan.exercises.size(); ++i) {
         detail::check_utf8("plan exercises[" + std::to_string(i) + "].notes", plan.exercises[i].notes);
     }
+    check_plan(plan);  // after the store's own UTF-8 check, which says so in the store's words as before
     detail::Transaction transaction(*db_);
     std::optional<std::string> patient_code;
     if (patient_id) {
@@ -1200,19 +1212,6 @@ void SessionStore::set_user_disabled(std::int64_t user_id, bool disabled) {
                   user.name + " (" + std::string(role_name(user.role)) + ")"});
     seal_account(user_id);
     transaction.commit();
-}
-
-void SessionStore::record_failed_login(std::int64_t user_id, const std::string& at) {
-    Statement update(
-        *db_, "UPDATE users SET failed_logins = failed_logins + 1, last_failure_at = ?2 WHERE id = ?1");
-    update.bind(1, user_id).bind(2, at);
-    update.run();
-}
-
-void SessionStore::clear_failed_logins(std::int64_t user_id) {
-    Statement update(*db_, "UPDATE users SET failed_logins = 0, last_failure_at = NULL WHERE id = ?1");
-    update.bind(1, user_id);
-    update.run();
 }
 
 void SessionStore::set_acting_user(std::optional<UserAccount> user) {
