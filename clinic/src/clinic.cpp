@@ -46,6 +46,7 @@ QString Clinic::open_database(const QString& path) {
         return tr("The database %1 cannot be opened: %2").arg(shown, QString::fromStdString(error.what()));
     }
     patient_.reset();
+    forget_what_was_the_patients();
     emit database_changed();
     emit patient_changed();
     emit patients_changed();
@@ -92,8 +93,49 @@ void Clinic::select_patient(std::optional<std::int64_t> patient_id) {
     }
     patient_ = std::move(chosen);
     if (!same) {
+        forget_what_was_the_patients();
         emit patient_changed();
     }
+}
+
+void Clinic::forget_what_was_the_patients() {
+    // A plan handed to the run was checked and set up for the patient then chosen (their range, their
+    // foot), and the checklist was answered at the platform for them.
+    if (run_plan_) {
+        run_plan_.reset();
+        run_plan_id_.reset();
+        emit run_plan_changed();
+    }
+    clear_checklist();
+}
+
+void Clinic::answer_checklist(const PreSessionChecklist& answers) {
+    PreSessionChecklist kept = answers;
+    kept.foot_side_confirmed = false;  // the Run screen's foot choice, not kept here
+    if (kept.foot_strapped == checklist_.foot_strapped &&
+        kept.limits_confirmed_today == checklist_.limits_confirmed_today &&
+        kept.pain_before == checklist_.pain_before) {
+        return;
+    }
+    checklist_ = kept;
+    emit checklist_changed();
+}
+
+void Clinic::clear_checklist() {
+    answer_checklist(PreSessionChecklist{});
+}
+
+void Clinic::set_user(std::optional<std::int64_t> user_id) {
+    if (user_id == user_id_) {
+        return;  // the same user back after a lock goes on where they left off
+    }
+    user_id_ = user_id;
+    clear_checklist();  // answered by someone else, for their start
+}
+
+void Clinic::run_started() {
+    notes_for_next_run_.clear();
+    clear_checklist();
 }
 
 std::optional<kinematics::RangeOfMotion> Clinic::patient_range() const {

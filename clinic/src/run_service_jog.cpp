@@ -176,6 +176,12 @@ std::optional<sessions::RomAssessment> RunService::save_range_measurement(sessio
     if (range_.empty() || !jog_request_) {
         return fail(tr("Nothing is marked: jog each direction and mark where the patient says stop."));
     }
+    if (jog_request_->patient.id != patient.id) {
+        // Marks are one patient's ankle: never another's assessment.
+        return fail(tr("The marks were made with %1 on the platform, not %2: jog again with this patient.")
+                        .arg(QString::fromStdString(jog_request_->patient.code),
+                             QString::fromStdString(patient.code)));
+    }
     const MeasuredRange measured = range_.range(store.latest_assessment(patient.id));
     if (!measured.missing.empty()) {
         QStringList names;

@@ -158,5 +158,72 @@ TEST_F(ClinicTest, ThePatientsLatestPainFreeRangeIsTheirs) {
     EXPECT_EQ(clinic.patient_range()->dorsiflexion, range.dorsiflexion);
 }
 
+/// Whether the clinic holds every answer of the checklist (strapped, limits confirmed, a pain rating).
+bool answered(const Clinic& clinic) {
+    const PreSessionChecklist& answers = clinic.checklist_answers();
+    return answers.foot_strapped && answers.limits_confirmed_today && answers.pain_before.has_value();
+}
+
+TEST_F(ClinicTest, TheChecklistBelongsToOnePatientOneUserAndOneStart) {
+    QSignalSpy changed(&clinic, &Clinic::checklist_changed);
+    clinic.answer_checklist(testing::complete_checklist(2));
+    ASSERT_TRUE(answered(clinic));
+    EXPECT_EQ(changed.count(), 1);
+    EXPECT_FALSE(clinic.checklist_answers().foot_side_confirmed);  // the Run screen's own choice
+
+    // Another patient: nobody has checked them.
+    sessions::NewPatient other;
+    other.code = "CLIN-0002";
+    const sessions::Patient second = clinic.store()->add_patient(other);
+    clinic.select_patient(second.id);
+    EXPECT_FALSE(answered(clinic));
+    EXPECT_EQ(clinic.checklist_answers().pain_before, std::nullopt);
+    EXPECT_EQ(changed.count(), 2);
+
+    // Another user: a login, a logout, someone else logging in. The same user back after a lock keeps them.
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.set_user(7);
+    EXPECT_FALSE(answered(clinic));
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.set_user(7);
+    EXPECT_TRUE(answered(clinic));
+    clinic.set_user(8);
+    EXPECT_FALSE(answered(clinic));
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.set_user(std::nullopt);
+    EXPECT_FALSE(answered(clinic));
+
+    // One start: the next run asks again, and the notes went with the run.
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.note_for_next_run(sessions::RunEvent{0.0, sessions::EventKind::kNote, "a note", {}, {}});
+    clinic.run_started();
+    EXPECT_FALSE(answered(clinic));
+    EXPECT_TRUE(clinic.notes_for_next_run().empty());
+
+    // Another database has no patient chosen, and no answers.
+    clinic.answer_checklist(testing::complete_checklist());
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("other.sqlite"))), QString());
+    EXPECT_FALSE(answered(clinic));
+}
+
+TEST_F(ClinicTest, APlanHandedToTheRunForOnePatientIsNotThereForAnother) {
+    clinic.set_run_plan(testing::gentle_plan(2), 41);
+    QSignalSpy plan_changed(&clinic, &Clinic::run_plan_changed);
+    clinic.select_patient(scratch.patient().id);  // the same patient again: nothing changes
+    EXPECT_TRUE(clinic.run_plan());
+    EXPECT_EQ(plan_changed.count(), 0);
+
+    sessions::NewPatient other;
+    other.code = "CLIN-0002";
+    clinic.select_patient(clinic.store()->add_patient(other).id);
+    EXPECT_FALSE(clinic.run_plan());
+    EXPECT_FALSE(clinic.run_plan_id());
+    EXPECT_EQ(plan_changed.count(), 1);
+
+    clinic.set_run_plan(testing::gentle_plan(2), std::nullopt);
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("other.sqlite"))), QString());
+    EXPECT_FALSE(clinic.run_plan());
+}
+
 }  // namespace
 }  // namespace talus::clinic

@@ -84,7 +84,18 @@ TEST_F(JogServiceTest, ARangeMarkedWhileJoggingIsThePatientsAssessmentFromTheDev
     EXPECT_EQ(ending->outcome, RunOutcome::kCompleted) << ending->reason;
     EXPECT_TRUE(ending->jog);
 
+    // The marks are this patient's ankle: never another patient's assessment (a patient chosen since).
+    sessions::NewPatient other;
+    other.code = "CLIN-0002";
+    const sessions::Patient someone_else = clinic.store().add_patient(other);
     QString problem;
+    EXPECT_FALSE(runs.save_range_measurement(clinic.store(), someone_else, {}, &problem));
+    EXPECT_TRUE(problem.contains(QStringLiteral("CLIN-0001")) &&
+                problem.contains(QStringLiteral("CLIN-0002")))
+        << problem.toStdString();
+    EXPECT_TRUE(clinic.store().assessments(someone_else.id).empty());
+
+    problem.clear();
     const std::optional<sessions::RomAssessment> saved =
         runs.save_range_measurement(clinic.store(), clinic.patient(), "measured with the patient", &problem);
     ASSERT_TRUE(saved) << problem.toStdString();

@@ -122,6 +122,11 @@ JogPanel::JogPanel(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* pa
         }
         show_held();
     });
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, [this] {
+        if (!runs_.jogging()) {
+            status_words_.clear();  // said of the patient before
+        }
+    });
     qApp->installEventFilter(this);
     retranslate();
     show_marks();

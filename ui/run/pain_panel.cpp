@@ -75,7 +75,7 @@ PainPanel::PainPanel(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* 
     connect(pain_, &QPushButton::clicked, this, &PainPanel::press_pain);
     connect(record_rating_, &QPushButton::clicked, this, &PainPanel::record_rating);
     connect(record_after_, &QPushButton::clicked, this, &PainPanel::record_after);
-    connect(&clinic_, &clinic::Clinic::patient_changed, this, &PainPanel::show_rule);
+    connect(&clinic_, &clinic::Clinic::patient_changed, this, &PainPanel::patient_changed);
     connect(&clinic_, &clinic::Clinic::patients_changed, this, &PainPanel::show_rule);
     retranslate();
     update_buttons();
@@ -105,6 +105,17 @@ void PainPanel::show_rule() {
         patient && clinic_.store() != nullptr ? clinic_.store()->pain_stop_rule(patient->id) : std::nullopt;
     rule_->setText(rule ? tr("Stop rule: the session stops when pain reaches %1/10.").arg(*rule)
                         : tr("No pain stop rule for this patient (set one on the Patients screen)."));
+}
+
+void PainPanel::patient_changed() {
+    if (!runs_.running()) {
+        // The last run's pain after, and its words, were the patient before's: never recorded for this one.
+        pressed_.reset();
+        ended_run_.reset();
+        status_words_.clear();
+    }
+    show_rule();
+    update_buttons();
 }
 
 void PainPanel::run_started() {

@@ -54,6 +54,8 @@ class PainPanel : public QFrame {
     void record_rating();
     void record_after();
     void show_rule();
+    /// Another patient: what the panel said or still asks of the one before goes (unless their run plays).
+    void patient_changed();
 
     clinic::Clinic& clinic_;
     clinic::RunService& runs_;

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QSpinBox>
 
+#include "talus/clinic/clinic.hpp"
 #include "talus/sessions/pain_rating.hpp"
 
 namespace talus::ui {
@@ -14,7 +15,8 @@ namespace {
 constexpr int kNotRated = -1;
 }
 
-PreSessionChecklistPanel::PreSessionChecklistPanel(QWidget* parent) : QGroupBox(parent) {
+PreSessionChecklistPanel::PreSessionChecklistPanel(clinic::Clinic& clinic, QWidget* parent)
+    : QGroupBox(parent), clinic_(clinic) {
     setObjectName(QStringLiteral("preSessionChecklist"));
     strapped_ = new QCheckBox(this);
     limits_ = new QCheckBox(this);
@@ -39,10 +41,35 @@ PreSessionChecklistPanel::PreSessionChecklistPanel(QWidget* parent) : QGroupBox(
     layout->setColumnStretch(1, 1);
 
     for (QCheckBox* box : {strapped_, limits_}) {
-        connect(box, &QCheckBox::toggled, this, &PreSessionChecklistPanel::changed);
+        connect(box, &QCheckBox::toggled, this, &PreSessionChecklistPanel::hand_answers);
     }
-    connect(pain_before_, &QSpinBox::valueChanged, this, &PreSessionChecklistPanel::changed);
+    connect(pain_before_, &QSpinBox::valueChanged, this, &PreSessionChecklistPanel::hand_answers);
+    connect(&clinic_, &clinic::Clinic::checklist_changed, this, [this] {
+        show_answers();
+        emit changed();
+    });
+    show_answers();
     retranslate();
+}
+
+void PreSessionChecklistPanel::hand_answers() {
+    clinic::PreSessionChecklist answers;
+    answers.foot_strapped = strapped_->isChecked();
+    answers.limits_confirmed_today = limits_->isChecked();
+    if (pain_before_->value() != kNotRated) {
+        answers.pain_before = pain_before_->value();
+    }
+    clinic_.answer_checklist(answers);  // checklist_changed follows when they differ
+}
+
+void PreSessionChecklistPanel::show_answers() {
+    const clinic::PreSessionChecklist& answers = clinic_.checklist_answers();
+    const QSignalBlocker strapped(strapped_);
+    const QSignalBlocker limits(limits_);
+    const QSignalBlocker pain(pain_before_);
+    strapped_->setChecked(answers.foot_strapped);
+    limits_->setChecked(answers.limits_confirmed_today);
+    pain_before_->setValue(answers.pain_before.value_or(kNotRated));
 }
 
 void PreSessionChecklistPanel::changeEvent(QEvent* event) {
@@ -67,13 +94,8 @@ void PreSessionChecklistPanel::retranslate() {
 }
 
 clinic::PreSessionChecklist PreSessionChecklistPanel::checklist(bool foot_confirmed) const {
-    clinic::PreSessionChecklist answers;
+    clinic::PreSessionChecklist answers = clinic_.checklist_answers();
     answers.foot_side_confirmed = foot_confirmed;
-    answers.foot_strapped = strapped_->isChecked();
-    answers.limits_confirmed_today = limits_->isChecked();
-    if (pain_before_->value() != kNotRated) {
-        answers.pain_before = pain_before_->value();
-    }
     return answers;
 }
 
@@ -93,23 +115,7 @@ void PreSessionChecklistPanel::show_reason(bool foot_confirmed, const std::optio
 }
 
 void PreSessionChecklistPanel::set_answers(const clinic::PreSessionChecklist& answers) {
-    const QSignalBlocker strapped(strapped_);
-    const QSignalBlocker limits(limits_);
-    const QSignalBlocker pain(pain_before_);
-    strapped_->setChecked(answers.foot_strapped);
-    limits_->setChecked(answers.limits_confirmed_today);
-    pain_before_->setValue(answers.pain_before.value_or(kNotRated));
-    emit changed();
-}
-
-void PreSessionChecklistPanel::clear() {
-    const QSignalBlocker strapped(strapped_);
-    const QSignalBlocker limits(limits_);
-    const QSignalBlocker pain(pain_before_);
-    strapped_->setChecked(false);
-    limits_->setChecked(false);
-    pain_before_->setValue(kNotRated);
-    emit changed();
+    clinic_.answer_checklist(answers);
 }
 
 }  // namespace talus::ui

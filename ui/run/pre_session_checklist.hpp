@@ -3,7 +3,8 @@
 // the platform is the screen's own foot choice, then the foot strapped, the pain-free limits confirmed
 // today and the patient's pain now (NRS 0-10, "not rated" until given). The run screen keeps Start off
 // until checklist() is complete, and this panel says what is still missing (reason_label()). The answers
-// are this run's: once it starts they are cleared for the next.
+// are the clinic's (clinic::Clinic::checklist_answers): this panel shows them and hands it each change, and
+// the clinic clears them for another patient, another user and after each start.
 #include <optional>
 
 #include <QGroupBox>
@@ -11,6 +12,9 @@
 #include "talus/clinic/pre_session_checklist.hpp"
 
 class QCheckBox;
+namespace talus::clinic {
+class Clinic;
+}
 class QLabel;
 class QSpinBox;
 
@@ -19,7 +23,7 @@ namespace talus::ui {
 class PreSessionChecklistPanel : public QGroupBox {
     Q_OBJECT
   public:
-    explicit PreSessionChecklistPanel(QWidget* parent = nullptr);
+    explicit PreSessionChecklistPanel(clinic::Clinic& clinic, QWidget* parent = nullptr);
 
     /// The answers, with the foot confirmed as the screen's foot choice says.
     clinic::PreSessionChecklist checklist(bool foot_confirmed) const;
@@ -27,9 +31,7 @@ class PreSessionChecklistPanel : public QGroupBox {
     void show_reason(bool foot_confirmed, const std::optional<int>& pain_stop_rule);
     /// While a run plays: its answers were taken, and the next run asks again.
     void show_run_in_progress();
-    /// Every answer back to unanswered, for the next run.
-    void clear();
-    /// The answers as given (the foot is the screen's own choice and is not touched).
+    /// The answers as given, to the clinic (the foot is the screen's own choice and is not touched).
     void set_answers(const clinic::PreSessionChecklist& answers);
 
     QCheckBox* strapped_box() const { return strapped_; }
@@ -46,7 +48,12 @@ class PreSessionChecklistPanel : public QGroupBox {
 
   private:
     void retranslate();
+    /// The clinic's answers in the boxes.
+    void show_answers();
+    /// What the boxes say now, to the clinic.
+    void hand_answers();
 
+    clinic::Clinic& clinic_;
     QCheckBox* strapped_;
     QCheckBox* limits_;
     QLabel* pain_label_;

@@ -99,7 +99,7 @@ RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* 
     live_timer_->setInterval(kLiveRefreshMs);
     banner_ = new FaultBanner(this);
     acknowledge_ = new AcknowledgePanel(this);
-    checklist_ = new PreSessionChecklistPanel(this);
+    checklist_ = new PreSessionChecklistPanel(clinic_, this);
     pain_panel_ = new PainPanel(clinic_, runs_, this);
     jog_panel_ = new JogPanel(clinic_, runs_, this);
     view_ = new PlatformView(this);
@@ -528,8 +528,7 @@ void RunScreen::start_run() {
         show_refusal(*refused);
         return;
     }
-    clinic_.clear_notes_for_next_run();  // in this run's events now
-    checklist_->clear();                 // this run's answers; the next run asks again
+    clinic_.run_started();  // the notes are in this run's events now; the next run asks the checklist again
     pain_panel_->run_started();
     show_streaming_began();
 }

@@ -99,6 +99,44 @@ class PainAndChecklistTest : public QObject {
                  qPrintable(checklist->reason_label()->text()));
     }
 
+    void the_checklist_and_the_plan_set_up_for_one_patient_go_with_a_change_of_patient() {
+        ClinicFixture fixture;
+        fixture.add_patient("CHK-FIRST");
+        fixture.clinic.set_run_plan(talus::testing::gentle_plan(1), std::nullopt);  // "Use this plan"
+        RunScreen screen(fixture.clinic, fixture.runs);
+        screen.resize(1024, 768);
+        screen.show();
+        talus::ui::test::answer_checklist(screen);
+        QVERIFY(screen.start_button()->isEnabled());
+
+        fixture.add_patient("CHK-SECOND");  // chosen on the Patients screen
+        QVERIFY2(!screen.start_button()->isEnabled(), "Start for a patient nobody checked");
+        talus::ui::PreSessionChecklistPanel* checklist = screen.checklist_panel();
+        QVERIFY(!checklist->strapped_box()->isChecked());
+        QVERIFY(!checklist->limits_box()->isChecked());
+        QCOMPARE(checklist->pain_before_box()->value(), -1);
+        QVERIFY(!fixture.clinic.run_plan());
+        // Answered again, it still waits for a plan set up for this patient.
+        talus::ui::test::answer_checklist(screen);
+        QVERIFY(!screen.start_button()->isEnabled());
+        fixture.clinic.set_run_plan(talus::testing::gentle_plan(1), std::nullopt);
+        QVERIFY(screen.start_button()->isEnabled());
+
+        // The pain after a run is that run's patient's: another patient chosen, nothing asks it of them.
+        screen.set_time_scale(kTimeScale);
+        QSignalSpy finished(&fixture.runs, &RunService::finished);
+        QTest::mouseClick(screen.start_button(), Qt::LeftButton);
+        QVERIFY(fixture.runs.running());
+        fixture.runs.stop();
+        QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        talus::ui::PainPanel* pain = screen.pain_panel();
+        QVERIFY(pain->record_after_button()->isEnabled());
+        fixture.add_patient("CHK-THIRD");
+        QVERIFY(!pain->record_after_button()->isEnabled());
+        QVERIFY2(!pain->status_label()->text().contains(QStringLiteral("pain after the run")),
+                 qPrintable(pain->status_label()->text()));
+    }
+
     void pain_holds_the_run_and_a_rating_at_the_stop_rule_stops_it() {
         ClinicFixture fixture;
         const auto patient = fixture.add_patient("PAIN-0001");

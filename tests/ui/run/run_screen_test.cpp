@@ -398,6 +398,7 @@ class RunScreenTest : public QObject {
 
         // A patient with a recorded side has it preselected; another foot is allowed and the run says so.
         const auto right = fixture.add_patient("RUN-FOOT-R", talus::sessions::Side::kRight);
+        fixture.clinic.set_run_plan(talus::testing::gentle_plan(1), std::nullopt);  // set up for them
         QVERIFY(screen.chosen_foot() == talus::kinematics::FootSide::kRight);
         QVERIFY(screen.view()->foot() == talus::kinematics::FootSide::kRight);
         screen.foot_box()->setCurrentIndex(screen.foot_box()->findText(QStringLiteral("Left foot")));

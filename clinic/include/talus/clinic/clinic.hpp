@@ -1,7 +1,12 @@
 #pragma once
 // The clinic the console works in: its database, the device profile in use (the one place it is held) and
-// the patient being treated, with the plan the composer hands to the run. Screens listen to its signals
-// instead of talking to each other.
+// the patient being treated, with the plan the composer hands to the run and the pre-session checklist's
+// answers. Screens listen to its signals instead of talking to each other.
+//
+// What belongs to one patient goes with them: another patient (or another database, which has no patient
+// chosen) drops the run plan and the checklist's answers, so that nothing set up for one patient runs for
+// another. The answers also belong to one user and one start: another user (a login, a logout) and each
+// start clear them.
 //
 // Neither the database nor the profile changes while the device can move: the RunService is asked first,
 // and says why not.
@@ -15,6 +20,7 @@
 #include <QString>
 
 #include "talus/clinic/pose_verdict.hpp"
+#include "talus/clinic/pre_session_checklist.hpp"
 #include "talus/clinic/wording.hpp"
 #include "talus/kinematics/device_profile.hpp"
 #include "talus/kinematics/mechanism.hpp"
@@ -87,11 +93,21 @@ class Clinic : public QObject {
     const std::optional<sessions::SessionPlan>& run_plan() const { return run_plan_; }
     std::optional<std::int64_t> run_plan_id() const { return run_plan_id_; }
 
+    /// The pre-session checklist as the clinician answered it at the platform (strapped, limits confirmed
+    /// today, pain before) for this patient, this user and the next start; the foot on the platform is the
+    /// Run screen's own choice and is not kept here (foot_side_confirmed stays false).
+    const PreSessionChecklist& checklist_answers() const { return checklist_; }
+    void answer_checklist(const PreSessionChecklist& answers);
+    /// Who works on the console now (the console's session says; none: nobody, or a database without
+    /// accounts). Another user than before clears the checklist's answers.
+    void set_user(std::optional<std::int64_t> user_id);
+
     /// A note for the next run's events (a looser profile confirmed); kept until a run takes them.
     void note_for_next_run(sessions::RunEvent note);
     const std::vector<sessions::RunEvent>& notes_for_next_run() const { return notes_for_next_run_; }
-    /// A run started with them: they are in its events now.
-    void clear_notes_for_next_run() { notes_for_next_run_.clear(); }
+    /// A run started with the notes and the checklist's answers: the notes are in its events now, and the
+    /// next run is asked the checklist again.
+    void run_started();
 
     /// Asks for a run to be replayed (the console brings its replay screen forward).
     void request_replay(std::int64_t run_id);
@@ -110,10 +126,14 @@ class Clinic : public QObject {
     void assessments_changed();
     void runs_changed();
     void run_plan_changed();
+    void checklist_changed();
     void replay_requested(std::int64_t run_id);
 
   private:
     void use_profile(const kinematics::DeviceProfile& profile);
+    /// Another patient (or none): what was set up for the one before goes.
+    void forget_what_was_the_patients();
+    void clear_checklist();
     /// Appends to the audit trail of the open database (sealed when it is opened).
     void audit(const sessions::NewAuditEntry& entry);
 
@@ -127,6 +147,8 @@ class Clinic : public QObject {
     std::optional<sessions::SessionPlan> run_plan_;
     std::optional<std::int64_t> run_plan_id_;
     std::vector<sessions::RunEvent> notes_for_next_run_;
+    PreSessionChecklist checklist_;
+    std::optional<std::int64_t> user_id_;
 };
 
 }  // namespace talus::clinic
