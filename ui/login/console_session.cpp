@@ -15,6 +15,7 @@ ConsoleSession::ConsoleSession(clinic::Clinic& clinic, clinic::RunService& runs,
                                QWidget* screens, QLabel* status, int lock_after_minutes, QObject* parent)
     : QObject(parent),
       clinic_(clinic),
+      runs_(runs),
       screens_(screens),
       status_(status),
       lock_screen_(new LockScreen(runs, covered)),
@@ -22,6 +23,11 @@ ConsoleSession::ConsoleSession(clinic::Clinic& clinic, clinic::RunService& runs,
     status_->setObjectName(QStringLiteral("user_status"));
     set_lock_after_minutes(lock_after_minutes);
     connect(&idle_, &IdleWatch::idle, this, &ConsoleSession::lock);
+    // The idle time counts again from when the device stopped: watching a run is not being away.
+    for (const auto ended : {&clinic::RunService::homed, &clinic::RunService::home_failed}) {
+        connect(&runs_, ended, this, &ConsoleSession::device_came_to_rest);
+    }
+    connect(&runs_, &clinic::RunService::finished, this, &ConsoleSession::device_came_to_rest);
     connect(lock_screen_, &LockScreen::unlocked, this, &ConsoleSession::unlock);
     connect(lock_screen_, &LockScreen::logged_out, this, [this] {
         user_.reset();
@@ -31,11 +37,23 @@ ConsoleSession::ConsoleSession(clinic::Clinic& clinic, clinic::RunService& runs,
         retranslate();
         emit user_changed();
     });
+    // The clinic keeps what belongs to one user (the checklist's answers): it hears of each change.
+    connect(this, &ConsoleSession::user_changed, this,
+            [this] { clinic_.set_user(user_ ? std::optional<std::int64_t>(user_->id) : std::nullopt); });
     connect(&clinic_, &clinic::Clinic::database_changed, this, &ConsoleSession::database_opened);
     recheck_->setInterval(std::chrono::seconds(30));
     connect(recheck_, &QTimer::timeout, this, &ConsoleSession::recheck_user);
     recheck_->start();
     database_opened();
+}
+
+void ConsoleSession::device_came_to_rest() {
+    if (user_ && !locked()) {
+        idle_.start();
+    }
+    if (user_) {
+        recheck_user();  // an account disabled during the run is logged out now
+    }
 }
 
 void ConsoleSession::recheck_user() {
@@ -56,6 +74,11 @@ void ConsoleSession::recheck_user() {
             retranslate();
             emit user_changed();
         }
+        return;
+    }
+    if (runs_.device_active()) {
+        // Logging out locks the console, and nothing may cover a run that plays: the run that user started
+        // is watched to its end, then they are logged out (device_came_to_rest).
         return;
     }
     const QString name = QString::fromStdString(user_->name);
@@ -116,6 +139,12 @@ void ConsoleSession::set_lock_after_ms(int milliseconds) {
 void ConsoleSession::lock() {
     if (!user_) {
         return;  // nobody to lock out: without accounts the console never locks
+    }
+    if (runs_.device_active()) {
+        // The lock would hide the run, its Stop and its Pain button from whoever watches the patient: not
+        // while the device can move. The idle time counts again from when it stops.
+        idle_.start();
+        return;
     }
     idle_.stop();
     screens_->setEnabled(false);

@@ -5,6 +5,10 @@
 // before, and says so. Opening another database logs out. Every 30 s the user is read again from the
 // database: an account disabled there (on any console) is logged out here and the console locks, saying
 // why; a role changed there is the role here from then on.
+//
+// Nothing locks while the device can move (a run plays, a jog, a homing move): the lock would cover the run,
+// its Stop and its Pain button. The idle time counts again from when the device stops, and a user disabled
+// during a run is logged out once it has ended.
 #include <optional>
 
 #include <QObject>
@@ -38,6 +42,7 @@ class ConsoleSession : public QObject {
     void set_lock_after_ms(int milliseconds);
     /// Whether the database has accounts (then the console needs a login).
     bool accounts_required() const;
+    /// Locks for the user logged in; nothing while the device can move (see above).
     void lock();
     bool locked() const;
     /// Reads the logged-in user again from the database (see above); the timer calls it every 30 s.
@@ -53,9 +58,12 @@ class ConsoleSession : public QObject {
   private:
     /// The database changed: nobody is logged in to it yet.
     void database_opened();
+    /// A run or a homing move ended: the idle time counts from now, and a user disabled meanwhile goes.
+    void device_came_to_rest();
     void unlock(const sessions::UserAccount& user);
 
     clinic::Clinic& clinic_;
+    clinic::RunService& runs_;
     QWidget* screens_;
     QLabel* status_;
     LockScreen* lock_screen_;

@@ -3,6 +3,7 @@
 // screens but never the emergency stop and keeps the plan being composed.
 #include <functional>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -20,9 +21,11 @@
 #include "login/lock_screen.hpp"
 #include "login/login_panel.hpp"
 #include "replay/replay_screen.hpp"
+#include "run/pre_session_checklist.hpp"
 #include "run/run_screen.hpp"
 #include "settings/profile_source.hpp"
 #include "settings/settings_screen.hpp"
+#include "shell/corner_emergency_stop.hpp"
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
@@ -51,6 +54,33 @@ void add_admin(const QString& database) {
     talus::clinic::seal_audit_trail(store);
     talus::clinic::Accounts(store).add_user("Ana", talus::sessions::UserRole::kAdmin, kPassword,
                                             std::nullopt);
+}
+
+/// Therapist Ben, added by admin Ana, with the same password.
+void add_therapist_ben(const QString& database) {
+    talus::sessions::SessionStore store(database.toStdString());
+    talus::clinic::seal_audit_trail(store);
+    talus::clinic::Accounts accounts(store);
+    accounts.add_user("Ben", talus::sessions::UserRole::kTherapist, kPassword,
+                      accounts.log_in("Ana", kPassword));
+}
+
+/// A patient chosen and a long plan handed to the run (time-scaled on the simulated device).
+void prepare_a_run(MainWindow& window, const std::string& code) {
+    talus::sessions::NewPatient new_patient;
+    new_patient.code = code;
+    new_patient.injured_side = talus::sessions::Side::kRight;
+    const auto patient = window.clinic().store()->add_patient(new_patient);
+    window.clinic().select_patient(patient.id);
+    window.clinic().set_run_plan(talus::testing::gentle_plan(20), std::nullopt);
+    window.run_screen()->set_time_scale(4.0);
+}
+
+/// prepare_a_run, the checklist answered, and Start pressed.
+void start_a_long_run(MainWindow& window, const std::string& code) {
+    prepare_a_run(window, code);
+    talus::ui::test::answer_checklist(*window.run_screen());
+    QTest::mouseClick(window.run_screen()->start_button(), Qt::LeftButton);
 }
 
 void type_login(talus::ui::LoginPanel& panel, const QString& name, const QString& password) {
@@ -196,7 +226,7 @@ class LoginTest : public QObject {
         QVERIFY(!session.locked());
     }
 
-    void the_emergency_stop_stays_visible_and_works_while_locked() {
+    void no_idle_lock_while_the_device_can_move_and_the_stop_stays_on_the_lock_after() {
         QTemporaryDir dir;
         add_admin(dir.filePath(QStringLiteral("talus.sqlite")));
         MainWindow window(settings_in(dir), talus::testing::default_profile());
@@ -204,27 +234,30 @@ class LoginTest : public QObject {
         talus::ui::ConsoleSession& session = *window.console_session();
         type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ana"),
                    QString::fromUtf8(kPassword));
-        talus::sessions::NewPatient new_patient;
-        new_patient.code = "LOCK-01";
-        new_patient.injured_side = talus::sessions::Side::kRight;
-        const auto patient = window.clinic().store()->add_patient(new_patient);
-        window.clinic().select_patient(patient.id);
-        window.clinic().set_run_plan(talus::testing::gentle_plan(20), std::nullopt);
-        window.run_screen()->set_time_scale(4.0);
-        talus::ui::test::answer_checklist(*window.run_screen());  // the pre-session checklist, done
-        QTest::mouseClick(window.run_screen()->start_button(), Qt::LeftButton);
+        start_a_long_run(window, "LOCK-01");
         QVERIFY(window.run_service().running());
+        // The clinician watches the patient, touching nothing, for longer than the idle time.
+        session.set_lock_after_ms(50);
+        QTest::qWait(400);
+        QVERIFY2(!session.locked(), "the idle lock covered a run that plays");
         session.lock();
-        QVERIFY(session.locked());
-        QPushButton* stop = session.lock_screen()->emergency_stop_button();
-        QVERIFY(stop->isVisible());
-        QVERIFY(stop->isEnabled());
+        QVERIFY(!session.locked());
+        QVERIFY(window.screens()->isEnabled());
+        QVERIFY(session.lock_screen()->isHidden());
         QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
-        QTest::mouseClick(stop, Qt::LeftButton);
+        QTest::mousePress(window.corner_emergency_stop(), Qt::LeftButton);
         QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        QTest::mouseRelease(window.corner_emergency_stop(), Qt::LeftButton);
         QVERIFY(finished.takeFirst().at(0).value<talus::clinic::RunEnding>().outcome ==
                 talus::sessions::RunOutcome::kEmergencyStop);
         QCOMPARE(window.clinic().store()->runs().front().user_name, std::optional<std::string>("Ana"));
+        // Once nothing moves, the idle time counts again, and the lock keeps a stop button of its own.
+        QTRY_VERIFY_WITH_TIMEOUT(session.locked(), 5000);
+        QPushButton* stop = session.lock_screen()->emergency_stop_button();
+        QVERIFY(stop->isVisible());
+        QVERIFY(stop->isEnabled());
+        talus::ui::test::save_screenshot(window, QStringLiteral("login-locked-after-a-run"));
+        session.set_lock_after_ms(0);
         // The run table says who ran it, once the screens are unlocked again.
         type_login(*session.lock_screen()->login_panel(), QString(), QString::fromUtf8(kPassword));
         talus::ui::RunTableModel* runs = window.replay_screen()->run_list()->runs();
@@ -232,6 +265,68 @@ class LoginTest : public QObject {
         QCOMPARE(runs->index(0, talus::ui::RunTableModel::kUser).data().toString(), QStringLiteral("Ana"));
         QCOMPARE(runs->headerData(talus::ui::RunTableModel::kUser, Qt::Horizontal).toString(),
                  QStringLiteral("Run by"));
+    }
+
+    void an_account_disabled_during_a_run_is_logged_out_once_it_ends() {
+        QTemporaryDir dir;
+        const QString database = dir.filePath(QStringLiteral("talus.sqlite"));
+        add_admin(database);
+        add_therapist_ben(database);
+        MainWindow window(settings_in(dir), talus::testing::default_profile());
+        window.show();
+        talus::ui::ConsoleSession& session = *window.console_session();
+        type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ben"),
+                   QString::fromUtf8(kPassword));
+        start_a_long_run(window, "LOCK-02");
+        QVERIFY(window.run_service().running());
+        {
+            talus::sessions::SessionStore store(database.toStdString());
+            talus::clinic::seal_audit_trail(store);
+            talus::clinic::Accounts accounts(store);
+            accounts.set_may_log_in("Ben", false, accounts.log_in("Ana", kPassword));
+        }
+        session.recheck_user();
+        QVERIFY2(!session.locked(), "the lock covered a run that plays");
+        QVERIFY(session.user());
+        QSignalSpy finished(&window.run_service(), &talus::clinic::RunService::finished);
+        window.run_service().emergency_stop();
+        QVERIFY(finished.wait(kRunTimeoutMs) || !finished.isEmpty());
+        QVERIFY(session.locked());
+        QVERIFY(!session.user());
+        const QString said = session.lock_screen()->login_panel()->message()->text();
+        QVERIFY2(said.contains(QStringLiteral("The account Ben was disabled by an admin")), qPrintable(said));
+    }
+
+    void the_checklist_answered_for_one_user_is_not_another_users() {
+        QTemporaryDir dir;
+        const QString database = dir.filePath(QStringLiteral("talus.sqlite"));
+        add_admin(database);
+        add_therapist_ben(database);
+        MainWindow window(settings_in(dir), talus::testing::default_profile());
+        window.show();
+        talus::ui::ConsoleSession& session = *window.console_session();
+        type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ana"),
+                   QString::fromUtf8(kPassword));
+        talus::ui::RunScreen& run = *window.run_screen();
+        prepare_a_run(window, "CHECK-01");
+        talus::ui::test::answer_checklist(run);
+        QVERIFY(run.start_button()->isEnabled());
+        // Ana locked and back: her answers stand.
+        session.lock();
+        type_login(*session.lock_screen()->login_panel(), QString(), QString::fromUtf8(kPassword));
+        QVERIFY(run.start_button()->isEnabled());
+        // Ben logs in instead: he has checked nobody.
+        session.lock();
+        QTest::mouseClick(session.lock_screen()->log_out_button(), Qt::LeftButton);
+        type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ben"),
+                   QString::fromUtf8(kPassword));
+        QCOMPARE(session.user()->name, std::string("Ben"));
+        QVERIFY2(!run.start_button()->isEnabled(), "Start for a patient nobody checked");
+        QVERIFY(!run.checklist_panel()->strapped_box()->isChecked());
+        QVERIFY(!run.checklist_panel()->limits_box()->isChecked());
+        QVERIFY2(
+            run.checklist_panel()->reason_label()->text().contains(QStringLiteral("the foot is strapped")),
+            qPrintable(run.checklist_panel()->reason_label()->text()));
     }
 
     void an_account_disabled_elsewhere_is_logged_out_here_and_a_new_role_is_taken() {
