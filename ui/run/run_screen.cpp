@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSerialPortInfo>
 #include <QSplitter>
 #include <QStringList>
@@ -114,17 +115,30 @@ RunScreen::RunScreen(clinic::Clinic& clinic, clinic::RunService& runs, QWidget* 
     // screen, a thin column beside a huge 3D view.
     split_on_first_show(*live, {3, 2});
 
+    // The controls and the EMERGENCY STOP first, where nothing that appears can push them: what a stop or a
+    // fault brings (the banner, the acknowledge panel) appears below them, in a body that scrolls when it
+    // needs more than the screen has, so that it never grows the window nor moves the stop.
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(banner_);
-    layout->addWidget(acknowledge_);
     layout->addWidget(build_controls());
+    body_ = new QScrollArea(this);
+    body_->setObjectName(QStringLiteral("runBody"));
+    body_->setFrameShape(QFrame::NoFrame);
+    body_->setWidgetResizable(true);
+    body_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    auto* body = new QWidget(body_);
+    auto* body_layout = new QVBoxLayout(body);
+    body_layout->setContentsMargins(0, 0, 0, 0);
+    body_layout->addWidget(banner_);
+    body_layout->addWidget(acknowledge_);
     auto* before_and_during = new QHBoxLayout();
     before_and_during->addWidget(checklist_, 1);
     before_and_during->addWidget(pain_panel_, 1);
     before_and_during->addWidget(jog_panel_, 2);
-    layout->addLayout(before_and_during);
+    body_layout->addLayout(before_and_during);
     connect(jog_panel_, &JogPanel::jog_requested, this, &RunScreen::start_jog);
-    layout->addWidget(live, 1);
+    body_layout->addWidget(live, 1);
+    body_->setWidget(body);
+    layout->addWidget(body_, 1);
     connect(checklist_, &PreSessionChecklistPanel::changed, this, &RunScreen::update_buttons);
     connect(&clinic_, &clinic::Clinic::patients_changed, this, &RunScreen::update_buttons);
 

@@ -9,8 +9,9 @@
 // logs the pose, and the pain after the run is asked when it ends (PainPanel). The measured pose is shown as
 // measured only while the device reports it (clinic::MeasuredPose); otherwise it is given as stale or
 // unknown. No text widens the window: long lines wrap, with the whole text in a tooltip, and the emergency
-// stop keeps one size at every width. The run itself, and its log, are the clinic's RunService's: this
-// screen asks it to move and shows what it reports.
+// stop keeps one size at every width. Nothing moves it either: it sits in the top row, and the banner and
+// the acknowledge panel appear below it in a body that scrolls rather than grow the window. The run itself,
+// and its log, are the clinic's RunService's: this screen asks it to move and shows what it reports.
 #include <optional>
 
 #include <QWidget>
@@ -27,6 +28,7 @@ class QComboBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
+class QScrollArea;
 class QTimer;
 
 namespace talus::device {
@@ -84,6 +86,9 @@ class RunScreen : public QWidget {
     QLabel* repetition_label() const { return repetition_; }
     PlatformView* view() const { return view_; }
     LegLengthChart* live_chart() const { return chart_; }
+    /// Below the controls: the banner, the acknowledge panel, the checklist, pain and jog panels and the live
+    /// view, scrolled when they need more height than the screen has.
+    QScrollArea* body() const { return body_; }
     /// The composer's plan: when it has the run plan's name but not its content (edits not yet handed to
     /// the run), the screen says so, so that nobody runs the old version believing it is the new one.
     void watch_composer(const clinic::PlanDocument& document);
@@ -185,6 +190,7 @@ class RunScreen : public QWidget {
     QProgressBar* progress_;
     /// The banner says what of the log waits for the database (show_log_backlog), not something else.
     bool showing_log_backlog_ = false;
+    QScrollArea* body_;
     PlatformView* view_;
     LegLengthChart* chart_;
     bool showing_run_block_ = false;
