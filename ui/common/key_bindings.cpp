@@ -30,7 +30,9 @@ std::vector<KeyBinding> make_table() {
     const char* settings = QT_TRANSLATE_NOOP("talus::ui::KeyBindings", "Settings");
     return {
         {A::kEmergencyStop, everywhere,
-         QT_TRANSLATE_NOOP("talus::ui::KeyBindings", "Emergency stop (while the device can move)"),
+         QT_TRANSLATE_NOOP("talus::ui::KeyBindings",
+                           "Emergency stop while the device can move: Esc always, Space whenever the "
+                           "focus is not in a text field (there it types a space)"),
          QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Escape)},
         {A::kShowPatients, everywhere, QT_TRANSLATE_NOOP("talus::ui::KeyBindings", "Show Patients"),
          key("Ctrl+1")},
