@@ -24,12 +24,12 @@ endfunction()
 
 # Wording, layouts and labels every screen uses, and the table of runs two screens share.
 talus_ui_folder(common
-  PUBLIC clinical_labels.hpp elided_label.hpp enter_submits.hpp event_wording.hpp exercise_wording.hpp
-         flow_layout.hpp
+  PUBLIC clinical_labels.hpp dialog_guard.hpp elided_label.hpp enter_submits.hpp event_wording.hpp
+         exercise_wording.hpp flow_layout.hpp
          key_bindings.hpp run_table.hpp run_table_model.hpp run_wording.hpp split_on_first_show.hpp
          translations.hpp wording.hpp
-  SOURCES clinical_labels.cpp elided_label.cpp enter_submits.cpp event_wording.cpp exercise_wording.cpp
-          flow_layout.cpp key_bindings.cpp run_table.cpp run_table_model.cpp run_wording.cpp split_on_first_show.cpp
+  SOURCES clinical_labels.cpp dialog_guard.cpp elided_label.cpp enter_submits.cpp event_wording.cpp
+          exercise_wording.cpp flow_layout.cpp key_bindings.cpp run_table.cpp run_table_model.cpp run_wording.cpp split_on_first_show.cpp
           translations.cpp)
 # The 3D view: the VTK scene, the offscreen VTK widget, the platform view, playback, and the 3D view screen.
 talus_ui_folder(view3d

@@ -97,6 +97,14 @@ RunService::~RunService() {
 
 void RunService::shut_down() {
     if (streamer_) {
+        // Said before the halt: the streamer's own event for it reads as if someone had pressed the stop.
+        run_log_->push(sessions::RunEvent{
+            streamer_->progress().run_time_s,
+            sessions::EventKind::kNote,
+            "the program closed while the run played: it halted the platform itself (the emergency stop "
+            "logged next was the program's, not pressed by anyone)",
+            std::string(sessions::event_code::kHaltedAsTheProgramClosed),
+            {}});
         streamer_->emergency_stop();
         const device::StreamOutcome outcome = streamer_->wait();
         streamer_.reset();  // so that its queued on_finished does nothing

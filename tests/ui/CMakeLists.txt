@@ -31,6 +31,7 @@ add_executable(talus_ui_tests
   shell/window_size_test.cpp
   shell/live_language_test.cpp
   shell/keyboard_test.cpp
+  shell/console_safety_test.cpp
   login/login_test.cpp
 )
 target_include_directories(talus_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

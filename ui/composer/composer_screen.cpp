@@ -27,6 +27,7 @@
 
 #include "charts/bounded_trace_chart.hpp"
 #include "charts/leg_length_chart.hpp"
+#include "common/dialog_guard.hpp"
 #include "common/exercise_wording.hpp"
 #include "common/flow_layout.hpp"
 #include "common/key_bindings.hpp"
@@ -337,6 +338,10 @@ QWidget* ComposerScreen::build_file_bar() {
         }
     });
     connect(open, &QPushButton::clicked, this, [this, report] {
+        if (!dialog_may_open()) {
+            status_words_.show(no_dialog_now_text);
+            return;
+        }
         if (!unsaved_edits_settled()) {
             return;
         }
@@ -616,6 +621,9 @@ QString ComposerScreen::save_to_database() {
 }
 
 QString ComposerScreen::choose_file_and_save() {
+    if (!dialog_may_open()) {
+        return no_dialog_now_text();
+    }
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Save plan"), document_.file_path(), tr("Plans (*.json)"));
     if (path.isEmpty()) {
@@ -637,6 +645,10 @@ QString ComposerScreen::save_where_it_belongs() {
 bool ComposerScreen::unsaved_edits_settled() {
     if (document_.is_clean()) {
         return true;
+    }
+    if (!dialog_may_open()) {
+        status_words_.show(no_dialog_now_text);  // the plan and its edits stay as they are
+        return false;
     }
     QMessageBox question(
         QMessageBox::Warning, tr("Unsaved changes"),

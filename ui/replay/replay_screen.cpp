@@ -22,6 +22,7 @@
 #include "charts/outcome_progress_chart.hpp"
 #include "charts/range_progress_chart.hpp"
 #include "common/clinical_labels.hpp"
+#include "common/dialog_guard.hpp"
 #include "common/event_wording.hpp"
 #include "common/exercise_wording.hpp"
 #include "common/key_bindings.hpp"
@@ -189,6 +190,10 @@ QWidget* ReplayScreen::build_run_column() {
         }
     });
     connect(export_csv_, &QPushButton::clicked, this, [this] {
+        if (!dialog_may_open()) {
+            report(no_dialog_now_text, true);
+            return;
+        }
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Export run"), QStringLiteral("run-%1.csv").arg(replay_->run().id), tr("CSV (*.csv)"));
         if (!path.isEmpty()) {
@@ -199,6 +204,10 @@ QWidget* ReplayScreen::build_run_column() {
         }
     });
     connect(export_pdf_, &QPushButton::clicked, this, [this] {
+        if (!dialog_may_open()) {
+            report(no_dialog_now_text, true);
+            return;
+        }
         const QString path = QFileDialog::getSaveFileName(this, tr("Session report"),
                                                           QStringLiteral("run-%1.pdf").arg(replay_->run().id),
                                                           tr("PDF (*.pdf)"));

@@ -15,6 +15,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "common/dialog_guard.hpp"
 #include "common/key_bindings.hpp"
 #include "common/translations.hpp"
 #include "settings/profile_source.hpp"
@@ -50,6 +51,10 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
     database_->setObjectName(QStringLiteral("database_path"));
     database_->setClearButtonEnabled(true);
     connect(browse_database_, &QPushButton::clicked, this, [this] {
+        if (!dialog_may_open()) {
+            show_message(no_dialog_now_text, true);
+            return;
+        }
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Where the database is"), database_->text(), tr("SQLite databases (*.sqlite *.db)"),
             nullptr, QFileDialog::DontConfirmOverwrite);
@@ -70,6 +75,10 @@ SettingsScreen::SettingsScreen(const ConsoleSettings& current, QWidget* parent)
     auto* profile_row = new QHBoxLayout;
     profile_file_->setObjectName(QStringLiteral("device_profile_file"));
     connect(browse_profile_, &QPushButton::clicked, this, [this] {
+        if (!dialog_may_open()) {
+            show_message(no_dialog_now_text, true);
+            return;
+        }
         const QString path = QFileDialog::getOpenFileName(this, tr("Device profile"), profile_file_->text(),
                                                           tr("Device profiles (*.json)"));
         if (!path.isEmpty()) {

@@ -1,6 +1,7 @@
 #include "shell/main_window.hpp"
 
 #include <QAction>
+#include <QCloseEvent>
 #include <QEvent>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -78,6 +79,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
       translations_(settings.language),
       clinic_(run_service_),
       emergency_stop_keys_(run_service_),
+      dialog_guard_(run_service_),
       screens_(new QTabWidget(this)),
       banner_(new QLabel(this)),
       profile_status_(new ElidedLabel(this)),
@@ -293,6 +295,30 @@ void MainWindow::changeEvent(QEvent* event) {
         retranslate();
     }
     QMainWindow::changeEvent(event);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!run_service_.device_active()) {
+        QMainWindow::closeEvent(event);
+        return;
+    }
+    event->ignore();
+    if (close_refusal_ == nullptr) {
+        // Not modal: a window that waits for an answer would block the EMERGENCY STOP buttons.
+        close_refusal_ = new QMessageBox(this);
+        close_refusal_->setObjectName(QStringLiteral("close_refused"));
+        close_refusal_->setIcon(QMessageBox::Warning);
+        close_refusal_->setStandardButtons(QMessageBox::Ok);
+        close_refusal_->setWindowModality(Qt::NonModal);
+    }
+    close_refusal_->setWindowTitle(tr("The console stays open"));
+    close_refusal_->setText(tr("The console does not close while the device can move."));
+    close_refusal_->setInformativeText(
+        tr("Closing now would halt the run or the homing move with the patient on the platform. Stop the "
+           "run (Stop, or EMERGENCY STOP) or let it finish, check the patient, then close the console."));
+    close_refusal_->button(QMessageBox::Ok)->setText(tr("OK"));  // Qt's own word is not translated here
+    close_refusal_->show();
+    close_refusal_->raise();
 }
 
 void MainWindow::retranslate() {

@@ -8,6 +8,7 @@
 
 #include <QMainWindow>
 
+#include "common/dialog_guard.hpp"
 #include "common/translations.hpp"
 #include "common/wording.hpp"
 #include "settings/console_settings.hpp"
@@ -19,6 +20,7 @@
 
 class QAction;
 class QLabel;
+class QMessageBox;
 class QTabWidget;
 class QToolButton;
 
@@ -91,8 +93,15 @@ class MainWindow : public QMainWindow {
     /// Shows a problem (red) or a notice across the top of every screen; an empty text hides it.
     void show_banner(const QString& text, bool problem);
 
+    /// What a close refused while the device can move says (a window that waits for no answer, so that
+    /// nothing blocks the emergency stop); null until a close was refused.
+    QMessageBox* close_refusal() const { return close_refusal_; }
+
   protected:
     void changeEvent(QEvent* event) override;
+    /// Refused while the device can move: closing would halt a run or a homing move with nobody deciding
+    /// it, and the run's log would read as if someone had pressed the emergency stop.
+    void closeEvent(QCloseEvent* event) override;
 
   private:
     /// Sets every text of the window itself (title, tab titles, status bar, banner) in the current language.
@@ -135,6 +144,8 @@ class MainWindow : public QMainWindow {
     clinic::Clinic clinic_;
     clinic::PlanDocument plan_document_;
     EmergencyStopKeys emergency_stop_keys_;
+    // No window that waits for an answer opens while the device can move (it would block the stop buttons).
+    DialogGuard dialog_guard_;
     QTabWidget* screens_;
     QLabel* banner_;
     Wording banner_wording_;
@@ -146,6 +157,7 @@ class MainWindow : public QMainWindow {
     QToolButton* help_button_ = nullptr;
     QAction* keyboard_help_action_ = nullptr;
     KeyboardHelp* keyboard_help_ = nullptr;
+    QMessageBox* close_refusal_ = nullptr;
     PatientsScreen* patients_screen_;
     ComposerScreen* composer_screen_;
     RunScreen* run_screen_;

@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "common/clinical_labels.hpp"
+#include "common/dialog_guard.hpp"
 #include "common/key_bindings.hpp"
 #include "talus/sessions/plan_json.hpp"
 #include "talus/sessions/trajectory.hpp"
@@ -39,6 +40,10 @@ ViewScreen::ViewScreen(QWidget* parent)
         [] { return tr("No plan loaded: set the pose by hand, or open a plan to play it back."); });
     bind_keys(*open_, KeyAction::kOpenPlanIn3d);
     connect(open_, &QPushButton::clicked, this, [this] {
+        if (!dialog_may_open()) {
+            show_title_problem(no_dialog_now_text);
+            return;
+        }
         const QString path = QFileDialog::getOpenFileName(this, tr("Open a session plan"), QString(),
                                                           tr("Session plans (*.json);;All files (*)"));
         if (!path.isEmpty()) {

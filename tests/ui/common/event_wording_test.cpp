@@ -37,6 +37,7 @@ std::vector<RunEvent> one_of_each_code() {
         coded(code::kStoppedAtNeutral, {}),
         coded(code::kCompleted, {}),
         coded(code::kEmergencyStopByUser, {}),
+        coded(code::kHaltedAsTheProgramClosed, {}),
         coded(code::kDeviceFault, {{"reason", "actuator 2 stalled"}}),
         coded(code::kDeviceFault, {{"reason", "leg 2 measured 0.271 m, 0.004 m from its setpoint"},
                                    {"cause", "not_following"},
