@@ -251,6 +251,10 @@
         <source>The assessment was not recorded: %1</source>
         <translation type="unfinished">The assessment was not recorded: %1</translation>
     </message>
+    <message>
+        <source>The marks were made with %1 on the platform, not %2: jog again with this patient.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::console</name>
@@ -987,6 +991,10 @@
     </message>
     <message>
         <source>ended at entry %1 (hash %2) when this report was made; an administrator checks that no entry after it was removed with “talus-cli audit verify --anchor %1:%2”</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The console closed while the run played and halted the platform itself: the emergency stop below was the program&apos;s, not pressed by anyone.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1837,6 +1845,13 @@ the patient is checked</translation>
     </message>
 </context>
 <context>
+    <name>talus::ui::DialogGuard</name>
+    <message>
+        <source>Not while the device can move: that window would wait for an answer and block the on-screen EMERGENCY STOP. Do it once the run or the homing move has ended.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::ExerciseEditor</name>
     <message>
         <source>Peak speed</source>
@@ -2123,10 +2138,6 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation>Settings</translation>
     </message>
     <message>
-        <source>Emergency stop (while the device can move)</source>
-        <translation>Emergency stop (while the device can move)</translation>
-    </message>
-    <message>
         <source>Show Patients</source>
         <translation>Show Patients</translation>
     </message>
@@ -2358,6 +2369,10 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>Mark the range where the patient says stop, in the direction last jogged</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Emergency stop while the device can move: Esc always, Space whenever the focus is not in a text field (there it types a space)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::KeyboardHelp</name>
@@ -2583,6 +2598,22 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>The audit trail could not be checked against what this console saw of it: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The console stays open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The console does not close while the device can move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closing now would halt the run or the homing move with the patient on the platform. Stop the run (Stop, or EMERGENCY STOP) or let it finish, check the patient, then close the console.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OK</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -251,6 +251,10 @@
         <source>The assessment was not recorded: %1</source>
         <translation>La valoración no se registró: %1</translation>
     </message>
+    <message>
+        <source>The marks were made with %1 on the platform, not %2: jog again with this patient.</source>
+        <translation>Las marcas se hicieron con %1 en la plataforma, no con %2: vuelva a mover el pie con este paciente.</translation>
+    </message>
 </context>
 <context>
     <name>talus::console</name>
@@ -988,6 +992,10 @@
     <message>
         <source>ended at entry %1 (hash %2) when this report was made; an administrator checks that no entry after it was removed with “talus-cli audit verify --anchor %1:%2”</source>
         <translation>terminaba en la entrada %1 (hash %2) cuando se hizo este informe; un administrador comprueba que no se eliminó ninguna entrada posterior con «talus-cli audit verify --anchor %1:%2»</translation>
+    </message>
+    <message>
+        <source>The console closed while the run played and halted the platform itself: the emergency stop below was the program&apos;s, not pressed by anyone.</source>
+        <translation>La consola se cerró durante la ejecución y detuvo la plataforma por sí misma: la parada de emergencia que sigue fue del programa, nadie la pulsó.</translation>
     </message>
 </context>
 <context>
@@ -1837,6 +1845,13 @@ paciente revisado</translation>
     </message>
 </context>
 <context>
+    <name>talus::ui::DialogGuard</name>
+    <message>
+        <source>Not while the device can move: that window would wait for an answer and block the on-screen EMERGENCY STOP. Do it once the run or the homing move has ended.</source>
+        <translation>No mientras el dispositivo puede moverse: esa ventana esperaría una respuesta y bloquearía el botón PARADA DE EMERGENCIA de la pantalla. Hágalo cuando la ejecución o la búsqueda del origen hayan terminado.</translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::ExerciseEditor</name>
     <message>
         <source>Peak speed</source>
@@ -2124,10 +2139,6 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <translation>Configuración</translation>
     </message>
     <message>
-        <source>Emergency stop (while the device can move)</source>
-        <translation>Parada de emergencia (mientras el dispositivo puede moverse)</translation>
-    </message>
-    <message>
         <source>Show Patients</source>
         <translation>Mostrar Pacientes</translation>
     </message>
@@ -2359,6 +2370,10 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <source>Mark the range where the patient says stop, in the direction last jogged</source>
         <translation>Marcar el rango donde el paciente dice basta, en el último sentido movido</translation>
     </message>
+    <message>
+        <source>Emergency stop while the device can move: Esc always, Space whenever the focus is not in a text field (there it types a space)</source>
+        <translation>Parada de emergencia mientras el dispositivo puede moverse: Esc siempre; Espacio siempre que el foco no esté en un campo de texto (allí escribe un espacio)</translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::KeyboardHelp</name>
@@ -2585,6 +2600,22 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>The audit trail could not be checked against what this console saw of it: %1</source>
         <translation>No se pudo comprobar el registro de auditoría con lo que esta consola vio de él: %1</translation>
+    </message>
+    <message>
+        <source>The console stays open</source>
+        <translation>La consola sigue abierta</translation>
+    </message>
+    <message>
+        <source>The console does not close while the device can move.</source>
+        <translation>La consola no se cierra mientras el dispositivo puede moverse.</translation>
+    </message>
+    <message>
+        <source>Closing now would halt the run or the homing move with the patient on the platform. Stop the run (Stop, or EMERGENCY STOP) or let it finish, check the patient, then close the console.</source>
+        <translation>Cerrar ahora detendría la ejecución o la búsqueda del origen con el paciente en la plataforma. Detenga la ejecución (Detener, o PARADA DE EMERGENCIA) o deje que termine, revise al paciente y luego cierre la consola.</translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>Aceptar</translation>
     </message>
 </context>
 <context>
