@@ -37,7 +37,6 @@ std::vector<RunEvent> one_of_each_code() {
         coded(code::kStoppedAtNeutral, {}),
         coded(code::kCompleted, {}),
         coded(code::kEmergencyStopByUser, {}),
-        coded(code::kHaltedAsTheProgramClosed, {}),
         coded(code::kDeviceFault, {{"reason", "actuator 2 stalled"}}),
         coded(code::kDeviceFault, {{"reason", "leg 2 measured 0.271 m, 0.004 m from its setpoint"},
                                    {"cause", "not_following"},
@@ -70,6 +69,7 @@ std::vector<RunEvent> one_of_each_code() {
         coded(code::kJogStarted, {{"speed_deg_s", "5"}, {"side", "right"}}),
         coded(code::kRangeMarked, {{"direction", "plantarflexion"}, {"angle_deg", "-18.5"}}),
         coded(code::kNotStartedLogUnavailable, {{"error", "read-only"}}),
+        coded(code::kHaltedAsTheProgramClosed, {}),
     };
 }
 
