@@ -28,6 +28,7 @@ add_library(talus_clinic STATIC
   include/talus/clinic/plan_template.hpp
   include/talus/clinic/pose_verdict.hpp
   include/talus/clinic/pre_session_checklist.hpp
+  include/talus/clinic/profile_authorisation.hpp
   include/talus/clinic/profile_loosening.hpp
   include/talus/clinic/run_ending.hpp
   include/talus/clinic/run_refusal.hpp
@@ -51,6 +52,7 @@ add_library(talus_clinic STATIC
   src/plan_template.cpp
   src/pose_verdict.cpp
   src/pre_session_checklist.cpp
+  src/profile_authorisation.cpp
   src/profile_loosening.cpp
   src/range_measurement.cpp
   src/run_service.cpp

@@ -5,6 +5,8 @@
 #include <QtGlobal>
 
 #include "talus/clinic/audit_trail.hpp"
+#include "talus/clinic/profile_authorisation.hpp"
+#include "talus/clinic/profile_loosening.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
@@ -51,7 +53,55 @@ QString Clinic::open_database(const QString& path) {
     emit patient_changed();
     emit patients_changed();
     emit runs_changed();
+    hold_to_the_authorised_profile();
     return {};
+}
+
+void Clinic::hold_to_the_authorised_profile() {
+    authorised_.reset();
+    const bool has_accounts = store_->user_count() > 0;
+    if (has_accounts) {
+        try {
+            authorised_ = authorised_profile(*store_);
+        } catch (const std::exception& error) {
+            qWarning("talus: the device profile this database authorises could not be read: %s",
+                     error.what());
+        }
+    }
+    if (!has_accounts || authorised_) {
+        if (authorised_ && !(*authorised_ == profile_)) {
+            use_profile(*authorised_);  // its admin's choice, whatever the database before allowed
+        }
+        if (blocked_as_unauthorised_ || authorised_) {
+            blocked_as_unauthorised_ = false;
+            set_run_block({});
+        }
+        return;
+    }
+    const kinematics::DeviceProfile shipped =
+        kinematics::parse_device_profile(resources::default_device_profile_json());
+    if (looser_limits(shipped, profile_).empty()) {
+        return;  // nothing beyond the shipped limits: no admin's word is needed for it
+    }
+    blocked_as_unauthorised_ = true;
+    set_run_block([name = QString::fromStdString(profile_.name)] {
+        return tr("The device profile %1 allows more than the shipped one, and no admin of this database has "
+                  "chosen it. Nothing moves until an admin applies a device profile in Settings.")
+            .arg(name);
+    });
+}
+
+void Clinic::authorise_profile() {
+    if (!store_ || store_->user_count() == 0 || authorised_ == profile_) {
+        return;
+    }
+    try {
+        if (record_authorised_profile(*store_, profile_)) {
+            authorised_ = profile_;
+        }
+    } catch (const std::exception& error) {
+        qWarning("talus: the device profile could not be recorded as authorised: %s", error.what());
+    }
 }
 
 QString Clinic::set_profile(const kinematics::DeviceProfile& profile) {
@@ -75,6 +125,9 @@ void Clinic::use_profile(const kinematics::DeviceProfile& profile) {
 }
 
 void Clinic::set_run_block(Wording why) {
+    if (!why) {
+        blocked_as_unauthorised_ = false;
+    }
     if (!why && !run_block_) {
         return;
     }

@@ -82,6 +82,10 @@
         <source>The device profile cannot change now: %1.</source>
         <translation>The device profile cannot change now: %1.</translation>
     </message>
+    <message>
+        <source>The device profile %1 allows more than the shipped one, and no admin of this database has chosen it. Nothing moves until an admin applies a device profile in Settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::clinic::PlanDocument</name>

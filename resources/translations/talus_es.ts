@@ -82,6 +82,10 @@
         <source>The device profile cannot change now: %1.</source>
         <translation>El perfil del dispositivo no puede cambiar ahora: %1.</translation>
     </message>
+    <message>
+        <source>The device profile %1 allows more than the shipped one, and no admin of this database has chosen it. Nothing moves until an admin applies a device profile in Settings.</source>
+        <translation>El perfil del dispositivo %1 permite más que el de fábrica, y ningún administrador de esta base de datos lo ha elegido. Nada se mueve hasta que un administrador aplique un perfil del dispositivo en Configuración.</translation>
+    </message>
 </context>
 <context>
     <name>talus::clinic::PlanDocument</name>

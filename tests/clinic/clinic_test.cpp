@@ -12,6 +12,7 @@
 #include "support/clinic_scratch.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
+#include "talus/clinic/accounts.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
@@ -223,6 +224,54 @@ TEST_F(ClinicTest, APlanHandedToTheRunForOnePatientIsNotThereForAnother) {
     clinic.set_run_plan(testing::gentle_plan(2), std::nullopt);
     ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("other.sqlite"))), QString());
     EXPECT_FALSE(clinic.run_plan());
+}
+
+/// The shipped profile loosened as a therapist did on another database: 0.5 m/s.
+kinematics::DeviceProfile loosened() {
+    kinematics::DeviceProfile loose = testing::default_profile();
+    loose.name = "loose";
+    loose.max_actuator_speed_m_s = 0.5;
+    return loose;
+}
+
+TEST_F(ClinicTest, ADatabaseWithAccountsHoldsToTheProfileItsAdminChoseWhateverWasOpenBefore) {
+    const sessions::UserAccount ana =
+        Accounts(*clinic.store()).add_user("ana", sessions::UserRole::kAdmin, "correct horse", std::nullopt);
+    clinic.store()->set_acting_user(ana);
+    ASSERT_EQ(clinic.set_profile(paper_profile()), QString());
+    clinic.authorise_profile();  // Ana applied it in Settings
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("no-accounts.sqlite"))), QString());
+    ASSERT_EQ(clinic.set_profile(loosened()), QString());  // nobody's word needed there
+    EXPECT_FALSE(clinic.run_blocked());
+
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_EQ(clinic.profile(), paper_profile());
+    EXPECT_FALSE(clinic.run_blocked());
+    // A therapist acting authorises nothing.
+    const sessions::UserAccount ben =
+        Accounts(*clinic.store()).add_user("ben", sessions::UserRole::kTherapist, "battery staple", ana);
+    clinic.store()->set_acting_user(ben);
+    ASSERT_EQ(clinic.set_profile(loosened()), QString());
+    clinic.authorise_profile();
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_EQ(clinic.profile(), paper_profile());
+}
+
+TEST_F(ClinicTest, ALooserProfileNoAdminOfTheDatabaseChoseMovesNothing) {
+    Accounts(*clinic.store()).add_user("ana", sessions::UserRole::kAdmin, "correct horse", std::nullopt);
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("no-accounts.sqlite"))), QString());
+    ASSERT_EQ(clinic.set_profile(loosened()), QString());
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_TRUE(clinic.run_blocked());
+    EXPECT_TRUE(clinic.run_block().contains(QStringLiteral("no admin of this database has chosen it")))
+        << clinic.run_block().toStdString();
+    // Back on a database without accounts, whoever works there chooses.
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("no-accounts.sqlite"))), QString());
+    EXPECT_FALSE(clinic.run_blocked());
+    // The shipped profile needs nobody's word.
+    ASSERT_EQ(clinic.set_profile(testing::default_profile()), QString());
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_FALSE(clinic.run_blocked());
 }
 
 }  // namespace

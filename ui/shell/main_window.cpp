@@ -494,14 +494,17 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
         }
     }
     // The same profile again (Apply pressed for the language alone) changes nothing: the composer's plan is
-    // not checked again, the 3D view not rewound, the workspace not analysed again.
+    // not checked again, the 3D view not rewound, the workspace not analysed again. A database with accounts
+    // just opened has its own say (the profile its admin chose), and nobody is logged in to it yet.
+    const bool database_decides = database_changed && session_->accounts_required();
     const kinematics::DeviceProfile in_use = clinic_.profile();
-    if (const QString problem = clinic_.set_profile(profile); !problem.isEmpty()) {
+    if (const QString problem = database_decides ? QString() : clinic_.set_profile(profile);
+        !problem.isEmpty()) {
         settings_screen_->refuse(problem, settings_);
         return;
     }
     if (const std::vector<clinic::Loosening> looser = clinic::looser_limits(in_use, profile);
-        !looser.empty()) {
+        !database_decides && !looser.empty()) {
         // Confirmed: the next run's log says so, each looser limit in its English message.
         std::string note = "device profile changed from " + in_use.name + " to " + profile.name +
                            ", confirmed although it allows more:";
@@ -524,7 +527,13 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     translations_.use(settings.language);
     QSettings store;
     save_console_settings(store, settings);
-    clinic_.set_run_block({});  // the profile is now one the clinician chose
+    const std::optional<sessions::UserAccount>& user = session_->user();
+    if (user && user->role == sessions::UserRole::kAdmin) {
+        clinic_.authorise_profile();  // in force on this database from now on, whatever was open before
+    }
+    if (!session_->accounts_required() || (user && user->role == sessions::UserRole::kAdmin)) {
+        clinic_.set_run_block({});  // the profile is now one chosen by someone with the right to
+    }
     show_banner(QString(), false);
     if (database_changed) {
         check_audit_trail();

@@ -5,8 +5,10 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFile>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -35,6 +37,7 @@
 #include "talus/clinic/accounts.hpp"
 #include "talus/clinic/audit_trail.hpp"
 #include "talus/clinic/run_service.hpp"
+#include "talus/resources/embedded_resources.hpp"
 
 using talus::ui::MainWindow;
 
@@ -423,6 +426,60 @@ class LoginTest : public QObject {
         const QString message = window.settings_screen()->message()->text();
         QVERIFY2(message.contains(QStringLiteral("only an admin may change the device profile")),
                  qPrintable(message));
+    }
+
+    void a_profile_loosened_on_another_database_is_not_in_force_back_on_the_clinics() {
+        QTemporaryDir dir;
+        const QString database = dir.filePath(QStringLiteral("talus.sqlite"));
+        add_admin(database);
+        add_therapist_ben(database);
+        QString loose =
+            QString::fromUtf8(talus::resources::default_device_profile_json().data(),
+                              static_cast<qsizetype>(talus::resources::default_device_profile_json().size()));
+        loose.replace(QStringLiteral("\"talus-default\""), QStringLiteral("\"loose\""));
+        loose.replace(QStringLiteral("\"max_actuator_speed_m_s\": 0.05"),
+                      QStringLiteral("\"max_actuator_speed_m_s\": 0.5"));
+        loose.replace(QStringLiteral("[-20, 30]"), QStringLiteral("[-60, 60]"));
+        QFile file(dir.filePath(QStringLiteral("loose.json")));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(loose.toUtf8());
+        file.close();
+
+        MainWindow window(settings_in(dir), talus::testing::default_profile());
+        window.show();
+        talus::ui::ConsoleSession& session = *window.console_session();
+        talus::ui::SettingsScreen& settings = *window.settings_screen();
+        // Ana, the admin, applies the shipped profile: this database authorises it.
+        type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ana"),
+                   QString::fromUtf8(kPassword));
+        QVERIFY(settings.apply());
+        session.lock();
+        QTest::mouseClick(session.lock_screen()->log_out_button(), Qt::LeftButton);
+        type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ben"),
+                   QString::fromUtf8(kPassword));
+
+        // Ben: a new file (no accounts), a looser profile applied twice there, then back to the clinic's.
+        settings.database_edit()->setText(dir.filePath(QStringLiteral("scratch.sqlite")));
+        int asked = 0;
+        talus::ui::test::answer_next_question(QMessageBox::Yes, asked);
+        QVERIFY(settings.apply());
+        QVERIFY(!session.accounts_required());
+        settings.profile_box()->setCurrentIndex(settings.profile_box()->findData(QStringLiteral("file")));
+        settings.profile_file_edit()->setText(file.fileName());
+        settings.apply();
+        settings.apply();
+        QCOMPARE(window.profile().name, std::string("loose"));
+        settings.database_edit()->setText(database);
+        settings.apply();
+        QCOMPARE(window.clinic().database_path(), database);
+        type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ben"),
+                   QString::fromUtf8(kPassword));
+        QCOMPARE(window.profile().name, talus::testing::default_profile().name);  // Ana's choice
+        QVERIFY(window.profile() == talus::testing::default_profile());
+        QVERIFY(!window.clinic().run_blocked());
+        // Ben's Apply there does not bring it back.
+        settings.apply();
+        QCOMPARE(window.profile().name, talus::testing::default_profile().name);
     }
 };
 

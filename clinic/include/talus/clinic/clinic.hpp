@@ -44,6 +44,10 @@ class Clinic : public QObject {
     /// every change, patient selection, replay and profile change is recorded. On failure the message names
     /// the file and why, and the database that was open stays open (nothing already recorded is lost); an
     /// empty string means success. Refused while the device can move.
+    ///
+    /// A database with accounts has its own say on the device profile: the one its admin last chose
+    /// (authorise_profile) is used; when none was chosen and the profile in use allows more than the shipped
+    /// one, nothing may move (run_blocked) until an admin applies a profile.
     QString open_database(const QString& path);
     /// Null until a database is open.
     sessions::SessionStore* store() const { return store_.get(); }
@@ -54,6 +58,11 @@ class Clinic : public QObject {
     QString set_profile(const kinematics::DeviceProfile& profile);
     const kinematics::DeviceProfile& profile() const { return profile_; }
     const kinematics::Mechanism& mechanism() const { return mechanism_; }
+    /// An admin of the open database chose the profile in use (Settings -> Apply): recorded in its audit
+    /// trail as the one it authorises (profile_authorisation.hpp), which is in force whenever it is opened
+    /// again, whatever database was open before. Nothing when nobody or a therapist acts, on a database
+    /// without accounts, or when that profile is the one it authorises already.
+    void authorise_profile();
     /// Why the database and the profile cannot change now; empty when they can.
     QString why_settings_must_wait() const;
     /// The id of the run the device is playing now, for the screens that list runs (the store alone
@@ -131,6 +140,8 @@ class Clinic : public QObject {
 
   private:
     void use_profile(const kinematics::DeviceProfile& profile);
+    /// open_database: the profile the database authorises, or the run block when it authorises none.
+    void hold_to_the_authorised_profile();
     /// Another patient (or none): what was set up for the one before goes.
     void forget_what_was_the_patients();
     void clear_checklist();
@@ -149,6 +160,10 @@ class Clinic : public QObject {
     std::vector<sessions::RunEvent> notes_for_next_run_;
     PreSessionChecklist checklist_;
     std::optional<std::int64_t> user_id_;
+    /// The profile the open database authorises, as last read or recorded.
+    std::optional<kinematics::DeviceProfile> authorised_;
+    /// The run block is hold_to_the_authorised_profile's (the profile was chosen by nobody with the right).
+    bool blocked_as_unauthorised_ = false;
 };
 
 }  // namespace talus::clinic
