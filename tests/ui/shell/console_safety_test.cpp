@@ -28,7 +28,6 @@
 #include "run/run_screen.hpp"
 #include "settings/profile_source.hpp"
 #include "shell/corner_emergency_stop.hpp"
-#include "shell/emergency_stop_keys.hpp"
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
