@@ -256,6 +256,14 @@
         <translation type="unfinished">The assessment was not recorded: %1</translation>
     </message>
     <message>
+        <source>the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop, check the patient, then press Acknowledge.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1; then the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The marks were made with %1 on the platform, not %2: jog again with this patient.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -998,6 +1006,58 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
+        <source>moving</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>holding a position, ready to move</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>idle, not homed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>homing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: it answered the stop saying it is %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the stop could not be sent to it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the connection failed before it answered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: no answer to the stop within %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>actuator %1 made %2 % of the %3 mm it was commanded to move: the platform did not follow the motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the device did not say it holds at the end of the motion within %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1. Use the platform&apos;s hardware emergency stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (at %2 of the plan). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (during the jog). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>The console closed while the run played and halted the platform itself: the emergency stop below was the program&apos;s, not pressed by anyone.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1192,6 +1252,14 @@ the patient is checked</translation>
     <message>
         <source>Then press Acknowledge. Home and Start stay off until you do.</source>
         <translation>Then press Acknowledge. Home and Start stay off until you do.</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED. Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>First press the platform&apos;s hardware emergency stop, or switch the platform off: the console sent its stop, but the device did not say that it stopped, and it may still move.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1845,6 +1913,10 @@ the patient is checked</translation>
     </message>
     <message>
         <source>● Homing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>⚠ STOP NOT CONFIRMED: use the platform&apos;s hardware emergency stop</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -3061,10 +3133,6 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation>Too close to a position where the platform loses control of a movement (a singular pose).</translation>
     </message>
     <message>
-        <source>Device halted: %1.</source>
-        <translation>Device halted: %1.</translation>
-    </message>
-    <message>
         <source>Not allowed: the platform can reach it, but validation would refuse it.</source>
         <translation>Not allowed: the platform can reach it, but validation would refuse it.</translation>
     </message>
@@ -3628,14 +3696,6 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation>Acknowledged: Home or Start when the patient is ready.</translation>
     </message>
     <message>
-        <source>a device fault, not yet acknowledged</source>
-        <translation>a device fault, not yet acknowledged</translation>
-    </message>
-    <message>
-        <source>an emergency stop, not yet acknowledged</source>
-        <translation>an emergency stop, not yet acknowledged</translation>
-    </message>
-    <message>
         <source>actuator %1 home</source>
         <translation>actuator %1 home</translation>
     </message>
@@ -3777,6 +3837,18 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>Nothing is lost: the rows wait in memory, copied to a recovery file on this computer as they wait, and arrive if the database takes them again; what it still refuses when the run is closed stays in that file, which Settings offers to import.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The device did not confirm that it stopped: use the platform&apos;s hardware emergency stop.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device halted: a device fault, not yet acknowledged.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Device halted: an emergency stop, not yet acknowledged.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -256,6 +256,14 @@
         <translation>La valoración no se registró: %1</translation>
     </message>
     <message>
+        <source>the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop, check the patient, then press Acknowledge.</source>
+        <translation>el dispositivo no confirmó que se detuvo: use la parada de emergencia física de la plataforma, revise al paciente y después pulse Confirmar.</translation>
+    </message>
+    <message>
+        <source>%1; then the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop</source>
+        <translation>%1; después el dispositivo no confirmó que se detuvo: use la parada de emergencia física de la plataforma</translation>
+    </message>
+    <message>
         <source>The marks were made with %1 on the platform, not %2: jog again with this patient.</source>
         <translation>Las marcas se hicieron con %1 en la plataforma, no con %2: vuelva a mover el pie con este paciente.</translation>
     </message>
@@ -998,6 +1006,58 @@
         <translation>terminaba en la entrada %1 (hash %2) cuando se hizo este informe; un administrador comprueba que no se eliminó ninguna entrada posterior con «talus-cli audit verify --anchor %1:%2»</translation>
     </message>
     <message>
+        <source>moving</source>
+        <translation>en movimiento</translation>
+    </message>
+    <message>
+        <source>holding a position, ready to move</source>
+        <translation>manteniendo una posición, listo para moverse</translation>
+    </message>
+    <message>
+        <source>idle, not homed</source>
+        <translation>en reposo, sin posición de origen</translation>
+    </message>
+    <message>
+        <source>homing</source>
+        <translation>yendo a la posición de origen</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: it answered the stop saying it is %1</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: respondió a la parada diciendo que está %1</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the stop could not be sent to it</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: no se le pudo enviar la parada</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: the connection failed before it answered</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: la conexión falló antes de que respondiera</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED: no answer to the stop within %1 ms</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO: ninguna respuesta a la parada en %1 ms</translation>
+    </message>
+    <message>
+        <source>actuator %1 made %2 % of the %3 mm it was commanded to move: the platform did not follow the motion</source>
+        <translation>el actuador %1 hizo el %2 % de los %3 mm que se le ordenó mover: la plataforma no siguió el movimiento</translation>
+    </message>
+    <message>
+        <source>the device did not say it holds at the end of the motion within %1 ms</source>
+        <translation>el dispositivo no indicó que se mantiene al final del movimiento en %1 ms</translation>
+    </message>
+    <message>
+        <source>%1. Use the platform&apos;s hardware emergency stop.</source>
+        <translation>%1. Use la parada de emergencia física de la plataforma.</translation>
+    </message>
+    <message>
+        <source>%1 (at %2 of the plan). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation>%1 (en %2 del plan). Pulse ahora la parada de emergencia física de la plataforma, o apague la plataforma.</translation>
+    </message>
+    <message>
+        <source>%1 (during the jog). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation>%1 (durante el movimiento manual). Pulse ahora la parada de emergencia física de la plataforma, o apague la plataforma.</translation>
+    </message>
+    <message>
         <source>The console closed while the run played and halted the platform itself: the emergency stop below was the program&apos;s, not pressed by anyone.</source>
         <translation>La consola se cerró durante la ejecución y detuvo la plataforma por sí misma: la parada de emergencia que sigue fue del programa, nadie la pulsó.</translation>
     </message>
@@ -1192,6 +1252,14 @@ paciente revisado</translation>
     <message>
         <source>Then press Acknowledge. Home and Start stay off until you do.</source>
         <translation>Luego pulse Confirmar. Origen e Iniciar siguen desactivados hasta que lo haga.</translation>
+    </message>
+    <message>
+        <source>THE DEVICE DID NOT CONFIRM THAT IT STOPPED. Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation>EL DISPOSITIVO NO CONFIRMÓ QUE SE DETUVO. Pulse ahora la parada de emergencia física de la plataforma, o apague la plataforma.</translation>
+    </message>
+    <message>
+        <source>First press the platform&apos;s hardware emergency stop, or switch the platform off: the console sent its stop, but the device did not say that it stopped, and it may still move.</source>
+        <translation>Primero pulse la parada de emergencia física de la plataforma, o apáguela: la consola envió su parada, pero el dispositivo no indicó que se detuvo y puede seguir moviéndose.</translation>
     </message>
 </context>
 <context>
@@ -1846,6 +1914,10 @@ paciente revisado</translation>
     <message>
         <source>● Homing</source>
         <translation>● Buscando el origen</translation>
+    </message>
+    <message>
+        <source>⚠ STOP NOT CONFIRMED: use the platform&apos;s hardware emergency stop</source>
+        <translation>⚠ PARADA NO CONFIRMADA: use la parada de emergencia física de la plataforma</translation>
     </message>
 </context>
 <context>
@@ -3062,10 +3134,6 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <translation>Demasiado cerca de una posición en la que la plataforma pierde el control de un movimiento (una postura singular).</translation>
     </message>
     <message>
-        <source>Device halted: %1.</source>
-        <translation>Dispositivo detenido: %1.</translation>
-    </message>
-    <message>
         <source>Not allowed: the platform can reach it, but validation would refuse it.</source>
         <translation>No permitida: la plataforma puede alcanzarla, pero la validación la rechazaría.</translation>
     </message>
@@ -3629,14 +3697,6 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
         <translation>Confirmado: Origen o Iniciar cuando el paciente esté listo.</translation>
     </message>
     <message>
-        <source>a device fault, not yet acknowledged</source>
-        <translation>una falla del dispositivo, aún sin confirmar</translation>
-    </message>
-    <message>
-        <source>an emergency stop, not yet acknowledged</source>
-        <translation>una parada de emergencia, aún sin confirmar</translation>
-    </message>
-    <message>
         <source>actuator %1 home</source>
         <translation>actuador %1 en el origen</translation>
     </message>
@@ -3779,6 +3839,18 @@ Sin cuentas la consola funciona como antes: cualquiera en este ordenador ve y ca
     <message>
         <source>Nothing is lost: the rows wait in memory, copied to a recovery file on this computer as they wait, and arrive if the database takes them again; what it still refuses when the run is closed stays in that file, which Settings offers to import.</source>
         <translation>No se pierde nada: las filas esperan en memoria, copiadas a un archivo de recuperación en este ordenador mientras esperan, y llegan si la base de datos vuelve a aceptarlas; lo que aún rechace al cerrar la ejecución queda en ese archivo, que Configuración ofrece importar.</translation>
+    </message>
+    <message>
+        <source>The device did not confirm that it stopped: use the platform&apos;s hardware emergency stop.</source>
+        <translation>El dispositivo no confirmó que se detuvo: use la parada de emergencia física de la plataforma.</translation>
+    </message>
+    <message>
+        <source>Device halted: a device fault, not yet acknowledged.</source>
+        <translation>Dispositivo detenido: una falla del dispositivo, aún sin confirmar.</translation>
+    </message>
+    <message>
+        <source>Device halted: an emergency stop, not yet acknowledged.</source>
+        <translation>Dispositivo detenido: una parada de emergencia, aún sin confirmar.</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,11 @@ add_executable(talus_device_tests
   safety/device_trust_test.cpp
   safety/lying_device_test.cpp
   safety/queue_invariants_test.cpp
+  safety/halt_confirmation_test.cpp
+  safety/motion_following_test.cpp
+  safety/unconfirmed_halt_test.cpp
+  safety/motion_lies_test.cpp
+  safety/clock_and_link_lies_test.cpp
   sim/simulated_device_test.cpp
   sim/simulated_device_queue_test.cpp
   streaming/pacing_pieces_test.cpp
@@ -21,6 +26,7 @@ add_executable(talus_device_tests
   streaming/timed_queue_run_test.cpp
   streaming/speed_override_test.cpp
   streaming/jog_test.cpp
+  streaming/tracking_bound_test.cpp
 )
 target_link_libraries(talus_device_tests PRIVATE talus_device talus_test_support talus_resources
                       nlohmann_json::nlohmann_json Qt6::Core GTest::gtest)
