@@ -5,6 +5,8 @@
 #include <QtGlobal>
 
 #include "talus/clinic/audit_trail.hpp"
+#include "talus/clinic/profile_authorisation.hpp"
+#include "talus/clinic/profile_loosening.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
@@ -46,11 +48,60 @@ QString Clinic::open_database(const QString& path) {
         return tr("The database %1 cannot be opened: %2").arg(shown, QString::fromStdString(error.what()));
     }
     patient_.reset();
+    forget_what_was_the_patients();
     emit database_changed();
     emit patient_changed();
     emit patients_changed();
     emit runs_changed();
+    hold_to_the_authorised_profile();
     return {};
+}
+
+void Clinic::hold_to_the_authorised_profile() {
+    authorised_.reset();
+    const bool has_accounts = store_->user_count() > 0;
+    if (has_accounts) {
+        try {
+            authorised_ = authorised_profile(*store_);
+        } catch (const std::exception& error) {
+            qWarning("talus: the device profile this database authorises could not be read: %s",
+                     error.what());
+        }
+    }
+    if (!has_accounts || authorised_) {
+        if (authorised_ && !(*authorised_ == profile_)) {
+            use_profile(*authorised_);  // its admin's choice, whatever the database before allowed
+        }
+        if (blocked_as_unauthorised_ || authorised_) {
+            blocked_as_unauthorised_ = false;
+            set_run_block({});
+        }
+        return;
+    }
+    const kinematics::DeviceProfile shipped =
+        kinematics::parse_device_profile(resources::default_device_profile_json());
+    if (looser_limits(shipped, profile_).empty()) {
+        return;  // nothing beyond the shipped limits: no admin's word is needed for it
+    }
+    blocked_as_unauthorised_ = true;
+    set_run_block([name = QString::fromStdString(profile_.name)] {
+        return tr("The device profile %1 allows more than the shipped one, and no admin of this database has "
+                  "chosen it. Nothing moves until an admin applies a device profile in Settings.")
+            .arg(name);
+    });
+}
+
+void Clinic::authorise_profile() {
+    if (!store_ || store_->user_count() == 0 || authorised_ == profile_) {
+        return;
+    }
+    try {
+        if (record_authorised_profile(*store_, profile_)) {
+            authorised_ = profile_;
+        }
+    } catch (const std::exception& error) {
+        qWarning("talus: the device profile could not be recorded as authorised: %s", error.what());
+    }
 }
 
 QString Clinic::set_profile(const kinematics::DeviceProfile& profile) {
@@ -74,6 +125,9 @@ void Clinic::use_profile(const kinematics::DeviceProfile& profile) {
 }
 
 void Clinic::set_run_block(Wording why) {
+    if (!why) {
+        blocked_as_unauthorised_ = false;
+    }
     if (!why && !run_block_) {
         return;
     }
@@ -92,8 +146,49 @@ void Clinic::select_patient(std::optional<std::int64_t> patient_id) {
     }
     patient_ = std::move(chosen);
     if (!same) {
+        forget_what_was_the_patients();
         emit patient_changed();
     }
+}
+
+void Clinic::forget_what_was_the_patients() {
+    // A plan handed to the run was checked and set up for the patient then chosen (their range, their
+    // foot), and the checklist was answered at the platform for them.
+    if (run_plan_) {
+        run_plan_.reset();
+        run_plan_id_.reset();
+        emit run_plan_changed();
+    }
+    clear_checklist();
+}
+
+void Clinic::answer_checklist(const PreSessionChecklist& answers) {
+    PreSessionChecklist kept = answers;
+    kept.foot_side_confirmed = false;  // the Run screen's foot choice, not kept here
+    if (kept.foot_strapped == checklist_.foot_strapped &&
+        kept.limits_confirmed_today == checklist_.limits_confirmed_today &&
+        kept.pain_before == checklist_.pain_before) {
+        return;
+    }
+    checklist_ = kept;
+    emit checklist_changed();
+}
+
+void Clinic::clear_checklist() {
+    answer_checklist(PreSessionChecklist{});
+}
+
+void Clinic::set_user(std::optional<std::int64_t> user_id) {
+    if (user_id == user_id_) {
+        return;  // the same user back after a lock goes on where they left off
+    }
+    user_id_ = user_id;
+    clear_checklist();  // answered by someone else, for their start
+}
+
+void Clinic::run_started() {
+    notes_for_next_run_.clear();
+    clear_checklist();
 }
 
 std::optional<kinematics::RangeOfMotion> Clinic::patient_range() const {

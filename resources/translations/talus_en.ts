@@ -82,6 +82,10 @@
         <source>The device profile cannot change now: %1.</source>
         <translation>The device profile cannot change now: %1.</translation>
     </message>
+    <message>
+        <source>The device profile %1 allows more than the shipped one, and no admin of this database has chosen it. Nothing moves until an admin applies a device profile in Settings.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::clinic::PlanDocument</name>
@@ -257,6 +261,10 @@
     </message>
     <message>
         <source>%1; then the device did not confirm that it stopped: use the platform&apos;s hardware emergency stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The marks were made with %1 on the platform, not %2: jog again with this patient.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1047,6 +1055,10 @@
     </message>
     <message>
         <source>%1 (during the jog). Press the platform&apos;s hardware emergency stop now, or switch the platform off.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The console closed while the run played and halted the platform itself: the emergency stop below was the program&apos;s, not pressed by anyone.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1909,6 +1921,13 @@ the patient is checked</translation>
     </message>
 </context>
 <context>
+    <name>talus::ui::DialogGuard</name>
+    <message>
+        <source>Not while the device can move: that window would wait for an answer and block the on-screen EMERGENCY STOP. Do it once the run or the homing move has ended.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>talus::ui::ExerciseEditor</name>
     <message>
         <source>Peak speed</source>
@@ -2195,10 +2214,6 @@ Without accounts the console works as before: anyone at this computer sees and c
         <translation>Settings</translation>
     </message>
     <message>
-        <source>Emergency stop (while the device can move)</source>
-        <translation>Emergency stop (while the device can move)</translation>
-    </message>
-    <message>
         <source>Show Patients</source>
         <translation>Show Patients</translation>
     </message>
@@ -2430,6 +2445,10 @@ Without accounts the console works as before: anyone at this computer sees and c
         <source>Mark the range where the patient says stop, in the direction last jogged</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Emergency stop while the device can move: Esc always, Space whenever the focus is not in a text field (there it types a space)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>talus::ui::KeyboardHelp</name>
@@ -2655,6 +2674,22 @@ Without accounts the console works as before: anyone at this computer sees and c
     </message>
     <message>
         <source>The audit trail could not be checked against what this console saw of it: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The console stays open</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The console does not close while the device can move.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Closing now would halt the run or the homing move with the patient on the platform. Stop the run (Stop, or EMERGENCY STOP) or let it finish, check the patient, then close the console.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>OK</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -12,6 +12,7 @@
 #include "support/clinic_scratch.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
+#include "talus/clinic/accounts.hpp"
 #include "talus/clinic/run_service.hpp"
 #include "talus/kinematics/device_profile_json.hpp"
 #include "talus/resources/embedded_resources.hpp"
@@ -156,6 +157,121 @@ TEST_F(ClinicTest, ThePatientsLatestPainFreeRangeIsTheirs) {
     clinic.store()->add_assessment(clinic.patient()->id, range, "week 1");
     ASSERT_TRUE(clinic.patient_range());
     EXPECT_EQ(clinic.patient_range()->dorsiflexion, range.dorsiflexion);
+}
+
+/// Whether the clinic holds every answer of the checklist (strapped, limits confirmed, a pain rating).
+bool answered(const Clinic& clinic) {
+    const PreSessionChecklist& answers = clinic.checklist_answers();
+    return answers.foot_strapped && answers.limits_confirmed_today && answers.pain_before.has_value();
+}
+
+TEST_F(ClinicTest, TheChecklistBelongsToOnePatientOneUserAndOneStart) {
+    QSignalSpy changed(&clinic, &Clinic::checklist_changed);
+    clinic.answer_checklist(testing::complete_checklist(2));
+    ASSERT_TRUE(answered(clinic));
+    EXPECT_EQ(changed.count(), 1);
+    EXPECT_FALSE(clinic.checklist_answers().foot_side_confirmed);  // the Run screen's own choice
+
+    // Another patient: nobody has checked them.
+    sessions::NewPatient other;
+    other.code = "CLIN-0002";
+    const sessions::Patient second = clinic.store()->add_patient(other);
+    clinic.select_patient(second.id);
+    EXPECT_FALSE(answered(clinic));
+    EXPECT_EQ(clinic.checklist_answers().pain_before, std::nullopt);
+    EXPECT_EQ(changed.count(), 2);
+
+    // Another user: a login, a logout, someone else logging in. The same user back after a lock keeps them.
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.set_user(7);
+    EXPECT_FALSE(answered(clinic));
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.set_user(7);
+    EXPECT_TRUE(answered(clinic));
+    clinic.set_user(8);
+    EXPECT_FALSE(answered(clinic));
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.set_user(std::nullopt);
+    EXPECT_FALSE(answered(clinic));
+
+    // One start: the next run asks again, and the notes went with the run.
+    clinic.answer_checklist(testing::complete_checklist());
+    clinic.note_for_next_run(sessions::RunEvent{0.0, sessions::EventKind::kNote, "a note", {}, {}});
+    clinic.run_started();
+    EXPECT_FALSE(answered(clinic));
+    EXPECT_TRUE(clinic.notes_for_next_run().empty());
+
+    // Another database has no patient chosen, and no answers.
+    clinic.answer_checklist(testing::complete_checklist());
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("other.sqlite"))), QString());
+    EXPECT_FALSE(answered(clinic));
+}
+
+TEST_F(ClinicTest, APlanHandedToTheRunForOnePatientIsNotThereForAnother) {
+    clinic.set_run_plan(testing::gentle_plan(2), 41);
+    QSignalSpy plan_changed(&clinic, &Clinic::run_plan_changed);
+    clinic.select_patient(scratch.patient().id);  // the same patient again: nothing changes
+    EXPECT_TRUE(clinic.run_plan());
+    EXPECT_EQ(plan_changed.count(), 0);
+
+    sessions::NewPatient other;
+    other.code = "CLIN-0002";
+    clinic.select_patient(clinic.store()->add_patient(other).id);
+    EXPECT_FALSE(clinic.run_plan());
+    EXPECT_FALSE(clinic.run_plan_id());
+    EXPECT_EQ(plan_changed.count(), 1);
+
+    clinic.set_run_plan(testing::gentle_plan(2), std::nullopt);
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("other.sqlite"))), QString());
+    EXPECT_FALSE(clinic.run_plan());
+}
+
+/// The shipped profile loosened as a therapist did on another database: 0.5 m/s.
+kinematics::DeviceProfile loosened() {
+    kinematics::DeviceProfile loose = testing::default_profile();
+    loose.name = "loose";
+    loose.max_actuator_speed_m_s = 0.5;
+    return loose;
+}
+
+TEST_F(ClinicTest, ADatabaseWithAccountsHoldsToTheProfileItsAdminChoseWhateverWasOpenBefore) {
+    const sessions::UserAccount ana =
+        Accounts(*clinic.store()).add_user("ana", sessions::UserRole::kAdmin, "correct horse", std::nullopt);
+    clinic.store()->set_acting_user(ana);
+    ASSERT_EQ(clinic.set_profile(paper_profile()), QString());
+    clinic.authorise_profile();  // Ana applied it in Settings
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("no-accounts.sqlite"))), QString());
+    ASSERT_EQ(clinic.set_profile(loosened()), QString());  // nobody's word needed there
+    EXPECT_FALSE(clinic.run_blocked());
+
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_EQ(clinic.profile(), paper_profile());
+    EXPECT_FALSE(clinic.run_blocked());
+    // A therapist acting authorises nothing.
+    const sessions::UserAccount ben =
+        Accounts(*clinic.store()).add_user("ben", sessions::UserRole::kTherapist, "battery staple", ana);
+    clinic.store()->set_acting_user(ben);
+    ASSERT_EQ(clinic.set_profile(loosened()), QString());
+    clinic.authorise_profile();
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_EQ(clinic.profile(), paper_profile());
+}
+
+TEST_F(ClinicTest, ALooserProfileNoAdminOfTheDatabaseChoseMovesNothing) {
+    Accounts(*clinic.store()).add_user("ana", sessions::UserRole::kAdmin, "correct horse", std::nullopt);
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("no-accounts.sqlite"))), QString());
+    ASSERT_EQ(clinic.set_profile(loosened()), QString());
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_TRUE(clinic.run_blocked());
+    EXPECT_TRUE(clinic.run_block().contains(QStringLiteral("no admin of this database has chosen it")))
+        << clinic.run_block().toStdString();
+    // Back on a database without accounts, whoever works there chooses.
+    ASSERT_EQ(clinic.open_database(scratch.path(QStringLiteral("no-accounts.sqlite"))), QString());
+    EXPECT_FALSE(clinic.run_blocked());
+    // The shipped profile needs nobody's word.
+    ASSERT_EQ(clinic.set_profile(testing::default_profile()), QString());
+    ASSERT_EQ(clinic.open_database(scratch.database_path()), QString());
+    EXPECT_FALSE(clinic.run_blocked());
 }
 
 }  // namespace

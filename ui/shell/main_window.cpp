@@ -1,6 +1,7 @@
 #include "shell/main_window.hpp"
 
 #include <QAction>
+#include <QCloseEvent>
 #include <QEvent>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -78,6 +79,7 @@ MainWindow::MainWindow(const ConsoleSettings& settings, const kinematics::Device
       translations_(settings.language),
       clinic_(run_service_),
       emergency_stop_keys_(run_service_),
+      dialog_guard_(run_service_),
       screens_(new QTabWidget(this)),
       banner_(new QLabel(this)),
       profile_status_(new ElidedLabel(this)),
@@ -295,6 +297,30 @@ void MainWindow::changeEvent(QEvent* event) {
     QMainWindow::changeEvent(event);
 }
 
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!run_service_.device_active()) {
+        QMainWindow::closeEvent(event);
+        return;
+    }
+    event->ignore();
+    if (close_refusal_ == nullptr) {
+        // Not modal: a window that waits for an answer would block the EMERGENCY STOP buttons.
+        close_refusal_ = new QMessageBox(this);
+        close_refusal_->setObjectName(QStringLiteral("close_refused"));
+        close_refusal_->setIcon(QMessageBox::Warning);
+        close_refusal_->setStandardButtons(QMessageBox::Ok);
+        close_refusal_->setWindowModality(Qt::NonModal);
+    }
+    close_refusal_->setWindowTitle(tr("The console stays open"));
+    close_refusal_->setText(tr("The console does not close while the device can move."));
+    close_refusal_->setInformativeText(
+        tr("Closing now would halt the run or the homing move with the patient on the platform. Stop the "
+           "run (Stop, or EMERGENCY STOP) or let it finish, check the patient, then close the console."));
+    close_refusal_->button(QMessageBox::Ok)->setText(tr("OK"));  // Qt's own word is not translated here
+    close_refusal_->show();
+    close_refusal_->raise();
+}
+
 void MainWindow::retranslate() {
     setWindowTitle(tr("Talus – ankle rehabilitation console"));
     screens_->setTabText(screens_->indexOf(patients_screen_), tr("Patients"));
@@ -468,14 +494,17 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
         }
     }
     // The same profile again (Apply pressed for the language alone) changes nothing: the composer's plan is
-    // not checked again, the 3D view not rewound, the workspace not analysed again.
+    // not checked again, the 3D view not rewound, the workspace not analysed again. A database with accounts
+    // just opened has its own say (the profile its admin chose), and nobody is logged in to it yet.
+    const bool database_decides = database_changed && session_->accounts_required();
     const kinematics::DeviceProfile in_use = clinic_.profile();
-    if (const QString problem = clinic_.set_profile(profile); !problem.isEmpty()) {
+    if (const QString problem = database_decides ? QString() : clinic_.set_profile(profile);
+        !problem.isEmpty()) {
         settings_screen_->refuse(problem, settings_);
         return;
     }
     if (const std::vector<clinic::Loosening> looser = clinic::looser_limits(in_use, profile);
-        !looser.empty()) {
+        !database_decides && !looser.empty()) {
         // Confirmed: the next run's log says so, each looser limit in its English message.
         std::string note = "device profile changed from " + in_use.name + " to " + profile.name +
                            ", confirmed although it allows more:";
@@ -498,7 +527,13 @@ void MainWindow::apply_settings(const ConsoleSettings& settings, const kinematic
     translations_.use(settings.language);
     QSettings store;
     save_console_settings(store, settings);
-    clinic_.set_run_block({});  // the profile is now one the clinician chose
+    const std::optional<sessions::UserAccount>& user = session_->user();
+    if (user && user->role == sessions::UserRole::kAdmin) {
+        clinic_.authorise_profile();  // in force on this database from now on, whatever was open before
+    }
+    if (!session_->accounts_required() || (user && user->role == sessions::UserRole::kAdmin)) {
+        clinic_.set_run_block({});  // the profile is now one chosen by someone with the right to
+    }
     show_banner(QString(), false);
     if (database_changed) {
         check_audit_trail();

@@ -69,6 +69,7 @@ std::vector<RunEvent> one_of_each_code() {
         coded(code::kJogStarted, {{"speed_deg_s", "5"}, {"side", "right"}}),
         coded(code::kRangeMarked, {{"direction", "plantarflexion"}, {"angle_deg", "-18.5"}}),
         coded(code::kNotStartedLogUnavailable, {{"error", "read-only"}}),
+        coded(code::kHaltedAsTheProgramClosed, {}),
     };
 }
 
