@@ -190,7 +190,9 @@ UserAccount Accounts::log_in(const std::string& name, std::string_view password,
                 // logs in with it would act as someone the trail never said they were.
                 outcome = Outcome::kSealBroken;
                 seal_problem = *changed;
-                return {Count::kLeave, false, {"login_refused", std::nullopt, quoted(state.user->name) + ": " + *changed}};
+                return {Count::kLeave,
+                        false,
+                        {"login_refused", std::nullopt, quoted(state.user->name) + ": " + *changed}};
             }
             outcome = Outcome::kGood;
             return {Count::kReset,

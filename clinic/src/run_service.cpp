@@ -98,15 +98,8 @@ RunService::~RunService() {
 
 void RunService::shut_down() {
     if (streamer_) {
-        // Said before the halt: the streamer's own event for it reads as if someone had pressed the stop.
-        run_log_->push(sessions::RunEvent{
-            streamer_->progress().run_time_s,
-            sessions::EventKind::kNote,
-            "the program closed while the run played: it halted the platform itself (the emergency stop "
-            "logged next was the program's, not pressed by anyone)",
-            std::string(sessions::event_code::kHaltedAsTheProgramClosed),
-            {}});
-        streamer_->emergency_stop();
+        // The streamer's event says the program halted the platform, not that anyone pressed the stop.
+        streamer_->emergency_stop(device::Streamer::StopBy::kProgram);
         const device::StreamOutcome outcome = streamer_->wait();
         streamer_.reset();  // so that its queued on_finished does nothing
         measurement_timer_.stop();

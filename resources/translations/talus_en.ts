@@ -1058,7 +1058,7 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>The console closed while the run played and halted the platform itself: the emergency stop below was the program&apos;s, not pressed by anyone.</source>
+        <source>Emergency stop by the program: the console closed while the run played and halted the platform itself; nobody pressed the stop.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

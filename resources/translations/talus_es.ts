@@ -1058,8 +1058,8 @@
         <translation>%1 (durante el movimiento manual). Pulse ahora la parada de emergencia física de la plataforma, o apague la plataforma.</translation>
     </message>
     <message>
-        <source>The console closed while the run played and halted the platform itself: the emergency stop below was the program&apos;s, not pressed by anyone.</source>
-        <translation>La consola se cerró durante la ejecución y detuvo la plataforma por sí misma: la parada de emergencia que sigue fue del programa, nadie la pulsó.</translation>
+        <source>Emergency stop by the program: the console closed while the run played and halted the platform itself; nobody pressed the stop.</source>
+        <translation>Parada de emergencia del programa: la consola se cerró mientras se ejecutaba la sesión y detuvo la plataforma por sí misma; nadie pulsó la parada.</translation>
     </message>
 </context>
 <context>

@@ -422,6 +422,8 @@ TEST(AccountsSealedOnPostgres, TheProgramsRoleMayNotDeleteAccounts) {
     const std::vector<std::string> problems = SessionStore(location).audit_guard_problems();
     ASSERT_EQ(problems.size(), 1u);
     EXPECT_NE(problems[0].find("may DELETE the users table"), std::string::npos) << problems[0];
+}
+
 /// How many entries of the trail have this action.
 std::size_t audited(const SessionStore& store, const std::string& action) {
     const auto entries = store.audit_entries();

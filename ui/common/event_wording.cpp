@@ -302,8 +302,8 @@ QString coded_words(const QString& code_text, Args& args, kinematics::FootSide s
     }
     if (is(code::kHaltedAsTheProgramClosed)) {
         return tr(
-            "The console closed while the run played and halted the platform itself: the emergency "
-            "stop below was the program's, not pressed by anyone.");
+            "Emergency stop by the program: the console closed while the run played and halted the "
+            "platform itself; nobody pressed the stop.");
     }
     if (is(code::kEmergencyStopByUser)) {
         return tr("Emergency stop pressed: the platform halted where it was.");

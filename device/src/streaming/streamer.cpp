@@ -80,9 +80,9 @@ constexpr double kMaxOffsetSlew = 200e-6;
 /// crystal is that far off, and an oscillator that is should not time a patient's motion. Judged once the
 /// clock's answers span kClockRateJudgedAfter_s, when a millisecond of jitter moves the estimate 100 ppm.
 constexpr double kMaxClockDrift_ppm = 5000.0;
+constexpr double kClockRateJudgedAfter_s = 10.0;
 /// A window of the motion's check closes at this many tracking bounds of commanded travel (MotionFollowing).
 constexpr double kWindowTrackingBounds = 4.0;
-constexpr double kClockRateJudgedAfter_s = 10.0;
 /// The schedule's offset is left alone while the estimate stays this close to it (or within twice its
 /// uncertainty): the estimate's noise would otherwise show as a wobble in the motion's timing.
 constexpr double kOffsetDeadband_s = 0.002;
@@ -133,6 +133,11 @@ class Streamer::Run {
     void release_jog() {
         std::lock_guard lock(jog_mutex_);
         held_move_.reset();
+    }
+
+    void request_program_stop() {
+        stopped_by_program_.store(true);
+        request(kEmergencyStop);
     }
 
     void request(Command command) {
@@ -357,7 +362,9 @@ class Streamer::Run {
                        : ""));
     }
 
-    bool queue_motion() const {
+    /// The states in which the platform follows setpoints the streamer sends (and, with a version 2 device,
+    /// queues).
+    bool follows_setpoints() const {
         switch (state_) {
             case StreamerState::kLeadIn:
             case StreamerState::kPlaying:
@@ -445,7 +452,7 @@ class Streamer::Run {
             apply_commands();
         }
         bool sent = false;
-        while (!final_ && queue_motion() && playhead_tick_ <= host_tick_ + lead_ticks_) {
+        while (!final_ && follows_setpoints() && playhead_tick_ <= host_tick_ + lead_ticks_) {
             run_time_s_ = playhead_s();
             Playhead before = snapshot();
             const std::size_t scheduled = schedule_.size();
@@ -604,7 +611,7 @@ class Streamer::Run {
                 stop_args_ = {{"error", *error}};
                 commands_.fetch_or(kStop);
             }
-            if (timed_ && queue_motion()) {
+            if (timed_ && follows_setpoints()) {
                 play_timed();
             } else {
                 apply_commands();
@@ -687,7 +694,7 @@ class Streamer::Run {
         } else if (timed_ && !schedule_.empty()) {
             // A heartbeat's or a cut's answer while anything is queued or held measures the legs too.
             check_tracking(feedback, queued_lengths_at(feedback.device_time_s), "where its queue had it");
-        } else if (!timed_ && next_sample_sequence_ > 0 && is_moving_state()) {
+        } else if (!timed_ && next_sample_sequence_ > 0 && follows_setpoints()) {
             check_tracking(feedback, last_commanded_.lengths_m, "where its last setpoint held it");
         }
         if (timed_) {
@@ -702,21 +709,6 @@ class Streamer::Run {
                        "crystal is that far off, and the motion's timing cannot be trusted to it",
                        clock_.drift_ppm(), kMaxClockDrift_ppm),
                 fault_args(fault_cause::kDeviceAnswer));
-        }
-    }
-
-    /// The states in which the platform follows setpoints the streamer sent.
-    bool is_moving_state() const {
-        switch (state_) {
-            case StreamerState::kLeadIn:
-            case StreamerState::kPlaying:
-            case StreamerState::kPausing:
-            case StreamerState::kPaused:
-            case StreamerState::kResuming:
-            case StreamerState::kStopping:
-                return true;
-            default:
-                return false;
         }
     }
 
@@ -1005,6 +997,11 @@ class Streamer::Run {
 
     void emergency_stop() {
         halt_device();
+        if (stopped_by_program_.load()) {
+            const std::string why = "emergency stop by the program as it closed, not pressed by anyone";
+            event(EventKind::kEmergencyStop, why, event_code::kHaltedAsTheProgramClosed);
+            throw RunEnded{RunOutcome::kEmergencyStop, why};
+        }
         event(EventKind::kEmergencyStop, "emergency stop by the user", event_code::kEmergencyStopByUser);
         throw RunEnded{RunOutcome::kEmergencyStop, "emergency stop by the user"};
     }
@@ -1624,6 +1621,7 @@ class Streamer::Run {
     MotionFollowing following_;
     CorruptedLines corrupted_lines_;
     std::atomic<unsigned> commands_{0};
+    std::atomic<bool> stopped_by_program_{false};  // the emergency stop asked is the program's
     mutable std::mutex progress_mutex_;
     StreamProgress progress_;
 
@@ -1713,7 +1711,7 @@ Streamer::Streamer(Driver& driver, JogSettings jog, RunLog& log, StreamerOptions
 Streamer::~Streamer() {
     if (thread_) {
         if (!finished_) {
-            run_->request(kEmergencyStop);
+            run_->request_program_stop();
         }
         thread_->wait();
     }
@@ -1749,8 +1747,12 @@ void Streamer::resume() {
 void Streamer::stop() {
     run_->request(kStop);
 }
-void Streamer::emergency_stop() {
-    run_->request(kEmergencyStop);
+void Streamer::emergency_stop(StopBy by) {
+    if (by == StopBy::kProgram) {
+        run_->request_program_stop();
+    } else {
+        run_->request(kEmergencyStop);
+    }
 }
 bool Streamer::set_speed(double fraction) {
     if (!is_valid_speed_fraction(fraction)) {

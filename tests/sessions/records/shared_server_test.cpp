@@ -106,7 +106,7 @@ TEST(SharedServerOnPostgres, TheConsolesLeastPrivilegedRoleOpensAnUpToDateDataba
         << "the role may not create tables";
 
     SessionStore store(console);  // refused before: "permission denied for schema" at every open
-    store.set_audit_seal(test_seal);
+    store.set_audit_seal(AuditSeal(test_seal));
     patient.code = "P-CONSOLE";
     store.add_patient(patient);
     EXPECT_TRUE(store.patient_by_code("P-OWNER"));

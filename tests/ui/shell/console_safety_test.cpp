@@ -255,10 +255,14 @@ class ConsoleSafetyTest : public QObject {
         talus::sessions::SessionStore store(dir.filePath(QStringLiteral("talus.sqlite")).toStdString());
         QVERIFY(store.run(run_id)->outcome == RunOutcome::kEmergencyStop);
         bool said = false;
+        bool blamed_on_a_person = false;
         for (const auto& stored : store.events(run_id)) {
             said = said || stored.event.code == talus::sessions::event_code::kHaltedAsTheProgramClosed;
+            blamed_on_a_person =
+                blamed_on_a_person || stored.event.code == talus::sessions::event_code::kEmergencyStopByUser;
         }
         QVERIFY2(said, "the run's log says that the program, not a person, halted the platform");
+        QVERIFY2(!blamed_on_a_person, "the run's log says someone pressed a stop nobody pressed");
     }
 
     void a_space_typed_into_a_field_during_a_run_is_a_space_and_esc_stops() {

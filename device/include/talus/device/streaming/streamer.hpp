@@ -185,7 +185,10 @@ class Streamer {
     void pause();
     void resume();
     void stop();
-    void emergency_stop();
+    /// Who halts: the clinician (a button, a key), or the program itself (closing, or a streamer destroyed
+    /// while it runs), which the run's events then say.
+    enum class StopBy { kUser, kProgram };
+    void emergency_stop(StopBy by = StopBy::kUser);
     /// The live speed override: the playback moves smoothly to `fraction` of the plan's speed (and resumes
     /// to it after a pause). Returns false, changing nothing, when the fraction is not valid
     /// (is_valid_speed_fraction). Takes effect from just ahead of where the device is, even with a queue.

@@ -97,8 +97,8 @@ inline constexpr std::string_view kProfileLoosened = "profile_loosened";
 inline constexpr std::string_view kJogStarted = "jog_started";
 /// direction (jog_direction's name: "dorsiflexion", ...), angle_deg (the foot's, measured).
 inline constexpr std::string_view kRangeMarked = "range_marked";
-/// The program closed (the console's window went) while the run played: the program halted the platform,
-/// so the emergency stop logged next was the program's, not pressed by anyone.
+/// The emergency stop the program made as it closed (the console's window went, or a streamer was destroyed)
+/// while the run played: nobody pressed it.
 inline constexpr std::string_view kHaltedAsTheProgramClosed = "halted_as_the_program_closed";
 /// error: the run was opened but its log could not be, so it never started.
 inline constexpr std::string_view kNotStartedLogUnavailable = "not_started_log_unavailable";
