@@ -9,6 +9,7 @@ add_executable(talus_ui_tests
   support/ui_test_main.cpp
   support/ui_test_support.cpp
   support/clinic_fixture.cpp
+  support/console_settings_in.cpp
   common/translations_test.cpp
   common/event_wording_test.cpp
   view3d/platform_view_test.cpp

@@ -31,6 +31,7 @@
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
 #include "support/ui_test_support.hpp"
@@ -41,15 +42,12 @@
 
 using talus::ui::MainWindow;
 
+using talus::ui::test::settings_in;
+
 namespace {
 
 constexpr const char* kPassword = "correct horse";
 constexpr int kRunTimeoutMs = 120'000;
-
-talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
-    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
-            QStringLiteral("en")};
-}
 
 /// A clinic database with admin Ana, made as talus-cli would.
 void add_admin(const QString& database) {

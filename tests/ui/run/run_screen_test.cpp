@@ -35,6 +35,7 @@
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
 #include "support/store_fixtures.hpp"
@@ -50,6 +51,8 @@ using talus::clinic::RunService;
 using talus::sessions::RunOutcome;
 using talus::ui::RunScreen;
 using talus::ui::test::ClinicFixture;
+
+using talus::ui::test::rect_text;
 
 namespace {
 
@@ -113,14 +116,6 @@ talus::sessions::SessionPlan plan_with_the_longest_texts() {
 void start(RunScreen& screen) {
     talus::ui::test::answer_checklist(screen);
     QTest::mouseClick(screen.start_button(), Qt::LeftButton);
-}
-
-QString rect_text(const QRect& rect) {
-    return QStringLiteral("%1x%2 at (%3, %4)")
-        .arg(rect.width())
-        .arg(rect.height())
-        .arg(rect.x())
-        .arg(rect.y());
 }
 
 /// A clinic with one patient whose plan is handed to a shown, time-scaled run screen, with a spy on the

@@ -13,12 +13,12 @@
 #include "run/acknowledge_panel.hpp"
 #include "run/fault_banner.hpp"
 #include "run/run_screen.hpp"
-#include "settings/profile_source.hpp"
 #include "shell/device_activity_indicator.hpp"
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
 #include "support/clinic_scratch.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
 #include "support/ui_test_support.hpp"
@@ -63,9 +63,7 @@ class UnconfirmedHaltScreenTest : public QObject {
         const LyingDevsim devsim(QStringLiteral("ignore-stop@0"));
         QVERIFY2(!devsim.device().isEmpty(), "talus-devsim did not start");
         QTemporaryDir dir;
-        MainWindow window({dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
-                           QStringLiteral("en")},
-                          talus::testing::default_profile());
+        MainWindow window(talus::ui::test::settings_in(dir), talus::testing::default_profile());
         window.resize(1280, 800);
         window.show();
         talus::sessions::NewPatient new_patient;

@@ -9,17 +9,15 @@
 #include <QtTest>
 
 #include "settings/profile_source.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/ui_test_support.hpp"
 
 using talus::ui::ConsoleSettings;
 using talus::ui::SettingsScreen;
 
-namespace {
-ConsoleSettings settings_in(const QTemporaryDir& dir) {
-    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
-            QStringLiteral("en")};
-}
+using talus::ui::test::settings_in;
 
+namespace {
 QString write_file(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
     QFile file(dir.filePath(name));
     file.open(QIODevice::WriteOnly);

@@ -31,6 +31,7 @@
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
 #include "support/ui_test_support.hpp"
@@ -42,14 +43,12 @@ using talus::clinic::RunService;
 using talus::sessions::RunOutcome;
 using talus::ui::MainWindow;
 
+using talus::ui::test::settings_in;
+
+using talus::ui::test::rect_text;
 namespace {
 
 constexpr int kRunTimeoutMs = 120'000;
-
-talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
-    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
-            QStringLiteral("en")};
-}
 
 /// A patient and a long plan handed to the run, the checklist answered: Start is ready.
 void prepare_a_long_run(MainWindow& window) {
@@ -97,14 +96,6 @@ RunEnding wait_for_ending(QSignalSpy& finished) {
 
 QRect on_screen(const QWidget& widget) {
     return {widget.mapToGlobal(QPoint(0, 0)), widget.size()};
-}
-
-QString rect_text(const QRect& rect) {
-    return QStringLiteral("%1x%2 at (%3, %4)")
-        .arg(rect.width())
-        .arg(rect.height())
-        .arg(rect.x())
-        .arg(rect.y());
 }
 
 /// The window has the screen's size, and the stop and the status bar lie where they were, inside it.

@@ -32,6 +32,7 @@
 #include "shell/keyboard_help.hpp"
 #include "shell/main_window.hpp"
 #include "support/clinic_scratch.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/profiles.hpp"
 #include "support/ui_test_support.hpp"
 #include "talus/clinic/run_service.hpp"
@@ -40,14 +41,11 @@
 using talus::ui::KeyAction;
 using talus::ui::MainWindow;
 
+using talus::ui::test::settings_in;
+
 namespace {
 
 constexpr int kRunTimeoutMs = 120'000;
-
-talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
-    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
-            QStringLiteral("en")};
-}
 
 /// The key of an action, pressed where the focus is (as a keyboard would).
 void press(MainWindow& window, KeyAction action) {

@@ -43,6 +43,7 @@
 #include "shell/main_window.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
 #include "support/ui_test_support.hpp"
@@ -50,6 +51,8 @@
 #include "workspace/workspace_screen.hpp"
 
 using talus::ui::MainWindow;
+
+using talus::ui::test::settings_in;
 
 namespace {
 
@@ -176,11 +179,6 @@ QStringList english_left(const QWidget& window) {
         check(widget, widget->toolTip());
     }
     return left;
-}
-
-talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
-    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
-            QStringLiteral("en")};
 }
 
 /// Chooses a language on the Settings screen and presses Apply, as a therapist would; then lets Qt deliver

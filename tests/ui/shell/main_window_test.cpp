@@ -27,6 +27,7 @@
 #include "shell/device_activity_indicator.hpp"
 #include "support/checklist_answers.hpp"
 #include "support/clinic_fixture.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/plans.hpp"
 #include "support/profiles.hpp"
 #include "support/store_backends.hpp"
@@ -39,12 +40,9 @@
 
 using talus::ui::MainWindow;
 
-namespace {
-talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir) {
-    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile,
-            QStringLiteral("en")};
-}
+using talus::ui::test::settings_in;
 
+namespace {
 constexpr int kRunTimeoutMs = 120'000;
 
 /// A patient, a long plan handed to the run, and the run started on the simulated device (time-scaled).

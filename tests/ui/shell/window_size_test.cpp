@@ -7,20 +7,19 @@
 #include "settings/profile_source.hpp"
 #include "settings/settings_screen.hpp"
 #include "shell/main_window.hpp"
+#include "support/console_settings_in.hpp"
 #include "support/profiles.hpp"
 #include "support/ui_test_support.hpp"
 
 using talus::ui::MainWindow;
+
+using talus::ui::test::settings_in;
 
 namespace {
 
 // 1280x800 less what a window manager's title bar and a taskbar take.
 constexpr int kMaxWidth = 1280;
 constexpr int kMaxHeight = 760;
-
-talus::ui::ConsoleSettings settings_in(const QTemporaryDir& dir, const QString& language) {
-    return {dir.filePath(QStringLiteral("talus.sqlite")), talus::ui::kBuiltinDefaultProfile, language};
-}
 
 QString sizes_of_screens(const MainWindow& window) {
     QStringList sizes;
