@@ -715,7 +715,7 @@
     </message>
     <message>
         <source>%1/10</source>
-        <translation type="unfinished">%1× {1/10?}</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>%1 (measured)</source>
@@ -3856,7 +3856,7 @@ Without accounts the console works as before: anyone at this computer sees and c
     <name>talus::ui::RunSummaryModel</name>
     <message>
         <source>%1°</source>
-        <translation type="unfinished">%1× {1°?}</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Direction</source>

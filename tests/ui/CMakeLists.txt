@@ -40,6 +40,7 @@ target_include_directories(talus_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(talus_ui_tests PRIVATE talus_ui talus_test_support Qt6::Test SQLite::SQLite3)
 target_compile_definitions(talus_ui_tests PRIVATE
   TALUS_SPANISH_TS="${PROJECT_SOURCE_DIR}/resources/translations/talus_es.ts"
+  TALUS_ENGLISH_TS="${PROJECT_SOURCE_DIR}/resources/translations/talus_en.ts"
   TALUS_DEVSIM_PATH="$<TARGET_FILE:talus-devsim>")
 add_dependencies(talus_ui_tests talus-devsim)
 
