@@ -67,19 +67,9 @@ void add_therapist_ben(const QString& database) {
 }
 
 /// A patient chosen and a long plan handed to the run (time-scaled on the simulated device).
-void prepare_a_run(MainWindow& window, const std::string& code) {
-    talus::sessions::NewPatient new_patient;
-    new_patient.code = code;
-    new_patient.injured_side = talus::sessions::Side::kRight;
-    const auto patient = window.clinic().store()->add_patient(new_patient);
-    window.clinic().select_patient(patient.id);
-    window.clinic().set_run_plan(talus::testing::gentle_plan(20), std::nullopt);
-    window.run_screen()->set_time_scale(4.0);
-}
-
-/// prepare_a_run, the checklist answered, and Start pressed.
+/// prepare_a_long_run, the checklist answered, and Start pressed.
 void start_a_long_run(MainWindow& window, const std::string& code) {
-    prepare_a_run(window, code);
+    talus::ui::test::prepare_a_long_run(window, code);
     talus::ui::test::answer_checklist(*window.run_screen());
     QTest::mouseClick(window.run_screen()->start_button(), Qt::LeftButton);
 }
@@ -309,7 +299,7 @@ class LoginTest : public QObject {
         type_login(*session.lock_screen()->login_panel(), QStringLiteral("Ana"),
                    QString::fromUtf8(kPassword));
         talus::ui::RunScreen& run = *window.run_screen();
-        prepare_a_run(window, "CHECK-01");
+        talus::ui::test::prepare_a_long_run(window, "CHECK-01");
         talus::ui::test::answer_checklist(run);
         QVERIFY(run.start_button()->isEnabled());
         // Ana locked and back: her answers stand.

@@ -52,13 +52,7 @@ constexpr int kRunTimeoutMs = 120'000;
 
 /// A patient and a long plan handed to the run, the checklist answered: Start is ready.
 void prepare_a_long_run(MainWindow& window) {
-    talus::sessions::NewPatient new_patient;
-    new_patient.code = "SAFE-01";
-    new_patient.injured_side = talus::sessions::Side::kRight;
-    const auto patient = window.clinic().store()->add_patient(new_patient);
-    window.clinic().select_patient(patient.id);
-    window.clinic().set_run_plan(talus::testing::gentle_plan(20), std::nullopt);
-    window.run_screen()->set_time_scale(4.0);
+    talus::ui::test::prepare_a_long_run(window, "SAFE-01");
     talus::ui::test::answer_checklist(*window.run_screen());
 }
 

@@ -47,13 +47,7 @@ constexpr int kRunTimeoutMs = 120'000;
 
 /// A patient, a long plan handed to the run, and the run started on the simulated device (time-scaled).
 bool start_a_long_run(MainWindow& window) {
-    talus::sessions::NewPatient new_patient;
-    new_patient.code = "LONG-01";
-    new_patient.injured_side = talus::sessions::Side::kRight;
-    const auto patient = window.clinic().store()->add_patient(new_patient);
-    window.clinic().select_patient(patient.id);
-    window.clinic().set_run_plan(talus::testing::gentle_plan(20), std::nullopt);
-    window.run_screen()->set_time_scale(4.0);
+    talus::ui::test::prepare_a_long_run(window, "LONG-01");
     talus::ui::test::answer_checklist(*window.run_screen());
     QTest::mouseClick(window.run_screen()->start_button(), Qt::LeftButton);
     return window.run_service().running();
